@@ -1,0 +1,90 @@
+"""The lexicon: the robot's fixed words plus the names, kinds and descriptors of the world's things."""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from nlu import words as W
+
+
+@dataclass(frozen=True)
+class Entity:
+    """A thing in the world as language sees it, given by the session (nlu never imports sim2d)."""
+
+    symbol: str  # "beta_desk"
+    kind: str  # "desk"
+    sem_type: str  # "location" or "object"
+    names: tuple[str, ...] = ()  # proper-name words: ("beta",)
+    descriptors: tuple[str, ...] = ()  # colour, shape, size words: ("red", "cube")
+    label: str = ""  # how the robot says it: "the Beta desk"
+
+
+@dataclass(frozen=True)
+class Token:
+    """A word (or fixed phrase) of the utterance, tagged with its terminal."""
+
+    kind: str  # terminal name in grammar.lark, or "UNKNOWN"
+    text: str
+
+
+_WORD = re.compile(r"[a-z0-9]+(?:'[a-z]+)?|,")
+
+
+def split_words(text: str) -> list[str]:
+    """Lower-case words; commas kept because they mark where a spoken repair starts."""
+    text = text.lower().replace("\u2019", "'")
+    return _WORD.findall(text)
+
+
+class Lexicon:
+    """Maps phrases to terminals; the world's entities supply names, kinds and descriptors."""
+
+    def __init__(self, entities: list[Entity]) -> None:
+        self.entities = list(entities)
+        self.phrases: dict[tuple[str, ...], str] = {}
+        for term in W.EDITING_TERMS:
+            self._add(term, "EDIT")
+        self._add(W.INSTEAD, "INSTEAD")
+        for filler in W.FILLERS:
+            self._add(filler, "FILLER")
+        for word, kind in W.FUNCTION_WORDS.items():
+            self._add(word, kind)
+        for word, kind in W.VERBS.items():
+            self._add(word, kind)
+        for e in self.entities:
+            self._add(e.kind, "NOUN")
+            for name in e.names:
+                self._add(name, "NAME")
+            for d in e.descriptors:
+                self._add(d, "ADJ")
+        self.longest = max(len(p) for p in self.phrases)
+
+    def _add(self, phrase: str, kind: str) -> None:
+        key = tuple(split_words(phrase))
+        # A word already known keeps its first, more specific role ("no" stays an editing term).
+        self.phrases.setdefault(key, kind)
+
+    def tag(self, text: str) -> list[Token]:
+        """Longest-match tagging, so "i mean" and "excuse me" are one token each."""
+        ws = split_words(text)
+        out: list[Token] = []
+        i = 0
+        while i < len(ws):
+            if ws[i] == ",":
+                out.append(Token("COMMA", ","))
+                i += 1
+                continue
+            for n in range(min(self.longest, len(ws) - i), 0, -1):
+                key = tuple(ws[i : i + n])
+                if key in self.phrases:
+                    out.append(Token(self.phrases[key], " ".join(key)))
+                    i += n
+                    break
+            else:
+                out.append(Token("UNKNOWN", ws[i]))
+                i += 1
+        return out
+
+    def vocabulary(self) -> list[str]:
+        """Every word the robot understands, for completion and speech grammars."""
+        return sorted({w for p in self.phrases for w in p})

@@ -1,0 +1,165 @@
+"""The goal manager: the current goal, its plan and how far execution has got; adopt, queue, replace, cancel."""
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass, field
+from typing import Callable, Protocol
+
+from planner.strips import Fact, Goal, GroundAction, plan
+
+
+class Actuator(Protocol):
+    """What the goal manager needs of a world: run one primitive at a time, interruptibly."""
+
+    status: str  # "idle", "running", "succeeded", "failed"
+    failure: str
+
+    def start(self, action: str, args: tuple[str, ...]) -> None: ...
+
+    def halt(self) -> None: ...
+
+
+Emit = Callable[[str, str], None]
+
+
+@dataclass
+class Task:
+    """A goal the person asked for, with the plan chosen for it and the position reached."""
+
+    goal: Goal
+    description: str  # "go to the Beta desk"
+    plan: list[GroundAction] = field(default_factory=list)
+    index: int = 0
+    replans: int = 0
+
+    @property
+    def step(self) -> GroundAction | None:
+        return self.plan[self.index] if self.index < len(self.plan) else None
+
+
+class GoalManager:
+    """Holds the current task and a queue of later ones; drives the actuator one primitive at a time."""
+
+    MAX_REPLANS = 2
+
+    def __init__(self, actions: list[GroundAction], actuator: Actuator, observe: Callable[[], frozenset[Fact]], emit: Emit) -> None:
+        self.actions = actions
+        self.actuator = actuator
+        self.observe = observe
+        self.emit = emit
+        self.current: Task | None = None
+        self.queue: deque[Task] = deque()
+
+    # -- what the session asks for -------------------------------------------------------------
+    def feasible(self, goal: Goal) -> bool:
+        return plan(self.observe(), goal, self.actions) is not None
+
+    def submit(self, goal: Goal, description: str) -> Task:
+        """A new instruction: started now when idle, otherwise done after what is under way."""
+        task = Task(goal, description)
+        if self.current is None:
+            self._begin(task)
+        else:
+            self.queue.append(task)
+            self.emit("queued", description)
+        return task
+
+    def replace(self, old: Task | None, goal: Goal, description: str) -> Task:
+        """A correction: the corrected task is cancelled (halting if it runs) and the new one takes its place."""
+        task = Task(goal, description)
+        if old is not None and old in self.queue:
+            self.queue[self.queue.index(old)] = task
+            self.emit("cancelled", old.description)
+            self.emit("queued", description)
+            return task
+        if self.current is not None and (old is None or old is self.current):
+            self._drop_current("cancelled")
+            self._begin(task)
+        elif self.current is None:
+            self._begin(task)
+        else:
+            self.queue.appendleft(task)
+        return task
+
+    def cancel_all(self) -> bool:
+        """'Stop': halt now and drop every goal. Returns whether anything was under way."""
+        busy = self.current is not None or bool(self.queue)
+        for t in self.queue:
+            self.emit("cancelled", t.description)
+        self.queue.clear()
+        if self.current is not None:
+            self._drop_current("cancelled")
+        return busy
+
+    def running(self) -> GroundAction | None:
+        if self.current is None or self.actuator.status != "running":
+            return None
+        return self.current.step
+
+    def idle(self) -> bool:
+        return self.current is None and not self.queue
+
+    # -- execution -----------------------------------------------------------------------------
+    def tick(self) -> None:
+        """Called after every physics step: notice a finished primitive and start the next."""
+        task = self.current
+        if task is None or self.actuator.status == "running":
+            return
+        step = task.step
+        if self.actuator.status == "failed" and step is not None:
+            self.emit("failed", f"{step}: {self.actuator.failure}")
+            self.emit("reply", f"I could not {task.description}: {self.actuator.failure}.")
+            self.current = None
+            self._next_task()
+            return
+        if self.actuator.status == "succeeded" and step is not None:
+            self.emit("finished", str(step))
+            task.index += 1
+        self._advance(task)
+
+    def _begin(self, task: Task) -> None:
+        self.current = task
+        found = plan(self.observe(), task.goal, self.actions)
+        if found is None:
+            # The session checks feasibility before submitting, so this is a world that changed meanwhile.
+            self.emit("reply", f"I cannot {task.description} from here.")
+            self.current = None
+            self._next_task()
+            return
+        task.plan, task.index = found, 0
+        self.emit("goal", f"{task.description}: {task.goal}")
+        self.emit("plan", " → ".join(map(str, found)) if found else "(nothing to do)")
+        self._advance(task)
+
+    def _advance(self, task: Task) -> None:
+        step = task.step
+        if step is not None:
+            self.actuator.start(step.name, step.args)
+            self.emit("started", str(step))
+            return
+        if task.goal.satisfied(self.observe()):
+            self.emit("achieved", task.description)
+            self.current = None
+            self._next_task()
+        elif task.replans < self.MAX_REPLANS:
+            # The plan ran but the world disagrees with its predicted effects: plan again from what is observed.
+            task.replans += 1
+            self.emit("replan", task.description)
+            self._begin(task)
+        else:
+            self.emit("reply", f"I could not {task.description}.")
+            self.current = None
+            self._next_task()
+
+    def _drop_current(self, why: str) -> None:
+        task = self.current
+        assert task is not None
+        if self.actuator.status == "running" and task.step is not None:
+            self.actuator.halt()
+            self.emit("halted", str(task.step))
+        self.emit(why, task.description)
+        self.current = None
+
+    def _next_task(self) -> None:
+        if self.queue:
+            self._begin(self.queue.popleft())

@@ -1,0 +1,111 @@
+"""STRIPS tasks built in code and solved by pyperplan, with negative goals compiled away."""
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+
+from pyperplan.heuristics.lm_cut import LmCutHeuristic
+from pyperplan.search.a_star import astar_search
+from pyperplan.task import Operator, Task
+
+Fact = tuple[str, ...]
+
+# pyperplan logs every search to the root logger; keep the root quiet.
+logging.getLogger().setLevel(logging.WARNING)
+
+
+def fact_str(f: Fact) -> str:
+    return "(" + " ".join(f) + ")"
+
+
+def parse_fact(text: str) -> Fact:
+    """'(at robot alpha_desk)' -> ('at', 'robot', 'alpha_desk')."""
+    return tuple(text.strip().strip("()").split())
+
+
+@dataclass(frozen=True)
+class GroundAction:
+    """A primitive with all arguments bound: what it needs, adds and deletes."""
+
+    name: str
+    args: tuple[str, ...]
+    pre: frozenset[Fact] = frozenset()
+    add: frozenset[Fact] = frozenset()
+    delete: frozenset[Fact] = frozenset()
+    reversible: bool = True
+
+    def __str__(self) -> str:
+        return f"{self.name}({','.join(self.args)})"
+
+    def applicable(self, state: frozenset[Fact]) -> bool:
+        return self.pre <= state
+
+    def apply(self, state: frozenset[Fact]) -> frozenset[Fact]:
+        return (state - self.delete) | self.add
+
+
+@dataclass(frozen=True)
+class Goal:
+    """Facts that must hold and facts that must not."""
+
+    holds: frozenset[Fact] = frozenset()
+    absent: frozenset[Fact] = frozenset()
+
+    def satisfied(self, state: frozenset[Fact]) -> bool:
+        return self.holds <= state and not (self.absent & state)
+
+    def __str__(self) -> str:
+        parts = [fact_str(f) for f in sorted(self.holds)]
+        parts += [f"not {fact_str(f)}" for f in sorted(self.absent)]
+        return " and ".join(parts) if parts else "(nothing)"
+
+
+def _negated(f: Fact) -> Fact:
+    return ("not-" + f[0], *f[1:])
+
+
+def reachable(state: frozenset[Fact], actions: list[GroundAction]) -> frozenset[Fact]:
+    """Every fact some plan could make true, ignoring deletes: a cheap test for hopeless goals."""
+    reached = set(state)
+    changed = True
+    while changed:
+        changed = False
+        for a in actions:
+            if a.pre <= reached and not a.add <= reached:
+                reached |= a.add
+                changed = True
+    return frozenset(reached)
+
+
+def plan(state: frozenset[Fact], goal: Goal, actions: list[GroundAction]) -> list[GroundAction] | None:
+    """An optimal plan from state to goal (A* with LM-cut), or None if there is none."""
+    if goal.satisfied(state):
+        return []
+    # pyperplan rejects negative goals: each negated fact gets a complementary "not-" fact.
+    negs = goal.absent
+    init = frozenset(state | {_negated(f) for f in negs if f not in state})
+    compiled = [
+        GroundAction(
+            fact_str((a.name, *a.args)),
+            (),
+            a.pre,
+            a.add | {_negated(f) for f in a.delete & negs},
+            a.delete | {_negated(f) for f in a.add & negs},
+        )
+        for a in actions
+    ]
+    goals = frozenset(goal.holds | {_negated(f) for f in negs})
+    if not goals <= reachable(init, compiled):
+        return None
+    by_name = {c.name: a for c, a in zip(compiled, actions)}
+    # pyperplan's heuristics print facts, so they must be strings.
+    S = lambda fs: frozenset(fact_str(f) for f in fs)  # noqa: E731
+    operators = [Operator(c.name, S(c.pre), S(c.add), S(c.delete)) for c in compiled]
+    facts = S(init) | S(goals)
+    for o in operators:
+        facts |= o.preconditions | o.add_effects | o.del_effects
+    task = Task("doinstead", facts, S(init), S(goals), operators)
+    found = astar_search(task, LmCutHeuristic(task))
+    if found is None:
+        return None
+    return [by_name[o.name] for o in found]

@@ -1,0 +1,30 @@
+"""How the world's places and objects appear to language and to the planner."""
+from __future__ import annotations
+
+from nlu import Entity
+from sim2d import WorldSpec
+
+
+def entities(spec: WorldSpec) -> list[Entity]:
+    """Places are locations named by their label ("Alpha desk"); objects are described by colour and shape."""
+    out = []
+    for p in spec.places:
+        words = p.label.split()
+        names = tuple(w.lower() for w in words if w.lower() != p.kind)
+        out.append(Entity(p.name, p.kind, "location", names, (), f"the {p.label}"))
+    for o in spec.objects:
+        descriptors = tuple(d for d in (o.colour, o.shape) if d)
+        out.append(Entity(o.name, o.kind, "object", (), descriptors, f"the {o.colour} {o.kind}".replace("  ", " ")))
+    return out
+
+
+def objects_by_type(spec: WorldSpec) -> dict[str, list[str]]:
+    """Planner types: what each action parameter may be bound to."""
+    return {
+        "place": [p.name for p in spec.places],
+        "object": [o.name for o in spec.objects],
+    }
+
+
+# Predicate -> arity of the facts sim2d reads off the physics (documented in transcripts/README.md).
+FACT_VOCABULARY = {"at": 2, "on": 2, "holding": 2}
