@@ -1,0 +1,147 @@
+"""The interactive REPL: a prompt-toolkit prompt beside a ticker that keeps the physics running in real time."""
+from __future__ import annotations
+
+import asyncio
+import sys
+import time
+import traceback
+from pathlib import Path
+
+from prompt_toolkit import PromptSession, print_formatted_text
+from prompt_toolkit.completion import Completer, Completion, WordCompleter
+from prompt_toolkit.formatted_text import ANSI
+from prompt_toolkit.history import FileHistory, History, InMemoryHistory
+from prompt_toolkit.patch_stdout import patch_stdout
+
+from repl.commands import COMMANDS, Quit, dispatch
+from repl.session import Session
+from repl.view import event_text, to_ansi
+from sim2d.render import describe
+
+TICK = 1 / 30  # how often the ticker wakes; the physics itself always steps at Session.dt
+
+
+class EventPrinter:
+    """Prints the session's log as it grows, so replies and progress appear above the prompt."""
+
+    def __init__(self, session: Session, color: bool = True) -> None:
+        self.session = session
+        self.color = color
+        self.seen = len(session.log)
+
+    def flush(self) -> None:
+        log = self.session.log
+        for e in log[self.seen :]:
+            shown = event_text(e)
+            if shown is not None:
+                emit(shown, self.color)
+        self.seen = len(log)
+
+
+def emit(renderable: object, color: bool = True) -> None:
+    text = to_ansi(renderable, color=color)  # type: ignore[arg-type]
+    if color:
+        print_formatted_text(ANSI(text), end="")
+    else:
+        sys.stdout.write(text)
+        sys.stdout.flush()
+
+
+def handle(session: Session, line: str, printer: EventPrinter) -> None:
+    """One typed line: a meta-command or something said to the robot. Raises Quit to leave."""
+    if line.strip().startswith(":"):
+        emit(dispatch(session, line), printer.color)
+    else:
+        session.say(line)
+    printer.flush()
+
+
+class _LiveCompleter(Completer):
+    """Completes the robot's words and the meta-commands, read from the session each time."""
+
+    def __init__(self, session: Session) -> None:
+        self.session = session
+
+    def get_completions(self, document, complete_event):  # type: ignore[no-untyped-def]
+        words = self.session.lexicon.vocabulary() + [f":{c}" for c in COMMANDS]
+        yield from WordCompleter(words, ignore_case=True, sentence=False).get_completions(document, complete_event)
+
+
+def history_at(path: Path | None) -> History:
+    if path is None:
+        return InMemoryHistory()
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.touch()
+        return FileHistory(str(path))
+    except OSError as err:
+        print(f"doinstead: history not kept ({err})", file=sys.stderr)
+        return InMemoryHistory()
+
+
+async def _tick(session: Session, printer: EventPrinter) -> None:
+    """Step the physics to keep pace with the wall clock while the prompt waits for typing."""
+    last = time.monotonic()
+    owed = 0.0
+    while True:
+        await asyncio.sleep(TICK)
+        now = time.monotonic()
+        owed = min(owed + now - last, 1.0)  # after a stall, don't race to catch up
+        last = now
+        while owed >= session.dt:
+            session.step()
+            owed -= session.dt
+        printer.flush()
+
+
+async def run_interactive(session: Session, history: Path | None) -> None:
+    printer = EventPrinter(session)
+    prompt: PromptSession[str] = PromptSession(
+        history=history_at(history),
+        completer=_LiveCompleter(session),
+        complete_while_typing=False,
+        bottom_toolbar=lambda: describe(session.world),
+        refresh_interval=0.5,
+    )
+    emit(f"doinstead — world '{session.world_name}'. Type an instruction, or :help.")
+    with patch_stdout(raw=True):
+        ticker = asyncio.create_task(_tick(session, printer))
+        try:
+            while True:
+                try:
+                    line = await prompt.prompt_async("you> ")
+                except KeyboardInterrupt:
+                    continue  # Ctrl-C clears the line
+                except EOFError:
+                    break
+                try:
+                    handle(session, line, printer)
+                except Quit:
+                    break
+                except Exception:  # a bug in a handler must not end the session
+                    emit(f"internal error (the session goes on):\n{traceback.format_exc()}")
+        finally:
+            ticker.cancel()
+
+
+def run_plain(session: Session, lines: list[str] | None = None, limit: float = 300.0) -> int:
+    """Non-terminal input: say each line in turn, run until the robot is idle, print everything, exit."""
+    printer = EventPrinter(session, color=False)
+    source = lines if lines is not None else sys.stdin
+    for raw in source:
+        line = raw.rstrip("\n")
+        if not line.strip():
+            continue
+        sys.stdout.write(f"you> {line}\n")
+        try:
+            handle(session, line, printer)
+        except Quit:
+            return 0
+    end = session.time + limit
+    while not session.idle() and session.time < end:
+        session.step()
+    printer.flush()
+    if not session.idle():
+        sys.stdout.write(f"(still busy after {limit:.0f}s of simulated time)\n")
+        return 1
+    return 0

@@ -1,0 +1,53 @@
+"""The `doinstead` command: the REPL by default, `replay` for transcripts, `worlds` to list worlds."""
+from __future__ import annotations
+
+import argparse
+import asyncio
+import sys
+from pathlib import Path
+
+from platformdirs import user_data_dir
+
+from sim2d import WorldError, list_worlds
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="doinstead", description="A robot that takes instructions and their corrections.")
+    p.add_argument("--world", default="office", help="a shipped world name or a world .toml file (default: office)")
+    p.add_argument("--history", type=Path, default=None, help="history file (default: in the user's data directory)")
+    p.add_argument("--plain", action="store_true", help="read lines from standard input without a prompt")
+    sub = p.add_subparsers(dest="command")
+    r = sub.add_parser("replay", help="replay transcripts headless and report any that differ")
+    r.add_argument("paths", nargs="+", help="transcript files or directories")
+    r.add_argument("--update", action="store_true", help="rewrite the < and + lines from the run")
+    sub.add_parser("worlds", help="list the shipped worlds")
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    if args.command == "replay":
+        from repl.replay import replay_main
+
+        return replay_main(args.paths, update=args.update)
+    if args.command == "worlds":
+        print("\n".join(list_worlds()))
+        return 0
+    from repl.app import run_interactive, run_plain
+    from repl.session import Session
+
+    try:
+        session = Session(world=args.world)
+    except WorldError as err:
+        print(f"doinstead: {err}", file=sys.stderr)
+        return 2
+    if args.plain or not (sys.stdin.isatty() and sys.stdout.isatty()):
+        # A prompt needs a terminal; scripted runs get plain line-by-line mode.
+        return run_plain(session)
+    history = args.history or Path(user_data_dir("doinstead")) / "history"
+    asyncio.run(run_interactive(session, history))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

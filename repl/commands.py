@@ -1,0 +1,104 @@
+"""Meta-commands (':help', ':facts', ...) from one registry, so ':help' cannot drift from dispatch."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+from rich.text import Text
+
+from planner.strips import fact_str
+from repl.session import Session
+from repl.view import plan_text
+from sim2d.render import ascii_map, describe
+
+
+class Quit(Exception):
+    """Raised by ':quit' to leave the REPL."""
+
+
+@dataclass(frozen=True)
+class Command:
+    name: str
+    help: str
+    run: Callable[[Session, str], Text | str]
+
+
+COMMANDS: dict[str, Command] = {}
+
+
+def command(name: str, help: str) -> Callable[[Callable[[Session, str], Text | str]], Callable[[Session, str], Text | str]]:
+    def register(fn: Callable[[Session, str], Text | str]) -> Callable[[Session, str], Text | str]:
+        COMMANDS[name] = Command(name, help, fn)
+        return fn
+
+    return register
+
+
+def dispatch(session: Session, line: str) -> Text | str:
+    """Run ':name args'; an unknown command is a reply, not an error."""
+    name, _, rest = line[1:].strip().partition(" ")
+    cmd = COMMANDS.get(name.lower())
+    if cmd is None:
+        return f"Unknown command ':{name}'. Type :help for the list."
+    return cmd.run(session, rest.strip())
+
+
+@command("help", "list the meta-commands")
+def _help(session: Session, arg: str) -> str:
+    lines = ["Type an instruction for the robot, e.g. 'Go to the Beta desk.' Meta-commands:"]
+    lines += [f"  :{c.name:<8} {c.help}" for c in COMMANDS.values()]
+    lines.append("  Ctrl-C clears the line, Ctrl-D leaves.")
+    return "\n".join(lines)
+
+
+@command("quit", "leave the REPL (Ctrl-D does too)")
+def _quit(session: Session, arg: str) -> str:
+    raise Quit
+
+
+@command("facts", "the facts that hold now, read off the physics")
+def _facts(session: Session, arg: str) -> str:
+    return "\n".join(fact_str(f) for f in sorted(session.facts())) or "(no facts)"
+
+
+@command("plan", "the current goal and plan, the step under way highlighted")
+def _plan(session: Session, arg: str) -> Text:
+    return plan_text(session)
+
+
+@command("where", "where the robot is, with a map of the world")
+def _where(session: Session, arg: str) -> str:
+    return describe(session.world) + "\n" + ascii_map(session.world)
+
+
+@command("world", "the places and things the robot knows")
+def _world(session: Session, arg: str) -> str:
+    lines = [f"world {session.world_name}: {session.world.spec.description}"]
+    lines += [f"  {e.label:<20} {e.sem_type:<9} {e.symbol}" for e in session.entities]
+    return "\n".join(lines)
+
+
+@command("words", "every word the robot understands")
+def _words(session: Session, arg: str) -> str:
+    return " ".join(session.lexicon.vocabulary())
+
+
+@command("why", "how the last utterance was heard, parsed and resolved")
+def _why(session: Session, arg: str) -> str:
+    if not session.readings:
+        return "Nothing has been said yet."
+    r = session.readings[-1]
+    lines = [f"said:      {r.said!r}"]
+    if r.utterance is not None:
+        u = r.utterance
+        lines.append(f"parsed:    {' '.join(u.words)}")
+        if u.edit_terms:
+            lines.append(f"editing:   {', '.join(u.edit_terms)}")
+        if u.instruction is not None:
+            lines.append(f"as:        {u.instruction}")
+    if r.resolved is not None:
+        lines.append(f"resolved:  {r.resolved}")
+    lines += [f"note:      {n}" for n in r.notes]
+    if r.problem is not None:
+        lines.append(f"problem:   {r.problem.reply}")
+    return "\n".join(lines)

@@ -1,0 +1,79 @@
+"""How session events and state look in the terminal: rich renderables with semantic styles."""
+from __future__ import annotations
+
+import io
+
+from rich.console import Console
+from rich.text import Text
+from rich.theme import Theme
+
+from repl.session import Event, Session
+
+THEME = Theme(
+    {
+        "robot": "bold green",
+        "problem": "bold yellow",
+        "goal": "cyan",
+        "plan": "cyan",
+        "started": "blue",
+        "finished": "green",
+        "halted": "magenta",
+        "cancelled": "magenta",
+        "failed": "bold red",
+        "achieved": "bold green",
+        "undo": "yellow",
+        "dim": "dim",
+        "current": "reverse",
+    }
+)
+
+# kind -> (marker, style); kinds not listed are not shown.
+_EVENTS = {
+    "reply": ("robot:", "robot"),
+    "goal": ("  goal", "goal"),
+    "plan": ("  plan", "plan"),
+    "queued": ("  queued", "plan"),
+    "started": ("  ▶ started", "started"),
+    "finished": ("  ✓ finished", "finished"),
+    "halted": ("  ■ halted", "halted"),
+    "cancelled": ("  ✗ cancelled", "cancelled"),
+    "failed": ("  ✗ failed", "failed"),
+    "replan": ("  ↻ replanning", "plan"),
+    "achieved": ("  ★ done:", "achieved"),
+}
+
+
+def event_text(e: Event) -> Text | None:
+    shown = _EVENTS.get(e.kind)
+    if shown is None:
+        return None
+    marker, style = shown
+    line = Text(f"{marker} ", style=style)
+    line.append(e.text, style="robot" if e.kind == "reply" else "")
+    if e.kind != "reply":
+        line.append(f"  t={e.time:.1f}s", style="dim")
+    return line
+
+
+def plan_text(session: Session) -> Text:
+    """The current goal and its plan, with the step under way highlighted."""
+    gm = session.goals
+    task = gm.current
+    if task is None:
+        out = Text("No goal.", style="dim")
+    else:
+        out = Text(f"goal: {task.description}  {task.goal}\n", style="goal")
+        for i, step in enumerate(task.plan):
+            style = "current" if i == task.index else ("dim" if i < task.index else "")
+            out.append(f"  {i + 1}. {step}\n", style=style)
+    for t in gm.queue:
+        out.append(f"\nthen: {t.description}", style="plan")
+    return out
+
+
+def to_ansi(renderable: Text | str, color: bool = True, width: int = 100) -> str:
+    """Render through one themed rich Console into a string that prompt-toolkit can print."""
+    buf = io.StringIO()
+    Console(file=buf, theme=THEME, force_terminal=color, no_color=not color, width=width,
+            highlight=False).print(renderable)
+    return buf.getvalue()

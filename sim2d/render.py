@@ -1,0 +1,87 @@
+"""Text rendering of a World: a one-line status and an ASCII top-down map."""
+
+from __future__ import annotations
+
+import math
+
+from .world import ROBOT_RADIUS, World
+
+
+def describe(world: World) -> str:
+    """One line, e.g. `robot (3.0, 3.0) 45°, at beta_desk; goTo(beta_desk) running`."""
+    x, y, h = world.robot_pose
+    facts = world.facts()
+    at = sorted(f[2] for f in facts if f[:2] == ("at", "robot"))
+    held = sorted(f[2] for f in facts if f[:2] == ("holding", "robot"))
+    parts = [f"robot ({x:.1f}, {y:.1f}) {h:.0f}°, " + (f"at {', '.join(at)}" if at else "at no place")]
+    if held:
+        parts.append(f"holding {', '.join(held)}")
+    line = ", ".join(parts)
+    cur = world.current
+    if cur is not None:
+        line += f"; {cur[0]}({', '.join(cur[1])}) running"
+    elif world.status in ("succeeded", "failed"):
+        line += f"; last primitive {world.status}"
+        if world.failure:
+            line += f": {world.failure}"
+    return line
+
+
+_ARROWS = ">^<v"  # heading 0, 90, 180, 270 degrees
+
+
+def ascii_map(world: World, width: int = 40, height: int = 12) -> str:
+    """Top-down map: `#` desks, `.` zones, first letter of a block's colour, robot as an arrow."""
+    spec = world.spec
+    poses = world.body_positions()
+    # bounds of everything worth showing, with a margin so nothing sits on the border; the
+    # robot's start pose is included so the map does not rescale every time it moves
+    rx, ry, rh = poses["robot"]
+    xs: list[float] = [spec.robot.x - ROBOT_RADIUS, spec.robot.x + ROBOT_RADIUS, rx]
+    ys: list[float] = [spec.robot.y - ROBOT_RADIUS, spec.robot.y + ROBOT_RADIUS, ry]
+    for p in spec.places:
+        xs += [p.x - p.width / 2, p.x + p.width / 2, p.zone.x - p.zone.radius, p.zone.x + p.zone.radius]
+        ys += [p.y - p.depth / 2, p.y + p.depth / 2, p.zone.y - p.zone.radius, p.zone.y + p.zone.radius]
+    for ox, oy, _ in poses.values():
+        xs.append(ox)
+        ys.append(oy)
+    x0, x1, y0, y1 = min(xs) - 0.5, max(xs) + 0.5, min(ys) - 0.5, max(ys) + 0.5
+    # terminal cells are about twice as tall as wide, so a row covers twice a column's metres
+    cell = max((x1 - x0) / width, (y1 - y0) / (2 * height))
+    cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
+
+    def to_world(col: int, row: int) -> tuple[float, float]:
+        return cx + (col + 0.5 - width / 2) * cell, cy - (row + 0.5 - height / 2) * 2 * cell
+
+    def to_cell(x: float, y: float) -> tuple[int, int]:
+        return int(math.floor((x - cx) / cell + width / 2)), int(math.floor((cy - y) / (2 * cell) + height / 2))
+
+    grid = [[" "] * width for _ in range(height)]
+    for row in range(height):
+        for col in range(width):
+            wx, wy = to_world(col, row)
+            for p in spec.places:
+                if p.contains(wx, wy):
+                    grid[row][col] = "#"
+                elif math.hypot(wx - p.zone.x, wy - p.zone.y) <= p.zone.radius and grid[row][col] == " ":
+                    grid[row][col] = "."
+
+    def put(x: float, y: float, ch: str) -> None:
+        col, row = to_cell(x, y)
+        if 0 <= row < height and 0 <= col < width:
+            grid[row][col] = ch
+
+    for p in spec.places:
+        put(p.x - p.width / 2 + cell, p.y, p.label[:1].upper())  # so desks can be told apart
+    for o in spec.objects:
+        ox, oy, _ = poses[o.name]
+        put(ox, oy, (o.colour or o.kind)[:1].lower())
+    put(rx, ry, _ARROWS[int(((rh + 45) % 360) // 90)])
+
+    legend = "  ".join(
+        [f"{p.label[:1].upper()}# {p.name}" for p in spec.places]
+        + [f"{(o.colour or o.kind)[:1].lower()} {o.name}" for o in spec.objects]
+        + [". zone", "^ robot"]
+    )
+    border = "+" + "-" * width + "+"
+    return "\n".join([border, *("|" + "".join(r) + "|" for r in grid), border, legend])

@@ -1,0 +1,265 @@
+"""Load world descriptions (TOML files) into frozen dataclasses, with FILE:LINE errors."""
+
+from __future__ import annotations
+
+import os
+import re
+import tomllib
+from dataclasses import dataclass
+from importlib import resources
+from importlib.resources.abc import Traversable
+from pathlib import Path
+from typing import Any
+
+
+class WorldError(Exception):
+    """A world file could not be loaded; str() is `FILE:LINE: message` when both are known."""
+
+    def __init__(self, message: str, file: str | None = None, line: int | None = None) -> None:
+        self.message = message
+        self.file = file
+        self.line = line
+        super().__init__(str(self))
+
+    def __str__(self) -> str:
+        if self.file and self.line:
+            return f"{self.file}:{self.line}: {self.message}"
+        if self.file:
+            return f"{self.file}: {self.message}"
+        return self.message
+
+
+@dataclass(frozen=True)
+class RobotSpec:
+    x: float
+    y: float
+    heading: float  # degrees, 0 = +x, 90 = +y
+
+
+@dataclass(frozen=True)
+class ZoneSpec:
+    x: float
+    y: float
+    radius: float
+
+
+@dataclass(frozen=True)
+class PlaceSpec:
+    name: str
+    label: str
+    kind: str
+    x: float
+    y: float
+    width: float  # along x
+    depth: float  # along y
+    zone: ZoneSpec
+
+    def contains(self, x: float, y: float) -> bool:
+        """True if (x, y) lies inside the footprint box."""
+        return abs(x - self.x) <= self.width / 2 and abs(y - self.y) <= self.depth / 2
+
+
+@dataclass(frozen=True)
+class ObjectSpec:
+    name: str
+    kind: str
+    colour: str
+    shape: str
+    size: float
+    on: str | None  # place it starts on, or None when given by x/y
+    x: float
+    y: float
+
+
+@dataclass(frozen=True)
+class WorldSpec:
+    name: str
+    description: str
+    robot: RobotSpec
+    places: tuple[PlaceSpec, ...]
+    objects: tuple[ObjectSpec, ...]
+    source: str  # file the spec was read from (used in messages)
+
+    def place(self, name: str) -> PlaceSpec:
+        for p in self.places:
+            if p.name == name:
+                return p
+        raise KeyError(name)
+
+
+_WORLDS_DIR = "worlds"
+
+
+def _shipped() -> Traversable:
+    return resources.files("sim2d").joinpath(_WORLDS_DIR)
+
+
+def list_worlds() -> list[str]:
+    """Names of the worlds shipped in sim2d/worlds/."""
+    return sorted(p.name[: -len(".toml")] for p in _shipped().iterdir() if p.name.endswith(".toml"))
+
+
+def load_world_spec(name_or_path: str | os.PathLike[str]) -> WorldSpec:
+    """Load a shipped world by bare name ("office") or any world file by path."""
+    s = os.fspath(name_or_path)
+    if isinstance(name_or_path, os.PathLike) or os.sep in s or "/" in s or s.endswith(".toml"):
+        path = Path(s)
+        if not path.is_file():
+            raise WorldError("no such file", file=s)
+        return parse_world(path.read_text(encoding="utf-8"), s)
+    res = _shipped().joinpath(f"{s}.toml")
+    if not res.is_file():
+        raise WorldError(f"no world named {s!r} (known: {', '.join(list_worlds())})")
+    return parse_world(res.read_text(encoding="utf-8"), str(res))
+
+
+class _Lines:
+    """Finds source lines for tables and keys, since tomllib gives no positions for valid TOML."""
+
+    def __init__(self, text: str) -> None:
+        self.lines = text.splitlines()
+
+    def header(self, table: str, index: int = 0, array: bool = True) -> int | None:
+        """1-based line of the index-th `[[table]]` (or `[table]`) header."""
+        pat = re.compile(r"^\s*\[\[\s*%s\s*\]\]" % re.escape(table) if array else r"^\s*\[\s*%s\s*\]" % re.escape(table))
+        seen = 0
+        for i, line in enumerate(self.lines):
+            if pat.match(line):
+                if seen == index:
+                    return i + 1
+                seen += 1
+        return None
+
+    def key(self, key: str, start: int | None) -> int | None:
+        """1-based line of `key =` inside the table starting at `start` (top level if None)."""
+        pat = re.compile(r"^\s*%s\s*=" % re.escape(key))
+        begin = start if start is not None else 0  # `start` is 1-based, so this skips the header
+        for i in range(begin, len(self.lines)):
+            line = self.lines[i]
+            if line.lstrip().startswith("[") and i + 1 != start:
+                break  # next table: the key is not in this one
+            if pat.match(line):
+                return i + 1
+        return start
+
+
+_NUM = (int, float)
+
+
+class _Table:
+    """Typed access to one TOML table, raising WorldError with the table's line."""
+
+    def __init__(self, data: Any, what: str, file: str, lines: _Lines, line: int | None) -> None:
+        self.what, self.file, self.lines, self.line = what, file, lines, line
+        if not isinstance(data, dict):
+            self.fail(f"{what} must be a table")
+        self.data: dict[str, Any] = data
+
+    def fail(self, message: str, key: str | None = None) -> None:
+        line = self.lines.key(key, self.line) if key else self.line
+        raise WorldError(message, file=self.file, line=line)
+
+    def get(self, key: str, kind: type | tuple[type, ...], default: Any = ..., desc: str = "") -> Any:
+        if key not in self.data:
+            if default is not ...:
+                return default
+            self.fail(f"{self.what}: missing key {key!r}")
+        value = self.data[key]
+        # bool is an int subclass in Python; a true/false where a number belongs is a mistake
+        if isinstance(value, bool) and kind is _NUM or not isinstance(value, kind):
+            self.fail(f"{self.what}: {key!r} must be {desc or _kind_name(kind)}, not {_toml(value)}", key)
+        return float(value) if kind is _NUM else value
+
+    def positive(self, key: str) -> float:
+        value = self.get(key, _NUM)
+        if value <= 0:
+            self.fail(f"{self.what}: {key!r} must be positive, not {value!r}", key)
+        return value
+
+    def only(self, allowed: set[str]) -> None:
+        """Reject unknown keys, which are usually typos (`color` for `colour`)."""
+        for key in self.data:
+            if key not in allowed:
+                self.fail(f"{self.what}: unknown key {key!r} (expected one of: {', '.join(sorted(allowed))})", key)
+
+
+def _toml(value: Any) -> str:
+    """A value as it was written in TOML, for messages."""
+    return str(value).lower() if isinstance(value, bool) else repr(value)
+
+
+def _kind_name(kind: type | tuple[type, ...]) -> str:
+    if kind is _NUM:
+        return "a number"
+    return {str: "a string", dict: "a table", list: "an array"}.get(kind, str(kind))  # type: ignore[arg-type]
+
+
+_TOP = {"name", "description", "robot", "place", "object"}
+_ROBOT = {"x", "y", "heading"}
+_PLACE = {"name", "label", "kind", "x", "y", "width", "depth", "zone"}
+_ZONE = {"x", "y", "radius"}
+_OBJECT = {"name", "kind", "colour", "shape", "size", "on", "x", "y"}
+
+
+def parse_world(text: str, file: str = "<world>") -> WorldSpec:
+    """Parse and validate world TOML text; `file` is used in error messages."""
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        msg = str(e)
+        m = re.search(r"line (\d+)", msg)
+        raise WorldError(f"syntax error: {msg}", file=file, line=int(m.group(1)) if m else None) from None
+    lines = _Lines(text)
+    top = _Table(data, "world", file, lines, None)
+    top.only(_TOP)
+    name = top.get("name", str)
+    description = top.get("description", str, default="")
+
+    rt = _Table(top.get("robot", dict), "[robot]", file, lines, lines.header("robot", array=False))
+    rt.only(_ROBOT)
+    robot = RobotSpec(rt.get("x", _NUM), rt.get("y", _NUM), rt.get("heading", _NUM, default=90.0))
+
+    places: list[PlaceSpec] = []
+    seen: dict[str, str] = {}
+    for i, raw in enumerate(top.get("place", list, default=[], desc="an array of [[place]] tables")):
+        t = _Table(raw, f"place #{i + 1}", file, lines, lines.header("place", i))
+        t.only(_PLACE)
+        pname = t.get("name", str)
+        t.what = f"place {pname!r}"  # name it in later messages; it is easier to find than #N
+        if pname in seen:
+            t.fail(f"duplicate name {pname!r} (already used by {seen[pname]})", "name")
+        seen[pname] = "a place"
+        zt = _Table(t.get("zone", dict), f"place {pname!r} zone", file, lines, lines.key("zone", t.line))
+        zt.only(_ZONE)
+        zone = ZoneSpec(zt.get("x", _NUM), zt.get("y", _NUM), zt.positive("radius"))
+        places.append(PlaceSpec(
+            name=pname, label=t.get("label", str), kind=t.get("kind", str),
+            x=t.get("x", _NUM), y=t.get("y", _NUM),
+            width=t.positive("width"), depth=t.positive("depth"), zone=zone,
+        ))
+    by_name = {p.name: p for p in places}
+
+    objects: list[ObjectSpec] = []
+    for i, raw in enumerate(top.get("object", list, default=[], desc="an array of [[object]] tables")):
+        t = _Table(raw, f"object #{i + 1}", file, lines, lines.header("object", i))
+        t.only(_OBJECT)
+        oname = t.get("name", str)
+        t.what = f"object {oname!r}"
+        if oname in seen:
+            t.fail(f"duplicate name {oname!r} (already used by {seen[oname]})", "name")
+        seen[oname] = "an object"
+        on = t.get("on", str, default=None)
+        if on is not None:
+            if on not in by_name:
+                t.fail(f"object {oname!r} is on unknown place {on!r} (known: {', '.join(by_name) or 'none'})", "on")
+            # an object `on` a place starts at its centre unless x/y say otherwise
+            x = t.get("x", _NUM, default=by_name[on].x)
+            y = t.get("y", _NUM, default=by_name[on].y)
+        else:
+            x, y = t.get("x", _NUM), t.get("y", _NUM)
+        objects.append(ObjectSpec(
+            name=oname, kind=t.get("kind", str), colour=t.get("colour", str, default=""),
+            shape=t.get("shape", str, default="cube"), size=t.positive("size"), on=on, x=x, y=y,
+        ))
+
+    return WorldSpec(name, description, robot, tuple(places), tuple(objects), file)
