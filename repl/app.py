@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import asyncio
+import os
 import sys
 import time
 import traceback
@@ -95,7 +96,8 @@ async def _tick(session: Session, printer: EventPrinter) -> None:
 
 
 async def run_interactive(session: Session, history: Path | None) -> None:
-    printer = EventPrinter(session)
+    # NO_COLOR (no-color.org) turns colour off, which also makes the output easy to match in tests.
+    printer = EventPrinter(session, color="NO_COLOR" not in os.environ)
     prompt: PromptSession[str] = PromptSession(
         history=history_at(history),
         completer=_LiveCompleter(session),
@@ -103,7 +105,7 @@ async def run_interactive(session: Session, history: Path | None) -> None:
         bottom_toolbar=lambda: describe(session.world),
         refresh_interval=0.5,
     )
-    emit(f"doinstead — world '{session.world_name}'. Type an instruction, or :help.")
+    emit(f"doinstead — world '{session.world_name}'. Type an instruction, or :help.", printer.color)
     with patch_stdout(raw=True):
         ticker = asyncio.create_task(_tick(session, printer))
         try:
@@ -119,7 +121,7 @@ async def run_interactive(session: Session, history: Path | None) -> None:
                 except Quit:
                     break
                 except Exception:  # a bug in a handler must not end the session
-                    emit(f"internal error (the session goes on):\n{traceback.format_exc()}")
+                    emit(f"internal error (the session goes on):\n{traceback.format_exc()}", printer.color)
         finally:
             ticker.cancel()
 

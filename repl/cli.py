@@ -21,6 +21,8 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("paths", nargs="+", help="transcript files or directories")
     r.add_argument("--update", action="store_true", help="rewrite the < and + lines from the run")
     sub.add_parser("worlds", help="list the shipped worlds")
+    b = sub.add_parser("bench", help="measure physics, parsing, planning and replay speed")
+    b.add_argument("--transcripts", default="transcripts", help="directory of transcripts to time (default: transcripts)")
     return p
 
 
@@ -30,6 +32,10 @@ def main(argv: list[str] | None = None) -> int:
         from repl.replay import replay_main
 
         return replay_main(args.paths, update=args.update)
+    if args.command == "bench":
+        from repl.bench import main as bench_main
+
+        return bench_main(args.transcripts)
     if args.command == "worlds":
         print("\n".join(list_worlds()))
         return 0

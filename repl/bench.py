@@ -1,0 +1,64 @@
+"""`doinstead bench`: speed figures for the parts a person waits on, printed, never asserted."""
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Callable
+
+from nlu import understand
+from planner.strips import Goal, plan
+from repl.replay import replay_file
+from repl.session import Session
+
+
+def _rate(fn: Callable[[], object], seconds: float = 0.5) -> tuple[float, int]:
+    """Calls per second over at least `seconds` of wall time."""
+    n, start = 0, time.perf_counter()
+    while (elapsed := time.perf_counter() - start) < seconds:
+        fn()
+        n += 1
+    return n / elapsed, n
+
+
+def _drive_steps_per_second(seconds: float = 0.5) -> float:
+    """Whole drives to the Beta desk, so every step counted is one with the robot moving."""
+    steps, start = 0, time.perf_counter()
+    while time.perf_counter() - start < seconds:
+        s = Session("office")
+        s.say("Go to the Beta desk.")
+        while not s.idle():
+            s.step()
+            steps += 1
+    return steps / (time.perf_counter() - start)
+
+
+def run(transcripts: Path | None = None) -> list[tuple[str, str]]:
+    rows: list[tuple[str, str]] = []
+    steps = _drive_steps_per_second()
+    rows.append(("physics steps per second while driving", f"{steps:,.0f} ({steps * Session.dt:,.0f}x real time)"))
+    s = Session("office")
+    lex = s.lexicon
+    per, _ = _rate(lambda: understand("Actually, go to the Alpha desk.", lex))
+    rows.append(("utterances understood per second", f"{per:,.0f} ({1000 / per:.2f} ms each)"))
+    goal = Goal(frozenset({("at", "robot", "alpha_desk")}))
+    plans, _ = _rate(lambda: plan(frozenset(), goal, s.goals.actions))
+    rows.append(("office plans per second (pyperplan A*, LM-cut)", f"{plans:,.0f} ({1000 / plans:.2f} ms each)"))
+    start = time.perf_counter()
+    Session("office")
+    rows.append(("session start-up", f"{(time.perf_counter() - start) * 1000:.1f} ms"))
+    if transcripts is not None and transcripts.is_dir():
+        files = sorted(transcripts.rglob("*.transcript"))
+        start = time.perf_counter()
+        passed = sum(replay_file(str(f)).passed for f in files)
+        wall = time.perf_counter() - start
+        rows.append((f"headless replay of {len(files)} transcripts ({passed} pass)", f"{wall:.2f} s wall"))
+    return rows
+
+
+def main(transcripts: str | None) -> int:
+    rows = run(Path(transcripts) if transcripts else None)
+    width = max(len(k) for k, _ in rows)
+    print(f"doinstead bench, {time.strftime('%Y-%m-%d')}")
+    for k, v in rows:
+        print(f"  {k:<{width}}  {v}")
+    return 0

@@ -1,0 +1,254 @@
+"""Replay .transcript files against a Session: run, diff, update, and the `replay` command."""
+
+from __future__ import annotations
+
+import difflib
+import traceback
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable
+
+from repl.session import Session
+from repl.transcript import (
+    Line,
+    Step,
+    Transcript,
+    TranscriptError,
+    action_line,
+    annotate,
+    norm_action,
+    norm_reply,
+    parse,
+    render,
+    reply_line,
+)
+
+Out = tuple[str, str]  # a rendered line: (content, line ending)
+
+
+@dataclass
+class ReplayResult:
+    path: str
+    passed: bool
+    expected: str
+    actual: str
+    diff: str
+    messages: list[str] = field(default_factory=list)
+    updated: bool = False  # update=True rewrote the file
+
+
+def replay_file(
+    path: str | Path, session_factory: Callable[..., Any] = Session, update: bool = False
+) -> ReplayResult:
+    """Run one transcript; raises TranscriptError if it is unreadable, malformed or names an unknown world."""
+    path = str(path)
+    try:
+        # newline="" keeps \r\n so a passing run can reproduce the file byte for byte.
+        with open(path, encoding="utf-8", newline="") as f:
+            expected = f.read()
+    except FileNotFoundError:
+        raise TranscriptError(path, None, "no such file") from None
+    except (OSError, UnicodeDecodeError) as e:
+        raise TranscriptError(path, None, f"cannot read: {e}") from None
+    transcript = parse(expected, path)
+    try:
+        session = session_factory(world=transcript.world, seed=transcript.seed)
+    except Exception as e:  # the session's own error (sim2d.WorldError) says what is wrong
+        raise TranscriptError(path, transcript.world_line, f"cannot open world {transcript.world!r}: {e}") from e
+    _check_vocabulary(transcript, session)
+    run = _Run(transcript, session, update)
+    out: list[Out] = [(ln.raw, ln.eol) for ln in transcript.prelude]
+    for step in transcript.steps:
+        try:
+            out += run.step(step)
+        except Exception as e:
+            # Session bugs keep their traceback, but say which transcript line triggered them.
+            e.add_note(f"while replaying {path}:{step.line.number}")
+            raise
+    actual = render(out)
+    result = ReplayResult(path, not run.messages, expected, actual, unified_diff(expected, actual, path), run.messages)
+    if update and actual != expected:
+        with open(path, "w", encoding="utf-8", newline="") as f:
+            f.write(actual)
+        result.updated = True
+    return result
+
+
+def unified_diff(expected: str, actual: str, path: str) -> str:
+    shown = str(path).lstrip("/")  # "a//tmp/x" reads badly for an absolute path
+    lines = difflib.unified_diff(
+        expected.splitlines(keepends=True), actual.splitlines(keepends=True), f"a/{shown}", f"b/{shown}"
+    )
+    # difflib leaves a missing final newline unmarked, which would glue two diff lines together.
+    return "".join(ln if ln.endswith("\n") else ln + "\n\\ No newline at end of file\n" for ln in lines)
+
+
+def _check_vocabulary(transcript: Transcript, session: Any) -> None:
+    # Checked before running so a typo in a fact is reported as such, not as "does not hold".
+    vocabulary: dict[str, int] = session.fact_vocabulary()
+    known = ", ".join(f"{p}/{n}" for p, n in sorted(vocabulary.items()))
+    for ln in transcript.lines:
+        if ln.kind != "check":
+            continue
+        pred, args = ln.fact[0], len(ln.fact) - 1
+        if pred not in vocabulary:
+            raise TranscriptError(transcript.path, ln.number, f"unknown fact {pred!r}; known: {known}")
+        if vocabulary[pred] != args:
+            raise TranscriptError(
+                transcript.path, ln.number, f"{pred!r} takes {vocabulary[pred]} arguments, not {args}"
+            )
+
+
+class _Run:
+    """Runs steps in order against one session, collecting failure messages."""
+
+    def __init__(self, transcript: Transcript, session: Any, update: bool) -> None:
+        self.t, self.s, self.update = transcript, session, update
+        self.messages: list[str] = []
+
+    def fail(self, line: Line, message: str) -> None:
+        self.messages.append(f"{self.t.path}:{line.number}: {message}")
+
+    def step(self, step: Step) -> list[Out]:
+        """Run one step and its `?` checks; return its rendering."""
+        line = step.line
+        start = len(self.s.log)
+        head = (line.raw, line.eol)
+        if line.kind == "say":
+            self.s.say(line.text)
+        elif line.kind == "wait":
+            for _ in range(round(line.seconds / self.s.dt)):
+                self.s.step()
+        elif (why := self._until(line, start)) is not None:
+            self.fail(line, f"{line.raw.split('#', 1)[0].strip()}: {why}")
+            if not self.update:  # update leaves `~` lines as written
+                head = (annotate(line.raw, why), line.eol)
+        events = self.s.log[start:]
+        replies = [e.text for e in events if e.kind == "reply"]
+        started = [e.text for e in events if e.kind == "started"]
+        eol = line.eol or "\n"
+        reply_block = self._block(step, "reply", replies, norm_reply, reply_line, "replies", eol)
+        action_block = self._block(step, "action", started, norm_action, action_line, "actions", eol)
+
+        out: list[Out] = [head]
+        has_replies, has_actions = bool(step.of_kind("reply")), bool(step.of_kind("action"))
+        if reply_block is not None and not has_replies:
+            out += reply_block
+        reply_end = len(out)  # new `+` lines go after the step's `<` lines
+        placed = {"reply": False, "action": False}
+        for ln in step.body:
+            block = {"reply": reply_block, "action": action_block}.get(ln.kind)
+            if block is not None:
+                if not placed[ln.kind]:  # the whole actual block replaces the step's first such line
+                    out += block
+                    placed[ln.kind] = True
+            elif ln.kind == "check":
+                out.append(self._check(ln))
+            else:
+                out.append((ln.raw, ln.eol))
+            if ln.kind == "reply":
+                reply_end = len(out)
+        if action_block is not None and not has_actions:
+            out[reply_end:reply_end] = action_block
+        return out
+
+    def _block(
+        self,
+        step: Step,
+        kind: str,
+        actual: list[str],
+        norm: Callable[[str], str],
+        fmt: Callable[[str], str],
+        what: str,
+        eol: str,
+    ) -> list[Out] | None:
+        """The lines to render for the step's `<` (or `+`) block, or None to keep the file's own."""
+        lines = step.of_kind(kind)
+        if not lines:
+            # Only update writes new blocks; `<` are added to `>` steps only, `+` to any step.
+            wanted = self.update and actual and (kind == "action" or step.line.kind == "say")
+            return [(fmt(a), eol) for a in actual] if wanted else None
+        written = [ln for ln in lines if ln.text]  # a bare `<` / `+` expects none
+        if [norm(ln.text) for ln in written] == [norm(a) for a in actual]:
+            return None
+        if not self.update:
+            self.fail(lines[0], f"{what} differ: expected {[ln.text for ln in written]}, got {actual}")
+        if not actual:
+            return [(lines[0].raw.strip()[0], eol)]  # keep saying "none" rather than drop the check
+        # Keep the person's own spelling wherever a line still matches in place.
+        return [
+            (written[i].raw, written[i].eol) if i < len(written) and norm(written[i].text) == norm(a) else (fmt(a), eol)
+            for i, a in enumerate(actual)
+        ]
+
+    def _until(self, line: Line, start: int) -> str | None:
+        """Step until the condition holds; None if reached, else why not."""
+        target = norm_action(line.text)
+        seen = start
+
+        def reached() -> bool:
+            nonlocal seen
+            if line.until == "idle":
+                return bool(self.s.idle())
+            if line.until == "doing":
+                running = self.s.running()
+                return running is not None and norm_action(running) == target
+            log = self.s.log
+            found = any(e.kind == "finished" and norm_action(e.text) == target for e in log[seen:])
+            seen = len(log)
+            return found
+
+        steps = round(self.t.limit / self.s.dt)
+        for i in range(steps + 1):
+            if reached():
+                return None
+            if i < steps:
+                self.s.step()
+        running = self.s.running()
+        now = f"running {running}" if running else ("idle" if self.s.idle() else "busy, no action running")
+        return f"not reached after {self.t.limit:g}s (now: {now})"
+
+    def _check(self, ln: Line) -> Out:
+        if bool(self.s.holds(ln.fact)) != ln.negated:
+            return (ln.raw, ln.eol)
+        why = "holds" if ln.negated else "does not hold"
+        self.fail(ln, f"{ln.raw.split('#', 1)[0].strip()}: {why}")
+        return (ln.raw, ln.eol) if self.update else (annotate(ln.raw, why), ln.eol)
+
+
+def collect(paths: list[str]) -> list[str]:
+    """Files as given, directories expanded to their *.transcript files (recursive, sorted)."""
+    found: list[str] = []
+    for p in paths:
+        if Path(p).is_dir():
+            found += [str(f) for f in sorted(Path(p).rglob("*.transcript"))]
+        else:
+            found.append(p)  # a missing file is reported by replay_file
+    return found
+
+
+def replay_main(paths: list[str], update: bool = False) -> int:
+    """The `replay` command: run each transcript, print PASS/FAIL and a summary; 0 if all passed."""
+    passed = failed = 0
+    for path in collect(paths):
+        try:
+            result = replay_file(path, update=update)
+        except TranscriptError as e:
+            print(f"FAIL {path}\n{e}")
+            failed += 1
+            continue
+        except Exception as e:  # a bug in the session; show it but keep going with other files
+            print(f"FAIL {path}\n{''.join(traceback.format_exception(e)).rstrip()}")
+            failed += 1
+            continue
+        if result.passed:
+            print(f"PASS {path}" + (" (updated)" if result.updated else ""))
+            passed += 1
+        else:
+            print(f"FAIL {path}" + (" (updated)" if result.updated else ""))
+            if result.diff:
+                print(result.diff, end="")
+            print("\n".join(result.messages))
+            failed += 1
+    print(f"{passed} passed, {failed} failed")
+    return 0 if failed == 0 else 1

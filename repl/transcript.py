@@ -1,0 +1,216 @@
+"""The .transcript file format: parse a file into lines and steps, and render lines back to text."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from typing import Iterable
+
+DEFAULT_LIMIT = 120.0  # simulated seconds a `~ until` may wait before it fails
+
+_HEADER = re.compile(r"#\s*(world|seed|limit)\s*:\s*(.*?)\s*$")
+_WAIT = re.compile(r"(\d+(?:\.\d+)?|\.\d+)s")
+_UNTIL = re.compile(r"until\s+(?:(idle)|(doing|done)\s+(.*))")
+_ACTION = re.compile(r"[A-Za-z_]\w*\s*\([^()#]*\)")
+_IDENT = r"[a-z][a-z0-9_]*"
+_FACT = re.compile(rf"(not\s+)?\(\s*({_IDENT}(?:\s+{_IDENT})*)\s*\)")
+_SEED = re.compile(r"-?\d+")
+_LIMIT = re.compile(r"(\d+(?:\.\d+)?)s")
+_WORLD = re.compile(r"[A-Za-z0-9_\-]+")
+
+STEP_KINDS = ("say", "wait", "until")
+
+
+class TranscriptError(Exception):
+    """A transcript that cannot be run; str() is `FILE:LINE: message` (or `FILE: message`)."""
+
+    def __init__(self, path: str, line: int | None, message: str) -> None:
+        self.path, self.line, self.message = path, line, message
+        where = f"{path}:{line}" if line is not None else path
+        super().__init__(f"{where}: {message}")
+
+
+@dataclass(frozen=True)
+class Line:
+    """One physical line; `raw` and `eol` together reproduce it byte for byte."""
+
+    number: int
+    kind: str  # blank comment header say wait until reply action check
+    raw: str
+    eol: str
+    text: str = ""  # say/reply/action text, header value, or the action of `until doing/done`
+    seconds: float = 0.0  # wait
+    until: str = ""  # idle | doing | done
+    fact: tuple[str, ...] = ()
+    negated: bool = False
+
+
+@dataclass
+class Step:
+    """A `>` or `~` line and the lines under it up to the next step."""
+
+    line: Line
+    body: list[Line] = field(default_factory=list)
+
+    def of_kind(self, kind: str) -> list[Line]:
+        return [ln for ln in self.body if ln.kind == kind]
+
+
+@dataclass
+class Transcript:
+    path: str
+    lines: list[Line]
+    prelude: list[Line]
+    steps: list[Step]
+    world: str
+    world_line: int
+    seed: int = 0
+    limit: float = DEFAULT_LIMIT
+
+    def render(self) -> str:
+        return render((ln.raw, ln.eol) for ln in self.lines)
+
+
+def norm_reply(text: str) -> str:
+    """Replies compare ignoring case, spacing and final punctuation."""
+    # Collapsing inner whitespace too lets a multi-line reply match its one-line rendering.
+    return " ".join(text.split()).rstrip(".!? ").lower()
+
+
+def norm_action(text: str) -> str:
+    """Actions compare like replies and also ignore spaces inside: `goTo( a )` == `goto(a)`."""
+    return "".join(text.split()).rstrip(".!?").lower()
+
+
+def split_lines(text: str) -> list[tuple[str, str]]:
+    """Split into (content, line ending); str.splitlines would also split on \\f, \\u2028 etc."""
+    parts = text.split("\n")
+    out: list[tuple[str, str]] = []
+    for i, part in enumerate(parts):
+        if i == len(parts) - 1:
+            if part:
+                out.append((part, ""))
+        elif part.endswith("\r"):
+            out.append((part[:-1], "\r\n"))
+        else:
+            out.append((part, "\n"))
+    return out
+
+
+def render(lines: Iterable[tuple[str, str]]) -> str:
+    """Join (content, eol) pairs; a line that had no ending (old last line) gets one if more follow."""
+    pairs = list(lines)
+    return "".join(
+        raw + (eol or ("\n" if i < len(pairs) - 1 else "")) for i, (raw, eol) in enumerate(pairs)
+    )
+
+
+def reply_line(text: str) -> str:
+    # A reply must stay on one line to remain a `<` line.
+    return f"< {' '.join(text.split())}"
+
+
+def action_line(text: str) -> str:
+    return f"+ {text.strip()}"
+
+
+def annotate(raw: str, message: str) -> str:
+    """Append `  # FAILED: message`, replacing an earlier FAILED note so they don't pile up."""
+    head = raw.split("  # FAILED:", 1)[0].rstrip()
+    return f"{head}  # FAILED: {message}"
+
+
+def _strip_note(body: str) -> str:
+    # `?` and `~` lines may carry a trailing `# ...` note (replay adds `# FAILED: ...`).
+    return body.split("#", 1)[0].strip()
+
+
+def _parse_line(path: str, number: int, raw: str, eol: str) -> Line:
+    s = raw.strip()
+    mk = lambda kind, **kw: Line(number, kind, raw, eol, **kw)  # noqa: E731
+    if not s:
+        return mk("blank")
+    prefix, rest = s[0], s[1:].strip()
+    if prefix == "#":
+        m = _HEADER.fullmatch(s)
+        return mk("header", text=m.group(1) + ":" + m.group(2)) if m else mk("comment")
+    if prefix == ">":
+        return mk("say", text=rest)
+    if prefix == "<":
+        return mk("reply", text=rest)
+    if prefix == "+":
+        if rest and not _ACTION.fullmatch(rest):
+            raise TranscriptError(path, number, f"bad action {rest!r}; expected like goTo(beta_desk)")
+        return mk("action", text=rest)
+    if prefix == "~":
+        body = _strip_note(rest)
+        if m := _WAIT.fullmatch(body):
+            return mk("wait", seconds=float(m.group(1)))
+        m = _UNTIL.fullmatch(body)
+        if m and (m.group(1) or _ACTION.fullmatch(m.group(3).strip())):
+            if m.group(1):
+                return mk("until", until="idle")
+            return mk("until", until=m.group(2), text=m.group(3).strip())
+        raise TranscriptError(
+            path, number,
+            f"bad ~ line {body!r}; expected `~ 2s`, `~ until idle`, "
+            "`~ until doing ACTION(ARGS)` or `~ until done ACTION(ARGS)`",
+        )
+    if prefix == "?":
+        body = _strip_note(rest)
+        m = _FACT.fullmatch(body)
+        if not m:
+            raise TranscriptError(
+                path, number,
+                f"bad fact {body!r}; expected `(pred arg ...)` of lowercase names, optionally after `not`",
+            )
+        return mk("check", fact=tuple(m.group(2).split()), negated=bool(m.group(1)))
+    raise TranscriptError(path, number, f"unknown line prefix {prefix!r}; lines start with > < ~ + ? or #")
+
+
+def parse(text: str, path: str = "<transcript>") -> Transcript:
+    """Parse transcript text; raises TranscriptError (`FILE:LINE: message`) if malformed."""
+    lines = [_parse_line(path, i, raw, eol) for i, (raw, eol) in enumerate(split_lines(text), 1)]
+    prelude: list[Line] = []
+    steps: list[Step] = []
+    headers: dict[str, Line] = {}
+    for ln in lines:
+        if ln.kind == "header":
+            key, value = ln.text.split(":", 1)
+            if steps:
+                raise TranscriptError(path, ln.number, f"`# {key}:` must come before the first step")
+            if key in headers:
+                raise TranscriptError(
+                    path, ln.number, f"repeated `# {key}:` header (first on line {headers[key].number})"
+                )
+            _check_header(path, ln.number, key, value)
+            headers[key] = ln
+        if ln.kind in STEP_KINDS:
+            steps.append(Step(ln))
+        elif steps:
+            steps[-1].body.append(ln)
+        elif ln.kind in ("reply", "action"):
+            raise TranscriptError(
+                path, ln.number, f"a `{ln.raw.strip()[0]}` line must follow a `>` or `~` step"
+            )
+        else:
+            prelude.append(ln)
+    if "world" not in headers:
+        raise TranscriptError(path, 1, "missing `# world: NAME` header")
+    value = lambda key: headers[key].text.split(":", 1)[1]  # noqa: E731
+    return Transcript(
+        path=path,
+        lines=lines,
+        prelude=prelude,
+        steps=steps,
+        world=value("world"),
+        world_line=headers["world"].number,
+        seed=int(value("seed")) if "seed" in headers else 0,
+        limit=float(value("limit")[:-1]) if "limit" in headers else DEFAULT_LIMIT,
+    )
+
+
+def _check_header(path: str, number: int, key: str, value: str) -> None:
+    pattern, example = {"world": (_WORLD, "office"), "seed": (_SEED, "0"), "limit": (_LIMIT, "300s")}[key]
+    if not pattern.fullmatch(value):
+        raise TranscriptError(path, number, f"bad `# {key}:` value {value!r}; expected like `# {key}: {example}`")

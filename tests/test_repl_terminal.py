@@ -1,0 +1,61 @@
+"""The real REPL in a pseudo-terminal: a person types, sees "OK." and sees the robot arrive."""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import pexpect
+import pytest
+
+
+@pytest.fixture
+def repl(tmp_path):
+    child = pexpect.spawn(
+        sys.executable,
+        ["-m", "repl", "--history", str(tmp_path / "history")],
+        # No colour and no cursor-position requests, so the screen text can be matched as typed.
+        env={"TERM": "xterm", "PATH": "/usr/bin:/bin", "HOME": str(tmp_path), "NO_COLOR": "1", "PROMPT_TOOLKIT_NO_CPR": "1"},
+        encoding="utf-8",
+        dimensions=(40, 120),
+        timeout=30,
+        cwd=str(Path(__file__).resolve().parents[1]),
+    )
+    child.expect("you>")
+    yield child
+    child.terminate(force=True)
+
+
+def test_typed_instruction_is_acknowledged_and_the_robot_arrives(repl, tmp_path):
+    repl.sendline("Go to the Beta desk.")
+    repl.expect("robot: OK.")
+    repl.expect(r"started goTo\(beta_desk\)")
+    # The physics runs in real time while the prompt waits: the drive takes about six seconds.
+    repl.expect(r"done: go to the Beta desk", timeout=30)
+    repl.sendline(":facts")
+    repl.expect(r"\(at robot beta_desk\)")
+    repl.sendline(":quit")
+    repl.expect(pexpect.EOF)
+    assert "Go to the Beta desk." in (tmp_path / "history").read_text()
+
+
+def test_correction_typed_while_driving_turns_the_robot(repl):
+    repl.sendline("Go to the Beta desk.")
+    repl.expect(r"started goTo\(beta_desk\)")
+    repl.sendline("Actually, go to the Alpha desk.")
+    repl.expect(r"halted goTo\(beta_desk\)")
+    repl.expect(r"done: go to the Alpha desk", timeout=30)
+    repl.sendline(":facts")
+    repl.expect(r"\(at robot alpha_desk\)")
+
+
+def test_bad_input_and_ctrl_c_keep_the_session(repl):
+    repl.sendline("Go to the flibber desk.")
+    repl.expect("I don't know the word 'flibber'.")
+    repl.send("half a line")
+    repl.sendcontrol("c")
+    repl.sendline(":nonsense")
+    repl.expect("Unknown command ':nonsense'")
+    repl.sendline(":help")
+    repl.expect(":facts")
+    repl.sendcontrol("d")
+    repl.expect(pexpect.EOF)

@@ -1,0 +1,56 @@
+"""The headless session: replies, goals and state survive bad input; corrections replace, others queue."""
+from __future__ import annotations
+
+from repl.session import Session
+
+
+def run_until_idle(s: Session, limit: float = 60.0) -> None:
+    end = s.time + limit
+    while not s.idle() and s.time < end:
+        s.step()
+    assert s.idle()
+
+
+def test_bad_input_leaves_the_goal_running():
+    s = Session()
+    assert s.say("Go to the Beta desk.") == ["OK."]
+    s.advance(1)
+    for bad in ["flibber", "Go to the flibber desk", "Go to.", "", "   ", "Go to the desk", ",,,", "'"]:
+        s.say(bad)
+    assert s.running() == "goTo(beta_desk)"
+    run_until_idle(s)
+    assert s.holds(("at", "robot", "beta_desk"))
+
+
+def test_correction_replans_from_where_the_robot_is():
+    s = Session()
+    s.say("Go to the Beta desk.")
+    s.advance(2.5)
+    x_before, _, _ = s.world.robot_pose
+    assert x_before > 0.5  # it really was on its way to the right-hand desk
+    s.say("Actually, go to the Alpha desk.")
+    kinds = [e.kind for e in s.log]
+    assert "halted" in kinds and "cancelled" in kinds
+    run_until_idle(s)
+    assert s.holds(("at", "robot", "alpha_desk"))
+    assert not s.holds(("at", "robot", "beta_desk"))
+
+
+def test_editing_term_alone_asks_what_instead():
+    s = Session()
+    s.say("Go to the Beta desk.")
+    assert s.say("Sorry.") == ["What should I do instead?"]
+    assert s.running() == "goTo(beta_desk)"
+
+
+def test_stop_halts_without_teleporting():
+    s = Session()
+    s.say("Go to the Beta desk.")
+    s.advance(2)
+    x, y, _ = s.world.robot_pose
+    assert s.say("Stop.") == ["OK."]
+    s.advance(2)
+    x2, y2, _ = s.world.robot_pose
+    assert s.idle()
+    assert abs(x2 - x) < 1.0 and abs(y2 - y) < 1.0  # it brakes, it does not jump
+    assert not s.holds(("at", "robot", "beta_desk"))
