@@ -17,6 +17,7 @@ class Entity:
     names: tuple[str, ...] = ()  # proper-name words: ("beta",)
     descriptors: tuple[str, ...] = ()  # colour, shape, size words: ("red", "cube")
     label: str = ""  # how the robot says it: "the Beta desk"
+    parts: tuple[str, ...] = ()  # a meal's foods, as symbols
 
 
 @dataclass(frozen=True)
@@ -43,16 +44,18 @@ class Lexicon:
         self.entities = list(entities)
         self.phrases: dict[tuple[str, ...], str] = {}
         for term in W.EDITING_TERMS:
-            self._add(term, "EDIT")
+            self._add(term, W.OWN_TERMINAL.get(term, "EDIT"))
         self._add(W.INSTEAD, "INSTEAD")
         for filler in W.FILLERS:
             self._add(filler, "FILLER")
         for word, kind in W.FUNCTION_WORDS.items():
             self._add(word, kind)
-        for word, kind in W.VERBS.items():
-            self._add(word, kind)
+        for word, (frame, _) in W.VERBS.items():
+            self._add(word, frame)
         for e in self.entities:
-            self._add(e.kind, "NOUN")
+            if e.sem_type == "meal":
+                continue  # "meal number two": MEAL, NUMBER and NUM are fixed words
+            self._add(e.kind, "FOOD" if e.sem_type == "food" else "NOUN")
             for name in e.names:
                 self._add(name, "NAME")
             for d in e.descriptors:

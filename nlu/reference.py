@@ -1,37 +1,103 @@
-"""Resolving referring expressions against the world's entities."""
+"""Resolving referring expressions against the world's entities and what was said before."""
 from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable
 
 from nlu.lexicon import Entity
 from nlu.semantics import Problem, Ref
 
-
 # How a reply names a semantic type ("The red block is not a place.").
-TYPE_NOUNS = {"location": "place", "object": "thing I can pick up"}
+TYPE_NOUNS = {"location": "place", "object": "thing I can pick up", "tool": "tool", "workpiece": "thing to work on",
+              "meal": "meal", "food": "food"}
+
+# Which entity types may fill a slot of each type.
+FILLS = {
+    "location": ("location",),
+    "object": ("object", "tool", "workpiece", "food"),
+    "tool": ("tool",),
+    "workpiece": ("workpiece", "object"),
+    "meal": ("meal",),
+    "food": ("food",),
+    "any": ("location", "object", "tool", "workpiece", "meal", "food"),
+}
+
+
+@dataclass
+class Discourse:
+    """What has been talked about, most recent last: the referents of 'it' and 'one'."""
+
+    mentioned: list[Entity] = field(default_factory=list)
+
+    def mention(self, e: Entity) -> None:
+        if e in self.mentioned:
+            self.mentioned.remove(e)
+        self.mentioned.append(e)
+
+    def latest(self, sem_type: str) -> Entity | None:
+        return next((e for e in reversed(self.mentioned) if e.sem_type in FILLS.get(sem_type, ())), None)
 
 
 def _article(phrase: str) -> str:
     return ("an " if phrase[:1] in "aeiou" else "a ") + phrase
 
 
-def _matches(e: Entity, ref: Ref) -> bool:
-    if ref.head is not None and ref.head != e.kind:
+def _cap(s: str) -> str:
+    return s[:1].upper() + s[1:]
+
+
+def _matches(e: Entity, head: str | None, mods: tuple[str, ...]) -> bool:
+    if head is not None and head != e.kind:
         return False
-    return all(m in e.names or m in e.descriptors for m in ref.mods)
+    return all(m in e.names or m in e.descriptors for m in mods)
 
 
-def resolve(ref: Ref, sem_type: str, entities: list[Entity]) -> str | Problem:
-    """The one entity of the right type the expression fits, or a reply saying why there is none."""
-    candidates = [e for e in entities if e.sem_type == sem_type and _matches(e, ref)]
-    if len(candidates) == 1:
-        return candidates[0].symbol
-    described = " ".join([*ref.mods, ref.head or "one"])
+def resolve(
+    ref: Ref,
+    sem_type: str,
+    entities: list[Entity],
+    discourse: Discourse | None = None,
+    head: str | None = None,
+    where: Callable[[str], str | None] | None = None,
+    on: str | None = None,
+    among: tuple[str, ...] = (),
+) -> Entity | Problem:
+    """The one entity the expression picks out, or a reply saying why there is none.
+
+    head: the kind noun 'one' stands for (inherited from the instruction a correction corrects);
+    on/where: only things on that place count ("the block from the Alpha desk");
+    among: only these symbols count (the candidates of a question just asked)."""
+    discourse = discourse or Discourse()
+    allowed = FILLS.get(sem_type, (sem_type,))
+    pool = [e for e in entities if e.sem_type in allowed and (not among or e.symbol in among)]
+    if ref.pronoun == "it":
+        last = discourse.latest(sem_type)
+        if last is not None and last in pool:
+            return last
+        exact = [e for e in pool if e.sem_type == sem_type]
+        if len(exact) == 1:  # nothing said yet, but only one thing of the slot's own type: the bolt
+            return exact[0]
+        return Problem("What do you mean by 'it'?", candidates=tuple(e.symbol for e in pool))
+    want_head = ref.head
+    if want_head is None and ref.pronoun == "one":
+        last = discourse.latest(sem_type)
+        want_head = head or (last.kind if last else None)
+    candidates = [e for e in pool if _matches(e, want_head, ref.mods)]
+    if on is not None and where is not None:
+        here = [e for e in candidates if where(e.symbol) == on]
+        if not here and candidates:
+            return Problem(f"I don't see {_article(' '.join([*ref.mods, want_head or 'one']))} there.")
+        candidates = here
+    if len(candidates) == 1 or (candidates and not ref.definite):
+        return candidates[0]  # "a box": any box that fits will do
+    described = " ".join([*ref.mods, want_head or "one"])
     if not candidates:
-        elsewhere = [e for e in entities if e.sem_type != sem_type and _matches(e, ref)]
-        if len(elsewhere) == 1:
+        elsewhere = [e for e in entities if e.sem_type not in allowed and _matches(e, want_head, ref.mods)]
+        if len(elsewhere) == 1 and sem_type != "any":
             label = elsewhere[0].label or elsewhere[0].symbol
-            return Problem(f"{label[:1].upper()}{label[1:]} is not {_article(TYPE_NOUNS.get(sem_type, sem_type))}.")
+            return Problem(f"{_cap(label)} is not {_article(TYPE_NOUNS.get(sem_type, sem_type))}.")
         return Problem(f"I don't see {_article(described)}.")
-    kind = ref.head or candidates[0].kind
+    kind = want_head or (candidates[0].kind if len({e.kind for e in candidates}) == 1 else "one")
     names = [e.label or e.symbol for e in candidates]
     listed = ", ".join(names[:-1]) + " or " + names[-1]
-    return Problem(f"Which {kind} do you mean: {listed}?")
+    return Problem(f"Which {kind} do you mean: {listed}?", candidates=tuple(e.symbol for e in candidates))

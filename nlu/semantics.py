@@ -1,41 +1,56 @@
 """Typed meaning of an utterance: referring expressions, instructions and what was said around them."""
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 
 @dataclass(frozen=True)
 class Ref:
     """A referring expression: "the Beta desk", "the red one", "it"."""
 
-    words: str  # as said, for replies ("the Beta desk")
-    head: str | None = None  # the kind noun: "desk"; None for "it" / "one"
+    words: str  # as said ("the beta desk")
+    head: str | None = None  # the kind noun: "desk"; None for "it", "one" and bare names
     mods: tuple[str, ...] = ()  # names and descriptors: ("beta",), ("red",)
-    pronoun: str | None = None
+    pronoun: str | None = None  # "it" or "one"
+    definite: bool = True  # "a box" is indefinite: any box that fits will do
 
 
 @dataclass(frozen=True)
 class Arg:
-    """One argument slot of an instruction, labelled with its semantic type."""
+    """One argument slot of an instruction, labelled with its semantic type and the preposition that marked it."""
 
-    sem_type: str  # "location", "object", ...
+    sem_type: str  # "location", "object", "tool", "workpiece", "direction", "distance", "meal"
     ref: Ref
-    symbol: str | None = None  # the world symbol once resolved
+    role: str | None = None  # "from", "to", "with"; None for the direct object
+    symbol: str | None = None  # the world symbol (or value) once resolved
 
 
 @dataclass(frozen=True)
 class Instruction:
-    """An action with typed arguments: goTo(location)."""
+    """An action with typed arguments, e.g. retrieveFrom(object, location)."""
 
     action: str
     args: tuple[Arg, ...] = ()
+    verb: str = ""
+    swaps: tuple[tuple[str, str], ...] = ()  # meal items: (new, old) from "with fries instead of grapes"
 
     def __str__(self) -> str:
         shown = ",".join(a.symbol or a.sem_type for a in self.args)
-        return f"{self.action}({shown})"
+        swaps = "".join(f" [{new} instead of {old}]" for new, old in self.swaps)
+        return f"{self.action}({shown}){swaps}"
+
+    @property
+    def relative(self) -> bool:
+        """A relative move depends on where it starts, so undoing it matters (paper §5)."""
+        return self.action == "move"
 
     def resolved(self) -> bool:
         return all(a.symbol is not None for a in self.args)
+
+    def with_arg(self, index: int, arg: Arg) -> Instruction:
+        args = list(self.args)
+        args[index] = arg
+        return replace(self, args=tuple(args))
 
 
 @dataclass(frozen=True)
@@ -44,13 +59,17 @@ class Utterance:
 
     text: str
     words: tuple[str, ...]  # after repair: what the parser saw
+    kind: str  # "instruction", "fragment", "stop", "social", "question", "edits"
     edit_terms: tuple[str, ...] = ()
     instruction: Instruction | None = None
-    stop: bool = False
+    fragment: Arg | None = None  # ellipsis or placeholder argument: "from the blue table", "use the Beta desk"
+    reply: str = ""  # for social phrases and questions: what they call for
+    repaired: str = ""  # a repair made inside the utterance, shown by :why
 
     @property
     def flagged_correction(self) -> bool:
-        return bool(self.edit_terms)
+        """Marked as a fresh start: an editing term, or an inline substitution ("X instead of Y")."""
+        return bool(self.edit_terms) or bool(self.instruction and self.instruction.swaps)
 
 
 @dataclass(frozen=True)
@@ -59,14 +78,20 @@ class Problem:
 
     reply: str
     detail: str = ""
+    # When a description fits several things: the question's candidates, so the answer can pick one,
+    # and the instruction waiting for that answer (with the index of the slot it fills).
+    candidates: tuple[str, ...] = ()
+    pending: tuple[Instruction, int] | None = None
+    corrects: Instruction | None = None
 
 
 @dataclass
 class Reading:
-    """One utterance end to end through nlu: said, parsed, resolved; kept for inspection."""
+    """One utterance end to end through nlu: said, parsed, resolved; kept for inspection (':why')."""
 
     said: str
     utterance: Utterance | None = None
     resolved: Instruction | None = None
     problem: Problem | None = None
+    corrects: Instruction | None = None  # the earlier instruction a correction was applied to
     notes: list[str] = field(default_factory=list)

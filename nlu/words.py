@@ -5,30 +5,58 @@ EDITING_TERMS = (
     "no", "sorry", "i'm sorry", "wait", "excuse me", "oops",
     "i mean", "that is", "well", "actually", "i guess",
 )
+# Editing terms that also begin other phrases ("wait for me", "well done", "no thanks") get their own
+# terminal so the grammar can tell the two uses apart.
+OWN_TERMINAL = {"wait": "WAIT", "well": "WELL", "no": "NO"}
 # "instead" works like an editing term but also appears inside substitutions ("fries instead of grapes").
 INSTEAD = "instead"
 
-FILLERS = ("uh", "um", "uhm", "er", "ah", "erm", "hmm")
+FILLERS = ("uh", "um", "uhm", "er", "ah", "erm", "hmm", "uhh", "umm")
 
-# word -> terminal name in grammar.lark
+# phrase -> terminal name in grammar.lark
 FUNCTION_WORDS = {
-    "the": "DET", "a": "DET", "an": "DET",
-    "to": "TO", "from": "FROM", "with": "WITH", "of": "OF", "on": "ON", "at": "AT",
+    "the": "DET", "a": "DET", "an": "DET", "that": "DET", "this": "DET",
+    "to": "TO", "from": "FROM", "with": "WITH", "of": "OF", "on": "ON", "at": "AT", "for": "FOR",
+    "up": "UP", "and": "AND",
     "please": "PLEASE",
     "it": "PRONOUN",
     "one": "ONE",
+    "me": "ME", "you": "YOU",
+    "meal": "MEAL", "number": "NUMBER",
+    "step": "STEP", "steps": "STEP", "unit": "STEP", "units": "STEP", "metre": "STEP", "metres": "STEP",
+    "down": "DIRECTION", "left": "DIRECTION", "right": "DIRECTION",
+    "done": "DONE", "thanks": "THANKS", "thank you": "THANKS",
+    "good job": "GOOD", "great": "GOOD", "nice": "GOOD", "good": "GOOD",
+    "where": "WHERE", "what": "WHAT", "are": "ARE", "doing": "DOING",
 }
 
-# verb -> frame (a terminal of grammar.lark); the frame fixes the argument structure.
+NUMBERS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10}
+for _w in NUMBERS:
+    if _w != "one":  # "one" stays ONE: it is also the anaphor ("the red one")
+        FUNCTION_WORDS[_w] = "NUM"
+for _d in range(1, 100):
+    FUNCTION_WORDS[str(_d)] = "NUM"
+
+# verb (or verb phrase) -> (frame terminal, action it names)
 VERBS = {
-    "go": "V_GO", "drive": "V_GO", "head": "V_GO", "navigate": "V_GO", "travel": "V_GO",
-    "stop": "V_STOP", "halt": "V_STOP", "cancel": "V_STOP", "freeze": "V_STOP",
+    "go": ("V_GO", "goTo"), "drive": ("V_GO", "goTo"), "head": ("V_GO", "goTo"),
+    "navigate": ("V_GO", "goTo"), "travel": ("V_GO", "goTo"), "walk": ("V_GO", "goTo"),
+    "move": ("V_MOVE", "goTo"),
+    "stop": ("V_STOP", "stop"), "halt": ("V_STOP", "stop"), "cancel": ("V_STOP", "stop"), "freeze": ("V_STOP", "stop"),
+    "retrieve": ("V_RETRIEVE", "retrieveFrom"), "fetch": ("V_RETRIEVE", "retrieveFrom"),
+    "pick": ("V_PICK", "graspObject"),
+    "grab": ("V_GRASP", "graspObject"), "grasp": ("V_GRASP", "graspObject"), "take": ("V_GRASP", "graspObject"),
+    "pass": ("V_GIVE", "graspObject"), "get": ("V_GIVE", "graspObject"), "hand": ("V_GIVE", "graspObject"),
+    "give": ("V_GIVE", "graspObject"), "bring": ("V_GIVE", "graspObject"),
+    "turn": ("V_TOOL", "turnWith"), "hit": ("V_TOOL", "hitWith"), "tighten": ("V_TOOL", "tightenWith"),
+    "loosen": ("V_TOOL", "loosenWith"), "tap": ("V_TOOL", "hitWith"),
+    "use": ("V_USE", "use"), "try": ("V_USE", "use"),
+    "deliver": ("V_DELIVER", "deliver"), "make": ("V_DELIVER", "deliver"), "serve": ("V_DELIVER", "deliver"),
+    "approach": ("V_APPROACH", "approach"),
 }
 
-# frame -> the action it names, and the semantic type of each argument slot in order.
-FRAME_ACTIONS = {
-    "V_GO": ("goTo", ("location",)),
-}
+# Directions on the map: (dx, dy) per step.
+DIRECTIONS = {"up": (0, 1), "down": (0, -1), "left": (-1, 0), "right": (1, 0)}
 
 # Kind nouns whose things are places the robot can be at.
 LOCATION_KINDS = ("desk", "table", "place", "bin", "station", "room")

@@ -18,6 +18,7 @@ class ActionSchema:
     add: tuple[str, ...] = ()
     delete: tuple[str, ...] = ()
     reversible: bool = True
+    call: tuple[str, ...] | None = None  # parameters passed to the primitive (default: all)
 
     def ground(self, objects: dict[str, list[str]]) -> list[GroundAction]:
         pools = [objects.get(t, []) for _, t in self.params]
@@ -32,6 +33,7 @@ class ActionSchema:
                     frozenset(_bind_all(self.add, binding, objects)),
                     frozenset(_bind_all(self.delete, binding, objects)),
                     self.reversible,
+                    None if self.call is None else tuple(binding[f"?{v}"] for v in self.call),
                 )
             )
         return out

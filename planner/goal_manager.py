@@ -31,6 +31,9 @@ class Task:
     plan: list[GroundAction] = field(default_factory=list)
     index: int = 0
     replans: int = 0
+    fixed: bool = False  # a plan given with the task (a relative move) is not replaced by the planner
+    undo: int = 0  # how many of the first steps undo what a cancelled task did
+    start_facts: frozenset[Fact] | None = None  # the state when execution began
 
     @property
     def step(self) -> GroundAction | None:
@@ -54,9 +57,9 @@ class GoalManager:
     def feasible(self, goal: Goal) -> bool:
         return plan(self.observe(), goal, self.actions) is not None
 
-    def submit(self, goal: Goal, description: str) -> Task:
+    def submit(self, goal: Goal, description: str, steps: list[GroundAction] | None = None, undo: int = 0) -> Task:
         """A new instruction: started now when idle, otherwise done after what is under way."""
-        task = Task(goal, description)
+        task = _task(goal, description, steps, undo)
         if self.current is None:
             self._begin(task)
         else:
@@ -64,9 +67,12 @@ class GoalManager:
             self.emit("queued", description)
         return task
 
-    def replace(self, old: Task | None, goal: Goal, description: str) -> Task:
-        """A correction: the corrected task is cancelled (halting if it runs) and the new one takes its place."""
-        task = Task(goal, description)
+    def replace(
+        self, old: Task | None, goal: Goal, description: str, steps: list[GroundAction] | None = None, undo: int = 0
+    ) -> Task:
+        """A correction: the corrected task is cancelled (halting if it runs) and the new one takes its place.
+        Every correction cancels and replans, even when the behaviour would not change (§3.3)."""
+        task = _task(goal, description, steps, undo)
         if old is not None and old in self.queue:
             self.queue[self.queue.index(old)] = task
             self.emit("cancelled", old.description)
@@ -119,7 +125,9 @@ class GoalManager:
 
     def _begin(self, task: Task) -> None:
         self.current = task
-        found = plan(self.observe(), task.goal, self.actions)
+        if task.start_facts is None:
+            task.start_facts = self.observe()
+        found = task.plan if task.fixed else plan(self.observe(), task.goal, self.actions)
         if found is None:
             # The session checks feasibility before submitting, so this is a world that changed meanwhile.
             self.emit("reply", f"I cannot {task.description} from here.")
@@ -128,20 +136,22 @@ class GoalManager:
             return
         task.plan, task.index = found, 0
         self.emit("goal", f"{task.description}: {task.goal}")
-        self.emit("plan", " → ".join(map(str, found)) if found else "(nothing to do)")
+        if task.undo:
+            self.emit("undo", " → ".join(map(str, found[: task.undo])))
+        self.emit("plan", " → ".join(map(str, found[task.undo :])) if found else "(nothing to do)")
         self._advance(task)
 
     def _advance(self, task: Task) -> None:
         step = task.step
         if step is not None:
-            self.actuator.start(step.name, step.args)
+            self.actuator.start(step.name, step.call_args)
             self.emit("started", str(step))
             return
         if task.goal.satisfied(self.observe()):
             self.emit("achieved", task.description)
             self.current = None
             self._next_task()
-        elif task.replans < self.MAX_REPLANS:
+        elif task.replans < self.MAX_REPLANS and not task.fixed:
             # The plan ran but the world disagrees with its predicted effects: plan again from what is observed.
             task.replans += 1
             self.emit("replan", task.description)
@@ -163,3 +173,9 @@ class GoalManager:
     def _next_task(self) -> None:
         if self.queue:
             self._begin(self.queue.popleft())
+
+
+def _task(goal: Goal, description: str, steps: list[GroundAction] | None, undo: int) -> Task:
+    if steps is None:
+        return Task(goal, description)
+    return Task(goal, description, plan=list(steps), fixed=True, undo=undo)

@@ -11,6 +11,21 @@ PRIMITIVES: dict[str, ActionSchema] = {
         add=("at robot ?to",),
         delete=("at robot ?any:place",),
     ),
+    "graspObject": ActionSchema(
+        "graspObject",
+        params=(("o", "object"), ("p", "place")),
+        pre=("at robot ?p", "on ?o ?p", "handempty robot"),
+        add=("holding robot ?o",),
+        delete=("on ?o ?p", "handempty robot"),
+        call=("o",),
+    ),
+    "placeObject": ActionSchema(
+        "placeObject",
+        params=(("o", "object"), ("p", "place")),
+        pre=("at robot ?p", "holding robot ?o"),
+        add=("on ?o ?p", "handempty robot"),
+        delete=("holding robot ?o",),
+    ),
 }
 
 # An instructed action means reaching a state (paper §3.2: the goal is a state, the plan comes
@@ -18,9 +33,21 @@ PRIMITIVES: dict[str, ActionSchema] = {
 GOALS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     # action: (parameters, facts that must hold)
     "goTo": (("?to",), ("at robot ?to",)),
+    "approach": (("?to",), ("at robot ?to",)),
+    "graspObject": (("?o",), ("holding robot ?o",)),
+    "retrieveFrom": (("?o", "?p"), ("holding robot ?o",)),
 }
 
-# How the robot says what a goal is for ("be at the Beta desk").
+# How the robot says what it is asked to do ("go to the Beta desk").
 GOAL_PHRASES: dict[str, str] = {
     "goTo": "go to {0}",
+    "approach": "approach {0}",
+    "graspObject": "pick up {0}",
+    "retrieveFrom": "retrieve {0} from {1}",
+    "move": "move {0} {1}",
+    "turnWith": "turn {0} with {1}",
+    "hitWith": "hit {0} with {1}",
+    "tightenWith": "tighten {0} with {1}",
+    "loosenWith": "loosen {0} with {1}",
+    "deliver": "deliver {0}",
 }

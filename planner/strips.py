@@ -33,9 +33,14 @@ class GroundAction:
     add: frozenset[Fact] = frozenset()
     delete: frozenset[Fact] = frozenset()
     reversible: bool = True
+    call: tuple[str, ...] | None = None  # the primitive's own arguments, when the schema needs more
+
+    @property
+    def call_args(self) -> tuple[str, ...]:
+        return self.args if self.call is None else self.call
 
     def __str__(self) -> str:
-        return f"{self.name}({','.join(self.args)})"
+        return f"{self.name}({','.join(self.call_args)})"
 
     def applicable(self, state: frozenset[Fact]) -> bool:
         return self.pre <= state

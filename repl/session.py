@@ -3,12 +3,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from nlu import Instruction, Lexicon, Reading, understand
+from nlu import Context, Instruction, Lexicon, Reading, understand
+from nlu.words import DIRECTIONS
 from planner import GoalManager, Task
 from planner.actions import bind, ground_all
 from planner.library import GOAL_PHRASES, GOALS, PRIMITIVES
-from planner.strips import Fact, Goal
-from repl.world_language import FACT_VOCABULARY, entities, objects_by_type
+from planner.strips import Fact, Goal, GroundAction
+from repl.world_language import FACT_VOCABULARY, entities, locations, objects_by_type
 from sim2d import DT, World
 
 
@@ -36,10 +37,10 @@ class Session:
         schemas = [PRIMITIVES[p] for p in self.world.primitives() if p in PRIMITIVES]
         actions = ground_all(schemas, objects_by_type(self.world.spec))
         self.log: list[Event] = []
-        self.goals = GoalManager(actions, self.world, self.world.facts, self._emit)
+        self.goals = GoalManager(actions, self.world, self.facts, self._emit)
         self.readings: list[Reading] = []
-        # The most recent instruction and its task: what a correction corrects.
-        self._last: tuple[Instruction, Task] | None = None
+        self.context = Context(where=lambda symbol: locations(self.facts()).get(symbol))
+        self._last_task: Task | None = None  # the task of context.last: what a correction replaces
 
     # -- driving ---------------------------------------------------------------------------------
     @property
@@ -69,11 +70,16 @@ class Session:
         current = self.world.current
         return None if current is None else f"{current[0]}({','.join(current[1])})"
 
-    def holds(self, fact: tuple[str, ...]) -> bool:
-        return tuple(fact) in self.world.facts()
-
     def facts(self) -> frozenset[Fact]:
-        return self.world.facts()
+        """The world's facts, plus the robot's grid cell on a map world."""
+        facts = self.world.facts()
+        cell = self.world.grid_position() if hasattr(self.world, "grid_position") else None
+        if cell is not None:
+            facts = facts | {("cell", "robot", str(cell[0]), str(cell[1]))}
+        return facts
+
+    def holds(self, fact: tuple[str, ...]) -> bool:
+        return tuple(fact) in self.facts()
 
     def fact_vocabulary(self) -> dict[str, int]:
         return dict(FACT_VOCABULARY)
@@ -87,50 +93,109 @@ class Session:
 
     def _hear(self, text: str) -> None:
         self._emit("heard", text)
-        reading = understand(text, self.lexicon)
+        reading = understand(text, self.lexicon, self.context)
         self.readings.append(reading)
+        # A question asked is answered by the next utterance or not at all.
+        self.context.question = reading.problem if reading.problem and reading.problem.candidates else None
         if reading.problem is not None:
             self._reply(reading.problem.reply)
             return
         utt = reading.utterance
         assert utt is not None
-        if utt.stop:
+        if utt.kind == "stop":
             self.goals.cancel_all()
-            self._last = None
             self._reply("OK.")
-            return
-        if reading.resolved is None:
+        elif utt.kind in ("social",):
+            self._reply(utt.reply)
+        elif utt.kind == "question":
+            self._reply(self._answer(utt.reply))
+        elif reading.resolved is not None:
+            self._instruct(reading, reading.resolved)
+        else:
             # Only editing terms ("Sorry."): nothing to act on yet.
-            self._reply("What should I do instead?" if self._last else "OK.")
-            return
-        self._instruct(reading, reading.resolved, correction=utt.flagged_correction)
+            self._reply("What should I do instead?" if self.context.last else "OK.")
 
-    def _instruct(self, reading: Reading, ins: Instruction, correction: bool) -> None:
-        goal = self.goal_for(ins)
+    def _answer(self, question: str) -> str:
+        if question == "what":
+            running = self.goals.current
+            return f"I am going to {running.description}." if running else "Nothing."
+        at = [self._labels.get(f[2], f[2]) for f in self.facts() if f[:2] == ("at", "robot")]
+        if at:
+            return f"I am at {at[0]}."
+        x, y, _ = self.world.robot_pose
+        return f"I am at ({x:.1f}, {y:.1f})."
+
+    def _instruct(self, reading: Reading, ins: Instruction) -> None:
         description = self.describe(ins)
-        if not self.goals.feasible(goal):
+        corrected = self._last_task if reading.corrects is not None else None
+        if reading.corrects is not None:
+            reading.notes.append(f"corrects {reading.corrects}")
+        moves = self._move_plan(ins, corrected)
+        steps, undo = moves if moves is not None else (None, 0)
+        goal = self.goal_for(ins, corrected)
+        if goal is None:
+            self._reply(f"I understand, but I don't know how to {description} here.")
+            return
+        if steps is None and not self.goals.feasible(goal):
             self._reply(f"I cannot {description}.")
             return
-        corrected = self._last if correction and self._last and _shares_structure(self._last[0], ins) else None
         self._reply("OK.")
         if corrected is not None:
-            reading.notes.append(f"corrects {corrected[0]}")
-            task = self.goals.replace(corrected[1], goal, description)
+            task = self.goals.replace(corrected, goal, description, steps, undo)
         else:
-            task = self.goals.submit(goal, description)
-        self._last = (ins, task)
+            task = self.goals.submit(goal, description, steps, undo)
+        self.context.last, self._last_task = ins, task
 
-    def goal_for(self, ins: Instruction) -> Goal:
+    def goal_for(self, ins: Instruction, corrected: Task | None = None) -> Goal | None:
+        if ins.action == "move":
+            x, y = self._move_target(ins, corrected)
+            return Goal(frozenset({("cell", "robot", str(x), str(y))}))
+        if ins.action not in GOALS:
+            return None
         params, templates = GOALS[ins.action]
         binding = {p: a.symbol or "" for p, a in zip(params, ins.args)}
-        holds = frozenset(f for t in templates for f in bind(t, binding))
-        return Goal(holds)
+        return Goal(frozenset(f for t in templates for f in bind(t, binding)))
+
+    def _start_cell(self, corrected: Task | None) -> tuple[int, int] | None:
+        """Where the corrected move began, if it was a move that had begun."""
+        facts = corrected.start_facts if corrected is not None else None
+        cell = next((f for f in facts or () if f[:2] == ("cell", "robot")), None)
+        return (int(cell[2]), int(cell[3])) if cell else None
+
+    def _move_target(self, ins: Instruction, corrected: Task | None) -> tuple[int, int]:
+        """A relative move counts from where the robot stood before the move it corrects (paper §5)."""
+        start = self._start_cell(corrected) or self.world.grid_position() or (0, 0)
+        dx, dy = DIRECTIONS[ins.args[0].symbol or "up"]
+        n = int(ins.args[1].symbol or 1)
+        return start[0] + dx * n, start[1] + dy * n
+
+    def _move_plan(self, ins: Instruction, corrected: Task | None) -> tuple[list[GroundAction], int] | None:
+        """Moves are relative, so their plan is made from where the robot is: first undo the part of a
+        corrected move already made, then make the new move (paper §5). Returns the steps and how many undo."""
+        if ins.action != "move" or "move" not in self.world.primitives():
+            return None
+        grid = self.world.spec.grid or 1.0
+        x, y = (c / grid for c in self.world.robot_pose[:2])
+        undo: list[GroundAction] = []
+        start = self._start_cell(corrected)
+        if start is not None:
+            undo = _axis_moves(x, y, *start)
+            x, y = start
+        return undo + _axis_moves(x, y, *self._move_target(ins, corrected)), len(undo)
 
     def describe(self, ins: Instruction) -> str:
         labels = [self._labels.get(a.symbol or "", a.symbol or "?") for a in ins.args]
-        return GOAL_PHRASES.get(ins.action, ins.action).format(*labels)
+        text = GOAL_PHRASES.get(ins.action, ins.action).format(*labels)
+        for new, old in ins.swaps:
+            text += f" with {self._labels.get(new, new)} instead of {self._labels.get(old, old)}"
+        return text
 
 
-def _shares_structure(old: Instruction, new: Instruction) -> bool:
-    """A flagged correction corrects an instruction only if they share an action or an argument type (§3.3)."""
-    return old.action == new.action or bool({a.sem_type for a in old.args} & {a.sem_type for a in new.args})
+def _axis_moves(x: float, y: float, tx: int, ty: int) -> list[GroundAction]:
+    """Moves along the axes from (x, y) to the cell (tx, ty); a fraction undoes a move cut short."""
+    out = []
+    for delta, positive, negative in ((tx - x, "right", "left"), (ty - y, "up", "down")):
+        if abs(delta) > 0.05:
+            distance = f"{abs(delta):.2f}".rstrip("0").rstrip(".")
+            out.append(GroundAction("move", (positive if delta > 0 else negative, distance)))
+    return out

@@ -13,9 +13,18 @@ def entities(spec: WorldSpec) -> list[Entity]:
         names = tuple(w.lower() for w in words if w.lower() != p.kind)
         out.append(Entity(p.name, p.kind, "location", names, (), f"the {p.label}"))
     for o in spec.objects:
-        descriptors = tuple(d for d in (o.colour, o.shape) if d)
-        out.append(Entity(o.name, o.kind, "object", (), descriptors, f"the {o.colour} {o.kind}".replace("  ", " ")))
+        size_word = getattr(o, "size_word", None)
+        descriptors = tuple(d for d in (o.colour, o.shape, size_word) if d)
+        # "cube" is the default shape, too plain to say; a chosen shape is part of how people tell blocks apart.
+        said = [w for w in (size_word, o.colour, o.shape if o.shape != "cube" else "") if w]
+        label = " ".join(["the", *said, o.kind])
+        out.append(Entity(o.name, o.kind, getattr(o, "type", "object"), (), descriptors, label))
     return out
+
+
+def locations(facts: frozenset[tuple[str, ...]]) -> dict[str, str]:
+    """Object -> the place it is on, read from the facts."""
+    return {f[1]: f[2] for f in facts if f[0] == "on" and len(f) == 3}
 
 
 def objects_by_type(spec: WorldSpec) -> dict[str, list[str]]:
@@ -27,4 +36,4 @@ def objects_by_type(spec: WorldSpec) -> dict[str, list[str]]:
 
 
 # Predicate -> arity of the facts sim2d reads off the physics (documented in transcripts/README.md).
-FACT_VOCABULARY = {"at": 2, "on": 2, "holding": 2}
+FACT_VOCABULARY = {"at": 2, "on": 2, "holding": 2, "handempty": 1, "arm-up": 1, "cell": 3}

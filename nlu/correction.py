@@ -1,0 +1,47 @@
+"""Corrections across utterances: confirmation by shared structure, and substitution by type and head noun."""
+from __future__ import annotations
+
+from nlu.semantics import Arg, Instruction, Utterance
+
+# Direction and distance always travel together in a move; they are not "shared structure" on their own.
+_NOT_STRUCTURE = ("direction", "distance")
+
+
+def shares_structure(old: Instruction, new: Instruction) -> bool:
+    """A flagged correction corrects an instruction only if they share the action or an argument type (§3.3)."""
+    if old.action == new.action:
+        return True
+    old_types = {a.sem_type for a in old.args} - set(_NOT_STRUCTURE)
+    return bool(old_types & {a.sem_type for a in new.args})
+
+
+def is_correction(utt: Utterance, old: Instruction | None) -> bool:
+    """Flagged by an editing term (or an inline "instead of") and confirmed by structure."""
+    if old is None or not utt.flagged_correction:
+        return False
+    if utt.kind == "instruction" and utt.instruction is not None:
+        return shares_structure(old, utt.instruction)
+    return utt.kind == "fragment"
+
+
+def slots_to_try(old: Instruction, part: Arg) -> list[int]:
+    """Which of the old instruction's slots a partial correction may replace, most recent first (§4.1.3):
+    an ellipsis keeps its preposition ("from the blue table" replaces the from-slot); a placeholder
+    ("use the Beta desk") may replace any slot, its type deciding."""
+    order = list(range(len(old.args) - 1, -1, -1))
+    if part.role is not None:
+        same_role = [i for i in order if old.args[i].role == part.role]
+        if same_role:
+            return same_role
+    return [i for i in order if old.args[i].sem_type not in _NOT_STRUCTURE]
+
+
+def inherit_heads(old: Instruction, new: Instruction) -> dict[int, str]:
+    """'one' in a corrected instruction stands for the head noun of the same-typed slot it corrects."""
+    heads: dict[int, str] = {}
+    for i, arg in enumerate(new.args):
+        if arg.ref.head is None and arg.ref.pronoun == "one":
+            match = next((a for a in old.args if a.sem_type == arg.sem_type and a.ref.head), None)
+            if match is not None and match.ref.head is not None:
+                heads[i] = match.ref.head
+    return heads
