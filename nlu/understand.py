@@ -78,6 +78,9 @@ def answer(question: Problem, part: Arg, lexicon: Lexicon, ctx: Context) -> Inst
     found = resolve(part.ref, slot.sem_type, lexicon.entities, ctx.discourse, head=slot.ref.head,
                     among=question.candidates)
     if isinstance(found, Problem):
+        # Not one of those named: the person may have changed their mind ("Actually, the arch one").
+        found = resolve(part.ref, slot.sem_type, lexicon.entities, ctx.discourse, head=slot.ref.head)
+    if isinstance(found, Problem):
         return replace(found, pending=question.pending, corrects=question.corrects,
                        candidates=found.candidates or question.candidates)
     return resolve_instruction(ins, lexicon, ctx, {}, keep={i: found.symbol})

@@ -28,6 +28,17 @@ PRIMITIVES: dict[str, ActionSchema] = {
     ),
 }
 
+# Working on a thing with a tool in hand; what a tool did cannot be undone.
+for _verb, _past in (("turnWith", "turned"), ("hitWith", "hit"), ("tightenWith", "tightened"), ("loosenWith", "loosened")):
+    PRIMITIVES[_verb] = ActionSchema(
+        _verb,
+        params=(("w", "object"), ("t", "object"), ("p", "place")),
+        pre=("at robot ?p", "on ?w ?p", "holding robot ?t"),
+        add=(f"{_past} ?w",),
+        reversible=False,
+        call=("w", "t"),
+    )
+
 # An instructed action means reaching a state (paper §3.2: the goal is a state, the plan comes
 # from the planner). Each template is bound with the instruction's arguments in order.
 GOALS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
@@ -36,6 +47,11 @@ GOALS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "approach": (("?to",), ("at robot ?to",)),
     "graspObject": (("?o",), ("holding robot ?o",)),
     "retrieveFrom": (("?o", "?p"), ("holding robot ?o",)),
+    # The tool stays in hand afterwards, so which tool was used can be seen in the state.
+    "turnWith": (("?w", "?t"), ("turned ?w", "holding robot ?t")),
+    "hitWith": (("?w", "?t"), ("hit ?w", "holding robot ?t")),
+    "tightenWith": (("?w", "?t"), ("tightened ?w", "holding robot ?t")),
+    "loosenWith": (("?w", "?t"), ("loosened ?w", "holding robot ?t")),
 }
 
 # How the robot says what it is asked to do ("go to the Beta desk").

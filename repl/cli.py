@@ -21,6 +21,9 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("paths", nargs="+", help="transcript files or directories")
     r.add_argument("--update", action="store_true", help="rewrite the < and + lines from the run")
     sub.add_parser("worlds", help="list the shipped worlds")
+    st = sub.add_parser("study", help="run the paper's user study through the session and compare")
+    st.add_argument("--json", action="store_true", help="print the results as JSON")
+    st.add_argument("--verbose", "-v", action="store_true", help="show every question, not only disagreements")
     b = sub.add_parser("bench", help="measure physics, parsing, planning and replay speed")
     b.add_argument("--transcripts", default="transcripts", help="directory of transcripts to time (default: transcripts)")
     return p
@@ -32,6 +35,10 @@ def main(argv: list[str] | None = None) -> int:
         from repl.replay import replay_main
 
         return replay_main(args.paths, update=args.update)
+    if args.command == "study":
+        from repl.study import main as study_main
+
+        return study_main(as_json=args.json, verbose=args.verbose)
     if args.command == "bench":
         from repl.bench import main as bench_main
 

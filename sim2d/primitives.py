@@ -33,26 +33,66 @@ class Primitive:
         """Called once with "succeeded", "failed" or "halted" (stopped or pre-empted)."""
 
 
-class GoTo(Primitive):
-    """goTo(place): drive to the centre of the place's zone and stop there."""
+def _heading_error(world: World, bearing: float) -> float:
+    """Signed angle in (-pi, pi] from the robot's heading to `bearing` (radians)."""
+    err = bearing - world.robot_body.angle
+    return math.atan2(math.sin(err), math.cos(err))
 
-    name = "goTo"
-    arity = 1
+
+def _the(name: str) -> str:
+    """How a failure names a thing: red_block -> "the red block"."""
+    return "the " + name.replace("_", " ")
+
+
+class _Steer:
+    """Drive to a point: rotate in place for big heading errors, slow down on the approach."""
+
     MAX_SPEED = 1.0  # m/s
     TURN_IN_PLACE = math.radians(30)  # larger heading errors: rotate before driving
     GAIN = 1.5  # speed per metre of remaining distance, so it slows in time to stop
-    BRAKE_RADIUS = 0.05  # stop commanding motion this close; the brake distance is tiny then
+
+    def __init__(self, brake_radius: float) -> None:
+        self.brake_radius = brake_radius  # stop commanding motion this close
+
+    def __call__(self, world: World, target: tuple[float, float]) -> float:
+        """Command one step towards `target`; returns the remaining distance."""
+        body = world.robot_body
+        dx, dy = target[0] - body.position.x, target[1] - body.position.y
+        dist = math.hypot(dx, dy)
+        if dist < self.brake_radius:
+            world.brake()
+            return dist
+        err = _heading_error(world, math.atan2(dy, dx))
+        if abs(err) > self.TURN_IN_PLACE:
+            world.drive(0.0, err)
+        else:
+            world.drive(min(self.MAX_SPEED, self.GAIN * dist) * math.cos(err), err)
+        return dist
+
+
+class GoTo(Primitive):
+    """goTo(place): drive to the centre of the place's zone, stop, then face the place."""
+
+    name = "goTo"
+    arity = 1
+    MAX_SPEED = _Steer.MAX_SPEED
+    BRAKE_RADIUS = 0.05  # the brake distance is tiny from this close
     ARRIVED = 0.1  # success: within this of the zone centre...
     STOPPED = 0.05  # ...and slower than this (m/s)
+    FACED = math.radians(1)  # ...and facing the place's centre to within this
+    FACE_MIN = 0.15  # a place centred on its zone (a map spot) has no direction to face
 
     def __init__(self, world: World, args: tuple[str, ...]) -> None:
         super().__init__(world, args)
         if args[0] not in world.places:
             known = ", ".join(world.places) or "none"
             raise ValueError(f"goTo: unknown place {args[0]!r} (known: {known})")
-        zone = world.places[args[0]].zone
-        self.target = (zone.x, zone.y)
+        place = world.places[args[0]]
+        self.target = (place.zone.x, place.zone.y)
+        self.centre = (place.x, place.y)
+        self.steer = _Steer(self.BRAKE_RADIUS)
         self.deadline = 0.0
+        self.arrived = False
 
     def initialise(self, world: World) -> None:
         x, y, _ = world.robot_pose
@@ -61,28 +101,268 @@ class GoTo(Primitive):
 
     def update(self, world: World) -> Status:
         body = world.robot_body
-        dx, dy = self.target[0] - body.position.x, self.target[1] - body.position.y
-        dist = math.hypot(dx, dy)
-        if dist <= self.ARRIVED and body.velocity.length < self.STOPPED:
-            return "succeeded"
+        dist = math.hypot(self.target[0] - body.position.x, self.target[1] - body.position.y)
+        # once arrived, only the final turn is left (it is in place, so it cannot un-arrive)
+        self.arrived = self.arrived or (dist <= self.ARRIVED and body.velocity.length < self.STOPPED)
+        err = 0.0
+        if self.arrived:
+            # face the desk, so a following driveUntilObstacle or grasp heads at it
+            dx, dy = self.centre[0] - body.position.x, self.centre[1] - body.position.y
+            if math.hypot(dx, dy) < self.FACE_MIN:
+                return "succeeded"
+            err = _heading_error(world, math.atan2(dy, dx))
+            if abs(err) <= self.FACED and abs(body.angular_velocity) < 0.1:
+                return "succeeded"
         if world.time >= self.deadline:
             self.failure = f"did not reach {self.args[0]} in time ({dist:.2f} m away)"
             return "failed"
-        if dist < self.BRAKE_RADIUS:
-            world.brake()
-            return "running"
-        # signed heading error in (-pi, pi]
-        err = math.atan2(dy, dx) - body.angle
-        err = math.atan2(math.sin(err), math.cos(err))
-        if abs(err) > self.TURN_IN_PLACE:
-            world.drive(0.0, err)
+        if self.arrived:
+            world.drive(0.0, err)  # turn in place
         else:
-            speed = min(self.MAX_SPEED, self.GAIN * dist) * math.cos(err)
-            world.drive(speed, err)
+            self.steer(world, self.target)
         return "running"
 
     def terminate(self, world: World, status: str) -> None:
         world.brake()  # never leave the control body moving after we stop steering
 
 
-PRIMITIVES: dict[str, type[Primitive]] = {cls.name: cls for cls in (GoTo,)}
+class Move(Primitive):
+    """move(direction, distance): face up/down/left/right and drive `distance` map units
+    from where the robot was when it started (metres when the world has no grid)."""
+
+    name = "move"
+    arity = 2
+    DIRECTIONS = {"up": (0.0, 1.0), "down": (0.0, -1.0), "left": (-1.0, 0.0), "right": (1.0, 0.0)}
+    ARRIVED = 0.05  # success: within this of the target point...
+    STOPPED = 0.05  # ...and slower than this (m/s)
+
+    def __init__(self, world: World, args: tuple[str, ...]) -> None:
+        super().__init__(world, args)
+        direction, distance = args
+        if direction not in self.DIRECTIONS:
+            raise ValueError(f"move: unknown direction {direction!r} (known: {', '.join(self.DIRECTIONS)})")
+        try:
+            units = float(distance)
+        except ValueError:
+            raise ValueError(f"move: distance must be a number of grid units, not {distance!r}") from None
+        if not 0 < units < math.inf:
+            raise ValueError(f"move: distance must be positive, not {distance!r}")
+        self.metres = units * (world.spec.grid or 1.0)
+        self.unit = self.DIRECTIONS[direction]
+        self.steer = _Steer(brake_radius=0.02)
+        self.target = (0.0, 0.0)
+        self.deadline = 0.0
+        self.turning = True
+
+    def initialise(self, world: World) -> None:
+        x, y, _ = world.robot_pose
+        self.target = (x + self.unit[0] * self.metres, y + self.unit[1] * self.metres)
+        self.deadline = world.time + self.metres / _Steer.MAX_SPEED * 3 + 10
+        # face the direction first, so a robot facing the other way turns round rather than
+        # steering on a curve; _Steer alone would do it too, but only from far enough away
+        self.turning = True
+
+    def update(self, world: World) -> Status:
+        body = world.robot_body
+        dist = math.hypot(self.target[0] - body.position.x, self.target[1] - body.position.y)
+        if dist <= self.ARRIVED and body.velocity.length < self.STOPPED:
+            return "succeeded"
+        if world.time >= self.deadline:
+            self.failure = f"did not get {self.args[1]} {self.args[0]} in time ({dist:.2f} m short)"
+            return "failed"
+        if self.turning:
+            err = _heading_error(world, math.atan2(self.unit[1], self.unit[0]))
+            if abs(err) > math.radians(3) or abs(body.angular_velocity) > 0.1:
+                world.drive(0.0, err)
+                return "running"
+            self.turning = False
+        self.steer(world, self.target)
+        return "running"
+
+    def terminate(self, world: World, status: str) -> None:
+        world.brake()
+
+
+class DriveUntilObstacle(Primitive):
+    """driveUntilObstacle(): creep forward until a desk or wall is just ahead, then stop."""
+
+    name = "driveUntilObstacle"
+    arity = 0
+    SPEED = 0.3  # m/s: slow, so it stops within a couple of centimetres
+    CLEARANCE = 0.15  # stop when an obstacle is this close ahead of the robot's front
+    TIMEOUT = 5.0  # s
+
+    def __init__(self, world: World, args: tuple[str, ...]) -> None:
+        super().__init__(world, args)
+        self.deadline = 0.0
+        self.stopping = False
+
+    def initialise(self, world: World) -> None:
+        self.deadline = world.time + self.TIMEOUT
+        self.stopping = False
+
+    def update(self, world: World) -> Status:
+        if self.stopping:
+            if world.robot_body.velocity.length < 0.02:
+                return "succeeded"
+            world.brake()
+            return "running"
+        if world.obstacle_ahead(self.CLEARANCE):
+            self.stopping = True
+            world.brake()
+            return "running"
+        if world.time >= self.deadline:
+            self.failure = f"met no obstacle within {self.TIMEOUT:.0f} s"
+            return "failed"
+        world.drive(self.SPEED, 0.0)
+        return "running"
+
+    def terminate(self, world: World, status: str) -> None:
+        world.brake()
+
+
+class _Timed(Primitive):
+    """A primitive that stands still for DURATION simulated seconds, then does its thing."""
+
+    DURATION = 1.0
+
+    def initialise(self, world: World) -> None:
+        world.brake()
+        self.done_at = world.time + self.DURATION
+
+    def check(self, world: World) -> str | None:
+        """Why it cannot be done now, or None; checked at the start and again at the end."""
+        return None
+
+    def finish(self, world: World) -> None:
+        raise NotImplementedError
+
+    def update(self, world: World) -> Status:
+        self.failure = self.check(world)
+        if self.failure is not None:
+            return "failed"
+        if world.time + 1e-9 < self.done_at:
+            world.brake()
+            return "running"
+        self.finish(world)
+        return "succeeded"
+
+
+class RaiseArm(_Timed):
+    """raiseArm(): lift the arm (about a second)."""
+
+    name = "raiseArm"
+    UP = True
+
+    def initialise(self, world: World) -> None:
+        super().initialise(world)
+        if world.arm_up == self.UP:
+            self.done_at = world.time  # already there: nothing to wait for
+
+    def finish(self, world: World) -> None:
+        world.arm_up = self.UP
+
+
+class LowerArm(RaiseArm):
+    """lowerArm(): lower the arm (about a second)."""
+
+    name = "lowerArm"
+    UP = False
+
+
+def _object_arg(world: World, prim: str, name: str) -> None:
+    if name not in world.object_bodies:
+        known = ", ".join(world.object_bodies) or "none"
+        raise ValueError(f"{prim}: unknown object {name!r} (known: {known})")
+
+
+class GraspObject(_Timed):
+    """graspObject(obj): pick up an object within reach; it then moves with the robot."""
+
+    name = "graspObject"
+    arity = 1
+    REACH = 1.0  # m, from the robot's centre to the object's centre
+
+    def __init__(self, world: World, args: tuple[str, ...]) -> None:
+        super().__init__(world, args)
+        _object_arg(world, self.name, args[0])
+
+    def check(self, world: World) -> str | None:
+        obj = self.args[0]
+        if world.held is not None:
+            return f"already holding {_the(world.held)}"
+        gap = world.object_bodies[obj].position.get_distance(world.robot_body.position)
+        if gap > self.REACH:
+            return f"{_the(obj)} is out of reach ({gap:.2f} m away)"
+        return None
+
+    def finish(self, world: World) -> None:
+        world.attach(self.args[0])
+
+
+class PlaceObject(_Timed):
+    """placeObject(obj, place): set the held object down on a place the robot is at."""
+
+    name = "placeObject"
+    arity = 2
+
+    def __init__(self, world: World, args: tuple[str, ...]) -> None:
+        super().__init__(world, args)
+        _object_arg(world, self.name, args[0])
+        if args[1] not in world.places:
+            known = ", ".join(world.places) or "none"
+            raise ValueError(f"placeObject: unknown place {args[1]!r} (known: {known})")
+        self.spot: tuple[float, float] | None = None
+
+    def check(self, world: World) -> str | None:
+        obj, place = self.args
+        if world.held != obj:
+            return f"not holding {_the(obj)}"
+        if ("at", "robot", place) not in world.facts():
+            return f"not at {_the(place)}"
+        self.spot = world.free_spot(world.places[place], obj)
+        if self.spot is None:
+            return f"no room for {_the(obj)} on {_the(place)}"
+        return None
+
+    def finish(self, world: World) -> None:
+        assert self.spot is not None
+        world.release(self.args[0], self.spot)
+
+
+class _UseTool(_Timed):
+    """turnWith(workpiece, tool) and its kin: work on a thing within reach with the tool in hand."""
+
+    arity = 2
+    DURATION = 1.5
+    PAST = ""  # the fact it leaves: ("turned", "bolt")
+
+    def __init__(self, world: World, args: tuple[str, ...]) -> None:
+        super().__init__(world, args)
+        for name in args:
+            _object_arg(world, self.name, name)
+
+    def check(self, world: World) -> str | None:
+        workpiece, tool = self.args
+        if world.held != tool:
+            return f"not holding {_the(tool)}"
+        gap = world.object_bodies[workpiece].position.get_distance(world.robot_body.position)
+        if gap > GraspObject.REACH + 0.5:  # the tool lengthens the arm
+            return f"{_the(workpiece)} is out of reach ({gap:.2f} m away)"
+        return None
+
+    def finish(self, world: World) -> None:
+        world.worked.add((self.PAST, self.args[0]))
+
+
+def _tool_use(name: str, past: str) -> type[_UseTool]:
+    return type(name[0].upper() + name[1:], (_UseTool,), {"name": name, "PAST": past, "__doc__": _UseTool.__doc__})
+
+
+TOOL_USES = {"turnWith": "turned", "hitWith": "hit", "tightenWith": "tightened", "loosenWith": "loosened"}
+
+PRIMITIVES: dict[str, type[Primitive]] = {
+    cls.name: cls
+    for cls in (GoTo, Move, DriveUntilObstacle, RaiseArm, LowerArm, GraspObject, PlaceObject,
+                *(_tool_use(n, p) for n, p in TOOL_USES.items()))
+}

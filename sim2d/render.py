@@ -16,6 +16,8 @@ def describe(world: World) -> str:
     parts = [f"robot ({x:.1f}, {y:.1f}) {h:.0f}°, " + (f"at {', '.join(at)}" if at else "at no place")]
     if held:
         parts.append(f"holding {', '.join(held)}")
+    if ("arm-up", "robot") in facts:
+        parts.append("arm up")
     line = ", ".join(parts)
     cur = world.current
     if cur is not None:
@@ -31,7 +33,7 @@ _ARROWS = ">^<v"  # heading 0, 90, 180, 270 degrees
 
 
 def ascii_map(world: World, width: int = 40, height: int = 12) -> str:
-    """Top-down map: `#` desks, `.` zones, first letter of a block's colour, robot as an arrow."""
+    """Top-down map: `#` desks, `.` zones, first letter of a block's colour (or kind), robot as an arrow."""
     spec = world.spec
     poses = world.body_positions()
     # bounds of everything worth showing, with a margin so nothing sits on the border; the
@@ -72,14 +74,15 @@ def ascii_map(world: World, width: int = 40, height: int = 12) -> str:
             grid[row][col] = ch
 
     for p in spec.places:
-        put(p.x - p.width / 2 + cell, p.y, p.label[:1].upper())  # so desks can be told apart
+        # so desks can be told apart; a spot on a map has no box, so its letter marks the spot
+        put(p.x - p.width / 2 + cell if p.solid else p.x, p.y, p.label[:1].upper())
     for o in spec.objects:
         ox, oy, _ = poses[o.name]
         put(ox, oy, (o.colour or o.kind)[:1].lower())
     put(rx, ry, _ARROWS[int(((rh + 45) % 360) // 90)])
 
     legend = "  ".join(
-        [f"{p.label[:1].upper()}# {p.name}" for p in spec.places]
+        [f"{p.label[:1].upper()}{'#' if p.solid else ''} {p.name}" for p in spec.places]
         + [f"{(o.colour or o.kind)[:1].lower()} {o.name}" for o in spec.objects]
         + [". zone", "^ robot"]
     )

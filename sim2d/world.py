@@ -28,6 +28,10 @@ OBJECT_FRICTION_TORQUE = 0.01
 # Collision categories: blocks sit *on* desks, so they must not collide with them.
 CAT_ROBOT, CAT_DESK, CAT_OBJECT = 0b001, 0b010, 0b100
 ALL = pymunk.ShapeFilter.ALL_MASKS()
+OBJECT_FILTER = pymunk.ShapeFilter(categories=CAT_OBJECT, mask=ALL ^ CAT_DESK)
+# A held object is lifted in the gripper: it passes over desks and other blocks alike.
+HELD_FILTER = pymunk.ShapeFilter(categories=CAT_OBJECT, mask=0)
+HAND_GAP = 0.02  # between the robot's front and a held object's near edge
 
 
 class World:
@@ -37,7 +41,9 @@ class World:
         self.spec = spec
         self.places: dict[str, PlaceSpec] = {p.name: p for p in spec.places}
         self.time = 0.0
-        self.held: str | None = None  # hook for graspObject: name of the object in the gripper
+        self.held: str | None = None  # name of the object in the gripper
+        self.worked: set[tuple[str, str]] = set()  # what tools have done: ("turned", "bolt"); not undoable
+        self.arm_up = False
         self._status = "idle"
         self._current: Primitive | None = None
         self._last_failure: str | None = None
@@ -49,6 +55,10 @@ class World:
         self._build_desks()
         self._build_robot()
         self.object_bodies: dict[str, pymunk.Body] = {}
+        self.object_sizes: dict[str, float] = {o.name: o.size for o in spec.objects}
+        # the joints emulating table friction (removed while held) and gripping (while held)
+        self._friction: dict[str, tuple[pymunk.Constraint, ...]] = {}
+        self._grip: tuple[pymunk.Constraint, ...] = ()
         self._build_objects()
 
     @classmethod
@@ -60,6 +70,8 @@ class World:
     def _build_desks(self) -> None:
         flt = pymunk.ShapeFilter(categories=CAT_DESK, mask=ALL ^ CAT_OBJECT)
         for p in self.spec.places:
+            if not p.solid:
+                continue  # a spot on a map: nothing to bump into
             hw, hd = p.width / 2, p.depth / 2
             verts = [(p.x - hw, p.y - hd), (p.x + hw, p.y - hd), (p.x + hw, p.y + hd), (p.x - hw, p.y + hd)]
             shape = pymunk.Poly(self.space.static_body, verts)
@@ -91,22 +103,26 @@ class World:
         self.robot_body, self.control_body = body, control
 
     def _build_objects(self) -> None:
-        flt = pymunk.ShapeFilter(categories=CAT_OBJECT, mask=ALL ^ CAT_DESK)
-        static = self.space.static_body
         for o in self.spec.objects:
             body = pymunk.Body(OBJECT_MASS, pymunk.moment_for_box(OBJECT_MASS, (o.size, o.size)))
             body.position = (o.x, o.y)
             shape = pymunk.Poly.create_box(body, (o.size, o.size))
             shape.friction = 0.5
-            shape.filter = flt
-            pivot = pymunk.PivotJoint(static, body, (0, 0), (0, 0))
-            pivot.max_bias = 0
-            pivot.max_force = OBJECT_FRICTION_FORCE
-            gear = pymunk.GearJoint(static, body, 0.0, 1.0)
-            gear.max_bias = 0
-            gear.max_force = OBJECT_FRICTION_TORQUE
-            self.space.add(body, shape, pivot, gear)
+            shape.filter = OBJECT_FILTER
+            self.space.add(body, shape)
             self.object_bodies[o.name] = body
+            self._add_friction(o.name)
+
+    def _add_friction(self, name: str) -> None:
+        body, static = self.object_bodies[name], self.space.static_body
+        pivot = pymunk.PivotJoint(static, body, (0, 0), (0, 0))
+        pivot.max_bias = 0
+        pivot.max_force = OBJECT_FRICTION_FORCE
+        gear = pymunk.GearJoint(static, body, 0.0, 1.0)
+        gear.max_bias = 0
+        gear.max_force = OBJECT_FRICTION_TORQUE
+        self.space.add(pivot, gear)
+        self._friction[name] = (pivot, gear)
 
     # -- motion commands used by primitives ---------------------------------------
 
@@ -120,6 +136,74 @@ class World:
     def brake(self) -> None:
         """Stop commanding motion; the joints decelerate the robot with bounded force."""
         self.drive(0.0, 0.0)
+
+    def obstacle_ahead(self, clearance: float) -> bool:
+        """True if a solid static shape (desk, wall) is within `clearance` of the robot's front.
+        Three rays (centre line and either side) so a desk corner off the axis is seen too."""
+        body = self.robot_body
+        ahead, side = body.rotation_vector, body.rotation_vector.perpendicular()
+        flt = pymunk.ShapeFilter(mask=CAT_DESK)  # objects and the robot itself are not obstacles
+        for lateral in (0.0, 0.7 * ROBOT_RADIUS, -0.7 * ROBOT_RADIUS):
+            start = body.position + side * lateral
+            reach = math.sqrt(ROBOT_RADIUS**2 - lateral**2) + clearance  # to the front at this offset
+            if self.space.segment_query_first(start, start + ahead * reach, 0.0, flt) is not None:
+                return True
+        return False
+
+    # -- the gripper, used by graspObject / placeObject ----------------------------
+
+    def hand_point(self, name: str) -> pymunk.Vec2d:
+        """Where object `name`'s centre sits when held: just in front of the robot."""
+        offset = ROBOT_RADIUS + HAND_GAP + self.object_sizes[name] / 2
+        return self.robot_body.position + self.robot_body.rotation_vector * offset
+
+    def attach(self, name: str) -> None:
+        """Lift `name` into the hand and pin it there, so it moves with the robot from now on."""
+        body, robot = self.object_bodies[name], self.robot_body
+        self.space.remove(*self._friction.pop(name))
+        # the arm carries it from where it lay to the hand during the grasp; pinning it there
+        # now means it is never moved by hand again, only dragged along by the joints
+        body.position = self.hand_point(name)
+        body.angle = robot.angle
+        body.velocity, body.angular_velocity = robot.velocity, robot.angular_velocity
+        shape = next(iter(body.shapes))
+        shape.filter = HELD_FILTER
+        self.space.reindex_shapes_for_body(body)
+        pin = pymunk.PivotJoint(robot, body, body.position)
+        turn = pymunk.GearJoint(robot, body, 0.0, 1.0)  # it turns with the robot too
+        self.space.add(pin, turn)
+        self._grip = (pin, turn)
+        self.held = name
+
+    def release(self, name: str, at: tuple[float, float]) -> None:
+        """Set the held object down at `at` and let go; table friction holds it again."""
+        body = self.object_bodies[name]
+        self.space.remove(*self._grip)
+        self._grip = ()
+        body.position = at
+        body.velocity, body.angular_velocity = (0.0, 0.0), 0.0
+        next(iter(body.shapes)).filter = OBJECT_FILTER
+        self.space.reindex_shapes_for_body(body)
+        self._add_friction(name)
+        self.held = None
+
+    def free_spot(self, place: PlaceSpec, name: str) -> tuple[float, float] | None:
+        """A point on `place`'s footprint where `name` fits without overlapping another object:
+        the centre if it is clear, else the nearest clear point on a grid over the footprint."""
+        size = self.object_sizes[name]
+        step = size + HAND_GAP
+        # keep the whole object on the footprint when it is big enough, else just its centre
+        hw, hd = max(place.width - size, 0.0) / 2, max(place.depth - size, 0.0) / 2
+        nx, ny = int(hw // step), int(hd // step)
+        spots = sorted(
+            ((place.x + i * step, place.y + j * step) for i in range(-nx, nx + 1) for j in range(-ny, ny + 1)),
+            key=lambda p: (math.hypot(p[0] - place.x, p[1] - place.y), p),
+        )
+        others = [(b.position, self.object_sizes[n]) for n, b in self.object_bodies.items() if n != name]
+        for x, y in spots:
+            if all(max(abs(x - pos.x), abs(y - pos.y)) >= (size + s) / 2 + HAND_GAP for pos, s in others):
+                return (x, y)
+        return None
 
     # -- primitives ---------------------------------------------------------------
 
@@ -175,6 +259,13 @@ class World:
 
     # -- reading the world --------------------------------------------------------
 
+    def grid_position(self) -> tuple[int, int] | None:
+        """The robot's position in map units, rounded, when the world has a grid."""
+        if self.spec.grid is None:
+            return None
+        x, y = self.robot_body.position
+        return (round(x / self.spec.grid), round(y / self.spec.grid))
+
     @property
     def robot_pose(self) -> tuple[float, float, float]:
         b = self.robot_body
@@ -190,6 +281,10 @@ class World:
     def facts(self) -> frozenset[tuple[str, ...]]:
         """Facts read off the physics now (nothing is remembered between calls)."""
         facts: set[tuple[str, ...]] = set()
+        if self.arm_up:
+            facts.add(("arm-up", "robot"))
+        if self.held is None:
+            facts.add(("handempty", "robot"))
         rx, ry = self.robot_body.position
         for p in self.spec.places:
             if math.hypot(rx - p.zone.x, ry - p.zone.y) <= p.zone.radius:
@@ -201,4 +296,5 @@ class World:
             for p in self.spec.places:
                 if p.contains(b.position.x, b.position.y):
                     facts.add(("on", name, p.name))
+        facts |= self.worked
         return frozenset(facts)

@@ -53,6 +53,7 @@ class PlaceSpec:
     width: float  # along x
     depth: float  # along y
     zone: ZoneSpec
+    solid: bool = True  # False: a spot on a map with no physical box; the robot drives over it
 
     def contains(self, x: float, y: float) -> bool:
         """True if (x, y) lies inside the footprint box."""
@@ -69,6 +70,8 @@ class ObjectSpec:
     on: str | None  # place it starts on, or None when given by x/y
     x: float
     y: float
+    type: str = "object"  # semantic type for language: one of OBJECT_TYPES
+    size_word: str | None = None  # "small" / "large", when language should be able to say so
 
 
 @dataclass(frozen=True)
@@ -79,6 +82,7 @@ class WorldSpec:
     places: tuple[PlaceSpec, ...]
     objects: tuple[ObjectSpec, ...]
     source: str  # file the spec was read from (used in messages)
+    grid: float | None = None  # metres per map unit (map worlds), or None
 
     def place(self, name: str) -> PlaceSpec:
         for p in self.places:
@@ -170,17 +174,35 @@ class _Table:
             self.fail(f"{self.what}: {key!r} must be {desc or _kind_name(kind)}, not {_toml(value)}", key)
         return float(value) if kind is _NUM else value
 
-    def positive(self, key: str) -> float:
-        value = self.get(key, _NUM)
-        if value <= 0:
+    def positive(self, key: str, default: Any = ...) -> float:
+        value = self.get(key, _NUM, default=default)
+        if value is not None and value <= 0:
             self.fail(f"{self.what}: {key!r} must be positive, not {value!r}", key)
+        return value
+
+    def non_negative(self, key: str, default: float) -> float:
+        value = self.get(key, _NUM, default=default)
+        if value < 0:
+            self.fail(f"{self.what}: {key!r} must not be negative, not {value!r}", key)
+        return value
+
+    def choice(self, key: str, options: tuple[str, ...], default: Any) -> Any:
+        value = self.get(key, str, default=default)
+        if value is not None and value not in options:
+            self.fail(f"{self.what}: {key!r} must be one of {', '.join(options)}, not {value!r}", key)
         return value
 
     def only(self, allowed: set[str]) -> None:
         """Reject unknown keys, which are usually typos (`color` for `colour`)."""
         for key in self.data:
-            if key not in allowed:
-                self.fail(f"{self.what}: unknown key {key!r} (expected one of: {', '.join(sorted(allowed))})", key)
+            if key in allowed:
+                continue
+            expected = ", ".join(sorted(allowed))
+            # an unknown table ([[meal]]) has no `key =` line, so point at its header instead
+            header = self.lines.header(key) or self.lines.header(key, array=False)
+            if isinstance(self.data[key], (dict, list)) and header is not None:
+                raise WorldError(f"{self.what}: unknown table {key!r} (expected one of: {expected})", self.file, header)
+            self.fail(f"{self.what}: unknown key {key!r} (expected one of: {expected})", key)
 
 
 def _toml(value: Any) -> str:
@@ -191,14 +213,17 @@ def _toml(value: Any) -> str:
 def _kind_name(kind: type | tuple[type, ...]) -> str:
     if kind is _NUM:
         return "a number"
-    return {str: "a string", dict: "a table", list: "an array"}.get(kind, str(kind))  # type: ignore[arg-type]
+    return {str: "a string", dict: "a table", list: "an array", bool: "true or false"}.get(kind, str(kind))  # type: ignore[arg-type]
 
 
-_TOP = {"name", "description", "robot", "place", "object"}
+_TOP = {"name", "description", "grid", "robot", "place", "object"}
 _ROBOT = {"x", "y", "heading"}
-_PLACE = {"name", "label", "kind", "x", "y", "width", "depth", "zone"}
+_PLACE = {"name", "label", "kind", "x", "y", "width", "depth", "zone", "solid"}
 _ZONE = {"x", "y", "radius"}
-_OBJECT = {"name", "kind", "colour", "shape", "size", "on", "x", "y"}
+_OBJECT = {"name", "kind", "type", "colour", "shape", "size", "size_word", "on", "x", "y"}
+
+OBJECT_TYPES = ("object", "tool", "food", "workpiece")
+SIZE_WORDS = ("small", "large")
 
 
 def parse_world(text: str, file: str = "<world>") -> WorldSpec:
@@ -214,6 +239,7 @@ def parse_world(text: str, file: str = "<world>") -> WorldSpec:
     top.only(_TOP)
     name = top.get("name", str)
     description = top.get("description", str, default="")
+    grid = top.positive("grid", default=None)
 
     rt = _Table(top.get("robot", dict), "[robot]", file, lines, lines.header("robot", array=False))
     rt.only(_ROBOT)
@@ -232,10 +258,16 @@ def parse_world(text: str, file: str = "<world>") -> WorldSpec:
         zt = _Table(t.get("zone", dict), f"place {pname!r} zone", file, lines, lines.key("zone", t.line))
         zt.only(_ZONE)
         zone = ZoneSpec(zt.get("x", _NUM), zt.get("y", _NUM), zt.positive("radius"))
+        solid = t.get("solid", bool, default=True, desc="true or false")
+        # a solid place is a box the robot bumps into, so it needs a size; a spot on a map need not
+        if solid:
+            width, depth = t.positive("width"), t.positive("depth")
+        else:
+            width, depth = t.non_negative("width", 0.0), t.non_negative("depth", 0.0)
         places.append(PlaceSpec(
             name=pname, label=t.get("label", str), kind=t.get("kind", str),
             x=t.get("x", _NUM), y=t.get("y", _NUM),
-            width=t.positive("width"), depth=t.positive("depth"), zone=zone,
+            width=width, depth=depth, zone=zone, solid=solid,
         ))
     by_name = {p.name: p for p in places}
 
@@ -260,6 +292,7 @@ def parse_world(text: str, file: str = "<world>") -> WorldSpec:
         objects.append(ObjectSpec(
             name=oname, kind=t.get("kind", str), colour=t.get("colour", str, default=""),
             shape=t.get("shape", str, default="cube"), size=t.positive("size"), on=on, x=x, y=y,
+            type=t.choice("type", OBJECT_TYPES, "object"), size_word=t.choice("size_word", SIZE_WORDS, None),
         ))
 
-    return WorldSpec(name, description, robot, tuple(places), tuple(objects), file)
+    return WorldSpec(name, description, robot, tuple(places), tuple(objects), file, grid)
