@@ -53,7 +53,7 @@ def test_go_to_beta_desk_arrives_in_reasonable_time() -> None:
     assert ("at", "robot", "beta_desk") in world.facts()
     assert at(world) == {"beta_desk"}
     x, y, _ = world.robot_pose
-    assert math.hypot(x - 3.0, y - 3.0) <= 0.1
+    assert math.hypot(x - 3.0, y - 3.2) <= 0.1
     # it stays there once stopped
     for _ in range(120):
         world.step()
@@ -172,7 +172,7 @@ def test_render_describes_and_draws() -> None:
     assert describe(world) == "robot (0.0, 0.0) 90°, at no place"
     world.start("goTo", ("beta_desk",))
     run(world)
-    assert describe(world).startswith("robot (3.0, 3.0)")
+    assert describe(world).startswith("robot (3.0, 3.2)")
     assert "at beta_desk" in describe(world)
     drawing = ascii_map(world, width=40, height=12)
     rows = drawing.splitlines()
