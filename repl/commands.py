@@ -96,9 +96,15 @@ def _why(session: Session, arg: str) -> str:
             lines.append(f"editing:   {', '.join(u.edit_terms)}")
         if u.instruction is not None:
             lines.append(f"as:        {u.instruction}")
+        elif u.fragment is not None:
+            lines.append(f"as:        part of an instruction: {u.fragment.ref.words}")
+        else:
+            lines.append(f"as:        {u.kind}")
+    if r.corrects is not None:
+        lines.append(f"corrects:  {r.corrects}")
     if r.resolved is not None:
         lines.append(f"resolved:  {r.resolved}")
-    lines += [f"note:      {n}" for n in r.notes]
+    lines += [f"note:      {n}" for n in r.notes if not n.startswith("corrects ")]
     if r.problem is not None:
         lines.append(f"problem:   {r.problem.reply}")
     return "\n".join(lines)

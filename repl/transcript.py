@@ -12,7 +12,7 @@ _HEADER = re.compile(r"#\s*(world|seed|limit)\s*:\s*(.*?)\s*$")
 _WAIT = re.compile(r"(\d+(?:\.\d+)?|\.\d+)s")
 _UNTIL = re.compile(r"until\s+(?:(idle)|(doing|done)\s+(.*))")
 _ACTION = re.compile(r"[A-Za-z_]\w*\s*\([^()#]*\)")
-_IDENT = r"[a-z][a-z0-9_]*"
+_IDENT = r"(?:[a-z_][a-z0-9_\-]*|-?\d+)"  # names, or the integers of a grid cell: (cell robot 0 -1)
 _FACT = re.compile(rf"(not\s+)?\(\s*({_IDENT}(?:\s+{_IDENT})*)\s*\)")
 _SEED = re.compile(r"-?\d+")
 _LIMIT = re.compile(r"(\d+(?:\.\d+)?)s")
@@ -162,7 +162,7 @@ def _parse_line(path: str, number: int, raw: str, eol: str) -> Line:
         if not m:
             raise TranscriptError(
                 path, number,
-                f"bad fact {body!r}; expected `(pred arg ...)` of lowercase names, optionally after `not`",
+                f"bad fact {body!r}; expected `(pred arg ...)` of lowercase names or integers, optionally after `not`",
             )
         return mk("check", fact=tuple(m.group(2).split()), negated=bool(m.group(1)))
     raise TranscriptError(path, number, f"unknown line prefix {prefix!r}; lines start with > < ~ + ? or #")

@@ -1,0 +1,144 @@
+"""The sentence table of issue 3: editing terms at both ends, negatives that are not corrections,
+in-utterance repairs and every kind of substitution, read by the real nlu against real worlds."""
+from __future__ import annotations
+
+import pytest
+
+from nlu import Context, Entity, Lexicon, understand
+from nlu.words import EDITING_TERMS
+from repl.session import Session
+from repl.world_language import entities, locations
+
+
+def _context(session: Session) -> Context:
+    return Context(where=lambda sym: locations(session.facts()).get(sym))
+
+
+def conversation(world: str, *utterances: str) -> list:
+    """Each utterance read in turn; an instruction understood becomes what the next one may correct."""
+    s = Session(world)
+    ctx = _context(s)
+    out = []
+    for text in utterances:
+        r = understand(text, s.lexicon, ctx)
+        out.append(r)
+        if r.resolved is not None:
+            ctx.last = r.resolved
+    return out
+
+
+TERMS = [*EDITING_TERMS, "instead"]
+
+
+@pytest.mark.parametrize("term", TERMS)
+def test_editing_term_at_the_start_corrects(term):
+    first, second = conversation("blocks", "Grab the square block.", f"{term.capitalize()}, grab the arch block.")
+    assert second.corrects is not None and str(second.resolved) == "graspObject(yellow_arch_block)"
+
+
+@pytest.mark.parametrize("term", TERMS)
+def test_editing_term_at_the_end_corrects(term):
+    first, second = conversation("blocks", "Grab the square block.", f"Grab the arch block, {term.upper()}!")
+    assert second.corrects is not None and str(second.resolved) == "graspObject(yellow_arch_block)"
+
+
+# Utterances with an editing term that share no structure with the instruction before: not corrections.
+NEGATIVES = [
+    ("Wait for me to give you the block", "OK, I'll wait."),
+    ("Well done", "Thank you."),
+    ("No thanks", "You're welcome."),
+    ("Sorry, where are you?", None),
+    ("Wait, what are you doing?", None),
+    ("Well, thank you.", "You're welcome."),
+    ("Sorry, go to the white table.", "OK."),  # a new, unrelated instruction: done after, not instead
+]
+
+
+@pytest.mark.parametrize("text, reply", NEGATIVES)
+def test_negatives_are_not_corrections_and_keep_the_goal(text, reply):
+    s = Session("blocks")
+    s.say("Grab the square block.")
+    replies = s.say(text)
+    if reply is not None:
+        assert replies == [reply]
+    assert s.readings[-1].corrects is None
+    assert "cancelled" not in [e.kind for e in s.log]
+    assert s.goals.current is not None and "square" in s.goals.current.description
+
+
+@pytest.mark.parametrize(
+    "text, meant",
+    [
+        ("Pass me the green, ah, no, ah, red box.", "graspObject(red_box)"),
+        ("Get me the red, uhm, no the blue box.", "graspObject(blue_box)"),
+        ("Grab the the uh yellow block.", "graspObject(yellow_arch_block)"),
+        ("Um, grab the, er, star block.", "graspObject(orange_star_block)"),
+    ],
+)
+def test_repairs_inside_one_utterance(text, meant):
+    (r,) = conversation("blocks", text)
+    assert str(r.resolved) == meant and r.corrects is None
+
+
+SUBSTITUTIONS = [
+    ("office", "Retrieve the block from the Alpha desk.", "Actually, use the Beta desk.", "retrieveFrom(blue_block,beta_desk)"),
+    ("blocks", "Grab the square block.", "Actually, try the arch one.", "graspObject(yellow_arch_block)"),
+    ("tools", "Turn it with the socket.", "I mean, try the pliers.", "turnWith(bolt,pliers)"),
+    ("blocks", "Pick up a box from the white table.", "Actually, from the blue table.", "retrieveFrom(green_box,blue_table)"),
+    ("blocks", "Pick up a box from the white table.", "Actually, pick one up from the blue table.", "retrieveFrom(green_box,blue_table)"),
+    ("map", "Move down.", "Move up instead.", "move(up,1)"),
+    ("map", "Go to the lake.", "Actually, go to the city.", "goTo(city)"),
+    ("office", "Go to the Beta desk.", "Actually, go to the Alpha desk.", "goTo(alpha_desk)"),
+]
+
+
+@pytest.mark.parametrize("world, first, correction, meant", SUBSTITUTIONS)
+def test_substitutions(world, first, correction, meant):
+    a, b = conversation(world, first, correction)
+    assert a.resolved is not None
+    assert str(b.resolved) == meant
+    assert b.corrects == a.resolved
+
+
+def test_relative_moves_are_marked_relative():
+    a, b = conversation("map", "Move down.", "Move up instead.")
+    assert a.resolved.relative and b.resolved.relative
+
+
+def _kitchen_lexicon() -> Lexicon:
+    """Meals and foods as the kitchen world will give them (the kitchen world itself is a later issue)."""
+    foods = ["peanut butter", "orange juice", "grapes", "fries", "soda", "chicken", "peaches", "cereal", "milk"]
+    ents = [Entity(f.replace(" ", "_"), f, "food", label=f"the {f}") for f in foods]
+    meals = {"one": ("peaches", "cereal", "milk"), "two": ("peanut_butter", "orange_juice", "grapes"),
+             "three": ("soda", "fries", "chicken")}
+    ents += [Entity(f"meal_{n}", "meal", "meal", (n,), (), f"meal number {n}", parts) for n, parts in meals.items()]
+    return Lexicon(ents)
+
+
+def test_meal_substitutions():
+    lex, ctx = _kitchen_lexicon(), Context()
+    first = understand("Deliver meal number two.", lex, ctx)
+    ctx.last = first.resolved
+    swap = understand("Deliver meal number two with fries instead of grapes.", lex, ctx)
+    assert str(swap.resolved) == "deliver(meal_two) [fries instead of grapes]" and swap.corrects == first.resolved
+    ctx.last = swap.resolved
+    other = understand("Deliver meal number one instead.", lex, ctx)
+    assert str(other.resolved) == "deliver(meal_one)" and other.corrects is not None
+    assert understand("Deliver meal number one with fries instead of grapes.", lex, ctx).problem.reply == \
+        "Meal number one has no grapes."
+
+
+def test_ambiguous_description_asks_and_takes_the_answer():
+    s = Session("blocks")
+    assert s.say("Grab the red one.") == ["Which one do you mean: the red square block or the red box?"]
+    assert s.say("The box.") == ["OK."]
+    assert s.goals.current is not None and "red box" in s.goals.current.description
+
+
+def test_description_that_fits_nothing_says_so():
+    assert Session("blocks").say("Grab the green arch block.") == ["I don't see a green arch block."]
+
+
+def test_entities_carry_semantic_types():
+    types = {e.symbol: e.sem_type for e in entities(Session("tools").world.spec)}
+    assert types["pliers"] == "tool" and types["bolt"] == "workpiece" and types["bench"] == "location"
