@@ -57,6 +57,3 @@ VERBS = {
 
 # Directions on the map: (dx, dy) per step.
 DIRECTIONS = {"up": (0, 1), "down": (0, -1), "left": (-1, 0), "right": (1, 0)}
-
-# Kind nouns whose things are places the robot can be at.
-LOCATION_KINDS = ("desk", "table", "place", "bin", "station", "room")

@@ -73,7 +73,7 @@ class Session:
     def facts(self) -> frozenset[Fact]:
         """The world's facts, plus the robot's grid cell on a map world."""
         facts = self.world.facts()
-        cell = self.world.grid_position() if hasattr(self.world, "grid_position") else None
+        cell = self.world.grid_position()
         if cell is not None:
             facts = facts | {("cell", "robot", str(cell[0]), str(cell[1]))}
         return facts
