@@ -52,10 +52,21 @@ class GoalManager:
         self.emit = emit
         self.current: Task | None = None
         self.queue: deque[Task] = deque()
+        self._last_plan: tuple[frozenset[Fact], Goal, list[GroundAction] | None] | None = None
 
     # -- what the session asks for -------------------------------------------------------------
     def feasible(self, goal: Goal) -> bool:
-        return plan(self.observe(), goal, self.actions) is not None
+        return self._plan(goal) is not None
+
+    def _plan(self, goal: Goal) -> list[GroundAction] | None:
+        """Plan from the observed state; the session's feasibility check and the start of the task
+        that follows it ask the same question of the same state, so the answer is kept once."""
+        state = self.observe()
+        if self._last_plan is not None and self._last_plan[:2] == (state, goal):
+            return self._last_plan[2]
+        found = plan(state, goal, self.actions)
+        self._last_plan = (state, goal, found)
+        return found
 
     def submit(self, goal: Goal, description: str, steps: list[GroundAction] | None = None, undo: int = 0) -> Task:
         """A new instruction: started now when idle, otherwise done after what is under way."""
@@ -127,7 +138,7 @@ class GoalManager:
         self.current = task
         if task.start_facts is None:
             task.start_facts = self.observe()
-        found = task.plan if task.fixed else plan(self.observe(), task.goal, self.actions)
+        found = task.plan if task.fixed else self._plan(task.goal)
         if found is None:
             # The session checks feasibility before submitting, so this is a world that changed meanwhile.
             self.emit("reply", f"I cannot {task.description} from here.")

@@ -11,13 +11,13 @@ from repl.replay import replay_file
 from repl.session import Session
 
 
-def _rate(fn: Callable[[], object], seconds: float = 0.5) -> tuple[float, int]:
+def _rate(fn: Callable[[], object], seconds: float = 0.5) -> float:
     """Calls per second over at least `seconds` of wall time."""
     n, start = 0, time.perf_counter()
     while (elapsed := time.perf_counter() - start) < seconds:
         fn()
         n += 1
-    return n / elapsed, n
+    return n / elapsed
 
 
 def _drive_steps_per_second(seconds: float = 0.5) -> float:
@@ -38,10 +38,10 @@ def run(transcripts: Path | None = None) -> list[tuple[str, str]]:
     rows.append(("physics steps per second while driving", f"{steps:,.0f} ({steps * Session.dt:,.0f}x real time)"))
     s = Session("office")
     lex = s.lexicon
-    per, _ = _rate(lambda: understand("Actually, go to the Alpha desk.", lex))
+    per = _rate(lambda: understand("Actually, go to the Alpha desk.", lex))
     rows.append(("utterances understood per second", f"{per:,.0f} ({1000 / per:.2f} ms each)"))
     goal = Goal(frozenset({("at", "robot", "alpha_desk")}))
-    plans, _ = _rate(lambda: plan(frozenset(), goal, s.goals.actions))
+    plans = _rate(lambda: plan(frozenset(), goal, s.goals.actions))
     rows.append(("office plans per second (pyperplan A*, LM-cut)", f"{plans:,.0f} ({1000 / plans:.2f} ms each)"))
     start = time.perf_counter()
     Session("office")

@@ -1,0 +1,44 @@
+"""The doinstead command as a script would meet it: piped input, bad world files, replay exit codes."""
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def doinstead(*args: str, stdin: str = "") -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "repl", *args], input=stdin, capture_output=True, text=True,
+                          cwd=ROOT, timeout=120)
+
+
+def test_piped_lines_run_until_the_robot_is_idle():
+    out = doinstead(stdin="Go to the Beta desk.\nActually, go to the Alpha desk.\n:facts\n")
+    assert out.returncode == 0
+    assert out.stdout.count("robot: OK.") == 2
+    assert "halted goTo(beta_desk)" in out.stdout
+    assert "done: go to the Alpha desk" in out.stdout
+
+
+def test_a_malformed_world_file_is_an_error_with_its_line(tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text('name = "x"\n[robot]\nx = 0\ny = "zero"\n')
+    out = doinstead("--world", str(bad), stdin="Go to the Beta desk.\n")
+    assert out.returncode == 2
+    assert f"{bad}:4:" in out.stderr and "Traceback" not in out.stderr
+
+
+def test_a_missing_world_is_named():
+    out = doinstead("--world", "atlantis")
+    assert out.returncode == 2 and "no world named 'atlantis'" in out.stderr
+
+
+def test_replay_exit_codes(tmp_path):
+    assert doinstead("replay", str(ROOT / "transcripts" / "office")).returncode == 0
+    wrong = tmp_path / "wrong.transcript"
+    wrong.write_text("# world: office\n> Go to the Beta desk.\n< No.\n")
+    out = doinstead("replay", str(wrong), str(tmp_path / "missing.transcript"))
+    assert out.returncode == 1
+    assert "-< No." in out.stdout and "+< OK." in out.stdout and "no such file" in out.stdout
+    assert "0 passed, 2 failed" in out.stdout
