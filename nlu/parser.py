@@ -148,6 +148,10 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
     def foods(self, c: list[LarkToken]) -> list[str]:
         return [str(t) for t in c if t.type == "FOOD"]
 
+    def define_meal(self, c: list[Any]) -> tuple[str, Any]:
+        meal, foods = c[0], c[-1]
+        return ("define_meal", (meal.mods[0], tuple(foods)))
+
     def wait(self, c: list[Any]) -> tuple[str, str]:
         return ("social", "OK, I'll wait.")
 

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
+from typing import Any
 
 
 @dataclass(frozen=True)
@@ -59,11 +60,11 @@ class Utterance:
 
     text: str
     words: tuple[str, ...]  # after repair: what the parser saw
-    kind: str  # "instruction", "fragment", "stop", "social", "question", "edits"
+    kind: str  # "instruction", "fragment", "stop", "social", "question", "edits", "define_meal"
     edit_terms: tuple[str, ...] = ()
     instruction: Instruction | None = None
     fragment: Arg | None = None  # ellipsis or placeholder argument: "from the blue table", "use the Beta desk"
-    reply: str = ""  # for social phrases and questions: what they call for
+    reply: Any = ""  # social phrases and questions: what they call for; define_meal: (number, foods)
     repaired: str = ""  # a repair made inside the utterance, shown by :why
 
     @property

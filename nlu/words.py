@@ -27,6 +27,7 @@ FUNCTION_WORDS = {
     "down": "DIRECTION", "left": "DIRECTION", "right": "DIRECTION",
     "done": "DONE", "thanks": "THANKS", "thank you": "THANKS",
     "good job": "GOOD", "great": "GOOD", "nice": "GOOD", "good": "GOOD",
+    "is": "IS",
     "where": "WHERE", "what": "WHAT", "are": "ARE", "doing": "DOING",
 }
 

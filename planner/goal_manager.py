@@ -5,7 +5,8 @@ from collections import deque
 from dataclasses import dataclass, field
 from typing import Callable, Protocol
 
-from planner.strips import Fact, Goal, GroundAction, plan
+from planner.strips import Fact, Goal, GroundAction, fact_str, plan
+from planner.undo import undo_goal
 
 
 class Actuator(Protocol):
@@ -34,6 +35,7 @@ class Task:
     fixed: bool = False  # a plan given with the task (a relative move) is not replaced by the planner
     undo: int = 0  # how many of the first steps undo what a cancelled task did
     start_facts: frozenset[Fact] | None = None  # the state when execution began
+    undo_goal: Goal | None = None  # what must be undone, from a cancelled task, before this one
 
     @property
     def step(self) -> GroundAction | None:
@@ -91,12 +93,23 @@ class GoalManager:
             return task
         if self.current is not None and (old is None or old is self.current):
             self._drop_current("cancelled")
-            self._begin(task)
-        elif self.current is None:
-            self._begin(task)
-        else:
+        elif self.current is not None:
             self.queue.appendleft(task)
+            return task
+        if old is not None and old.start_facts is not None:
+            self._plan_undo(old, task)
+        self._begin(task)
         return task
+
+    def _plan_undo(self, old: Task, task: Task) -> None:
+        """What the cancelled task changed that the new one does not want becomes an undo goal (§3.6)."""
+        executed = old.plan[: old.index + 1]
+        assert old.start_facts is not None
+        undo = undo_goal(old.start_facts, self.observe(), task.goal, executed)
+        for fact in sorted(undo.irreversible):
+            self.emit("reply", f"I cannot undo {fact_str(fact)}; I will go on with what I can.")
+        if undo.needed:
+            task.undo_goal = undo.goal
 
     def cancel_all(self) -> bool:
         """'Stop': halt now and drop every goal. Returns whether anything was under way."""
@@ -138,7 +151,7 @@ class GoalManager:
         self.current = task
         if task.start_facts is None:
             task.start_facts = self.observe()
-        found = task.plan if task.fixed else self._plan(task.goal)
+        found = self._with_undo(task) if task.undo_goal is not None else self._own_plan(task)
         if found is None:
             # The session checks feasibility before submitting, so this is a world that changed meanwhile.
             self.emit("reply", f"I cannot {task.description} from here.")
@@ -151,6 +164,28 @@ class GoalManager:
             self.emit("undo", " → ".join(map(str, found[: task.undo])))
         self.emit("plan", " → ".join(map(str, found[task.undo :])) if found else "(nothing to do)")
         self._advance(task)
+
+    def _own_plan(self, task: Task) -> list[GroundAction] | None:
+        return task.plan if task.fixed else self._plan(task.goal)
+
+    def _with_undo(self, task: Task) -> list[GroundAction] | None:
+        """The undo steps first, then the task's own plan from the state the undo leaves."""
+        assert task.undo_goal is not None
+        state = self.observe()
+        undo = plan(state, task.undo_goal, self.actions)
+        self.emit("undo-goal", str(task.undo_goal))
+        if undo is None:
+            self.emit("reply", f"I cannot undo {task.undo_goal}.")
+            task.undo_goal = None
+            return self._own_plan(task)
+        for step in undo:
+            state = step.apply(state)
+        rest = task.plan if task.fixed else plan(state, task.goal, self.actions)
+        if rest is None:
+            return None
+        task.undo = len(undo)
+        task.undo_goal = None  # planned: a replan later starts from what is observed then
+        return undo + rest
 
     def _advance(self, task: Task) -> None:
         step = task.step

@@ -26,6 +26,10 @@ PRIMITIVES: dict[str, ActionSchema] = {
         add=("on ?o ?p", "handempty robot"),
         delete=("holding robot ?o",),
     ),
+    "raiseArm": ActionSchema("raiseArm", add=("arm-up robot",)),
+    "lowerArm": ActionSchema("lowerArm", delete=("arm-up robot",)),
+    # Creeping up to the desk changes nothing the planner reasons about.
+    "driveUntilObstacle": ActionSchema("driveUntilObstacle"),
 }
 
 # Working on a thing with a tool in hand; what a tool did cannot be undone.

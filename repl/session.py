@@ -9,7 +9,8 @@ from planner import GoalManager, Task
 from planner.actions import bind, ground_all
 from planner.library import GOAL_PHRASES, GOALS, PRIMITIVES
 from planner.strips import Fact, Goal, GroundAction
-from repl.world_language import FACT_VOCABULARY, entities, locations, objects_by_type
+from planner.scripts import Call, builtin_scripts, expand
+from repl.world_language import FACT_VOCABULARY, entities, locations, meal_entities, meal_entity, objects_by_type
 from sim2d import DT, World
 
 
@@ -31,9 +32,9 @@ class Session:
         self.world = World.from_name(world)
         self.world_name = self.world.spec.name
         self.seed = seed  # the physics is deterministic; kept so transcripts can name one
-        self.entities = entities(self.world.spec)
-        self.lexicon = Lexicon(self.entities)
-        self._labels = {e.symbol: e.label for e in self.entities}
+        self.entities = entities(self.world.spec) + meal_entities(self.world.spec)
+        self._relex()
+        self.scripts = builtin_scripts()
         schemas = [PRIMITIVES[p] for p in self.world.primitives() if p in PRIMITIVES]
         actions = ground_all(schemas, objects_by_type(self.world.spec))
         self.log: list[Event] = []
@@ -41,6 +42,11 @@ class Session:
         self.readings: list[Reading] = []
         self.context = Context(where=lambda symbol: locations(self.facts()).get(symbol))
         self._last_task: Task | None = None  # the task of context.last: what a correction replaces
+
+    def _relex(self) -> None:
+        """The lexicon and labels follow the entities, which teaching can extend."""
+        self.lexicon = Lexicon(self.entities)
+        self._labels = {e.symbol: e.label for e in self.entities}
 
     # -- driving ---------------------------------------------------------------------------------
     @property
@@ -109,11 +115,24 @@ class Session:
             self._reply(utt.reply)
         elif utt.kind == "question":
             self._reply(self._answer(utt.reply))
+        elif utt.kind == "define_meal":
+            self._reply(self._define_meal(*utt.reply))
         elif reading.resolved is not None:
             self._instruct(reading, reading.resolved)
         else:
             # Only editing terms ("Sorry."): nothing to act on yet.
             self._reply("What should I do instead?" if self.context.last else "OK.")
+
+    def _define_meal(self, number: str, foods: tuple[str, ...]) -> str:
+        """'Meal number four is soda, grapes and milk.': a new goal state, named in words."""
+        by_kind = {e.kind: e.symbol for e in self.entities if e.sem_type == "food"}
+        missing = [f for f in foods if f not in by_kind]
+        if missing:
+            return f"I don't know the food '{missing[0]}'."
+        meal = meal_entity(number, tuple(by_kind[f] for f in foods))
+        self.entities = [e for e in self.entities if e.symbol != meal.symbol] + [meal]
+        self._relex()
+        return "OK."
 
     def _answer(self, question: str) -> str:
         if question == "what":
@@ -131,7 +150,7 @@ class Session:
         if reading.corrects is not None:
             reading.notes.append(f"corrects {reading.corrects}")
         moves = self._move_plan(ins, corrected)
-        steps, undo = moves if moves is not None else (None, 0)
+        steps, undo = moves if moves is not None else (self._script_plan(reading, ins, corrected), 0)
         goal = self.goal_for(ins, corrected)
         if goal is None:
             self._reply(f"I understand, but I don't know how to {description} here.")
@@ -150,11 +169,24 @@ class Session:
         if ins.action == "move":
             x, y = self._move_target(ins, corrected)
             return Goal(frozenset({("cell", "robot", str(x), str(y))}))
+        if ins.action == "deliver":
+            return self._meal_goal(ins)
         if ins.action not in GOALS:
             return None
         params, templates = GOALS[ins.action]
         binding = {p: a.symbol or "" for p, a in zip(params, ins.args)}
         return Goal(frozenset(f for t in templates for f in bind(t, binding)))
+
+    def _meal_goal(self, ins: Instruction) -> Goal | None:
+        """A meal is its foods on the plate; "with fries instead of grapes" swaps items (paper §4.2.1)."""
+        meal = next((e for e in self.entities if e.symbol == ins.args[0].symbol), None)
+        plate = next((p.name for p in self.world.spec.places if p.kind == "plate"), None)
+        if meal is None or plate is None:
+            return None
+        foods = list(meal.parts)
+        for new, old in ins.swaps:
+            foods = [new if f == old else f for f in foods]
+        return Goal(frozenset(("on", f, plate) for f in foods))
 
     def _start_cell(self, corrected: Task | None) -> tuple[int, int] | None:
         """Where the corrected move began, if it was a move that had begun."""
@@ -182,6 +214,32 @@ class Session:
             undo = _axis_moves(x, y, *start)
             x, y = start
         return undo + _axis_moves(x, y, *self._move_target(ins, corrected)), len(undo)
+
+    def _script_plan(self, reading: Reading, ins: Instruction, corrected: Task | None) -> list[GroundAction] | None:
+        """An action with a script runs the script's primitives. A correction of a running script changes
+        the step found by searching its steps in reverse chronological order (paper §4.1.3)."""
+        if ins.action not in self.scripts:
+            return None
+        call = Call(ins.action, tuple(a.symbol or "" for a in ins.args))
+        steps = [self._ground(e.call) for e in expand(call, self.scripts, set(self.world.primitives()))]
+        old = reading.corrects
+        if corrected is None or old is None or not corrected.fixed or old.action != ins.action:
+            return steps
+        changed = {a.symbol for a, b in zip(old.args, ins.args) if a.symbol != b.symbol}
+        done = corrected.plan[: corrected.index + 1]
+        k = next((i for i in range(len(done) - 1, -1, -1) if changed & set(done[i].call_args)), None)
+        if k is None:
+            return steps
+        reading.notes.append(f"changes step {k + 1} of {old.action}: {done[k]} → {steps[k]}")
+        unchanged = [str(x) for x in steps[:k]] == [str(x) for x in corrected.plan[:k]]
+        return steps[k:] if unchanged else steps
+
+    def _ground(self, call: Call) -> GroundAction:
+        """The planner's model of a primitive call, for its effects and whether they can be undone."""
+        here = self.facts()
+        matches = [a for a in self.goals.actions if a.name == call.name and a.call_args == call.args]
+        fitting = [a for a in matches if a.pre <= here]
+        return (fitting or matches or [GroundAction(call.name, call.args)])[0]
 
     def describe(self, ins: Instruction) -> str:
         labels = [self._labels.get(a.symbol or "", a.symbol or "?") for a in ins.args]

@@ -31,6 +31,7 @@ THEME = Theme(
 _EVENTS = {
     "reply": ("robot:", "robot"),
     "goal": ("  goal", "goal"),
+    "undo-goal": ("  ↶ undo goal", "undo"),
     "undo": ("  ↶ undo first", "undo"),
     "plan": ("  plan", "plan"),
     "queued": ("  queued", "plan"),

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 from nlu import Entity
+from nlu.words import NUMBERS
 from sim2d import WorldSpec
 
 
@@ -20,6 +21,16 @@ def entities(spec: WorldSpec) -> list[Entity]:
         label = " ".join(["the", *said, o.kind])
         out.append(Entity(o.name, o.kind, getattr(o, "type", "object"), (), descriptors, label))
     return out
+
+
+def meal_entities(spec: WorldSpec) -> list[Entity]:
+    """Meals are goal states named by number: "meal number two" is its foods on the plate."""
+    words = {n: w for w, n in NUMBERS.items()}
+    return [meal_entity(words.get(m.number, str(m.number)), m.foods) for m in getattr(spec, "meals", ())]
+
+
+def meal_entity(number_word: str, foods: tuple[str, ...]) -> Entity:
+    return Entity(f"meal_{number_word}", "meal", "meal", (number_word,), (), f"meal number {number_word}", foods)
 
 
 def locations(facts: frozenset[tuple[str, ...]]) -> dict[str, str]:

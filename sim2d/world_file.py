@@ -34,6 +34,7 @@ class RobotSpec:
     x: float
     y: float
     heading: float  # degrees, 0 = +x, 90 = +y
+    overhead: bool = False  # an arm's gripper moving above the work area: it bumps into nothing
 
 
 @dataclass(frozen=True)
@@ -54,6 +55,7 @@ class PlaceSpec:
     depth: float  # along y
     zone: ZoneSpec
     solid: bool = True  # False: a spot on a map with no physical box; the robot drives over it
+    carried: bool = False  # carried by the conveyor: x, y and zone are where it starts
 
     def contains(self, x: float, y: float) -> bool:
         """True if (x, y) lies inside the footprint box."""
@@ -75,6 +77,26 @@ class ObjectSpec:
 
 
 @dataclass(frozen=True)
+class ConveyorSpec:
+    """A belt along y from x0 to x1; it carries the carried place from `start` to `station`, then stops."""
+
+    y: float
+    x0: float
+    x1: float
+    start: float
+    station: float
+    speed: float  # m/s
+    width: float = 0.8  # across the belt (along y), for drawing
+
+
+@dataclass(frozen=True)
+class MealSpec:
+    name: str
+    number: int  # "meal one" -> 1
+    foods: tuple[str, ...]  # object names
+
+
+@dataclass(frozen=True)
 class WorldSpec:
     name: str
     description: str
@@ -83,11 +105,19 @@ class WorldSpec:
     objects: tuple[ObjectSpec, ...]
     source: str  # file the spec was read from (used in messages)
     grid: float | None = None  # metres per map unit (map worlds), or None
+    conveyor: ConveyorSpec | None = None
+    meals: tuple[MealSpec, ...] = ()
 
     def place(self, name: str) -> PlaceSpec:
         for p in self.places:
             if p.name == name:
                 return p
+        raise KeyError(name)
+
+    def meal(self, name: str) -> MealSpec:
+        for m in self.meals:
+            if m.name == name:
+                return m
         raise KeyError(name)
 
 
@@ -146,6 +176,19 @@ class _Lines:
                 return i + 1
         return start
 
+    def value(self, value: str, start: int | None) -> int | None:
+        """1-based line of the quoted string `value` at or after line `start`, within its table
+        (for one element of an array written over several lines); `start` if not found."""
+        pat = re.compile(r"""(["'])%s\1""" % re.escape(value))
+        begin = (start or 1) - 1
+        for i in range(begin, len(self.lines)):
+            line = self.lines[i]
+            if line.lstrip().startswith("[") and i != begin:
+                break
+            if pat.search(line):
+                return i + 1
+        return start
+
 
 _NUM = (int, float)
 
@@ -170,7 +213,7 @@ class _Table:
             self.fail(f"{self.what}: missing key {key!r}")
         value = self.data[key]
         # bool is an int subclass in Python; a true/false where a number belongs is a mistake
-        if isinstance(value, bool) and kind is _NUM or not isinstance(value, kind):
+        if isinstance(value, bool) and kind in (_NUM, int) or not isinstance(value, kind):
             self.fail(f"{self.what}: {key!r} must be {desc or _kind_name(kind)}, not {_toml(value)}", key)
         return float(value) if kind is _NUM else value
 
@@ -216,11 +259,13 @@ def _kind_name(kind: type | tuple[type, ...]) -> str:
     return {str: "a string", dict: "a table", list: "an array", bool: "true or false"}.get(kind, str(kind))  # type: ignore[arg-type]
 
 
-_TOP = {"name", "description", "grid", "robot", "place", "object"}
-_ROBOT = {"x", "y", "heading"}
-_PLACE = {"name", "label", "kind", "x", "y", "width", "depth", "zone", "solid"}
+_TOP = {"name", "description", "grid", "robot", "conveyor", "place", "object", "meal"}
+_ROBOT = {"x", "y", "heading", "overhead"}
+_CONVEYOR = {"y", "x0", "x1", "start", "station", "speed", "width"}
+_PLACE = {"name", "label", "kind", "x", "y", "width", "depth", "zone", "solid", "carried"}
 _ZONE = {"x", "y", "radius"}
 _OBJECT = {"name", "kind", "type", "colour", "shape", "size", "size_word", "on", "x", "y"}
+_MEAL = {"name", "number", "foods"}
 
 OBJECT_TYPES = ("object", "tool", "food", "workpiece")
 SIZE_WORDS = ("small", "large")
@@ -243,7 +288,11 @@ def parse_world(text: str, file: str = "<world>") -> WorldSpec:
 
     rt = _Table(top.get("robot", dict), "[robot]", file, lines, lines.header("robot", array=False))
     rt.only(_ROBOT)
-    robot = RobotSpec(rt.get("x", _NUM), rt.get("y", _NUM), rt.get("heading", _NUM, default=90.0))
+    robot = RobotSpec(
+        rt.get("x", _NUM), rt.get("y", _NUM), rt.get("heading", _NUM, default=90.0),
+        overhead=rt.get("overhead", bool, default=False, desc="true or false"),
+    )
+    conveyor = _conveyor(top.get("conveyor", dict, default=None), file, lines)
 
     places: list[PlaceSpec] = []
     seen: dict[str, str] = {}
@@ -258,16 +307,33 @@ def parse_world(text: str, file: str = "<world>") -> WorldSpec:
         zt = _Table(t.get("zone", dict), f"place {pname!r} zone", file, lines, lines.key("zone", t.line))
         zt.only(_ZONE)
         zone = ZoneSpec(zt.get("x", _NUM), zt.get("y", _NUM), zt.positive("radius"))
-        solid = t.get("solid", bool, default=True, desc="true or false")
-        # a solid place is a box the robot bumps into, so it needs a size; a spot on a map need not
-        if solid:
+        carried = t.get("carried", bool, default=False, desc="true or false")
+        solid = t.get("solid", bool, default=not carried, desc="true or false")
+        if carried:
+            if conveyor is None:
+                t.fail(f"{t.what}: 'carried' needs a [conveyor] table", "carried")
+            if any(q.carried for q in places):
+                t.fail(f"{t.what}: the conveyor already carries {next(q.name for q in places if q.carried)!r}", "carried")
+            if solid:  # a static box cannot ride a belt
+                t.fail(f"{t.what}: a carried place cannot be solid", "solid")
+        # a solid place is a box the robot bumps into, so it needs a size; a spot on a map need not;
+        # a carried place needs one too, to tell what is on it
+        if solid or carried:
             width, depth = t.positive("width"), t.positive("depth")
         else:
             width, depth = t.non_negative("width", 0.0), t.non_negative("depth", 0.0)
+        if carried:
+            assert conveyor is not None
+            # it starts where the belt starts; x and y may repeat that, for readability
+            x, y = t.get("x", _NUM, default=conveyor.start), t.get("y", _NUM, default=conveyor.y)
+            for key, value, want in (("x", x, conveyor.start), ("y", y, conveyor.y)):
+                if value != want:
+                    t.fail(f"{t.what}: a carried place starts on the belt at {key} = {want!r}, not {value!r}", key)
+        else:
+            x, y = t.get("x", _NUM), t.get("y", _NUM)
         places.append(PlaceSpec(
-            name=pname, label=t.get("label", str), kind=t.get("kind", str),
-            x=t.get("x", _NUM), y=t.get("y", _NUM),
-            width=width, depth=depth, zone=zone, solid=solid,
+            name=pname, label=t.get("label", str), kind=t.get("kind", str), x=x, y=y,
+            width=width, depth=depth, zone=zone, solid=solid, carried=carried,
         ))
     by_name = {p.name: p for p in places}
 
@@ -295,4 +361,57 @@ def parse_world(text: str, file: str = "<world>") -> WorldSpec:
             type=t.choice("type", OBJECT_TYPES, "object"), size_word=t.choice("size_word", SIZE_WORDS, None),
         ))
 
-    return WorldSpec(name, description, robot, tuple(places), tuple(objects), file, grid)
+    meals = _meals(top.get("meal", list, default=[], desc="an array of [[meal]] tables"), seen, file, lines)
+    return WorldSpec(
+        name, description, robot, tuple(places), tuple(objects), file, grid, conveyor=conveyor, meals=meals,
+    )
+
+
+def _conveyor(raw: Any, file: str, lines: _Lines) -> ConveyorSpec | None:
+    if raw is None:
+        return None
+    t = _Table(raw, "[conveyor]", file, lines, lines.header("conveyor", array=False))
+    t.only(_CONVEYOR)
+    x0, x1 = t.get("x0", _NUM), t.get("x1", _NUM)
+    if x1 <= x0:
+        t.fail(f"[conveyor]: 'x1' must be greater than 'x0' ({x0!r}), not {x1!r}", "x1")
+    start, station = t.get("start", _NUM), t.get("station", _NUM)
+    for key, value in (("start", start), ("station", station)):
+        if not x0 <= value <= x1:
+            t.fail(f"[conveyor]: {key!r} must lie on the belt ({x0!r} to {x1!r}), not {value!r}", key)
+    return ConveyorSpec(t.get("y", _NUM), x0, x1, start, station, t.positive("speed"), t.positive("width", 0.8))
+
+
+def _meals(raws: list[Any], seen: dict[str, str], file: str, lines: _Lines) -> tuple[MealSpec, ...]:
+    """[[meal]] tables: a named, numbered set of foods (object names) to put on the plate."""
+    objects = [n for n, what in seen.items() if what == "an object"]
+    meals: list[MealSpec] = []
+    for i, raw in enumerate(raws):
+        t = _Table(raw, f"meal #{i + 1}", file, lines, lines.header("meal", i))
+        t.only(_MEAL)
+        mname = t.get("name", str)
+        t.what = f"meal {mname!r}"
+        if mname in seen:
+            t.fail(f"duplicate name {mname!r} (already used by {seen[mname]})", "name")
+        seen[mname] = "a meal"
+        number = t.get("number", int, desc="a whole number")
+        if number <= 0:
+            t.fail(f"{t.what}: 'number' must be positive, not {number!r}", "number")
+        for m in meals:
+            if m.number == number:
+                t.fail(f"{t.what}: number {number} is already meal {m.name!r}", "number")
+        foods = t.get("foods", list, desc="an array of object names")
+        if not foods:
+            t.fail(f"{t.what}: 'foods' must name at least one object", "foods")
+        at = lines.key("foods", t.line)
+        for food in foods:
+            if not isinstance(food, str):
+                t.fail(f"{t.what}: 'foods' must be an array of object names, not {_toml(foods)}", "foods")
+            line = lines.value(food, at)  # the element's own line when the array spans several
+            if food not in objects:
+                known = ", ".join(objects) or "none"
+                raise WorldError(f"{t.what} names unknown object {food!r} (known: {known})", file, line)
+            if foods.count(food) > 1:
+                raise WorldError(f"{t.what} names {food!r} twice", file, line)
+        meals.append(MealSpec(mname, number, tuple(foods)))
+    return tuple(meals)

@@ -1,0 +1,46 @@
+"""Undo to the minimum extent (paper §3.6): what the cancelled goal's own execution changed that the new goal
+does not want, negated into an undo goal; irreversible effects are named, not pretended away."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from planner.strips import Fact, Goal, GroundAction
+
+# The robot's own pose is incidental to what a goal means: never undone.
+_POSE = ("at", "cell", "arm-up", "handempty")
+
+
+def _incidental(f: Fact) -> bool:
+    return len(f) > 1 and f[1] == "robot" and f[0] in _POSE
+
+
+def _subject(f: Fact) -> str:
+    """What a fact is about: the first argument that is not the robot ('soda' in (on soda plate))."""
+    return next((a for a in f[1:] if a != "robot"), "robot")
+
+
+@dataclass(frozen=True)
+class Undo:
+    goal: Goal  # empty when nothing needs undoing
+    irreversible: frozenset[Fact]  # changes that cannot be undone
+
+    @property
+    def needed(self) -> bool:
+        return bool(self.goal.holds or self.goal.absent)
+
+
+def undo_goal(start: frozenset[Fact], now: frozenset[Fact], new_goal: Goal, executed: list[GroundAction]) -> Undo:
+    """start: the state when the cancelled task began; now: the state after halting it;
+    executed: its steps that ran (they say which effects cannot be undone)."""
+    added = {f for f in now - start if not _incidental(f)}
+    removed = {f for f in start - now if not _incidental(f)}
+    wanted = {_subject(f) for f in new_goal.holds | new_goal.absent}
+    # Only what the new goal does not contain and does not decide itself: facts about things it
+    # mentions are left for its own plan to settle.
+    conflicting = {f for f in added if f not in new_goal.holds and _subject(f) not in wanted}
+    cannot = {f for f in conflicting if any(f in a.add and not a.reversible for a in executed)}
+    undo_absent = conflicting - cannot
+    undone = {_subject(f) for f in undo_absent}
+    # Put things back where they were: "the soda goes back to its bin", not merely off the plate.
+    restore = {f for f in removed if _subject(f) in undone and f not in new_goal.absent}
+    return Undo(Goal(frozenset(restore), frozenset(undo_absent)), frozenset(cannot))
