@@ -151,6 +151,7 @@ class GoalManager:
         self.current = task
         if task.start_facts is None:
             task.start_facts = self.observe()
+        self.emit("goal", f"{task.description}: {task.goal}")
         found = self._with_undo(task) if task.undo_goal is not None else self._own_plan(task)
         if found is None:
             # The session checks feasibility before submitting, so this is a world that changed meanwhile.
@@ -159,7 +160,6 @@ class GoalManager:
             self._next_task()
             return
         task.plan, task.index = found, 0
-        self.emit("goal", f"{task.description}: {task.goal}")
         if task.undo:
             self.emit("undo", " → ".join(map(str, found[: task.undo])))
         self.emit("plan", " → ".join(map(str, found[task.undo :])) if found else "(nothing to do)")

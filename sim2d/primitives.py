@@ -71,7 +71,9 @@ class _Steer:
 
 
 class GoTo(Primitive):
-    """goTo(place): drive to the centre of the place's zone, stop, then face the place."""
+    """goTo(place): drive to the centre of the place's zone, stop, then face the place.
+    A place on a running belt is chased where it is now; the robot can only stop on it once
+    the belt has stopped, so goTo(plate) also waits for the plate to reach the station."""
 
     name = "goTo"
     arity = 1
@@ -87,27 +89,31 @@ class GoTo(Primitive):
         if args[0] not in world.places:
             known = ", ".join(world.places) or "none"
             raise ValueError(f"goTo: unknown place {args[0]!r} (known: {known})")
-        place = world.places[args[0]]
-        self.target = (place.zone.x, place.zone.y)
-        self.centre = (place.x, place.y)
         self.steer = _Steer(self.BRAKE_RADIUS)
         self.deadline = 0.0
         self.arrived = False
 
+    def _aims(self, world: World) -> tuple[tuple[float, float], tuple[float, float]]:
+        """The zone centre to stop at and the place centre to face, as they are now."""
+        place = world.place_now(self.args[0])
+        return (place.zone.x, place.zone.y), (place.x, place.y)
+
     def initialise(self, world: World) -> None:
         x, y, _ = world.robot_pose
-        dist = math.hypot(self.target[0] - x, self.target[1] - y)
+        (tx, ty), _ = self._aims(world)
+        dist = math.hypot(tx - x, ty - y)
         self.deadline = world.time + dist / self.MAX_SPEED * 3 + 10  # generous: turning, bumps
 
     def update(self, world: World) -> Status:
         body = world.robot_body
-        dist = math.hypot(self.target[0] - body.position.x, self.target[1] - body.position.y)
+        target, centre = self._aims(world)
+        dist = math.hypot(target[0] - body.position.x, target[1] - body.position.y)
         # once arrived, only the final turn is left (it is in place, so it cannot un-arrive)
         self.arrived = self.arrived or (dist <= self.ARRIVED and body.velocity.length < self.STOPPED)
         err = 0.0
         if self.arrived:
             # face the desk, so a following driveUntilObstacle or grasp heads at it
-            dx, dy = self.centre[0] - body.position.x, self.centre[1] - body.position.y
+            dx, dy = centre[0] - body.position.x, centre[1] - body.position.y
             if math.hypot(dx, dy) < self.FACE_MIN:
                 return "succeeded"
             err = _heading_error(world, math.atan2(dy, dx))
@@ -119,7 +125,7 @@ class GoTo(Primitive):
         if self.arrived:
             world.drive(0.0, err)  # turn in place
         else:
-            self.steer(world, self.target)
+            self.steer(world, target)
         return "running"
 
     def terminate(self, world: World, status: str) -> None:
@@ -301,7 +307,8 @@ class GraspObject(_Timed):
 
 
 class PlaceObject(_Timed):
-    """placeObject(obj, place): set the held object down on a place the robot is at."""
+    """placeObject(obj, place): set the held object down on a place the robot is at.
+    It fails on a place the belt is still moving (rather than waiting for it): goTo waits."""
 
     name = "placeObject"
     arity = 2
@@ -318,9 +325,11 @@ class PlaceObject(_Timed):
         obj, place = self.args
         if world.held != obj:
             return f"not holding {_the(obj)}"
+        if world.place_moving(place):
+            return f"{_the(place)} is still moving"
         if ("at", "robot", place) not in world.facts():
             return f"not at {_the(place)}"
-        self.spot = world.free_spot(world.places[place], obj)
+        self.spot = world.free_spot(world.place_now(place), obj)
         if self.spot is None:
             return f"no room for {_the(obj)} on {_the(place)}"
         return None

@@ -33,15 +33,21 @@ _ARROWS = ">^<v"  # heading 0, 90, 180, 270 degrees
 
 
 def ascii_map(world: World, width: int = 40, height: int = 12) -> str:
-    """Top-down map: `#` desks, `.` zones, first letter of a block's colour (or kind), robot as an arrow."""
+    """Top-down map: `#` desks, `.` zones, `=` a conveyor belt, first letter of a block's colour
+    (or kind), robot as an arrow. A place the belt carries is drawn where it is now."""
     spec = world.spec
+    belt = spec.conveyor
+    places = [world.place_now(p.name) for p in spec.places]
     poses = world.body_positions()
     # bounds of everything worth showing, with a margin so nothing sits on the border; the
     # robot's start pose is included so the map does not rescale every time it moves
     rx, ry, rh = poses["robot"]
     xs: list[float] = [spec.robot.x - ROBOT_RADIUS, spec.robot.x + ROBOT_RADIUS, rx]
     ys: list[float] = [spec.robot.y - ROBOT_RADIUS, spec.robot.y + ROBOT_RADIUS, ry]
-    for p in spec.places:
+    if belt is not None:  # it spans every position a carried place can have
+        xs += [belt.x0, belt.x1]
+        ys += [belt.y - belt.width / 2, belt.y + belt.width / 2]
+    for p in places:
         xs += [p.x - p.width / 2, p.x + p.width / 2, p.zone.x - p.zone.radius, p.zone.x + p.zone.radius]
         ys += [p.y - p.depth / 2, p.y + p.depth / 2, p.zone.y - p.zone.radius, p.zone.y + p.zone.radius]
     for ox, oy, _ in poses.values():
@@ -62,10 +68,12 @@ def ascii_map(world: World, width: int = 40, height: int = 12) -> str:
     for row in range(height):
         for col in range(width):
             wx, wy = to_world(col, row)
-            for p in spec.places:
+            if belt is not None and belt.x0 <= wx <= belt.x1 and abs(wy - belt.y) <= belt.width / 2:
+                grid[row][col] = "="  # under the places: the plate rides on it
+            for p in places:
                 if p.contains(wx, wy):
                     grid[row][col] = "#"
-                elif math.hypot(wx - p.zone.x, wy - p.zone.y) <= p.zone.radius and grid[row][col] == " ":
+                elif math.hypot(wx - p.zone.x, wy - p.zone.y) <= p.zone.radius and grid[row][col] in " =":
                     grid[row][col] = "."
 
     def put(x: float, y: float, ch: str) -> None:
@@ -73,7 +81,7 @@ def ascii_map(world: World, width: int = 40, height: int = 12) -> str:
         if 0 <= row < height and 0 <= col < width:
             grid[row][col] = ch
 
-    for p in spec.places:
+    for p in places:
         # so desks can be told apart; a spot on a map has no box, so its letter marks the spot
         put(p.x - p.width / 2 + cell if p.solid else p.x, p.y, p.label[:1].upper())
     for o in spec.objects:
@@ -84,7 +92,7 @@ def ascii_map(world: World, width: int = 40, height: int = 12) -> str:
     legend = "  ".join(
         [f"{p.label[:1].upper()}{'#' if p.solid else ''} {p.name}" for p in spec.places]
         + [f"{(o.colour or o.kind)[:1].lower()} {o.name}" for o in spec.objects]
-        + [". zone", "^ robot"]
+        + [". zone", *(["= belt"] if belt is not None else []), "^ robot"]
     )
     border = "+" + "-" * width + "+"
     return "\n".join([border, *("|" + "".join(r) + "|" for r in grid), border, legend])

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 
@@ -32,6 +33,8 @@ OBJECT_FILTER = pymunk.ShapeFilter(categories=CAT_OBJECT, mask=ALL ^ CAT_DESK)
 # A held object is lifted in the gripper: it passes over desks and other blocks alike.
 HELD_FILTER = pymunk.ShapeFilter(categories=CAT_OBJECT, mask=0)
 HAND_GAP = 0.02  # between the robot's front and a held object's near edge
+# An overhead gripper (an arm above the work area) touches nothing until it grasps.
+OVERHEAD_FILTER = pymunk.ShapeFilter(categories=CAT_ROBOT, mask=0)
 
 
 class World:
@@ -54,9 +57,13 @@ class World:
         self.space.iterations = 10
         self._build_desks()
         self._build_robot()
+        # carried place -> the kinematic body the belt moves; its footprint and zone follow it
+        self.carried_bodies: dict[str, pymunk.Body] = {}
+        self._build_conveyor()
         self.object_bodies: dict[str, pymunk.Body] = {}
         self.object_sizes: dict[str, float] = {o.name: o.size for o in spec.objects}
-        # the joints emulating table friction (removed while held) and gripping (while held)
+        # the joints holding a loose object where it lies (removed while held): table friction,
+        # or a pin to a carried place so it rides the belt; and gripping (while held)
         self._friction: dict[str, tuple[pymunk.Constraint, ...]] = {}
         self._grip: tuple[pymunk.Constraint, ...] = ()
         self._build_objects()
@@ -86,7 +93,7 @@ class World:
         body.angle = math.radians(r.heading)
         shape = pymunk.Circle(body, ROBOT_RADIUS)
         shape.friction = 0.5
-        shape.filter = pymunk.ShapeFilter(categories=CAT_ROBOT, mask=ALL)
+        shape.filter = OVERHEAD_FILTER if r.overhead else pymunk.ShapeFilter(categories=CAT_ROBOT, mask=ALL)
         # Control-body idiom (pymunk examples/tank.py): we steer a kinematic body and joints
         # drag the real robot after it with bounded force, so motion stays physical.
         control = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
@@ -102,6 +109,16 @@ class World:
         self.space.add(body, shape, control, pivot, gear)
         self.robot_body, self.control_body = body, control
 
+    def _build_conveyor(self) -> None:
+        # The belt itself is only drawn: nothing rests on it but the carried place, which is a
+        # shapeless kinematic body (the arm passes over it, and what is on it is pinned to it).
+        for p in self.spec.places:
+            if p.carried:
+                body = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
+                body.position = (p.x, p.y)
+                self.space.add(body)
+                self.carried_bodies[p.name] = body
+
     def _build_objects(self) -> None:
         for o in self.spec.objects:
             body = pymunk.Body(OBJECT_MASS, pymunk.moment_for_box(OBJECT_MASS, (o.size, o.size)))
@@ -111,10 +128,19 @@ class World:
             shape.filter = OBJECT_FILTER
             self.space.add(body, shape)
             self.object_bodies[o.name] = body
-            self._add_friction(o.name)
+            self._settle(o.name)
 
-    def _add_friction(self, name: str) -> None:
-        body, static = self.object_bodies[name], self.space.static_body
+    def _settle(self, name: str) -> None:
+        """Hold a loose object where it lies: pinned to a carried place it is on, else table friction."""
+        body = self.object_bodies[name]
+        for pname, carrier in self.carried_bodies.items():
+            if self.place_now(pname).contains(body.position.x, body.position.y):
+                pin = pymunk.PivotJoint(carrier, body, body.position)
+                turn = pymunk.GearJoint(carrier, body, body.angle - carrier.angle, 1.0)
+                self.space.add(pin, turn)
+                self._friction[name] = (pin, turn)
+                return
+        static = self.space.static_body
         pivot = pymunk.PivotJoint(static, body, (0, 0), (0, 0))
         pivot.max_bias = 0
         pivot.max_force = OBJECT_FRICTION_FORCE
@@ -153,7 +179,10 @@ class World:
     # -- the gripper, used by graspObject / placeObject ----------------------------
 
     def hand_point(self, name: str) -> pymunk.Vec2d:
-        """Where object `name`'s centre sits when held: just in front of the robot."""
+        """Where object `name`'s centre sits when held: just in front of the robot, or right
+        under an overhead gripper."""
+        if self.spec.robot.overhead:
+            return self.robot_body.position
         offset = ROBOT_RADIUS + HAND_GAP + self.object_sizes[name] / 2
         return self.robot_body.position + self.robot_body.rotation_vector * offset
 
@@ -176,7 +205,7 @@ class World:
         self.held = name
 
     def release(self, name: str, at: tuple[float, float]) -> None:
-        """Set the held object down at `at` and let go; table friction holds it again."""
+        """Set the held object down at `at` and let go; table friction (or a plate) holds it again."""
         body = self.object_bodies[name]
         self.space.remove(*self._grip)
         self._grip = ()
@@ -184,11 +213,11 @@ class World:
         body.velocity, body.angular_velocity = (0.0, 0.0), 0.0
         next(iter(body.shapes)).filter = OBJECT_FILTER
         self.space.reindex_shapes_for_body(body)
-        self._add_friction(name)
+        self._settle(name)
         self.held = None
 
     def free_spot(self, place: PlaceSpec, name: str) -> tuple[float, float] | None:
-        """A point on `place`'s footprint where `name` fits without overlapping another object:
+        """A point on `place`'s footprint (as it is now: see place_now) where `name` fits without overlapping another object:
         the centre if it is clear, else the nearest clear point on a grid over the footprint."""
         size = self.object_sizes[name]
         step = size + HAND_GAP
@@ -245,7 +274,7 @@ class World:
         return self._last_failure if self._status == "failed" else None
 
     def step(self) -> None:
-        """Advance DT: update the running primitive, then the physics."""
+        """Advance DT: update the running primitive and the belt, then the physics."""
         prim = self._current
         if prim is not None:
             result = prim.update(self)
@@ -254,8 +283,41 @@ class World:
                 self._current = None
                 self._status = result
                 self._last_failure = prim.failure
+        self._run_belt()
         self.space.step(DT)
         self.time += DT
+
+    # -- the conveyor ---------------------------------------------------------------
+
+    def _run_belt(self) -> None:
+        """Carry the carried place towards the station at the belt's speed; stop it there."""
+        belt = self.spec.conveyor
+        for body in self.carried_bodies.values():
+            assert belt is not None  # the loader allows carried places only with a conveyor
+            remaining = belt.station - body.position.x
+            # the last step covers just the remainder, so it stops exactly at the station
+            vx = max(-belt.speed, min(belt.speed, remaining / DT)) if abs(remaining) > 1e-9 else 0.0
+            body.velocity = (vx, 0.0)
+
+    @property
+    def belt_running(self) -> bool:
+        """True while the belt is still carrying something to the station."""
+        return any(self.place_moving(name) for name in self.carried_bodies)
+
+    def place_now(self, name: str) -> PlaceSpec:
+        """Place `name` where it is now: a carried place's footprint and zone moved with its body."""
+        p = self.places[name]
+        body = self.carried_bodies.get(name)
+        if body is None:
+            return p
+        dx, dy = body.position.x - p.x, body.position.y - p.y
+        zone = dataclasses.replace(p.zone, x=p.zone.x + dx, y=p.zone.y + dy)
+        return dataclasses.replace(p, x=body.position.x, y=body.position.y, zone=zone)
+
+    def place_moving(self, name: str) -> bool:
+        """True if `name` is a carried place not yet at the station (the belt is still moving it)."""
+        body, belt = self.carried_bodies.get(name), self.spec.conveyor
+        return body is not None and belt is not None and abs(body.position.x - belt.station) > 1e-9
 
     # -- reading the world --------------------------------------------------------
 
@@ -272,9 +334,9 @@ class World:
         return (b.position.x, b.position.y, math.degrees(b.angle) % 360.0)
 
     def body_positions(self) -> dict[str, tuple[float, float, float]]:
-        """Name -> (x, y, angle in degrees) for every moving body, robot first."""
+        """Name -> (x, y, angle in degrees) for every moving body, robot first, then carried places."""
         out = {"robot": self.robot_pose}
-        for name, b in self.object_bodies.items():
+        for name, b in (*self.carried_bodies.items(), *self.object_bodies.items()):
             out[name] = (b.position.x, b.position.y, math.degrees(b.angle) % 360.0)
         return out
 
@@ -286,14 +348,15 @@ class World:
         if self.held is None:
             facts.add(("handempty", "robot"))
         rx, ry = self.robot_body.position
-        for p in self.spec.places:
+        places = [self.place_now(p.name) for p in self.spec.places]
+        for p in places:
             if math.hypot(rx - p.zone.x, ry - p.zone.y) <= p.zone.radius:
                 facts.add(("at", "robot", p.name))
         for name, b in self.object_bodies.items():
             if name == self.held:
                 facts.add(("holding", "robot", name))
                 continue
-            for p in self.spec.places:
+            for p in places:
                 if p.contains(b.position.x, b.position.y):
                     facts.add(("on", name, p.name))
         facts |= self.worked

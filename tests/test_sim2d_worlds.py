@@ -40,7 +40,7 @@ def pos(world: World, name: str) -> tuple[float, float]:
 
 
 def test_all_worlds_are_shipped() -> None:
-    assert {"office", "blocks", "tools", "map"} <= set(list_worlds())
+    assert {"office", "blocks", "tools", "map", "kitchen"} <= set(list_worlds())
 
 
 BLOCKS_WHITE = {
@@ -373,9 +373,9 @@ def test_grid_is_read_and_must_be_positive(tmp_path: Path) -> None:
 
 
 def test_unknown_table_is_rejected_at_its_header(tmp_path: Path) -> None:
-    text = OFFICE + '\n[[meal]]\nname = "lunch"\n'
+    text = OFFICE + '\n[[recipe]]\nname = "lunch"\n'  # [[meal]] is known since the kitchen world
     path = write(tmp_path, text)
     with pytest.raises(WorldError) as e:
         load_world_spec(path)
-    assert e.value.line == line_of(text, "[[meal]]")
-    assert "unknown table 'meal'" in str(e.value) and str(e.value).startswith(f"{path}:")
+    assert e.value.line == line_of(text, "[[recipe]]")
+    assert "unknown table 'recipe'" in str(e.value) and str(e.value).startswith(f"{path}:")
