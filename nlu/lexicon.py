@@ -43,6 +43,11 @@ class Lexicon:
     def __init__(self, entities: list[Entity]) -> None:
         self.entities = list(entities)
         self.phrases: dict[tuple[str, ...], str] = {}
+        # Teaching phrases come first: "that is how you" must not read as the editing term "that is".
+        for phrase, kind in W.TEACHING_PHRASES.items():
+            self._add(phrase, kind)
+        for word in W.SEQUENCE_WORDS:
+            self._add(word, "SEQ")
         for term in W.EDITING_TERMS:
             self._add(term, W.OWN_TERMINAL.get(term, "EDIT"))
         self._add(W.INSTEAD, "INSTEAD")

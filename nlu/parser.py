@@ -72,6 +72,9 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
     def named(self, c: list[Any]) -> Ref:
         return self._ref(c, head=None)
 
+    def something(self, c: list[LarkToken]) -> Ref:
+        return Ref("something", pronoun="something")
+
     def pronoun(self, c: list[LarkToken]) -> Ref:
         return Ref(str(c[0]), pronoun=str(c[0]))
 
@@ -111,8 +114,9 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
         return Instruction("approach", (_as_arg(np, "location"),), verb=_verb(c))
 
     def retrieve(self, c: list[Any]) -> Instruction:
-        obj, place = _refs(c)
-        return Instruction("retrieveFrom", (_as_arg(obj, "object"), place), verb=_verb(c))
+        # "Retrieve the block." alone leaves the place to ask for; "forget how to retrieve something" needs none.
+        obj, *place = _refs(c)
+        return Instruction("retrieveFrom", (_as_arg(obj, "object"), *place), verb=_verb(c))
 
     def _take(self, c: list[Any]) -> Instruction:
         refs = _refs(c)
@@ -151,6 +155,23 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
     def define_meal(self, c: list[Any]) -> tuple[str, Any]:
         meal, foods = c[0], c[-1]
         return ("define_meal", (meal.mods[0], tuple(foods)))
+
+    # Teaching: the instructions inside stay unresolved here; the session decides what they mean.
+    def teach(self, c: list[Any]) -> tuple[str, Any]:
+        return ("teach", c[1])
+
+    def teach_while_doing(self, c: list[Any]) -> tuple[str, Any]:
+        return ("teach_while_doing", c[1])
+
+    def teach_end(self, c: list[Any]) -> tuple[str, Any]:
+        return ("teach_end", c[1])
+
+    def forget(self, c: list[Any]) -> tuple[str, Any]:
+        return ("forget", c[1])
+
+    def edit_script(self, c: list[Any]) -> tuple[str, Any]:
+        script, old, new = [x for x in c if isinstance(x, Instruction)]
+        return ("edit_script", (script, old, new))
 
     def wait(self, c: list[Any]) -> tuple[str, str]:
         return ("social", "OK, I'll wait.")

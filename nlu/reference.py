@@ -61,12 +61,14 @@ def resolve(
     where: Callable[[str], str | None] | None = None,
     on: str | None = None,
     among: tuple[str, ...] = (),
+    prefer: tuple[str, ...] = (),
 ) -> Entity | Problem:
     """The one entity the expression picks out, or a reply saying why there is none.
 
     head: the kind noun 'one' stands for (inherited from the instruction a correction corrects);
     on/where: only things on that place count ("the block from the Alpha desk");
-    among: only these symbols count (the candidates of a question just asked)."""
+    among: only these symbols count (the candidates of a question just asked);
+    prefer: when several fit, the one of these that fits wins (what a lesson is about)."""
     discourse = discourse or Discourse()
     allowed = FILLS.get(sem_type, (sem_type,))
     pool = [e for e in entities if e.sem_type in allowed and (not among or e.symbol in among)]
@@ -90,6 +92,9 @@ def resolve(
         candidates = here
     if len(candidates) == 1 or (candidates and not ref.definite):
         return candidates[0]  # "a box": any box that fits will do
+    preferred = [e for e in candidates if e.symbol in prefer]
+    if len(preferred) == 1:
+        return preferred[0]
     described = " ".join([*ref.mods, want_head or "one"])
     if not candidates:
         elsewhere = [e for e in entities if e.sem_type not in allowed and _matches(e, want_head, ref.mods)]

@@ -11,7 +11,7 @@ def repair(tokens: list[Token]) -> tuple[list[Token], str]:
     """The tokens the parser should see, and a note describing any false start that was removed."""
     out: list[Token] = []
     for tok in tokens:
-        if tok.kind in ("FILLER", "COMMA"):
+        if tok.kind in ("FILLER", "COMMA", "SEQ"):
             continue
         if out and out[-1] == tok and tok.kind not in ("NAME", "ADJ"):
             continue  # "the the"

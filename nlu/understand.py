@@ -22,6 +22,7 @@ class Context:
     last: Instruction | None = None  # the most recent instruction: what a correction would correct
     where: Callable[[str], str | None] = lambda symbol: None  # the place an object is on now
     question: Problem | None = None  # a "Which block do you mean" just asked, waiting for its answer
+    salient: tuple[str, ...] = ()  # things that win a tie: while teaching, what the taught phrase names
 
 
 def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Reading:
@@ -134,7 +135,8 @@ def resolve_instruction(
             e = next(x for x in lexicon.entities if x.symbol == keep[i])
         else:
             on = place if arg.sem_type == "object" and place else None
-            got = resolve(arg.ref, arg.sem_type, lexicon.entities, ctx.discourse, heads.get(i), ctx.where, on)
+            got = resolve(arg.ref, arg.sem_type, lexicon.entities, ctx.discourse, heads.get(i), ctx.where, on,
+                          prefer=ctx.salient)
             if isinstance(got, Problem) and on is not None and ins.action == "retrieveFrom":
                 # Beyond the paper (§6): the description no longer fits at the corrected place; if one
                 # thing is there, the person surely means it.

@@ -13,6 +13,20 @@ INSTEAD = "instead"
 
 FILLERS = ("uh", "um", "uhm", "er", "ah", "erm", "hmm", "uhh", "umm")
 
+# Sequence words in teaching ("First, approach the Beta desk." "Then, grab the block.") carry no meaning here.
+SEQUENCE_WORDS = ("first", "then", "next", "after that", "finally", "and then")
+
+# Phrases that open and close teaching, forget a script, or edit one (paper §2.3, §3.4).
+TEACHING_PHRASES = {
+    "i will teach you how to": "TEACH", "i'll teach you how to": "TEACH", "let me teach you how to": "TEACH",
+    "i will show you how to": "SHOW", "i'll show you how to": "SHOW", "let me show you how to": "SHOW",
+    "that is how you": "TEACH_END", "that's how you": "TEACH_END", "this is how you": "TEACH_END",
+    "forget how to": "FORGET",
+    "when you": "WHEN_YOU",
+    "replace": "REPLACE",
+    "something": "SOMETHING",
+}
+
 # phrase -> terminal name in grammar.lark
 FUNCTION_WORDS = {
     "the": "DET", "a": "DET", "an": "DET", "that": "DET", "this": "DET",

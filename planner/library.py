@@ -58,6 +58,10 @@ GOALS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "loosenWith": (("?w", "?t"), ("loosened ?w", "holding robot ?t")),
 }
 
+# Actions the robot knows only as scripts (paper §4.1.2): without one it does not know how, and their
+# GOALS entries only check what the script achieved.
+NEEDS_SCRIPT = {"retrieveFrom", "approach"}
+
 # How the robot says what it is asked to do ("go to the Beta desk").
 GOAL_PHRASES: dict[str, str] = {
     "goTo": "go to {0}",

@@ -119,3 +119,26 @@ def expand(call: Call, scripts: dict[str, Script], primitives: set[str], depth: 
         for inner in expand(step.bind(binding), scripts, primitives, depth + 1):
             out.append(ExpandedStep(inner.call, (call, *inner.origin)))
     return out
+
+
+VARIABLES = ("?x", "?y", "?z", "?w", "?v")
+
+
+def generalise(phrase: Call, steps: list[Call]) -> Script:
+    """What came from the taught phrase becomes a parameter (§4.1.2): retrieveFrom(block, alpha_desk) with
+    steps approach(alpha_desk), graspObject(block) becomes retrieveFrom(?x, ?y) = approach(?y), graspObject(?x)."""
+    params = VARIABLES[: len(phrase.args)]
+    binding = {value: var for value, var in zip(phrase.args, params) if value}
+    return Script(phrase.name, params, tuple(Call(s.name, tuple(binding.get(a, a) for a in s.args)) for s in steps))
+
+
+def replace_step(script: Script, old: Call, new: Call) -> Script | None:
+    """Edit by speech (§2.3): the first step that old names (a variable matches anything) becomes new."""
+    for i, step in enumerate(script.steps):
+        if step.name == old.name and len(step.args) == len(old.args) and all(
+            s == o or s.startswith("?") for s, o in zip(step.args, old.args)
+        ):
+            steps = list(script.steps)
+            steps[i] = new
+            return Script(script.name, script.params, tuple(steps))
+    return None

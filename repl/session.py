@@ -7,9 +7,11 @@ from nlu import Context, Instruction, Lexicon, Reading, understand
 from nlu.words import DIRECTIONS
 from planner import GoalManager, Task
 from planner.actions import bind, ground_all
-from planner.library import GOAL_PHRASES, GOALS, PRIMITIVES
+from planner.library import GOAL_PHRASES, GOALS, NEEDS_SCRIPT, PRIMITIVES
 from planner.strips import Fact, Goal, GroundAction
-from planner.scripts import Call, builtin_scripts, expand
+from planner.scripts import Call, Script, builtin_scripts, expand
+from planner.store import Store
+from repl.teaching import Teacher
 from repl.world_language import FACT_VOCABULARY, entities, locations, meal_entities, meal_entity, objects_by_type
 from sim2d import DT, World
 
@@ -28,13 +30,18 @@ class Session:
 
     dt = DT
 
-    def __init__(self, world: str = "office", seed: int = 0) -> None:
+    def __init__(self, world: str = "office", seed: int = 0, store: Store | None = None) -> None:
         self.world = World.from_name(world)
         self.world_name = self.world.spec.name
         self.seed = seed  # the physics is deterministic; kept so transcripts can name one
+        self.store = store or Store(None)  # no path: taught things last as long as the session
         self.entities = entities(self.world.spec) + meal_entities(self.world.spec)
+        self.scripts = {k: v for k, v in builtin_scripts().items() if k not in self.store.forgotten}
+        self.scripts.update(self.store.scripts)
+        for number, foods in self.store.meals.items():
+            self._add_meal(number, foods)
         self._relex()
-        self.scripts = builtin_scripts()
+        self.teacher = Teacher(self)
         schemas = [PRIMITIVES[p] for p in self.world.primitives() if p in PRIMITIVES]
         actions = ground_all(schemas, objects_by_type(self.world.spec))
         self.log: list[Event] = []
@@ -103,6 +110,12 @@ class Session:
         self.readings.append(reading)
         # A question asked is answered by the next utterance or not at all.
         self.context.question = reading.problem if reading.problem and reading.problem.candidates else None
+        lesson = self.teacher.lesson
+        if lesson is not None and not lesson.while_doing and reading.utterance is not None \
+                and reading.utterance.kind in ("instruction", "fragment"):
+            # A step of a lesson: what it means is settled when teaching ends (§3.4), not against what runs now.
+            self._reply(self.teacher.take(text))
+            return
         if reading.problem is not None:
             self._reply(reading.problem.reply)
             return
@@ -117,6 +130,25 @@ class Session:
             self._reply(self._answer(utt.reply))
         elif utt.kind == "define_meal":
             self._reply(self._define_meal(*utt.reply))
+        elif utt.kind in ("teach", "teach_while_doing"):
+            self._reply(self.teacher.start(utt.reply, while_doing=utt.kind == "teach_while_doing"))
+        elif utt.kind == "teach_end":
+            reply = self.teacher.end(utt.reply)
+            self._reply(self._saved(reply) if reply == "OK." else reply)
+        elif utt.kind == "forget":
+            reply = self.teacher.forget(utt.reply)
+            self._reply(self._saved(reply) if reply == "OK." else reply)
+        elif utt.kind == "edit_script":
+            reply = self.teacher.edit(*utt.reply)
+            self._reply(self._saved(reply) if reply == "OK." else reply)
+        elif lesson is not None and utt.kind in ("instruction", "fragment") and reading.resolved is not None:
+            # Teaching while doing: each step is carried out as it is taught; corrections (and any undo they
+            # need) run for real, but the script is still pruned from what was said.
+            reply = self.teacher.take(text)
+            if reply == "OK.":
+                self._instruct(reading, reading.resolved)  # replies "OK." itself
+            else:
+                self._reply(reply)
         elif reading.resolved is not None:
             self._instruct(reading, reading.resolved)
         else:
@@ -124,15 +156,45 @@ class Session:
             self._reply("What should I do instead?" if self.context.last else "OK.")
 
     def _define_meal(self, number: str, foods: tuple[str, ...]) -> str:
-        """'Meal number four is soda, grapes and milk.': a new goal state, named in words."""
+        """'Meal number four is soda, grapes and milk.': a new goal state, named in words, kept in the store."""
         by_kind = {e.kind: e.symbol for e in self.entities if e.sem_type == "food"}
         missing = [f for f in foods if f not in by_kind]
         if missing:
             return f"I don't know the food '{missing[0]}'."
-        meal = meal_entity(number, tuple(by_kind[f] for f in foods))
-        self.entities = [e for e in self.entities if e.symbol != meal.symbol] + [meal]
+        parts = tuple(by_kind[f] for f in foods)
+        self._add_meal(number, parts)
         self._relex()
-        return "OK."
+        self.store.meals[number] = parts
+        return self._saved()
+
+    def _add_meal(self, number: str, parts: tuple[str, ...]) -> None:
+        known = {e.symbol for e in self.entities}
+        if all(p in known for p in parts):  # a meal taught in a kitchen with other foods is not offered here
+            meal = meal_entity(number, parts)
+            self.entities = [e for e in self.entities if e.symbol != meal.symbol] + [meal]
+
+    # -- what teaching changes -------------------------------------------------------------------
+    def learn(self, script: Script) -> None:
+        self.scripts[script.name] = script
+        self.store.scripts[script.name] = script
+        self.store.forgotten.discard(script.name)
+        self._emit("learned", script.render())
+
+    def unlearn(self, name: str) -> bool:
+        if name not in self.scripts:
+            return False
+        del self.scripts[name]
+        self.store.scripts.pop(name, None)
+        self.store.forgotten.add(name)
+        self._emit("forgot", name)
+        return True
+
+    def _saved(self, reply: str = "OK.") -> str:
+        try:
+            self.store.save()
+        except OSError as err:
+            return f"{reply} But I could not save it: {err}."
+        return reply
 
     def _answer(self, question: str) -> str:
         if question == "what":
@@ -152,8 +214,11 @@ class Session:
         moves = self._move_plan(ins, corrected)
         steps, undo = moves if moves is not None else (self._script_plan(reading, ins, corrected), 0)
         goal = self.goal_for(ins, corrected)
-        if goal is None:
-            self._reply(f"I understand, but I don't know how to {description} here.")
+        if goal is None and ins.action in self.scripts:
+            goal = Goal()  # a script with no goal state: done when its steps are
+        if goal is None or (ins.action in NEEDS_SCRIPT and ins.action not in self.scripts):
+            phrase = self.describe(ins, generic=True)
+            self._reply(f"I cannot {phrase} because I do not know how to {phrase}.")
             return
         if steps is None and not self.goals.feasible(goal):
             self._reply(f"I cannot {description}.")
@@ -241,9 +306,17 @@ class Session:
         fitting = [a for a in matches if a.pre <= here]
         return (fitting or matches or [GroundAction(call.name, call.args)])[0]
 
-    def describe(self, ins: Instruction) -> str:
-        labels = [self._labels.get(a.symbol or "", a.symbol or "?") for a in ins.args]
-        text = GOAL_PHRASES.get(ins.action, ins.action).format(*labels)
+    def describe(self, ins: Instruction, generic: bool = False) -> str:
+        """How the robot says an instruction; generic: things to pick up become "something" (Scenario 2)."""
+        labels = [
+            "something" if (generic and a.sem_type == "object") or a.ref.pronoun == "something"
+            else self._labels.get(a.symbol or "", a.symbol or a.ref.words)
+            for a in ins.args
+        ]
+        template = GOAL_PHRASES.get(ins.action, ins.action)
+        if template.count("{") > len(labels):
+            template = template.split(" from ")[0]  # "retrieve something" without its place
+        text = template.format(*labels)
         for new, old in ins.swaps:
             text += f" with {self._labels.get(new, new)} instead of {self._labels.get(old, old)}"
         return text

@@ -217,8 +217,9 @@ class World:
         self.held = None
 
     def free_spot(self, place: PlaceSpec, name: str) -> tuple[float, float] | None:
-        """A point on `place`'s footprint (as it is now: see place_now) where `name` fits without overlapping another object:
-        the centre if it is clear, else the nearest clear point on a grid over the footprint."""
+        """A point on `place`'s footprint where `name` fits without overlapping another object:
+        the centre if it is clear, else the nearest clear point on a grid over the footprint.
+        Pass a carried place as it is now (World.place_now)."""
         size = self.object_sizes[name]
         step = size + HAND_GAP
         # keep the whole object on the footprint when it is big enough, else just its centre

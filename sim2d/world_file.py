@@ -312,8 +312,9 @@ def parse_world(text: str, file: str = "<world>") -> WorldSpec:
         if carried:
             if conveyor is None:
                 t.fail(f"{t.what}: 'carried' needs a [conveyor] table", "carried")
-            if any(q.carried for q in places):
-                t.fail(f"{t.what}: the conveyor already carries {next(q.name for q in places if q.carried)!r}", "carried")
+            rider = next((q.name for q in places if q.carried), None)
+            if rider is not None:
+                t.fail(f"{t.what}: the conveyor already carries {rider!r}", "carried")
             if solid:  # a static box cannot ride a belt
                 t.fail(f"{t.what}: a carried place cannot be solid", "solid")
         # a solid place is a box the robot bumps into, so it needs a size; a spot on a map need not;

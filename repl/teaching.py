@@ -1,0 +1,133 @@
+"""One-shot teaching (paper §3.4): steps are recorded as said, and corrections are resolved when teaching ends."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+from nlu import Context, Instruction, Lexicon, Problem, understand
+from nlu.reference import resolve
+from nlu.semantics import Arg
+from planner.scripts import Call, generalise, replace_step
+
+if TYPE_CHECKING:
+    from repl.session import Session
+
+
+@dataclass
+class Lesson:
+    """A script being taught: its action, and what the person said for each step."""
+
+    action: str
+    phrase: str  # "retrieve something from the Alpha desk"
+    while_doing: bool = False  # each step is carried out as it is taught
+    said: list[str] = field(default_factory=list)
+
+
+def resolve_known(ins: Instruction, lexicon: Lexicon, ctx: Context) -> tuple[str | None, ...]:
+    """The phrase's arguments that name things; 'something' stays open (it becomes a parameter).
+    Places first, so "the block from the Alpha desk" is the block on that desk."""
+    out: dict[int, str | None] = {}
+    place = None
+    for i in sorted(range(len(ins.args)), key=lambda i: ins.args[i].sem_type != "location"):
+        arg = ins.args[i]
+        if arg.ref.pronoun == "something" or arg.symbol is not None:
+            out[i] = arg.symbol
+            continue
+        got = resolve(arg.ref, arg.sem_type, lexicon.entities, ctx.discourse, where=ctx.where, on=place)
+        out[i] = None if isinstance(got, Problem) else got.symbol
+        if arg.sem_type == "location" and out[i] is not None:
+            place = out[i]
+    return tuple(out[i] for i in range(len(ins.args)))
+
+
+def prune(said: list[str], lexicon: Lexicon, ctx: Context, lenient: bool = False) -> list[Instruction] | Problem:
+    """Replay the steps in order: a correction replaces the step it corrects, with the same substitution
+    rules as everywhere else; what remains is the script, without the wrong step or its cancellation.
+    lenient: a step whose description fits several things is passed over (the end of teaching settles it)."""
+    steps: list[Instruction] = []
+    for text in said:
+        ctx.last = steps[-1] if steps else None
+        reading = understand(text, lexicon, ctx)
+        if reading.problem is not None and lenient and reading.problem.candidates:
+            continue
+        if reading.problem is not None:
+            return Problem(f"I could not learn the step '{text}': {reading.problem.reply}")
+        if reading.resolved is None:
+            continue
+        if reading.corrects is not None and steps:
+            steps[-1] = reading.resolved
+        else:
+            steps.append(reading.resolved)
+    return steps
+
+
+def with_symbols(ins: Instruction, symbols: tuple[str | None, ...]) -> Instruction:
+    args = tuple(Arg(a.sem_type, a.ref, a.role, s) for a, s in zip(ins.args, symbols))
+    return Instruction(ins.action, args, ins.verb, ins.swaps)
+
+
+class Teacher:
+    """The session's side of teaching: start a lesson, take its steps, end it into a script; forget and edit."""
+
+    def __init__(self, session: Session) -> None:
+        self.s = session
+        self.lesson: Lesson | None = None
+
+    def start(self, ins: Instruction, while_doing: bool) -> str:
+        if self.lesson is not None:
+            return f"I am still learning how to {self.lesson.phrase}."
+        self.lesson = Lesson(ins.action, self.s.describe(ins, generic=True), while_doing)
+        return "OK."
+
+    def take(self, text: str) -> str:
+        """A step: kept as said; its meaning (and any correction in it) is settled when teaching ends.
+        It is tried now, with the steps before it, so a step that cannot mean anything is refused at once."""
+        assert self.lesson is not None
+        ctx = Context(where=self.s.context.where)
+        tried = prune([*self.lesson.said, text], self.s.lexicon, ctx, lenient=True)
+        if isinstance(tried, Problem):
+            return tried.reply.split(": ", 1)[-1]
+        self.lesson.said.append(text)
+        return "OK."
+
+    def end(self, ins: Instruction) -> str:
+        lesson = self.lesson
+        if lesson is None:
+            return f"I was not learning anything; say 'I will teach you how to {self.s.describe(ins, generic=True)}.'"
+        if ins.action != lesson.action:
+            return f"I was learning how to {lesson.phrase}, not how to {self.s.describe(ins, generic=True)}."
+        self.lesson = None
+        ctx = Context(where=self.s.context.where)
+        symbols = resolve_known(ins, self.s.lexicon, ctx)
+        ctx.salient = tuple(x for x in symbols if x)
+        steps = prune(lesson.said, self.s.lexicon, ctx)
+        if isinstance(steps, Problem):
+            return steps.reply
+        if not steps:
+            return f"You did not show me any steps for how to {lesson.phrase}."
+        calls = [Call(st.action, tuple(a.symbol or "" for a in st.args)) for st in steps]
+        script = generalise(Call(ins.action, tuple(x or "" for x in symbols)), calls)
+        self.s.learn(script)
+        return "OK."
+
+    def forget(self, ins: Instruction) -> str:
+        phrase = self.s.describe(ins, generic=True)
+        if not self.s.unlearn(ins.action):
+            return f"I don't know how to {phrase}."
+        return "OK."
+
+    def edit(self, script_ins: Instruction, old: Instruction, new: Instruction) -> str:
+        """'When you retrieve the block, replace approach the Alpha desk with approach the Beta desk.'"""
+        script = self.s.scripts.get(script_ins.action)
+        phrase = self.s.describe(script_ins, generic=True)
+        if script is None:
+            return f"I don't know how to {phrase}."
+        ctx = Context(where=self.s.context.where)
+        old_args, new_args = resolve_known(old, self.s.lexicon, ctx), resolve_known(new, self.s.lexicon, ctx)
+        if None in old_args or None in new_args:
+            return "I don't know which step you mean."
+        changed = replace_step(script, Call(old.action, old_args), Call(new.action, new_args))  # type: ignore[arg-type]
+        if changed is None:
+            return f"When I {phrase}, I do not {self.s.describe(with_symbols(old, old_args))}."
+        self.s.learn(changed)
+        return "OK."

@@ -1,0 +1,91 @@
+#!/usr/bin/env python3
+"""Make the committed test recordings: the paper's scenario utterances spoken by espeak-ng in a few voices.
+
+Needs espeak-ng and sox (Debian: `apt-get install espeak-ng sox`); the tests only read the WAV files this
+writes, so they need neither. Run from anywhere: `python tests/audio/make_recordings.py`. Every file is
+16 kHz, mono, 16-bit PCM. `recordings.tsv` lists each file, the world it belongs to, the voice and what is
+said in it (utterances of a multi-utterance file separated by ' | '); the tests and `doinstead bench-speech`
+read it for the reference words.
+"""
+from __future__ import annotations
+
+import subprocess
+import tempfile
+import wave
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+RATE = 16000
+VOICES = ("en-us", "en+m3", "en+f3")
+SPEED = 160  # words per minute: espeak-ng's default 175 is brisk
+GAP = 1.0  # seconds of silence between the utterances of one recording
+
+# name -> (world, text): the paper's scenarios (§4.1.1 Scenario 1, §4.1.3 Scenario 3, §4.2 Scenarios 4 and 5)
+# and a few of the README's corrections.
+UTTERANCES = {
+    "go_beta": ("office", "Go to the Beta desk."),
+    "actually_alpha": ("office", "Actually, go to the Alpha desk."),
+    "retrieve_alpha": ("office", "Retrieve the block from the Alpha desk."),
+    "use_beta": ("office", "Actually, use the Beta desk."),
+    "alpha_instead": ("office", "Go to the Alpha desk instead."),
+    "stop": ("office", "Stop."),
+    "meal_three": ("kitchen", "Deliver meal number three."),
+    "meal_one_instead": ("kitchen", "Deliver meal number one instead."),
+    "meal_two_fries": ("kitchen", "Deliver meal number two with fries instead of grapes."),
+    "meal_four": ("kitchen", "Meal number four is peanut butter, orange juice and milk."),
+    "turn_socket": ("tools", "Turn it with the socket."),
+    "mean_pliers": ("tools", "I mean, try the pliers."),
+    "grab_square": ("blocks", "Grab the square block."),
+    "arch_one": ("blocks", "Actually, try the arch one."),
+}
+# Recordings of several utterances, split by silence when heard: the scenarios as one would say them.
+SCENARIOS = {
+    "scenario1": ("office", ("go_beta", "actually_alpha")),
+    "scenario3": ("office", ("retrieve_alpha", "use_beta")),
+    "scenario5": ("kitchen", ("meal_three", "meal_one_instead")),
+}
+
+
+def speak(text: str, voice: str, out: Path) -> None:
+    with tempfile.TemporaryDirectory() as tmp:
+        raw = Path(tmp) / "raw.wav"
+        subprocess.run(["espeak-ng", "-v", voice, "-s", str(SPEED), "-w", str(raw), text], check=True)
+        subprocess.run(["sox", str(raw), "-r", str(RATE), "-c", "1", "-b", "16", str(out)], check=True)
+
+
+def frames(path: Path) -> bytes:
+    with wave.open(str(path), "rb") as w:
+        assert (w.getframerate(), w.getnchannels(), w.getsampwidth()) == (RATE, 1, 2), path
+        return w.readframes(w.getnframes())
+
+
+def write(path: Path, data: bytes) -> None:
+    with wave.open(str(path), "wb") as w:
+        w.setnchannels(1)
+        w.setsampwidth(2)
+        w.setframerate(RATE)
+        w.writeframes(data)
+
+
+def main() -> None:
+    rows = ["file\tworld\tvoice\ttext"]
+    silence = b"\0\0" * int(GAP * RATE)
+    for voice in VOICES:
+        tag = voice.replace("+", "_")
+        for name, (world, text) in UTTERANCES.items():
+            out = HERE / f"{name}.{tag}.wav"
+            speak(text, voice, out)
+            rows.append(f"{out.name}\t{world}\t{voice}\t{text}")
+        for name, (world, parts) in SCENARIOS.items():
+            out = HERE / f"{name}.{tag}.wav"
+            pieces = [frames(HERE / f"{p}.{tag}.wav") for p in parts]
+            write(out, silence[: len(silence) // 2] + silence.join(pieces) + silence[: len(silence) // 2])
+            rows.append(f"{out.name}\t{world}\t{voice}\t{' | '.join(UTTERANCES[p][1] for p in parts)}")
+    # One recording in another format, for the resampling path: 44.1 kHz stereo.
+    src = HERE / "go_beta.en-us.wav"
+    subprocess.run(["sox", str(src), "-r", "44100", "-c", "2", str(HERE / "go_beta.44k-stereo.wav")], check=True)
+    (HERE / "recordings.tsv").write_text("\n".join(rows) + "\n")
+
+
+if __name__ == "__main__":
+    main()
