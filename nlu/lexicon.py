@@ -57,7 +57,8 @@ class Lexicon:
             self._add(word, kind)
         for word, (frame, _) in W.VERBS.items():
             self._add(word, frame)
-        for e in self.entities:
+        # Foods first: "fries" is a food before it is the name of the fries bin.
+        for e in sorted(self.entities, key=lambda e: e.sem_type != "food"):
             if e.sem_type == "meal":
                 continue  # "meal number two": MEAL, NUMBER and NUM are fixed words
             self._add(e.kind, "FOOD" if e.sem_type == "food" else "NOUN")

@@ -178,6 +178,9 @@ class GoalManager:
             self.emit("reply", f"I cannot undo {task.undo_goal}.")
             task.undo_goal = None
             return self._own_plan(task)
+        if task.undo_goal.absent:
+            undone = " and ".join(f"not {fact_str(f)}" for f in sorted(task.undo_goal.absent))
+            self.emit("reply", f"First I must undo what I did: {undone}.")
         for step in undo:
             state = step.apply(state)
         rest = task.plan if task.fixed else plan(state, task.goal, self.actions)

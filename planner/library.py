@@ -36,9 +36,9 @@ PRIMITIVES: dict[str, ActionSchema] = {
 for _verb, _past in (("turnWith", "turned"), ("hitWith", "hit"), ("tightenWith", "tightened"), ("loosenWith", "loosened")):
     PRIMITIVES[_verb] = ActionSchema(
         _verb,
-        params=(("w", "object"), ("t", "object"), ("p", "place")),
+        params=(("w", "workpiece"), ("t", "tool"), ("p", "place")),
         pre=("at robot ?p", "on ?w ?p", "holding robot ?t"),
-        add=(f"{_past} ?w",),
+        add=(f"{_past} ?w ?t",),
         reversible=False,
         call=("w", "t"),
     )
@@ -52,10 +52,10 @@ GOALS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "graspObject": (("?o",), ("holding robot ?o",)),
     "retrieveFrom": (("?o", "?p"), ("holding robot ?o",)),
     # The tool stays in hand afterwards, so which tool was used can be seen in the state.
-    "turnWith": (("?w", "?t"), ("turned ?w", "holding robot ?t")),
-    "hitWith": (("?w", "?t"), ("hit ?w", "holding robot ?t")),
-    "tightenWith": (("?w", "?t"), ("tightened ?w", "holding robot ?t")),
-    "loosenWith": (("?w", "?t"), ("loosened ?w", "holding robot ?t")),
+    "turnWith": (("?w", "?t"), ("turned ?w ?t", "holding robot ?t")),
+    "hitWith": (("?w", "?t"), ("hit ?w ?t", "holding robot ?t")),
+    "tightenWith": (("?w", "?t"), ("tightened ?w ?t", "holding robot ?t")),
+    "loosenWith": (("?w", "?t"), ("loosened ?w ?t", "holding robot ?t")),
 }
 
 # Actions the robot knows only as scripts (paper §4.1.2): without one it does not know how, and their

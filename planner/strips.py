@@ -5,7 +5,8 @@ import logging
 from dataclasses import dataclass
 
 from pyperplan.heuristics.lm_cut import LmCutHeuristic
-from pyperplan.search.a_star import astar_search
+from pyperplan.heuristics.relaxation import hFFHeuristic
+from pyperplan.search.a_star import astar_search, greedy_best_first_search
 from pyperplan.task import Operator, Task
 
 Fact = tuple[str, ...]
@@ -55,6 +56,8 @@ class Goal:
 
     holds: frozenset[Fact] = frozenset()
     absent: frozenset[Fact] = frozenset()
+    # An order to reach the facts in ("soda, fries and chicken": the soda first); planning follows it.
+    order: tuple[Fact, ...] = ()
 
     def satisfied(self, state: frozenset[Fact]) -> bool:
         return self.holds <= state and not (self.absent & state)
@@ -82,8 +85,47 @@ def reachable(state: frozenset[Fact], actions: list[GroundAction]) -> frozenset[
     return frozenset(reached)
 
 
+def relevant(state: frozenset[Fact], goals: frozenset[Fact], actions: list[GroundAction]) -> list[GroundAction]:
+    """Only actions that can happen from this state (relaxed reachability) and that could help towards
+    the goals (backward relevance): pyperplan's search slows with every operator it is given."""
+    reached = reachable(state, actions)
+    possible = [a for a in actions if a.pre <= reached]
+    wanted = set(goals)
+    keep: set[int] = set()
+    changed = True
+    while changed:
+        changed = False
+        for i, a in enumerate(possible):
+            if i not in keep and (a.add & wanted or a.delete & wanted):
+                keep.add(i)
+                wanted |= a.pre
+                changed = True
+    return [a for i, a in enumerate(possible) if i in keep]
+
+
+# Up to this many operators the plan is optimal (A*, LM-cut); beyond, greedy best-first with hFF.
+OPTIMAL_UP_TO = 150
+
+
 def plan(state: frozenset[Fact], goal: Goal, actions: list[GroundAction]) -> list[GroundAction] | None:
-    """An optimal plan from state to goal (A* with LM-cut), or None if there is none."""
+    """A plan from state to goal — optimal when the task is small — or None if there is none.
+    A goal with an order is planned fact by fact, each part from the state the last one leaves."""
+    if goal.order:
+        steps: list[GroundAction] = []
+        for i in range(1, len(goal.order) + 1):
+            part = Goal(frozenset(goal.order[:i]) | (goal.holds if i == len(goal.order) else frozenset()),
+                        goal.absent if i == len(goal.order) else frozenset())
+            found = _plan(state, part, actions)
+            if found is None:
+                return None
+            for a in found:
+                state = a.apply(state)
+            steps += found
+        return steps
+    return _plan(state, goal, actions)
+
+
+def _plan(state: frozenset[Fact], goal: Goal, actions: list[GroundAction]) -> list[GroundAction] | None:
     if goal.satisfied(state):
         return []
     # pyperplan rejects negative goals: each negated fact gets a complementary "not-" fact.
@@ -103,6 +145,7 @@ def plan(state: frozenset[Fact], goal: Goal, actions: list[GroundAction]) -> lis
     if not goals <= reachable(init, compiled):
         return None
     by_name = {c.name: a for c, a in zip(compiled, actions)}
+    compiled = relevant(init, goals, compiled)
     # pyperplan's heuristics print facts, so they must be strings.
     S = lambda fs: frozenset(fact_str(f) for f in fs)  # noqa: E731
     operators = [Operator(c.name, S(c.pre), S(c.add), S(c.delete)) for c in compiled]
@@ -110,7 +153,10 @@ def plan(state: frozenset[Fact], goal: Goal, actions: list[GroundAction]) -> lis
     for o in operators:
         facts |= o.preconditions | o.add_effects | o.del_effects
     task = Task("doinstead", facts, S(init), S(goals), operators)
-    found = astar_search(task, LmCutHeuristic(task))
+    if len(operators) <= OPTIMAL_UP_TO:
+        found = astar_search(task, LmCutHeuristic(task))
+    else:
+        found = greedy_best_first_search(task, hFFHeuristic(task))
     if found is None:
         return None
     return [by_name[o.name] for o in found]

@@ -37,9 +37,9 @@ def undo_goal(start: frozenset[Fact], now: frozenset[Fact], new_goal: Goal, exec
     wanted = {_subject(f) for f in new_goal.holds | new_goal.absent}
     # Only what the new goal does not contain and does not decide itself: facts about things it
     # mentions are left for its own plan to settle.
-    conflicting = {f for f in added if f not in new_goal.holds and _subject(f) not in wanted}
-    cannot = {f for f in conflicting if any(f in a.add and not a.reversible for a in executed)}
-    undo_absent = conflicting - cannot
+    unwanted = {f for f in added if f not in new_goal.holds}
+    cannot = {f for f in unwanted if any(f in a.add and not a.reversible for a in executed)}
+    undo_absent = {f for f in unwanted - cannot if _subject(f) not in wanted}
     undone = {_subject(f) for f in undo_absent}
     # Put things back where they were: "the soda goes back to its bin", not merely off the plate.
     restore = {f for f in removed if _subject(f) in undone and f not in new_goal.absent}

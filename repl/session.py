@@ -251,7 +251,8 @@ class Session:
         foods = list(meal.parts)
         for new, old in ins.swaps:
             foods = [new if f == old else f for f in foods]
-        return Goal(frozenset(("on", f, plate) for f in foods))
+        facts = tuple(("on", f, plate) for f in foods)
+        return Goal(frozenset(facts), order=facts)
 
     def _start_cell(self, corrected: Task | None) -> tuple[int, int] | None:
         """Where the corrected move began, if it was a move that had begun."""

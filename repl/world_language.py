@@ -17,7 +17,8 @@ def entities(spec: WorldSpec) -> list[Entity]:
         size_word = getattr(o, "size_word", None)
         descriptors = tuple(d for d in (o.colour, o.shape, size_word) if d)
         # "cube" is the default shape, too plain to say; a chosen shape is part of how people tell blocks apart.
-        said = [w for w in (size_word, o.colour, o.shape if o.shape != "cube" else "") if w]
+        shape = o.shape if o.shape not in ("cube", "box") and getattr(o, "type", "object") == "object" else ""
+        said = [w for w in (size_word, o.colour, shape) if w]
         label = " ".join(["the", *said, o.kind])
         out.append(Entity(o.name, o.kind, getattr(o, "type", "object"), (), descriptors, label))
     return out
@@ -43,8 +44,10 @@ def objects_by_type(spec: WorldSpec) -> dict[str, list[str]]:
     return {
         "place": [p.name for p in spec.places],
         "object": [o.name for o in spec.objects],
+        "tool": [o.name for o in spec.objects if o.type == "tool"],
+        "workpiece": [o.name for o in spec.objects if o.type in ("workpiece", "object")],
     }
 
 
 # Predicate -> arity of the facts sim2d reads off the physics (documented in transcripts/README.md).
-FACT_VOCABULARY = {"at": 2, "on": 2, "holding": 2, "handempty": 1, "arm-up": 1, "cell": 3, "turned": 1, "hit": 1, "tightened": 1, "loosened": 1}
+FACT_VOCABULARY = {"at": 2, "on": 2, "holding": 2, "handempty": 1, "arm-up": 1, "cell": 3, "turned": 2, "hit": 2, "tightened": 2, "loosened": 2}

@@ -344,7 +344,7 @@ class _UseTool(_Timed):
 
     arity = 2
     DURATION = 1.5
-    PAST = ""  # the fact it leaves: ("turned", "bolt")
+    PAST = ""  # the fact it leaves: ("turned", "bolt", "socket")
 
     def __init__(self, world: World, args: tuple[str, ...]) -> None:
         super().__init__(world, args)
@@ -361,7 +361,7 @@ class _UseTool(_Timed):
         return None
 
     def finish(self, world: World) -> None:
-        world.worked.add((self.PAST, self.args[0]))
+        world.worked.add((self.PAST, *self.args))  # ("turned", "bolt", "socket"): which tool did it matters
 
 
 def _tool_use(name: str, past: str) -> type[_UseTool]:

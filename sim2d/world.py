@@ -45,7 +45,7 @@ class World:
         self.places: dict[str, PlaceSpec] = {p.name: p for p in spec.places}
         self.time = 0.0
         self.held: str | None = None  # name of the object in the gripper
-        self.worked: set[tuple[str, str]] = set()  # what tools have done: ("turned", "bolt"); not undoable
+        self.worked: set[tuple[str, ...]] = set()  # what tools did: ("turned", "bolt", "socket"); not undoable
         self.arm_up = False
         self._status = "idle"
         self._current: Primitive | None = None

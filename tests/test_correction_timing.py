@@ -34,9 +34,18 @@ def moved_up(s: Session) -> None:
     assert s.holds(("cell", "robot", "0", "1"))
 
 
+def meal_one_only(s: Session) -> None:
+    on_plate = {f[1] for f in s.facts() if f[0] == "on" and f[2] == "plate"}
+    assert {"peaches", "cereal", "milk"} <= on_plate
+    assert not on_plate & {"soda", "fries", "chicken"}  # nothing of meal three is left there
+    for food in ("soda", "fries", "chicken"):
+        assert s.holds(("on", food, f"{food}_bin"))  # put back where it came from
+
+
 CASES = {
     "scenario3": ("office", "Retrieve the block from the Alpha desk.", "Actually, use the Beta desk.", 4, scenario3),
     "move": ("map", "Move down.", "Move up instead.", 1, moved_up),
+    "scenario5": ("kitchen", "Deliver meal number three.", "Deliver meal number one instead.", 12, meal_one_only),
 }
 
 
@@ -48,7 +57,7 @@ def _check(case: str, *, boundary: int | None = None, instant: float | None = No
         run_to_boundary(s, boundary)
     else:
         s.advance(instant or 0.0)
-    assert s.say(correction)[-1] == "OK."
+    assert s.say(correction)[0] == "OK."
     finish(s)
     check(s)
 
@@ -73,3 +82,14 @@ def test_move_up_instead_at_every_step_boundary():
 @given(st.floats(min_value=0.0, max_value=6.0))
 def test_move_up_instead_at_instants(t):
     _check("move", instant=t)
+
+
+def test_scenario5_at_every_step_boundary():
+    for k in range(CASES["scenario5"][3] + 1):
+        _check("scenario5", boundary=k)
+
+
+@settings(max_examples=12, deadline=None)
+@given(st.floats(min_value=0.0, max_value=60.0))
+def test_scenario5_at_instants_inside_actions(t):
+    _check("scenario5", instant=t)

@@ -57,5 +57,7 @@ def test_bad_input_and_ctrl_c_keep_the_session(repl):
     repl.expect("Unknown command ':nonsense'")
     repl.sendline(":help")
     repl.expect(":facts")
+    repl.expect("Ctrl-D leaves.")
+    repl.expect("you>")  # Ctrl-D at the next prompt, as a person would press it
     repl.sendcontrol("d")
     repl.expect(pexpect.EOF)

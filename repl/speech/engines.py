@@ -1,0 +1,226 @@
+"""The recognisers: pocketsphinx (its wheel ships an en-us model) and Vosk (given a model directory).
+
+Both listen for the robot's language only, unless opened with open_vocabulary: pocketsphinx through a
+JSGF grammar generated from the lexicon and the lark grammar, Vosk through the grammar's word list. The
+grammar is regenerated whenever the lexicon's vocabulary changes (another world, a taught meal or verb).
+Every word is checked against the engine's dictionary before the grammar is built; a missing one is left
+out and named in a message, so the rest can still be heard.
+"""
+from __future__ import annotations
+
+import json
+import os
+import threading
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Protocol
+
+import numpy as np
+
+from nlu.lexicon import Lexicon
+from repl.speech import grammar as G
+from repl.speech.audio import RATE
+from repl.speech.errors import SpeechError
+
+ENGINES = ("pocketsphinx", "vosk")
+
+# Filler words the parser knows that CMUdict spells differently or not at all.
+EXTRA_PRONUNCIATIONS = {"erm": "ER M", "uhm": "AH M", "uhh": "AH", "umm": "AH M", "hmm": "HH M"}
+
+VOSK_HINT = (
+    "A Vosk model is a directory unpacked from an archive from the Vosk project (e.g. vosk-model-small-en-us); "
+    "give it with --vosk-model DIR or the VOSK_MODEL_PATH environment variable."
+)
+
+
+@dataclass
+class Heard:
+    """What the engine made of one utterance: the text for the parser and the time decoding took."""
+
+    text: str
+    words: list[str] = field(default_factory=list)
+    seconds: float = 0.0  # decoding time
+
+
+class Engine(Protocol):
+    name: str
+    open_vocabulary: bool
+
+    def update(self, lexicon: Lexicon) -> list[str]: ...
+
+    def decode(self, samples: np.ndarray) -> Heard: ...
+
+
+class _GrammarEngine:
+    """What both engines share: regenerating the grammar when the vocabulary changes, and its messages."""
+
+    name = "?"
+
+    def __init__(self, open_vocabulary: bool = False) -> None:
+        self.open_vocabulary = open_vocabulary
+        self.grammar: G.SpeechGrammar | None = None
+        self._phrases: list[tuple[str, ...]] = []
+        self._lock = threading.Lock()  # the microphone's thread decodes while the REPL may change the world
+
+    def update(self, lexicon: Lexicon) -> list[str]:
+        """Follow the lexicon; returns messages for the person (words the engine cannot hear), once."""
+        key = G.vocabulary_key(lexicon)
+        if self.grammar is not None and self.grammar.key == key:
+            return []
+        with self._lock:
+            old_missing = set(self.grammar.missing) if self.grammar else set()
+            self.grammar = G.build(lexicon, self._known)
+            self._phrases = list(lexicon.phrases)
+            if not self.open_vocabulary:
+                self._use(self.grammar)
+        new = [w for w in self.grammar.missing if w not in old_missing]
+        if not new:
+            return []
+        names = ", ".join(f"'{w}'" for w in new)
+        return [f"speech: the {self.name} dictionary has no pronunciation for {names}, so "
+                f"{'it' if len(new) == 1 else 'they'} cannot be heard (type {'it' if len(new) == 1 else 'them'} instead)."]
+
+    def decode(self, samples: np.ndarray) -> Heard:
+        if self.grammar is None:
+            raise SpeechError("speech: no grammar yet (update the engine with the lexicon first).")
+        t0 = time.perf_counter()
+        with self._lock:
+            words = self._recognise(np.asarray(samples, dtype=np.int16))
+        text = G.written(words, self._phrases)
+        return Heard(text, words, time.perf_counter() - t0)
+
+    # -- per engine --
+    def _known(self, word: str) -> bool:
+        raise NotImplementedError
+
+    def _use(self, grammar: G.SpeechGrammar) -> None:
+        raise NotImplementedError
+
+    def _recognise(self, samples: np.ndarray) -> list[str]:
+        raise NotImplementedError
+
+
+class PocketsphinxEngine(_GrammarEngine):
+    name = "pocketsphinx"
+
+    def __init__(self, open_vocabulary: bool = False) -> None:
+        super().__init__(open_vocabulary)
+        try:
+            import pocketsphinx
+        except ImportError as err:  # a broken install: the package is a dependency
+            raise SpeechError(f"speech: pocketsphinx cannot be imported ({err}); reinstall doinstead.") from None
+        pocketsphinx.set_loglevel("FATAL")
+        model = Path(pocketsphinx.get_model_path())
+        self.dictionary = model / "en-us" / "cmudict-en-us.dict"
+        options = dict(hmm=str(model / "en-us" / "en-us"), dict=str(self.dictionary), loglevel="FATAL")
+        if open_vocabulary:
+            options["lm"] = str(model / "en-us" / "en-us.lm.bin")
+        else:
+            options["lm"] = None
+        try:
+            self.decoder = pocketsphinx.Decoder(**options)
+        except (RuntimeError, ValueError) as err:
+            raise SpeechError(f"speech: pocketsphinx could not load its en-us model from {model} ({err}).") from None
+        for word, phones in EXTRA_PRONUNCIATIONS.items():
+            if self.decoder.lookup_word(word) is None:
+                self.decoder.add_word(word, phones, False)
+        self._search = 0
+
+    def _known(self, word: str) -> bool:
+        return self.decoder.lookup_word(word) is not None
+
+    def _use(self, grammar: G.SpeechGrammar) -> None:
+        if not grammar.words:
+            raise SpeechError("speech: none of the robot's words is in the pocketsphinx dictionary.")
+        self._search += 1
+        name = f"robot{self._search}"
+        try:
+            self.decoder.add_jsgf_string(name, grammar.jsgf)
+        except ValueError as err:
+            raise SpeechError(f"speech: pocketsphinx rejected the generated grammar ({err}).") from None
+        self.decoder.activate_search(name)
+        if self._search > 1:
+            try:
+                self.decoder.remove_search(f"robot{self._search - 1}")
+            except (KeyError, RuntimeError):
+                pass
+
+    def _recognise(self, samples: np.ndarray) -> list[str]:
+        d = self.decoder
+        d.start_utt()
+        d.process_raw(samples.astype("<i2").tobytes(), False, True)
+        d.end_utt()
+        hyp = d.hyp()
+        if hyp is None:
+            return []
+        return [w.split("(")[0] for w in hyp.hypstr.split() if not w.startswith(("<", "["))]
+
+
+def vosk_model_dir(option: str | None) -> Path | None:
+    """The Vosk model directory from --vosk-model or VOSK_MODEL_PATH, if either is given."""
+    given = option or os.environ.get("VOSK_MODEL_PATH")
+    return Path(given).expanduser() if given else None
+
+
+class VoskEngine(_GrammarEngine):
+    name = "vosk"
+
+    def __init__(self, model_dir: str | Path, open_vocabulary: bool = False) -> None:
+        super().__init__(open_vocabulary)
+        model_dir = Path(model_dir)
+        try:
+            import vosk
+        except ImportError:
+            raise SpeechError("speech: Vosk is not installed (pip install 'doinstead[vosk]').") from None
+        if not (model_dir / "am").is_dir() and not (model_dir / "conf").is_dir():
+            raise SpeechError(f"speech: no Vosk model in {model_dir}. {VOSK_HINT}")
+        vosk.SetLogLevel(-1)
+        try:
+            self.model = vosk.Model(str(model_dir))
+        except Exception as err:  # vosk raises a bare Exception when a model fails to load
+            raise SpeechError(f"speech: the Vosk model in {model_dir} could not be loaded ({err}). {VOSK_HINT}") from None
+        self.model_dir = model_dir
+        self._vosk = vosk
+        self.recognizer = vosk.KaldiRecognizer(self.model, RATE) if open_vocabulary else None
+
+    def _known(self, word: str) -> bool:
+        return self.model.vosk_model_find_word(word) >= 0
+
+    def _use(self, grammar: G.SpeechGrammar) -> None:
+        if not grammar.words:
+            raise SpeechError(f"speech: the Vosk model in {self.model_dir} knows none of the robot's words "
+                              f"(is it a model for English?).")
+        # Vosk's JSON reader does not undo \u escapes: words go in as UTF-8.
+        self.recognizer = self._vosk.KaldiRecognizer(self.model, RATE, json.dumps(grammar.words + ["[unk]"], ensure_ascii=False))
+
+    def _recognise(self, samples: np.ndarray) -> list[str]:
+        rec = self.recognizer
+        assert rec is not None
+        texts = []
+        data = samples.astype("<i2").tobytes()
+        step = 4000 * 2  # a quarter second a call, as a stream would arrive
+        for at in range(0, len(data), step):
+            if rec.AcceptWaveform(data[at : at + step]):
+                texts.append(json.loads(rec.Result()).get("text", ""))
+        texts.append(json.loads(rec.FinalResult()).get("text", ""))
+        return [w for t in texts for w in t.split() if w != "[unk]"]
+
+
+def make_engine(asr: str | None = None, vosk_model: str | None = None,
+                open_vocabulary: bool = False) -> tuple[_GrammarEngine, list[str]]:
+    """The engine asked for, and messages; Vosk falls back to pocketsphinx with a message saying why."""
+    messages: list[str] = []
+    model_dir = vosk_model_dir(vosk_model)
+    want = asr or ("vosk" if model_dir is not None else "pocketsphinx")
+    if want not in ENGINES:
+        raise SpeechError(f"speech: no engine '{want}' (choose {' or '.join(ENGINES)}).")
+    if want == "vosk":
+        if model_dir is None:
+            messages.append(f"speech: no Vosk model given, so pocketsphinx is used. {VOSK_HINT}")
+        else:
+            try:
+                return VoskEngine(model_dir, open_vocabulary), messages
+            except SpeechError as err:
+                messages.append(f"{err} Using pocketsphinx instead.")
+    return PocketsphinxEngine(open_vocabulary), messages
