@@ -16,6 +16,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--world", default="office", help="a shipped world name or a world .toml file (default: office)")
     p.add_argument("--history", type=Path, default=None, help="history file (default: in the user's data directory)")
     p.add_argument("--plain", action="store_true", help="read lines from standard input without a prompt")
+    p.add_argument("--store", type=Path, default=None,
+                   help="where taught scripts and meals are kept (default: in the user's data directory)")
     sub = p.add_subparsers(dest="command")
     r = sub.add_parser("replay", help="replay transcripts headless and report any that differ")
     r.add_argument("paths", nargs="+", help="transcript files or directories")
@@ -46,11 +48,15 @@ def main(argv: list[str] | None = None) -> int:
     if args.command == "worlds":
         print("\n".join(list_worlds()))
         return 0
+    from planner.store import Store
     from repl.app import run_interactive, run_plain
     from repl.session import Session
 
+    store, warning = Store.open(args.store or Path(user_data_dir("doinstead")) / "store.json")
+    if warning:
+        print(f"doinstead: {warning}", file=sys.stderr)
     try:
-        session = Session(world=args.world)
+        session = Session(world=args.world, store=store)
     except WorldError as err:
         print(f"doinstead: {err}", file=sys.stderr)
         return 2

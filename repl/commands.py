@@ -5,10 +5,11 @@ from dataclasses import dataclass
 from typing import Callable
 
 from rich.text import Text
+from rich.tree import Tree
 
 from planner.strips import fact_str
 from repl.session import Session
-from repl.view import plan_text
+from repl.view import plan_text, script_tree
 from sim2d.render import ascii_map, describe
 
 
@@ -20,21 +21,24 @@ class Quit(Exception):
 class Command:
     name: str
     help: str
-    run: Callable[[Session, str], Text | str]
+    run: Callable[[Session, str], object]
 
 
 COMMANDS: dict[str, Command] = {}
 
 
-def command(name: str, help: str) -> Callable[[Callable[[Session, str], Text | str]], Callable[[Session, str], Text | str]]:
-    def register(fn: Callable[[Session, str], Text | str]) -> Callable[[Session, str], Text | str]:
+Handler = Callable[[Session, str], object]  # returns something rich can print
+
+
+def command(name: str, help: str) -> Callable[[Handler], Handler]:
+    def register(fn: Handler) -> Handler:
         COMMANDS[name] = Command(name, help, fn)
         return fn
 
     return register
 
 
-def dispatch(session: Session, line: str) -> Text | str:
+def dispatch(session: Session, line: str) -> object:
     """Run ':name args'; an unknown command is a reply, not an error."""
     name, _, rest = line[1:].strip().partition(" ")
     cmd = COMMANDS.get(name.lower())
@@ -81,6 +85,23 @@ def _world(session: Session, arg: str) -> str:
 @command("words", "every word the robot understands")
 def _words(session: Session, arg: str) -> str:
     return " ".join(session.lexicon.vocabulary())
+
+
+@command("scripts", "the action scripts the robot knows")
+def _scripts(session: Session, arg: str) -> str:
+    if not session.scripts:
+        return "I know no scripts."
+    return "\n".join(f"  {s.name}({', '.join(s.params)}) = {', '.join(map(str, s.steps))}"
+                     for s in session.scripts.values())
+
+
+@command("show", "draw a script as a tree, e.g. ':show retrieveFrom'")
+def _show(session: Session, arg: str) -> Tree | str:
+    script = session.scripts.get(arg)
+    if script is None:
+        known = ", ".join(session.scripts) or "none"
+        return f"No script named '{arg}'. Known: {known}."
+    return script_tree(script, session.scripts)
 
 
 @command("why", "how the last utterance was heard, parsed and resolved")

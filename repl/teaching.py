@@ -8,6 +8,7 @@ from nlu import Context, Instruction, Lexicon, Problem, understand
 from nlu.reference import resolve
 from nlu.semantics import Arg
 from planner.scripts import Call, generalise, replace_step
+from repl.world_language import locations
 
 if TYPE_CHECKING:
     from repl.session import Session
@@ -21,6 +22,8 @@ class Lesson:
     phrase: str  # "retrieve something from the Alpha desk"
     while_doing: bool = False  # each step is carried out as it is taught
     said: list[str] = field(default_factory=list)
+    # Where things were when teaching began: the lesson is about that world, even if doing it moved them.
+    where: dict[str, str] = field(default_factory=dict)
 
 
 def resolve_known(ins: Instruction, lexicon: Lexicon, ctx: Context) -> tuple[str | None, ...]:
@@ -76,14 +79,15 @@ class Teacher:
     def start(self, ins: Instruction, while_doing: bool) -> str:
         if self.lesson is not None:
             return f"I am still learning how to {self.lesson.phrase}."
-        self.lesson = Lesson(ins.action, self.s.describe(ins, generic=True), while_doing)
+        self.lesson = Lesson(ins.action, self.s.describe(ins, generic=True), while_doing,
+                             where=locations(self.s.facts()))
         return "OK."
 
     def take(self, text: str) -> str:
         """A step: kept as said; its meaning (and any correction in it) is settled when teaching ends.
         It is tried now, with the steps before it, so a step that cannot mean anything is refused at once."""
         assert self.lesson is not None
-        ctx = Context(where=self.s.context.where)
+        ctx = Context(where=self.lesson.where.get)
         tried = prune([*self.lesson.said, text], self.s.lexicon, ctx, lenient=True)
         if isinstance(tried, Problem):
             return tried.reply.split(": ", 1)[-1]
@@ -97,7 +101,7 @@ class Teacher:
         if ins.action != lesson.action:
             return f"I was learning how to {lesson.phrase}, not how to {self.s.describe(ins, generic=True)}."
         self.lesson = None
-        ctx = Context(where=self.s.context.where)
+        ctx = Context(where=lesson.where.get)
         symbols = resolve_known(ins, self.s.lexicon, ctx)
         ctx.salient = tuple(x for x in symbols if x)
         steps = prune(lesson.said, self.s.lexicon, ctx)

@@ -5,8 +5,10 @@ import io
 
 from rich.console import Console
 from rich.text import Text
+from rich.tree import Tree
 from rich.theme import Theme
 
+from planner.scripts import Script
 from repl.session import Event, Session
 
 THEME = Theme(
@@ -42,6 +44,8 @@ _EVENTS = {
     "failed": ("  ✗ failed", "failed"),
     "replan": ("  ↻ replanning", "plan"),
     "achieved": ("  ★ done:", "achieved"),
+    "learned": ("  learned", "finished"),
+    "forgot": ("  forgot", "cancelled"),
 }
 
 
@@ -67,15 +71,35 @@ def plan_text(session: Session) -> Text:
         out = Text(f"goal: {task.description}  {task.goal}\n", style="goal")
         for i, step in enumerate(task.plan):
             style = "current" if i == task.index else ("dim" if i < task.index else "")
-            out.append(f"  {i + 1}. {step}\n", style=style)
+            mark = "undo " if i < task.undo else ""
+            out.append(f"  {i + 1}. {mark}{step}\n", style=style or ("undo" if mark else ""))
     for t in gm.queue:
         out.append(f"\nthen: {t.description}", style="plan")
     return out
 
 
-def to_ansi(renderable: Text | str, color: bool = True, width: int = 100) -> str:
+def to_ansi(renderable: object, color: bool = True, width: int = 100) -> str:
     """Render through one themed rich Console into a string that prompt-toolkit can print."""
     buf = io.StringIO()
     Console(file=buf, theme=THEME, force_terminal=color, no_color=not color, width=width,
             highlight=False).print(renderable)
     return buf.getvalue()
+
+
+def script_tree(script: Script, scripts: dict[str, Script]) -> Tree:
+    """A script drawn as the tree of the scripts and primitives it calls, with its parameters."""
+    tree = Tree(Text(f"{script.name}({', '.join(script.params)})", style="goal"))
+    _grow(tree, script, scripts, depth=0)
+    return tree
+
+
+def _grow(node: Tree, script: Script, scripts: dict[str, Script], depth: int) -> None:
+    for step in script.steps:
+        inner = scripts.get(step.name)
+        label = f"{step.name}({', '.join(step.args)})"
+        if inner is None or depth > 10:
+            node.add(Text(label))
+        else:
+            binding = dict(zip(inner.params, step.args))
+            _grow(node.add(Text(label, style="plan")), Script(inner.name, inner.params, tuple(
+                s.bind(binding) for s in inner.steps)), scripts, depth + 1)

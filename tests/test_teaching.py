@@ -1,0 +1,164 @@
+"""One-shot teaching (Scenario 2): pruned, generalised, composed, edited by speech, kept across sessions."""
+from __future__ import annotations
+
+import json
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from planner.scripts import parse_scripts
+from planner.store import Store
+from repl.commands import dispatch
+from repl.session import Session
+from repl.view import to_ansi
+
+ROOT = Path(__file__).resolve().parents[1]
+
+LESSON = [
+    "Forget how to retrieve something.",
+    "I will teach you how to retrieve something from the Alpha desk.",
+    "First, approach the Beta desk.",
+    "Actually, use the Alpha desk.",  # a teaching-time correction with a placeholder verb
+    "Then, grab the block.",
+    "That is how you retrieve the block from the Alpha desk.",
+]
+
+
+def finish(s: Session, limit: float = 90.0) -> None:
+    end = s.time + limit
+    while not s.idle() and s.time < end:
+        s.step()
+
+
+def taught(store: Store | None = None) -> Session:
+    s = Session("office", store=store)
+    for line in LESSON:
+        assert s.say(line) == ["OK."], line
+    return s
+
+
+def test_script_is_pruned_and_generalised():
+    s = taught()
+    assert s.scripts["retrieveFrom"].render() == "retrieveFrom(?x, ?y):\n    approach(?y)\n    graspObject(?x)"
+
+
+def test_generalised_script_goes_to_the_beta_desk():
+    s = taught()
+    assert s.say("Retrieve the block from the Beta desk.") == ["OK."]
+    finish(s)
+    assert s.holds(("holding", "robot", "blue_block")) and s.holds(("at", "robot", "beta_desk"))
+
+
+def test_without_a_script_the_robot_says_it_does_not_know_how():
+    s = Session("office")
+    s.say("Forget how to retrieve something.")
+    assert s.say("Retrieve the block from the Alpha desk.") == [
+        "I cannot retrieve something from the Alpha desk because I do not know how to retrieve something "
+        "from the Alpha desk."
+    ]
+    assert s.say("Forget how to retrieve something.") == ["I don't know how to retrieve something."]
+
+
+def test_a_step_that_cannot_mean_anything_is_refused_during_teaching():
+    s = Session("office")
+    s.say("I will teach you how to retrieve something from the Alpha desk.")
+    assert s.say("First, approach the flibber desk.") == ["I don't know the word 'flibber'."]
+    assert s.say("First, approach the Alpha desk.") == ["OK."]
+
+
+def test_scripts_and_show_commands():
+    s = taught()
+    assert "retrieveFrom(?x, ?y) = approach(?y), graspObject(?x)" in str(dispatch(s, ":scripts"))
+    tree = to_ansi(dispatch(s, ":show retrieveFrom"), color=False)
+    assert "retrieveFrom(?x, ?y)" in tree and "goTo(?y)" in tree and "driveUntilObstacle()" in tree
+
+
+def test_edit_by_speech_replaces_a_step_or_says_there_is_none():
+    s = Session("office")
+    assert s.say("When you retrieve the block, replace approach the Alpha desk with approach the Beta desk.") == ["OK."]
+    assert [str(x) for x in s.scripts["retrieveFrom"].steps] == ["approach(beta_desk)", "graspObject(?x)"]
+    assert s.say("When you retrieve the block, replace approach the Alpha desk with approach the Beta desk.") == [
+        "When I retrieve something, I do not approach the Alpha desk."
+    ]
+    s.say("Retrieve the block from the Alpha desk.")
+    finish(s)
+    assert s.holds(("at", "robot", "beta_desk"))  # the edited step ran
+
+
+def test_teaching_while_doing_learns_neither_the_wrong_step_nor_its_undo():
+    s = Session("office")
+    s.say("Forget how to retrieve something.")
+    assert s.say("I will show you how to retrieve something from the Alpha desk.") == ["OK."]
+    assert s.say("First, approach the Alpha desk.") == ["OK."]
+    finish(s)
+    assert s.say("Then, grab the blue block.") == ["OK."]
+    finish(s)
+    assert s.holds(("holding", "robot", "blue_block"))
+    replies = s.say("Actually, grab the red block.")
+    assert replies[0] == "OK." and any("undo" in r for r in replies)
+    finish(s)
+    assert s.holds(("holding", "robot", "red_block")) and s.holds(("on", "blue_block", "beta_desk"))
+    assert s.say("That is how you retrieve the block from the Alpha desk.") == ["OK."]
+    assert [str(x) for x in s.scripts["retrieveFrom"].steps] == ["approach(?y)", "graspObject(?x)"]
+
+
+def test_taught_in_one_process_executed_in_a_fresh_one(tmp_path):
+    store = tmp_path / "store.json"
+    teach = "\n".join(LESSON) + "\n"
+    first = subprocess.run([sys.executable, "-m", "repl", "--store", str(store)], input=teach, text=True,
+                           capture_output=True, cwd=ROOT, timeout=120)
+    assert first.returncode == 0 and "learned" in first.stdout
+    second = subprocess.run([sys.executable, "-m", "repl", "--store", str(store)],
+                            input="Retrieve the block from the Beta desk.\n:facts\n", text=True,
+                            capture_output=True, cwd=ROOT, timeout=120)
+    assert "done: retrieve the blue block from the Beta desk" in second.stdout
+    # The built-in script stayed forgotten, so this can only be the taught one.
+    assert "approach(?y)" in json.loads(store.read_text())["scripts"]
+
+
+def test_taught_meals_are_kept(tmp_path):
+    store, _ = Store.open(tmp_path / "store.json")
+    s = Session("kitchen", store=store)
+    assert s.say("Meal number four is soda, grapes and milk.") == ["OK."]
+    again, _ = Store.open(tmp_path / "store.json")
+    s2 = Session("kitchen", store=again)
+    assert s2.say("Deliver meal number four.") == ["OK."]
+
+
+def test_a_corrupt_store_is_moved_aside_not_overwritten(tmp_path):
+    path = tmp_path / "store.json"
+    path.write_text("{ not json")
+    store, warning = Store.open(path)
+    assert warning is not None and "could not be read" in warning and "moved to" in warning
+    aside = list(tmp_path.glob("store.json.corrupt-*"))
+    assert len(aside) == 1 and aside[0].read_text() == "{ not json"
+    assert store.scripts == {} and not path.exists()
+
+
+_SAVER = """
+import sys
+from pathlib import Path
+from planner.scripts import parse_scripts
+from planner.store import Store
+store = Store(Path(sys.argv[1]))
+store.scripts = parse_scripts("\\n\\n".join(f"s{i}(?x):\\n    goTo(?x)" for i in range(20000)))
+print("saving", flush=True)
+while True:  # nothing but saving, so the kill lands inside a save
+    store.save()
+"""
+
+
+def test_killed_in_the_middle_of_a_save_leaves_the_previous_store(tmp_path):
+    path = tmp_path / "store.json"
+    Store(path, scripts=parse_scripts("old(?x):\n    goTo(?x)\n")).save()
+    for delay in (0.05, 0.13, 0.21, 0.37):
+        proc = subprocess.Popen([sys.executable, "-c", _SAVER, str(path)], cwd=ROOT, stdout=subprocess.PIPE, text=True)
+        assert proc.stdout is not None and proc.stdout.readline() == "saving\n"
+        time.sleep(delay)
+        proc.send_signal(signal.SIGKILL)
+        proc.wait()
+        store, warning = Store.open(path)
+        assert warning is None, warning
+        assert store.scripts  # the old store, or a complete new one: never half of one
