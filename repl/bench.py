@@ -43,6 +43,12 @@ def run(transcripts: Path | None = None) -> list[tuple[str, str]]:
     goal = Goal(frozenset({("at", "robot", "alpha_desk")}))
     plans = _rate(lambda: plan(frozenset(), goal, s.goals.actions))
     rows.append(("office plans per second (pyperplan A*, LM-cut)", f"{plans:,.0f} ({1000 / plans:.2f} ms each)"))
+    kitchen = Session("kitchen")
+    meal = kitchen.goal_for(understand("Deliver meal number three.", kitchen.lexicon).resolved)  # type: ignore[arg-type]
+    start = time.perf_counter()
+    found = plan(kitchen.facts(), meal, kitchen.goals.actions)  # type: ignore[arg-type]
+    rows.append((f"kitchen meal plan ({len(found or [])} steps, {len(kitchen.goals.actions)} ground actions)",
+                 f"{(time.perf_counter() - start) * 1000:.1f} ms"))
     start = time.perf_counter()
     Session("office")
     rows.append(("session start-up", f"{(time.perf_counter() - start) * 1000:.1f} ms"))

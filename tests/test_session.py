@@ -54,3 +54,35 @@ def test_stop_halts_without_teleporting():
     assert s.idle()
     assert abs(x2 - x) < 1.0 and abs(y2 - y) < 1.0  # it brakes, it does not jump
     assert not s.holds(("at", "robot", "beta_desk"))
+
+
+def test_halting_keeps_a_held_object_held_and_nothing_teleports():
+    s = Session("office")
+    s.say("Retrieve the block from the Alpha desk.")
+    end = s.time + 60
+    while not s.holds(("holding", "robot", "red_block")) and s.time < end:
+        s.step()
+    s.say("Go to the Beta desk.")  # queued after the retrieval, which is already done
+    s.advance(1.5)
+    x, y, _ = s.world.robot_pose
+    assert s.say("Stop.") == ["OK."]
+    s.advance(2)
+    x2, y2, _ = s.world.robot_pose
+    assert s.holds(("holding", "robot", "red_block"))
+    assert abs(x2 - x) < 1.0 and abs(y2 - y) < 1.0
+
+
+def test_plan_view_marks_undo_steps_and_the_current_one():
+    from repl.view import plan_text
+
+    s = Session("kitchen")
+    s.say("Deliver meal number three.")
+    end = s.time + 60
+    while not s.holds(("on", "soda", "plate")) and s.time < end:
+        s.step()
+    s.say("Deliver meal number one instead.")
+    shown = plan_text(s)
+    assert "1. undo graspObject(soda)" in shown.plain and "undo placeObject(soda,soda_bin)" in shown.plain
+    assert any(span.style == "current" for span in shown.spans)
+    kinds = [e.kind for e in s.log]
+    assert kinds.index("cancelled") < kinds.index("undo-goal") < kinds.index("undo")
