@@ -1,7 +1,9 @@
 """The doinstead command as a script would meet it: piped input, bad world files, replay exit codes."""
 from __future__ import annotations
 
+import os
 import subprocess
+import tempfile
 import sys
 from pathlib import Path
 
@@ -9,8 +11,10 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def doinstead(*args: str, stdin: str = "") -> subprocess.CompletedProcess[str]:
+    # A data directory of its own, so the user's taught scripts and history neither leak in nor get written.
+    env = {**os.environ, "XDG_DATA_HOME": tempfile.mkdtemp(prefix="doinstead-test-")}
     return subprocess.run([sys.executable, "-m", "repl", *args], input=stdin, capture_output=True, text=True,
-                          cwd=ROOT, timeout=120)
+                          cwd=ROOT, timeout=120, env=env)
 
 
 def test_piped_lines_run_until_the_robot_is_idle():
