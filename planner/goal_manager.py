@@ -12,8 +12,11 @@ from planner.undo import undo_goal
 class Actuator(Protocol):
     """What the goal manager needs of a world: run one primitive at a time, interruptibly."""
 
-    status: str  # "idle", "running", "succeeded", "failed"
-    failure: str
+    @property
+    def status(self) -> str: ...  # "idle", "running", "succeeded", "failed"
+
+    @property
+    def failure(self) -> str | None: ...
 
     def start(self, action: str, args: tuple[str, ...]) -> None: ...
 

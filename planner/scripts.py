@@ -68,6 +68,7 @@ def parse_scripts(text: str, file: str = "<scripts>") -> dict[str, Script]:
         scripts[head.name] = Script(head.name, head.args, tuple(steps))
 
     for item in tree.children:
+        assert isinstance(item, Tree) and isinstance(item.children[0], Tree)
         call = _call(item.children[0])
         line = item.meta.line
         if item.data == "head":

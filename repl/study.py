@@ -4,6 +4,7 @@ from __future__ import annotations
 import json
 import tomllib
 from dataclasses import dataclass
+from typing import Any
 from importlib import resources
 
 from rich.table import Table
@@ -54,13 +55,13 @@ def decide(q: Question) -> tuple[str, list[str]]:
     return (held[0] if held else "nothing"), replies
 
 
-def run() -> dict:
-    rows = []
+def run() -> dict[str, Any]:
+    rows: list[dict[str, Any]] = []
     for q in load_questions():
         decision, replies = decide(q)
         rows.append({"task": q.task, "category": q.category, "say": list(q.say), "answer": q.answer,
                      "decision": decision, "agrees": decision == q.answer, "replies": replies})
-    categories: dict[str, dict] = {}
+    categories: dict[str, dict[str, Any]] = {}
     for r in rows:
         c = categories.setdefault(r["category"], {"questions": 0, "agree": 0, "paper_humans": PAPER.get(r["category"])})
         c["questions"] += 1

@@ -197,16 +197,19 @@ def parse(text: str, path: str = "<transcript>") -> Transcript:
             prelude.append(ln)
     if "world" not in headers:
         raise TranscriptError(path, 1, "missing `# world: NAME` header")
-    value = lambda key: headers[key].text.split(":", 1)[1]  # noqa: E731
+
+    def header(key: str) -> str:
+        return headers[key].text.split(":", 1)[1]
+
     return Transcript(
         path=path,
         lines=lines,
         prelude=prelude,
         steps=steps,
-        world=value("world"),
+        world=header("world"),
         world_line=headers["world"].number,
-        seed=int(value("seed")) if "seed" in headers else 0,
-        limit=float(value("limit")[:-1]) if "limit" in headers else DEFAULT_LIMIT,
+        seed=int(header("seed")) if "seed" in headers else 0,
+        limit=float(header("limit")[:-1]) if "limit" in headers else DEFAULT_LIMIT,
     )
 
 

@@ -370,8 +370,9 @@ def _tool_use(name: str, past: str) -> type[_UseTool]:
 
 TOOL_USES = {"turnWith": "turned", "hitWith": "hit", "tightenWith": "tightened", "loosenWith": "loosened"}
 
+_ALL: tuple[type[Primitive], ...] = (GoTo, Move, DriveUntilObstacle, RaiseArm, LowerArm, GraspObject, PlaceObject,
+                                     *(_tool_use(n, p) for n, p in TOOL_USES.items()))
 PRIMITIVES: dict[str, type[Primitive]] = {
     cls.name: cls
-    for cls in (GoTo, Move, DriveUntilObstacle, RaiseArm, LowerArm, GraspObject, PlaceObject,
-                *(_tool_use(n, p) for n, p in TOOL_USES.items()))
+    for cls in _ALL
 }
