@@ -44,7 +44,7 @@ def run(transcripts: Path | None = None) -> list[tuple[str, str]]:
     plans = _rate(lambda: plan(frozenset(), goal, s.goals.actions))
     rows.append(("office plans per second (pyperplan A*, LM-cut)", f"{plans:,.0f} ({1000 / plans:.2f} ms each)"))
     kitchen = Session("kitchen")
-    meal = kitchen.goal_for(understand("Deliver meal number three.", kitchen.lexicon).resolved)  # type: ignore[arg-type]
+    meal = kitchen.tasking.goal_for(understand("Deliver meal number three.", kitchen.lexicon).resolved)  # type: ignore[arg-type]
     start = time.perf_counter()
     found = plan(kitchen.facts(), meal, kitchen.goals.actions)  # type: ignore[arg-type]
     rows.append((f"kitchen meal plan ({len(found or [])} steps, {len(kitchen.goals.actions)} ground actions)",

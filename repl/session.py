@@ -4,13 +4,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from nlu import Context, Instruction, Lexicon, Reading, understand
-from nlu.words import DIRECTIONS
 from planner import GoalManager, Task
-from planner.actions import bind, ground_all
-from planner.library import GOAL_PHRASES, GOALS, NEEDS_SCRIPT, PRIMITIVES
-from planner.strips import Fact, Goal, GroundAction
-from planner.scripts import Call, Script, builtin_scripts, expand
+from planner.actions import ground_all
+from planner.library import GOAL_PHRASES, NEEDS_SCRIPT, PRIMITIVES
+from planner.strips import Fact, Goal
+from planner.scripts import Script, builtin_scripts
 from planner.store import Store
+from repl.tasking import Tasking
 from repl.teaching import Teacher
 from repl.world_language import FACT_VOCABULARY, entities, locations, meal_entities, meal_entity, objects_by_type
 from sim2d import DT, World
@@ -42,6 +42,7 @@ class Session:
             self._add_meal(number, foods)
         self._relex()
         self.teacher = Teacher(self)
+        self.tasking = Tasking(self)
         schemas = [PRIMITIVES[p] for p in self.world.primitives() if p in PRIMITIVES]
         actions = ground_all(schemas, objects_by_type(self.world.spec))
         self.log: list[Event] = []
@@ -211,9 +212,7 @@ class Session:
         corrected = self._last_task if reading.corrects is not None else None
         if reading.corrects is not None:
             reading.notes.append(f"corrects {reading.corrects}")
-        moves = self._move_plan(ins, corrected)
-        steps, undo = moves if moves is not None else (self._script_plan(reading, ins, corrected), 0)
-        goal = self.goal_for(ins, corrected)
+        goal, steps, undo = self.tasking.plan_for(reading, ins, corrected)
         if goal is None and ins.action in self.scripts:
             goal = Goal()  # a script with no goal state: done when its steps are
         if goal is None or (ins.action in NEEDS_SCRIPT and ins.action not in self.scripts):
@@ -230,83 +229,6 @@ class Session:
             task = self.goals.submit(goal, description, steps, undo)
         self.context.last, self._last_task = ins, task
 
-    def goal_for(self, ins: Instruction, corrected: Task | None = None) -> Goal | None:
-        if ins.action == "move":
-            x, y = self._move_target(ins, corrected)
-            return Goal(frozenset({("cell", "robot", str(x), str(y))}))
-        if ins.action == "deliver":
-            return self._meal_goal(ins)
-        if ins.action not in GOALS:
-            return None
-        params, templates = GOALS[ins.action]
-        binding = {p: a.symbol or "" for p, a in zip(params, ins.args)}
-        return Goal(frozenset(f for t in templates for f in bind(t, binding)))
-
-    def _meal_goal(self, ins: Instruction) -> Goal | None:
-        """A meal is its foods on the plate; "with fries instead of grapes" swaps items (paper §4.2.1)."""
-        meal = next((e for e in self.entities if e.symbol == ins.args[0].symbol), None)
-        plate = next((p.name for p in self.world.spec.places if p.kind == "plate"), None)
-        if meal is None or plate is None:
-            return None
-        foods = list(meal.parts)
-        for new, old in ins.swaps:
-            foods = [new if f == old else f for f in foods]
-        facts = tuple(("on", f, plate) for f in foods)
-        return Goal(frozenset(facts), order=facts)
-
-    def _start_cell(self, corrected: Task | None) -> tuple[int, int] | None:
-        """Where the corrected move began, if it was a move that had begun."""
-        facts = corrected.start_facts if corrected is not None else None
-        cell = next((f for f in facts or () if f[:2] == ("cell", "robot")), None)
-        return (int(cell[2]), int(cell[3])) if cell else None
-
-    def _move_target(self, ins: Instruction, corrected: Task | None) -> tuple[int, int]:
-        """A relative move counts from where the robot stood before the move it corrects (paper §5)."""
-        start = self._start_cell(corrected) or self.world.grid_position() or (0, 0)
-        dx, dy = DIRECTIONS[ins.args[0].symbol or "up"]
-        n = int(ins.args[1].symbol or 1)
-        return start[0] + dx * n, start[1] + dy * n
-
-    def _move_plan(self, ins: Instruction, corrected: Task | None) -> tuple[list[GroundAction], int] | None:
-        """Moves are relative, so their plan is made from where the robot is: first undo the part of a
-        corrected move already made, then make the new move (paper §5). Returns the steps and how many undo."""
-        if ins.action != "move" or "move" not in self.world.primitives():
-            return None
-        grid = self.world.spec.grid or 1.0
-        x, y = (c / grid for c in self.world.robot_pose[:2])
-        undo: list[GroundAction] = []
-        start = self._start_cell(corrected)
-        if start is not None:
-            undo = _axis_moves(x, y, *start)
-            x, y = start
-        return undo + _axis_moves(x, y, *self._move_target(ins, corrected)), len(undo)
-
-    def _script_plan(self, reading: Reading, ins: Instruction, corrected: Task | None) -> list[GroundAction] | None:
-        """An action with a script runs the script's primitives. A correction of a running script changes
-        the step found by searching its steps in reverse chronological order (paper §4.1.3)."""
-        if ins.action not in self.scripts:
-            return None
-        call = Call(ins.action, tuple(a.symbol or "" for a in ins.args))
-        steps = [self._ground(e.call) for e in expand(call, self.scripts, set(self.world.primitives()))]
-        old = reading.corrects
-        if corrected is None or old is None or not corrected.fixed or old.action != ins.action:
-            return steps
-        changed = {a.symbol for a, b in zip(old.args, ins.args) if a.symbol != b.symbol}
-        done = corrected.plan[: corrected.index + 1]
-        k = next((i for i in range(len(done) - 1, -1, -1) if changed & set(done[i].call_args)), None)
-        if k is None:
-            return steps
-        reading.notes.append(f"changes step {k + 1} of {old.action}: {done[k]} → {steps[k]}")
-        unchanged = [str(x) for x in steps[:k]] == [str(x) for x in corrected.plan[:k]]
-        return steps[k:] if unchanged else steps
-
-    def _ground(self, call: Call) -> GroundAction:
-        """The planner's model of a primitive call, for its effects and whether they can be undone."""
-        here = self.facts()
-        matches = [a for a in self.goals.actions if a.name == call.name and a.call_args == call.args]
-        fitting = [a for a in matches if a.pre <= here]
-        return (fitting or matches or [GroundAction(call.name, call.args)])[0]
-
     def describe(self, ins: Instruction, generic: bool = False) -> str:
         """How the robot says an instruction; generic: things to pick up become "something" (Scenario 2)."""
         labels = [
@@ -321,13 +243,3 @@ class Session:
         for new, old in ins.swaps:
             text += f" with {self._labels.get(new, new)} instead of {self._labels.get(old, old)}"
         return text
-
-
-def _axis_moves(x: float, y: float, tx: int, ty: int) -> list[GroundAction]:
-    """Moves along the axes from (x, y) to the cell (tx, ty); a fraction undoes a move cut short."""
-    out = []
-    for delta, positive, negative in ((tx - x, "right", "left"), (ty - y, "up", "down")):
-        if abs(delta) > 0.05:
-            distance = f"{abs(delta):.2f}".rstrip("0").rstrip(".")
-            out.append(GroundAction("move", (positive if delta > 0 else negative, distance)))
-    return out
