@@ -129,8 +129,8 @@ def resolve_instruction(
     order = sorted(range(len(args)), key=lambda i: args[i].sem_type != "location")
     for i in order:
         arg = args[i]
-        if arg.symbol is not None and i not in keep:
-            continue  # directions and distances come resolved from the parser
+        if (arg.symbol is not None or arg.ref.pronoun == "something") and i not in keep:
+            continue  # directions and distances come resolved; "something" is an open slot (a parameter)
         if i in keep:
             e = next(x for x in lexicon.entities if x.symbol == keep[i])
         else:

@@ -5,7 +5,7 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 from nlu import Context, Instruction, Lexicon, Problem, understand
-from nlu.reference import resolve
+from nlu.understand import resolve_instruction
 from nlu.semantics import Arg
 from planner.scripts import Call, generalise, replace_step
 from repl.world_language import locations
@@ -27,20 +27,11 @@ class Lesson:
 
 
 def resolve_known(ins: Instruction, lexicon: Lexicon, ctx: Context) -> tuple[str | None, ...]:
-    """The phrase's arguments that name things; 'something' stays open (it becomes a parameter).
-    Places first, so "the block from the Alpha desk" is the block on that desk."""
-    out: dict[int, str | None] = {}
-    place = None
-    for i in sorted(range(len(ins.args)), key=lambda i: ins.args[i].sem_type != "location"):
-        arg = ins.args[i]
-        if arg.ref.pronoun == "something" or arg.symbol is not None:
-            out[i] = arg.symbol
-            continue
-        got = resolve(arg.ref, arg.sem_type, lexicon.entities, ctx.discourse, where=ctx.where, on=place)
-        out[i] = None if isinstance(got, Problem) else got.symbol
-        if arg.sem_type == "location" and out[i] is not None:
-            place = out[i]
-    return tuple(out[i] for i in range(len(ins.args)))
+    """The phrase's arguments that name things; 'something' stays open (it becomes a parameter)."""
+    got = resolve_instruction(ins, lexicon, ctx, {})
+    if isinstance(got, Problem):
+        return tuple(None for _ in ins.args)
+    return tuple(a.symbol for a in got.args)
 
 
 def prune(said: list[str], lexicon: Lexicon, ctx: Context, lenient: bool = False) -> list[Instruction] | Problem:
