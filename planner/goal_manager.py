@@ -32,13 +32,17 @@ class Task:
 
     goal: Goal
     description: str  # "go to the Beta desk"
-    plan: list[GroundAction] = field(default_factory=list)
+    plan: list[GroundAction] = field(default_factory=list)  # the plan being carried out
     index: int = 0
     replans: int = 0
-    fixed: bool = False  # a plan given with the task (a relative move) is not replaced by the planner
-    undo: int = 0  # how many of the first steps undo what a cancelled task did
+    given: list[GroundAction] | None = None  # steps given with the task (a script, a relative move): not planned
+    undo: int = 0  # how many of the first steps of the plan undo what a cancelled task did
     start_facts: frozenset[Fact] | None = None  # the state when execution began
-    undo_goal: Goal | None = None  # what must be undone, from a cancelled task, before this one
+    undo_goal: Goal | None = None  # what must be undone, from a cancelled task, until it has been
+
+    @property
+    def fixed(self) -> bool:
+        return self.given is not None
 
     @property
     def step(self) -> GroundAction | None:
@@ -141,6 +145,14 @@ class GoalManager:
         step = task.step
         if self.actuator.status == "failed" and step is not None:
             self.emit("failed", f"{step}: {self.actuator.failure}")
+            undoing = task.undo_goal is not None and task.index < task.undo
+            if task.replans < self.MAX_REPLANS and (undoing or not task.fixed):
+                # Plans are made from a snapshot (a halted robot may still be coasting): plan again from
+                # what is observed now, keeping any undo that was not finished.
+                task.replans += 1
+                self.emit("replan", f"{task.description}: {self.actuator.failure}")
+                self._begin(task)
+                return
             self.emit("reply", f"I could not {task.description}: {self.actuator.failure}.")
             self.current = None
             self._next_task()
@@ -148,6 +160,8 @@ class GoalManager:
         if self.actuator.status == "succeeded" and step is not None:
             self.emit("finished", str(step))
             task.index += 1
+            if task.undo_goal is not None and task.index >= task.undo:
+                task.undo_goal = None  # the undo is done; a later replan is for the task's own goal
         self._advance(task)
 
     def _begin(self, task: Task) -> None:
@@ -169,7 +183,7 @@ class GoalManager:
         self._advance(task)
 
     def _own_plan(self, task: Task) -> list[GroundAction] | None:
-        return task.plan if task.fixed else self._plan(task.goal)
+        return list(task.given) if task.given is not None else self._plan(task.goal)
 
     def _with_undo(self, task: Task) -> list[GroundAction] | None:
         """The undo steps first, then the task's own plan from the state the undo leaves."""
@@ -179,18 +193,17 @@ class GoalManager:
         self.emit("undo-goal", str(task.undo_goal))
         if undo is None:
             self.emit("reply", f"I cannot undo {task.undo_goal}.")
-            task.undo_goal = None
+            task.undo_goal, task.undo = None, 0
             return self._own_plan(task)
-        if task.undo_goal.absent:
+        if task.undo_goal.absent and not task.replans:
             undone = " and ".join(f"not {fact_str(f)}" for f in sorted(task.undo_goal.absent))
             self.emit("reply", f"First I must undo what I did: {undone}.")
         for step in undo:
             state = step.apply(state)
-        rest = task.plan if task.fixed else plan(state, task.goal, self.actions)
+        rest = list(task.given) if task.given is not None else plan(state, task.goal, self.actions)
         if rest is None:
             return None
         task.undo = len(undo)
-        task.undo_goal = None  # planned: a replan later starts from what is observed then
         return undo + rest
 
     def _advance(self, task: Task) -> None:
@@ -230,4 +243,4 @@ class GoalManager:
 def _task(goal: Goal, description: str, steps: list[GroundAction] | None, undo: int) -> Task:
     if steps is None:
         return Task(goal, description)
-    return Task(goal, description, plan=list(steps), fixed=True, undo=undo)
+    return Task(goal, description, given=list(steps), undo=undo)
