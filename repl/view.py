@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import io
+import shutil
 
 from rich.console import Console
 from rich.text import Text
@@ -78,8 +79,9 @@ def plan_text(session: Session) -> Text:
     return out
 
 
-def to_ansi(renderable: object, color: bool = True, width: int = 100) -> str:
+def to_ansi(renderable: object, color: bool = True, width: int | None = None) -> str:
     """Render through one themed rich Console into a string that prompt-toolkit can print."""
+    width = width or shutil.get_terminal_size((100, 24)).columns
     buf = io.StringIO()
     Console(file=buf, theme=THEME, force_terminal=color, no_color=not color, width=width,
             highlight=False).print(renderable)
