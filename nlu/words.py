@@ -29,7 +29,7 @@ TEACHING_PHRASES = {
 
 # phrase -> terminal name in grammar.lark
 FUNCTION_WORDS = {
-    "the": "DET", "a": "DET", "an": "DET", "that": "DET", "this": "DET",
+    "the": "DET", "a": "DET", "an": "DET",
     "to": "TO", "from": "FROM", "with": "WITH", "of": "OF", "on": "ON", "at": "AT", "for": "FOR",
     "up": "UP", "and": "AND",
     "please": "PLEASE",

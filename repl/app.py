@@ -14,8 +14,11 @@ from prompt_toolkit.formatted_text import ANSI
 from prompt_toolkit.history import FileHistory, History, InMemoryHistory
 from prompt_toolkit.patch_stdout import patch_stdout
 
+from rich.text import Text
+
 from repl.commands import COMMANDS, Quit, dispatch
 from repl.session import Session
+from repl.speech.feed import HEARD_PROMPT, Item, feed
 from repl.view import event_text, to_ansi
 from sim2d.render import describe
 
@@ -48,13 +51,37 @@ def emit(renderable: object, color: bool = True) -> None:
         sys.stdout.flush()
 
 
-def handle(session: Session, line: str, printer: EventPrinter) -> None:
-    """One typed line: a meta-command or something said to the robot. Raises Quit to leave."""
+def handle(session: Session, line: str, printer: EventPrinter, realtime: bool = False) -> None:
+    """One typed line: a meta-command or something said to the robot. Raises Quit to leave.
+    What a command heard (`:hear FILE.wav`) is said next: at once, simulated time advancing by the gaps
+    between utterances, unless `realtime`, when the REPL's ticker says it as the wall clock passes."""
     if line.strip().startswith(":"):
         emit(dispatch(session, line), printer.color)
     else:
         session.say(line)
     printer.flush()
+    if not realtime:
+        feed_speech(session, printer)
+
+
+def say_heard(session: Session, item: Item, printer: EventPrinter) -> None:
+    """An utterance heard is shown marked as speech and said like a typed line; a speech message is shown."""
+    if item.kind == "heard":
+        emit(Text(HEARD_PROMPT, style="dim") + Text(item.text), printer.color)
+        session.say(item.text)
+    else:
+        emit(Text(item.text, style="problem"), printer.color)
+    printer.flush()
+
+
+def feed_speech(session: Session, printer: EventPrinter) -> int:
+    """Say everything heard and waiting, advancing simulated time by the gaps between utterances."""
+
+    def advance(seconds: float) -> None:
+        session.advance(seconds)
+        printer.flush()
+
+    return feed(session, lambda item: say_heard(session, item, printer), advance=advance)
 
 
 class _LiveCompleter(Completer):
@@ -81,9 +108,23 @@ def history_at(path: Path | None) -> History:
 
 
 async def _tick(session: Session, printer: EventPrinter) -> None:
-    """Step the physics to keep pace with the wall clock while the prompt waits for typing."""
+    """Step the physics to keep pace with the wall clock while the prompt waits for typing; say what was
+    heard (microphone, `--wav`, `:hear`) when its time comes."""
     last = time.monotonic()
     owed = 0.0
+    heard_at = [time.monotonic()]  # when the last heard utterance was said
+
+    def due(item: Item) -> bool:
+        return item.kind != "heard" or time.monotonic() - heard_at[0] >= item.gap
+
+    def say(item: Item) -> None:
+        if item.kind == "heard":
+            heard_at[0] = time.monotonic()
+        try:
+            say_heard(session, item, printer)
+        except Exception:  # a bug must not stop the ticker
+            emit(f"internal error (the session goes on):\n{traceback.format_exc()}", printer.color)
+
     while True:
         await asyncio.sleep(TICK)
         now = time.monotonic()
@@ -93,9 +134,10 @@ async def _tick(session: Session, printer: EventPrinter) -> None:
             session.step()
             owed -= session.dt
         printer.flush()
+        feed(session, say, due=due)
 
 
-async def run_interactive(session: Session, history: Path | None) -> None:
+async def run_interactive(session: Session, history: Path | None, listen: bool = False) -> None:
     # NO_COLOR (no-color.org) turns colour off, which also makes the output easy to match in tests.
     printer = EventPrinter(session, color="NO_COLOR" not in os.environ)
     prompt: PromptSession[str] = PromptSession(
@@ -106,6 +148,8 @@ async def run_interactive(session: Session, history: Path | None) -> None:
         refresh_interval=0.5,
     )
     emit(f"doinstead — world '{session.world_name}'. Type an instruction, or :help.", printer.color)
+    if listen:
+        emit(Text(start_listening(session)), printer.color)
     with patch_stdout(raw=True):
         ticker = asyncio.create_task(_tick(session, printer))
         try:
@@ -117,19 +161,38 @@ async def run_interactive(session: Session, history: Path | None) -> None:
                 except EOFError:
                     break
                 try:
-                    handle(session, line, printer)
+                    handle(session, line, printer, realtime=True)
                 except Quit:
                     break
                 except Exception:  # a bug in a handler must not end the session
                     emit(f"internal error (the session goes on):\n{traceback.format_exc()}", printer.color)
         finally:
             ticker.cancel()
+            stop_listening(session)
+
+
+def start_listening(session: Session) -> str:
+    """`--speech`: listen on the microphone; a problem (no PortAudio, no device) is a message, and typing goes on."""
+    from repl.speech import SpeechError, speech_for
+
+    try:
+        return speech_for(session).listen()
+    except SpeechError as err:
+        return f"{err} Typing works as usual."
+
+
+def stop_listening(session: Session) -> None:
+    from repl.speech.feed import has_speech, speech_for
+
+    if has_speech(session):
+        speech_for(session).stop()
 
 
 def run_plain(session: Session, lines: list[str] | None = None, limit: float = 300.0) -> int:
     """Non-terminal input: say each line in turn, run until the robot is idle, print everything, exit."""
     printer = EventPrinter(session, color=False)
     source = lines if lines is not None else sys.stdin
+    feed_speech(session, printer)  # a recording given with --wav comes first
     for raw in source:
         line = raw.rstrip("\n")
         if not line.strip():

@@ -16,6 +16,14 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--world", default="office", help="a shipped world name or a world .toml file (default: office)")
     p.add_argument("--history", type=Path, default=None, help="history file (default: in the user's data directory)")
     p.add_argument("--plain", action="store_true", help="read lines from standard input without a prompt")
+    sp = p.add_argument_group("speech")
+    sp.add_argument("--speech", action="store_true", help="listen on the default microphone as well as reading typing")
+    sp.add_argument("--wav", metavar="FILE", help="say the utterances of a WAV recording, in order")
+    sp.add_argument("--asr", choices=("pocketsphinx", "vosk"), default=None,
+                    help="speech engine (default: vosk when a Vosk model is given, else pocketsphinx)")
+    sp.add_argument("--vosk-model", metavar="DIR", default=None, help="Vosk model directory (or VOSK_MODEL_PATH)")
+    sp.add_argument("--open-vocabulary", action="store_true",
+                    help="let the engine hear any word, not only the robot's (much less accurate)")
     p.add_argument("--store", type=Path, default=None,
                    help="where taught scripts and meals are kept (default: in the user's data directory)")
     sub = p.add_subparsers(dest="command")
@@ -28,6 +36,10 @@ def _parser() -> argparse.ArgumentParser:
     st.add_argument("--verbose", "-v", action="store_true", help="show every question, not only disagreements")
     b = sub.add_parser("bench", help="measure physics, parsing, planning and replay speed")
     b.add_argument("--transcripts", default="transcripts", help="directory of transcripts to time (default: transcripts)")
+    bs = sub.add_parser("bench-speech", help="word error rate and real-time factor per speech engine on recordings")
+    bs.add_argument("--audio", default="tests/audio", help="directory with recordings.tsv and its WAV files (default: tests/audio)")
+    bs.add_argument("--vosk-model", metavar="DIR", default=None, help="also measure Vosk with this model (or VOSK_MODEL_PATH)")
+    bs.add_argument("--open-vocabulary", action="store_true", help="measure without the grammar too")
     return p
 
 
@@ -45,6 +57,10 @@ def main(argv: list[str] | None = None) -> int:
         from repl.bench import main as bench_main
 
         return bench_main(args.transcripts)
+    if args.command == "bench-speech":
+        from repl.bench_speech import main as bench_speech_main
+
+        return bench_speech_main(args.audio, vosk_model=args.vosk_model, open_vocabulary=args.open_vocabulary)
     if args.command == "worlds":
         print("\n".join(list_worlds()))
         return 0
@@ -60,12 +76,36 @@ def main(argv: list[str] | None = None) -> int:
     except WorldError as err:
         print(f"doinstead: {err}", file=sys.stderr)
         return 2
-    if args.plain or not (sys.stdin.isatty() and sys.stdout.isatty()):
-        # A prompt needs a terminal; scripted runs get plain line-by-line mode.
-        return run_plain(session)
+    plain = args.plain or not (sys.stdin.isatty() and sys.stdout.isatty())
+    if args.speech or args.wav or args.asr or args.vosk_model or args.open_vocabulary:
+        if not _start_speech(session, args, plain):
+            return 2
+    if plain:
+        # A prompt needs a terminal; scripted runs get plain line-by-line mode. A recording given with
+        # --wav is the script: standard input is not read then.
+        return run_plain(session, [] if args.wav else None)
     history = args.history or Path(user_data_dir("doinstead")) / "history"
-    asyncio.run(run_interactive(session, history))
+    asyncio.run(run_interactive(session, history, listen=args.speech))
     return 0
+
+
+def _start_speech(session: object, args: argparse.Namespace, plain: bool) -> bool:
+    """Set up the session's speech; decode --wav. Problems are messages; False only when a scripted
+    run's recording cannot be used at all (there is nothing else to run)."""
+    from repl.speech import SpeechError, speech_for
+
+    speech = speech_for(session, asr=args.asr, vosk_model=args.vosk_model, open_vocabulary=args.open_vocabulary)
+    if args.speech and plain:
+        speech.tell("speech: listening needs a terminal; give a recording with --wav FILE instead.")
+    if args.wav:
+        try:
+            speech.hear_file(args.wav, announce=True)
+        except SpeechError as err:
+            if plain:
+                print(f"doinstead: {err}", file=sys.stderr)
+                return False
+            speech.tell(str(err))
+    return True
 
 
 if __name__ == "__main__":

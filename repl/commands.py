@@ -129,3 +129,15 @@ def _why(session: Session, arg: str) -> str:
     if r.problem is not None:
         lines.append(f"problem:   {r.problem.reply}")
     return "\n".join(lines)
+
+
+@command("hear", "decode a WAV recording (one or more utterances) and say what was heard")
+def _hear(session: Session, arg: str) -> Text:
+    from repl.speech import SpeechError, speech_for
+
+    if not arg:
+        return Text("Usage: :hear FILE.wav")
+    try:
+        return Text(speech_for(session).hear_file(arg.strip().strip("'\"")))
+    except SpeechError as err:  # an unreadable recording, no engine: said, and the session goes on
+        return Text(str(err))

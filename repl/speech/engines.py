@@ -8,6 +8,7 @@ out and named in a message, so the rest can still be heard.
 """
 from __future__ import annotations
 
+import atexit
 import json
 import os
 import threading
@@ -27,6 +28,11 @@ ENGINES = ("pocketsphinx", "vosk")
 
 # Filler words the parser knows that CMUdict spells differently or not at all.
 EXTRA_PRONUNCIATIONS = {"erm": "ER M", "uhm": "AH M", "uhh": "AH", "umm": "AH M", "hmm": "HH M"}
+
+# bestpath off: pocketsphinx's lattice rescoring ignores the grammar's final state and returns sentences
+# broken off mid-phrase ("go to the beta desk that"). Dither: recordings' digital silence upsets the
+# noise removal. Beams somewhat narrower than the defaults: faster, and no less accurate here.
+DECODER_CONFIG: dict[str, object] = {"bestpath": False, "dither": True, "beam": 1e-30, "wbeam": 1e-20, "pbeam": 1e-30}
 
 VOSK_HINT = (
     "A Vosk model is a directory unpacked from an archive from the Vosk project (e.g. vosk-model-small-en-us); "
@@ -61,6 +67,7 @@ class _GrammarEngine:
         self.open_vocabulary = open_vocabulary
         self.grammar: G.SpeechGrammar | None = None
         self._phrases: list[tuple[str, ...]] = []
+        self._built: dict[str, G.SpeechGrammar] = {}  # grammars made before, by vocabulary key
         self._lock = threading.Lock()  # the microphone's thread decodes while the REPL may change the world
 
     def update(self, lexicon: Lexicon) -> list[str]:
@@ -70,10 +77,12 @@ class _GrammarEngine:
             return []
         with self._lock:
             old_missing = set(self.grammar.missing) if self.grammar else set()
-            self.grammar = G.build(lexicon, self._known)
+            cached = self._built.get(key)
+            self.grammar = cached or G.build(lexicon, self._known)
             self._phrases = list(lexicon.phrases)
             if not self.open_vocabulary:
                 self._use(self.grammar)
+            self._built[key] = self.grammar
         new = [w for w in self.grammar.missing if w not in old_missing]
         if not new:
             return []
@@ -104,7 +113,7 @@ class _GrammarEngine:
 class PocketsphinxEngine(_GrammarEngine):
     name = "pocketsphinx"
 
-    def __init__(self, open_vocabulary: bool = False) -> None:
+    def __init__(self, open_vocabulary: bool = False, **config: object) -> None:
         super().__init__(open_vocabulary)
         try:
             import pocketsphinx
@@ -118,6 +127,8 @@ class PocketsphinxEngine(_GrammarEngine):
             options["lm"] = str(model / "en-us" / "en-us.lm.bin")
         else:
             options["lm"] = None
+        options.update(DECODER_CONFIG)
+        options.update(config)
         try:
             self.decoder = pocketsphinx.Decoder(**options)
         except (RuntimeError, ValueError) as err:
@@ -125,7 +136,7 @@ class PocketsphinxEngine(_GrammarEngine):
         for word, phones in EXTRA_PRONUNCIATIONS.items():
             if self.decoder.lookup_word(word) is None:
                 self.decoder.add_word(word, phones, False)
-        self._search = 0
+        self._searches: dict[str, str] = {}  # vocabulary key -> pocketsphinx search name
 
     def _known(self, word: str) -> bool:
         return self.decoder.lookup_word(word) is not None
@@ -133,18 +144,17 @@ class PocketsphinxEngine(_GrammarEngine):
     def _use(self, grammar: G.SpeechGrammar) -> None:
         if not grammar.words:
             raise SpeechError("speech: none of the robot's words is in the pocketsphinx dictionary.")
-        self._search += 1
-        name = f"robot{self._search}"
-        try:
-            self.decoder.add_jsgf_string(name, grammar.jsgf)
-        except ValueError as err:
-            raise SpeechError(f"speech: pocketsphinx rejected the generated grammar ({err}).") from None
-        self.decoder.activate_search(name)
-        if self._search > 1:
+        name = self._searches.get(grammar.key)
+        if name is None:
+            # Compiling a grammar takes pocketsphinx most of a second: each vocabulary's is kept, so
+            # going back to a world (or a session on the same world) is instant.
+            name = f"robot{len(self._searches)}"
             try:
-                self.decoder.remove_search(f"robot{self._search - 1}")
-            except (KeyError, RuntimeError):
-                pass
+                self.decoder.add_jsgf_string(name, grammar.jsgf)
+            except ValueError as err:
+                raise SpeechError(f"speech: pocketsphinx rejected the generated grammar ({err}).") from None
+            self._searches[grammar.key] = name
+        self.decoder.activate_search(name)
 
     def _recognise(self, samples: np.ndarray) -> list[str]:
         d = self.decoder
@@ -205,6 +215,20 @@ class VoskEngine(_GrammarEngine):
                 texts.append(json.loads(rec.Result()).get("text", ""))
         texts.append(json.loads(rec.FinalResult()).get("text", ""))
         return [w for t in texts for w in t.split() if w != "[unk]"]
+
+
+_SHARED: dict[tuple[object, ...], tuple[_GrammarEngine, list[str]]] = {}
+atexit.register(_SHARED.clear)  # free the models while their libraries are still loaded
+
+
+def shared_engine(asr: str | None = None, vosk_model: str | None = None,
+                  open_vocabulary: bool = False) -> tuple[_GrammarEngine, list[str]]:
+    """make_engine's answer, made once per process: a model and its grammars load once however many
+    sessions (or tests) listen. Each session's lexicon is set with update() before decoding."""
+    key = (asr, str(vosk_model_dir(vosk_model)), open_vocabulary)
+    if key not in _SHARED:
+        _SHARED[key] = make_engine(asr, vosk_model, open_vocabulary)
+    return _SHARED[key]
 
 
 def make_engine(asr: str | None = None, vosk_model: str | None = None,

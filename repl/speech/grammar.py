@@ -26,8 +26,12 @@ from nlu.lexicon import Lexicon
 _ONES = "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen fifteen sixteen seventeen eighteen nineteen".split()
 _TENS = "_ _ twenty thirty forty fifty sixty seventy eighty ninety".split()
 
-# How much more likely a whole sentence of the robot's grammar is than the free word loop beside it.
-SENTENCE_WEIGHT = 0.97
+# The most times a repeated part (`mod*`, `edit+`) is listened for: "the big red block", "no, sorry".
+MAX_REPEAT = 2
+
+# Relative weights of phrases among the others of their kind: "the" is far commoner than "that", "this",
+# "a" or "an", and espeak's "the" is often heard as one of them without it. Others weigh 1.
+PHRASE_WEIGHTS = {("the",): 10.0}
 
 
 def number_words(n: int) -> str:
@@ -98,34 +102,56 @@ def phrases_by_kind(lexicon: Lexicon, known: Callable[[str], bool] | None = None
     return by_kind, sorted(missing)
 
 
-def build(lexicon: Lexicon, known: Callable[[str], bool] | None = None, grammar_text: str | None = None) -> SpeechGrammar:
-    """The speech grammar for this lexicon. `known(word)` says whether the engine can pronounce a word."""
+def build(lexicon: Lexicon, known: Callable[[str], bool] | None = None, grammar_text: str | None = None,
+          loop: bool = False) -> SpeechGrammar:
+    """The speech grammar for this lexicon. `known(word)` says whether the engine can pronounce a word.
+    The sentences of the lark grammar, or (`loop`, or when the lark grammar cannot be followed) a loop over
+    every word: far less accurate, as the recogniser then strings short words together freely."""
     by_kind, missing = phrases_by_kind(lexicon, known)
     words = sorted({w for ps in by_kind.values() for p in ps for w in p})
     key = vocabulary_key(lexicon)
     if not words:
         return SpeechGrammar("", [], missing, key, structured=False)
-    loop = "( " + " | ".join(_token(w) for w in words) + " )+"
+    word_loop = "( " + " | ".join(_token(w) for w in words) + " )+"
+    things = _descriptions(lexicon, by_kind)
     try:
-        rules = _from_lark(grammar_text or resources.files("nlu").joinpath("grammar.lark").read_text(), by_kind)
+        text = grammar_text or resources.files("nlu").joinpath("grammar.lark").read_text()
+        rules = _from_lark(text, by_kind, {"np": things} if things else {})
     except _CannotFollow:
         rules = None
     lines = ["#JSGF V1.0;", "", "grammar doinstead;", ""]
-    if rules is None:
-        lines.append(f"public <utterance> = {loop};")
+    if rules is None or loop:
+        lines.append(f"public <utterance> = {word_loop};")
     else:
-        used = _used_kinds(rules)
-        # Kinds the lark grammar never names (fillers, sequence words) are dropped before parsing: let them
-        # come before a sentence.
-        free = sorted(k for k in by_kind if k not in used and k != "UNKNOWN")
-        pre = ""
-        if free:
-            lines.append("<free> = " + " | ".join(_alts(by_kind[k]) for k in free) + ";")
-            pre = "<free>* "
-        lines.append(f"public <utterance> = /{SENTENCE_WEIGHT}/ ({pre}<start>) | /{1 - SENTENCE_WEIGHT:.2f}/ <loop>;")
-        lines.append(f"<loop> = {loop};")
+        lines.append("public <utterance> = <start>;")
         lines += [f"<{name}> = {body};" for name, body in rules.items()]
-    return SpeechGrammar("\n".join(lines) + "\n", words, missing, key, structured=rules is not None)
+    return SpeechGrammar("\n".join(lines) + "\n", words, missing, key, structured=rules is not None and not loop)
+
+
+def _descriptions(lexicon: Lexicon, by_kind: dict[str, list[tuple[str, ...]]]) -> str:
+    """How the things of the world are described, one alternative per thing: its names and descriptors in
+    order, each optional, then its noun or "one" ("the red square block", "the square one", "the Alpha
+    desk", "the workbench"). Tighter than any modifier before any noun, which the recogniser strays in."""
+    sayable = {p[0] for ps in by_kind.values() for p in ps if len(p) == 1}
+    alts: list[str] = []
+    for e in lexicon.entities:
+        if lexicon.phrases.get((e.kind,)) != "NOUN" or e.kind not in sayable:
+            continue
+        mods = [m for m in dict.fromkeys(e.names + e.descriptors)
+                if lexicon.phrases.get((m,)) in ("NAME", "ADJ") and m in sayable][:3]
+        head = f"( {_token(e.kind)} | one )" if ("one",) in lexicon.phrases and "one" in sayable else _token(e.kind)
+        options = [_token(e.kind)]
+        if mods:
+            # every ordered, non-empty choice of the modifiers, then the head (which may be left out)
+            chains = [" ".join(_token(m) for m in mods[i:j]) for i in range(len(mods)) for j in range(i + 1, len(mods) + 1)]
+            options.append(f"( {' | '.join(chains)} ) [ {head} ]")
+        alt = " | ".join(options)
+        if alt not in alts:
+            alts.append(alt)
+    if not alts:
+        return ""
+    det = "[ <T_DET> ] " if by_kind.get("DET") else ""
+    return f"{det}( {' | '.join(alts)} )"
 
 
 class _CannotFollow(Exception):
@@ -136,20 +162,32 @@ def _token(word: str) -> str:
     return word if re.fullmatch(r"[a-z0-9']+", word) else f'"{word}"'
 
 
+def _repeat(inner: str, least: int) -> str:
+    """inner at least `least` and at most MAX_REPEAT times: `a [ a [ a ] ]`."""
+    optional = ""
+    for _ in range(MAX_REPEAT - least):
+        optional = f"[ {inner}{' ' + optional if optional else ''} ]"
+    return " ".join([inner] * least + ([optional] if optional else []))
+
+
 def _alts(phrases: list[tuple[str, ...]]) -> str:
-    return " | ".join(" ".join(_token(w) for w in p) for p in phrases)
+    said = [" ".join(_token(w) for w in p) for p in phrases]
+    if len(phrases) > 1 and any(p in PHRASE_WEIGHTS for p in phrases):
+        said = [f"/{PHRASE_WEIGHTS.get(p, 1.0):g}/ {s}" for p, s in zip(phrases, said)]
+    return " | ".join(said)
 
 
-def _used_kinds(rules: dict[str, str]) -> set[str]:
-    return {m for body in rules.values() for m in re.findall(r"<T_([A-Z0-9_]+)>", body)}
-
-
-def _from_lark(text: str, by_kind: dict[str, list[tuple[str, ...]]]) -> dict[str, str]:
+def _from_lark(text: str, by_kind: dict[str, list[tuple[str, ...]]], things: dict[str, str]) -> dict[str, str]:
     """Each lark rule as a JSGF rule body; a terminal becomes <T_KIND>, the phrases of that kind. Parts that
-    cannot be said (a terminal with no phrases) are pruned, and rules left with nothing are dropped."""
-    builder = GrammarBuilder()
-    builder.load_grammar(text, "<nlu>")
-    grammar = builder.build()
+    cannot be said (a terminal with no phrases) are pruned, and rules left with nothing are dropped.
+    `things` maps a noun-phrase rule to the world's descriptions, which replace its alternatives built
+    from modifiers and nouns (those naming NOUN, ONE or another rule); the rest (pronouns) stay."""
+    try:
+        builder = GrammarBuilder()
+        builder.load_grammar(text, "<nlu>")
+        grammar = builder.build()
+    except Exception as err:  # lark's GrammarError and friends: a grammar being edited, say
+        raise _CannotFollow(str(err)) from None
     defs = {str(name): tree for name, _params, tree, _opts in grammar.rule_defs}
     if "start" not in defs:
         raise _CannotFollow("no start rule")
@@ -164,7 +202,10 @@ def _from_lark(text: str, by_kind: dict[str, list[tuple[str, ...]]]) -> dict[str
         if name not in defs:
             raise _CannotFollow(f"rule {name} not defined")
         visiting.add(name)
-        bodies[name] = conv(defs[name])
+        if name in things:
+            bodies[name] = _noun_phrase(defs[name], things[name])
+        else:
+            bodies[name] = conv(defs[name])
         visiting.discard(name)
         return None if bodies[name] is None else f"<{name}>"
 
@@ -205,12 +246,24 @@ def _from_lark(text: str, by_kind: dict[str, list[tuple[str, ...]]]) -> dict[str
             op = str(op) if isinstance(op, LarkToken) else op
             if op == "?":
                 return "" if inner is None else f"[ {inner} ]"
+            # Repetition is bounded: pocketsphinx's search slows and strays on open Kleene loops.
             if op == "*":
-                return "" if inner is None else f"( {inner} )*"
+                return "" if inner is None else _repeat(inner, 0)
             if op == "+":
-                return None if inner is None else f"( {inner} )+"
+                return None if inner is None else _repeat(inner, 1)
             raise _CannotFollow(f"operator {op!r}")
         raise _CannotFollow(f"lark construct {node.data!r}")
+
+    def _noun_phrase(tree: Tree, described: str) -> str:
+        kept = [described]
+        for alt in tree.children if tree.data == "expansions" else [tree]:
+            refs = list(alt.scan_values(lambda v: isinstance(v, (Terminal, NonTerminal))))
+            if any(isinstance(v, NonTerminal) or v.name in ("NOUN", "ONE") for v in refs):
+                continue
+            body = conv(alt)
+            if body:
+                kept.append(body)
+        return kept[0] if len(kept) == 1 else "( " + " | ".join(kept) + " )"
 
     if rule("start") is None:
         raise _CannotFollow("nothing can be said")

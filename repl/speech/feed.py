@@ -1,0 +1,170 @@
+"""Speech in a session: decoding recordings and the microphone's utterances, and feeding what was heard
+to the session as if typed, in order, marked as heard.
+
+A Speech belongs to one session (kept beside it, so the session itself needs no change). What is heard
+waits in a queue with the gap since the utterance before it: a scripted run advances simulated time by
+that gap, the REPL waits for it on the wall clock, so a recording's timing is kept ("Go to the Beta
+desk." … two seconds … "Actually, go to the Alpha desk.").
+"""
+from __future__ import annotations
+
+import threading
+from collections import deque
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable
+from weakref import WeakKeyDictionary
+
+import numpy as np
+
+from repl.speech import vad
+from repl.speech.audio import RATE, read_wav, resample, to_int16
+from repl.speech.errors import SpeechError
+
+HEARD_PROMPT = "you (heard)> "
+
+
+@dataclass(frozen=True)
+class Item:
+    """Something for the REPL to show or say: an utterance heard, or a message about speech."""
+
+    kind: str  # "heard" or "message"
+    text: str
+    gap: float = 0.0  # seconds after the item before it (heard items of one recording)
+
+
+class Speech:
+    """The engine (made when first needed), the queue of what was heard, and the microphone if listening."""
+
+    def __init__(self, session: object, asr: str | None = None, vosk_model: str | None = None,
+                 open_vocabulary: bool = False) -> None:
+        self.session = session
+        self.asr, self.vosk_model, self.open_vocabulary = asr, vosk_model, open_vocabulary
+        self._engine = None
+        self.queue: deque[Item] = deque()
+        self.listener = None
+        self._lock = threading.Lock()
+
+    # -- the engine --
+    def engine(self):  # type: ignore[no-untyped-def]
+        """The engine, following the session's current lexicon. Messages (a fallback, a word that cannot be
+        heard) go into the queue. Raises SpeechError when no engine can be had."""
+        from repl.speech.engines import shared_engine
+
+        lexicon = self.session.lexicon  # type: ignore[attr-defined]
+        with self._lock:
+            if self._engine is None:
+                self._engine, messages = shared_engine(self.asr, self.vosk_model, self.open_vocabulary)
+                self.tell(*messages)
+            try:
+                self.tell(*self._engine.update(lexicon))
+            except SpeechError as err:
+                if self._engine.name == "pocketsphinx":
+                    raise
+                # A Vosk model for another language knows none of the robot's words.
+                self.tell(f"{err} Using pocketsphinx instead.")
+                self._engine = shared_engine("pocketsphinx", None, self.open_vocabulary)[0]
+                self.tell(*self._engine.update(lexicon))
+            return self._engine
+
+    def tell(self, *messages: str) -> None:
+        for m in messages:
+            self.queue.append(Item("message", m))
+
+    # -- hearing --
+    def decode(self, samples: np.ndarray) -> str:
+        """One utterance (16 kHz int16) as text for the parser."""
+        return self.engine().decode(samples).text
+
+    def hear_file(self, path: str | Path, announce: bool = False) -> str:
+        """Decode a recording's utterances into the queue; returns a line saying what was done (queued
+        before the utterances too, if `announce`). A recording that cannot be read is a SpeechError."""
+        rec = read_wav(path)
+        engine = self.engine()
+        segments = vad.split(rec.samples, rec.rate)
+        name = Path(path).name
+        if not segments:
+            line = f"speech: nothing heard in {name} ({rec.seconds:.1f} s of silence or noise)."
+            if announce:
+                self.tell(line)
+            return line
+        items: list[Item] = []
+        last_end = None
+        for seg in segments:
+            text = engine.decode(seg.samples).text
+            gap = 0.0 if last_end is None else seg.end - last_end
+            last_end = seg.end
+            if text:
+                items.append(Item("heard", text, gap))
+            else:
+                items.append(Item("message", f"speech: could not make out the utterance at {seg.start:.1f}–{seg.end:.1f} s."))
+        notes = f" ({'; '.join(rec.notes)})" if rec.notes else ""
+        n = len(segments)
+        line = f"speech: {name}: {n} utterance{'s' if n != 1 else ''}, {rec.seconds:.1f} s{notes}."
+        if announce:
+            self.tell(line)
+        self.queue.extend(items)
+        return line
+
+    def heard_live(self, samples: np.ndarray, rate: int) -> None:
+        """An utterance from the microphone (any rate): decode it and queue it to be said now."""
+        if rate != RATE:
+            samples = to_int16(resample(samples.astype(np.float64) / 32768.0, rate, RATE))
+        try:
+            text = self.decode(samples)
+        except SpeechError as err:
+            self.tell(str(err))
+            return
+        if text:
+            self.queue.append(Item("heard", text))
+
+    # -- listening --
+    def listen(self) -> str:
+        """Start the microphone; returns a line for the person. Raises SpeechError (no PortAudio, no device)."""
+        from repl.speech.mic import Listener
+
+        self.engine()  # load the engine first, so its errors come before listening starts
+        if self.listener is None:
+            self.listener = Listener(self.heard_live, self.tell)
+            self.listener.start()
+        return f"speech: listening on {self.listener.device_name} (speak, then pause; typing works too)."
+
+    def stop(self) -> None:
+        if self.listener is not None:
+            self.listener.stop()
+            self.listener = None
+
+
+_SPEECH: WeakKeyDictionary[object, Speech] = WeakKeyDictionary()
+
+
+def speech_for(session: object, **options: object) -> Speech:
+    """The session's Speech, made (with `options`: asr, vosk_model, open_vocabulary) on first use."""
+    speech = _SPEECH.get(session)
+    if speech is None:
+        speech = _SPEECH[session] = Speech(session, **options)  # type: ignore[arg-type]
+    return speech
+
+
+def has_speech(session: object) -> bool:
+    return session in _SPEECH
+
+
+def feed(session: object, say: Callable[[Item], None], advance: Callable[[float], None] | None = None,
+         due: Callable[[Item], bool] | None = None) -> int:
+    """Hand queued items to `say` in order. With `advance`, the gap before each heard item is passed to it
+    first (simulated time); with `due`, items are handed over only while due(item) says so (wall time)."""
+    speech = _SPEECH.get(session)
+    if speech is None:
+        return 0
+    n = 0
+    while speech.queue:
+        item = speech.queue[0]
+        if due is not None and not due(item):
+            break
+        speech.queue.popleft()
+        if advance is not None and item.kind == "heard" and item.gap > 0:
+            advance(item.gap)
+        say(item)
+        n += 1
+    return n
