@@ -179,12 +179,13 @@ class VoskEngine(_GrammarEngine):
     def __init__(self, model_dir: str | Path, open_vocabulary: bool = False) -> None:
         super().__init__(open_vocabulary)
         model_dir = Path(model_dir)
+        # The folder first: a wrong path is the likelier mistake, and it can be told without Vosk installed.
+        if not (model_dir / "am").is_dir() and not (model_dir / "conf").is_dir():
+            raise SpeechError(f"speech: no Vosk model in {model_dir}. {VOSK_HINT}")
         try:
             import vosk
         except ImportError:
             raise SpeechError("speech: Vosk is not installed (pip install 'doinstead[vosk]').") from None
-        if not (model_dir / "am").is_dir() and not (model_dir / "conf").is_dir():
-            raise SpeechError(f"speech: no Vosk model in {model_dir}. {VOSK_HINT}")
         vosk.SetLogLevel(-1)
         try:
             self.model = vosk.Model(str(model_dir))
