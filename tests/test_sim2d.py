@@ -6,6 +6,7 @@ import math
 from pathlib import Path
 
 import pytest
+from world_text import line_of, write
 
 from sim2d import DT, World, WorldError, list_worlds, load_world_spec
 from sim2d.render import ascii_map, describe
@@ -182,17 +183,6 @@ def test_render_describes_and_draws() -> None:
 
 
 # -- malformed world files -----------------------------------------------------------
-
-
-def write(tmp_path: Path, text: str, name: str = "bad.toml") -> Path:
-    path = tmp_path / name
-    path.write_text(text)
-    return path
-
-
-def line_of(text: str, needle: str, nth: int = 0) -> int:
-    hits = [i + 1 for i, line in enumerate(text.splitlines()) if line.strip().startswith(needle)]
-    return hits[nth]
 
 
 def test_syntax_error_reports_file_and_line(tmp_path: Path) -> None:

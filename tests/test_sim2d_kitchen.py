@@ -6,6 +6,7 @@ import math
 from pathlib import Path
 
 import pytest
+from world_text import line_of, write
 
 from sim2d import DT, World, WorldError, load_world_spec
 from sim2d.render import ascii_map
@@ -37,16 +38,6 @@ def wait(world: World, seconds: float) -> None:
 def pos(world: World, name: str) -> tuple[float, float]:
     x, y, _ = world.body_positions()[name]
     return (x, y)
-
-
-def write(tmp_path: Path, text: str) -> Path:
-    path = tmp_path / "k.toml"
-    path.write_text(text)
-    return path
-
-
-def line_of(text: str, needle: str) -> int:
-    return next(i + 1 for i, line in enumerate(text.splitlines()) if line.strip().startswith(needle))
 
 
 def test_kitchen_loads_with_bins_foods_plate_and_meals() -> None:

@@ -6,6 +6,7 @@ import math
 from pathlib import Path
 
 import pytest
+from world_text import line_of, write
 
 from sim2d import DT, World, WorldError, list_worlds, load_world_spec
 from sim2d.render import ascii_map, describe
@@ -318,16 +319,6 @@ def test_move_validates_its_arguments() -> None:
 
 
 # -- world file additions ----------------------------------------------------------------
-
-
-def write(tmp_path: Path, text: str) -> Path:
-    path = tmp_path / "w.toml"
-    path.write_text(text)
-    return path
-
-
-def line_of(text: str, needle: str) -> int:
-    return next(i + 1 for i, line in enumerate(text.splitlines()) if line.strip().startswith(needle))
 
 
 def test_office_objects_default_to_plain_objects() -> None:
