@@ -2,6 +2,10 @@
 what the corrected instruction asks for, and nothing else was undone (issue 4's property tests)."""
 from __future__ import annotations
 
+from dataclasses import dataclass
+from typing import Callable
+
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -42,54 +46,47 @@ def meal_one_only(s: Session) -> None:
         assert s.holds(("on", food, f"{food}_bin"))  # put back where it came from
 
 
+@dataclass(frozen=True)
+class Case:
+    world: str
+    first: str
+    correction: str
+    steps: int  # primitives in the first instruction's plan: the step boundaries are 0..steps
+    horizon: float  # simulated seconds the first instruction takes: instants are drawn below it
+    check: Callable[[Session], None]
+
+
 CASES = {
-    "scenario3": ("office", "Retrieve the block from the Alpha desk.", "Actually, use the Beta desk.", 4, scenario3),
-    "move": ("map", "Move down.", "Move up instead.", 1, moved_up),
-    "scenario5": ("kitchen", "Deliver meal number three.", "Deliver meal number one instead.", 12, meal_one_only),
+    "scenario3": Case("office", "Retrieve the block from the Alpha desk.", "Actually, use the Beta desk.", 4, 16.0,
+                      scenario3),
+    "move up instead": Case("map", "Move down.", "Move up instead.", 1, 6.0, moved_up),
+    "scenario5": Case("kitchen", "Deliver meal number three.", "Deliver meal number one instead.", 12, 60.0,
+                      meal_one_only),
 }
 
 
-def _check(case: str, *, boundary: int | None = None, instant: float | None = None) -> None:
-    world, first, correction, _, check = CASES[case]
-    s = Session(world)
-    assert s.say(first) == ["OK."]
+def _check(case: Case, *, boundary: int | None = None, instant: float | None = None) -> None:
+    s = Session(case.world)
+    assert s.say(case.first) == ["OK."]
     if boundary is not None:
         run_to_boundary(s, boundary)
     else:
         s.advance(instant or 0.0)
-    assert s.say(correction)[0] == "OK."
+    assert s.say(case.correction)[0] == "OK."
     finish(s)
-    check(s)
+    case.check(s)
 
 
-def test_scenario3_at_every_step_boundary():
-    for k in range(CASES["scenario3"][3] + 1):
-        _check("scenario3", boundary=k)
+@pytest.mark.parametrize("name", CASES)
+def test_correction_at_every_step_boundary(name):
+    case = CASES[name]
+    for k in range(case.steps + 1):
+        _check(case, boundary=k)
 
 
-@settings(max_examples=25, deadline=None)
-@given(st.floats(min_value=0.0, max_value=16.0))
-def test_scenario3_at_instants_inside_actions(t):
-    _check("scenario3", instant=t)
-
-
-def test_move_up_instead_at_every_step_boundary():
-    for k in range(CASES["move"][3] + 1):
-        _check("move", boundary=k)
-
-
-@settings(max_examples=25, deadline=None)
-@given(st.floats(min_value=0.0, max_value=6.0))
-def test_move_up_instead_at_instants(t):
-    _check("move", instant=t)
-
-
-def test_scenario5_at_every_step_boundary():
-    for k in range(CASES["scenario5"][3] + 1):
-        _check("scenario5", boundary=k)
-
-
-@settings(max_examples=12, deadline=None)
-@given(st.floats(min_value=0.0, max_value=60.0))
-def test_scenario5_at_instants_inside_actions(t):
-    _check("scenario5", instant=t)
+@pytest.mark.parametrize("name", CASES)
+@settings(max_examples=15, deadline=None)
+@given(fraction=st.floats(min_value=0.0, max_value=1.0))
+def test_correction_at_instants_inside_actions(name, fraction):
+    case = CASES[name]
+    _check(case, instant=fraction * case.horizon)
