@@ -205,17 +205,31 @@ def test_a_word_missing_from_the_dictionary_is_named_and_the_rest_still_heard(tm
 # -- accuracy and the scenarios --------------------------------------------------------------------
 
 
-def test_word_error_rate_on_the_papers_utterances_is_at_most_5_percent() -> None:
+def word_error_rate(recordings: list) -> tuple[int, int]:  # type: ignore[type-arg]
+    """(errors, words) over recordings, both sides in spoken form ("meal number three")."""
     words = errors = 0
-    for r in RECORDINGS:
-        if r.set != "paper" or not r.file.name.startswith("scenario"):
-            continue  # the scenario recordings hold every one of the paper's utterances
+    for r in recordings:
         ref = [w for u in r.utterances for w in reference_words(u)]
-        hyp = " ".join(heard(r.file.name, r.world)).split()
+        hyp = [w for u in heard(r.file.name, r.world) for w in reference_words(u)]
         words += len(ref)
         errors += edit_distance(ref, hyp)
-    assert words > 90
-    assert errors / words <= 0.05, f"WER {errors / words:.1%}"
+    return errors, words
+
+
+def test_word_error_rate_on_the_committed_recordings_is_at_most_5_percent() -> None:
+    errors, words = word_error_rate(RECORDINGS)
+    assert words > 300
+    assert errors / words <= 0.05, f"WER {errors / words:.1%} ({errors} of {words} words)"
+    # the scenario recordings hold every one of the paper's utterances
+    errors, words = word_error_rate([r for r in RECORDINGS if r.set == "paper" and r.file.name.startswith("scenario")])
+    assert words > 90 and errors / words <= 0.05, f"WER {errors / words:.1%} on the paper's scenarios"
+
+
+@pytest.mark.parametrize("voice", VOICES)
+def test_it_and_something_are_heard(voice: str) -> None:
+    # "it" was once missing from the speech grammar, and "turn it with the socket" was heard as "to the socket"
+    assert " ".join(heard(f"turn_socket.{tag(voice)}.wav", "tools")).startswith("turn it with")
+    assert "<T_PRONOUN> | <T_SOMETHING>" in G.build(lexicon("office")).jsgf
 
 
 def final_facts_typed(transcript: str) -> frozenset:  # type: ignore[type-arg]

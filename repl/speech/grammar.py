@@ -257,6 +257,8 @@ def _from_lark(text: str, by_kind: dict[str, list[tuple[str, ...]]], things: dic
     def _noun_phrase(tree: Tree, described: str) -> str:
         kept = [described]
         for alt in tree.children if tree.data == "expansions" else [tree]:
+            if alt.data == "alias":  # `-> described`: the name after the arrow is no part of what is said
+                alt = alt.children[0]
             refs = list(alt.scan_values(lambda v: isinstance(v, (Terminal, NonTerminal))))
             if any(isinstance(v, NonTerminal) or v.name in ("NOUN", "ONE") for v in refs):
                 continue
