@@ -31,6 +31,8 @@ class Store:
         """Load the store (an empty one if there is none); a corrupt file is moved aside, never overwritten.
         Returns the store and a warning to show, if any."""
         store = cls(path)
+        if path is not None:
+            _remove_abandoned_temp_files(path)
         if path is None or not path.exists():
             return store, None
         try:
@@ -59,7 +61,8 @@ class Store:
         payload = json.dumps({"version": VERSION, "scripts": text, "meals": {k: list(v) for k, v in self.meals.items()},
                               "forgotten": sorted(self.forgotten)},
                              indent=2)
-        fd, tmp = tempfile.mkstemp(prefix=f".{self.path.name}.", dir=self.path.parent)
+        # the writer's pid is in the name, so a later open can tell an abandoned file from one being written
+        fd, tmp = tempfile.mkstemp(prefix=f".{self.path.name}.{os.getpid()}.", suffix=".tmp", dir=self.path.parent)
         try:
             with os.fdopen(fd, "w", encoding="utf-8") as f:
                 f.write(payload)
@@ -70,3 +73,28 @@ class Store:
             if os.path.exists(tmp):
                 os.unlink(tmp)
             raise
+
+
+def _remove_abandoned_temp_files(path: Path) -> None:
+    """Delete the temporary files of saves whose process died mid-write (killed, or the machine went
+    down); a file whose writer still runs (another session sharing the store) is left alone."""
+    for tmp in path.parent.glob(f".{path.name}.*.tmp"):
+        pid = tmp.name[len(path.name) + 2 :].split(".", 1)[0]
+        if not pid.isdigit() or _alive(int(pid)):
+            continue
+        try:
+            tmp.unlink()
+        except OSError:  # gone already, or not ours to delete: harmless either way
+            pass
+
+
+def _alive(pid: int) -> bool:
+    if pid == os.getpid():
+        return True
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # someone else's process
+        return True
+    return True

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import json
+import os
 import signal
 import subprocess
 import sys
@@ -162,3 +163,15 @@ def test_killed_in_the_middle_of_a_save_leaves_the_previous_store(tmp_path):
         store, warning = Store.open(path)
         assert warning is None, warning
         assert store.scripts  # the old store, or a complete new one: never half of one
+        assert list(tmp_path.glob(".store.json.*")) == []  # the killed save's temporary file is cleaned up
+
+
+def test_a_temporary_file_of_a_save_still_running_is_left_alone(tmp_path):
+    path = tmp_path / "store.json"
+    live = tmp_path / f".store.json.{os.getpid()}.abc123.tmp"  # this process is alive
+    dead = tmp_path / ".store.json.999999999.abc123.tmp"  # no such pid
+    other = tmp_path / ".notes.txt.999999999.abc.tmp"  # not the store's
+    for f in (live, dead, other):
+        f.write_text("{")
+    Store.open(path)
+    assert live.exists() and other.exists() and not dead.exists()
