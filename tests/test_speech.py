@@ -277,6 +277,15 @@ def test_a_scenario_heard_ends_as_its_typed_transcript(world: str, name: str, tr
     assert session.facts() == final_facts_typed(transcript)
 
 
+@pytest.mark.parametrize("voice", VOICES)
+def test_a_meal_swap_heard_puts_the_swapped_food_on_the_plate(voice: str, capsys: pytest.CaptureFixture[str]) -> None:
+    # "number" and "with milk instead of" are quiet, nasal or short: once heard as silence, and the swap lost
+    session, out = run_heard("kitchen", f"meal_three_milk.{tag(voice)}.wav", capsys)
+    assert "you (heard)> deliver meal number three with milk instead of fries" in out
+    on_plate = {f[1] for f in session.facts() if f[0] == "on" and f[2] == "plate"}
+    assert on_plate == {"soda", "milk", "chicken"}
+
+
 def test_the_correction_in_scenario1_arrives_while_the_robot_drives(capsys: pytest.CaptureFixture[str]) -> None:
     session, out = run_heard("office", "scenario1.en-us.wav", capsys)
     lines = out.splitlines()

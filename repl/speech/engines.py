@@ -30,9 +30,23 @@ ENGINES = ("pocketsphinx", "vosk")
 EXTRA_PRONUNCIATIONS = {"erm": "ER M", "uhm": "AH M", "uhh": "AH", "umm": "AH M", "hmm": "HH M"}
 
 # bestpath off: pocketsphinx's lattice rescoring ignores the grammar's final state and returns sentences
-# broken off mid-phrase ("go to the beta desk that"). Dither: recordings' digital silence upsets the
-# noise removal. Beams somewhat narrower than the defaults: faster, and no less accurate here.
-DECODER_CONFIG: dict[str, object] = {"bestpath": False, "dither": True, "beam": 1e-30, "wbeam": 1e-20, "pbeam": 1e-30}
+# broken off mid-phrase ("go to the beta desk that"). The beams are pocketsphinx's own: narrower ones lose
+# the right sentence in the bigger grammars ("deliver meal number one with milk instead of soda" was heard
+# as "deliver meal one instead oops").
+DECODER_CONFIG: dict[str, object] = {"bestpath": False}
+
+# The en-us model was trained on speech recorded in rooms, with a noise floor under it. Digitally clean
+# audio (espeak-ng's, or a sound card that gates silence to zeros) is far from that, and its quiet nasal
+# words score as silence and go unheard: "meal number one" was heard as "meal one", "and milk" as "milk".
+# A faint floor of noise, below most rooms' own, puts that back. It is the same noise each time, so a
+# recording is always heard the same way.
+NOISE_FLOOR_DBFS = -60.0
+
+
+def with_noise_floor(samples: np.ndarray) -> np.ndarray:
+    noise = np.random.default_rng(0).standard_normal(len(samples)) * (32768 * 10 ** (NOISE_FLOOR_DBFS / 20))
+    return np.clip(samples + noise, -32768, 32767).astype(np.int16)
+
 
 VOSK_HINT = (
     "A Vosk model is a directory unpacked from an archive from the Vosk project (e.g. vosk-model-small-en-us); "
@@ -159,7 +173,7 @@ class PocketsphinxEngine(_GrammarEngine):
     def _recognise(self, samples: np.ndarray) -> list[str]:
         d = self.decoder
         d.start_utt()
-        d.process_raw(samples.astype("<i2").tobytes(), False, True)
+        d.process_raw(with_noise_floor(samples).astype("<i2").tobytes(), False, True)
         d.end_utt()
         hyp = d.hyp()
         if hyp is None:

@@ -38,6 +38,22 @@ UTTERANCES = {
     "mean_pliers": ("tools", "I mean, try the pliers."),
     "grab_square": ("blocks", "Grab the square block."),
     "arch_one": ("blocks", "Actually, try the arch one."),
+    # more of the language, first kept aside as a held-out set (the decoder settings were chosen on both)
+    "go_alpha": ("office", "Go to the Alpha desk."),
+    "no_beta": ("office", "No, the Beta desk."),
+    "retrieve_beta": ("office", "Retrieve the block from the Beta desk."),
+    "sorry_alpha": ("office", "Sorry, use the Alpha desk."),
+    "where": ("office", "Where are you?"),
+    "thanks": ("office", "Thank you."),
+    "meal_two": ("kitchen", "Deliver meal number two."),
+    "meal_three_instead": ("kitchen", "Actually, deliver meal number three instead."),
+    "meal_three_milk": ("kitchen", "Deliver meal number three with milk instead of fries."),
+    "tighten_wrench": ("tools", "Tighten the bolt with the wrench."),
+    "use_hammer": ("tools", "Actually, use the hammer."),
+    "pick_red": ("blocks", "Pick up the red block."),
+    "wait_blue": ("blocks", "Wait, the blue one."),
+    "move_up": ("map", "Move up three steps."),
+    "move_left": ("map", "Actually, move left two steps."),
 }
 PAPER = ("go_beta", "actually_alpha", "retrieve_alpha", "use_beta", "meal_three", "meal_one_instead")
 # Recordings of several utterances, split by silence when heard: the scenarios as one would say them,
