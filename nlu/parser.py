@@ -156,22 +156,31 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
         meal, foods = c[0], c[-1]
         return ("define_meal", (meal.mods[0], tuple(foods)))
 
-    # Teaching: the instructions inside stay unresolved here; the session decides what they mean.
+    # Teaching: the instructions inside stay unresolved here; the session decides what they mean. Only an
+    # action on things can be taught, forgotten or edited: "stop", "wait for me" and the placeholder verbs
+    # ("use the Beta desk", which takes its verb from what it corrects) get a reply saying so.
     def teach(self, c: list[Any]) -> tuple[str, Any]:
-        return ("teach", c[1])
+        return _teachable("teach", c[1], "I can't be taught how to {}; teach me an action on things, "
+                                         "like \"I will teach you how to retrieve the block.\"")
 
     def teach_while_doing(self, c: list[Any]) -> tuple[str, Any]:
-        return ("teach_while_doing", c[1])
+        return _teachable("teach_while_doing", c[1], "I can't be shown how to {}; show me an action on things, "
+                                                     "like \"I will show you how to retrieve the block.\"")
 
     def teach_end(self, c: list[Any]) -> tuple[str, Any]:
-        return ("teach_end", c[1])
+        return _teachable("teach_end", c[1], "I can't learn how to {}.")
 
     def forget(self, c: list[Any]) -> tuple[str, Any]:
-        return ("forget", c[1])
+        return _teachable("forget", c[1], "I have no steps for how to {}, so there is nothing to forget.")
 
     def edit_script(self, c: list[Any]) -> tuple[str, Any]:
-        script, old, new = [x for x in c if isinstance(x, Instruction)]
-        return ("edit_script", (script, old, new))
+        parts = [x for x in c if not isinstance(x, LarkToken)]
+        odd = next((x for x in parts if not isinstance(x, Instruction)), None)
+        if odd is not None or len(parts) != 3:
+            return ("cannot", f"Each part of \"when you …, replace … with …\" must be an action on things, and "
+                              f"\"{_what(odd)}\" is not one; say, for instance, \"When you retrieve the block, "
+                              "replace approach the Alpha desk with approach the Beta desk.\"")
+        return ("edit_script", tuple(parts))
 
     def wait(self, c: list[Any]) -> tuple[str, str]:
         return ("social", "OK, I'll wait.")
@@ -213,6 +222,21 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
 
     def only_edits(self, c: list[Any]) -> dict[str, Any]:
         return {"edits": c[0], "kind": "edits"}
+
+
+def _what(x: Any) -> str:
+    """What a phrase that is not an action on things asks for, in a few words."""
+    if x == "stop":
+        return "stop"
+    if isinstance(x, Arg):
+        return f"use {x.ref.words}"  # the placeholder verbs "use" and "try"
+    if isinstance(x, tuple) and x and x[0] == "social":
+        return "wait for me"  # the only other frame that can follow "how to"
+    return "do that"
+
+
+def _teachable(kind: str, x: Any, refusal: str) -> tuple[str, Any]:
+    return (kind, x) if isinstance(x, Instruction) else ("cannot", refusal.format(_what(x)))
 
 
 # Failed parses matched to the nearest example give a reply that says what was missing.

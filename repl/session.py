@@ -1,9 +1,10 @@
 """The headless session: one world, one parser, one goal manager; the REPL, replay and tests all drive it."""
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from nlu import Context, Instruction, Lexicon, Reading, understand
+from nlu.semantics import Arg, Ref
 from planner import GoalManager, Task
 from planner.actions import ground_all
 from planner.library import GOAL_PHRASES, NEEDS_SCRIPT, PRIMITIVES
@@ -125,7 +126,7 @@ class Session:
         if utt.kind == "stop":
             self.goals.cancel_all()
             self._reply("OK.")
-        elif utt.kind in ("social",):
+        elif utt.kind in ("social", "cannot"):
             self._reply(utt.reply)
         elif utt.kind == "question":
             self._reply(self._answer(utt.reply))
@@ -208,6 +209,21 @@ class Session:
         return f"I am at ({x:.1f}, {y:.1f})."
 
     def _instruct(self, reading: Reading, ins: Instruction) -> None:
+        if any(a.symbol is None and a.ref.pronoun == "something" for a in ins.args):
+            # "something" is a parameter when teaching ("how to retrieve something"); to act, a thing is needed
+            self._reply("Which thing do you mean by \"something\"?")
+            return
+        said = ins  # kept for corrections: "Actually, the red one" looks again for where that one is
+        if ins.action == "retrieveFrom" and len(ins.args) == 1:
+            # "Retrieve the blue block.": from wherever it is now
+            place = self.context.where(ins.args[0].symbol or "")
+            if place is None:
+                thing = self.describe(ins).removeprefix("retrieve ")
+                held = self.holds(("holding", "robot", ins.args[0].symbol or ""))
+                self._reply(f"I am holding {thing} already." if held else f"Where should I take {thing} from?")
+                return
+            label = self._labels.get(place, place)
+            ins = replace(ins, args=(*ins.args, Arg("location", Ref(label), role="from", symbol=place)))
         description = self.describe(ins)
         corrected = self._last_task if reading.corrects is not None else None
         if reading.corrects is not None:
@@ -227,7 +243,7 @@ class Session:
             task = self.goals.replace(corrected, goal, description, steps, undo)
         else:
             task = self.goals.submit(goal, description, steps, undo)
-        self.context.last, self._last_task = ins, task
+        self.context.last, self._last_task = said, task
 
     def describe(self, ins: Instruction, generic: bool = False) -> str:
         """How the robot says an instruction; generic: things to pick up become "something" (Scenario 2)."""

@@ -7,7 +7,8 @@ from typing import TYPE_CHECKING
 from nlu import Context, Instruction, Lexicon, Problem, understand
 from nlu.understand import resolve_instruction
 from nlu.semantics import Arg
-from planner.scripts import Call, generalise, replace_step
+from planner.library import NEEDS_SCRIPT
+from planner.scripts import Call, Script, expand, generalise, replace_step
 from repl.world_language import locations
 
 if TYPE_CHECKING:
@@ -70,6 +71,9 @@ class Teacher:
     def start(self, ins: Instruction, while_doing: bool) -> str:
         if self.lesson is not None:
             return f"I am still learning how to {self.lesson.phrase}."
+        if ins.action not in NEEDS_SCRIPT:
+            # a primitive or a planned goal: a script of that name would hide what the robot was built with
+            return f"I know how to {self.s.describe(ins, generic=True)} already."
         self.lesson = Lesson(ins.action, self.s.describe(ins, generic=True), while_doing,
                              where=locations(self.s.facts()))
         return "OK."
@@ -102,11 +106,15 @@ class Teacher:
             return f"You did not show me any steps for how to {lesson.phrase}."
         calls = [Call(st.action, tuple(a.symbol or "" for a in st.args)) for st in steps]
         script = generalise(Call(ins.action, tuple(x or "" for x in symbols)), calls)
+        if self._loops(script):
+            return f"I cannot learn that: to {lesson.phrase} I would first have to {lesson.phrase}, without end."
         self.s.learn(script)
         return "OK."
 
     def forget(self, ins: Instruction) -> str:
         phrase = self.s.describe(ins, generic=True)
+        if ins.action not in NEEDS_SCRIPT:
+            return f"I cannot forget how to {phrase}: I was built knowing it."
         if not self.s.unlearn(ins.action):
             return f"I don't know how to {phrase}."
         return "OK."
@@ -124,5 +132,15 @@ class Teacher:
         changed = replace_step(script, Call(old.action, old_args), Call(new.action, new_args))  # type: ignore[arg-type]
         if changed is None:
             return f"When I {phrase}, I do not {self.s.describe(with_symbols(old, old_args))}."
+        if self._loops(changed):
+            return f"I cannot do that: to {phrase} I would first have to {phrase}, without end."
         self.s.learn(changed)
         return "OK."
+
+    def _loops(self, script: Script) -> bool:
+        """Whether the script, once learnt, would call itself (directly, or through another script)."""
+        try:
+            expand(Call(script.name, script.params), {**self.s.scripts, script.name: script}, set(self.s.world.primitives()))
+        except RecursionError:
+            return True
+        return False

@@ -5,6 +5,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from repl.session import Session
+from grammar_sentences import Sentences
 
 WORLDS = ["office", "blocks", "tools", "map", "kitchen"]
 _VOCAB = {w: Session(w).lexicon.vocabulary() for w in WORLDS}
@@ -21,6 +22,25 @@ def test_any_words_get_a_reply_and_the_session_goes_on(world, data):
         replies = s.say(text)
         assert all(isinstance(r, str) and r for r in replies)
         s.advance(0.2)
+    s.say("Stop.")
+    s.advance(1.0)
+    assert s.idle()
+
+
+_SENTENCES = {w: Sentences(Session(w).lexicon) for w in WORLDS}
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.sampled_from(WORLDS), st.randoms(use_true_random=False), st.lists(st.sampled_from([0.0, 0.3, 1.0, 4.0]), min_size=5, max_size=5))
+def test_sentences_the_grammar_allows_get_a_reply_while_the_robot_acts(world, rnd, pauses):
+    # Grammatical but odd sentences reach further than word salad: "let me teach you how to stop",
+    # "approach something", "retrieve the blue block" (no place), "forget how to wait for me" each crashed once.
+    s = Session(world)
+    for pause in pauses:
+        text = _SENTENCES[world].sample(rnd)
+        replies = s.say(text)
+        assert replies and all(isinstance(r, str) and r for r in replies), text
+        s.advance(pause)
     s.say("Stop.")
     s.advance(1.0)
     assert s.idle()

@@ -86,3 +86,23 @@ def test_plan_view_marks_undo_steps_and_the_current_one():
     assert any(span.style == "current" for span in shown.spans)
     kinds = [e.kind for e in s.log]
     assert kinds.index("cancelled") < kinds.index("undo-goal") < kinds.index("undo")
+
+
+def test_retrieve_without_a_place_takes_the_thing_from_where_it_is():
+    s = Session("office")
+    assert s.say("Retrieve the blue block.") == ["OK."]
+    assert s.goals.current is not None and s.goals.current.description == "retrieve the blue block from the Beta desk"
+    s.advance(2)
+    assert s.say("Actually, the red one.") == ["OK."]  # looked for again where the red one is
+    run_until_idle(s)
+    assert s.holds(("holding", "robot", "red_block"))
+    assert s.say("Retrieve the red block.") == ["I am holding the red block already."]
+
+
+def test_something_outside_teaching_asks_which_thing_and_the_goal_runs_on():
+    s = Session("office")
+    assert s.say("Go to the Beta desk.") == ["OK."]
+    s.advance(1)
+    for said in ["Approach something.", "Retrieve something.", "Go to something.", "Grab something from the Alpha desk."]:
+        assert s.say(said) == ['Which thing do you mean by "something"?'], said
+    assert s.running() == "goTo(beta_desk)"

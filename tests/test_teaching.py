@@ -88,6 +88,42 @@ def test_edit_by_speech_replaces_a_step_or_says_there_is_none():
     assert s.holds(("at", "robot", "beta_desk"))  # the edited step ran
 
 
+def test_only_actions_on_things_can_be_taught_forgotten_or_edited_and_the_scripts_stay():
+    s = Session("office")
+    before = {name: [str(x) for x in sc.steps] for name, sc in s.scripts.items()}
+    replies = {said: s.say(said)[0] for said in [
+        "Let me teach you how to stop.",
+        "I will show you how to wait for me.",
+        "Forget how to use the Beta desk.",
+        "When you retrieve the block, replace stop with approach the Beta desk.",
+    ]}
+    assert replies["Let me teach you how to stop."].startswith("I can't be taught how to stop;")
+    assert replies["I will show you how to wait for me."].startswith("I can't be shown how to wait for me;")
+    assert replies["Forget how to use the Beta desk."] == (
+        "I have no steps for how to use the beta desk, so there is nothing to forget.")
+    assert '"stop" is not one' in replies["When you retrieve the block, replace stop with approach the Beta desk."]
+    assert s.teacher.lesson is None
+    assert {name: [str(x) for x in sc.steps] for name, sc in s.scripts.items()} == before
+    assert s.say("Retrieve the block from the Alpha desk.") == ["OK."]  # the built-in script still works
+
+
+def test_what_the_robot_was_built_knowing_is_not_taught_or_forgotten_and_no_script_calls_itself():
+    s = Session("office")
+    assert s.say("Let me teach you how to go to the Beta desk.") == ["I know how to go to the beta desk already."]
+    assert s.say("Forget how to go to the Beta desk.") == [
+        "I cannot forget how to go to the beta desk: I was built knowing it."]
+    for line in ["I will teach you how to approach the Beta desk.", "Approach the Alpha desk."]:
+        assert s.say(line) == ["OK."]
+    assert s.say("That is how you approach the Beta desk.") == [
+        "I cannot learn that: to approach the beta desk I would first have to approach the beta desk, without end."]
+    assert [str(x) for x in s.scripts["approach"].steps] == ["goTo(?y)", "raiseArm()", "driveUntilObstacle()"]
+    assert s.say("When you retrieve the block, replace approach the Alpha desk with retrieve the block from "
+                 "the Beta desk.")[0].startswith("I cannot do that: to retrieve something I would first have to")
+    assert s.say("Approach the Beta desk.") == ["OK."]
+    finish(s)
+    assert s.holds(("at", "robot", "beta_desk"))
+
+
 def test_teaching_while_doing_learns_neither_the_wrong_step_nor_its_undo():
     s = Session("office")
     s.say("Forget how to retrieve something.")
