@@ -18,6 +18,14 @@ class ScriptError(Exception):
         super().__init__(f"{file}:{line}: {message}" if line else f"{file}: {message}")
 
 
+class ExpandError(Exception):
+    """A call that cannot be turned into primitives: no such step, the wrong number of arguments, a loop."""
+
+
+class ScriptLoop(ExpandError):
+    """A script that calls itself, directly or through others: it would never end."""
+
+
 @dataclass(frozen=True)
 class Call:
     """One step: a script or primitive name with arguments (variables '?x' or constants)."""
@@ -109,11 +117,11 @@ def expand(call: Call, scripts: dict[str, Script], primitives: set[str], depth: 
         return [ExpandedStep(call, ())]
     script = scripts.get(call.name)
     if script is None:
-        raise KeyError(f"no script or primitive named {call.name}")
+        raise ExpandError(f"I know no script or primitive named {call.name}")
     if depth > 20:
-        raise RecursionError(f"script {call.name} calls itself")
+        raise ScriptLoop(f"my script for {call.name} calls itself")
     if len(call.args) != len(script.params):
-        raise ValueError(f"{call.name} takes {len(script.params)} arguments, not {len(call.args)}")
+        raise ExpandError(f"{call.name} takes {len(script.params)} arguments, not {len(call.args)}")
     binding = dict(zip(script.params, call.args))
     out = []
     for step in script.steps:

@@ -9,7 +9,7 @@ from planner import GoalManager, Task
 from planner.actions import ground_all
 from planner.library import GOAL_PHRASES, NEEDS_SCRIPT, PRIMITIVES
 from planner.strips import Fact, Goal
-from planner.scripts import Script, builtin_scripts
+from planner.scripts import ExpandError, Script, builtin_scripts
 from planner.store import Store
 from repl.tasking import Tasking
 from repl.teaching import Teacher
@@ -228,7 +228,11 @@ class Session:
         corrected = self._last_task if reading.corrects is not None else None
         if reading.corrects is not None:
             reading.notes.append(f"corrects {reading.corrects}")
-        goal, steps, undo = self.tasking.plan_for(reading, ins, corrected)
+        try:
+            goal, steps, undo = self.tasking.plan_for(reading, ins, corrected)
+        except ExpandError as err:  # a script from a hand-edited store, say: the robot says so and goes on
+            self._reply(f"I cannot {description}: {err}.")
+            return
         if goal is None and ins.action in self.scripts:
             goal = Goal()  # a script with no goal state: done when its steps are
         if goal is None or (ins.action in NEEDS_SCRIPT and ins.action not in self.scripts):

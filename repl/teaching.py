@@ -8,7 +8,7 @@ from nlu import Context, Instruction, Lexicon, Problem, understand
 from nlu.understand import resolve_instruction
 from nlu.semantics import Arg
 from planner.library import NEEDS_SCRIPT
-from planner.scripts import Call, Script, expand, generalise, replace_step
+from planner.scripts import Call, Script, ScriptLoop, expand, generalise, replace_step
 from repl.world_language import locations
 
 if TYPE_CHECKING:
@@ -141,6 +141,6 @@ class Teacher:
         """Whether the script, once learnt, would call itself (directly, or through another script)."""
         try:
             expand(Call(script.name, script.params), {**self.s.scripts, script.name: script}, set(self.s.world.primitives()))
-        except RecursionError:
+        except ScriptLoop:
             return True
         return False

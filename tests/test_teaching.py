@@ -211,3 +211,16 @@ def test_a_temporary_file_of_a_save_still_running_is_left_alone(tmp_path):
         f.write_text("{")
     Store.open(path)
     assert live.exists() and other.exists() and not dead.exists()
+
+
+def test_a_hand_edited_store_with_a_script_that_calls_itself_gets_a_reply(tmp_path):
+    path = tmp_path / "store.json"
+    path.write_text(json.dumps({"version": 1, "scripts": "approach(?x):\n    approach(?x)\n", "meals": {}}))
+    store, warning = Store.open(path)
+    assert warning is None
+    s = Session("office", store=store)
+    assert s.say("Retrieve the blue block from the Beta desk.") == [
+        "I cannot retrieve the blue block from the Beta desk: my script for approach calls itself."]
+    assert s.say("Go to the Beta desk.") == ["OK."]
+    finish(s)
+    assert s.holds(("at", "robot", "beta_desk"))
