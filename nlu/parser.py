@@ -59,9 +59,10 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
     def _ref(self, c: list[Any], head: str | None, pronoun: str | None = None) -> Ref:
         mods = tuple(str(t) for t in c if isinstance(t, LarkToken) and t.type in ("NAME", "ADJ"))
         det = next((str(t) for t in c if isinstance(t, LarkToken) and t.type == "DET"), None)
-        # "a box" and a bare "one" ("pick one up") are indefinite: any that fits will do.
-        definite = det not in ("a", "an") and not (det is None and pronoun == "one")
-        return Ref(" ".join(map(str, c)), head, mods, pronoun, definite=definite)
+        other = [str(t) for t in c if isinstance(t, LarkToken) and t.type == "OTHER"]
+        # "a box", "another box" and a bare "one" ("pick one up") are indefinite: any that fits will do.
+        definite = det not in ("a", "an") and "another" not in other and not (det is None and pronoun == "one")
+        return Ref(" ".join(map(str, c)), head, mods, pronoun, definite=definite, other=bool(other))
 
     def described(self, c: list[Any]) -> Ref:
         return self._ref(c, head=str(c[-1]))

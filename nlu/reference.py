@@ -62,13 +62,16 @@ def resolve(
     on: str | None = None,
     among: tuple[str, ...] = (),
     prefer: tuple[str, ...] = (),
+    exclude: tuple[str, ...] = (),
 ) -> Entity | Problem:
     """The one entity the expression picks out, or a reply saying why there is none.
 
     head: the kind noun 'one' stands for (inherited from the instruction a correction corrects);
     on/where: only things on that place count ("the block from the Alpha desk");
     among: only these symbols count (the candidates of a question just asked);
-    prefer: when several fit, the one of these that fits wins (what a lesson is about)."""
+    prefer: when several fit, the one of these that fits wins (what a lesson is about);
+    exclude: what "the other one" is not (the slot's filler before the correction); without it, the
+    thing of that kind talked about last."""
     discourse = discourse or Discourse()
     allowed = FILLS.get(sem_type, (sem_type,))
     pool = [e for e in entities if e.sem_type in allowed and (not among or e.symbol in among)]
@@ -84,6 +87,10 @@ def resolve(
     if want_head is None and ref.pronoun == "one":
         last = discourse.latest(sem_type)
         want_head = head or (last.kind if last else None)
+    if ref.other:
+        before = exclude or tuple(e.symbol for e in reversed(discourse.mentioned)
+                                  if e in pool and _matches(e, want_head, ref.mods))[:1]
+        pool = [e for e in pool if e.symbol not in before]
     candidates = [e for e in pool if _matches(e, want_head, ref.mods)]
     if on is not None and where is not None:
         here = [e for e in candidates if where(e.symbol) == on]
@@ -101,7 +108,7 @@ def resolve(
         if len(elsewhere) == 1 and sem_type != "any":
             label = elsewhere[0].label or elsewhere[0].symbol
             return Problem(f"{_cap(label)} is not {_article(TYPE_NOUNS.get(sem_type, sem_type))}.")
-        return Problem(f"I don't see {_article(described)}.")
+        return Problem(f"I don't see {'another ' + described if ref.other else _article(described)}.")
     kind = want_head or (candidates[0].kind if len({e.kind for e in candidates}) == 1 else "one")
     names = [e.label or e.symbol for e in candidates]
     listed = ", ".join(names[:-1]) + " or " + names[-1]

@@ -14,6 +14,7 @@ class Ref:
     mods: tuple[str, ...] = ()  # names and descriptors: ("beta",), ("red",)
     pronoun: str | None = None  # "it" or "one"
     definite: bool = True  # "a box" is indefinite: any box that fits will do
+    other: bool = False  # "the other one": not the thing meant before
 
 
 @dataclass(frozen=True)

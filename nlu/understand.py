@@ -9,7 +9,7 @@ from nlu.lexicon import Entity, Lexicon
 from nlu.parser import EDIT_KINDS, parse
 from nlu.reference import Discourse, resolve
 from nlu.repair import repair
-from nlu.semantics import Arg, Instruction, Problem, Reading
+from nlu.semantics import Arg, Instruction, Problem, Reading, Ref
 
 _SKIP = EDIT_KINDS + ("FILLER", "COMMA", "PLEASE")
 
@@ -100,7 +100,8 @@ def substitute(old: Instruction, part: Arg, lexicon: Lexicon, ctx: Context) -> I
     for i in slots_to_try(old, part):
         slot = old.args[i]
         ref = part.ref
-        found = resolve(ref, slot.sem_type, lexicon.entities, ctx.discourse, head=slot.ref.head)
+        found = resolve(ref, slot.sem_type, lexicon.entities, ctx.discourse, head=slot.ref.head,
+                        exclude=(slot.symbol,) if slot.symbol else ())
         if isinstance(found, Problem):
             if first_problem is None and found.candidates:
                 first_problem = found
@@ -108,10 +109,27 @@ def substitute(old: Instruction, part: Arg, lexicon: Lexicon, ctx: Context) -> I
         new = old.with_arg(i, Arg(slot.sem_type, ref, slot.role))
         # The other slots are read again from their own words: "the block" from the Beta desk is the block there.
         unresolved = replace(new, args=tuple(a if j == i else replace(a, symbol=None) for j, a in enumerate(new.args)))
-        return resolve_instruction(unresolved, lexicon, ctx, {}, keep={i: found.symbol})
+        result = resolve_instruction(unresolved, lexicon, ctx, {}, keep={i: found.symbol})
+        return _place_follows_object(result, i, lexicon, ctx)
     if first_problem is not None:
         return first_problem
     return Problem(f"I don't see how {part.ref.words} fits what you asked.")
+
+
+def _place_follows_object(ins: Instruction | Problem, changed: int, lexicon: Lexicon, ctx: Context) -> Instruction | Problem:
+    """Beyond the paper (§6): "Retrieve the block from the Alpha desk." "No, the other one." The other block is
+    on the Beta desk; the person means that block, so the place it is taken from follows it."""
+    if isinstance(ins, Problem) or ins.action != "retrieveFrom" or ins.args[changed].sem_type != "object":
+        return ins
+    place_at = next((j for j, a in enumerate(ins.args) if a.role == "from" and a.sem_type == "location"), None)
+    there = ctx.where(ins.args[changed].symbol or "")
+    if place_at is None or there is None or there == ins.args[place_at].symbol:
+        return ins
+    e = next((x for x in lexicon.entities if x.symbol == there), None)
+    if e is None:
+        return ins
+    ctx.discourse.mention(e)
+    return ins.with_arg(place_at, replace(ins.args[place_at], ref=Ref(e.label or e.symbol), symbol=there))
 
 
 def resolve_instruction(

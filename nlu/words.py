@@ -34,6 +34,8 @@ FUNCTION_WORDS = {
     "up": "UP", "and": "AND",
     "please": "PLEASE",
     "it": "PRONOUN",
+    # "the other one", "a different desk", "another block": not the one meant before (paper §6)
+    "other": "OTHER", "different": "OTHER", "another": "OTHER",
     "one": "ONE",
     "me": "ME", "you": "YOU",
     "meal": "MEAL", "number": "NUMBER",

@@ -89,6 +89,12 @@ SUBSTITUTIONS = [
     ("map", "Move down.", "Move up instead.", "move(up,1)"),
     ("map", "Go to the lake.", "Actually, go to the city.", "goTo(city)"),
     ("office", "Go to the Beta desk.", "Actually, go to the Alpha desk.", "goTo(alpha_desk)"),
+    # beyond the paper (§6): "the other one" is not what was meant before; the place follows the object
+    ("office", "Go to the Beta desk.", "No, the other desk.", "goTo(alpha_desk)"),
+    ("office", "Go to the Beta desk.", "Sorry, go to the other one.", "goTo(alpha_desk)"),
+    ("office", "Retrieve the block from the Alpha desk.", "No, the other one.", "retrieveFrom(blue_block,beta_desk)"),
+    ("office", "Retrieve the red block from the Alpha desk.", "Actually, the blue one.", "retrieveFrom(blue_block,beta_desk)"),
+    ("blocks", "Grab the red box.", "Actually, a different box.", "graspObject(green_box)"),
 ]
 
 
@@ -98,6 +104,15 @@ def test_substitutions(world, first, correction, meant):
     assert a.resolved is not None
     assert str(b.resolved) == meant
     assert b.corrects == a.resolved
+
+
+def test_the_other_one_among_several_asks_which_and_takes_the_answer():
+    s = Session("blocks")
+    assert s.say("Grab the red box.") == ["OK."]
+    assert s.say("No, the other box.") == ["Which box do you mean: the green box or the blue box?"]
+    assert s.say("The blue one.") == ["OK."]
+    assert s.goals.current is not None and s.goals.current.description == "pick up the blue box"
+    assert Session("office").say("Go to the other desk.") == ["Which desk do you mean: the Alpha desk or the Beta desk?"]
 
 
 def test_relative_moves_are_marked_relative():

@@ -286,6 +286,22 @@ def test_a_meal_swap_heard_puts_the_swapped_food_on_the_plate(voice: str, capsys
     assert on_plate == {"soda", "milk", "chicken"}
 
 
+@pytest.mark.parametrize("voice", VOICES)
+def test_the_other_one_said_after_a_typed_instruction_takes_the_other_block(voice: str,
+                                                                             capsys: pytest.CaptureFixture[str]) -> None:
+    session = Session("office")
+    printer = EventPrinter(session, color=False)
+    handle(session, "Retrieve the block from the Alpha desk.", printer)
+    session.advance(2.0)
+    handle(session, f":hear {AUDIO / f'other_one.{tag(voice)}.wav'}", printer)
+    end = session.time + 120
+    while not session.idle() and session.time < end:
+        session.step()
+    printer.flush()
+    assert "you (heard)> no the other one" in capsys.readouterr().out
+    assert session.holds(("holding", "robot", "blue_block")) and session.holds(("on", "red_block", "alpha_desk"))
+
+
 def test_the_correction_in_scenario1_arrives_while_the_robot_drives(capsys: pytest.CaptureFixture[str]) -> None:
     session, out = run_heard("office", "scenario1.en-us.wav", capsys)
     lines = out.splitlines()

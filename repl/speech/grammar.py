@@ -148,6 +148,11 @@ def _descriptions(lexicon: Lexicon, by_kind: dict[str, list[tuple[str, ...]]]) -
         alt = " | ".join(options)
         if alt not in alts:
             alts.append(alt)
+    kinds = list(dict.fromkeys(e.kind for e in lexicon.entities
+                               if lexicon.phrases.get((e.kind,)) == "NOUN" and e.kind in sayable))
+    if by_kind.get("OTHER") and kinds:  # "the other one", "a different desk"
+        heads = [*map(_token, kinds), *(["one"] if ("one",) in lexicon.phrases and "one" in sayable else [])]
+        alts.append(f"<T_OTHER> ( {' | '.join(heads)} )")
     if not alts:
         return ""
     det = "[ <T_DET> ] " if by_kind.get("DET") else ""
@@ -203,6 +208,8 @@ def _from_lark(text: str, by_kind: dict[str, list[tuple[str, ...]]], things: dic
             raise _CannotFollow(f"rule {name} not defined")
         visiting.add(name)
         if name in things:
+            for kind in re.findall(r"<T_(\w+)>", things[name]):
+                terminal(kind)  # the descriptions name terminals ("the", "other") the rules may not reach
             bodies[name] = _noun_phrase(defs[name], things[name])
         else:
             bodies[name] = conv(defs[name])
