@@ -18,6 +18,7 @@ class Entity:
     descriptors: tuple[str, ...] = ()  # colour, shape, size words: ("red", "cube")
     label: str = ""  # how the robot says it: "the Beta desk"
     parts: tuple[str, ...] = ()  # a meal's foods, as symbols
+    affords: tuple[str, ...] = ()  # a tool's uses as actions, its usual one first: ("hitWith",)
 
 
 @dataclass(frozen=True)

@@ -97,3 +97,4 @@ class Reading:
     problem: Problem | None = None
     corrects: Instruction | None = None  # the earlier instruction a correction was applied to
     notes: list[str] = field(default_factory=list)
+    remarks: list[str] = field(default_factory=list)  # what the robot says of its reading once it acts on it

@@ -55,6 +55,8 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
             reading.corrects = ctx.last
             heads = inherit_heads(ctx.last, ins)
         _settle(reading, resolve_instruction(ins, lexicon, ctx, heads))
+        if reading.resolved is not None:
+            _settle(reading, refuse_unfit_tool(reading.resolved, lexicon))
         if reading.problem is not None and reading.corrects is not None:
             reading.problem = replace(reading.problem, corrects=reading.corrects)
     elif parsed.kind == "fragment" and parsed.fragment is not None and ctx.question and ctx.question.pending:
@@ -68,6 +70,7 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
             _settle(reading, substitute(ctx.last, parsed.fragment, lexicon, ctx))
             if reading.resolved is not None:
                 reading.corrects = ctx.last
+                reading.resolved = switch_to_the_tools_use(reading.resolved, lexicon, reading)
     return reading
 
 
@@ -114,6 +117,47 @@ def substitute(old: Instruction, part: Arg, lexicon: Lexicon, ctx: Context) -> I
     if first_problem is not None:
         return first_problem
     return Problem(f"I don't see how {part.ref.words} fits what you asked.")
+
+
+# A tool use said as a gerund and as a verb ("hitting", "hit").
+_USES = {"turnWith": ("turning", "turn"), "hitWith": ("hitting", "hit"), "tightenWith": ("tightening", "tighten"),
+         "loosenWith": ("loosening", "loosen")}
+
+
+def _unfit_tool(ins: Instruction, lexicon: Lexicon) -> Entity | None:
+    """The tool of a tool use that is not for that use, if the world says what its tools are for."""
+    if ins.action not in _USES:
+        return None
+    symbols = {a.symbol for a in ins.args if a.sem_type == "tool"}
+    tool = next((e for e in lexicon.entities if e.symbol in symbols), None)
+    return tool if tool is not None and tool.affords and ins.action not in tool.affords else None
+
+
+def refuse_unfit_tool(ins: Instruction, lexicon: Lexicon) -> Instruction | Problem:
+    """'Hit the bolt with the screwdriver.': the verb was said, so the robot says what the tool is for."""
+    tool = _unfit_tool(ins, lexicon)
+    if tool is None:
+        return ins
+    uses = [_USES[a][1] for a in tool.affords if a in _USES]
+    listed = ", ".join(uses[:-1]) + " or " + uses[-1] if len(uses) > 1 else uses[0]
+    name = tool.label or tool.symbol
+    return Problem(f"{name[:1].upper()}{name[1:]} is not for {_USES[ins.action][0]}; I can {listed} with it.")
+
+
+def switch_to_the_tools_use(ins: Instruction, lexicon: Lexicon, reading: Reading) -> Instruction:
+    """Beyond the paper (§6): "Hit the bolt with the hammer." "Actually, use the screwdriver." The verb was
+    not said again, and a screwdriver is not for hitting: the robot does what it is for, its usual use."""
+    tool = _unfit_tool(ins, lexicon)
+    if tool is None:
+        return ins
+    new = tool.affords[0]
+    name = tool.label or tool.symbol
+    reading.notes.append(f"{name} is for {_USES[new][0]}, not {_USES[ins.action][0]}: {ins.action} → {new}")
+    worked = {a.symbol for a in ins.args if a.sem_type == "workpiece"}
+    piece = next((e.label or e.symbol for e in lexicon.entities if e.symbol in worked), "it")
+    reading.remarks.append(f"{name[:1].upper()}{name[1:]} is not for {_USES[ins.action][0]}, so I will "
+                           f"{_USES[new][1]} {piece} with it.")
+    return replace(ins, action=new, verb=_USES[new][1])
 
 
 def _place_follows_object(ins: Instruction | Problem, changed: int, lexicon: Lexicon, ctx: Context) -> Instruction | Problem:

@@ -243,6 +243,8 @@ class Session:
             self._reply(f"I cannot {description}.")
             return
         self._reply("OK.")
+        for remark in reading.remarks:
+            self._reply(remark)
         if corrected is not None:
             task = self.goals.replace(corrected, goal, description, steps, undo)
         else:

@@ -20,7 +20,8 @@ def entities(spec: WorldSpec) -> list[Entity]:
         shape = o.shape if o.shape not in ("cube", "box") and getattr(o, "type", "object") == "object" else ""
         said = [w for w in (size_word, o.colour, shape) if w]
         label = " ".join(["the", *said, o.kind])
-        out.append(Entity(o.name, o.kind, getattr(o, "type", "object"), (), descriptors, label))
+        affords = tuple(f"{use}With" for use in getattr(o, "affords", ()))
+        out.append(Entity(o.name, o.kind, getattr(o, "type", "object"), (), descriptors, label, affords=affords))
     return out
 
 

@@ -74,6 +74,7 @@ class ObjectSpec:
     y: float
     type: str = "object"  # semantic type for language: one of OBJECT_TYPES
     size_word: str | None = None  # "small" / "large", when language should be able to say so
+    affords: tuple[str, ...] = ()  # a tool's uses, its usual one first: ("hit",) for a hammer
 
 
 @dataclass(frozen=True)
@@ -264,7 +265,8 @@ _ROBOT = {"x", "y", "heading", "overhead"}
 _CONVEYOR = {"y", "x0", "x1", "start", "station", "speed", "width"}
 _PLACE = {"name", "label", "kind", "x", "y", "width", "depth", "zone", "solid", "carried"}
 _ZONE = {"x", "y", "radius"}
-_OBJECT = {"name", "kind", "type", "colour", "shape", "size", "size_word", "on", "x", "y"}
+_OBJECT = {"name", "kind", "type", "colour", "shape", "size", "size_word", "on", "x", "y", "affords"}
+TOOL_USES = ("turn", "hit", "tighten", "loosen")  # the tool primitives, turnWith ... loosenWith
 _MEAL = {"name", "number", "foods"}
 
 OBJECT_TYPES = ("object", "tool", "food", "workpiece")
@@ -356,10 +358,17 @@ def parse_world(text: str, file: str = "<world>") -> WorldSpec:
             y = t.get("y", _NUM, default=by_name[on].y)
         else:
             x, y = t.get("x", _NUM), t.get("y", _NUM)
+        otype = t.choice("type", OBJECT_TYPES, "object")
+        affords = t.get("affords", list, default=[], desc="an array of tool uses")
+        for use in affords:
+            if use not in TOOL_USES:
+                t.fail(f"{t.what}: 'affords' holds {_toml(use)}, not one of {', '.join(TOOL_USES)}", "affords")
+        if affords and otype != "tool":
+            t.fail(f"{t.what}: only a tool affords uses (type = \"tool\")", "affords")
         objects.append(ObjectSpec(
             name=oname, kind=t.get("kind", str), colour=t.get("colour", str, default=""),
             shape=t.get("shape", str, default="cube"), size=t.positive("size"), on=on, x=x, y=y,
-            type=t.choice("type", OBJECT_TYPES, "object"), size_word=t.choice("size_word", SIZE_WORDS, None),
+            type=otype, size_word=t.choice("size_word", SIZE_WORDS, None), affords=tuple(affords),
         ))
 
     meals = _meals(top.get("meal", list, default=[], desc="an array of [[meal]] tables"), seen, file, lines)

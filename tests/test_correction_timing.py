@@ -38,6 +38,11 @@ def moved_up(s: Session) -> None:
     assert s.holds(("cell", "robot", "0", "1"))
 
 
+def turned_with_the_pliers(s: Session) -> None:
+    assert s.holds(("turned", "bolt", "pliers")) and s.holds(("holding", "robot", "pliers"))
+    assert s.holds(("on", "socket", "bench"))  # put back if it had been picked up
+
+
 def meal_one_only(s: Session) -> None:
     on_plate = {f[1] for f in s.facts() if f[0] == "on" and f[2] == "plate"}
     assert {"peaches", "cereal", "milk"} <= on_plate
@@ -60,6 +65,9 @@ CASES = {
     "scenario3": Case("office", "Retrieve the block from the Alpha desk.", "Actually, use the Beta desk.", 4, 16.0,
                       scenario3),
     "move up instead": Case("map", "Move down.", "Move up instead.", 1, 6.0, moved_up),
+    # the robot starts just short of the bench: once a zone too wide for the bench's ends to be in reach
+    "tool correction": Case("tools", "Turn it with the socket.", "I mean, try the pliers.", 3, 6.0,
+                            turned_with_the_pliers),
     "scenario5": Case("kitchen", "Deliver meal number three.", "Deliver meal number one instead.", 12, 60.0,
                       meal_one_only),
 }

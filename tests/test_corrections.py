@@ -157,3 +157,19 @@ def test_description_that_fits_nothing_says_so():
 def test_entities_carry_semantic_types():
     types = {e.symbol: e.sem_type for e in entities(Session("tools").world.spec)}
     assert types["pliers"] == "tool" and types["bolt"] == "workpiece" and types["bench"] == "location"
+
+
+def test_a_tool_not_for_the_use_said_is_refused_and_one_corrected_to_does_what_it_is_for():
+    s = Session("tools")
+    assert s.say("Hit the bolt with the screwdriver.") == [
+        "The screwdriver is not for hitting; I can turn, tighten or loosen with it."]
+    assert s.goals.current is None
+    assert s.say("Hit the bolt with the hammer.") == ["OK."]
+    assert s.say("Actually, use the screwdriver.") == [
+        "OK.", "The screwdriver is not for hitting, so I will turn the grey bolt with it."]
+    assert s.goals.current is not None and s.goals.current.description == "turn the grey bolt with the screwdriver"
+    assert s.say("No, try the mallet.") == ["OK.", "The mallet is not for turning, so I will hit the grey bolt with it."]
+    # the study's substitutions keep their verb: each tool is for it
+    assert s.say("Tighten it with the pliers.")[0] == "OK."
+    assert s.say("No, try the wrench.") == ["OK."]
+

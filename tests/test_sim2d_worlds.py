@@ -342,6 +342,22 @@ def test_object_type_and_size_word_are_read_and_checked(tmp_path: Path) -> None:
         load_world_spec(write(tmp_path, bad))
 
 
+def test_a_tools_uses_are_read_and_checked(tmp_path: Path) -> None:
+    tools = {o.name: o for o in load_world_spec("tools").objects}
+    assert tools["hammer"].affords == ("hit",) and tools["screwdriver"].affords[0] == "turn"
+    assert tools["bolt"].affords == ()
+    text = OFFICE.replace('kind = "block"', 'kind = "block"\ntype = "tool"\naffords = ["hit", "turn"]', 1)
+    red = {o.name: o for o in load_world_spec(write(tmp_path, text)).objects}["red_block"]
+    assert red.affords == ("hit", "turn")
+    for extra, message in [('type = "tool"\naffords = ["saw"]', "'affords' holds 'saw', not one of turn, hit"),
+                           ('affords = ["hit"]', "only a tool affords uses"),
+                           ('type = "tool"\naffords = "hit"', "'affords' must be an array of tool uses")]:
+        bad = OFFICE.replace('kind = "block"', f'kind = "block"\n{extra}', 1)
+        with pytest.raises(WorldError) as e:
+            load_world_spec(write(tmp_path, bad))
+        assert message in str(e.value) and e.value.line == line_of(bad, "affords"), str(e.value)
+
+
 def test_non_solid_place_needs_no_size_and_is_driven_over(tmp_path: Path) -> None:
     text = OFFICE.replace("width = 1.2\ndepth = 0.6\nzone = { x = 3.0", "solid = false\nzone = { x = 3.0")
     spec = load_world_spec(write(tmp_path, text))
