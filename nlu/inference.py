@@ -1,0 +1,67 @@
+"""Beyond the paper (§6): what a correction implies that its words do not say, and what the world says of
+an instruction's words: the place a thing is taken from follows the thing; a tool is for some uses only."""
+from __future__ import annotations
+
+from dataclasses import replace
+from typing import Callable
+
+from nlu.lexicon import Entity, Lexicon
+from nlu.reference import Discourse
+from nlu.semantics import Instruction, Problem, Reading, Ref
+
+# A tool use said as a gerund and as a verb ("hitting", "hit").
+_USES = {"turnWith": ("turning", "turn"), "hitWith": ("hitting", "hit"), "tightenWith": ("tightening", "tighten"),
+         "loosenWith": ("loosening", "loosen")}
+
+
+def _unfit_tool(ins: Instruction, lexicon: Lexicon) -> Entity | None:
+    """The tool of a tool use that is not for that use, if the world says what its tools are for."""
+    if ins.action not in _USES:
+        return None
+    symbols = {a.symbol for a in ins.args if a.sem_type == "tool"}
+    tool = next((e for e in lexicon.entities if e.symbol in symbols), None)
+    return tool if tool is not None and tool.affords and ins.action not in tool.affords else None
+
+
+def refuse_unfit_tool(ins: Instruction, lexicon: Lexicon) -> Instruction | Problem:
+    """'Hit the bolt with the screwdriver.': the verb was said, so the robot says what the tool is for."""
+    tool = _unfit_tool(ins, lexicon)
+    if tool is None:
+        return ins
+    uses = [_USES[a][1] for a in tool.affords if a in _USES]
+    listed = ", ".join(uses[:-1]) + " or " + uses[-1] if len(uses) > 1 else uses[0]
+    name = tool.label or tool.symbol
+    return Problem(f"{name[:1].upper()}{name[1:]} is not for {_USES[ins.action][0]}; I can {listed} with it.")
+
+
+def switch_to_the_tools_use(ins: Instruction, lexicon: Lexicon, reading: Reading) -> Instruction:
+    """Beyond the paper (§6): "Hit the bolt with the hammer." "Actually, use the screwdriver." The verb was
+    not said again, and a screwdriver is not for hitting: the robot does what it is for, its usual use."""
+    tool = _unfit_tool(ins, lexicon)
+    if tool is None:
+        return ins
+    new = tool.affords[0]
+    name = tool.label or tool.symbol
+    reading.notes.append(f"{name} is for {_USES[new][0]}, not {_USES[ins.action][0]}: {ins.action} → {new}")
+    worked = {a.symbol for a in ins.args if a.sem_type == "workpiece"}
+    piece = next((e.label or e.symbol for e in lexicon.entities if e.symbol in worked), "it")
+    reading.remarks.append(f"{name[:1].upper()}{name[1:]} is not for {_USES[ins.action][0]}, so I will "
+                           f"{_USES[new][1]} {piece} with it.")
+    return replace(ins, action=new, verb=_USES[new][1])
+
+
+def place_follows_object(ins: Instruction | Problem, changed: int, lexicon: Lexicon,
+                         where: Callable[[str], str | None], discourse: Discourse) -> Instruction | Problem:
+    """Beyond the paper (§6): "Retrieve the block from the Alpha desk." "No, the other one." The other block is
+    on the Beta desk; the person means that block, so the place it is taken from follows it."""
+    if isinstance(ins, Problem) or ins.action != "retrieveFrom" or ins.args[changed].sem_type != "object":
+        return ins
+    place_at = next((j for j, a in enumerate(ins.args) if a.role == "from" and a.sem_type == "location"), None)
+    there = where(ins.args[changed].symbol or "")
+    if place_at is None or there is None or there == ins.args[place_at].symbol:
+        return ins
+    e = next((x for x in lexicon.entities if x.symbol == there), None)
+    if e is None:
+        return ins
+    discourse.mention(e)
+    return ins.with_arg(place_at, replace(ins.args[place_at], ref=Ref(e.label or e.symbol), symbol=there))
