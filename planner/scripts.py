@@ -121,7 +121,7 @@ def expand(call: Call, scripts: dict[str, Script], primitives: set[str], depth: 
     if depth > 20:
         raise ScriptLoop(f"my script for {call.name} calls itself")
     if len(call.args) != len(script.params):
-        raise ExpandError(f"{call.name} takes {len(script.params)} arguments, not {len(call.args)}")
+        raise ExpandError(f"the step {call} needs {len(script.params)} things, not {len(call.args)}")
     binding = dict(zip(script.params, call.args))
     out = []
     for step in script.steps:

@@ -215,15 +215,11 @@ class Session:
             return
         said = ins  # kept for corrections: "Actually, the red one" looks again for where that one is
         if ins.action == "retrieveFrom" and len(ins.args) == 1:
-            # "Retrieve the blue block.": from wherever it is now
-            place = self.context.where(ins.args[0].symbol or "")
-            if place is None:
-                thing = self.describe(ins).removeprefix("retrieve ")
-                held = self.holds(("holding", "robot", ins.args[0].symbol or ""))
-                self._reply(f"I am holding {thing} already." if held else f"Where should I take {thing} from?")
+            placed = self._from_where_it_is(ins)
+            if isinstance(placed, str):
+                self._reply(placed)
                 return
-            label = self._labels.get(place, place)
-            ins = replace(ins, args=(*ins.args, Arg("location", Ref(label), role="from", symbol=place)))
+            ins = placed
         description = self.describe(ins)
         corrected = self._last_task if reading.corrects is not None else None
         if reading.corrects is not None:
@@ -250,6 +246,17 @@ class Session:
         else:
             task = self.goals.submit(goal, description, steps, undo)
         self.context.last, self._last_task = said, task
+
+    def _from_where_it_is(self, ins: Instruction) -> Instruction | str:
+        """'Retrieve the blue block.': from the place it is on now; or what to say when it is on none."""
+        thing = ins.args[0].symbol or ""
+        place = self.context.where(thing)
+        if place is None:
+            said = self.describe(ins).removeprefix("retrieve ")
+            return f"I am holding {said} already." if self.holds(("holding", "robot", thing)) else \
+                f"Where should I take {said} from?"
+        label = self._labels.get(place, place)
+        return replace(ins, args=(*ins.args, Arg("location", Ref(label), role="from", symbol=place)))
 
     def describe(self, ins: Instruction, generic: bool = False) -> str:
         """How the robot says an instruction; generic: things to pick up become "something" (Scenario 2)."""

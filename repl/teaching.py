@@ -8,7 +8,7 @@ from nlu import Context, Instruction, Lexicon, Problem, understand
 from nlu.understand import resolve_instruction
 from nlu.semantics import Arg
 from planner.library import NEEDS_SCRIPT
-from planner.scripts import Call, Script, ScriptLoop, expand, generalise, replace_step
+from planner.scripts import Call, ExpandError, Script, ScriptLoop, expand, generalise, replace_step
 from repl.world_language import locations
 
 if TYPE_CHECKING:
@@ -106,8 +106,9 @@ class Teacher:
             return f"You did not show me any steps for how to {lesson.phrase}."
         calls = [Call(st.action, tuple(a.symbol or "" for a in st.args)) for st in steps]
         script = generalise(Call(ins.action, tuple(x or "" for x in symbols)), calls)
-        if self._loops(script):
-            return f"I cannot learn that: to {lesson.phrase} I would first have to {lesson.phrase}, without end."
+        wrong = self._cannot_run(script, lesson.phrase)
+        if wrong:
+            return f"I cannot learn that: {wrong}."
         self.s.learn(script)
         return "OK."
 
@@ -132,15 +133,19 @@ class Teacher:
         changed = replace_step(script, Call(old.action, old_args), Call(new.action, new_args))  # type: ignore[arg-type]
         if changed is None:
             return f"When I {phrase}, I do not {self.s.describe(with_symbols(old, old_args))}."
-        if self._loops(changed):
-            return f"I cannot do that: to {phrase} I would first have to {phrase}, without end."
+        wrong = self._cannot_run(changed, phrase)
+        if wrong:
+            return f"I cannot do that: {wrong}."
         self.s.learn(changed)
         return "OK."
 
-    def _loops(self, script: Script) -> bool:
-        """Whether the script, once learnt, would call itself (directly, or through another script)."""
+    def _cannot_run(self, script: Script, phrase: str) -> str | None:
+        """Why the script, once learnt, could not be carried out (it calls itself, directly or through another
+        script; a step lacks an argument), or None."""
         try:
             expand(Call(script.name, script.params), {**self.s.scripts, script.name: script}, set(self.s.world.primitives()))
         except ScriptLoop:
-            return True
-        return False
+            return f"to {phrase} I would first have to {phrase}, without end"
+        except ExpandError as err:
+            return str(err)
+        return None

@@ -119,6 +119,10 @@ def test_what_the_robot_was_built_knowing_is_not_taught_or_forgotten_and_no_scri
     assert [str(x) for x in s.scripts["approach"].steps] == ["goTo(?y)", "raiseArm()", "driveUntilObstacle()"]
     assert s.say("When you retrieve the block, replace approach the Alpha desk with retrieve the block from "
                  "the Beta desk.")[0].startswith("I cannot do that: to retrieve something I would first have to")
+    for line in ["I will teach you how to retrieve something from the Alpha desk.", "Retrieve the blue block."]:
+        assert s.say(line) == ["OK."]
+    assert s.say("That is how you retrieve the block from the Alpha desk.") == [
+        "I cannot learn that: the step retrieveFrom(blue_block) needs 2 things, not 1."]
     assert s.say("Approach the Beta desk.") == ["OK."]
     finish(s)
     assert s.holds(("at", "robot", "beta_desk"))
