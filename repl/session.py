@@ -147,10 +147,10 @@ class Session:
             # Teaching while doing: each step is carried out as it is taught; corrections (and any undo they
             # need) run for real, but the script is still pruned from what was said.
             reply = self.teacher.take(text)
-            if reply == "OK.":
-                self._instruct(reading, reading.resolved)  # replies "OK." itself
-            else:
+            if reply != "OK.":
                 self._reply(reply)
+            elif not self._instruct(reading, reading.resolved):  # it says why, and the step is not kept
+                self.teacher.drop_last_step()
         elif reading.resolved is not None:
             self._instruct(reading, reading.resolved)
         else:
@@ -208,17 +208,18 @@ class Session:
         x, y, _ = self.world.robot_pose
         return f"I am at ({x:.1f}, {y:.1f})."
 
-    def _instruct(self, reading: Reading, ins: Instruction) -> None:
+    def _instruct(self, reading: Reading, ins: Instruction) -> bool:
+        """Act on an instruction understood; replies "OK." and returns True, or says why not."""
         if any(a.symbol is None and a.ref.pronoun == "something" for a in ins.args):
             # "something" is a parameter when teaching ("how to retrieve something"); to act, a thing is needed
             self._reply("Which thing do you mean by \"something\"?")
-            return
+            return False
         said = ins  # kept for corrections: "Actually, the red one" looks again for where that one is
         if ins.action == "retrieveFrom" and len(ins.args) == 1:
             placed = self._from_where_it_is(ins)
             if isinstance(placed, str):
                 self._reply(placed)
-                return
+                return False
             ins = placed
         description = self.describe(ins)
         corrected = self._last_task if reading.corrects is not None else None
@@ -228,16 +229,16 @@ class Session:
             goal, steps, undo = self.tasking.plan_for(reading, ins, corrected)
         except ExpandError as err:  # a script from a hand-edited store, say: the robot says so and goes on
             self._reply(f"I cannot {description}: {err}.")
-            return
+            return False
         if goal is None and ins.action in self.scripts:
             goal = Goal()  # a script with no goal state: done when its steps are
         if goal is None or (ins.action in NEEDS_SCRIPT and ins.action not in self.scripts):
             phrase = self.describe(ins, generic=True)
             self._reply(f"I cannot {phrase} because I do not know how to {phrase}.")
-            return
+            return False
         if steps is None and not self.goals.feasible(goal):
             self._reply(f"I cannot {description}.")
-            return
+            return False
         self._reply("OK.")
         for remark in reading.remarks:
             self._reply(remark)
@@ -246,6 +247,7 @@ class Session:
         else:
             task = self.goals.submit(goal, description, steps, undo)
         self.context.last, self._last_task = said, task
+        return True
 
     def _from_where_it_is(self, ins: Instruction) -> Instruction | str:
         """'Retrieve the blue block.': from the place it is on now; or what to say when it is on none."""

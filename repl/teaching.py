@@ -89,6 +89,11 @@ class Teacher:
         self.lesson.said.append(text)
         return "OK."
 
+    def drop_last_step(self) -> None:
+        """The step just taken could not be carried out (teaching while doing): it is not part of the lesson."""
+        if self.lesson is not None and self.lesson.said:
+            self.lesson.said.pop()
+
     def end(self, ins: Instruction) -> str:
         lesson = self.lesson
         if lesson is None:
@@ -106,6 +111,8 @@ class Teacher:
             return f"You did not show me any steps for how to {lesson.phrase}."
         calls = [Call(st.action, tuple(a.symbol or "" for a in st.args)) for st in steps]
         script = generalise(Call(ins.action, tuple(x or "" for x in symbols)), calls)
+        if any(a == "" for c in script.steps for a in c.args):
+            return f"I cannot learn that: a step says \"something\", and \"{lesson.phrase}\" names nothing it could be."
         wrong = self._cannot_run(script, lesson.phrase)
         if wrong:
             return f"I cannot learn that: {wrong}."

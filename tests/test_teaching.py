@@ -123,6 +123,16 @@ def test_what_the_robot_was_built_knowing_is_not_taught_or_forgotten_and_no_scri
         assert s.say(line) == ["OK."]
     assert s.say("That is how you retrieve the block from the Alpha desk.") == [
         "I cannot learn that: the step retrieveFrom(blue_block) needs 2 things, not 1."]
+    for line in ["I will teach you how to approach the Beta desk.", "Grab something.", "Go to the Beta desk."]:
+        assert s.say(line) == ["OK."]
+    assert s.say("That is how you approach the Beta desk.") == [
+        'I cannot learn that: a step says "something", and "approach the beta desk" names nothing it could be.']
+    # shown, not told: a step that cannot be done is said so at once and is not learnt
+    assert s.say("I will show you how to approach the Beta desk.") == ["OK."]
+    assert s.say("Grab something.") == ['Which thing do you mean by "something"?']
+    for line in ["Go to the Beta desk.", "That is how you approach the Beta desk."]:
+        assert s.say(line) == ["OK."], line
+    assert [str(x) for x in s.scripts["approach"].steps] == ["goTo(?x)"]
     assert s.say("Approach the Beta desk.") == ["OK."]
     finish(s)
     assert s.holds(("at", "robot", "beta_desk"))
