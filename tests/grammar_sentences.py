@@ -21,9 +21,10 @@ class Sentences:
             if m:
                 self.rules[m.group(1)] = _TOKEN.findall(m.group(2))
 
-    def sample(self, rnd: random.Random) -> str:
+    def sample(self, rnd: random.Random, rule: str = "start") -> str:
+        """A sentence of the rule: "start" for any utterance, "instruction" for an instruction alone."""
         words: list[str] = []
-        self._rule("start", rnd, words, 0)
+        self._rule(rule, rnd, words, 0)
         return " ".join(words)
 
     def _rule(self, name: str, rnd: random.Random, out: list[str], depth: int) -> None:

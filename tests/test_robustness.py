@@ -1,6 +1,8 @@
 """Bad input never crashes and never loses state: random word salad from the robot's own vocabulary."""
 from __future__ import annotations
 
+import random
+
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -31,10 +33,11 @@ _SENTENCES = {w: Sentences(Session(w).lexicon) for w in WORLDS}
 
 
 @settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(st.sampled_from(WORLDS), st.randoms(use_true_random=False), st.lists(st.sampled_from([0.0, 0.3, 1.0, 4.0]), min_size=5, max_size=5))
-def test_sentences_the_grammar_allows_get_a_reply_while_the_robot_acts(world, rnd, pauses):
+@given(st.sampled_from(WORLDS), st.integers(0, 2**32), st.lists(st.sampled_from([0.0, 0.3, 1.0, 4.0]), min_size=5, max_size=5))
+def test_sentences_the_grammar_allows_get_a_reply_while_the_robot_acts(world, seed, pauses):
     # Grammatical but odd sentences reach further than word salad: "let me teach you how to stop",
     # "approach something", "retrieve the blue block" (no place), "forget how to wait for me" each crashed once.
+    rnd = random.Random(seed)  # a seed, not st.randoms(): its draws lean to the first alternatives
     s = Session(world)
     for pause in pauses:
         text = _SENTENCES[world].sample(rnd)
@@ -44,3 +47,23 @@ def test_sentences_the_grammar_allows_get_a_reply_while_the_robot_acts(world, rn
     s.say("Stop.")
     s.advance(1.0)
     assert s.idle()
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.sampled_from(WORLDS), st.integers(0, 2**32), st.booleans(), st.integers(1, 3))
+def test_lessons_made_of_sentences_the_grammar_allows_get_replies_and_leave_runnable_scripts(world, seed, shown, steps):
+    # A step with a "something" the phrase does not name, or shown steps that could not be done, once made
+    # scripts that crashed when run.
+    rnd = random.Random(seed)
+    s = Session(world)
+    phrase = _SENTENCES[world].sample(rnd, rnd.choice(["approach", "retrieve"]))  # what can be taught
+    lesson = [f"I will {'show' if shown else 'teach'} you how to {phrase}."]
+    lesson += [_SENTENCES[world].sample(rnd, rnd.choice(["instruction", "instruction", "fragment"])) for _ in range(steps)]
+    for text in [*lesson, f"That is how you {phrase}.", phrase]:
+        replies = s.say(text)
+        assert replies and all(isinstance(r, str) and r for r in replies), text
+        s.advance(rnd.choice([0.0, 0.5, 2.0]))
+    s.say("Stop.")
+    s.advance(1.0)
+    assert s.idle()
+
