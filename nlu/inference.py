@@ -14,6 +14,11 @@ _USES = {"turnWith": ("turning", "turn"), "hitWith": ("hitting", "hit"), "tighte
          "loosenWith": ("loosening", "loosen")}
 
 
+def fit_for(action: str, lexicon: Lexicon) -> tuple[str, ...]:
+    """The tools for this use: "another tool" than the hammer, to hit with, is the mallet."""
+    return tuple(e.symbol for e in lexicon.entities if action in e.affords)
+
+
 def _unfit_tool(ins: Instruction, lexicon: Lexicon) -> Entity | None:
     """The tool of a tool use that is not for that use, if the world says what its tools are for."""
     if ins.action not in _USES:

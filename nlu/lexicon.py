@@ -67,6 +67,9 @@ class Lexicon:
                 self._add(name, "NAME")
             for d in e.descriptors:
                 self._add(d, "ADJ")
+        for sem_type, noun in W.GENERAL_NOUNS.items():
+            if any(e.sem_type == sem_type for e in self.entities):
+                self._add(noun, "NOUN")
         self.longest = max(len(p) for p in self.phrases)
 
     def _add(self, phrase: str, kind: str) -> None:

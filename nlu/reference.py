@@ -5,6 +5,7 @@ from dataclasses import dataclass, field
 from typing import Callable
 
 from nlu.lexicon import Entity
+from nlu.words import GENERAL_NOUNS
 from nlu.semantics import Problem, Ref
 
 # How a reply names a semantic type ("The red block is not a place.").
@@ -47,7 +48,7 @@ def _cap(s: str) -> str:
 
 
 def _matches(e: Entity, head: str | None, mods: tuple[str, ...]) -> bool:
-    if head is not None and head != e.kind:
+    if head is not None and head != e.kind and GENERAL_NOUNS.get(e.sem_type) != head:  # "tool": any tool
         return False
     return all(m in e.names or m in e.descriptors for m in mods)
 
@@ -87,19 +88,25 @@ def resolve(
     if want_head is None and ref.pronoun == "one":
         last = discourse.latest(sem_type)
         want_head = head or (last.kind if last else None)
+    before: tuple[str, ...] = ()
     if ref.other:
         before = exclude or tuple(e.symbol for e in reversed(discourse.mentioned)
                                   if e in pool and _matches(e, want_head, ref.mods))[:1]
         pool = [e for e in pool if e.symbol not in before]
     candidates = [e for e in pool if _matches(e, want_head, ref.mods)]
+    if not candidates and ref.other and ref.head is None:
+        # "the other one" when there is no other of its kind: another thing of the same type (another tool)
+        types = {e.sem_type for e in entities if e.symbol in before}
+        candidates = [e for e in pool if e.sem_type in types and _matches(e, None, ref.mods)]
+        want_head = None
     if on is not None and where is not None:
         here = [e for e in candidates if where(e.symbol) == on]
         if not here and candidates:
             return Problem(f"I don't see {_article(' '.join([*ref.mods, want_head or 'one']))} there.")
         candidates = here
-    if len(candidates) == 1 or (candidates and not ref.definite):
-        return candidates[0]  # "a box": any box that fits will do
     preferred = [e for e in candidates if e.symbol in prefer]
+    if len(candidates) == 1 or (candidates and not ref.definite):
+        return (preferred or candidates)[0]  # "a box": any box that fits will do
     if len(preferred) == 1:
         return preferred[0]
     described = " ".join([*ref.mods, want_head or "one"])
@@ -109,7 +116,9 @@ def resolve(
             label = elsewhere[0].label or elsewhere[0].symbol
             return Problem(f"{_cap(label)} is not {_article(TYPE_NOUNS.get(sem_type, sem_type))}.")
         return Problem(f"I don't see {'another ' + described if ref.other else _article(described)}.")
-    kind = want_head or (candidates[0].kind if len({e.kind for e in candidates}) == 1 else "one")
+    kinds, types = {e.kind for e in candidates}, {e.sem_type for e in candidates}
+    general = GENERAL_NOUNS.get(next(iter(types)), "one") if len(types) == 1 else "one"
+    kind = want_head or (candidates[0].kind if len(kinds) == 1 else general)
     names = [e.label or e.symbol for e in candidates]
     listed = ", ".join(names[:-1]) + " or " + names[-1]
     return Problem(f"Which {kind} do you mean: {listed}?", candidates=tuple(e.symbol for e in candidates))

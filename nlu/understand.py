@@ -6,6 +6,7 @@ from typing import Callable
 
 from nlu.correction import inherit_heads, is_correction, slots_to_try
 from nlu.inference import (
+    fit_for,
     place_follows_object,
     refuse_unfit_tool,
     switch_to_the_tools_use,
@@ -109,7 +110,7 @@ def substitute(old: Instruction, part: Arg, lexicon: Lexicon, ctx: Context) -> I
         slot = old.args[i]
         ref = part.ref
         found = resolve(ref, slot.sem_type, lexicon.entities, ctx.discourse, head=slot.ref.head,
-                        exclude=(slot.symbol,) if slot.symbol else ())
+                        exclude=(slot.symbol,) if slot.symbol else (), prefer=fit_for(old.action, lexicon))
         if isinstance(found, Problem):
             if first_problem is None and found.candidates:
                 first_problem = found

@@ -27,6 +27,9 @@ TEACHING_PHRASES = {
     "something": "SOMETHING",
 }
 
+# Nouns for every thing of a semantic type, as well as for its own kind: "a different tool".
+GENERAL_NOUNS = {"tool": "tool"}
+
 # phrase -> terminal name in grammar.lark
 FUNCTION_WORDS = {
     "the": "DET", "a": "DET", "an": "DET",

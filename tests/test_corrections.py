@@ -173,3 +173,17 @@ def test_a_tool_not_for_the_use_said_is_refused_and_one_corrected_to_does_what_i
     assert s.say("Tighten it with the pliers.")[0] == "OK."
     assert s.say("No, try the wrench.") == ["OK."]
 
+
+def test_another_tool_is_one_for_the_same_use_and_the_other_one_widens_to_the_tools():
+    s = Session("tools")
+    assert s.say("Hit the bolt with the hammer.") == ["OK."]
+    assert s.say("No, another tool.") == ["OK."]  # any other will do: the one that is for hitting
+    assert s.goals.current is not None and s.goals.current.description == "hit the grey bolt with the mallet"
+    s = Session("tools")
+    assert s.say("Turn the bolt with the socket.") == ["OK."]
+    assert s.say("Actually, use the other one.") == [  # there is no other socket: another tool, then
+        "Which tool do you mean: the pliers, the hammer, the screwdriver, the wrench or the mallet?"]
+    assert s.say("The wrench.") == ["OK."]
+    assert s.goals.current is not None and s.goals.current.description == "turn the grey bolt with the wrench"
+    assert Session("tools").say("Grab the tool.")[0].startswith("Which tool do you mean: the socket, the pliers")
+

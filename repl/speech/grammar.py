@@ -22,6 +22,7 @@ from lark.grammar import NonTerminal, Terminal
 from lark.load_grammar import GrammarBuilder
 
 from nlu.lexicon import Lexicon
+from nlu.words import GENERAL_NOUNS
 
 _ONES = "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen fifteen sixteen seventeen eighteen nineteen".split()
 _TENS = "_ _ twenty thirty forty fifty sixty seventy eighty ninety".split()
@@ -148,8 +149,11 @@ def _descriptions(lexicon: Lexicon, by_kind: dict[str, list[tuple[str, ...]]]) -
         alt = " | ".join(options)
         if alt not in alts:
             alts.append(alt)
-    kinds = list(dict.fromkeys(e.kind for e in lexicon.entities
-                               if lexicon.phrases.get((e.kind,)) == "NOUN" and e.kind in sayable))
+    general = [n for t, n in GENERAL_NOUNS.items()
+               if any(e.sem_type == t for e in lexicon.entities) and n in sayable]  # "the tool"
+    alts += [_token(n) for n in general]
+    kinds = list(dict.fromkeys([*(e.kind for e in lexicon.entities
+                                  if lexicon.phrases.get((e.kind,)) == "NOUN" and e.kind in sayable), *general]))
     if by_kind.get("OTHER") and kinds:  # "the other one", "a different desk"
         heads = [*map(_token, kinds), *(["one"] if ("one",) in lexicon.phrases and "one" in sayable else [])]
         alts.append(f"<T_OTHER> ( {' | '.join(heads)} )")

@@ -56,6 +56,7 @@ UTTERANCES = {
     "move_left": ("map", "Actually, move left two steps."),
     "other_one": ("office", "No, the other one."),
     "other_desk": ("office", "Actually, go to the other desk."),
+    "another_tool": ("tools", "No, another tool."),
 }
 PAPER = ("go_beta", "actually_alpha", "retrieve_alpha", "use_beta", "meal_three", "meal_one_instead")
 # Recordings of several utterances, split by silence when heard: the scenarios as one would say them,
