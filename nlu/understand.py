@@ -61,12 +61,15 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
             reading.corrects = ctx.last
             heads = inherit_heads(ctx.last, ins)
         _settle(reading, resolve_instruction(ins, lexicon, ctx, heads))
-        if reading.resolved is not None:
-            _settle(reading, refuse_unfit_tool(reading.resolved, lexicon))
+        _refuse_unfit_tool(reading, lexicon)
         if reading.problem is not None and reading.corrects is not None:
             reading.problem = replace(reading.problem, corrects=reading.corrects)
     elif parsed.kind == "fragment" and parsed.fragment is not None and ctx.question and ctx.question.pending:
         _settle(reading, answer(ctx.question, parsed.fragment, lexicon, ctx))
+        _refuse_unfit_tool(reading, lexicon)  # the question's instruction said its verb
+        if reading.problem is not None and not reading.problem.candidates:  # the question stays open
+            reading.problem = replace(reading.problem, pending=ctx.question.pending,
+                                      candidates=ctx.question.candidates, corrects=ctx.question.corrects)
         reading.corrects = ctx.question.corrects
         reading.notes.append("answers the question asked")
     elif parsed.kind == "fragment" and parsed.fragment is not None:
@@ -76,6 +79,7 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
             _settle(reading, substitute(ctx.last, parsed.fragment, lexicon, ctx))
             if reading.resolved is not None:
                 reading.corrects = ctx.last
+                # the verb was not said again: a tool not for it does what it is for instead
                 reading.resolved = switch_to_the_tools_use(reading.resolved, lexicon, reading)
     return reading
 
@@ -94,6 +98,14 @@ def answer(question: Problem, part: Arg, lexicon: Lexicon, ctx: Context) -> Inst
         return replace(found, pending=question.pending, corrects=question.corrects,
                        candidates=found.candidates or question.candidates)
     return resolve_instruction(ins, lexicon, ctx, {}, keep={i: found.symbol})
+
+
+def _refuse_unfit_tool(reading: Reading, lexicon: Lexicon) -> None:
+    """An instruction that said its verb, with a tool not for it ("hit ... with the screwdriver"): refused."""
+    if reading.resolved is not None:
+        _settle(reading, refuse_unfit_tool(reading.resolved, lexicon))
+        if reading.problem is not None:
+            reading.resolved = None
 
 
 def _settle(reading: Reading, result: Instruction | Problem) -> None:

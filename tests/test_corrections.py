@@ -186,4 +186,9 @@ def test_another_tool_is_one_for_the_same_use_and_the_other_one_widens_to_the_to
     assert s.say("The wrench.") == ["OK."]
     assert s.goals.current is not None and s.goals.current.description == "turn the grey bolt with the wrench"
     assert Session("tools").say("Grab the tool.")[0].startswith("Which tool do you mean: the socket, the pliers")
+    s = Session("tools")  # an answer to "which tool" keeps the verb said: an unfit one is refused, the question stays
+    assert s.say("Hit the bolt with the tool.")[0].startswith("Which tool do you mean:")
+    assert s.say("The screwdriver.") == ["The screwdriver is not for hitting; I can turn, tighten or loosen with it."]
+    assert s.say("The hammer.") == ["OK."]
+    assert s.goals.current is not None and s.goals.current.description == "hit the grey bolt with the hammer"
 
