@@ -202,11 +202,9 @@ def run_plain(session: Session, lines: list[str] | None = None, limit: float = 3
             handle(session, line, printer)
         except Quit:
             return 0
-    end = session.time + limit
-    while not session.idle() and session.time < end:
-        session.step()
+    idle = session.run_until_idle(limit)
     printer.flush()
-    if not session.idle():
+    if not idle:
         sys.stdout.write(f"(still busy after {limit:.0f}s of simulated time)\n")
         return 1
     return 0

@@ -70,6 +70,13 @@ class Session:
         for _ in range(round(seconds / self.dt)):
             self.step()
 
+    def run_until_idle(self, limit: float) -> bool:
+        """Step until the robot is idle, for at most `limit` simulated seconds; whether it is."""
+        end = self.time + limit
+        while not self.idle() and self.time < end:
+            self.step()
+        return self.idle()
+
     def say(self, text: str) -> list[str]:
         """The person says something; returns the robot's replies to it."""
         start = len(self.log)

@@ -45,9 +45,7 @@ def decide(q: Question) -> tuple[str, list[str]]:
         if i and q.task == "moves":
             s.advance(CORRECTION_DELAY)  # the correction arrives mid-move
         replies += s.say(text)
-    end = s.time + LIMIT
-    while not s.idle() and s.time < end:
-        s.step()
+    s.run_until_idle(LIMIT)
     if q.task == "moves":
         cell = s.world.grid_position()
         return (f"{cell[0]},{cell[1]}" if cell else "?"), replies

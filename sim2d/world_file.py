@@ -236,6 +236,15 @@ class _Table:
             self.fail(f"{self.what}: {key!r} must be one of {', '.join(options)}, not {value!r}", key)
         return value
 
+    def named(self, table: str, seen: dict[str, str]) -> str:
+        """The table's name, unique among places, objects and meals (one namespace); `seen` records it."""
+        name = self.get("name", str)
+        self.what = f"{table} {name!r}"  # name it in later messages; it is easier to find than #N
+        if name in seen:
+            self.fail(f"duplicate name {name!r} (already used by {seen[name]})", "name")
+        seen[name] = ("an " if table[0] in "aeiou" else "a ") + table
+        return name
+
     def only(self, allowed: set[str]) -> None:
         """Reject unknown keys, which are usually typos (`color` for `colour`)."""
         for key in self.data:
@@ -301,11 +310,7 @@ def parse_world(text: str, file: str = "<world>") -> WorldSpec:
     for i, raw in enumerate(top.get("place", list, default=[], desc="an array of [[place]] tables")):
         t = _Table(raw, f"place #{i + 1}", file, lines, lines.header("place", i))
         t.only(_PLACE)
-        pname = t.get("name", str)
-        t.what = f"place {pname!r}"  # name it in later messages; it is easier to find than #N
-        if pname in seen:
-            t.fail(f"duplicate name {pname!r} (already used by {seen[pname]})", "name")
-        seen[pname] = "a place"
+        pname = t.named("place", seen)
         zt = _Table(t.get("zone", dict), f"place {pname!r} zone", file, lines, lines.key("zone", t.line))
         zt.only(_ZONE)
         zone = ZoneSpec(zt.get("x", _NUM), zt.get("y", _NUM), zt.positive("radius"))
@@ -344,11 +349,7 @@ def parse_world(text: str, file: str = "<world>") -> WorldSpec:
     for i, raw in enumerate(top.get("object", list, default=[], desc="an array of [[object]] tables")):
         t = _Table(raw, f"object #{i + 1}", file, lines, lines.header("object", i))
         t.only(_OBJECT)
-        oname = t.get("name", str)
-        t.what = f"object {oname!r}"
-        if oname in seen:
-            t.fail(f"duplicate name {oname!r} (already used by {seen[oname]})", "name")
-        seen[oname] = "an object"
+        oname = t.named("object", seen)
         on = t.get("on", str, default=None)
         if on is not None:
             if on not in by_name:
@@ -399,11 +400,7 @@ def _meals(raws: list[Any], seen: dict[str, str], file: str, lines: _Lines) -> t
     for i, raw in enumerate(raws):
         t = _Table(raw, f"meal #{i + 1}", file, lines, lines.header("meal", i))
         t.only(_MEAL)
-        mname = t.get("name", str)
-        t.what = f"meal {mname!r}"
-        if mname in seen:
-            t.fail(f"duplicate name {mname!r} (already used by {seen[mname]})", "name")
-        seen[mname] = "a meal"
+        mname = t.named("meal", seen)
         number = t.get("number", int, desc="a whole number")
         if number <= 0:
             t.fail(f"{t.what}: 'number' must be positive, not {number!r}", "number")

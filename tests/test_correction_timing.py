@@ -15,10 +15,7 @@ LIMIT = 120.0
 
 
 def finish(s: Session) -> None:
-    end = s.time + LIMIT
-    while not s.idle() and s.time < end:
-        s.step()
-    assert s.idle(), f"still busy: {s.running()}"
+    assert s.run_until_idle(LIMIT), f"still busy: {s.running()}"
 
 
 def run_to_boundary(s: Session, k: int) -> None:

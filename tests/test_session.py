@@ -5,10 +5,7 @@ from repl.session import Session
 
 
 def run_until_idle(s: Session, limit: float = 60.0) -> None:
-    end = s.time + limit
-    while not s.idle() and s.time < end:
-        s.step()
-    assert s.idle()
+    assert s.run_until_idle(limit)
 
 
 def test_bad_input_leaves_the_goal_running():

@@ -6,7 +6,7 @@ import math
 from pathlib import Path
 
 import pytest
-from world_text import line_of, write
+from world_text import line_of, ok, run, write
 
 from sim2d import DT, World, WorldError, load_world_spec
 from sim2d.render import ascii_map
@@ -17,17 +17,6 @@ OFFICE = (Path(__file__).resolve().parents[1] / "sim2d" / "worlds" / "office.tom
 FOODS = ["peanut_butter", "orange_juice", "grapes", "fries", "soda", "chicken", "peaches", "cereal", "milk"]
 
 
-def run(world: World, action: str, *args: str, limit: float = 30.0) -> str:
-    world.start(action, args)
-    end = world.time + limit
-    while world.status == "running" and world.time < end:
-        world.step()
-    return world.status
-
-
-def ok(world: World, action: str, *args: str, limit: float = 30.0) -> None:
-    status = run(world, action, *args, limit=limit)
-    assert status == "succeeded", f"{action}{args}: {status} ({world.failure})"
 
 
 def wait(world: World, seconds: float) -> None:

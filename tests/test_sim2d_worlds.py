@@ -6,7 +6,7 @@ import math
 from pathlib import Path
 
 import pytest
-from world_text import line_of, write
+from world_text import line_of, ok, run, write
 
 from sim2d import DT, World, WorldError, list_worlds, load_world_spec
 from sim2d.render import ascii_map, describe
@@ -14,18 +14,6 @@ from sim2d.render import ascii_map, describe
 OFFICE = (Path(__file__).resolve().parents[1] / "sim2d" / "worlds" / "office.toml").read_text()
 
 
-def run(world: World, action: str, *args: str, limit: float = 30.0) -> str:
-    """Start `action(*args)` and step until it finishes (or `limit` simulated seconds); its status."""
-    world.start(action, args)
-    end = world.time + limit
-    while world.status == "running" and world.time < end:
-        world.step()
-    return world.status
-
-
-def ok(world: World, action: str, *args: str, limit: float = 30.0) -> None:
-    status = run(world, action, *args, limit=limit)
-    assert status == "succeeded", f"{action}{args}: {status} ({world.failure})"
 
 
 def dist(a: tuple[float, float], b: tuple[float, float]) -> float:

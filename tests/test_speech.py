@@ -242,18 +242,20 @@ def final_facts_typed(transcript: str) -> frozenset:  # type: ignore[type-arg]
     result = replay_file(ROOT / "transcripts" / transcript, factory)
     assert result.passed, result.diff
     s = sessions[0]
-    while not s.idle():
-        s.step()
+    assert s.run_until_idle(300)
     return s.facts()
 
 
-def run_heard(world: str, name: str, capsys: pytest.CaptureFixture[str]) -> tuple[Session, str]:
+def run_heard(world: str, name: str, capsys: pytest.CaptureFixture[str], typed: str = "",
+              heard_after: float = 0.0) -> tuple[Session, str]:
+    """A recording heard (after a typed line, `heard_after` seconds before it), run until idle; what was shown."""
     session = Session(world)
     printer = EventPrinter(session, color=False)
+    if typed:
+        handle(session, typed, printer)
+        session.advance(heard_after)
     handle(session, f":hear {AUDIO / name}", printer)
-    end = session.time + 300
-    while not session.idle() and session.time < end:
-        session.step()
+    session.run_until_idle(300)
     printer.flush()
     return session, capsys.readouterr().out
 
@@ -289,16 +291,9 @@ def test_a_meal_swap_heard_puts_the_swapped_food_on_the_plate(voice: str, capsys
 @pytest.mark.parametrize("voice", VOICES)
 def test_the_other_one_said_after_a_typed_instruction_takes_the_other_block(voice: str,
                                                                              capsys: pytest.CaptureFixture[str]) -> None:
-    session = Session("office")
-    printer = EventPrinter(session, color=False)
-    handle(session, "Retrieve the block from the Alpha desk.", printer)
-    session.advance(2.0)
-    handle(session, f":hear {AUDIO / f'other_one.{tag(voice)}.wav'}", printer)
-    end = session.time + 120
-    while not session.idle() and session.time < end:
-        session.step()
-    printer.flush()
-    assert "you (heard)> no the other one" in capsys.readouterr().out
+    session, out = run_heard("office", f"other_one.{tag(voice)}.wav", capsys,
+                             typed="Retrieve the block from the Alpha desk.", heard_after=2.0)
+    assert "you (heard)> no the other one" in out
     assert session.holds(("holding", "robot", "blue_block")) and session.holds(("on", "red_block", "alpha_desk"))
 
 

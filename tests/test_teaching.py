@@ -28,9 +28,7 @@ LESSON = [
 
 
 def finish(s: Session, limit: float = 90.0) -> None:
-    end = s.time + limit
-    while not s.idle() and s.time < end:
-        s.step()
+    s.run_until_idle(limit)
 
 
 def taught(store: Store | None = None) -> Session:
