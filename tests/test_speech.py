@@ -548,3 +548,20 @@ def test_in_the_terminal_heard_lines_are_marked_and_typing_goes_on(tmp_path: Pat
     repl.expect(r"halted goTo\(beta_desk\)")
     repl.sendline(":quit")
     repl.expect(pexpect.EOF)
+
+
+def test_bench_speech_prints_word_error_rate_and_real_time_factor(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from repl.bench_speech import main as bench_speech
+
+    rows = [line for line in (AUDIO / "recordings.tsv").read_text().splitlines()
+            if line.startswith(("file\t", "go_beta.en-us.wav\t", "stop.en-us.wav\t"))]
+    for row in rows[1:]:
+        name = row.split("\t")[0]
+        (tmp_path / name).write_bytes((AUDIO / name).read_bytes())
+    (tmp_path / "recordings.tsv").write_text("\n".join(rows) + "\n")
+    assert bench_speech(str(tmp_path)) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("2 recordings, ") and "pocketsphinx, grammar" in out
+    assert any(line.split()[:5] == ["all", "all", "2", "6", "0.0%"] for line in out.splitlines()), out
+    assert bench_speech(str(tmp_path / "nowhere")) == 2
+    assert "no recordings.tsv in" in capsys.readouterr().out
