@@ -19,6 +19,7 @@ class Entity:
     label: str = ""  # how the robot says it: "the Beta desk"
     parts: tuple[str, ...] = ()  # a meal's foods, as symbols
     affords: tuple[str, ...] = ()  # a tool's uses as actions, its usual one first: ("hitWith",)
+    synonyms: tuple[str, ...] = ()  # other nouns people use for its kind, from the world file: ("table",)
 
 
 @dataclass(frozen=True)
