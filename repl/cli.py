@@ -34,6 +34,8 @@ def _parser() -> argparse.ArgumentParser:
     st = sub.add_parser("study", help="run the paper's user study through the session and compare")
     st.add_argument("--json", action="store_true", help="print the results as JSON")
     st.add_argument("--verbose", "-v", action="store_true", help="show every question, not only disagreements")
+    st.add_argument("--paraphrases", action="store_true",
+                    help="the questions and the paper's scenarios in other words, and things that are not corrections")
     b = sub.add_parser("bench", help="measure physics, parsing, planning and replay speed")
     b.add_argument("--transcripts", default="transcripts", help="directory of transcripts to time (default: transcripts)")
     bs = sub.add_parser("bench-speech", help="word error rate and real-time factor per speech engine on recordings")
@@ -50,6 +52,10 @@ def main(argv: list[str] | None = None) -> int:
 
         return replay_main(args.paths, update=args.update)
     if args.command == "study":
+        if args.paraphrases:
+            from repl.paraphrases import main as paraphrases_main
+
+            return paraphrases_main(as_json=args.json, verbose=args.verbose)
         from repl.study import main as study_main
 
         return study_main(as_json=args.json, verbose=args.verbose)

@@ -4,7 +4,7 @@ from __future__ import annotations
 import json
 import tomllib
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Callable, Sequence
 from importlib import resources
 
 from rich.table import Table
@@ -37,20 +37,33 @@ def load_questions() -> list[Question]:
     return [Question(q["task"], q["kind"], tuple(q["say"]), q["answer"]) for q in data["question"]]
 
 
+def converse(world: str, say: Sequence[str], wait: Callable[[Session, int], None]) -> tuple[Session, list[list[str]]]:
+    """Say each utterance in a fresh world, `wait(session, i)` before the i-th after the first, then run
+    until idle; the session and the replies to each utterance."""
+    s = Session(world)
+    replies: list[list[str]] = []
+    for i, text in enumerate(say):
+        if i:
+            wait(s, i)
+        replies.append(s.say(text))
+    s.run_until_idle(LIMIT)
+    return s, replies
+
+
+def decision(s: Session, on_grid: bool) -> str:
+    """The study's decision read off the world: the grid cell reached, or the object held."""
+    if on_grid:
+        cell = s.world.grid_position()
+        return f"{cell[0]},{cell[1]}" if cell else "?"
+    held = [f[2] for f in s.facts() if f[:2] == ("holding", "robot")]
+    return held[0] if held else "nothing"
+
+
 def decide(q: Question) -> tuple[str, list[str]]:
     """Run one question in a fresh world; the decision is read off the world state afterwards."""
-    s = Session(WORLDS[q.task])
-    replies: list[str] = []
-    for i, text in enumerate(q.say):
-        if i and q.task == "moves":
-            s.advance(CORRECTION_DELAY)  # the correction arrives mid-move
-        replies += s.say(text)
-    s.run_until_idle(LIMIT)
-    if q.task == "moves":
-        cell = s.world.grid_position()
-        return (f"{cell[0]},{cell[1]}" if cell else "?"), replies
-    held = [f[2] for f in s.facts() if f[:2] == ("holding", "robot")]
-    return (held[0] if held else "nothing"), replies
+    delay = CORRECTION_DELAY if q.task == "moves" else 0.0  # in moves the correction arrives mid-move
+    s, replies = converse(WORLDS[q.task], q.say, lambda s, i: s.advance(delay))
+    return decision(s, q.task == "moves"), [r for rs in replies for r in rs]
 
 
 def run() -> dict[str, Any]:
