@@ -9,10 +9,11 @@ from sim2d import WorldSpec
 def entities(spec: WorldSpec) -> list[Entity]:
     """Places are locations named by their label ("Alpha desk"); objects are described by colour and shape."""
     out = []
+    synonyms = dict(getattr(spec, "synonyms", ()))  # kind -> other nouns for it, from the world file's [synonyms]
     for p in spec.places:
         words = p.label.split()
         names = tuple(w.lower() for w in words if w.lower() != p.kind)
-        out.append(Entity(p.name, p.kind, "location", names, (), f"the {p.label}"))
+        out.append(Entity(p.name, p.kind, "location", names, (), f"the {p.label}", synonyms=synonyms.get(p.kind, ())))
     for o in spec.objects:
         size_word = getattr(o, "size_word", None)
         descriptors = tuple(d for d in (o.colour, o.shape, size_word) if d)
@@ -21,7 +22,10 @@ def entities(spec: WorldSpec) -> list[Entity]:
         said = [w for w in (size_word, o.colour, shape) if w]
         label = " ".join(["the", *said, o.kind])
         affords = tuple(f"{use}With" for use in getattr(o, "affords", ()))
-        out.append(Entity(o.name, o.kind, getattr(o, "type", "object"), (), descriptors, label, affords=affords))
+        out.append(Entity(
+            o.name, o.kind, getattr(o, "type", "object"), (), descriptors, label,
+            affords=affords, synonyms=synonyms.get(o.kind, ()),
+        ))
     return out
 
 

@@ -108,6 +108,12 @@ class WorldSpec:
     grid: float | None = None  # metres per map unit (map worlds), or None
     conveyor: ConveyorSpec | None = None
     meals: tuple[MealSpec, ...] = ()
+    # kind -> other nouns people use for it, from [synonyms]: (("desk", ("table",)),); pairs, so the spec stays hashable
+    synonyms: tuple[tuple[str, tuple[str, ...]], ...] = ()
+
+    def synonyms_of(self, kind: str) -> tuple[str, ...]:
+        """Other nouns for things of `kind` ("desk" -> ("table",)); () when the file gives none."""
+        return dict(self.synonyms).get(kind, ())
 
     def place(self, name: str) -> PlaceSpec:
         for p in self.places:
@@ -166,8 +172,9 @@ class _Lines:
         return None
 
     def key(self, key: str, start: int | None) -> int | None:
-        """1-based line of `key =` inside the table starting at `start` (top level if None)."""
-        pat = re.compile(r"^\s*%s\s*=" % re.escape(key))
+        """1-based line of `key =` inside the table starting at `start` (top level if None);
+        the key may be quoted (`"peanut butter" =`)."""
+        pat = re.compile(r"""^\s*(?:%s|"%s"|'%s')\s*=""" % ((re.escape(key),) * 3))
         begin = start if start is not None else 0  # `start` is 1-based, so this skips the header
         for i in range(begin, len(self.lines)):
             line = self.lines[i]
@@ -177,16 +184,18 @@ class _Lines:
                 return i + 1
         return start
 
-    def value(self, value: str, start: int | None) -> int | None:
-        """1-based line of the quoted string `value` at or after line `start`, within its table
+    def value(self, value: str, start: int | None, nth: int = 0) -> int | None:
+        """1-based line of the nth quoted string `value` at or after line `start`, within its table
         (for one element of an array written over several lines); `start` if not found."""
         pat = re.compile(r"""(["'])%s\1""" % re.escape(value))
         begin = (start or 1) - 1
+        seen = 0
         for i in range(begin, len(self.lines)):
             line = self.lines[i]
             if line.lstrip().startswith("[") and i != begin:
                 break
-            if pat.search(line):
+            seen += len(pat.findall(line))
+            if seen > nth:
                 return i + 1
         return start
 
@@ -269,7 +278,7 @@ def _kind_name(kind: type | tuple[type, ...]) -> str:
     return {str: "a string", dict: "a table", list: "an array", bool: "true or false"}.get(kind, str(kind))  # type: ignore[arg-type]
 
 
-_TOP = {"name", "description", "grid", "robot", "conveyor", "place", "object", "meal"}
+_TOP = {"name", "description", "grid", "robot", "conveyor", "place", "object", "meal", "synonyms"}
 _ROBOT = {"x", "y", "heading", "overhead"}
 _CONVEYOR = {"y", "x0", "x1", "start", "station", "speed", "width"}
 _PLACE = {"name", "label", "kind", "x", "y", "width", "depth", "zone", "solid", "carried"}
@@ -373,8 +382,10 @@ def parse_world(text: str, file: str = "<world>") -> WorldSpec:
         ))
 
     meals = _meals(top.get("meal", list, default=[], desc="an array of [[meal]] tables"), seen, file, lines)
+    synonyms = _synonyms(top.get("synonyms", dict, default=None), places, objects, file, lines)
     return WorldSpec(
         name, description, robot, tuple(places), tuple(objects), file, grid, conveyor=conveyor, meals=meals,
+        synonyms=synonyms,
     )
 
 
@@ -422,3 +433,64 @@ def _meals(raws: list[Any], seen: dict[str, str], file: str, lines: _Lines) -> t
                 raise WorldError(f"{t.what} names {food!r} twice", file, line)
         meals.append(MealSpec(mname, number, tuple(foods)))
     return tuple(meals)
+
+
+_NOUN = re.compile(r"[a-z]+(?: [a-z]+)*")  # lowercase words, one space apart: "table", "work table"
+
+
+def _world_words(places: list[PlaceSpec], objects: list[ObjectSpec]) -> dict[str, str]:
+    """Every word language already reads off this world's things -> what it is, for messages.
+    Kinds first, so a word both a kind and a descriptor is reported as the kind."""
+    words: dict[str, str] = {}
+    for p in places:
+        words.setdefault(p.kind, f"the kind of {p.name!r}")
+    for o in objects:
+        words.setdefault(o.kind, f"the kind of {o.name!r}")
+    for p in places:
+        for w in p.label.lower().split():
+            if w != p.kind:
+                words.setdefault(w, f"a word of the label of {p.name!r}")
+    for o in objects:
+        # the shape counts even when left at its default ("cube"): language reads it as a descriptor
+        for what, w in (("colour", o.colour), ("shape", o.shape), ("size word", o.size_word)):
+            if w:
+                words.setdefault(w.lower(), f"the {what} of {o.name!r}")
+    return words
+
+
+def _synonyms(
+    raw: Any, places: list[PlaceSpec], objects: list[ObjectSpec], file: str, lines: _Lines,
+) -> tuple[tuple[str, tuple[str, ...]], ...]:
+    """[synonyms]: a kind noun -> other nouns people use for it, e.g. desk = ["table"]."""
+    if raw is None:
+        return ()
+    t = _Table(raw, "[synonyms]", file, lines, lines.header("synonyms", array=False))
+    kinds = list(dict.fromkeys([p.kind for p in places] + [o.kind for o in objects]))
+    words = _world_words(places, objects)
+    given: dict[str, str] = {}  # synonym -> the kind it was given for
+    out: list[tuple[str, tuple[str, ...]]] = []
+    for kind, nouns in t.data.items():
+        if kind not in kinds:
+            t.fail(f"[synonyms]: {kind!r} is not the kind of any place or object "
+                   f"(kinds: {', '.join(kinds) or 'none'})", kind)
+        if not isinstance(nouns, list) or not nouns:
+            t.fail(f"[synonyms]: {kind!r} must be an array of other nouns for it, e.g. [\"table\"], "
+                   f"not {_toml(nouns)}", kind)
+        at = lines.key(kind, t.line)
+        for j, noun in enumerate(nouns):
+            if not isinstance(noun, str) or not _NOUN.fullmatch(noun):
+                t.fail(f"[synonyms]: {kind!r} holds {_toml(noun)}, not a noun in lowercase words "
+                       f"(e.g. \"table\")", kind)
+            # the element's own line when the array spans several (a repeat's, not the first's)
+            line = lines.value(noun, at, nouns[:j].count(noun))
+            if noun == kind:
+                raise WorldError(f"[synonyms]: {kind!r} lists itself", file, line)
+            if noun in given:
+                again = "twice" if given[noun] == kind else f"already as a synonym of {given[noun]!r}"
+                raise WorldError(f"[synonyms]: {kind!r} lists {noun!r} {again}", file, line)
+            if noun in words:
+                raise WorldError(f"[synonyms]: {kind!r} lists {noun!r}, which is already {words[noun]} "
+                                 f"in this world", file, line)
+            given[noun] = kind
+        out.append((kind, tuple(nouns)))
+    return tuple(out)
