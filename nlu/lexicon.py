@@ -4,7 +4,11 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from rapidfuzz import process
+from rapidfuzz.distance import OSA
+
 from nlu import words as W
+from nlu.numbers import as_digits
 
 
 @dataclass(frozen=True)
@@ -28,15 +32,27 @@ class Token:
 
     kind: str  # terminal name in grammar.lark, or "UNKNOWN"
     text: str
+    said: str = ""  # as typed, when it was read as something else: a misspelling, a number in words
 
 
-_WORD = re.compile(r"[a-z0-9]+(?:'[a-z]+)?|,")
+# Words of any script, so an unknown word is named as typed ("désk"); commas kept because they mark where a
+# spoken repair starts.
+_WORD = re.compile(r"[^\W_]+(?:'[^\W_]+)?|,")
+
+# Kinds of token that belong to no instruction: skipped before parsing (and shown by `:why`).
+SKIPPED_KINDS = ("SKIP", "FILLER")
 
 
 def split_words(text: str) -> list[str]:
     """Lower-case words; commas kept because they mark where a spoken repair starts."""
-    text = text.lower().replace("\u2019", "'")
+    text = text.lower().replace("\u2019", "'").replace("\u2018", "'")
     return _WORD.findall(text)
+
+
+def _tolerance(word: str) -> int:
+    """How many edits a typed word may be from the word meant: none for short words ("my" is no "me"), nor
+    for words of other scripts or accents, which are named as typed ("désk")."""
+    return 0 if len(word) < 4 or not (word.isascii() and word.isalpha()) else 1 if len(word) < 7 else 2
 
 
 class Lexicon:
@@ -48,13 +64,19 @@ class Lexicon:
         # Teaching phrases come first: "that is how you" must not read as the editing term "that is".
         for phrase, kind in W.TEACHING_PHRASES.items():
             self._add(phrase, kind)
+        self._add("wait for me", "WAIT_ME")
         for word in W.SEQUENCE_WORDS:
             self._add(word, "SEQ")
-        for term in W.EDITING_TERMS:
+        for kind, terms in (("CANCEL", W.CANCEL_TERMS), ("SAID", W.SAID_TERMS), ("RESUME", W.RESUME_WORDS)):
+            for term in terms:
+                self._add(term, kind)
+        for term in W.EDITING_TERMS + W.EVERYDAY_EDITING_TERMS:
             self._add(term, W.OWN_TERMINAL.get(term, "EDIT"))
         self._add(W.INSTEAD, "INSTEAD")
-        for filler in W.FILLERS:
-            self._add(filler, "FILLER")
+        for kind, terms in (("NOT", W.NOT_WORDS), ("BUT", W.BUT_WORDS), ("DONT", W.DONT_WORDS),
+                            ("FILLER", W.FILLERS), ("SKIP", W.SKIP_WORDS)):
+            for term in terms:
+                self._add(term, kind)
         for word, kind in W.FUNCTION_WORDS.items():
             self._add(word, kind)
         for word, (frame, _) in W.VERBS.items():
@@ -64,6 +86,8 @@ class Lexicon:
             if e.sem_type == "meal":
                 continue  # "meal number two": MEAL, NUMBER and NUM are fixed words
             self._add(e.kind, "FOOD" if e.sem_type == "food" else "NOUN")
+            for noun in e.synonyms:
+                self._add(noun, "NOUN")
             for name in e.names:
                 self._add(name, "NAME")
             for d in e.descriptors:
@@ -72,15 +96,45 @@ class Lexicon:
             if any(e.sem_type == sem_type for e in self.entities):
                 self._add(noun, "NOUN")
         self.longest = max(len(p) for p in self.phrases)
+        self.words = frozenset(w for p in self.phrases for w in p)
+        # Misspellings are taken for the words of the world first, then for the robot's own words.
+        world = {w for e in self.entities for w in (e.kind, *e.synonyms, *e.names, *e.descriptors)}
+        self._spellable = sorted(w for w in self.words if w.isalpha() and len(w) >= 3)
+        self._world_words = world
 
     def _add(self, phrase: str, kind: str) -> None:
         key = tuple(split_words(phrase))
         # A word already known keeps its first, more specific role ("no" stays an editing term).
         self.phrases.setdefault(key, kind)
 
+    def spelling(self, word: str) -> str | None:
+        """The one word of the lexicon a misspelt word is closest to, within a few edits; None when none or
+        several are as close (a guess between two words is no guess)."""
+        if word in self.words or word in W.TALK_WORDS:
+            return None
+        limit = _tolerance(word)
+        if not limit:
+            return None
+        found = process.extract(word, self._spellable, scorer=OSA.distance, score_cutoff=limit, limit=None)
+        if not found:
+            return None
+        best = min(d for _, d, _ in found)
+        closest = [w for w, d, _ in found if d == best]
+        if len(closest) > 1:
+            closest = [w for w in closest if w in self._world_words]
+        return closest[0] if len(closest) == 1 else None
+
     def tag(self, text: str) -> list[Token]:
-        """Longest-match tagging, so "i mean" and "excuse me" are one token each."""
-        ws = split_words(text)
+        """Longest-match tagging, so "i mean" and "excuse me" are one token each. Number words become digits
+        and misspelt words the words they are closest to; each such token keeps what was typed."""
+        raw, _ = as_digits(split_words(text))
+        said = {}
+        ws = []
+        for w in raw:
+            fixed = self.spelling(w) if not w.isdigit() else None
+            if fixed is not None:
+                said[len(ws)] = w
+            ws.append(fixed or w)
         out: list[Token] = []
         i = 0
         while i < len(ws):
@@ -91,11 +145,13 @@ class Lexicon:
             for n in range(min(self.longest, len(ws) - i), 0, -1):
                 key = tuple(ws[i : i + n])
                 if key in self.phrases:
-                    out.append(Token(self.phrases[key], " ".join(key)))
+                    typed = " ".join(said.get(k, ws[k]) for k in range(i, i + n)) if any(k in said for k in range(i, i + n)) else ""
+                    out.append(Token(self.phrases[key], " ".join(key), typed))
                     i += n
                     break
             else:
-                out.append(Token("UNKNOWN", ws[i]))
+                kind = "NUM" if ws[i].isdigit() else "UNKNOWN"
+                out.append(Token(kind, ws[i], said.get(i, "")))
                 i += 1
         return out
 

@@ -12,7 +12,7 @@ from nlu import words as W
 from nlu.lexicon import Lexicon, Token
 from nlu.semantics import Arg, Instruction, Problem, Ref, Utterance
 
-EDIT_KINDS = ("EDIT", "WAIT", "WELL", "NO", "INSTEAD")
+EDIT_KINDS = ("EDIT", "WAIT", "WELL", "NO", "INSTEAD", "CANCEL")
 
 
 class _TaggedLexer(Lexer):
@@ -27,7 +27,9 @@ class _TaggedLexer(Lexer):
 
 
 _GRAMMAR = resources.files("nlu").joinpath("grammar.lark").read_text()
-_LARK = Lark(_GRAMMAR, parser="lalr", lexer=_TaggedLexer)
+# Earley: optional words and slots in either order ("move two steps left", "move left two steps") need no
+# lookahead tricks; utterances are a few words, so it costs a millisecond or two.
+_LARK = Lark(_GRAMMAR, parser="earley", lexer=_TaggedLexer, ambiguity="resolve")
 
 
 def _verb(c: list[Any]) -> str:
@@ -89,19 +91,26 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
     def to_pp(self, c: list[Any]) -> Arg:
         return Arg("location", c[1], role="to")
 
+    def on_pp(self, c: list[Any]) -> Arg:
+        return Arg("location", c[1], role="on")
+
+    def dir(self, c: list[LarkToken]) -> Arg:
+        word = next(str(t) for t in c if t.type in ("DIRECTION", "UP", "DOWN"))
+        return Arg("direction", Ref(word), symbol=word)
+
+    def amount_part(self, c: list[LarkToken]) -> Arg:
+        n = self.amount(c)
+        return Arg("distance", Ref(str(n)), symbol=str(n))
+
     # -- frames ------------------------------------------------------------------------------------
     def go(self, c: list[Any]) -> Instruction:
         (np,) = _refs(c)
         return Instruction("goTo", (Arg("location", np, role="to"),), verb=_verb(c))
 
     def move(self, c: list[Any]) -> Instruction:
-        direction = next(str(t) for t in c if isinstance(t, LarkToken) and t.type in ("DIRECTION", "UP"))
+        direction = next(x for x in c if isinstance(x, Arg))
         steps = next((x for x in c if isinstance(x, int)), 1)
-        args = (
-            Arg("direction", Ref(direction), symbol=direction),
-            Arg("distance", Ref(str(steps)), symbol=str(steps)),
-        )
-        return Instruction("move", args, verb=_verb(c))
+        return Instruction("move", (direction, Arg("distance", Ref(str(steps)), symbol=str(steps))), verb=_verb(c))
 
     def amount(self, c: list[LarkToken]) -> int:
         word = str(c[0])
@@ -128,9 +137,15 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
 
     pick = grasp = give = _take
 
+    def put(self, c: list[Any]) -> Instruction:
+        """'Put the block on the Beta desk'; 'put it down' leaves the place to where the robot is."""
+        obj, *place = _refs(c)
+        return Instruction("placeObject", (_as_arg(obj, "object"), *place), verb=_verb(c))
+
     def tool(self, c: list[Any]) -> Instruction:
-        obj, tool = _refs(c)
-        return Instruction(_action(c), (_as_arg(obj, "workpiece"), tool), verb=_verb(c))
+        # "Hit it." without its tool leaves the tool to ask for (or to a negation: "don't hit it").
+        obj, *tool = _refs(c)
+        return Instruction(_action(c), (_as_arg(obj, "workpiece"), *tool), verb=_verb(c))
 
     def use(self, c: list[Any]) -> Arg:
         (np,) = _refs(c)
@@ -141,6 +156,9 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
         swaps = next((x for x in c if isinstance(x, tuple)), ())
         return Instruction("deliver", (Arg("meal", meal),), verb=_verb(c), swaps=swaps)
 
+    def _meal_arg(self, x: Any) -> Any:
+        return Arg("meal", x) if isinstance(x, Ref) and x.head == "meal" else x
+
     def meal(self, c: list[LarkToken]) -> Ref:
         number = str(c[-1])
         word = number if not number.isdigit() else next((w for w, n in W.NUMBERS.items() if n == int(number)), number)
@@ -149,6 +167,9 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
     def swap(self, c: list[Any]) -> tuple[tuple[str, str], ...]:
         new, old = [x for x in c if isinstance(x, list)]
         return tuple(zip(new, old))
+
+    def swaps(self, c: list[Any]) -> tuple[tuple[str, str], ...]:
+        return tuple(pair for x in c if isinstance(x, tuple) for pair in x)
 
     def foods(self, c: list[LarkToken]) -> list[str]:
         return [str(t) for t in c if t.type == "FOOD"]
@@ -186,9 +207,37 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
     def wait(self, c: list[Any]) -> tuple[str, str]:
         return ("social", "OK, I'll wait.")
 
-    def fragment(self, c: list[Any]) -> Arg:
-        x = c[0]
+    def fragment(self, c: list[Any]) -> Arg | tuple[str, Any]:
+        swaps = next((x for x in c if isinstance(x, tuple)), None)
+        if swaps is not None:  # "chicken instead of peaches", "make it with soda instead of milk"
+            return ("swaps", (None, swaps))
+        x = self._meal_arg(c[0])
         return x if isinstance(x, Arg) else Arg("any", x)
+
+    def meal_swaps(self, c: list[Any]) -> tuple[str, Any]:
+        swaps = next(x for x in c if isinstance(x, tuple))
+        return ("swaps", (Arg("meal", c[0]), swaps))
+
+    def sequence(self, c: list[Any]) -> tuple[str, Any]:
+        steps = [x for x in c if not isinstance(x, LarkToken)]
+        odd = next((x for x in steps if not isinstance(x, Instruction)), None)
+        if odd is not None:
+            return ("cannot", f"I can do actions on things one after another, but not \"{_what(odd)}\" among them.")
+        return ("sequence", tuple(steps))
+
+    def negation(self, c: list[Any]) -> tuple[str, Any]:
+        return ("negation", c[-1])
+
+    def contrast(self, c: list[Any]) -> tuple[str, Any]:
+        rejected, new = [self._meal_arg(x) for x in c if not isinstance(x, LarkToken)]
+        return ("contrast", (_as_part(new), _as_part(rejected)))
+
+    def rejected(self, c: list[Any]) -> tuple[str, Any]:
+        return ("rejected", _as_part(self._meal_arg(c[-1])))
+
+    def resume(self, c: list[Any]) -> dict[str, Any]:
+        edits = next((x for x in c if isinstance(x, list)), [])
+        return {"edits": edits, "kind": "resume"}
 
     def praise(self, c: list[Any]) -> tuple[str, str]:
         return ("social", "Thank you.")
@@ -203,8 +252,8 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
         return ("question", "what")
 
     # -- the whole utterance -----------------------------------------------------------------------
-    def edits(self, c: list[LarkToken]) -> list[str]:
-        return [str(t) for t in c]
+    def edits(self, c: list[LarkToken]) -> list[Any]:
+        return list(c)
 
     def start(self, c: list[Any]) -> dict[str, Any]:
         out: dict[str, Any] = {"edits": [], "kind": "edits"}
@@ -217,12 +266,26 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
                 out.update(kind="fragment", fragment=x)
             elif x == "stop":
                 out["kind"] = "stop"
+            elif isinstance(x, tuple) and x[0] == "rejected":
+                out["rejected"] = x[1]
+            elif isinstance(x, tuple) and x[0] == "contrast":
+                out.update(kind="fragment", fragment=x[1][0], rejected=x[1][1])
+            elif isinstance(x, tuple) and x[0] == "swaps":
+                out.update(kind="fragment", fragment=x[1][0], swaps=x[1][1])
+            elif isinstance(x, tuple) and x[0] == "sequence":
+                out.update(kind="sequence", steps=x[1])
             elif isinstance(x, tuple):
                 out.update(kind=x[0], reply=x[1])
         return out
 
     def only_edits(self, c: list[Any]) -> dict[str, Any]:
-        return {"edits": c[0], "kind": "edits"}
+        # "Never mind." / "Scratch that." alone drop the goal; "No!" / "Wait." alone halt and ask.
+        cancels = any(t.type == "CANCEL" for t in c[0] if isinstance(t, LarkToken))
+        return {"edits": [str(t) for t in c[0]], "kind": "cancel" if cancels else "edits"}
+
+
+def _as_part(x: Any) -> Arg:
+    return x if isinstance(x, Arg) else Arg("any", x)
 
 
 def _what(x: Any) -> str:
@@ -240,27 +303,23 @@ def _teachable(kind: str, x: Any, refusal: str) -> tuple[str, Any]:
     return (kind, x) if isinstance(x, Instruction) else ("cannot", refusal.format(_what(x)))
 
 
-# Failed parses matched to the nearest example give a reply that says what was missing.
+# A failed parse that has a frame's verb but not what the frame needs: the question for the missing part.
 _HINTS = {
-    "Where should I go?": ["go", "go to", "go to the", "drive to"],
-    "Which one do you mean?": ["go to the red", "go to the beta desk desk"],
-    "What should I pick up?": ["grab", "pick up", "grab the", "retrieve"],
-    "Where should I take it from?": ["retrieve the block", "retrieve the block from", "retrieve the block from the"],
-    "What should I use?": ["turn it", "turn it with", "turn it with the"],
-    "Which meal?": ["deliver", "deliver meal", "deliver meal number"],
+    "V_GO": "Where should I go?", "V_MOVE": "Where should I go?", "V_APPROACH": "Where should I go?",
+    "V_PICK": "What should I pick up?", "V_GRASP": "What should I pick up?", "V_GIVE": "What should I pick up?",
+    "V_RETRIEVE": "Where should I take it from?", "V_TOOL": "What should I use?", "V_DELIVER": "Which meal?",
+    "V_PUT": "What should I put down, and where?", "V_USE": "What should I use?",
 }
+# Kinds that can stand after a verb in some frame: a failure at one of these is an incomplete frame, not
+# words out of place.
+_CONTINUES = ("DET", "TO", "FROM", "WITH", "UP", "DOWN", "ON", "AT", "ME", "MEAL", "NUMBER", "PRONOUN", "NAME",
+              "ADJ", "OTHER", "NOUN", "ONE", "NUM", "STEP", "DIRECTION")
 
 
-def _hint(tokens: list[Token], lexicon: Lexicon, err: UnexpectedInput) -> str:
-    def parse_text(text: str) -> Any:
-        return _LARK.parse(lexicon.tag(text))
-
-    try:
-        found = err.match_examples(parse_text, _HINTS, use_accepts=True)
-    except UnexpectedInput:
-        found = None
-    if found:
-        return str(found)
+def _hint(tokens: list[Token]) -> str:
+    kinds = [t.kind for t in tokens if t.kind not in EDIT_KINDS]
+    if kinds and kinds[0] in _HINTS and all(k in _CONTINUES for k in kinds[1:]):
+        return _HINTS[kinds[0]]
     said = " ".join(t.text for t in tokens)
     return f"I don't understand \"{said}\"."
 
@@ -270,7 +329,7 @@ def parse(text: str, tokens: list[Token], lexicon: Lexicon, repaired: str = "") 
     try:
         result = _ToSemantics().transform(_LARK.parse(tokens))
     except UnexpectedInput as err:
-        return Problem(_hint(tokens, lexicon, err), detail=str(err).strip().splitlines()[0])
+        return Problem(_hint(tokens), detail=str(err).strip().splitlines()[0])
     return Utterance(
         text=text,
         words=tuple(t.text for t in tokens),
@@ -280,4 +339,7 @@ def parse(text: str, tokens: list[Token], lexicon: Lexicon, repaired: str = "") 
         fragment=result.get("fragment"),
         reply=result.get("reply", ""),
         repaired=repaired,
+        steps=tuple(result.get("steps", ())),
+        rejected=result.get("rejected"),
+        swaps=tuple(result.get("swaps", ())),
     )

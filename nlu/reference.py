@@ -48,7 +48,8 @@ def _cap(s: str) -> str:
 
 
 def _matches(e: Entity, head: str | None, mods: tuple[str, ...]) -> bool:
-    if head is not None and head != e.kind and GENERAL_NOUNS.get(e.sem_type) != head:  # "tool": any tool
+    if head is not None and head != e.kind and head not in e.synonyms and GENERAL_NOUNS.get(e.sem_type) != head:
+        # "tool": any tool; "table": a desk, where the world file says people call desks that
         return False
     return all(m in e.names or m in e.descriptors for m in mods)
 
@@ -64,6 +65,7 @@ def resolve(
     among: tuple[str, ...] = (),
     prefer: tuple[str, ...] = (),
     exclude: tuple[str, ...] = (),
+    reject: tuple[str, ...] = (),
 ) -> Entity | Problem:
     """The one entity the expression picks out, or a reply saying why there is none.
 
@@ -72,10 +74,11 @@ def resolve(
     among: only these symbols count (the candidates of a question just asked);
     prefer: when several fit, the one of these that fits wins (what a lesson is about);
     exclude: what "the other one" is not (the slot's filler before the correction); without it, the
-    thing of that kind talked about last."""
+    thing of that kind talked about last;
+    reject: what a contrast ruled out ("not the Beta desk")."""
     discourse = discourse or Discourse()
     allowed = FILLS.get(sem_type, (sem_type,))
-    pool = [e for e in entities if e.sem_type in allowed and (not among or e.symbol in among)]
+    pool = [e for e in entities if e.sem_type in allowed and (not among or e.symbol in among) and e.symbol not in reject]
     if ref.pronoun == "it":
         last = discourse.latest(sem_type)
         if last is not None and last in pool:

@@ -1,32 +1,67 @@
 """Disfluency repair inside one utterance: fillers, repeated words and false starts go before meaning is built."""
 from __future__ import annotations
 
-from nlu.lexicon import Token
+from nlu.lexicon import SKIPPED_KINDS, Token
 
 # Editing terms that can interrupt an utterance mid-way ("the green, ah, no, ah, red box").
-_INTERRUPTING = ("EDIT", "WAIT", "WELL", "NO")
+_INTERRUPTING = ("EDIT", "WAIT", "WELL", "NO", "CANCEL")
+_EDGE = _INTERRUPTING + ("INSTEAD",)
+# Kinds that can stand for one another where a repair retraces: "meal four, no, one", "the red, no, the
+# other block", "left, no, up".
+_CLASS = {"ONE": "NUM", "ADJ": "NAME", "OTHER": "NAME", "UP": "DIRECTION", "DOWN": "DIRECTION"}
+# Bounds what a person's input can make the repair do: each false start removed shortens the utterance.
+MAX_WORDS = 200
+
+
+def _class(kind: str) -> str:
+    return _CLASS.get(kind, kind)
 
 
 def repair(tokens: list[Token]) -> tuple[list[Token], str]:
     """The tokens the parser should see, and a note describing any false start that was removed."""
     out: list[Token] = []
-    for tok in tokens:
-        if tok.kind in ("FILLER", "COMMA", "SEQ"):
+    for tok in tokens[:MAX_WORDS]:
+        if tok.kind in SKIPPED_KINDS + ("COMMA", "SEQ"):
             continue
         if out and out[-1] == tok and tok.kind not in ("NAME", "ADJ"):
             continue  # "the the"
         out.append(tok)
-    return _false_start(out)
+    # "Then, grab the block." / "And then go to the Alpha desk.": a sequence word opening the utterance
+    # joins it to what was said before; the utterance on its own starts after it.
+    lead = next((i for i, t in enumerate(out) if t.kind not in ("EDIT", "WAIT", "WELL", "NO", "INSTEAD")), len(out))
+    while lead < len(out) and out[lead].kind in ("THEN", "AND"):
+        del out[lead]
+    out, said = _said_but_meant(out)
+    notes = [said] if said else []
+    while True:
+        out, note = _false_start(out)
+        if not note:
+            return out, "; ".join(notes)
+        notes.append(note)
+
+
+def _said_but_meant(tokens: list[Token]) -> tuple[list[Token], str]:
+    """'I said the Beta desk but I meant the Alpha desk': what was said is the part replaced."""
+    start = next((i for i, t in enumerate(tokens) if t.kind == "SAID"), None)
+    if start is None:
+        return tokens, ""
+    end = next((i for i in range(start + 1, len(tokens)) if tokens[i].kind in _EDGE), None)
+    if end is None:
+        return [t for t in tokens if t.kind != "SAID"], ""
+    cut = end - 1 if tokens[end - 1].kind == "BUT" else end
+    dropped = " ".join(t.text for t in tokens[start:cut])
+    return tokens[:start] + tokens[end:], f"replaced: '{dropped}'"
 
 
 def _false_start(tokens: list[Token]) -> tuple[list[Token], str]:
     """'pass me the green no red box' -> 'pass me the red box': the words after the editing term replace
-    the words before it from the last place where the same kind of word stood (Levelt's retracing)."""
+    the words before it from the last place where the same kind of word stood (Levelt's retracing).
+    One false start at a time; the caller repeats until none is left."""
     start = 0
-    while start < len(tokens) and tokens[start].kind in _INTERRUPTING + ("INSTEAD",):
+    while start < len(tokens) and tokens[start].kind in _EDGE:
         start += 1
     end = len(tokens)
-    while end > start and tokens[end - 1].kind in _INTERRUPTING + ("INSTEAD",):
+    while end > start and tokens[end - 1].kind in _EDGE:
         end -= 1
     for i in range(start + 1, end - 1):
         if tokens[i].kind not in _INTERRUPTING:
@@ -37,12 +72,11 @@ def _false_start(tokens: list[Token]) -> tuple[list[Token], str]:
         before, after = tokens[start:i], tokens[j:end]
         if not after:
             break
-        retrace = next((k for k in range(len(before) - 1, -1, -1) if before[k].kind == after[0].kind), None)
+        first = _class(after[0].kind)
+        retrace = next((k for k in range(len(before) - 1, -1, -1) if _class(before[k].kind) == first), None)
         if retrace is None:
             continue  # nothing to retrace to: not a false start ("go to the desk, no" is handled elsewhere)
         fixed = tokens[:start] + before[:retrace] + after + tokens[end:]
         dropped = " ".join(t.text for t in before[retrace:] + tokens[i:j])
-        fixed2, note2 = _false_start(fixed)  # a second false start in the same utterance
-        note = f"false start removed: '{dropped}'"
-        return fixed2, note + ("; " + note2 if note2 else "")
+        return fixed, f"false start removed: '{dropped}'"
     return tokens, ""

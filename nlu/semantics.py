@@ -61,17 +61,23 @@ class Utterance:
 
     text: str
     words: tuple[str, ...]  # after repair: what the parser saw
-    kind: str  # "instruction", "fragment", "stop", "social", "question", "edits", "define_meal"
+    # "instruction", "sequence", "fragment", "negation", "stop", "cancel", "resume", "social", "question",
+    # "edits", "define_meal", the teaching kinds, "cannot"
+    kind: str
     edit_terms: tuple[str, ...] = ()
     instruction: Instruction | None = None
     fragment: Arg | None = None  # ellipsis or placeholder argument: "from the blue table", "use the Beta desk"
     reply: Any = ""  # social phrases and questions: what they call for; define_meal: (number, foods)
     repaired: str = ""  # a repair made inside the utterance, shown by :why
+    steps: tuple[Instruction, ...] = ()  # a sequence: "go to the Alpha desk and pick up the red block"
+    rejected: Arg | None = None  # contrast: "not the Beta desk" in "the Alpha desk, not the Beta desk"
+    swaps: tuple[tuple[str, str], ...] = ()  # a verbless meal change: "chicken instead of peaches"
 
     @property
     def flagged_correction(self) -> bool:
         """Marked as a fresh start: an editing term, or an inline substitution ("X instead of Y")."""
-        return bool(self.edit_terms) or bool(self.instruction and self.instruction.swaps)
+        return bool(self.edit_terms) or bool(self.instruction and self.instruction.swaps) or bool(self.swaps) \
+            or self.rejected is not None
 
 
 @dataclass(frozen=True)
@@ -98,3 +104,11 @@ class Reading:
     corrects: Instruction | None = None  # the earlier instruction a correction was applied to
     notes: list[str] = field(default_factory=list)
     remarks: list[str] = field(default_factory=list)  # what the robot says of its reading once it acts on it
+    part: int | None = None  # which part of the last task (a sequence's) the correction reaches
+    steps: list[Instruction] = field(default_factory=list)  # a sequence, each part resolved
+    negated: Instruction | None = None  # "don't hit it": what not to do
+    skipped: list[str] = field(default_factory=list)  # words that carried no meaning of the instruction
+    unknown: list[str] = field(default_factory=list)  # of those, words the robot does not know
+    guessed: list[tuple[str, str]] = field(default_factory=list)  # misspellings taken as words: (typed, taken)
+    halt: bool = False  # a correction not understood: halt and ask rather than go on with what was rejected
+    talk: bool = False  # names nothing of the task: small talk, answered shortly while the task goes on

@@ -4,20 +4,22 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 from typing import Callable
 
-from nlu.correction import inherit_heads, is_correction, slots_to_try
+from nlu import talk
+from nlu.correction import inherit_heads, is_correction, shares_structure, slots_to_try
 from nlu.inference import (
     fit_for,
     place_follows_object,
     refuse_unfit_tool,
     switch_to_the_tools_use,
 )
-from nlu.lexicon import Entity, Lexicon
-from nlu.parser import EDIT_KINDS, parse
+from nlu.lexicon import SKIPPED_KINDS, Entity, Lexicon, Token
+from nlu.parser import parse
 from nlu.reference import Discourse, resolve
-from nlu.repair import repair
-from nlu.semantics import Arg, Instruction, Problem, Reading
+from nlu.repair import MAX_WORDS, repair
+from nlu.semantics import Arg, Instruction, Problem, Reading, Utterance
 
-_SKIP = EDIT_KINDS + ("FILLER", "COMMA", "PLEASE")
+ASK_INSTEAD = "What should I do instead?"
+TOOL_USES = ("turnWith", "hitWith", "tightenWith", "loosenWith")
 
 
 @dataclass
@@ -26,9 +28,16 @@ class Context:
 
     discourse: Discourse = field(default_factory=Discourse)
     last: Instruction | None = None  # the most recent instruction: what a correction would correct
+    recent: tuple[Instruction, ...] = ()  # the parts of the most recent task, when it was a sequence
     where: Callable[[str], str | None] = lambda symbol: None  # the place an object is on now
     question: Problem | None = None  # a "Which block do you mean" just asked, waiting for its answer
     salient: tuple[str, ...] = ()  # things that win a tie: while teaching, what the taught phrase names
+    halted: bool = False  # halted by a bare editing term ("Wait."): the next utterance is the correction
+    told: set[tuple[str, str]] = field(default_factory=set)  # guesses at misspellings already announced
+
+    @property
+    def parts(self) -> tuple[Instruction, ...]:
+        return self.recent or ((self.last,) if self.last is not None else ())
 
 
 def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Reading:
@@ -36,34 +45,86 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
     ctx = ctx or Context()
     reading = Reading(said=text)
     tokens = lexicon.tag(text)
-    unknown = [t for t in tokens if t.kind == "UNKNOWN"]
-    if unknown:
-        # An imperative starts with its verb, so an unknown first content word is an unknown action.
-        content = [t for t in tokens if t.kind not in _SKIP]
-        if content and content[0] is unknown[0]:
-            reading.problem = Problem(f"I don't know how to {unknown[0].text}.")
-        else:
-            reading.problem = Problem(f"I don't know the word '{unknown[0].text}'.")
+    if len(tokens) > MAX_WORDS:
+        reading.problem = Problem(f"That is more than {MAX_WORDS} words; please say it in shorter parts.")
         return reading
+    flagged = talk.flags_correction(tokens) or ctx.halted
+    reading.skipped = [t.text for t in tokens if t.kind in SKIPPED_KINDS]
+    _note_guesses(reading, tokens, ctx)
+    tokens = _drop_unknown(reading, tokens)
+    if reading.problem is None:
+        _read(reading, tokens, lexicon, ctx)
+    if reading.problem is not None and flagged and talk.names_task(tokens) and ctx.parts \
+            and not reading.problem.pending:
+        # Beyond the paper: a correction that is not understood must not leave the robot doing what the
+        # person just rejected. It halts and asks (safety).
+        reading.halt = True
+        if not reading.problem.reply.endswith("?"):
+            reading.problem = replace(reading.problem, reply=f"{reading.problem.reply} {ASK_INSTEAD}")
+    elif reading.problem is not None and reading.problem.pending and flagged and ctx.parts:
+        reading.halt = True  # "No, the block." -> "Which block do you mean ...?": halted while it asks
+    return reading
+
+
+def _note_guesses(reading: Reading, tokens: list[Token], ctx: Context) -> None:
+    """'(I took 'dsek' as 'desk'.)', once per word and session; `:why` lists every guess."""
+    for t in tokens:
+        if t.said and t.kind != "UNKNOWN":
+            reading.guessed.append((t.said, t.text))
+            if (t.said, t.text) not in ctx.told:
+                ctx.told.add((t.said, t.text))
+                reading.remarks.append(f"(I took '{t.said}' as '{t.text}'.)")
+
+
+def _drop_unknown(reading: Reading, tokens: list[Token]) -> list[Token]:
+    """Unknown words: the action the robot does not know, a word in a slot it cannot fill, or a word that
+    fills no slot ("the Beta desk pronto"), which is skipped and listed by `:why`. Talk that names nothing of
+    the task gets a short reply."""
+    unknown = [i for i, t in enumerate(tokens) if t.kind == "UNKNOWN"]
+    if not unknown:
+        return tokens
+    verb = talk.unknown_verb(tokens)
+    if verb is not None:
+        reading.problem = Problem(f"I don't know how to {verb.text}.")
+        return tokens
+    if not talk.names_task(tokens):
+        reading.talk = True
+        return tokens
+    slot = next((i for i in unknown if talk.in_slot(tokens, i)), None)
+    if slot is not None:
+        reading.problem = Problem(f"I don't know the word '{tokens[slot].text}'.")
+        return tokens
+    reading.skipped += [tokens[i].text for i in unknown]
+    reading.unknown = [tokens[i].text for i in unknown]
+    return [t for t in tokens if t.kind != "UNKNOWN"]
+
+
+def _read(reading: Reading, tokens: list[Token], lexicon: Lexicon, ctx: Context) -> None:
     repaired, note = repair(tokens)
-    parsed = parse(text, repaired, lexicon, note)
+    if reading.talk or not repaired:
+        reading.talk = True
+        return
+    parsed = parse(reading.said, repaired, lexicon, note)
     if isinstance(parsed, Problem):
-        reading.problem = parsed
-        return reading
+        if not talk.names_task(tokens) and not talk.flags_correction(tokens):
+            reading.talk = True  # "Hello there." is not a failed instruction
+            return
+        # A word skipped as filling no slot did fill one after all: it is named, not "I don't understand".
+        reading.problem = Problem(f"I don't know the word '{reading.unknown[0]}'.") if reading.unknown else parsed
+        return
+    if ctx.halted and not parsed.edit_terms and parsed.kind in ("instruction", "fragment", "sequence"):
+        parsed = replace(parsed, edit_terms=("(after the halt)",))  # the person was asked what to do instead
     reading.utterance = parsed
     if note:
         reading.notes.append(note)
     if parsed.kind == "instruction" and parsed.instruction is not None:
-        ins = parsed.instruction
-        heads: dict[int, str] = {}
-        if is_correction(parsed, ctx.last):
-            assert ctx.last is not None
-            reading.corrects = ctx.last
-            heads = inherit_heads(ctx.last, ins)
-        _settle(reading, resolve_instruction(ins, lexicon, ctx, heads))
-        _refuse_unfit_tool(reading, lexicon)
-        if reading.problem is not None and reading.corrects is not None:
-            reading.problem = replace(reading.problem, corrects=reading.corrects)
+        _instruction(reading, parsed, lexicon, ctx)
+    elif parsed.kind == "sequence":
+        _sequence(reading, parsed, lexicon, ctx)
+    elif parsed.kind == "negation":
+        _negation(reading, parsed, lexicon, ctx)
+    elif parsed.kind == "fragment" and parsed.fragment is None and parsed.swaps:
+        _settle(reading, _swap_meal(ctx, None, parsed.swaps, lexicon, reading))
     elif parsed.kind == "fragment" and parsed.fragment is not None and ctx.question and ctx.question.pending:
         _settle(reading, answer(ctx.question, parsed.fragment, lexicon, ctx))
         _refuse_unfit_tool(reading, lexicon)  # the question's instruction said its verb
@@ -73,15 +134,135 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
         reading.corrects = ctx.question.corrects
         reading.notes.append("answers the question asked")
     elif parsed.kind == "fragment" and parsed.fragment is not None:
-        if ctx.last is None:
-            reading.problem = Problem(f"What should I do with {parsed.fragment.ref.words}?")
-        else:
-            _settle(reading, substitute(ctx.last, parsed.fragment, lexicon, ctx))
-            if reading.resolved is not None:
-                reading.corrects = ctx.last
-                # the verb was not said again: a tool not for it does what it is for instead
-                reading.resolved = switch_to_the_tools_use(reading.resolved, lexicon, reading)
-    return reading
+        _fragment(reading, parsed, lexicon, ctx)
+
+
+def _instruction(reading: Reading, parsed: Utterance, lexicon: Lexicon, ctx: Context) -> None:
+    assert parsed.instruction is not None
+    ins = parsed.instruction
+    heads: dict[int, str] = {}
+    part = _corrected_part(parsed, ins, ctx)
+    if part is not None:
+        reading.corrects, reading.part = ctx.parts[part], part
+        heads = inherit_heads(ctx.parts[part], ins)
+    exclude = _rejected_symbols(parsed, lexicon, ctx)
+    if _needs_tool(ins):
+        reading.problem = Problem("What should I use?")
+        return
+    _settle(reading, resolve_instruction(ins, lexicon, ctx, heads, exclude=exclude))
+    _refuse_unfit_tool(reading, lexicon)
+    if reading.problem is not None and reading.corrects is not None:
+        reading.problem = replace(reading.problem, corrects=reading.corrects)
+
+
+def _needs_tool(ins: Instruction) -> bool:
+    return ins.action in TOOL_USES and len(ins.args) < 2
+
+
+def _corrected_part(parsed: Utterance, ins: Instruction, ctx: Context) -> int | None:
+    """Which part of the last task a flagged instruction corrects: the latest that shares its structure."""
+    for i in range(len(ctx.parts) - 1, -1, -1):
+        if is_correction(parsed, ctx.parts[i]):
+            return i
+    return None
+
+
+def _sequence(reading: Reading, parsed: Utterance, lexicon: Lexicon, ctx: Context) -> None:
+    """'Go to the Alpha desk and pick up the red block': each part resolved in order, so "it" in a later
+    part is what an earlier one named."""
+    steps: list[Instruction] = []
+    for ins in parsed.steps:
+        if _needs_tool(ins):
+            # "Grab the hammer and hit the bolt": with the tool an earlier part took in hand
+            held = next((a for s in reversed(steps) for a in s.args
+                         if a.sem_type == "object" and any(e.symbol == a.symbol and e.sem_type == "tool"
+                                                           for e in lexicon.entities)), None)
+            if held is None:
+                reading.problem = Problem("What should I use?")
+                return
+            ins = replace(ins, args=(*ins.args, Arg("tool", held.ref, "with", held.symbol)))
+        got = resolve_instruction(ins, lexicon, ctx, {})
+        if isinstance(got, Problem):
+            reading.problem = got if not got.pending else replace(got, pending=None, candidates=())
+            return
+        checked = refuse_unfit_tool(got, lexicon)
+        if isinstance(checked, Problem):
+            reading.problem = checked
+            return
+        steps.append(checked)
+    reading.steps = steps
+    if parsed.flagged_correction and ctx.parts:
+        reading.corrects, reading.part = ctx.parts[-1], len(ctx.parts) - 1
+    reading.resolved = steps[0]
+
+
+def _negation(reading: Reading, parsed: Utterance, lexicon: Lexicon, ctx: Context) -> None:
+    """'Don't hit it': resolved as far as it can be; the session cancels what it names."""
+    ins = parsed.reply
+    if not isinstance(ins, Instruction):
+        reading.problem = Problem("What should I not do?")
+        return
+    got = resolve_instruction(ins, lexicon, ctx, {})
+    reading.negated = got if isinstance(got, Instruction) else ins
+
+
+def _rejected_symbols(parsed: Utterance, lexicon: Lexicon, ctx: Context) -> tuple[str, ...]:
+    """What "not the Beta desk" rules out."""
+    if parsed.rejected is None or parsed.rejected.symbol is not None:
+        return (parsed.rejected.symbol,) if parsed.rejected and parsed.rejected.symbol else ()
+    got = resolve(parsed.rejected.ref, "any", lexicon.entities, ctx.discourse)
+    return (got.symbol,) if isinstance(got, Entity) else ()
+
+
+def _fragment(reading: Reading, parsed: Utterance, lexicon: Lexicon, ctx: Context) -> None:
+    """Only the changed part ("the Beta desk", "two steps", "right", "meal two", "with the wrench"): it goes into
+    the slot of the last task's parts (the latest first) that its type fits; with no editing term too, as people
+    correct themselves (beyond the paper)."""
+    frag = parsed.fragment
+    assert frag is not None
+    if not ctx.parts:
+        if frag.sem_type == "meal":  # "Meal two." with nothing to correct: deliver it
+            ins = Instruction("deliver", (frag,), verb="deliver", swaps=parsed.swaps)
+            _settle(reading, resolve_instruction(ins, lexicon, ctx, {}))
+            return
+        reading.problem = Problem(f"What should I do with {frag.ref.words}?")
+        return
+    if parsed.swaps:
+        _settle(reading, _swap_meal(ctx, frag, parsed.swaps, lexicon, reading))
+        return
+    rejected = _rejected_symbols(parsed, lexicon, ctx)
+    first: Problem | None = None
+    for i in range(len(ctx.parts) - 1, -1, -1):
+        got = substitute(ctx.parts[i], frag, lexicon, ctx, rejected)
+        if isinstance(got, Instruction):
+            reading.corrects, reading.part = ctx.parts[i], i
+            # the verb was not said again: a tool not for it does what it is for instead
+            reading.resolved = switch_to_the_tools_use(got, lexicon, reading)
+            return
+        first = first or got
+    assert first is not None
+    reading.problem = first
+
+
+def _swap_meal(ctx: Context, meal: Arg | None, swaps: tuple[tuple[str, str], ...], lexicon: Lexicon,
+               reading: Reading) -> Instruction | Problem:
+    """'Chicken instead of peaches' / 'make it with soda instead of milk': the last meal, with these swaps."""
+    i = next((k for k in range(len(ctx.parts) - 1, -1, -1) if ctx.parts[k].action == "deliver"), None)
+    if i is None and meal is None:
+        return Problem("Which meal should I change?")
+    old = ctx.parts[i] if i is not None else None
+    base = old if old is not None else Instruction("deliver", (meal,) if meal else (), verb="deliver")
+    if meal is not None:
+        base = base.with_arg(0, Arg("meal", meal.ref))
+    kept = tuple((n, o) for n, o in (base.swaps if meal is None else ()) if o not in {x for _, x in swaps})
+    # The swaps kept are symbols already; the new ones are kinds of food, checked against the meal.
+    ins = replace(base, swaps=swaps, args=tuple(replace(a, symbol=None) for a in base.args))
+    got = resolve_instruction(ins, lexicon, ctx, {})
+    if isinstance(got, Instruction):
+        got = replace(got, swaps=kept + got.swaps)
+        if old is not None:
+            reading.corrects, reading.part = old, i
+    return got
 
 
 def answer(question: Problem, part: Arg, lexicon: Lexicon, ctx: Context) -> Instruction | Problem:
@@ -115,10 +296,16 @@ def _settle(reading: Reading, result: Instruction | Problem) -> None:
         reading.resolved = result
 
 
-def substitute(old: Instruction, part: Arg, lexicon: Lexicon, ctx: Context) -> Instruction | Problem:
-    """Put a partial correction into the slot of the old instruction that its type (and head noun) fits."""
+def substitute(old: Instruction, part: Arg, lexicon: Lexicon, ctx: Context,
+               rejected: tuple[str, ...] = ()) -> Instruction | Problem:
+    """Put a partial correction into the slot of the old instruction that its type (and head noun) fits;
+    a contrast ("not the Beta desk, the Alpha desk") first tries the slot holding what it rejects."""
     first_problem: Problem | None = None
-    for i in slots_to_try(old, part):
+    order = slots_to_try(old, part)
+    order = sorted(order, key=lambda i: old.args[i].symbol not in rejected) if rejected else order
+    if part.sem_type in ("direction", "distance", "meal"):
+        return _substitute_value(old, part, lexicon, ctx)
+    for i in order:
         slot = old.args[i]
         ref = part.ref
         found = resolve(ref, slot.sem_type, lexicon.entities, ctx.discourse, head=slot.ref.head,
@@ -137,14 +324,33 @@ def substitute(old: Instruction, part: Arg, lexicon: Lexicon, ctx: Context) -> I
     return Problem(f"I don't see how {part.ref.words} fits what you asked.")
 
 
+def _substitute_value(old: Instruction, part: Arg, lexicon: Lexicon, ctx: Context) -> Instruction | Problem:
+    """A direction, a number of steps or a meal in place of the old one ("right, sorry", "no, two steps",
+    "meal two"); a bare number after a meal is its number ("Deliver meal three." ... "No, two.")."""
+    for i, slot in enumerate(old.args):
+        if slot.sem_type == part.sem_type and part.sem_type in ("direction", "distance"):
+            return old.with_arg(i, replace(part, role=slot.role))
+        if slot.sem_type == "meal" and part.sem_type in ("meal", "distance"):
+            ref = part.ref if part.sem_type == "meal" else replace(slot.ref, mods=(_number_word(part.symbol),))
+            return resolve_instruction(old.with_arg(i, Arg("meal", ref, slot.role)), lexicon, ctx, {}, keep={})
+    return Problem(f"I don't see how {part.ref.words} fits what you asked.")
+
+
+def _number_word(digits: str | None) -> str:
+    from nlu.words import NUMBERS
+    return next((w for w, n in NUMBERS.items() if str(n) == digits), digits or "")
+
+
 def resolve_instruction(
     ins: Instruction,
     lexicon: Lexicon,
     ctx: Context,
     heads: dict[int, str],
     keep: dict[int, str] | None = None,
+    exclude: tuple[str, ...] = (),
 ) -> Instruction | Problem:
-    """Ground every slot; places first, so "the block from the Alpha desk" means the block on it."""
+    """Ground every slot; places first, so "the block from the Alpha desk" means the block on it.
+    exclude: what a contrast rules out ("the block, not the red one")."""
     keep = keep or {}
     args = list(ins.args)
     found: dict[int, Entity] = {}
@@ -159,7 +365,7 @@ def resolve_instruction(
         else:
             on = place if arg.sem_type == "object" and place else None
             got = resolve(arg.ref, arg.sem_type, lexicon.entities, ctx.discourse, heads.get(i), ctx.where, on,
-                          prefer=ctx.salient)
+                          prefer=ctx.salient, reject=exclude)
             if isinstance(got, Problem) and on is not None and ins.action == "retrieveFrom":
                 # Beyond the paper (§6): the description no longer fits at the corrected place; if one
                 # thing is there, the person surely means it.

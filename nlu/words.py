@@ -1,20 +1,82 @@
 """The robot's fixed English: function words, editing terms, fillers and the verbs of each action frame."""
 
-# Editing terms that flag a fresh-start correction (paper §3.3, pruned from Heeman and Allen).
+# Editing terms that flag a fresh-start correction (paper §3.3, pruned from Heeman and Allen), then the
+# everyday variants people use: past tense ("I meant"), "make that", "rather", "scratch that" ...
 EDITING_TERMS = (
-    "no", "sorry", "i'm sorry", "wait", "excuse me", "oops",
-    "i mean", "that is", "well", "actually", "i guess",
+    "no", "sorry", "i'm sorry", "wait", "excuse me", "oops", "i mean", "that is", "well", "actually", "i guess",
 )
+EVERYDAY_EDITING_TERMS = (
+    "i meant", "i meant to say", "i mean to say", "i wanted", "i wanted to say", "make that", "rather", "or rather",
+    "correction", "no wait", "wait no", "no no", "nope", "oh no", "my mistake", "my bad", "sorry i meant",
+    "on second thought", "on second thoughts", "change of plan", "change that to", "let me rephrase", "i mean it",
+    "hang on", "hold on", "whoops", "err no", "no sorry", "sorry no", "no actually", "actually no", "not quite",
+    "i misspoke",
+)
+# Editing terms that, said alone, drop the goal instead of asking what to do instead.
+CANCEL_TERMS = (
+    "never mind", "nevermind", "cancel that", "scratch that", "strike that", "forget it", "forget that",
+    "forget about it", "don't bother", "belay that", "don't do that", "don't do it", "do not do that",
+    "ignore that", "disregard that",
+)
+# "I said X but I meant Y": what follows "I said" up to the next editing term is the part replaced.
+SAID_TERMS = ("i said", "i told you", "i asked for", "i asked you to")
+# Contrast: "not the Beta desk, the Alpha desk" / "the Alpha desk, not the Beta desk".
+NOT_WORDS = ("not", "rather than")
+BUT_WORDS = ("but",)
+# A negative command names what not to do: "don't hit it".
+DONT_WORDS = ("don't", "do not", "dont", "never")
+# Going on after a halt ("Wait." ... "Go on.").
+RESUME_WORDS = ("go on", "continue", "carry on", "keep going", "resume", "as you were", "proceed", "go ahead",
+                "okay go on", "you can go on", "that's fine go on", "keep on")
 # Editing terms that also begin other phrases ("wait for me", "well done", "no thanks") get their own
 # terminal so the grammar can tell the two uses apart.
 OWN_TERMINAL = {"wait": "WAIT", "well": "WELL", "no": "NO"}
 # "instead" works like an editing term but also appears inside substitutions ("fries instead of grapes").
 INSTEAD = "instead"
 
-FILLERS = ("uh", "um", "uhm", "er", "ah", "erm", "hmm", "uhh", "umm")
+FILLERS = ("uh", "um", "uhm", "er", "ah", "erm", "hmm", "uhh", "umm", "mm", "eh")
+
+# Words around an instruction that carry no meaning of it: requests, politeness, calling the robot,
+# hedges and adverbs of manner. They are skipped wherever they stand, and `:why` lists them.
+SKIP_WORDS = (
+    "could you", "can you", "would you", "will you", "could you please", "can you please", "would you please",
+    "would you mind", "do you mind", "please", "pls", "plz", "kindly", "robot", "hey robot", "hey", "ok robot",
+    "okay robot", "i'd like you to", "i would like you to", "i want you to", "i need you to", "i'd like",
+    "i would like", "i want", "i need", "let's", "let us", "go ahead and", "now", "right now", "okay so", "ok so",
+    "okay", "ok", "alright", "all right", "so", "just", "quickly", "slowly", "carefully", "gently", "again",
+    "for me", "over", "please do", "if you can", "if you could", "if you would", "thank you please", "buddy",
+    "then please", "also", "maybe", "perhaps", "you should", "you can", "you could", "try to", "i think",
+)
+
+# Small talk: what the robot answers when nothing of the task is named; the task goes on. The first row
+# whose phrase occurs in the utterance answers it.
+SMALL_TALK = (
+    (("sorry", "excuse me", "oops", "my bad", "pardon", "apologies", "whoops"), "No problem."),
+    (("thank you", "thanks", "cheers", "ta"), "You're welcome."),
+    (("well done", "good job", "great", "nice", "good", "perfect", "awesome", "excellent", "brilliant", "cool"),
+     "Thank you."),
+    (("hello", "hi", "hey", "good morning", "good afternoon", "good evening", "howdy"), "Hello."),
+    (("how are you", "how's it going", "how are things"), "I'm fine, thank you."),
+    (("bye", "goodbye", "see you", "good night"), "Goodbye."),
+    (("i'm back", "i am back"), "Welcome back."),
+    (("yes", "yeah", "yep", "sure", "right", "okay", "ok", "alright", "fine", "no problem"), "OK."),
+)
+
+# Common words of small talk that are no instruction of their own: an utterance made only of these (and
+# unknown words) is talk, not an unknown action ("my phone rang" is not "I don't know how to my").
+TALK_WORDS = (
+    "i", "i'm", "im", "me", "my", "mine", "you", "your", "you're", "it", "it's", "its", "is", "was", "were", "am",
+    "are", "be", "been", "we", "we're", "they", "he", "she", "this", "that", "that's", "there", "there's",
+    "here", "oh", "ah", "yes", "yeah", "what", "how", "who", "why", "when", "did", "have", "has", "had", "do",
+    "does", "a", "an", "the", "of", "in", "on", "at", "to", "for", "and", "or", "but", "so", "very", "really",
+    "just", "ok", "okay", "well", "hi", "hello", "bye", "thanks", "sorry", "phone", "rang", "back", "sec",
+    "second", "minute", "moment", "something", "someone", "somebody", "door", "coffee", "lunch", "weather",
+    "today", "tomorrow", "got", "get", "go", "going", "gonna", "let", "need", "want", "like", "think", "know",
+    "see", "look", "looks", "nice", "good", "great", "fine", "cool", "hmm", "lol", "haha", "wow",
+)
 
 # Sequence words in teaching ("First, approach the Beta desk." "Then, grab the block.") carry no meaning here.
-SEQUENCE_WORDS = ("first", "then", "next", "after that", "finally", "and then")
+SEQUENCE_WORDS = ("first", "finally", "first of all", "to start", "lastly")
 
 # Phrases that open and close teaching, forget a script, or edit one (paper §2.3, §3.4).
 TEACHING_PHRASES = {
@@ -33,9 +95,12 @@ GENERAL_NOUNS = {"tool": "tool"}
 # phrase -> terminal name in grammar.lark
 FUNCTION_WORDS = {
     "the": "DET", "a": "DET", "an": "DET",
-    "to": "TO", "from": "FROM", "with": "WITH", "of": "OF", "on": "ON", "at": "AT", "for": "FOR",
-    "up": "UP", "and": "AND",
-    "please": "PLEASE",
+    "this": "DET", "that": "DET", "these": "DET", "those": "DET",
+    "to": "TO", "into": "TO", "towards": "TO", "toward": "TO", "from": "FROM", "off": "FROM", "out of": "FROM",
+    "with": "WITH", "using": "WITH", "by using": "WITH", "with the help of": "WITH", "of": "OF",
+    "on": "ON", "onto": "ON", "on top of": "ON", "in": "ON", "at": "AT", "for": "FOR",
+    "up": "UP", "down": "DOWN", "and": "AND", "then": "THEN", "and then": "THEN", "after that": "THEN",
+    "afterwards": "THEN", "next": "THEN",
     "it": "PRONOUN",
     # "the other one", "a different desk", "another block": not the one meant before (paper §6)
     "other": "OTHER", "different": "OTHER", "another": "OTHER",
@@ -43,35 +108,44 @@ FUNCTION_WORDS = {
     "me": "ME", "you": "YOU",
     "meal": "MEAL", "number": "NUMBER",
     "step": "STEP", "steps": "STEP", "unit": "STEP", "units": "STEP", "metre": "STEP", "metres": "STEP",
-    "down": "DIRECTION", "left": "DIRECTION", "right": "DIRECTION",
+    "meter": "STEP", "meters": "STEP", "cell": "STEP", "cells": "STEP",
+    "left": "DIRECTION", "right": "DIRECTION",
     "done": "DONE", "thanks": "THANKS", "thank you": "THANKS",
     "good job": "GOOD", "great": "GOOD", "nice": "GOOD", "good": "GOOD",
     "is": "IS",
     "where": "WHERE", "what": "WHAT", "are": "ARE", "doing": "DOING",
 }
 
+# Number words are read by text2num (nlu/numbers.py) into digits before tagging; these names are only
+# how the robot writes small numbers back in words ("meal number two").
 NUMBERS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10}
-for _w in NUMBERS:
-    if _w != "one":  # "one" stays ONE: it is also the anaphor ("the red one")
-        FUNCTION_WORDS[_w] = "NUM"
-for _d in range(1, 100):
+# Digits are NUM whatever their size; these are listed so the speech grammar can say them.
+for _d in range(0, 101):
     FUNCTION_WORDS[str(_d)] = "NUM"
 
 # verb (or verb phrase) -> (frame terminal, action it names)
 VERBS = {
-    "go": ("V_GO", "goTo"), "drive": ("V_GO", "goTo"), "head": ("V_GO", "goTo"),
+    "go": ("V_GO", "goTo"), "drive": ("V_GO", "goTo"), "head": ("V_GO", "goTo"), "come": ("V_GO", "goTo"),
+    "get going": ("V_GO", "goTo"), "roll": ("V_GO", "goTo"), "return": ("V_GO", "goTo"),
     "navigate": ("V_GO", "goTo"), "travel": ("V_GO", "goTo"), "walk": ("V_GO", "goTo"),
     "move": ("V_MOVE", "goTo"),
     "stop": ("V_STOP", "stop"), "halt": ("V_STOP", "stop"), "cancel": ("V_STOP", "stop"), "freeze": ("V_STOP", "stop"),
     "retrieve": ("V_RETRIEVE", "retrieveFrom"), "fetch": ("V_RETRIEVE", "retrieveFrom"),
     "pick": ("V_PICK", "graspObject"),
     "grab": ("V_GRASP", "graspObject"), "grasp": ("V_GRASP", "graspObject"), "take": ("V_GRASP", "graspObject"),
+    "collect": ("V_GRASP", "graspObject"), "lift": ("V_GRASP", "graspObject"), "hold": ("V_GRASP", "graspObject"),
+    "seize": ("V_GRASP", "graspObject"), "carry": ("V_GRASP", "graspObject"), "pick out": ("V_GRASP", "graspObject"),
     "pass": ("V_GIVE", "graspObject"), "get": ("V_GIVE", "graspObject"), "hand": ("V_GIVE", "graspObject"),
-    "give": ("V_GIVE", "graspObject"), "bring": ("V_GIVE", "graspObject"),
+    "give": ("V_GIVE", "graspObject"), "bring": ("V_GIVE", "graspObject"), "hand over": ("V_GIVE", "graspObject"),
+    # Putting down: "put the block on the Beta desk", "put it down".
+    "put": ("V_PUT", "placeObject"), "place": ("V_PUT", "placeObject"), "set": ("V_PUT", "placeObject"),
+    "drop": ("V_PUT", "placeObject"), "leave": ("V_PUT", "placeObject"), "lay": ("V_PUT", "placeObject"),
+    "release": ("V_PUT", "placeObject"), "let go of": ("V_PUT", "placeObject"), "deposit": ("V_PUT", "placeObject"),
     "turn": ("V_TOOL", "turnWith"), "hit": ("V_TOOL", "hitWith"), "tighten": ("V_TOOL", "tightenWith"),
     "loosen": ("V_TOOL", "loosenWith"), "tap": ("V_TOOL", "hitWith"),
     "use": ("V_USE", "use"), "try": ("V_USE", "use"),
     "deliver": ("V_DELIVER", "deliver"), "make": ("V_DELIVER", "deliver"), "serve": ("V_DELIVER", "deliver"),
+    "prepare": ("V_DELIVER", "deliver"), "cook": ("V_DELIVER", "deliver"), "fix": ("V_DELIVER", "deliver"),
     "approach": ("V_APPROACH", "approach"),
 }
 

@@ -61,6 +61,7 @@ class GoalManager:
         self.emit = emit
         self.current: Task | None = None
         self.queue: deque[Task] = deque()
+        self.paused = False  # halted by "Wait." / a correction not understood, until resumed or replaced
         self._last_plan: tuple[frozenset[Fact], Goal, list[GroundAction] | None] | None = None
 
     # -- what the session asks for -------------------------------------------------------------
@@ -100,6 +101,7 @@ class GoalManager:
             return task
         if self.current is not None and (old is None or old is self.current):
             self._drop_current("cancelled")
+            self.paused = False
         elif self.current is not None:
             self.queue.appendleft(task)
             return task
@@ -118,8 +120,46 @@ class GoalManager:
         if undo.needed:
             task.undo_goal = undo.goal
 
+    def pause(self) -> bool:
+        """Halt the running step and wait: the person is about to say what to do instead. Returns whether
+        anything was under way."""
+        if self.current is None:
+            return False
+        if self.actuator.status == "running" and self.current.step is not None:
+            self.actuator.halt()
+            self.emit("halted", str(self.current.step))
+        self.paused = True
+        return True
+
+    def resume(self) -> bool:
+        """Go on with the paused task, planned again from where the robot is now."""
+        if not self.paused:
+            return False
+        self.paused = False
+        if self.current is not None:
+            self._begin(self.current)  # its start state stays, so a later correction undoes all it did
+        return True
+
+    def cancel(self, task: Task) -> bool:
+        """Drop one task ("never mind", "don't hit it"), whether it runs or waits. Returns whether it did either."""
+        if task in self.queue:
+            self.queue.remove(task)
+            self.emit("cancelled", task.description)
+            return True
+        if task is self.current:
+            self._drop_current("cancelled")
+            self.paused = False
+            self._next_task()
+            return True
+        return False
+
+    def pending(self) -> list[Task]:
+        """What is under way and what waits, in order."""
+        return ([self.current] if self.current is not None else []) + list(self.queue)
+
     def cancel_all(self) -> bool:
         """'Stop': halt now and drop every goal. Returns whether anything was under way."""
+        self.paused = False
         busy = self.current is not None or bool(self.queue)
         for t in self.queue:
             self.emit("cancelled", t.description)
@@ -140,7 +180,7 @@ class GoalManager:
     def tick(self) -> None:
         """Called after every physics step: notice a finished primitive and start the next."""
         task = self.current
-        if task is None or self.actuator.status == "running":
+        if task is None or self.paused or self.actuator.status == "running":
             return
         step = task.step
         if self.actuator.status == "failed" and step is not None:

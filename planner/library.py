@@ -51,6 +51,7 @@ GOALS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "approach": (("?to",), ("at robot ?to",)),
     "graspObject": (("?o",), ("holding robot ?o",)),
     "retrieveFrom": (("?o", "?p"), ("holding robot ?o",)),
+    "placeObject": (("?o", "?p"), ("on ?o ?p", "handempty robot")),
     # The tool stays in hand afterwards, so which tool was used can be seen in the state.
     "turnWith": (("?w", "?t"), ("turned ?w ?t", "holding robot ?t")),
     "hitWith": (("?w", "?t"), ("hit ?w ?t", "holding robot ?t")),
@@ -68,6 +69,7 @@ GOAL_PHRASES: dict[str, str] = {
     "approach": "approach {0}",
     "graspObject": "pick up {0}",
     "retrieveFrom": "retrieve {0} from {1}",
+    "placeObject": "put {0} on {1}",
     "move": "move {0} {1}",
     "turnWith": "turn {0} with {1}",
     "hitWith": "hit {0} with {1}",

@@ -5,6 +5,8 @@ from dataclasses import dataclass, replace
 
 from nlu import Context, Instruction, Lexicon, Reading, understand
 from nlu.semantics import Arg, Ref
+from nlu.talk import small_talk
+from nlu.understand import ASK_INSTEAD
 from planner import GoalManager, Task
 from planner.actions import ground_all
 from planner.library import GOAL_PHRASES, NEEDS_SCRIPT, PRIMITIVES
@@ -50,7 +52,10 @@ class Session:
         self.goals = GoalManager(actions, self.world, self.facts, self._emit)
         self.readings: list[Reading] = []
         self.context = Context(where=lambda symbol: locations(self.facts()).get(symbol))
-        self._last_task: Task | None = None  # the task of context.last: what a correction replaces
+        # The parts of the last task asked for (one, or a sequence's), each with the instruction said for it:
+        # what a correction replaces, "never mind" drops and "don't ..." cancels.
+        self._parts: list[tuple[Instruction, Task]] = []
+        self._said: dict[int, Instruction] = {}  # id(task) -> the instruction it was asked for by
 
     def _relex(self) -> None:
         """The lexicon and labels follow the entities, which teaching can extend."""
@@ -125,11 +130,19 @@ class Session:
             # A step of a lesson: what it means is settled when teaching ends (§3.4), not against what runs now.
             self._reply(self.teacher.take(text))
             return
+        if reading.halt:
+            self._halt()
         if reading.problem is not None:
             self._reply(reading.problem.reply)
+            self._say_remarks(reading)
+            return
+        if reading.talk:
+            self._reply(small_talk(text))
             return
         utt = reading.utterance
         assert utt is not None
+        if utt.kind not in ("social", "question", "edits"):
+            self.context.halted = False
         if utt.kind == "stop":
             self.goals.cancel_all()
             self._reply("OK.")
@@ -150,6 +163,15 @@ class Session:
         elif utt.kind == "edit_script":
             reply = self.teacher.edit(*utt.reply)
             self._reply(self._saved(reply) if reply == "OK." else reply)
+        elif utt.kind == "cancel":
+            self._reply(self._cancel_last())
+        elif utt.kind == "resume":
+            reply = self._resume()
+            if reply:
+                self._reply(reply)
+        elif utt.kind == "negation":
+            assert reading.negated is not None
+            self._reply(self._negate(reading.negated))
         elif lesson is not None and utt.kind in ("instruction", "fragment") and reading.resolved is not None:
             # Teaching while doing: each step is carried out as it is taught; corrections (and any undo they
             # need) run for real, but the script is still pruned from what was said.
@@ -158,11 +180,59 @@ class Session:
                 self._reply(reply)
             elif not self._instruct(reading, reading.resolved):  # it says why, and the step is not kept
                 self.teacher.drop_last_step()
+        elif utt.kind == "sequence":
+            self._instruct_all(reading, reading.steps)
         elif reading.resolved is not None:
             self._instruct(reading, reading.resolved)
+        elif self.context.last is not None:
+            # Only editing terms ("No!", "Wait."): halt, and the next utterance says what to do instead.
+            self._halt()
+            self._reply(ASK_INSTEAD)
         else:
-            # Only editing terms ("Sorry."): nothing to act on yet.
-            self._reply("What should I do instead?" if self.context.last else "OK.")
+            self._reply("OK.")
+
+    def _say_remarks(self, reading: Reading) -> None:
+        for remark in reading.remarks:
+            self._reply(remark)
+
+    def _halt(self) -> None:
+        """Stop moving and wait for the correction: the person rejected what is under way."""
+        if self.goals.pause() or self.context.last is not None:
+            self.context.halted = True
+
+    def _resume(self) -> str:
+        """'Go on.' after a halt. A relative move is made again towards the cell it was going to, from where
+        the robot stopped; anything else is planned again from here."""
+        self.context.halted = False
+        task = self.goals.current if self.goals.paused else None
+        told = self._said.get(id(task)) if task is not None else None
+        part = next((i for i, (_, t) in enumerate(self._parts) if t is task), None)
+        if told is not None and told.relative and part is not None:
+            again = Reading(said="go on", corrects=told, part=part)
+            return "" if self._instruct_all(again, [told]) else "I cannot go on."
+        return "OK." if self.goals.resume() else "OK, but I was not doing anything."
+
+    def _live(self) -> list[tuple[Instruction, Task]]:
+        """The parts of the last task that are under way or waiting."""
+        pending = self.goals.pending()
+        return [(ins, t) for ins, t in self._parts if t in pending]
+
+    def _cancel_last(self) -> str:
+        """'Never mind.' / 'Scratch that.': the last task asked for is dropped, whatever part of it is left."""
+        live = self._live()
+        for _, task in reversed(live):
+            self.goals.cancel(task)
+        return "OK." if live else "OK, I was not doing anything."
+
+    def _negate(self, ins: Instruction) -> str:
+        """'Don't hit it.': the task under way or waiting that it names is cancelled."""
+        said = {a.symbol for a in ins.args if a.symbol}
+        for task in self.goals.pending():
+            told = self._said.get(id(task))
+            if told is not None and told.action == ins.action and said <= {a.symbol for a in told.args}:
+                self.goals.cancel(task)
+                return f"OK, I won't {task.description}."
+        return "OK, I won't."
 
     def _define_meal(self, number: str, foods: tuple[str, ...]) -> str:
         """'Meal number four is soda, grapes and milk.': a new goal state, named in words, kept in the store."""
@@ -217,44 +287,110 @@ class Session:
 
     def _instruct(self, reading: Reading, ins: Instruction) -> bool:
         """Act on an instruction understood; replies "OK." and returns True, or says why not."""
+        return self._instruct_all(reading, [ins])
+
+    def _prepared(self, ins: Instruction, before: Instruction | None = None) -> Instruction | str:
+        """The instruction with what it leaves to the world filled in, or what to say when it cannot be;
+        `before`: the part of a sequence done just before it, which decides where it starts."""
         if any(a.symbol is None and a.ref.pronoun == "something" for a in ins.args):
             # "something" is a parameter when teaching ("how to retrieve something"); to act, a thing is needed
-            self._reply("Which thing do you mean by \"something\"?")
-            return False
-        said = ins  # kept for corrections: "Actually, the red one" looks again for where that one is
+            return "Which thing do you mean by \"something\"?"
         if ins.action == "retrieveFrom" and len(ins.args) == 1:
-            placed = self._from_where_it_is(ins)
-            if isinstance(placed, str):
-                self._reply(placed)
-                return False
-            ins = placed
-        description = self.describe(ins)
-        corrected = self._last_task if reading.corrects is not None else None
+            return self._from_where_it_is(ins)
+        if ins.action == "placeObject" and len(ins.args) == 1:
+            return self._where_to_put(ins, before)
+        return ins
+
+    def _instruct_all(self, reading: Reading, said: list[Instruction]) -> bool:
+        """Act on the instructions of one utterance (one, or a sequence's parts), each its own task done in
+        order; a correction replaces the part it reaches. Replies "OK." and returns True, or says why not."""
+        part = reading.part if reading.part is not None and reading.part < len(self._parts) else None
+        corrected = self._parts[part][1] if part is not None and reading.corrects is not None else None
         if reading.corrects is not None:
             reading.notes.append(f"corrects {reading.corrects}")
-        try:
-            goal, steps, undo = self.tasking.plan_for(reading, ins, corrected)
-        except ExpandError as err:  # a script from a hand-edited store, say: the robot says so and goes on
-            self._reply(f"I cannot {description}: {err}.")
-            return False
-        if goal is None and ins.action in self.scripts:
-            goal = Goal()  # a script with no goal state: done when its steps are
-        if goal is None or (ins.action in NEEDS_SCRIPT and ins.action not in self.scripts):
-            phrase = self.describe(ins, generic=True)
-            self._reply(f"I cannot {phrase} because I do not know how to {phrase}.")
-            return False
-        if steps is None and not self.goals.feasible(goal):
-            self._reply(f"I cannot {description}.")
-            return False
-        self._reply("OK.")
-        for remark in reading.remarks:
-            self._reply(remark)
-        if corrected is not None:
-            task = self.goals.replace(corrected, goal, description, steps, undo)
+        planned: list[tuple[Instruction, Goal, list | None, int, str]] = []
+        for k, ins0 in enumerate(said):
+            ins = self._prepared(ins0, planned[-1][0] if planned else None)
+            if isinstance(ins, str):
+                self._reply(ins)
+                return False
+            description = self.describe(ins)
+            try:
+                goal, steps, undo = self.tasking.plan_for(reading, ins, corrected if k == 0 else None)
+            except ExpandError as err:  # a script from a hand-edited store, say: the robot says so and goes on
+                self._reply(f"I cannot {description}: {err}.")
+                return False
+            if goal is None or (ins.action in NEEDS_SCRIPT and ins.action not in self.scripts):
+                phrase = self.describe(ins, generic=True)
+                self._reply(f"I cannot {phrase} because I do not know how to {phrase}.")
+                return False
+            if k == 0 and steps is None and not self.goals.feasible(goal):
+                self._reply(f"I cannot {description}.")
+                return False
+            planned.append((ins0, goal, steps, undo, description))
+        if corrected is None and len(planned) == 1 and self._already(planned[0][1], planned[0][4]):
+            self._reply("I'm already doing that.")
+            return True
+        ahead = self.goals.pending()
+        if corrected is None and ahead:
+            self._reply(f"OK, after I {ahead[-1].description}.")  # queued: done after what is under way
         else:
-            task = self.goals.submit(goal, description, steps, undo)
-        self.context.last, self._last_task = said, task
+            self._reply("OK.")
+        if len(planned) > 1:
+            self._emit("sequence", " → ".join(f"{i + 1}. {p[4]}" for i, p in enumerate(planned)))
+        self._say_remarks(reading)
+        later: list[tuple[Instruction, Task]] = []
+        if corrected is not None and part is not None:
+            # A correction of an earlier part of a sequence: the parts after it are done again after it.
+            later = [(i, t) for i, t in self._parts[part + 1:]]
+            if corrected not in self.goals.pending():
+                for _, t in reversed(later):  # the last first, so none of them starts as another is dropped
+                    self.goals.cancel(t)
+        parts: list[tuple[Instruction, Task]] = []
+        for k, (ins0, goal, steps, undo, description) in enumerate(planned):
+            if k == 0 and corrected is not None:
+                task = self.goals.replace(corrected, goal, description, steps, undo)
+            else:
+                task = self.goals.submit(goal, description, steps, undo)
+            self._said[id(task)] = ins0
+            parts.append((ins0, task))
+        if corrected is not None and part is not None:
+            kept_after = [(i, t) for i, t in later if t in self.goals.pending()]
+            for ins0, t in later:
+                if t not in self.goals.pending():  # cancelled above: asked again after the corrected part
+                    again = self.goals.submit(t.goal, t.description, list(t.given) if t.given else None, 0)
+                    self._said[id(again)] = ins0
+                    kept_after.append((ins0, again))
+            parts = self._parts[:part] + parts + kept_after
+        self._parts = parts
+        self.context.recent = tuple(i for i, _ in parts) if len(parts) > 1 else ()
+        self.context.last = parts[-1][0]
         return True
+
+    def _already(self, goal: Goal, description: str) -> bool:
+        """The same instruction again while it is under way or waiting."""
+        return any(t.goal == goal and t.description == description for t in self.goals.pending())
+
+    def _where_to_put(self, ins: Instruction, before: Instruction | None = None) -> Instruction | str:
+        """'Put it down.': on the place the robot is at (or will be at, after the part before it), or else the
+        nearest place."""
+        thing = ins.args[0].symbol or ""
+        if before is None and not self.holds(("holding", "robot", thing)):
+            return f"I am not holding {self._labels.get(thing, thing)}."
+        at = next((f[2] for f in self.facts() if f[:2] == ("at", "robot")), None)
+        if before is not None:
+            places = {p.name for p in self.world.spec.places}
+            there = [a.symbol for a in before.args if a.symbol in places]
+            taken = [self.context.where(a.symbol) for a in before.args if a.symbol and a.symbol not in places]
+            at = (there or [t for t in taken if t] or [at])[-1]
+        if at is None:
+            x, y, _ = self.world.robot_pose
+            places = [p for p in self.world.spec.places if getattr(p, "solid", True)] or list(self.world.spec.places)
+            if not places:
+                return "There is no place here to put it on."
+            at = min(places, key=lambda p: (p.x - x) ** 2 + (p.y - y) ** 2).name
+        label = self._labels.get(at, at)
+        return replace(ins, args=(*ins.args, Arg("location", Ref(label), role="on", symbol=at)))
 
     def _from_where_it_is(self, ins: Instruction) -> Instruction | str:
         """'Retrieve the blue block.': from the place it is on now; or what to say when it is on none."""
@@ -277,6 +413,8 @@ class Session:
         template = GOAL_PHRASES.get(ins.action, ins.action)
         if template.count("{") > len(labels):
             template = template.split(" from ")[0]  # "retrieve something" without its place
+        if template.count("{") > len(labels):  # "turn the bolt" without its tool, in a lesson or a negation
+            template = template.split(" with ")[0].split(" on ")[0]
         text = template.format(*labels)
         for new, old in ins.swaps:
             text += f" with {self._labels.get(new, new)} instead of {self._labels.get(old, old)}"

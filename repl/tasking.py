@@ -77,10 +77,13 @@ class Tasking:
         x, y = (c / grid for c in self.s.world.robot_pose[:2])
         undo: list[GroundAction] = []
         start = self._start_cell(corrected)
+        target = self._move_target(ins, corrected)
+        if corrected is not None and corrected.goal == Goal(frozenset({("cell", "robot", str(target[0]), str(target[1]))})):
+            start = None  # the same move again (going on after a halt): straight on to where it was going
         if start is not None:
             undo = _axis_moves(x, y, *start)
             x, y = start
-        return undo + _axis_moves(x, y, *self._move_target(ins, corrected)), len(undo)
+        return undo + _axis_moves(x, y, *target), len(undo)
 
     def _script_plan(self, reading: Reading, ins: Instruction, corrected: Task | None) -> list[GroundAction] | None:
         """An action with a script runs the script's primitives. A correction of a running script changes

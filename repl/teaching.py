@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING
 from nlu import Context, Instruction, Lexicon, Problem, understand
 from nlu.understand import resolve_instruction
 from nlu.semantics import Arg
-from planner.library import NEEDS_SCRIPT
+from planner.library import NEEDS_SCRIPT, PRIMITIVES
 from planner.scripts import Call, ExpandError, Script, ScriptLoop, expand, generalise, replace_step
 from repl.world_language import locations
 
@@ -150,9 +150,15 @@ class Teacher:
         """Why the script, once learnt, could not be carried out (it calls itself, directly or through another
         script; a step lacks an argument), or None."""
         try:
-            expand(Call(script.name, script.params), {**self.s.scripts, script.name: script}, set(self.s.world.primitives()))
+            steps = expand(Call(script.name, script.params), {**self.s.scripts, script.name: script},
+                           set(self.s.world.primitives()))
         except ScriptLoop:
             return f"to {phrase} I would first have to {phrase}, without end"
         except ExpandError as err:
             return str(err)
+        for step in steps:  # "put the hammer down" leaves its place to the moment: a script must name it
+            schema = PRIMITIVES.get(step.call.name)
+            wanted = len(schema.call if schema.call is not None else schema.params) if schema else len(step.call.args)
+            if len(step.call.args) != wanted:
+                return f"the step {step.call} needs {wanted} things, not {len(step.call.args)}"
         return None

@@ -50,7 +50,19 @@ NEGATIVES = [
     ("Sorry, where are you?", None),
     ("Wait, what are you doing?", None),
     ("Well, thank you.", "You're welcome."),
-    ("Sorry, go to the white table.", "OK."),  # a new, unrelated instruction: done after, not instead
+    ("Sorry, go to the white table.", "OK, after I pick up the red square block."),  # done after, not instead
+    ("Could you go to the white table, please?", "OK, after I pick up the red square block."),
+    ("Sorry, my phone rang.", "No problem."),  # talk that names nothing of the task: the task goes on
+    ("Oops, I spilled my coffee.", "No problem."),
+    ("Thanks!", "You're welcome."),
+    ("Hello there.", "Hello."),
+    ("Okay.", "OK."),
+    ("Great, thanks.", None),
+    ("How are you?", "I'm fine, thank you."),
+    ("I'm back.", "Welcome back."),
+    ("Well, it is a nice day.", None),
+    ("Sorry, what are you doing?", None),
+    ("No problem.", None),
 ]
 
 
@@ -139,8 +151,9 @@ def test_meal_substitutions():
     ctx.last = swap.resolved
     other = understand("Deliver meal number one instead.", lex, ctx)
     assert str(other.resolved) == "deliver(meal_one)" and other.corrects is not None
+    # a correction not understood in full halts and asks (it names the meal, so it is about the task)
     assert understand("Deliver meal number one with fries instead of grapes.", lex, ctx).problem.reply == \
-        "Meal number one has no grapes."
+        "Meal number one has no grapes. What should I do instead?"
 
 
 def test_ambiguous_description_asks_and_takes_the_answer():
@@ -170,7 +183,7 @@ def test_a_tool_not_for_the_use_said_is_refused_and_one_corrected_to_does_what_i
     assert s.goals.current is not None and s.goals.current.description == "turn the grey bolt with the screwdriver"
     assert s.say("No, try the mallet.") == ["OK.", "The mallet is not for turning, so I will hit the grey bolt with it."]
     # the study's substitutions keep their verb: each tool is for it
-    assert s.say("Tighten it with the pliers.")[0] == "OK."
+    assert s.say("Tighten it with the pliers.")[0].startswith("OK")  # queued after the hitting
     assert s.say("No, try the wrench.") == ["OK."]
 
 

@@ -37,7 +37,9 @@ def test_editing_term_alone_asks_what_instead():
     s = Session()
     s.say("Go to the Beta desk.")
     assert s.say("Sorry.") == ["What should I do instead?"]
-    assert s.running() == "goTo(beta_desk)"
+    assert s.running() is None and s.goals.paused  # halted: the person is about to say what instead
+    assert s.say("The Alpha desk.") == ["OK."]  # the next utterance is the correction
+    assert s.running() == "goTo(alpha_desk)"
 
 
 def test_stop_halts_without_teleporting():

@@ -131,7 +131,7 @@ def test_what_the_robot_was_built_knowing_is_not_taught_or_forgotten_and_no_scri
     for line in ["Go to the Beta desk.", "That is how you approach the Beta desk."]:
         assert s.say(line) == ["OK."], line
     assert [str(x) for x in s.scripts["approach"].steps] == ["goTo(?x)"]
-    assert s.say("Approach the Beta desk.") == ["OK."]
+    assert s.say("Approach the Beta desk.") == ["OK, after I go to the Beta desk."]  # the shown step still runs
     finish(s)
     assert s.holds(("at", "robot", "beta_desk"))
 

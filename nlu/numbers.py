@@ -1,0 +1,44 @@
+"""Numbers said in words ("twenty five", "one hundred and eighty", "a hundred") read as digits by text2num."""
+from __future__ import annotations
+
+from functools import lru_cache
+
+from text_to_num import text2num
+
+# "a hundred" is one hundred; text2num wants the "one".
+_MULTIPLIERS = ("hundred", "thousand", "million")
+_LONGEST = 8  # words in the longest number phrase worth trying ("nine hundred and ninety nine thousand ...")
+
+
+@lru_cache(maxsize=4096)
+def _value(words: tuple[str, ...]) -> int | None:
+    if not words or words[0] == "and" or words[-1] == "and":
+        return None
+    try:
+        return int(text2num(" ".join(words), "en"))
+    except (ValueError, TypeError):
+        return None
+
+
+def as_digits(words: list[str]) -> tuple[list[str], list[tuple[str, str]]]:
+    """The words with each number phrase as digits, and what was read ('twenty five' -> '25').
+    A lone "one" stays a word: it is also the anaphor ("the red one") and the grammar tells the two apart."""
+    out: list[str] = []
+    read: list[tuple[str, str]] = []
+    i = 0
+    while i < len(words):
+        span = ["one" if k == 0 and w == "a" else w for k, w in enumerate(words[i : i + _LONGEST])]
+        if span[0] == "one" and words[i] == "a" and not (len(span) > 1 and span[1] in _MULTIPLIERS):
+            out.append(words[i])
+            i += 1
+            continue
+        n = next((j for j in range(len(span), 0, -1) if _value(tuple(span[:j])) is not None), 0)
+        if n == 0 or (n == 1 and words[i] == "one") or words[i].isdigit():
+            out.append(words[i])
+            i += 1
+            continue
+        value = _value(tuple(span[:n]))
+        out.append(str(value))
+        read.append((" ".join(words[i : i + n]), str(value)))
+        i += n
+    return out, read

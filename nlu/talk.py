@@ -1,0 +1,59 @@
+"""What an utterance says before it is parsed: whether it names anything of the task, which of its unknown
+words sit in a slot, and the short reply that talk about something else gets."""
+from __future__ import annotations
+
+from nlu import words as W
+from nlu.lexicon import SKIPPED_KINDS, Token, split_words
+
+# Kinds of token that name something of the task: a thing, place, direction, number, meal, tool or action.
+TASK_KINDS = frozenset({"NAME", "NOUN", "ADJ", "OTHER", "DIRECTION", "UP", "DOWN", "NUM", "ONE", "STEP", "MEAL",
+                        "FOOD", "PRONOUN", "SOMETHING"}) | frozenset(k for k, _ in W.VERBS.values())
+# Editing terms and the words that work like them: an utterance with one of these rejects something.
+EDIT_LIKE = frozenset({"EDIT", "WAIT", "WELL", "NO", "INSTEAD", "CANCEL", "NOT", "SAID", "DONT"})
+# Words after which an unknown word fills the slot of a thing or place ("the flibber desk").
+_BEFORE_SLOT = frozenset({"DET", "ADJ", "NAME", "OTHER", "TO", "FROM", "WITH", "ON", "AT", "NOT", "AND", "IS", "OF",
+                          "INSTEAD", "MEAL", "NUMBER"})
+_AFTER_SLOT = frozenset({"NOUN", "ONE", "ADJ", "NAME"})
+_IGNORED = SKIPPED_KINDS + ("COMMA", "SEQ")
+
+
+def names_task(tokens: list[Token]) -> bool:
+    return any(t.kind in TASK_KINDS for t in tokens)
+
+
+def flags_correction(tokens: list[Token]) -> bool:
+    return any(t.kind in EDIT_LIKE for t in tokens)
+
+
+def content(tokens: list[Token]) -> list[Token]:
+    """The tokens that could carry meaning: without skipped words, commas and editing terms."""
+    return [t for t in tokens if t.kind not in _IGNORED and t.kind not in EDIT_LIKE]
+
+
+def in_slot(tokens: list[Token], i: int) -> bool:
+    """Whether the unknown word at i stands where a thing or place is named."""
+    near = [t for t in tokens if t.kind not in _IGNORED]
+    k = next(j for j, t in enumerate(near) if t is tokens[i])
+    before = near[k - 1].kind if k > 0 else None
+    after = near[k + 1].kind if k + 1 < len(near) else None
+    return before in _BEFORE_SLOT or after in _AFTER_SLOT
+
+
+def unknown_verb(tokens: list[Token]) -> Token | None:
+    """An imperative starts with its verb: an unknown first content word, not a word of small talk and not
+    a modifier of a noun ("flibber desk"), is an action the robot does not know ("Dance!")."""
+    words = content(tokens)
+    if not words or words[0].kind != "UNKNOWN" or words[0].text in W.TALK_WORDS:
+        return None
+    if len(words) > 1 and words[1].kind in _AFTER_SLOT:
+        return None
+    return words[0]
+
+
+def small_talk(text: str) -> str:
+    """The reply to talk that names nothing of the task ("Sorry, my phone rang." -> "No problem.")."""
+    said = " " + " ".join(w for w in split_words(text) if w != ",") + " "
+    for phrases, reply in W.SMALL_TALK:
+        if any(f" {p} " in said for p in phrases):
+            return reply
+    return "OK."
