@@ -49,10 +49,29 @@ def split_words(text: str) -> list[str]:
     return _WORD.findall(text)
 
 
+def _typo_of(word: str, meant: str) -> bool:
+    """Whether a three-letter word is a typing slip of the word meant: two letters swapped ("rde") or one
+    left out ("lef"); other edits of so short a word make other words."""
+    return (len(word) == len(meant) and sorted(word) == sorted(meant)) or \
+        (len(meant) == len(word) + 1 and any(meant[:i] + meant[i + 1:] == word for i in range(len(meant))))
+
+
 def _tolerance(word: str) -> int:
     """How many edits a typed word may be from the word meant: none for short words ("my" is no "me"), nor
     for words of other scripts or accents, which are named as typed ("désk")."""
     return 0 if len(word) < 4 or not (word.isascii() and word.isalpha()) else 1 if len(word) < 7 else 2
+
+
+def _ordinal_meals(words: list[str]) -> list[str]:
+    """'the second meal' -> 'the meal 2': meals are named by number."""
+    out: list[str] = []
+    for i, w in enumerate(words):
+        if w in W.ORDINALS and i + 1 < len(words) and words[i + 1] == "meal":
+            continue
+        out.append(w)
+        if w == "meal" and i > 0 and words[i - 1] in W.ORDINALS:
+            out.append(str(W.ORDINALS[words[i - 1]]))
+    return out
 
 
 class Lexicon:
@@ -95,6 +114,8 @@ class Lexicon:
         for sem_type, noun in W.GENERAL_NOUNS.items():
             if any(e.sem_type == sem_type for e in self.entities):
                 self._add(noun, "NOUN")
+        for word, kind in W.FALLBACK_WORDS.items():
+            self._add(word, kind)
         self.longest = max(len(p) for p in self.phrases)
         self.words = frozenset(w for p in self.phrases for w in p)
         # Misspellings are taken for the words of the world first, then for the robot's own words.
@@ -112,22 +133,30 @@ class Lexicon:
         several are as close (a guess between two words is no guess)."""
         if word in self.words or word in W.TALK_WORDS:
             return None
-        limit = _tolerance(word)
+        form = W.WORD_FORMS.get(word)
+        if form in self.words:
+            return form
+        short = len(word) == 3 and word.isascii() and word.isalpha()
+        limit = 1 if short else _tolerance(word)
         if not limit:
             return None
         found = process.extract(word, self._spellable, scorer=OSA.distance, score_cutoff=limit, limit=None)
+        if short:
+            found = [f for f in found if _typo_of(word, f[0])]
         if not found:
             return None
         best = min(d for _, d, _ in found)
         closest = [w for w, d, _ in found if d == best]
-        if len(closest) > 1:
-            closest = [w for w in closest if w in self._world_words]
+        # Ties: letters swapped beat letters changed ("wiat" is "wait", not "what"); then the world's words.
+        for better in (lambda w: sorted(w) == sorted(word), lambda w: w in self._world_words):
+            if len(closest) > 1 and any(better(w) for w in closest):
+                closest = [w for w in closest if better(w)]
         return closest[0] if len(closest) == 1 else None
 
     def tag(self, text: str) -> list[Token]:
         """Longest-match tagging, so "i mean" and "excuse me" are one token each. Number words become digits
         and misspelt words the words they are closest to; each such token keeps what was typed."""
-        raw, _ = as_digits(split_words(text))
+        raw, _ = as_digits(_ordinal_meals(split_words(text)))
         said = {}
         ws = []
         for w in raw:

@@ -112,6 +112,12 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
         steps = next((x for x in c if isinstance(x, int)), 1)
         return Instruction("move", (direction, Arg("distance", Ref(str(steps)), symbol=str(steps))), verb=_verb(c))
 
+    def move_said_without_verb(self, c: list[Any]) -> Instruction:
+        # "One step up instead": a whole move without its verb, a correction of a move (verb "").
+        direction = next(x for x in c if isinstance(x, Arg))
+        steps = next(x for x in c if isinstance(x, int))
+        return Instruction("move", (direction, Arg("distance", Ref(str(steps)), symbol=str(steps))), verb="")
+
     def amount(self, c: list[LarkToken]) -> int:
         word = str(c[0])
         return int(word) if word.isdigit() else W.NUMBERS[word]
@@ -147,6 +153,17 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
         obj, *tool = _refs(c)
         return Instruction(_action(c), (_as_arg(obj, "workpiece"), *tool), verb=_verb(c))
 
+    def tool_used_to(self, c: list[Any]) -> Instruction:
+        tool, obj = _refs(c)  # "use the socket to turn it"
+        verb = next(str(t) for t in c if isinstance(t, LarkToken) and t.type == "V_TOOL")
+        return Instruction(W.VERBS[verb][1], (_as_arg(obj, "workpiece"), Arg("tool", tool, role="with")), verb=verb)
+
+    def tool_given(self, c: list[Any]) -> Instruction:
+        # "give it a whack with the hammer", "give the bolt a turn with the wrench"
+        obj, *tool = _refs(c)
+        verb = next(str(t) for t in c if isinstance(t, LarkToken) and t.type == "V_TOOL")
+        return Instruction(W.VERBS[verb][1], (_as_arg(obj, "workpiece"), *tool), verb=verb)
+
     def use(self, c: list[Any]) -> Arg:
         (np,) = _refs(c)
         return Arg("any", np)  # a placeholder verb: the type comes from what the phrase denotes
@@ -166,6 +183,10 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
 
     def swap(self, c: list[Any]) -> tuple[tuple[str, str], ...]:
         new, old = [x for x in c if isinstance(x, list)]
+        return tuple(zip(new, old))
+
+    def swap_old_first(self, c: list[Any]) -> tuple[tuple[str, str], ...]:
+        old, new = [x for x in c if isinstance(x, list)]  # "swap the grapes for fries"
         return tuple(zip(new, old))
 
     def swaps(self, c: list[Any]) -> tuple[tuple[str, str], ...]:

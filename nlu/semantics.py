@@ -112,3 +112,4 @@ class Reading:
     guessed: list[tuple[str, str]] = field(default_factory=list)  # misspellings taken as words: (typed, taken)
     halt: bool = False  # a correction not understood: halt and ask rather than go on with what was rejected
     talk: bool = False  # names nothing of the task: small talk, answered shortly while the task goes on
+    question: bool = False  # asked as a question ("are you going to ...?"): never a correction

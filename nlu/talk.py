@@ -6,19 +6,28 @@ from nlu import words as W
 from nlu.lexicon import SKIPPED_KINDS, Token, split_words
 
 # Kinds of token that name something of the task: a thing, place, direction, number, meal, tool or action.
-TASK_KINDS = frozenset({"NAME", "NOUN", "ADJ", "OTHER", "DIRECTION", "UP", "DOWN", "NUM", "ONE", "STEP", "MEAL",
+TASK_KINDS = frozenset({"NAME", "NOUN", "ADJ", "OTHER", "DIRECTION", "UP", "DOWN", "NUM", "ONE", "GENERIC", "STEP", "MEAL",
                         "FOOD", "PRONOUN", "SOMETHING"}) | frozenset(k for k, _ in W.VERBS.values())
 # Editing terms and the words that work like them: an utterance with one of these rejects something.
 EDIT_LIKE = frozenset({"EDIT", "WAIT", "WELL", "NO", "INSTEAD", "CANCEL", "NOT", "SAID", "DONT"})
 # Words after which an unknown word fills the slot of a thing or place ("the flibber desk").
 _BEFORE_SLOT = frozenset({"DET", "ADJ", "NAME", "OTHER", "TO", "FROM", "WITH", "ON", "AT", "NOT", "AND", "IS", "OF",
                           "INSTEAD", "MEAL", "NUMBER"})
-_AFTER_SLOT = frozenset({"NOUN", "ONE", "ADJ", "NAME"})
+_AFTER_SLOT = frozenset({"NOUN", "ONE", "GENERIC", "ADJ", "NAME"})
 _IGNORED = SKIPPED_KINDS + ("COMMA", "SEQ")
 
 
-def names_task(tokens: list[Token]) -> bool:
-    return any(t.kind in TASK_KINDS for t in tokens)
+def names_task(tokens: list[Token], flagged: bool = False) -> bool:
+    """Whether a thing, place, direction, number, meal, tool or action is named. In a correction, an unknown
+    word that stands where a thing would be and ends the phrase names one too ("No, the flibber."; but "Sorry,
+    the phone rang." and "Thanks a lot." are talk)."""
+    if any(t.kind in TASK_KINDS for t in tokens):
+        return True
+    if not flagged:
+        return False
+    near = [t for t in tokens if t.kind not in _IGNORED]
+    return any(t.kind == "UNKNOWN" and in_slot(tokens, tokens.index(t)) and
+               all(u.kind != "UNKNOWN" for u in near[near.index(t) + 1:]) for t in near)
 
 
 def flags_correction(tokens: list[Token]) -> bool:
@@ -37,6 +46,11 @@ def in_slot(tokens: list[Token], i: int) -> bool:
     before = near[k - 1].kind if k > 0 else None
     after = near[k + 1].kind if k + 1 < len(near) else None
     return before in _BEFORE_SLOT or after in _AFTER_SLOT
+
+
+def is_question(tokens: list[Token]) -> bool:
+    words = content(tokens)
+    return bool(words) and words[0].text in W.QUESTION_OPENERS
 
 
 def unknown_verb(tokens: list[Token]) -> Token | None:

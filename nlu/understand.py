@@ -5,6 +5,7 @@ from dataclasses import dataclass, field, replace
 from typing import Callable
 
 from nlu import talk
+from nlu import words as W
 from nlu.correction import inherit_heads, is_correction, shares_structure, slots_to_try
 from nlu.inference import (
     fit_for,
@@ -16,7 +17,7 @@ from nlu.lexicon import SKIPPED_KINDS, Entity, Lexicon, Token
 from nlu.parser import parse
 from nlu.reference import Discourse, resolve
 from nlu.repair import MAX_WORDS, repair
-from nlu.semantics import Arg, Instruction, Problem, Reading, Utterance
+from nlu.semantics import Arg, Instruction, Problem, Reading, Ref, Utterance
 
 ASK_INSTEAD = "What should I do instead?"
 TOOL_USES = ("turnWith", "hitWith", "tightenWith", "loosenWith")
@@ -33,11 +34,19 @@ class Context:
     question: Problem | None = None  # a "Which block do you mean" just asked, waiting for its answer
     salient: tuple[str, ...] = ()  # things that win a tie: while teaching, what the taught phrase names
     halted: bool = False  # halted by a bare editing term ("Wait."): the next utterance is the correction
+    under_way: int | None = None  # which of the parts is being carried out now (None: all done)
     told: set[tuple[str, str]] = field(default_factory=set)  # guesses at misspellings already announced
 
     @property
     def parts(self) -> tuple[Instruction, ...]:
         return self.recent or ((self.last,) if self.last is not None else ())
+
+    def search_order(self) -> list[int]:
+        """Which parts a correction may reach, in the order to try them: the part under way, then those done
+        before it, latest first (paper §4.1.3), then those still waiting."""
+        n = len(self.parts)
+        now = self.under_way if self.under_way is not None and self.under_way < n else n - 1
+        return list(range(now, -1, -1)) + list(range(now + 1, n))
 
 
 def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Reading:
@@ -49,12 +58,21 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
         reading.problem = Problem(f"That is more than {MAX_WORDS} words; please say it in shorter parts.")
         return reading
     flagged = talk.flags_correction(tokens) or ctx.halted
+    reading.question = talk.is_question(tokens)
     reading.skipped = [t.text for t in tokens if t.kind in SKIPPED_KINDS]
     _note_guesses(reading, tokens, ctx)
     tokens = _drop_unknown(reading, tokens)
     if reading.problem is None:
         _read(reading, tokens, lexicon, ctx)
-    if reading.problem is not None and flagged and talk.names_task(tokens) and ctx.parts \
+    if reading.problem is None and reading.resolved is not None and reading.part is not None \
+            and reading.part < len(ctx.parts) - 1 and not reading.steps:
+        later = reread_after(ctx.parts, reading.part, reading.resolved, lexicon, ctx)
+        reading.steps = later if isinstance(later, list) else [reading.resolved, *ctx.parts[reading.part + 1:]]
+    if reading.problem is not None and reading.question and not reading.problem.pending:
+        # "Wait, are you going to the Alpha desk?": a question not understood is no correction
+        reading.problem, reading.talk = None, True
+        return reading
+    if reading.problem is not None and flagged and talk.names_task(tokens, True) and ctx.parts \
             and not reading.problem.pending:
         # Beyond the paper: a correction that is not understood must not leave the robot doing what the
         # person just rejected. It halts and asks (safety).
@@ -87,7 +105,7 @@ def _drop_unknown(reading: Reading, tokens: list[Token]) -> list[Token]:
     if verb is not None:
         reading.problem = Problem(f"I don't know how to {verb.text}.")
         return tokens
-    if not talk.names_task(tokens):
+    if not talk.names_task(tokens, talk.flags_correction(tokens)):
         reading.talk = True
         return tokens
     slot = next((i for i in unknown if talk.in_slot(tokens, i)), None)
@@ -110,7 +128,8 @@ def _read(reading: Reading, tokens: list[Token], lexicon: Lexicon, ctx: Context)
             reading.talk = True  # "Hello there." is not a failed instruction
             return
         # A word skipped as filling no slot did fill one after all: it is named, not "I don't understand".
-        reading.problem = Problem(f"I don't know the word '{reading.unknown[0]}'.") if reading.unknown else parsed
+        named = [w for w in reading.unknown if w not in W.TALK_WORDS]
+        reading.problem = Problem(f"I don't know the word '{named[0]}'.") if named else parsed
         return
     if ctx.halted and not parsed.edit_terms and parsed.kind in ("instruction", "fragment", "sequence"):
         parsed = replace(parsed, edit_terms=("(after the halt)",))  # the person was asked what to do instead
@@ -161,9 +180,11 @@ def _needs_tool(ins: Instruction) -> bool:
 
 def _corrected_part(parsed: Utterance, ins: Instruction, ctx: Context) -> int | None:
     """Which part of the last task a flagged instruction corrects: the latest that shares its structure."""
-    for i in range(len(ctx.parts) - 1, -1, -1):
+    for i in ctx.search_order():
         if is_correction(parsed, ctx.parts[i]):
             return i
+        if ins.verb == "" and ctx.parts[i].action == ins.action:
+            return i  # "two steps left" after a move: a move said without its verb corrects the move
     return None
 
 
@@ -181,7 +202,7 @@ def _sequence(reading: Reading, parsed: Utterance, lexicon: Lexicon, ctx: Contex
                 reading.problem = Problem("What should I use?")
                 return
             ins = replace(ins, args=(*ins.args, Arg("tool", held.ref, "with", held.symbol)))
-        got = resolve_instruction(ins, lexicon, ctx, {})
+        got = resolve_instruction(ins, lexicon, ctx, {}, near=_place_of(steps, lexicon))
         if isinstance(got, Problem):
             reading.problem = got if not got.pending else replace(got, pending=None, candidates=())
             return
@@ -194,6 +215,27 @@ def _sequence(reading: Reading, parsed: Utterance, lexicon: Lexicon, ctx: Contex
     if parsed.flagged_correction and ctx.parts:
         reading.corrects, reading.part = ctx.parts[-1], len(ctx.parts) - 1
     reading.resolved = steps[0]
+
+
+def _place_of(steps: list[Instruction], lexicon: Lexicon) -> str | None:
+    """Where the parts before leave the robot: "go to the Alpha desk and pick up the block" means the block there."""
+    places = {e.symbol for e in lexicon.entities if e.sem_type == "location"}
+    return next((a.symbol for s in reversed(steps) for a in reversed(s.args) if a.symbol in places), None)
+
+
+def reread_after(parts: tuple[Instruction, ...], k: int, new: Instruction, lexicon: Lexicon,
+                 ctx: Context) -> list[Instruction] | Problem:
+    """A correction of part k of a sequence: the parts after it are read again from their words, so "the
+    block" after "actually, the Beta desk" is the block there."""
+    steps = [new]
+    for ins in parts[k + 1:]:
+        words = replace(ins, args=tuple(a if a.sem_type in ("direction", "distance") else replace(a, symbol=None)
+                                        for a in ins.args))
+        got = resolve_instruction(words, lexicon, ctx, {}, near=_place_of(steps, lexicon))
+        if isinstance(got, Problem):
+            return got
+        steps.append(got)
+    return steps
 
 
 def _negation(reading: Reading, parsed: Utterance, lexicon: Lexicon, ctx: Context) -> None:
@@ -232,16 +274,23 @@ def _fragment(reading: Reading, parsed: Utterance, lexicon: Lexicon, ctx: Contex
         return
     rejected = _rejected_symbols(parsed, lexicon, ctx)
     first: Problem | None = None
-    for i in range(len(ctx.parts) - 1, -1, -1):
+    same: tuple[int, Instruction] | None = None
+    for i in ctx.search_order():
         got = substitute(ctx.parts[i], frag, lexicon, ctx, rejected)
+        if isinstance(got, Instruction) and str(got) == str(ctx.parts[i]) and len(ctx.parts) > 1:
+            same = same or (i, got)
+            continue  # "the Beta desk" for a part that goes there already: it is meant for another part
         if isinstance(got, Instruction):
             reading.corrects, reading.part = ctx.parts[i], i
             # the verb was not said again: a tool not for it does what it is for instead
             reading.resolved = switch_to_the_tools_use(got, lexicon, reading)
             return
         first = first or got
-    assert first is not None
-    reading.problem = first
+    if same is not None:  # no other part it could change: it changes nothing, and is a correction all the same
+        reading.corrects, reading.part = ctx.parts[same[0]], same[0]
+        reading.resolved = same[1]
+        return
+    reading.problem = first or Problem(f"I don't see how {frag.ref.words} fits what you asked.")
 
 
 def _swap_meal(ctx: Context, meal: Arg | None, swaps: tuple[tuple[str, str], ...], lexicon: Lexicon,
@@ -308,8 +357,7 @@ def substitute(old: Instruction, part: Arg, lexicon: Lexicon, ctx: Context,
     for i in order:
         slot = old.args[i]
         ref = part.ref
-        found = resolve(ref, slot.sem_type, lexicon.entities, ctx.discourse, head=slot.ref.head,
-                        exclude=(slot.symbol,) if slot.symbol else (), prefer=fit_for(old.action, lexicon))
+        found = _resolve_in_slot(ref, slot, old, lexicon, ctx)
         if isinstance(found, Problem):
             if first_problem is None and found.candidates:
                 first_problem = found
@@ -322,6 +370,19 @@ def substitute(old: Instruction, part: Arg, lexicon: Lexicon, ctx: Context,
     if first_problem is not None:
         return first_problem
     return Problem(f"I don't see how {part.ref.words} fits what you asked.")
+
+
+def _resolve_in_slot(ref: Ref, slot: Arg, old: Instruction, lexicon: Lexicon, ctx: Context) -> Entity | Problem:
+    """A fragment in a slot: "red" after "grab the yellow block" is the red block (the slot's noun), if there
+    is one; otherwise whatever red thing fits."""
+    def find(r: Ref) -> Entity | Problem:
+        return resolve(r, slot.sem_type, lexicon.entities, ctx.discourse, head=slot.ref.head,
+                       exclude=(slot.symbol,) if slot.symbol else (), prefer=fit_for(old.action, lexicon))
+    if ref.head is None and ref.pronoun is None and ref.mods and slot.ref.head:
+        found = find(replace(ref, head=slot.ref.head))
+        if isinstance(found, Entity):
+            return found
+    return find(ref)
 
 
 def _substitute_value(old: Instruction, part: Arg, lexicon: Lexicon, ctx: Context) -> Instruction | Problem:
@@ -348,9 +409,11 @@ def resolve_instruction(
     heads: dict[int, str],
     keep: dict[int, str] | None = None,
     exclude: tuple[str, ...] = (),
+    near: str | None = None,
 ) -> Instruction | Problem:
     """Ground every slot; places first, so "the block from the Alpha desk" means the block on it.
-    exclude: what a contrast rules out ("the block, not the red one")."""
+    exclude: what a contrast rules out ("the block, not the red one");
+    near: a place whose things win a tie (where an earlier part of a sequence leaves the robot)."""
     keep = keep or {}
     args = list(ins.args)
     found: dict[int, Entity] = {}
@@ -365,7 +428,7 @@ def resolve_instruction(
         else:
             on = place if arg.sem_type == "object" and place else None
             got = resolve(arg.ref, arg.sem_type, lexicon.entities, ctx.discourse, heads.get(i), ctx.where, on,
-                          prefer=ctx.salient, reject=exclude)
+                          prefer=ctx.salient + _things_at(near, lexicon, ctx), reject=exclude)
             if isinstance(got, Problem) and on is not None and ins.action == "retrieveFrom":
                 # Beyond the paper (§6): the description no longer fits at the corrected place; if one
                 # thing is there, the person surely means it.
@@ -384,6 +447,12 @@ def resolve_instruction(
         ctx.discourse.mention(found[i])
     result = replace(ins, args=tuple(args))
     return _check_swaps(result, found, lexicon)
+
+
+def _things_at(place: str | None, lexicon: Lexicon, ctx: Context) -> tuple[str, ...]:
+    if place is None:
+        return ()
+    return tuple(e.symbol for e in lexicon.entities if ctx.where(e.symbol) == place)
 
 
 def _check_swaps(ins: Instruction, found: dict[int, Entity], lexicon: Lexicon) -> Instruction | Problem:

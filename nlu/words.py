@@ -34,7 +34,7 @@ OWN_TERMINAL = {"wait": "WAIT", "well": "WELL", "no": "NO"}
 # "instead" works like an editing term but also appears inside substitutions ("fries instead of grapes").
 INSTEAD = "instead"
 
-FILLERS = ("uh", "um", "uhm", "er", "ah", "erm", "hmm", "uhh", "umm", "mm", "eh")
+FILLERS = ("uh", "um", "uhm", "er", "ah", "erm", "hmm", "uhh", "umm", "mm", "eh", "oh", "ooh", "aha", "uh huh")
 
 # Words around an instruction that carry no meaning of it: requests, politeness, calling the robot,
 # hedges and adverbs of manner. They are skipped wherever they stand, and `:why` lists them.
@@ -46,7 +46,24 @@ SKIP_WORDS = (
     "okay", "ok", "alright", "all right", "so", "just", "quickly", "slowly", "carefully", "gently", "again",
     "for me", "over", "please do", "if you can", "if you could", "if you would", "thank you please", "buddy",
     "then please", "also", "maybe", "perhaps", "you should", "you can", "you could", "try to", "i think",
+    "shaped", "right away", "once", "real quick", "as well", "too", "yourself",
 )
+# Questions open with these: one not understood is answered shortly, never taken for a correction.
+QUESTION_OPENERS = ("are", "is", "how", "where", "what", "when", "why", "who", "which", "do", "does", "did", "have",
+                    "has", "am", "was", "were", "isn't", "aren't")
+# Other forms of the world's descriptors: "the triangular block" is the triangle block.
+WORD_FORMS = {"triangular": "triangle", "circular": "round", "rounded": "round", "arched": "arch",
+              "squared": "square", "starred": "star", "longer": "long", "grey": "gray", "gray": "grey",
+              "colour": "color", "color": "colour"}
+# Nouns for any thing, standing for the head noun of the slot they fill, as "one" does: "the arch piece".
+GENERIC_NOUNS = ("piece", "thing", "object", "item", "pieces", "things", "ones")
+# Ordinals name meals ("the second meal"): read as "meal 2".
+ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7, "eighth": 8,
+            "ninth": 9, "tenth": 10}
+# Words taken only where the world does not use them otherwise: "square" is a unit on the map and a shape
+# among the blocks.
+FALLBACK_WORDS = {"square": "STEP", "squares": "STEP", "space": "STEP", "spaces": "STEP", "block": "STEP",
+                  "blocks": "STEP"}
 
 # Small talk: what the robot answers when nothing of the task is named; the task goes on. The first row
 # whose phrase occurs in the utterance answers it.
@@ -104,7 +121,7 @@ FUNCTION_WORDS = {
     "it": "PRONOUN",
     # "the other one", "a different desk", "another block": not the one meant before (paper §6)
     "other": "OTHER", "different": "OTHER", "another": "OTHER",
-    "one": "ONE",
+    "one": "ONE", **{w: "GENERIC" for w in GENERIC_NOUNS},
     "me": "ME", "you": "YOU",
     "meal": "MEAL", "number": "NUMBER",
     "step": "STEP", "steps": "STEP", "unit": "STEP", "units": "STEP", "metre": "STEP", "metres": "STEP",
@@ -143,7 +160,13 @@ VERBS = {
     "release": ("V_PUT", "placeObject"), "let go of": ("V_PUT", "placeObject"), "deposit": ("V_PUT", "placeObject"),
     "turn": ("V_TOOL", "turnWith"), "hit": ("V_TOOL", "hitWith"), "tighten": ("V_TOOL", "tightenWith"),
     "loosen": ("V_TOOL", "loosenWith"), "tap": ("V_TOOL", "hitWith"),
-    "use": ("V_USE", "use"), "try": ("V_USE", "use"),
+    "whack": ("V_TOOL", "hitWith"), "bang": ("V_TOOL", "hitWith"), "knock": ("V_TOOL", "hitWith"),
+    "hammer in": ("V_TOOL", "hitWith"), "screw": ("V_TOOL", "turnWith"), "twist": ("V_TOOL", "turnWith"),
+    "rotate": ("V_TOOL", "turnWith"), "unscrew": ("V_TOOL", "loosenWith"),
+    "use": ("V_USE", "use"), "try": ("V_USE", "use"), "go with": ("V_USE", "use"),
+    # Changing a meal's food: "swap the grapes for fries" (the old food first).
+    "swap": ("V_SWAP", "deliver"), "switch": ("V_SWAP", "deliver"), "exchange": ("V_SWAP", "deliver"),
+    "change": ("V_SWAP", "deliver"), "substitute": ("V_SWAP", "deliver"), "trade": ("V_SWAP", "deliver"),
     "deliver": ("V_DELIVER", "deliver"), "make": ("V_DELIVER", "deliver"), "serve": ("V_DELIVER", "deliver"),
     "prepare": ("V_DELIVER", "deliver"), "cook": ("V_DELIVER", "deliver"), "fix": ("V_DELIVER", "deliver"),
     "approach": ("V_APPROACH", "approach"),

@@ -110,6 +110,10 @@ def _why(session: Session, arg: str) -> str:
         return "Nothing has been said yet."
     r = session.readings[-1]
     lines = [f"said:      {r.said!r}"]
+    if r.skipped:
+        lines.append(f"skipped:   {', '.join(repr(w) for w in r.skipped)}")
+    if r.guessed:
+        lines.append(f"guessed:   {', '.join(f'{typed!r} as {taken!r}' for typed, taken in r.guessed)}")
     if r.utterance is not None:
         u = r.utterance
         lines.append(f"parsed:    {' '.join(u.words)}")
@@ -123,8 +127,16 @@ def _why(session: Session, arg: str) -> str:
             lines.append(f"as:        {u.kind}")
     if r.corrects is not None:
         lines.append(f"corrects:  {r.corrects}")
-    if r.resolved is not None:
+    if r.steps:
+        lines.append(f"steps:     {' → '.join(map(str, r.steps))}")
+    elif r.resolved is not None:
         lines.append(f"resolved:  {r.resolved}")
+    if r.negated is not None:
+        lines.append(f"not to do: {r.negated}")
+    if r.talk:
+        lines.append("as:        talk, not an instruction" if not r.question else "as:        a question I cannot answer")
+    if r.halt:
+        lines.append("halted:    a correction not understood in full; asked what to do instead")
     lines += [f"note:      {n}" for n in r.notes if not n.startswith("corrects ")]
     if r.problem is not None:
         lines.append(f"problem:   {r.problem.reply}")

@@ -120,6 +120,8 @@ class Session:
 
     def _hear(self, text: str) -> None:
         self._emit("heard", text)
+        pending = self.goals.pending()
+        self.context.under_way = next((i for i, (_, t) in enumerate(self._parts) if t in pending), None)
         reading = understand(text, self.lexicon, self.context)
         self.readings.append(reading)
         # A question asked is answered by the next utterance or not at all.
@@ -137,7 +139,11 @@ class Session:
             self._say_remarks(reading)
             return
         if reading.talk:
-            self._reply(small_talk(text))
+            doing, reply = self.goals.current, small_talk(text)
+            if reading.question and reply == "OK.":
+                # "Are you going to the Alpha desk?": what it can say is what it is doing
+                reply = "I can't answer that." + (f" I am going to {doing.description}." if doing else "")
+            self._reply(reply)
             return
         utt = reading.utterance
         assert utt is not None
@@ -232,6 +238,9 @@ class Session:
             if told is not None and told.action == ins.action and said <= {a.symbol for a in told.args}:
                 self.goals.cancel(task)
                 return f"OK, I won't {task.description}."
+        for told, task in reversed(self._parts):
+            if told.action == ins.action and said <= {a.symbol for a in told.args} and task.goal.satisfied(self.facts()):
+                return f"That is done already: I did {task.description}."
         return "OK, I won't."
 
     def _define_meal(self, number: str, foods: tuple[str, ...]) -> str:
@@ -286,8 +295,9 @@ class Session:
         return f"I am at ({x:.1f}, {y:.1f})."
 
     def _instruct(self, reading: Reading, ins: Instruction) -> bool:
-        """Act on an instruction understood; replies "OK." and returns True, or says why not."""
-        return self._instruct_all(reading, [ins])
+        """Act on an instruction understood; replies "OK." and returns True, or says why not. A correction of
+        an earlier part of a sequence comes with the parts after it, read again (`reading.steps`)."""
+        return self._instruct_all(reading, reading.steps if reading.corrects is not None and reading.steps else [ins])
 
     def _prepared(self, ins: Instruction, before: Instruction | None = None) -> Instruction | str:
         """The instruction with what it leaves to the world filled in, or what to say when it cannot be;
@@ -309,14 +319,18 @@ class Session:
         if reading.corrects is not None:
             reading.notes.append(f"corrects {reading.corrects}")
         planned: list[tuple[Instruction, Goal, list | None, int, str]] = []
+        pending = self.goals.pending()
+        ahead = self._said.get(id(pending[-1])) if pending and corrected is None else None
         for k, ins0 in enumerate(said):
-            ins = self._prepared(ins0, planned[-1][0] if planned else None)
+            # what is done before it: the part before, or the task it will wait for ("now put it down")
+            ins = self._prepared(ins0, planned[-1][0] if planned else ahead)
             if isinstance(ins, str):
                 self._reply(ins)
                 return False
             description = self.describe(ins)
+            after = planned[-1][1] if planned else (pending[-1].goal if pending and corrected is None else None)
             try:
-                goal, steps, undo = self.tasking.plan_for(reading, ins, corrected if k == 0 else None)
+                goal, steps, undo = self.tasking.plan_for(reading, ins, corrected if k == 0 else None, after)
             except ExpandError as err:  # a script from a hand-edited store, say: the robot says so and goes on
                 self._reply(f"I cannot {description}: {err}.")
                 return False
@@ -339,13 +353,10 @@ class Session:
         if len(planned) > 1:
             self._emit("sequence", " → ".join(f"{i + 1}. {p[4]}" for i, p in enumerate(planned)))
         self._say_remarks(reading)
-        later: list[tuple[Instruction, Task]] = []
         if corrected is not None and part is not None:
-            # A correction of an earlier part of a sequence: the parts after it are done again after it.
-            later = [(i, t) for i, t in self._parts[part + 1:]]
-            if corrected not in self.goals.pending():
-                for _, t in reversed(later):  # the last first, so none of them starts as another is dropped
-                    self.goals.cancel(t)
+            # A correction of an earlier part of a sequence: the parts after it are asked again after it.
+            for _, t in reversed(self._parts[part + 1:]):  # the last first, so none starts as another is dropped
+                self.goals.cancel(t)
         parts: list[tuple[Instruction, Task]] = []
         for k, (ins0, goal, steps, undo, description) in enumerate(planned):
             if k == 0 and corrected is not None:
@@ -355,13 +366,7 @@ class Session:
             self._said[id(task)] = ins0
             parts.append((ins0, task))
         if corrected is not None and part is not None:
-            kept_after = [(i, t) for i, t in later if t in self.goals.pending()]
-            for ins0, t in later:
-                if t not in self.goals.pending():  # cancelled above: asked again after the corrected part
-                    again = self.goals.submit(t.goal, t.description, list(t.given) if t.given else None, 0)
-                    self._said[id(again)] = ins0
-                    kept_after.append((ins0, again))
-            parts = self._parts[:part] + parts + kept_after
+            parts = self._parts[:part] + parts
         self._parts = parts
         self.context.recent = tuple(i for i, _ in parts) if len(parts) > 1 else ()
         self.context.last = parts[-1][0]

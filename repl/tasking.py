@@ -20,10 +20,13 @@ class Tasking:
 
     def __init__(self, session: Session) -> None:
         self.s = session
+        self._after: tuple[int, int] | None = None
 
     def plan_for(
-        self, reading: Reading, ins: Instruction, corrected: Task | None
+        self, reading: Reading, ins: Instruction, corrected: Task | None, after: Goal | None = None
     ) -> tuple[Goal | None, list[GroundAction] | None, int]:
+        """`after`: the goal of the task this one will wait for, which decides where a relative move begins."""
+        self._after = _cell_of(after.holds) if after is not None else None
         moves = self._move_plan(ins, corrected)
         steps, undo = moves if moves is not None else (self._script_plan(reading, ins, corrected), 0)
         goal = self.goal_for(ins, corrected)
@@ -57,13 +60,11 @@ class Tasking:
 
     def _start_cell(self, corrected: Task | None) -> tuple[int, int] | None:
         """Where the corrected move began, if it was a move that had begun."""
-        facts = corrected.start_facts if corrected is not None else None
-        cell = next((f for f in facts or () if f[:2] == ("cell", "robot")), None)
-        return (int(cell[2]), int(cell[3])) if cell else None
+        return _cell_of(corrected.start_facts if corrected is not None else None)
 
     def _move_target(self, ins: Instruction, corrected: Task | None) -> tuple[int, int]:
         """A relative move counts from where the robot stood before the move it corrects (paper §5)."""
-        start = self._start_cell(corrected) or self.s.world.grid_position() or (0, 0)
+        start = self._start_cell(corrected) or self._after or self.s.world.grid_position() or (0, 0)
         dx, dy = DIRECTIONS[ins.args[0].symbol or "up"]
         n = int(ins.args[1].symbol or 1)
         return start[0] + dx * n, start[1] + dy * n
@@ -75,6 +76,8 @@ class Tasking:
             return None
         grid = self.s.world.spec.grid or 1.0
         x, y = (c / grid for c in self.s.world.robot_pose[:2])
+        if self._after is not None and corrected is None:  # queued: it begins where the task before it ends
+            x, y = self._after
         undo: list[GroundAction] = []
         start = self._start_cell(corrected)
         target = self._move_target(ins, corrected)
@@ -110,6 +113,11 @@ class Tasking:
         matches = [a for a in self.s.goals.actions if a.name == call.name and a.call_args == call.args]
         fitting = [a for a in matches if a.pre <= here]
         return (fitting or matches or [GroundAction(call.name, call.args)])[0]
+
+
+def _cell_of(facts: frozenset | None) -> tuple[int, int] | None:
+    cell = next((f for f in facts or () if f[:2] == ("cell", "robot")), None)
+    return (int(cell[2]), int(cell[3])) if cell else None
 
 
 def _axis_moves(x: float, y: float, tx: int, ty: int) -> list[GroundAction]:
