@@ -86,14 +86,17 @@ class Lexicon:
         self._add("wait for me", "WAIT_ME")
         for word in W.SEQUENCE_WORDS:
             self._add(word, "SEQ")
-        for kind, terms in (("CANCEL", W.CANCEL_TERMS), ("SAID", W.SAID_TERMS), ("RESUME", W.RESUME_WORDS)):
+        tables: tuple[tuple[str, tuple[str, ...]], ...] = (
+            ("CANCEL", W.CANCEL_TERMS), ("SAID", W.SAID_TERMS), ("RESUME", W.RESUME_WORDS))
+        for kind, terms in tables:
             for term in terms:
                 self._add(term, kind)
         for term in W.EDITING_TERMS + W.EVERYDAY_EDITING_TERMS:
             self._add(term, W.OWN_TERMINAL.get(term, "EDIT"))
         self._add(W.INSTEAD, "INSTEAD")
-        for kind, terms in (("NOT", W.NOT_WORDS), ("BUT", W.BUT_WORDS), ("DONT", W.DONT_WORDS),
-                            ("FILLER", W.FILLERS), ("SKIP", W.SKIP_WORDS)):
+        tables = (("NOT", W.NOT_WORDS), ("BUT", W.BUT_WORDS), ("DONT", W.DONT_WORDS), ("FILLER", W.FILLERS),
+                  ("SKIP", W.SKIP_WORDS))
+        for kind, terms in tables:
             for term in terms:
                 self._add(term, kind)
         for word, kind in W.FUNCTION_WORDS.items():
@@ -157,8 +160,8 @@ class Lexicon:
         """Longest-match tagging, so "i mean" and "excuse me" are one token each. Number words become digits
         and misspelt words the words they are closest to; each such token keeps what was typed."""
         raw, _ = as_digits(_ordinal_meals(split_words(text)))
-        said = {}
-        ws = []
+        said: dict[int, str] = {}
+        ws: list[str] = []
         for w in raw:
             fixed = self.spelling(w) if not w.isdigit() else None
             if fixed is not None:

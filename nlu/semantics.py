@@ -2,7 +2,13 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
-from typing import Any
+from typing import Any, Literal
+
+# What an utterance is, as the parser tells it; the session handles each kind in one `match`.
+UtteranceKind = Literal[
+    "instruction", "sequence", "fragment", "negation", "stop", "cancel", "resume", "social", "question", "edits",
+    "define_meal", "teach", "teach_while_doing", "teach_end", "forget", "edit_script", "cannot",
+]
 
 
 @dataclass(frozen=True)
@@ -61,9 +67,7 @@ class Utterance:
 
     text: str
     words: tuple[str, ...]  # after repair: what the parser saw
-    # "instruction", "sequence", "fragment", "negation", "stop", "cancel", "resume", "social", "question",
-    # "edits", "define_meal", the teaching kinds, "cannot"
-    kind: str
+    kind: UtteranceKind
     edit_terms: tuple[str, ...] = ()
     instruction: Instruction | None = None
     fragment: Arg | None = None  # ellipsis or placeholder argument: "from the blue table", "use the Beta desk"

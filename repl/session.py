@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from typing import assert_never
 
 from nlu import Context, Instruction, Lexicon, Reading, understand
 from nlu.semantics import Arg, Ref
@@ -127,6 +128,9 @@ class Session:
         # A question asked is answered by the next utterance or not at all.
         self.context.question = reading.problem if reading.problem and reading.problem.candidates else None
         lesson = self.teacher.lesson
+        if lesson is not None and reading.utterance is not None and reading.utterance.kind == "sequence":
+            self._reply("Please teach me one step at a time.")
+            return
         if lesson is not None and not lesson.while_doing and reading.utterance is not None \
                 and reading.utterance.kind in ("instruction", "fragment"):
             # A step of a lesson: what it means is settled when teaching ends (§3.4), not against what runs now.
@@ -149,36 +153,46 @@ class Session:
         assert utt is not None
         if utt.kind not in ("social", "question", "edits"):
             self.context.halted = False
-        if utt.kind == "stop":
-            self.goals.cancel_all()
-            self._reply("OK.")
-        elif utt.kind in ("social", "cannot"):
-            self._reply(utt.reply)
-        elif utt.kind == "question":
-            self._reply(self._answer(utt.reply))
-        elif utt.kind == "define_meal":
-            self._reply(self._define_meal(*utt.reply))
-        elif utt.kind in ("teach", "teach_while_doing"):
-            self._reply(self.teacher.start(utt.reply, while_doing=utt.kind == "teach_while_doing"))
-        elif utt.kind == "teach_end":
-            reply = self.teacher.end(utt.reply)
-            self._reply(self._saved(reply) if reply == "OK." else reply)
-        elif utt.kind == "forget":
-            reply = self.teacher.forget(utt.reply)
-            self._reply(self._saved(reply) if reply == "OK." else reply)
-        elif utt.kind == "edit_script":
-            reply = self.teacher.edit(*utt.reply)
-            self._reply(self._saved(reply) if reply == "OK." else reply)
-        elif utt.kind == "cancel":
-            self._reply(self._cancel_last())
-        elif utt.kind == "resume":
-            reply = self._resume()
-            if reply:
-                self._reply(reply)
-        elif utt.kind == "negation":
-            assert reading.negated is not None
-            self._reply(self._negate(reading.negated))
-        elif lesson is not None and utt.kind in ("instruction", "fragment") and reading.resolved is not None:
+        match utt.kind:
+            case "stop":
+                self.goals.cancel_all()
+                self._reply("OK.")
+            case "social" | "cannot":
+                self._reply(utt.reply)
+            case "question":
+                self._reply(self._answer(utt.reply))
+            case "define_meal":
+                self._reply(self._define_meal(*utt.reply))
+            case "teach" | "teach_while_doing":
+                self._reply(self.teacher.start(utt.reply, while_doing=utt.kind == "teach_while_doing"))
+            case "teach_end" | "forget" | "edit_script":
+                reply = self.teacher.end(utt.reply) if utt.kind == "teach_end" else \
+                    self.teacher.forget(utt.reply) if utt.kind == "forget" else self.teacher.edit(*utt.reply)
+                self._reply(self._saved(reply) if reply == "OK." else reply)
+            case "cancel":
+                self._reply(self._cancel_last())
+            case "resume":
+                reply = self._resume()
+                if reply:
+                    self._reply(reply)
+            case "negation":
+                assert reading.negated is not None
+                self._reply(self._negate(reading.negated))
+            case "instruction" | "fragment" | "sequence":
+                self._act(reading, text)
+            case "edits":
+                # Only editing terms ("No!", "Wait."): halt, and the next utterance says what to do instead.
+                if self.context.last is not None:
+                    self._halt()
+                    self._reply(ASK_INSTEAD)
+                else:
+                    self._reply("OK.")
+            case _:
+                assert_never(utt.kind)
+
+    def _act(self, reading: Reading, text: str) -> None:
+        """An instruction, a sequence or the part of one that corrects what came before."""
+        if self.teacher.lesson is not None and reading.resolved is not None and not reading.steps:
             # Teaching while doing: each step is carried out as it is taught; corrections (and any undo they
             # need) run for real, but the script is still pruned from what was said.
             reply = self.teacher.take(text)
@@ -186,16 +200,10 @@ class Session:
                 self._reply(reply)
             elif not self._instruct(reading, reading.resolved):  # it says why, and the step is not kept
                 self.teacher.drop_last_step()
-        elif utt.kind == "sequence":
+        elif reading.steps and reading.corrects is None:
             self._instruct_all(reading, reading.steps)
         elif reading.resolved is not None:
             self._instruct(reading, reading.resolved)
-        elif self.context.last is not None:
-            # Only editing terms ("No!", "Wait."): halt, and the next utterance says what to do instead.
-            self._halt()
-            self._reply(ASK_INSTEAD)
-        else:
-            self._reply("OK.")
 
     def _say_remarks(self, reading: Reading) -> None:
         for remark in reading.remarks:
@@ -345,9 +353,9 @@ class Session:
         if corrected is None and len(planned) == 1 and self._already(planned[0][1], planned[0][4]):
             self._reply("I'm already doing that.")
             return True
-        ahead = self.goals.pending()
-        if corrected is None and ahead:
-            self._reply(f"OK, after I {ahead[-1].description}.")  # queued: done after what is under way
+        waiting = self.goals.pending()
+        if corrected is None and waiting:
+            self._reply(f"OK, after I {waiting[-1].description}.")  # queued: done after what is under way
         else:
             self._reply("OK.")
         if len(planned) > 1:
@@ -384,10 +392,11 @@ class Session:
             return f"I am not holding {self._labels.get(thing, thing)}."
         at = next((f[2] for f in self.facts() if f[:2] == ("at", "robot")), None)
         if before is not None:
-            places = {p.name for p in self.world.spec.places}
-            there = [a.symbol for a in before.args if a.symbol in places]
-            taken = [self.context.where(a.symbol) for a in before.args if a.symbol and a.symbol not in places]
-            at = (there or [t for t in taken if t] or [at])[-1]
+            names = {p.name for p in self.world.spec.places}
+            there = [a.symbol for a in before.args if a.symbol and a.symbol in names]
+            taken = [self.context.where(a.symbol) for a in before.args if a.symbol and a.symbol not in names]
+            found = [*there, *(t for t in taken if t)]
+            at = found[-1] if found else at
         if at is None:
             x, y, _ = self.world.robot_pose
             places = [p for p in self.world.spec.places if getattr(p, "solid", True)] or list(self.world.spec.places)
