@@ -146,6 +146,8 @@ class Lexicon:
         found = process.extract(word, self._spellable, scorer=OSA.distance, score_cutoff=limit, limit=None)
         if short:
             found = [f for f in found if _typo_of(word, f[0])]
+        # People seldom mistype the first letter (unless they swap it with the next): "sick" is not "pick".
+        found = [f for f in found if f[0][0] == word[0] or sorted(f[0]) == sorted(word)]
         if not found:
             return None
         best = min(d for _, d, _ in found)

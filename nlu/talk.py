@@ -57,11 +57,20 @@ def unknown_verb(tokens: list[Token]) -> Token | None:
     """An imperative starts with its verb: an unknown first content word, not a word of small talk and not
     a modifier of a noun ("flibber desk"), is an action the robot does not know ("Dance!")."""
     words = content(tokens)
-    if not words or words[0].kind != "UNKNOWN" or words[0].text in W.TALK_WORDS:
-        return None
+    if not words or words[0].kind != "UNKNOWN" or words[0].text in W.TALK_WORDS or not _latin(words[0].text):
+        return None  # a word of another script may be anything: it is named as a word, not called a verb
     if len(words) > 1 and words[1].kind in _AFTER_SLOT:
         return None
     return words[0]
+
+
+def sounds_like_talk(tokens: list[Token]) -> bool:
+    """Some word of it is a word of talk, an editing term or a known word ("my phone rang")."""
+    return any(t.kind != "UNKNOWN" or t.text in W.TALK_WORDS for t in tokens)
+
+
+def _latin(word: str) -> bool:
+    return all(ord(c) < 0x250 for c in word)
 
 
 def small_talk(text: str) -> str:

@@ -106,7 +106,10 @@ def _drop_unknown(reading: Reading, tokens: list[Token]) -> list[Token]:
         reading.problem = Problem(f"I don't know how to {verb.text}.")
         return tokens
     if not talk.names_task(tokens, talk.flags_correction(tokens)):
-        reading.talk = True
+        if talk.sounds_like_talk(tokens):
+            reading.talk = True
+        else:  # "flibber jabber", "机器人去桌子": nothing it knows at all
+            reading.problem = Problem(f"I don't know the word '{tokens[unknown[0]].text}'.")
         return tokens
     slot = next((i for i in unknown if talk.in_slot(tokens, i)), None)
     if slot is not None:
