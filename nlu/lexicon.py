@@ -4,11 +4,12 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from lemminflect import getAllLemmas
 from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
 from nlu import words as W
-from nlu.numbers import as_digits
+from nlu.numbers import NUMBER_WORDS, as_digits
 
 
 @dataclass(frozen=True)
@@ -45,8 +46,27 @@ SKIPPED_KINDS = ("SKIP", "FILLER")
 
 def split_words(text: str) -> list[str]:
     """Lower-case words; commas kept because they mark where a spoken repair starts."""
-    text = text.lower().replace("\u2019", "'").replace("\u2018", "'")
-    return _WORD.findall(text)
+    return [w.lower() for w in typed_words(text)]
+
+
+def typed_words(text: str) -> list[str]:
+    """The words as typed, capitals and all, so an unknown one is named exactly ("Schreibtisch")."""
+    return _WORD.findall(text.replace("\u2019", "'").replace("\u2018", "'"))
+
+
+def is_verb(word: str) -> bool:
+    """Whether an English word is a verb in its base form, as an imperative starts ("dance"), and not also an
+    adjective or adverb ("wrong", "about"); lemminflect's lexicon knows."""
+    lemmas = getAllLemmas(word)
+    return word in lemmas.get("VERB", ()) and not ({"ADJ", "ADV"} & set(lemmas))
+
+
+def _base_forms(word: str) -> list[str]:
+    """'heading' -> 'head', 'desks' -> 'desk': the lemmas of a plural or of a verb's -ing form ("would you mind
+    heading over ..."); not of a past tense, which tells of something done ("oops, dropped my pen")."""
+    lemmas = getAllLemmas(word)
+    verbs = lemmas.get("VERB", ()) if word.endswith("ing") else ()
+    return [lemma for lemma in (*lemmas.get("NOUN", ()), *verbs) if lemma != word]
 
 
 def _typo_of(word: str, meant: str) -> bool:
@@ -123,7 +143,7 @@ class Lexicon:
         self.words = frozenset(w for p in self.phrases for w in p)
         # Misspellings are taken for the words of the world first, then for the robot's own words.
         world = {w for e in self.entities for w in (e.kind, *e.synonyms, *e.names, *e.descriptors)}
-        self._spellable = sorted(w for w in self.words if w.isalpha() and len(w) >= 3)
+        self._spellable = sorted({w for w in self.words if w.isalpha() and len(w) >= 3} | set(NUMBER_WORDS))
         self._world_words = world
 
     def _add(self, phrase: str, kind: str) -> None:
@@ -134,11 +154,14 @@ class Lexicon:
     def spelling(self, word: str) -> str | None:
         """The one word of the lexicon a misspelt word is closest to, within a few edits; None when none or
         several are as close (a guess between two words is no guess)."""
-        if word in self.words or word in W.TALK_WORDS:
+        if word in self.words or word in W.TALK_WORDS or word in NUMBER_WORDS:
             return None
         form = W.WORD_FORMS.get(word)
         if form in self.words:
             return form
+        base = next((b for b in _base_forms(word) if b in self.words), None)
+        if base is not None:  # "heading over" is "head over", "the desks" "the desk"
+            return base
         short = len(word) == 3 and word.isascii() and word.isalpha()
         limit = 1 if short else _tolerance(word)
         if not limit:
@@ -161,14 +184,17 @@ class Lexicon:
     def tag(self, text: str) -> list[Token]:
         """Longest-match tagging, so "i mean" and "excuse me" are one token each. Number words become digits
         and misspelt words the words they are closest to; each such token keeps what was typed."""
-        raw, _ = as_digits(_ordinal_meals(split_words(text)))
-        said: dict[int, str] = {}
-        ws: list[str] = []
-        for w in raw:
-            fixed = self.spelling(w) if not w.isdigit() else None
-            if fixed is not None:
-                said[len(ws)] = w
-            ws.append(fixed or w)
+        typed = typed_words(text)
+        lower = [w.lower() for w in typed]
+        # Misspellings first, so a misspelt number word is read as a number.
+        spelt = [w if w == "," or w.isdigit() else (self.spelling(w) or w) for w in lower]
+        ws, origin = as_digits(_ordinal_meals(spelt))
+        said: dict[int, str] = {}  # as typed, where it was read as another word: a misspelling
+        unknown_as_typed: dict[int, str] = {}  # an unknown word, capitals and all ("Schreibtisch")
+        for j, k in enumerate(origin):  # the meal ordinals keep the count of words, so k indexes `typed` too
+            if spelt[k] != lower[k] and not spelt[k].isdigit():
+                said[j] = lower[k]
+            unknown_as_typed[j] = typed[k]
         out: list[Token] = []
         i = 0
         while i < len(ws):
@@ -185,7 +211,7 @@ class Lexicon:
                     break
             else:
                 kind = "NUM" if ws[i].isdigit() else "UNKNOWN"
-                out.append(Token(kind, ws[i], said.get(i, "")))
+                out.append(Token(kind, ws[i], said.get(i, "") or (unknown_as_typed.get(i, "") if kind == "UNKNOWN" else "")))
                 i += 1
         return out
 

@@ -10,6 +10,14 @@ _MULTIPLIERS = ("hundred", "thousand", "million")
 _LONGEST = 8  # words in the longest number phrase worth trying ("nine hundred and ninety nine thousand ...")
 
 
+# The words numbers are made of, so a misspelt one can be read ("fourty") and a right one is never taken for
+# another word ("five" is not "fine").
+NUMBER_WORDS = (
+    "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen fifteen sixteen "
+    "seventeen eighteen nineteen twenty thirty forty fifty sixty seventy eighty ninety hundred thousand million"
+).split()
+
+
 @lru_cache(maxsize=4096)
 def _value(words: tuple[str, ...]) -> int | None:
     if not words or words[0] == "and" or words[-1] == "and":
@@ -20,13 +28,15 @@ def _value(words: tuple[str, ...]) -> int | None:
         return None
 
 
-def as_digits(words: list[str]) -> tuple[list[str], list[tuple[str, str]]]:
-    """The words with each number phrase as digits, and what was read ('twenty five' -> '25').
-    A lone "one" stays a word: it is also the anaphor ("the red one") and the grammar tells the two apart."""
+def as_digits(words: list[str]) -> tuple[list[str], list[int]]:
+    """The words with each number phrase as digits ('twenty five' -> '25'), and for each word out the index of
+    the word in that it starts at. A lone "one" stays a word: it is also the anaphor ("the red one") and the
+    grammar tells the two apart."""
     out: list[str] = []
-    read: list[tuple[str, str]] = []
+    origin: list[int] = []
     i = 0
     while i < len(words):
+        origin.append(i)
         span = ["one" if k == 0 and w == "a" else w for k, w in enumerate(words[i : i + _LONGEST])]
         if span[0] == "one" and words[i] == "a" and not (len(span) > 1 and span[1] in _MULTIPLIERS):
             out.append(words[i])
@@ -39,6 +49,5 @@ def as_digits(words: list[str]) -> tuple[list[str], list[tuple[str, str]]]:
             continue
         value = _value(tuple(span[:n]))
         out.append(str(value))
-        read.append((" ".join(words[i : i + n]), str(value)))
         i += n
-    return out, read
+    return out, origin

@@ -239,9 +239,18 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
         swaps = next(x for x in c if isinstance(x, tuple))
         return ("swaps", (Arg("meal", c[0]), swaps))
 
+    def ack(self, c: list[Any]) -> None:
+        return None  # "Great, now ...": nothing of the instruction
+
     def sequence(self, c: list[Any]) -> tuple[str, Any]:
         steps = [x for x in c if not isinstance(x, LarkToken)]
-        odd = next((x for x in steps if not isinstance(x, Instruction)), None)
+        while len(steps) > 1 and steps[-1] == "stop":
+            steps.pop()  # "go to the door and stop": the stop is part of going there, not a cancel
+        # "go to the lake and then the city": a part without its verb takes the verb of the part before
+        steps = [_as_part(x) if isinstance(x, Ref) else x for x in steps]
+        if len(steps) == 1:
+            return ("instruction", steps[0]) if isinstance(steps[0], Instruction) else ("cannot", "")
+        odd = next((x for x in steps if not isinstance(x, (Instruction, Arg))), None)
         if odd is not None:
             return ("cannot", f"I can do actions on things one after another, but not \"{_what(odd)}\" among them.")
         return ("sequence", tuple(steps))
@@ -295,6 +304,8 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
                 out.update(kind="fragment", fragment=x[1][0], swaps=x[1][1])
             elif isinstance(x, tuple) and x[0] == "sequence":
                 out.update(kind="sequence", steps=x[1])
+            elif isinstance(x, tuple) and x[0] == "instruction":
+                out.update(kind="instruction", instruction=x[1])
             elif isinstance(x, tuple):
                 out.update(kind=x[0], reply=x[1])
         return out

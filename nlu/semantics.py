@@ -73,7 +73,8 @@ class Utterance:
     fragment: Arg | None = None  # ellipsis or placeholder argument: "from the blue table", "use the Beta desk"
     reply: Any = ""  # social phrases and questions: what they call for; define_meal: (number, foods)
     repaired: str = ""  # a repair made inside the utterance, shown by :why
-    steps: tuple[Instruction, ...] = ()  # a sequence: "go to the Alpha desk and pick up the red block"
+    # a sequence: "go to the Alpha desk and pick up the red block"; a part said without its verb is an Arg
+    steps: tuple[Instruction | Arg, ...] = ()
     rejected: Arg | None = None  # contrast: "not the Beta desk" in "the Alpha desk, not the Beta desk"
     swaps: tuple[tuple[str, str], ...] = ()  # a verbless meal change: "chicken instead of peaches"
 

@@ -3,7 +3,7 @@ words sit in a slot, and the short reply that talk about something else gets."""
 from __future__ import annotations
 
 from nlu import words as W
-from nlu.lexicon import SKIPPED_KINDS, Token, split_words
+from nlu.lexicon import SKIPPED_KINDS, Token, is_verb, split_words
 
 # Kinds of token that name something of the task: a thing, place, direction, number, meal, tool or action.
 TASK_KINDS = frozenset({"NAME", "NOUN", "ADJ", "OTHER", "DIRECTION", "UP", "DOWN", "NUM", "ONE", "GENERIC", "STEP", "MEAL",
@@ -15,6 +15,8 @@ _BEFORE_SLOT = frozenset({"DET", "ADJ", "NAME", "OTHER", "TO", "FROM", "WITH", "
                           "INSTEAD", "MEAL", "NUMBER"})
 _AFTER_SLOT = frozenset({"NOUN", "ONE", "GENERIC", "ADJ", "NAME"})
 _IGNORED = SKIPPED_KINDS + ("COMMA", "SEQ")
+# What an instruction's object or place starts with.
+_OBJECT_START = frozenset({"DET", "PRONOUN", "TO", "ME", "UP", "DOWN", "DIRECTION", "NUM", "MEAL", "SOMETHING"})
 
 
 def names_task(tokens: list[Token], flagged: bool = False) -> bool:
@@ -25,9 +27,9 @@ def names_task(tokens: list[Token], flagged: bool = False) -> bool:
         return True
     if not flagged:
         return False
-    near = [t for t in tokens if t.kind not in _IGNORED]
-    return any(t.kind == "UNKNOWN" and in_slot(tokens, tokens.index(t)) and
-               all(u.kind != "UNKNOWN" for u in near[near.index(t) + 1:]) for t in near)
+    unknown = [i for i, t in enumerate(tokens) if t.kind == "UNKNOWN"]
+    # every unknown word stands in a slot and none is a word of talk ("Sorry, someone is at the door.")
+    return bool(unknown) and all(tokens[i].text not in W.TALK_WORDS and in_slot(tokens, i) for i in unknown)
 
 
 def flags_correction(tokens: list[Token]) -> bool:
@@ -40,7 +42,9 @@ def content(tokens: list[Token]) -> list[Token]:
 
 
 def in_slot(tokens: list[Token], i: int) -> bool:
-    """Whether the unknown word at i stands where a thing or place is named."""
+    """Whether the unknown word at i stands where a thing or place is named (a word of talk never does)."""
+    if tokens[i].text in W.TALK_WORDS:
+        return False
     near = [t for t in tokens if t.kind not in _IGNORED]
     k = next(j for j, t in enumerate(near) if t is tokens[i])
     before = near[k - 1].kind if k > 0 else None
@@ -61,7 +65,11 @@ def unknown_verb(tokens: list[Token]) -> Token | None:
         return None  # a word of another script may be anything: it is named as a word, not called a verb
     if len(words) > 1 and words[1].kind in _AFTER_SLOT:
         return None
-    return words[0]
+    if len(words) > 1 and words[1].kind in _OBJECT_START:
+        return words[0]  # in a verb's place, before what it acts on: "frobnicate the red block"
+    if all(t.kind == "UNKNOWN" for t in words) and is_verb(words[0].text):
+        return words[0]  # "Dance!", but not "ugh", "no worries", "meh"
+    return None
 
 
 def sounds_like_talk(tokens: list[Token]) -> bool:

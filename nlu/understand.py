@@ -35,6 +35,7 @@ class Context:
     salient: tuple[str, ...] = ()  # things that win a tie: while teaching, what the taught phrase names
     halted: bool = False  # halted by a bare editing term ("Wait."): the next utterance is the correction
     under_way: int | None = None  # which of the parts is being carried out now (None: all done)
+    held: tuple[str, ...] = ()  # what the robot holds: "drop the block" means that one
     told: set[tuple[str, str]] = field(default_factory=set)  # guesses at misspellings already announced
 
     @property
@@ -109,14 +110,14 @@ def _drop_unknown(reading: Reading, tokens: list[Token]) -> list[Token]:
         if talk.sounds_like_talk(tokens):
             reading.talk = True
         else:  # "flibber jabber", "机器人去桌子": nothing it knows at all
-            reading.problem = Problem(f"I don't know the word '{tokens[unknown[0]].text}'.")
+            reading.problem = Problem(f"I don't know the word '{tokens[unknown[0]].said or tokens[unknown[0]].text}'.")
         return tokens
     slot = next((i for i in unknown if talk.in_slot(tokens, i)), None)
     if slot is not None:
-        reading.problem = Problem(f"I don't know the word '{tokens[slot].text}'.")
+        reading.problem = Problem(f"I don't know the word '{tokens[slot].said or tokens[slot].text}'.")
         return tokens
     reading.skipped += [tokens[i].text for i in unknown]
-    reading.unknown = [tokens[i].text for i in unknown]
+    reading.unknown = [tokens[i].said or tokens[i].text for i in unknown]
     return [t for t in tokens if t.kind != "UNKNOWN"]
 
 
@@ -131,7 +132,7 @@ def _read(reading: Reading, tokens: list[Token], lexicon: Lexicon, ctx: Context)
             reading.talk = True  # "Hello there." is not a failed instruction
             return
         # A word skipped as filling no slot did fill one after all: it is named, not "I don't understand".
-        named = [w for w in reading.unknown if w not in W.TALK_WORDS]
+        named = [w for w in reading.unknown if w.lower() not in W.TALK_WORDS]
         reading.problem = Problem(f"I don't know the word '{named[0]}'.") if named else parsed
         return
     if ctx.halted and not parsed.edit_terms and parsed.kind in ("instruction", "fragment", "sequence"):
@@ -196,6 +197,16 @@ def _sequence(reading: Reading, parsed: Utterance, lexicon: Lexicon, ctx: Contex
     part is what an earlier one named."""
     steps: list[Instruction] = []
     for ins in parsed.steps:
+        if isinstance(ins, Arg):  # "... and then the city": the part before, with this in its slot
+            if not steps:
+                reading.problem = Problem(f"What should I do with {ins.ref.words}?")
+                return
+            got_part = substitute(steps[-1], ins, lexicon, ctx)
+            if isinstance(got_part, Problem):
+                reading.problem = got_part
+                return
+            steps.append(got_part)
+            continue
         if _needs_tool(ins):
             # "Grab the hammer and hit the bolt": with the tool an earlier part took in hand
             held = next((a for s in reversed(steps) for a in s.args
@@ -275,10 +286,19 @@ def _fragment(reading: Reading, parsed: Utterance, lexicon: Lexicon, ctx: Contex
     if parsed.swaps:
         _settle(reading, _swap_meal(ctx, frag, parsed.swaps, lexicon, reading))
         return
+    foods = {e.kind for e in lexicon.entities if e.sem_type == "food"}
+    if parsed.rejected is not None and frag.ref.head in foods and parsed.rejected.ref.head in foods \
+            and any(p.action == "deliver" for p in ctx.parts):  # "the fries instead of the grapes"
+        swap = ((frag.ref.head, parsed.rejected.ref.head),)
+        _settle(reading, _swap_meal(ctx, None, swap, lexicon, reading))
+        return
     rejected = _rejected_symbols(parsed, lexicon, ctx)
     first: Problem | None = None
     same: tuple[int, Instruction] | None = None
-    for i in ctx.search_order():
+    order = ctx.search_order()
+    # "No, the farm instead of the city": the part that names what is rejected, wherever it is
+    order = sorted(order, key=lambda i: not ({a.symbol for a in ctx.parts[i].args} & set(rejected)))
+    for i in order:
         got = substitute(ctx.parts[i], frag, lexicon, ctx, rejected)
         if isinstance(got, Instruction) and str(got) == str(ctx.parts[i]) and len(ctx.parts) > 1:
             same = same or (i, got)
@@ -431,7 +451,8 @@ def resolve_instruction(
         else:
             on = place if arg.sem_type == "object" and place else None
             got = resolve(arg.ref, arg.sem_type, lexicon.entities, ctx.discourse, heads.get(i), ctx.where, on,
-                          prefer=ctx.salient + _things_at(near, lexicon, ctx), reject=exclude)
+                          prefer=ctx.salient + _things_at(near, lexicon, ctx) +
+                          (ctx.held if ins.action == "placeObject" else ()), reject=exclude)
             if isinstance(got, Problem) and on is not None and ins.action == "retrieveFrom":
                 # Beyond the paper (§6): the description no longer fits at the corrected place; if one
                 # thing is there, the person surely means it.

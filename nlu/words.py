@@ -10,13 +10,16 @@ EVERYDAY_EDITING_TERMS = (
     "correction", "no wait", "wait no", "no no", "nope", "oh no", "my mistake", "my bad", "sorry i meant",
     "on second thought", "on second thoughts", "change of plan", "change that to", "let me rephrase", "i mean it",
     "hang on", "hold on", "whoops", "err no", "no sorry", "sorry no", "no actually", "actually no", "not quite",
-    "i misspoke",
+    "i misspoke", "nah", "wait a second", "wait a minute", "wait a moment", "wait a sec", "hold on a second",
+    "hang on a second", "hold on a sec", "one second", "just a second", "just a moment", "hold it",
 )
 # Editing terms that, said alone, drop the goal instead of asking what to do instead.
 CANCEL_TERMS = (
     "never mind", "nevermind", "cancel that", "scratch that", "strike that", "forget it", "forget that",
     "forget about it", "don't bother", "belay that", "don't do that", "don't do it", "do not do that",
-    "ignore that", "disregard that",
+    "ignore that", "disregard that", "never mind that", "cancel it", "cancel the last one", "scrap that",
+    "scrap it", "forget what i said", "forget i said that", "forget i said anything", "cancel the last instruction",
+    "abort", "abort that",
 )
 # "I said X but I meant Y": what follows "I said" up to the next editing term is the part replaced.
 SAID_TERMS = ("i said", "i told you", "i asked for", "i asked you to")
@@ -46,7 +49,8 @@ SKIP_WORDS = (
     "okay", "ok", "alright", "all right", "so", "just", "quickly", "slowly", "carefully", "gently", "again",
     "for me", "over", "please do", "if you can", "if you could", "if you would", "thank you please", "buddy",
     "then please", "also", "maybe", "perhaps", "you should", "you can", "you could", "try to", "i think",
-    "shaped", "right away", "once", "real quick", "as well", "too", "yourself",
+    "shaped", "right away", "once", "that's right", "that is right", "exactly", "correct", "yes", "yeah", "yep",
+    "sure", "sounds good", "cool", "perfect", "real quick", "as well", "too", "yourself",
 )
 # Questions open with these: one not understood is answered shortly, never taken for a correction.
 QUESTION_OPENERS = ("are", "is", "how", "where", "what", "when", "why", "who", "which", "do", "does", "did", "have",
@@ -89,7 +93,8 @@ TALK_WORDS = (
     "just", "ok", "okay", "well", "hi", "hello", "bye", "thanks", "sorry", "phone", "rang", "back", "sec",
     "second", "minute", "moment", "something", "someone", "somebody", "door", "coffee", "lunch", "weather",
     "today", "tomorrow", "got", "get", "go", "going", "gonna", "let", "need", "want", "like", "think", "know",
-    "see", "look", "looks", "nice", "good", "great", "fine", "cool", "hmm", "lol", "haha", "wow",
+    "see", "look", "looks", "nice", "good", "great", "fine", "cool", "hmm", "lol", "haha", "wow", "bad", "not",
+    "someone", "anyone", "no", "worries", "worry", "about", "way", "rush", "wrong", "right",
 )
 
 # Sequence words in teaching ("First, approach the Beta desk." "Then, grab the block.") carry no meaning here.

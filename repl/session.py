@@ -123,6 +123,7 @@ class Session:
         self._emit("heard", text)
         pending = self.goals.pending()
         self.context.under_way = next((i for i, (_, t) in enumerate(self._parts) if t in pending), None)
+        self.context.held = tuple(f[2] for f in self.facts() if f[:2] == ("holding", "robot"))
         reading = understand(text, self.lexicon, self.context)
         self.readings.append(reading)
         # A question asked is answered by the next utterance or not at all.
@@ -239,8 +240,9 @@ class Session:
         return "OK." if live else "OK, I was not doing anything."
 
     def _negate(self, ins: Instruction) -> str:
-        """'Don't hit it.': the task under way or waiting that it names is cancelled."""
-        said = {a.symbol for a in ins.args if a.symbol}
+        """'Don't hit it.': the task under way or waiting that it names is cancelled. A move's number of
+        steps is left out: "don't move up" names any move up."""
+        said = {a.symbol for a in ins.args if a.symbol and a.sem_type != "distance"}
         for task in self.goals.pending():
             told = self._said.get(id(task))
             if told is not None and told.action == ins.action and said <= {a.symbol for a in told.args}:
@@ -350,7 +352,7 @@ class Session:
                 self._reply(f"I cannot {description}.")
                 return False
             planned.append((ins0, goal, steps, undo, description))
-        if corrected is None and len(planned) == 1 and self._already(planned[0][1], planned[0][4]):
+        if corrected is None and len(planned) == 1 and self._already(planned[0][0], planned[0][1], planned[0][4]):
             self._reply("I'm already doing that.")
             return True
         waiting = self.goals.pending()
@@ -380,9 +382,10 @@ class Session:
         self.context.last = parts[-1][0]
         return True
 
-    def _already(self, goal: Goal, description: str) -> bool:
-        """The same instruction again while it is under way or waiting."""
-        return any(t.goal == goal and t.description == description for t in self.goals.pending())
+    def _already(self, ins: Instruction, goal: Goal, description: str) -> bool:
+        """The same instruction again while it is under way or waiting (a relative move: said the same)."""
+        return any((t.goal == goal or str(self._said.get(id(t))) == str(ins)) and t.description == description
+                   for t in self.goals.pending())
 
     def _where_to_put(self, ins: Instruction, before: Instruction | None = None) -> Instruction | str:
         """'Put it down.': on the place the robot is at (or will be at, after the part before it), or else the
