@@ -156,10 +156,20 @@ def test_the_grammar_follows_the_lexicon_and_the_lark_frames() -> None:
     assert "<deliver> = <T_V_DELIVER>" in kitchen.jsgf and "<swap>" in kitchen.jsgf
     office = G.build(Session("office").lexicon)
     assert "peanut" not in office.words and "beta" in office.words and "<swap>" not in office.jsgf
-    # what the parser knows as digits is listened for as number words, and written back as digits
-    assert "twenty five" in office.jsgf and "25" not in office.words
-    assert G.written("move left twenty five steps".split(), Session("map").lexicon.phrases) == "move left 25 steps"
-    assert G.written("deliver meal number three".split(), Session("kitchen").lexicon.phrases) == "deliver meal number three"
+    # what the parser knows as digits is listened for as number words (the tens factored out), and handed
+    # over as heard: the parser reads number words itself
+    assert "( twenty | thirty | forty" in office.jsgf and "one hundred" in office.jsgf and "25" not in office.words
+    assert G.written("move left twenty five steps".split()) == "move left twenty five steps"
+    assert [t.text for t in Session("map").lexicon.tag("move left twenty five steps")] == ["move", "left", "25", "steps"]
+    # the new frames are there, requests are heard around a sentence, cancelling and going on alone
+    for rule in ("<sequence>", "<contrast>", "<rejected>", "<negation>", "<put>", "<on_pp>", "<amount_part>"):
+        assert f"{rule} = " in office.jsgf, rule
+    assert "<meal_swaps>" not in kitchen.jsgf and "<meal> [ <T_BUT> ] <swaps>" in kitchen.jsgf  # an alias is no rule
+    assert "public <utterance> = [ <lead> ] <start> [ <lead> ];" in office.jsgf and "could you" in office.jsgf
+    assert "never mind" in office.jsgf and "<T_RESUME>" in office.jsgf and "wait for me" in office.jsgf
+    # the robot's own words the dictionary lacks ("belay that") are left out without a message
+    without_belay = G.build(Session("office").lexicon, known=lambda w: w != "belay")
+    assert without_belay.missing == [] and "belay" not in without_belay.words and "never" in without_belay.words
 
 
 def test_a_word_loop_is_there_when_the_lark_grammar_cannot_be_followed() -> None:
@@ -199,7 +209,8 @@ def test_a_word_missing_from_the_dictionary_is_named_and_the_rest_still_heard(tm
     printer = EventPrinter(session, color=False)
     feed_speech(session, printer)
     assert session.goals.current is not None  # the session went on and took the instruction
-    assert session.say("Go to the Zorblax desk.") == ["OK."]  # typing the word still works
+    # typing the word still works (queued after the heard instruction under way)
+    assert session.say("Go to the Zorblax desk.") == ["OK, after I go to the Alpha desk."]
 
 
 # -- accuracy and the scenarios --------------------------------------------------------------------

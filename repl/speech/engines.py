@@ -110,7 +110,7 @@ class _GrammarEngine:
         t0 = time.perf_counter()
         with self._lock:
             words = self._recognise(np.asarray(samples, dtype=np.int16))
-        text = G.written(words, self._phrases)
+        text = G.written(words)
         return Heard(text, words, time.perf_counter() - t0)
 
     # -- per engine --

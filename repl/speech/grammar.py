@@ -12,10 +12,11 @@ back as digits afterwards.
 from __future__ import annotations
 
 import hashlib
+from functools import lru_cache
 import re
 from dataclasses import dataclass, field
 from importlib import resources
-from typing import Callable, Iterable
+from typing import Callable
 
 from lark import Token as LarkToken, Tree
 from lark.grammar import NonTerminal, Terminal
@@ -34,41 +35,72 @@ MAX_REPEAT = 2
 # "a" or "an", and espeak's "the" is often heard as one of them without it. Others weigh 1.
 PHRASE_WEIGHTS = {("the",): 10.0}
 
+# The everyday variants of the robot's words (nlu/words.py) are understood when typed, but only the commoner
+# ones are listened for: with all of them, "go" was heard as "roll", "go to" as "nope to", "i mean try" as
+# "i mean it drive" and "thank you" as "set a cube". A kind listed here is heard only as these phrases
+# (those the lexicon has); other kinds as all of theirs.
+COMMON_PHRASES = {
+    "EDIT": {"sorry", "i'm sorry", "excuse me", "oops", "i mean", "that is", "actually", "i guess", "i meant",
+             "rather", "no wait", "hang on", "hold on", "make that", "my mistake", "sorry i meant"},
+    "V_GO": {"go", "drive", "head", "navigate", "travel", "walk"},
+    "V_GRASP": {"grab", "grasp", "take"},
+    "V_GIVE": {"pass", "get", "hand", "give", "bring"},
+    "V_TOOL": {"turn", "hit", "tighten", "loosen", "tap"},
+    "V_USE": {"use", "try"},
+    "V_DELIVER": {"deliver", "make", "serve"},
+    "V_PUT": {"put", "place", "drop"},
+    "V_STOP": {"stop", "halt", "freeze"},
+    "V_SWAP": {"swap", "switch", "change"},
+    "CANCEL": {"never mind", "cancel that", "scratch that", "forget it", "forget that", "forget about it"},
+    "RESUME": {"go on", "continue", "carry on", "keep going"},
+    "THEN": {"then", "and then"},
+    "ONE": {"one"},
+    "DET": {"the", "a", "an"},
+    "FROM": {"from", "out of"},
+    "ON": {"on", "onto"},
+    "SKIP": {"could you", "can you", "would you", "could you please", "can you please", "would you please",
+             "please", "robot", "i'd like you to", "i want you to", "i need you to", "let's", "just", "now"},
+}
+
+# Requests and politeness around an instruction ("could you ... please"): listened for before and after
+# it, weighted low so they do not take the instruction's own words.
+SKIP_WEIGHT = 0.05
+
 
 def number_words(n: int) -> str:
-    """25 -> 'twenty five' (0..99)."""
+    """25 -> 'twenty five' (0..100)."""
+    if n == 100:
+        return "one hundred"
     if n < 20:
         return _ONES[n]
     tens, ones = divmod(n, 10)
     return _TENS[tens] + ("" if ones == 0 else " " + _ONES[ones])
 
 
-_SPOKEN_NUMBERS = {number_words(n): str(n) for n in range(100)}
-
-
 def spoken(phrase: tuple[str, ...]) -> tuple[str, ...]:
     """How a phrase of the lexicon is said: digits as number words."""
     out: list[str] = []
     for w in phrase:
-        out.extend(number_words(int(w)).split() if w.isdigit() and int(w) < 100 else [w])
+        out.extend(number_words(int(w)).split() if w.isdigit() and int(w) <= 100 else [w])
     return tuple(out)
 
 
-def written(words: list[str], lexicon_phrases: Iterable[tuple[str, ...]]) -> str:
-    """The heard words as the parser reads them: a spoken number the lexicon has only as digits becomes digits."""
-    known = {p[0] for p in lexicon_phrases if len(p) == 1}
-    out: list[str] = []
-    i = 0
-    while i < len(words):
-        two = " ".join(words[i : i + 2])
-        if i + 1 < len(words) and two in _SPOKEN_NUMBERS and two not in known:
-            out.append(_SPOKEN_NUMBERS[two])
-            i += 2
-            continue
-        w = words[i]
-        out.append(_SPOKEN_NUMBERS[w] if w in _SPOKEN_NUMBERS and w not in known else w)
-        i += 1
-    return " ".join(out)
+def written(words: list[str]) -> str:
+    """The heard words as the parser reads them: as heard. The parser reads number words itself
+    (nlu/numbers.py: "twenty five" is 25, "meal number three" meal 3)."""
+    return " ".join(words)
+
+
+def _numbers(values: set[int]) -> str:
+    """The number words for these values, the tens factored out ("( twenty | thirty ) [ one | two ... ]")
+    rather than a hundred alternatives: the same sentences, in a far smaller search."""
+    alts = [number_words(n) for n in sorted(values) if n < 20 or n == 100]
+    units = [number_words(u) for u in range(1, 10)]
+    full = [t for t in range(2, 10) if all(t * 10 + u in values for u in range(10))]
+    if full:
+        alts.append(f"( {' | '.join(_TENS[t] for t in full)} ) [ {' | '.join(units)} ]")
+    alts += [number_words(n) for n in sorted(values) if 20 <= n < 100 and n // 10 not in full]
+    return " | ".join(alts)
 
 
 @dataclass
@@ -89,18 +121,27 @@ def vocabulary_key(lexicon: Lexicon) -> str:
 
 
 def phrases_by_kind(lexicon: Lexicon, known: Callable[[str], bool] | None = None) -> tuple[dict[str, list[tuple[str, ...]]], list[str]]:
-    """The spoken phrases of each terminal kind, without those the engine's dictionary lacks; and those words."""
+    """The spoken phrases of each terminal kind, without those the engine's dictionary lacks; and those of
+    the lacking words the person can do something about: the world's and taught ones. The robot's own
+    everyday variants the dictionary lacks ("belay that", "pls") are left out without a word."""
     by_kind: dict[str, list[tuple[str, ...]]] = {}
     missing: set[str] = set()
+    own = _fixed_words()
     for phrase, kind in lexicon.phrases.items():
         said = spoken(phrase)
         lost = [w for w in said if known is not None and not known(w)]
         if lost:
-            missing.update(lost)
+            missing.update(w for w in lost if w not in own)
             continue
         if said not in by_kind.setdefault(kind, []):
             by_kind[kind].append(said)
     return by_kind, sorted(missing)
+
+
+@lru_cache(maxsize=1)
+def _fixed_words() -> frozenset[str]:
+    """The words of the robot's own fixed English, whatever the world."""
+    return frozenset(w for p in Lexicon([]).phrases for w in spoken(p))
 
 
 def build(lexicon: Lexicon, known: Callable[[str], bool] | None = None, grammar_text: str | None = None,
@@ -124,7 +165,14 @@ def build(lexicon: Lexicon, known: Callable[[str], bool] | None = None, grammar_
     if rules is None or loop:
         lines.append(f"public <utterance> = {word_loop};")
     else:
-        lines.append("public <utterance> = <start>;")
+        skip = _alts(by_kind.get("SKIP", []), "SKIP") if by_kind.get("SKIP") else ""
+        if skip:
+            # "could you ... please": heard around the sentence, never instead of its words
+            lines.append("public <utterance> = [ <lead> ] <start> [ <lead> ];")
+            lines.append(f"<lead> = /1/ <NULL> | /{SKIP_WEIGHT:g}/ <T_SKIP>;")
+            lines.append(f"<T_SKIP> = {skip};")
+        else:
+            lines.append("public <utterance> = <start>;")
         lines += [f"<{name}> = {body};" for name, body in rules.items()]
     return SpeechGrammar("\n".join(lines) + "\n", words, missing, key, structured=rules is not None and not loop)
 
@@ -163,6 +211,23 @@ def _descriptions(lexicon: Lexicon, by_kind: dict[str, list[tuple[str, ...]]]) -
     return f"{det}( {' | '.join(alts)} )"
 
 
+# What a sequence's later steps are listened for as: whole instructions, but not "use" nor a bare part
+# ("and the red one"). With them, "retrieve the block from the beta desk" was heard as "... from a beta and
+# use it" and "... from a beta and at it", a short step taking the place of "desk". Typed, they are read.
+NOT_A_LATER_STEP = ("use",)
+
+
+def _later_steps(bodies: dict[str, str | None]) -> None:
+    seq, instr = bodies.get("sequence"), bodies.get("instruction")
+    if not seq or not instr or not seq.startswith("<instruction> "):
+        return
+    alts = [a for a in instr.strip("( )").split(" | ") if a.strip("<>") not in NOT_A_LATER_STEP]
+    bodies["later_step"] = "( " + " | ".join(alts) + " )"
+    rest = seq[len("<instruction> "):]
+    rest = re.sub(r"\( <instruction> \| <part> \)|\( <part> \| <instruction> \)|<instruction>", "<later_step>", rest)
+    bodies["sequence"] = "<instruction> " + rest
+
+
 class _CannotFollow(Exception):
     pass
 
@@ -179,10 +244,12 @@ def _repeat(inner: str, least: int) -> str:
     return " ".join([inner] * least + ([optional] if optional else []))
 
 
-def _alts(phrases: list[tuple[str, ...]]) -> str:
-    said = [" ".join(_token(w) for w in p) for p in phrases]
-    if len(phrases) > 1 and any(p in PHRASE_WEIGHTS for p in phrases):
-        said = [f"/{PHRASE_WEIGHTS.get(p, 1.0):g}/ {s}" for p, s in zip(phrases, said)]
+def _alts(phrases: list[tuple[str, ...]], kind: str = "") -> str:
+    common = COMMON_PHRASES.get(kind)
+    heard = [p for p in phrases if common is None or " ".join(p) in common] or phrases
+    said = [" ".join(_token(w) for w in p) for p in heard]
+    if len(heard) > 1 and any(p in PHRASE_WEIGHTS for p in heard):
+        said = [f"/{PHRASE_WEIGHTS.get(p, 1.0):g}/ {s}" for p, s in zip(heard, said)]
     return " | ".join(said)
 
 
@@ -224,7 +291,13 @@ def _from_lark(text: str, by_kind: dict[str, list[tuple[str, ...]]], things: dic
         key = f"T_{name}"
         if key not in bodies:
             phrases = by_kind.get(name, [])
-            bodies[key] = _alts(phrases) if phrases else None
+            if name == "NUM":  # the digits the lexicon has, said as number words
+                values = {n for n in range(101) if spoken((str(n),)) in phrases}
+                rest = [p for p in phrases if p not in {spoken((str(n),)) for n in values}]
+                body = " | ".join(x for x in (_numbers(values) if values else "", _alts(rest)) if x)
+                bodies[key] = body or None
+            else:
+                bodies[key] = _alts(phrases, name) if phrases else None
         return None if bodies[key] is None else f"<{key}>"
 
     def conv(node: object) -> str | None:
@@ -280,5 +353,6 @@ def _from_lark(text: str, by_kind: dict[str, list[tuple[str, ...]]], things: dic
 
     if rule("start") is None:
         raise _CannotFollow("nothing can be said")
+    _later_steps(bodies)
     # An empty body ("" from an optional that cannot be said) is <NULL> in JSGF.
     return {name: (body or "<NULL>") for name, body in bodies.items() if body is not None}

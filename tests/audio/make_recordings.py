@@ -4,9 +4,13 @@
 Needs espeak-ng and sox (Debian: `apt-get install espeak-ng sox`); the tests only read the WAV files this
 writes, so they need neither. Run from anywhere: `python tests/audio/make_recordings.py`. Every file is
 16 kHz, mono, 16-bit PCM. `recordings.tsv` lists each file, the world it belongs to, the voice, the set (`paper`: the paper's
-scenario utterances; `more`: the rest of the robot's language) and what is said in it (utterances of a
-multi-utterance file separated by ' | '); the tests and `doinstead bench-speech`
-read it for the reference words.
+scenario utterances; `more`: the rest of the robot's language; `tolerant`: the phrasings the tolerant
+understanding added, requests, everyday editing terms, cancelling, putting down, numbers in words,
+sequences, contrast) and what is said in it (utterances of a multi-utterance file separated by ' | '); the
+tests and `doinstead bench-speech` read it for the reference words.
+
+A recording already there is kept (espeak-ng's output differs a little between its versions, and the
+committed figures are for the committed files); `--again` makes every one anew.
 """
 from __future__ import annotations
 
@@ -57,7 +61,18 @@ UTTERANCES = {
     "other_one": ("office", "No, the other one."),
     "other_desk": ("office", "Actually, go to the other desk."),
     "another_tool": ("tools", "No, another tool."),
+    # the tolerant understanding's phrasings (set `tolerant`)
+    "could_beta": ("office", "Could you go to the Beta desk, please?"),
+    "meant_alpha": ("office", "I meant the Alpha desk."),
+    "never_mind": ("office", "Never mind."),
+    "put_down": ("office", "Put it down."),
+    "move_left_25": ("map", "Move left twenty five steps."),
+    "alpha_and_pick": ("office", "Go to the Alpha desk and pick up the red block."),
+    "not_beta": ("office", "Not the Beta desk, the Alpha desk."),
+    "chicken_instead": ("kitchen", "Chicken instead of peaches."),
 }
+TOLERANT = ("could_beta", "meant_alpha", "never_mind", "put_down", "move_left_25", "alpha_and_pick", "not_beta",
+            "chicken_instead")
 PAPER = ("go_beta", "actually_alpha", "retrieve_alpha", "use_beta", "meal_three", "meal_one_instead")
 # Recordings of several utterances, split by silence when heard: the scenarios as one would say them,
 # with the silence (seconds) between them. Heard from a recording, an utterance is said when it ends, so
@@ -93,25 +108,36 @@ def write(path: Path, data: bytes) -> None:
         w.writeframes(data)
 
 
-def main() -> None:
+def set_of(name: str) -> str:
+    return "paper" if name in PAPER else "tolerant" if name in TOLERANT else "more"
+
+
+def main(again: bool = False) -> None:
     rows = ["file\tworld\tvoice\tset\ttext"]
     lead = b"\0\0" * int(LEAD * RATE)
     for voice in VOICES:
         tag = voice.replace("+", "_").lower()
         for name, (world, text) in UTTERANCES.items():
             out = HERE / f"{name}.{tag}.wav"
-            speak(text, voice, out)
-            rows.append(f"{out.name}\t{world}\t{voice}\t{'paper' if name in PAPER else 'more'}\t{text}")
+            if again or not out.is_file():
+                speak(text, voice, out)
+            rows.append(f"{out.name}\t{world}\t{voice}\t{set_of(name)}\t{text}")
         for name, (world, parts, gap) in SCENARIOS.items():
             out = HERE / f"{name}.{tag}.wav"
+            if out.is_file() and not again:
+                rows.append(f"{out.name}\t{world}\t{voice}\tpaper\t{' | '.join(UTTERANCES[p][1] for p in parts)}")
+                continue
             pieces = [frames(HERE / f"{p}.{tag}.wav") for p in parts]
             write(out, lead + (b"\0\0" * int(gap * RATE)).join(pieces) + lead)
             rows.append(f"{out.name}\t{world}\t{voice}\tpaper\t{' | '.join(UTTERANCES[p][1] for p in parts)}")
     # One recording in another format, for the resampling path: 44.1 kHz stereo.
     src = HERE / "go_beta.en-us.wav"
-    subprocess.run(["sox", str(src), "-r", "44100", "-c", "2", str(HERE / "go_beta.44k-stereo.wav")], check=True)
+    if again or not (HERE / "go_beta.44k-stereo.wav").is_file():
+        subprocess.run(["sox", str(src), "-r", "44100", "-c", "2", str(HERE / "go_beta.44k-stereo.wav")], check=True)
     (HERE / "recordings.tsv").write_text("\n".join(rows) + "\n")
 
 
 if __name__ == "__main__":
-    main()
+    import sys
+
+    main(again="--again" in sys.argv[1:])
