@@ -61,6 +61,10 @@ def is_verb(word: str) -> bool:
     return word in lemmas.get("VERB", ()) and not ({"ADJ", "ADV"} & set(lemmas))
 
 
+def known_english(word: str) -> bool:
+    return bool(getAllLemmas(word))
+
+
 def _base_forms(word: str) -> list[str]:
     """'heading' -> 'head', 'desks' -> 'desk': the lemmas of a plural or of a verb's -ing form ("would you mind
     heading over ..."); not of a past tense, which tells of something done ("oops, dropped my pen")."""

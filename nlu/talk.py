@@ -3,7 +3,7 @@ words sit in a slot, and the short reply that talk about something else gets."""
 from __future__ import annotations
 
 from nlu import words as W
-from nlu.lexicon import SKIPPED_KINDS, Token, is_verb, split_words
+from nlu.lexicon import SKIPPED_KINDS, Token, is_verb, known_english, split_words
 
 # Kinds of token that name something of the task: a thing, place, direction, number, meal, tool or action.
 TASK_KINDS = frozenset({"NAME", "NOUN", "ADJ", "OTHER", "DIRECTION", "UP", "DOWN", "NUM", "ONE", "GENERIC", "STEP", "MEAL",
@@ -65,8 +65,8 @@ def unknown_verb(tokens: list[Token]) -> Token | None:
         return None  # a word of another script may be anything: it is named as a word, not called a verb
     if len(words) > 1 and words[1].kind in _AFTER_SLOT:
         return None
-    if len(words) > 1 and words[1].kind in _OBJECT_START:
-        return words[0]  # in a verb's place, before what it acts on: "frobnicate the red block"
+    if len(words) > 1 and words[1].kind in _OBJECT_START and (is_verb(words[0].text) or not known_english(words[0].text)):
+        return words[0]  # in a verb's place, before what it acts on: "frobnicate the red block", not "talking to"
     if all(t.kind == "UNKNOWN" for t in words) and is_verb(words[0].text):
         return words[0]  # "Dance!", but not "ugh", "no worries", "meh"
     return None

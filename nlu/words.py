@@ -30,7 +30,8 @@ BUT_WORDS = ("but",)
 DONT_WORDS = ("don't", "do not", "dont", "never")
 # Going on after a halt ("Wait." ... "Go on.").
 RESUME_WORDS = ("go on", "continue", "carry on", "keep going", "resume", "as you were", "proceed", "go ahead",
-                "okay go on", "you can go on", "that's fine go on", "keep on")
+                "okay go on", "you can go on", "that's fine go on", "keep on", "don't stop", "do not stop",
+                "never mind go on", "keep at it")
 # Editing terms that also begin other phrases ("wait for me", "well done", "no thanks") get their own
 # terminal so the grammar can tell the two uses apart.
 OWN_TERMINAL = {"wait": "WAIT", "well": "WELL", "no": "NO"}
@@ -149,6 +150,8 @@ for _d in range(0, 101):
 VERBS = {
     "go": ("V_GO", "goTo"), "drive": ("V_GO", "goTo"), "head": ("V_GO", "goTo"), "come": ("V_GO", "goTo"),
     "get going": ("V_GO", "goTo"), "roll": ("V_GO", "goTo"), "return": ("V_GO", "goTo"),
+    "head for": ("V_GO", "goTo"), "make for": ("V_GO", "goTo"), "make your way to": ("V_GO", "goTo"),
+    "go for": ("V_GO", "goTo"), "run to": ("V_GO", "goTo"),
     "navigate": ("V_GO", "goTo"), "travel": ("V_GO", "goTo"), "walk": ("V_GO", "goTo"),
     "move": ("V_MOVE", "goTo"),
     "stop": ("V_STOP", "stop"), "halt": ("V_STOP", "stop"), "cancel": ("V_STOP", "stop"), "freeze": ("V_STOP", "stop"),
