@@ -5,6 +5,9 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING, Literal
 
+from .navigation import doorway_normal, path_length, route
+from .world_file import DOORWAY
+
 if TYPE_CHECKING:
     from .world import World
 
@@ -70,10 +73,20 @@ class _Steer:
         return dist
 
 
+PASS_RADIUS = 0.2  # a waypoint on the way is passed this close, without stopping
+
+
+def _pass(world: World, steer: _Steer, point: tuple[float, float]) -> bool:
+    """Steer one step towards a waypoint on the way; True once it is passed."""
+    return steer(world, point) <= PASS_RADIUS
+
+
 class GoTo(Primitive):
     """goTo(place): drive to the centre of the place's zone, stop, then face the place.
     A place on a running belt is chased where it is now; the robot can only stop on it once
-    the belt has stopped, so goTo(plate) also waits for the plate to reach the station."""
+    the belt has stopped, so goTo(plate) also waits for the plate to reach the station.
+    When walls stand in the straight line it drives through doorways (navigation.route),
+    passing each waypoint without stopping."""
 
     name = "goTo"
     arity = 1
@@ -92,6 +105,7 @@ class GoTo(Primitive):
         self.steer = _Steer(self.BRAKE_RADIUS)
         self.deadline = 0.0
         self.arrived = False
+        self.via: list[tuple[float, float]] = []  # waypoints still to pass before the zone
 
     def _aims(self, world: World) -> tuple[tuple[float, float], tuple[float, float]]:
         """The zone centre to stop at and the place centre to face, as they are now."""
@@ -102,7 +116,10 @@ class GoTo(Primitive):
         x, y, _ = world.robot_pose
         (tx, ty), _ = self._aims(world)
         dist = math.hypot(tx - x, ty - y)
-        self.deadline = world.time + dist / self.MAX_SPEED * 3 + 10  # generous: turning, bumps
+        if world.spec.walls and not world.places[self.args[0]].carried:
+            self.via = route(world, (x, y), (tx, ty))[:-1]
+            dist = path_length((x, y), [*self.via, (tx, ty)])
+        self.deadline = world.time + dist / self.MAX_SPEED * 3 + 10 + 3 * len(self.via)  # generous: turning, bumps
 
     def update(self, world: World) -> Status:
         body = world.robot_body
@@ -124,6 +141,9 @@ class GoTo(Primitive):
             return "failed"
         if self.arrived:
             world.drive(0.0, err)  # turn in place
+        elif self.via:
+            if _pass(world, self.steer, self.via[0]):
+                self.via.pop(0)
         else:
             self.steer(world, target)
         return "running"
@@ -368,9 +388,228 @@ def _tool_use(name: str, past: str) -> type[_UseTool]:
     return type(name[0].upper() + name[1:], (_UseTool,), {"name": name, "PAST": past, "__doc__": _UseTool.__doc__})
 
 
+
+def _number(prim: str, what: str, text: str) -> float:
+    """A primitive's numeric argument (they arrive as strings): finite, or ValueError."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise ValueError(f"{prim}: {what} must be a number, not {text!r}") from None
+    if not math.isfinite(value):
+        raise ValueError(f"{prim}: {what} must be a finite number, not {text!r}")
+    return value
+
+
+class Drive(Primitive):
+    """drive(metres): drive a signed distance along the heading it had when it began (negative:
+    backwards), measured off the body as progress along that heading; it holds that heading.
+    Range sensing stops it STOP_GAP short of a wall or solid place in the way: it then fails,
+    saying what is in the way and how far it got."""
+
+    name = "drive"
+    arity = 1
+    MAX_SPEED = 1.0  # m/s
+    GAIN = 2.0  # speed per metre still to go; 2 m/s^2 at top speed, within what the joints can brake
+    ARRIVED = 0.01  # success: within this of the distance (the promise is 2 cm)...
+    STOPPED = 0.02  # ...and slower than this (m/s)
+    BRAKE_AT = 0.004  # stop commanding motion this close
+    STOP_GAP = 0.05  # stop this far short of an obstacle
+    STALL_TIME = 1.0  # s of commanded motion with under STALL_DIST of progress: something is in the way
+    STALL_DIST = 0.01
+
+    def __init__(self, world: World, args: tuple[str, ...]) -> None:
+        super().__init__(world, args)
+        self.metres = _number(self.name, "the distance in metres", args[0])
+        self.origin = (0.0, 0.0)
+        self.unit = (1.0, 0.0)
+        self.angle = 0.0
+        self.deadline = 0.0
+        self.stall = (0.0, 0.0)  # (time, progress) when progress was last made
+
+    def initialise(self, world: World) -> None:
+        body = world.robot_body
+        self.origin = (body.position.x, body.position.y)
+        self.angle = body.angle
+        self.unit = (math.cos(body.angle), math.sin(body.angle))
+        self.deadline = world.time + abs(self.metres) / self.MAX_SPEED * 3 + 5
+        self.stall = (world.time, 0.0)
+
+    def progress(self, world: World) -> float:
+        """Signed metres moved along the starting heading so far."""
+        p = world.robot_body.position
+        return (p.x - self.origin[0]) * self.unit[0] + (p.y - self.origin[1]) * self.unit[1]
+
+    def update(self, world: World) -> Status:
+        body = world.robot_body
+        got = self.progress(world)
+        rem = self.metres - got
+        speed = body.velocity.length
+        if abs(rem) <= self.ARRIVED and speed < self.STOPPED:
+            return "succeeded"
+        sense = 1.0 if rem > 0 else -1.0
+        free, what = world.clearance((self.unit[0] * sense, self.unit[1] * sense), abs(rem) + self.STOP_GAP + 0.5)
+        allowed = min(abs(rem), max(0.0, free - self.STOP_GAP))
+        if what is not None and allowed < abs(rem) - self.ARRIVED and allowed < self.ARRIVED and speed < self.STOPPED:
+            self.failure = f"{what} is in the way after {abs(got):.2f} m"
+            return "failed"
+        if abs(got - self.stall[1]) >= self.STALL_DIST:
+            self.stall = (world.time, got)
+        elif allowed > self.ARRIVED and world.time - self.stall[0] >= self.STALL_TIME:
+            self.failure = f"{what or 'something'} is in the way after {abs(got):.2f} m"
+            return "failed"
+        if world.time >= self.deadline:
+            self.failure = f"did not drive {self.metres:g} m in time ({abs(rem):.2f} m short)"
+            return "failed"
+        err = self.angle - body.angle  # hold the heading it began with
+        if allowed <= self.BRAKE_AT:
+            world.drive(0.0, err)
+        else:
+            world.drive(sense * min(self.MAX_SPEED, self.GAIN * allowed), err)
+        return "running"
+
+    def terminate(self, world: World, status: str) -> None:
+        world.brake()
+
+
+class Turn(Primitive):
+    """turn(degrees): turn in place by a signed angle, positive = counter-clockwise (left), from the
+    heading it had when it began, measured off the body and unwrapped (360 is a full turn)."""
+
+    name = "turn"
+    arity = 1
+    DONE = math.radians(0.5)  # success: within this of the angle (the promise is 1 degree)...
+    STILL = 0.05  # ...and turning slower than this (rad/s)
+
+    def __init__(self, world: World, args: tuple[str, ...]) -> None:
+        super().__init__(world, args)
+        self.radians = math.radians(_number(self.name, "the angle in degrees", args[0]))
+        self.target = 0.0
+        self.deadline = 0.0
+
+    def delta(self, world: World) -> float:
+        """How far to turn from the heading now (radians, counter-clockwise)."""
+        return self.radians
+
+    def initialise(self, world: World) -> None:
+        body = world.robot_body
+        self.target = body.angle + self.delta(world)  # pymunk's angle is unwrapped already
+        self.deadline = world.time + abs(self.target - body.angle) / MAX_TURN_RATE * 3 + 5
+
+    def update(self, world: World) -> Status:
+        body = world.robot_body
+        err = self.target - body.angle
+        if abs(err) <= self.DONE and abs(body.angular_velocity) < self.STILL:
+            return "succeeded"
+        if world.time >= self.deadline:
+            self.failure = f"did not turn {self.args[0]} degrees in time ({math.degrees(abs(err)):.1f} degrees short)"
+            return "failed"
+        world.drive(0.0, err)
+        return "running"
+
+    def terminate(self, world: World, status: str) -> None:
+        world.brake()
+
+
+MAX_TURN_RATE = 2.0  # rad/s: the world's MAX_TURN, for deadlines
+
+BEARINGS = {"north": 0.0, "northeast": 45.0, "east": 90.0, "southeast": 135.0, "south": 180.0,
+            "southwest": 225.0, "west": 270.0, "northwest": 315.0}
+
+
+class Face(Turn):
+    """face(bearing): turn the shortest way to an absolute compass bearing in degrees, 0 = north (+y),
+    90 = east (+x), 180 = south, 270 = west (any number; taken modulo 360). A compass word
+    ("northwest", as World.facts spells it) is accepted too."""
+
+    name = "face"
+
+    def __init__(self, world: World, args: tuple[str, ...]) -> None:
+        word = args[0].strip().lower().replace(" ", "").replace("-", "") if len(args) == 1 else ""
+        bearing = str(BEARINGS[word]) if word in BEARINGS else None
+        super().__init__(world, args if bearing is None else (bearing,))
+        self.args = args
+        self.bearing = math.degrees(self.radians) % 360.0
+
+    def delta(self, world: World) -> float:
+        return _heading_error(world, math.radians(90.0 - self.bearing))
+
+
+class GoThrough(Primitive):
+    """goThrough(doorway): drive to the doorway (through others on the way if need be), line up square
+    to its wall, and on through it to a point PAST metres beyond the gap, on the side away from
+    where the robot began; it stops there facing on through."""
+
+    name = "goThrough"
+    arity = 1
+    PAST = 1.0
+    LINE_UP = 0.8  # the point square to the wall this far before the gap
+    ARRIVED = 0.1
+    STOPPED = 0.05
+
+    def __init__(self, world: World, args: tuple[str, ...]) -> None:
+        super().__init__(world, args)
+        place = world.places.get(args[0])
+        if place is None or place.kind != DOORWAY:
+            doors = ", ".join(p.name for p in world.spec.places if p.kind == DOORWAY) or "none"
+            raise ValueError(f"goThrough: {args[0]!r} is not a doorway (doorways: {doors})")
+        self.steer = _Steer(brake_radius=0.05)
+        self.via: list[tuple[float, float]] = []
+        self.target = (0.0, 0.0)
+        self.deadline = 0.0
+
+    def initialise(self, world: World) -> None:
+        door = world.places[self.args[0]]
+        nx, ny = doorway_normal(world, door)
+        cx, cy = door.zone.x, door.zone.y
+        body = world.robot_body
+        x, y = body.position
+        along, across = (x - cx) * nx + (y - cy) * ny, abs((x - cx) * ny - (y - cy) * nx)
+        if abs(along) < 1e-6:  # in the gap itself: on the way it is facing
+            along = -(body.rotation_vector.x * nx + body.rotation_vector.y * ny)
+        side = 1.0 if along > 0 else -1.0  # the side it starts on, along the normal
+        self.target = (cx - side * nx * self.PAST, cy - side * ny * self.PAST)
+        if abs(along) < self.LINE_UP and across < door.zone.radius:
+            self.via = []  # already lined up in the gap
+        else:
+            near = (cx + side * nx * self.LINE_UP, cy + side * ny * self.LINE_UP)
+            self.via = [*route(world, (x, y), near), (cx, cy)]
+        dist = path_length((x, y), [*self.via, self.target])
+        self.deadline = world.time + dist / _Steer.MAX_SPEED * 3 + 10 + 3 * len(self.via)
+
+    def update(self, world: World) -> Status:
+        body = world.robot_body
+        dist = math.hypot(self.target[0] - body.position.x, self.target[1] - body.position.y)
+        if not self.via and dist <= self.ARRIVED and body.velocity.length < self.STOPPED:
+            return "succeeded"
+        if world.time >= self.deadline:
+            self.failure = f"did not get through {_the(self.args[0])} in time ({dist:.2f} m short)"
+            return "failed"
+        if self.via:
+            if _pass(world, self.steer, self.via[0]):
+                self.via.pop(0)
+        else:
+            self.steer(world, self.target)
+        return "running"
+
+    def terminate(self, world: World, status: str) -> None:
+        world.brake()
+
+
+class TakePicture(_Timed):
+    """takePicture(): stand still for a short shutter time, then record what is in view
+    (World.in_view: places and objects within 60 degrees and 10 m, not behind a wall) in World.pictures."""
+
+    name = "takePicture"
+    DURATION = 0.25
+
+    def finish(self, world: World) -> None:
+        world.take_picture()
+
+
 TOOL_USES = {"turnWith": "turned", "hitWith": "hit", "tightenWith": "tightened", "loosenWith": "loosened"}
 
 _ALL: tuple[type[Primitive], ...] = (GoTo, Move, DriveUntilObstacle, RaiseArm, LowerArm, GraspObject, PlaceObject,
+                                     Drive, Turn, Face, GoThrough, TakePicture,
                                      *(_tool_use(n, p) for n, p in TOOL_USES.items()))
 PRIMITIVES: dict[str, type[Primitive]] = {
     cls.name: cls

@@ -11,6 +11,22 @@ import pymunk
 from .primitives import PRIMITIVES, Primitive
 from .world_file import PlaceSpec, WorldSpec, load_world_spec
 
+COMPASS = ("north", "northeast", "east", "southeast", "south", "southwest", "west", "northwest")
+FACING_WITHIN = 5.0  # degrees: ("facing", "robot", "east") holds only this close to due east
+VIEW_ANGLE = 60.0  # degrees: takePicture's field of view, centred on the heading
+VIEW_RANGE = 10.0  # metres
+
+
+@dataclasses.dataclass(frozen=True)
+class Picture:
+    """What takePicture saw: names of the places and objects in view, nearest first, and the pose."""
+
+    time: float  # simulated seconds
+    x: float
+    y: float
+    bearing: float  # compass degrees, 0 = north, 90 = east
+    seen: tuple[str, ...]
+
 DT = 1 / 60  # fixed step: same calls give the same trajectory
 
 ROBOT_RADIUS = 0.25
@@ -26,12 +42,14 @@ OBJECT_MASS = 0.2
 OBJECT_FRICTION_FORCE = 1.0
 OBJECT_FRICTION_TORQUE = 0.01
 
-# Collision categories: blocks sit *on* desks, so they must not collide with them.
-CAT_ROBOT, CAT_DESK, CAT_OBJECT = 0b001, 0b010, 0b100
+# Collision categories: blocks sit *on* desks, so they must not collide with them; walls stop everything.
+CAT_ROBOT, CAT_DESK, CAT_OBJECT, CAT_WALL = 0b0001, 0b0010, 0b0100, 0b1000
 ALL = pymunk.ShapeFilter.ALL_MASKS()
+OBSTACLES = CAT_DESK | CAT_WALL  # what the robot's range sensing sees: not loose objects, nor itself
 OBJECT_FILTER = pymunk.ShapeFilter(categories=CAT_OBJECT, mask=ALL ^ CAT_DESK)
 # A held object is lifted in the gripper: it passes over desks and other blocks alike.
 HELD_FILTER = pymunk.ShapeFilter(categories=CAT_OBJECT, mask=0)
+SWEEP_MARGIN = 0.03  # the range sensing's swept circle is this much narrower than the robot
 HAND_GAP = 0.02  # between the robot's front and a held object's near edge
 # An overhead gripper (an arm above the work area) touches nothing until it grasps.
 OVERHEAD_FILTER = pymunk.ShapeFilter(categories=CAT_ROBOT, mask=0)
@@ -50,12 +68,15 @@ class World:
         self._status = "idle"
         self._current: Primitive | None = None
         self._last_failure: str | None = None
+        self.pictures: list[Picture] = []  # every takePicture, oldest first
+        self.obstacle_names: dict[pymunk.Shape, str] = {}  # static shape -> how a failure names it
 
         self.space = pymunk.Space()
         self.space.gravity = (0, 0)
         self.space.damping = 0.8  # keeps 80% of velocity per second, so loose bodies settle
         self.space.iterations = 10
         self._build_desks()
+        self._build_walls()
         self._build_robot()
         # carried place -> the kinematic body the belt moves; its footprint and zone follow it
         self.carried_bodies: dict[str, pymunk.Body] = {}
@@ -85,6 +106,16 @@ class World:
             shape.friction = 0.5
             shape.filter = flt
             self.space.add(shape)
+            self.obstacle_names[shape] = "the " + p.label
+
+    def _build_walls(self) -> None:
+        flt = pymunk.ShapeFilter(categories=CAT_WALL, mask=ALL)
+        for w in self.spec.walls:
+            shape = pymunk.Segment(self.space.static_body, (w.x0, w.y0), (w.x1, w.y1), w.thickness / 2)
+            shape.friction = 0.5
+            shape.filter = flt
+            self.space.add(shape)
+            self.obstacle_names[shape] = "a wall"
 
     def _build_robot(self) -> None:
         r = self.spec.robot
@@ -168,13 +199,40 @@ class World:
         Three rays (centre line and either side) so a desk corner off the axis is seen too."""
         body = self.robot_body
         ahead, side = body.rotation_vector, body.rotation_vector.perpendicular()
-        flt = pymunk.ShapeFilter(mask=CAT_DESK)  # objects and the robot itself are not obstacles
+        flt = pymunk.ShapeFilter(mask=OBSTACLES)  # objects and the robot itself are not obstacles
         for lateral in (0.0, 0.7 * ROBOT_RADIUS, -0.7 * ROBOT_RADIUS):
             start = body.position + side * lateral
             reach = math.sqrt(ROBOT_RADIUS**2 - lateral**2) + clearance  # to the front at this offset
             if self.space.segment_query_first(start, start + ahead * reach, 0.0, flt) is not None:
                 return True
         return False
+
+    def clearance(self, direction: tuple[float, float], reach: float) -> tuple[float, str | None]:
+        """How far the robot can move along the unit vector `direction` (up to `reach`) before its body
+        meets a wall or solid place, and what that is (None when nothing is within reach).
+        The swept circle is a little narrower than the body, so a wall it slides along is not in
+        the way; a corner within that margin is met by the physics instead."""
+        body = self.robot_body
+        start = body.position
+        end = start + pymunk.Vec2d(*direction) * reach
+        hit = self.space.segment_query_first(start, end, ROBOT_RADIUS - SWEEP_MARGIN, pymunk.ShapeFilter(mask=OBSTACLES))
+        if hit is None:
+            return reach, None
+        return max(0.0, hit.alpha * reach - SWEEP_MARGIN), self.obstacle_names.get(hit.shape, "something")
+
+    def path_clear(self, a: tuple[float, float], b: tuple[float, float], radius: float) -> bool:
+        """True if a circle of `radius` can slide from a to b without touching a wall or solid place."""
+        return self.space.segment_query_first(a, b, radius, pymunk.ShapeFilter(mask=OBSTACLES)) is None
+
+    def room_for(self, point: tuple[float, float], radius: float) -> bool:
+        """True if a circle of `radius` at `point` touches no wall or solid place."""
+        return not self.space.point_query(point, radius, pymunk.ShapeFilter(mask=OBSTACLES))
+
+    def in_sight(self, a: tuple[float, float], b: tuple[float, float], near: float = 0.2) -> bool:
+        """True if no wall stands between a and b (a wall within `near` of b is the one b hangs on)."""
+        dist = math.hypot(b[0] - a[0], b[1] - a[1])
+        hit = self.space.segment_query_first(a, b, 0.0, pymunk.ShapeFilter(mask=CAT_WALL))
+        return hit is None or hit.alpha * dist >= dist - near
 
     # -- the gripper, used by graspObject / placeObject ----------------------------
 
@@ -334,6 +392,43 @@ class World:
         b = self.robot_body
         return (b.position.x, b.position.y, math.degrees(b.angle) % 360.0)
 
+    def heading_degrees(self) -> float:
+        """The robot's compass bearing in degrees, 0 <= b < 360: 0 = north (+y), 90 = east (+x)."""
+        return (90.0 - math.degrees(self.robot_body.angle)) % 360.0
+
+    def facing(self) -> str | None:
+        """The compass word ("northwest") the robot faces, if it is within FACING_WITHIN of one."""
+        b = self.heading_degrees()
+        i = round(b / 45.0) % 8
+        off = abs((b - 45.0 * i + 180.0) % 360.0 - 180.0)
+        return COMPASS[i] if off <= FACING_WITHIN else None
+
+    def in_view(self) -> tuple[str, ...]:
+        """Names of the places and objects in the camera's view now, nearest first: within VIEW_RANGE
+        and VIEW_ANGLE / 2 of the heading, and not hidden behind a wall. A place is seen at its centre."""
+        rx, ry = self.robot_body.position
+        heading = self.robot_body.angle
+        points = [(p.name, p.x, p.y) for p in (self.place_now(q.name) for q in self.spec.places)]
+        points += [(n, b.position.x, b.position.y) for n, b in self.object_bodies.items()]
+        seen: list[tuple[float, str]] = []
+        for name, x, y in points:
+            d = math.hypot(x - rx, y - ry)
+            if d > VIEW_RANGE:
+                continue
+            off = math.atan2(y - ry, x - rx) - heading
+            if abs(math.atan2(math.sin(off), math.cos(off))) > math.radians(VIEW_ANGLE / 2):
+                continue
+            if self.in_sight((rx, ry), (x, y)):
+                seen.append((d, name))
+        return tuple(name for _, name in sorted(seen))
+
+    def take_picture(self) -> Picture:
+        """Record what is in view now (World.pictures keeps it)."""
+        x, y = self.robot_body.position
+        pic = Picture(round(self.time, 6), x, y, self.heading_degrees(), self.in_view())
+        self.pictures.append(pic)
+        return pic
+
     def body_positions(self) -> dict[str, tuple[float, float, float]]:
         """Name -> (x, y, angle in degrees) for every moving body, robot first, then carried places."""
         out = {"robot": self.robot_pose}
@@ -361,4 +456,8 @@ class World:
                 if p.contains(b.position.x, b.position.y):
                     facts.add(("on", name, p.name))
         facts |= self.worked
+        if self.spec.compass:
+            facing = self.facing()
+            if facing is not None:
+                facts.add(("facing", "robot", facing))
         return frozenset(facts)

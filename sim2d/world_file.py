@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import os
 import re
 import tomllib
@@ -91,6 +92,28 @@ class ConveyorSpec:
 
 
 @dataclass(frozen=True)
+class WallSpec:
+    """A straight wall from (x0, y0) to (x1, y1), `thickness` across; the robot cannot pass it."""
+
+    x0: float
+    y0: float
+    x1: float
+    y1: float
+    thickness: float = 0.1
+
+    def distance(self, x: float, y: float) -> float:
+        """From (x, y) to the wall's centre line segment."""
+        dx, dy = self.x1 - self.x0, self.y1 - self.y0
+        t = max(0.0, min(1.0, ((x - self.x0) * dx + (y - self.y0) * dy) / (dx * dx + dy * dy)))
+        return math.hypot(x - (self.x0 + t * dx), y - (self.y0 + t * dy))
+
+    def line_distance(self, x: float, y: float) -> float:
+        """From (x, y) to the wall's line, extended past its ends (a gap in it lies on this line)."""
+        dx, dy = self.x1 - self.x0, self.y1 - self.y0
+        return abs((x - self.x0) * dy - (y - self.y0) * dx) / math.hypot(dx, dy)
+
+
+@dataclass(frozen=True)
 class MealSpec:
     name: str
     number: int  # "meal one" -> 1
@@ -110,6 +133,8 @@ class WorldSpec:
     meals: tuple[MealSpec, ...] = ()
     # kind -> other nouns people use for it, from [synonyms]: (("desk", ("table",)),); pairs, so the spec stays hashable
     synonyms: tuple[tuple[str, tuple[str, ...]], ...] = ()
+    walls: tuple[WallSpec, ...] = ()
+    compass: bool = False  # north is +y and people steer by it: facts say which way the robot faces
 
     def synonyms_of(self, kind: str) -> tuple[str, ...]:
         """Other nouns for things of `kind` ("desk" -> ("table",)); () when the file gives none."""
@@ -278,7 +303,7 @@ def _kind_name(kind: type | tuple[type, ...]) -> str:
     return {str: "a string", dict: "a table", list: "an array", bool: "true or false"}.get(kind, str(kind))  # type: ignore[arg-type]
 
 
-_TOP = {"name", "description", "grid", "robot", "conveyor", "place", "object", "meal", "synonyms"}
+_TOP = {"name", "description", "grid", "compass", "robot", "conveyor", "wall", "place", "object", "meal", "synonyms"}
 _ROBOT = {"x", "y", "heading", "overhead"}
 _CONVEYOR = {"y", "x0", "x1", "start", "station", "speed", "width"}
 _PLACE = {"name", "label", "kind", "x", "y", "width", "depth", "zone", "solid", "carried"}
@@ -286,6 +311,12 @@ _ZONE = {"x", "y", "radius"}
 _OBJECT = {"name", "kind", "type", "colour", "shape", "size", "size_word", "on", "x", "y", "affords"}
 TOOL_USES = ("turn", "hit", "tighten", "loosen")  # the tool primitives, turnWith ... loosenWith
 _MEAL = {"name", "number", "foods"}
+_WALL = {"x0", "y0", "x1", "y1", "thickness"}
+DOORWAY = "doorway"  # the kind of a place that is a gap in a wall (goTo routes through them)
+# A doorway's centre lies on a wall's line, within DOOR_ON_LINE of it, and at least DOOR_CLEAR from
+# every wall's centre line: a robot 0.5 m across fits through (the gap is then at least 0.6 m wide).
+DOOR_ON_LINE = 0.5
+DOOR_CLEAR = 0.3
 
 OBJECT_TYPES = ("object", "tool", "food", "workpiece")
 SIZE_WORDS = ("small", "large")
@@ -305,6 +336,7 @@ def parse_world(text: str, file: str = "<world>") -> WorldSpec:
     name = top.get("name", str)
     description = top.get("description", str, default="")
     grid = top.positive("grid", default=None)
+    compass = top.get("compass", bool, default=False, desc="true or false")
 
     rt = _Table(top.get("robot", dict), "[robot]", file, lines, lines.header("robot", array=False))
     rt.only(_ROBOT)
@@ -313,6 +345,7 @@ def parse_world(text: str, file: str = "<world>") -> WorldSpec:
         overhead=rt.get("overhead", bool, default=False, desc="true or false"),
     )
     conveyor = _conveyor(top.get("conveyor", dict, default=None), file, lines)
+    walls = _walls(top.get("wall", list, default=[], desc="an array of [[wall]] tables"), file, lines)
 
     places: list[PlaceSpec] = []
     seen: dict[str, str] = {}
@@ -325,6 +358,9 @@ def parse_world(text: str, file: str = "<world>") -> WorldSpec:
         zone = ZoneSpec(zt.get("x", _NUM), zt.get("y", _NUM), zt.positive("radius"))
         carried = t.get("carried", bool, default=False, desc="true or false")
         solid = t.get("solid", bool, default=not carried, desc="true or false")
+        kind = t.get("kind", str)
+        if kind == DOORWAY:
+            _check_doorway(t, solid, zone, walls)
         if carried:
             if conveyor is None:
                 t.fail(f"{t.what}: 'carried' needs a [conveyor] table", "carried")
@@ -349,7 +385,7 @@ def parse_world(text: str, file: str = "<world>") -> WorldSpec:
         else:
             x, y = t.get("x", _NUM), t.get("y", _NUM)
         places.append(PlaceSpec(
-            name=pname, label=t.get("label", str), kind=t.get("kind", str), x=x, y=y,
+            name=pname, label=t.get("label", str), kind=kind, x=x, y=y,
             width=width, depth=depth, zone=zone, solid=solid, carried=carried,
         ))
     by_name = {p.name: p for p in places}
@@ -385,8 +421,35 @@ def parse_world(text: str, file: str = "<world>") -> WorldSpec:
     synonyms = _synonyms(top.get("synonyms", dict, default=None), places, objects, file, lines)
     return WorldSpec(
         name, description, robot, tuple(places), tuple(objects), file, grid, conveyor=conveyor, meals=meals,
-        synonyms=synonyms,
+        synonyms=synonyms, walls=walls, compass=compass,
     )
+
+
+def _walls(raws: list[Any], file: str, lines: _Lines) -> tuple[WallSpec, ...]:
+    """[[wall]] tables: segments from (x0, y0) to (x1, y1) the physics makes solid."""
+    walls: list[WallSpec] = []
+    for i, raw in enumerate(raws):
+        t = _Table(raw, f"wall #{i + 1}", file, lines, lines.header("wall", i))
+        t.only(_WALL)
+        x0, y0, x1, y1 = (t.get(k, _NUM) for k in ("x0", "y0", "x1", "y1"))
+        if (x0, y0) == (x1, y1):
+            t.fail(f"{t.what}: it has no length (x1, y1 = x0, y0 = {x0!r}, {y0!r})", "x1")
+        walls.append(WallSpec(x0, y0, x1, y1, t.positive("thickness", 0.1)))
+    return tuple(walls)
+
+
+def _check_doorway(t: _Table, solid: bool, zone: ZoneSpec, walls: tuple[WallSpec, ...]) -> None:
+    """A doorway is a gap in a wall: not solid, its zone centre on some wall's line and clear of all walls."""
+    if solid:
+        t.fail(f"{t.what}: a doorway is a gap in a wall, so it must have solid = false", "solid")
+    if not any(w.line_distance(zone.x, zone.y) <= DOOR_ON_LINE for w in walls):
+        t.fail(f"{t.what}: its zone centre ({zone.x!r}, {zone.y!r}) is not on the line of any [[wall]] "
+               f"(a doorway is a gap in a wall)", "zone")
+    for w in walls:
+        if w.distance(zone.x, zone.y) < DOOR_CLEAR:
+            t.fail(f"{t.what}: its zone centre ({zone.x!r}, {zone.y!r}) is inside the wall from "
+                   f"({w.x0!r}, {w.y0!r}) to ({w.x1!r}, {w.y1!r}); leave a gap at least "
+                   f"{2 * DOOR_CLEAR:.1f} m wide", "zone")
 
 
 def _conveyor(raw: Any, file: str, lines: _Lines) -> ConveyorSpec | None:
@@ -452,9 +515,9 @@ def _world_words(places: list[PlaceSpec], objects: list[ObjectSpec]) -> dict[str
                 words.setdefault(w, f"a word of the label of {p.name!r}")
     for o in objects:
         # the shape counts even when left at its default ("cube"): language reads it as a descriptor
-        for what, w in (("colour", o.colour), ("shape", o.shape), ("size word", o.size_word)):
-            if w:
-                words.setdefault(w.lower(), f"the {what} of {o.name!r}")
+        for what, word in (("colour", o.colour), ("shape", o.shape), ("size word", o.size_word)):
+            if word:
+                words.setdefault(word.lower(), f"the {what} of {o.name!r}")
     return words
 
 

@@ -238,4 +238,4 @@ def test_missing_file_and_unknown_world(tmp_path: Path) -> None:
     assert str(e.value) == f"{missing}: no such file"
     with pytest.raises(WorldError) as e:
         World.from_name("atlantis")
-    assert str(e.value) == "no world named 'atlantis' (known: blocks, kitchen, map, office, tools)"
+    assert str(e.value) == "no world named 'atlantis' (known: blocks, building, kitchen, map, office, tools)"
