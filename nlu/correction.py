@@ -2,14 +2,17 @@
 from __future__ import annotations
 
 from nlu.semantics import Arg, Instruction, Utterance
+from nlu.words import MOTION_ACTIONS
 
 # Direction and distance always travel together in a move; they are not "shared structure" on their own.
-_NOT_STRUCTURE = ("direction", "distance")
+_NOT_STRUCTURE = ("direction", "distance", "angle", "heading", "sense")
+# Ways of getting somewhere are one structure: "Turn right ninety degrees." ... "No, face north."
+_MOTION = frozenset(MOTION_ACTIONS) | {"move", "goTo"}
 
 
 def shares_structure(old: Instruction, new: Instruction) -> bool:
     """A flagged correction corrects an instruction only if they share the action or an argument type (§3.3)."""
-    if old.action == new.action:
+    if old.action == new.action or {old.action, new.action} <= _MOTION:
         return True
     old_types = {a.sem_type for a in old.args} - set(_NOT_STRUCTURE)
     return bool(old_types & {a.sem_type for a in new.args})

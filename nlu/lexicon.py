@@ -101,9 +101,14 @@ def _ordinal_meals(words: list[str]) -> list[str]:
 class Lexicon:
     """Maps phrases to terminals; the world's entities supply names, kinds and descriptors."""
 
-    def __init__(self, entities: list[Entity]) -> None:
+    def __init__(self, entities: list[Entity], motion: bool = False) -> None:
+        """motion: the world is steered by compass, distance and angle ("turn left 45 degrees", "face north")."""
         self.entities = list(entities)
+        self.motion = motion
         self.phrases: dict[tuple[str, ...], str] = {}
+        if motion:  # first, so "turn" is a turn before it is a tool use ("turn the bolt" still parses)
+            for phrase, kind in W.MOTION_WORDS.items():
+                self._add(phrase, kind)
         # Teaching phrases come first: "that is how you" must not read as the editing term "that is".
         for phrase, kind in W.TEACHING_PHRASES.items():
             self._add(phrase, kind)

@@ -69,6 +69,11 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
     def described(self, c: list[Any]) -> Ref:
         return self._ref(c, head=str(c[-1]))
 
+    def described_of(self, c: list[Any]) -> Ref:
+        # "the end of the hallway": the end the hallway has
+        head = next(str(t) for t in c if isinstance(t, LarkToken) and t.type == "NOUN")
+        return self._ref(c, head=head)
+
     def one(self, c: list[Any]) -> Ref:
         return self._ref(c, head=None, pronoun="one")
 
@@ -97,6 +102,59 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
     def dir(self, c: list[LarkToken]) -> Arg:
         word = next(str(t) for t in c if t.type in ("DIRECTION", "UP", "DOWN"))
         return Arg("direction", Ref(word), symbol=word)
+
+    # -- motion by distance, angle and compass -----------------------------------------------------
+    def angle(self, c: list[LarkToken]) -> Arg:
+        n = self.amount(c[:1])
+        return Arg("angle", Ref(f"{n} degrees"), symbol=str(n))
+
+    def distance(self, c: list[LarkToken]) -> Arg:
+        unit = str(c[-1])
+        n = 1 if c[0].type == "DET" else self.amount(c[:1])  # "a foot"
+        metres = n * W.UNITS[unit]
+        return Arg("distance", Ref(f"{n} {unit}", head=unit, mods=(str(n),)), symbol=f"{metres:g}")
+
+    def compass(self, c: list[LarkToken]) -> Arg:
+        word = next(str(t) for t in c if t.type == "COMPASS")
+        return Arg("heading", Ref(word), symbol=str(W.COMPASS[word]))
+
+    def sense(self, c: list[Any]) -> Arg:
+        word = str(c[0])
+        return Arg("sense", Ref("backwards" if W.SENSES[word] < 0 else "forward"), symbol=str(W.SENSES[word]))
+
+    def turn(self, c: list[Any]) -> Instruction:
+        side = next((x for x in c if isinstance(x, Arg) and x.sem_type == "direction"), None)
+        angle = next((x for x in c if isinstance(x, Arg) and x.sem_type == "angle"), None)
+        if any(isinstance(t, LarkToken) and t.type == "AROUND" for t in c):
+            angle = Arg("angle", Ref("180 degrees"), symbol="180")
+        # "turn left" is a quarter turn; "turn 90 degrees" without a side turns right, as people mostly mean
+        side = side or Arg("direction", Ref(""), symbol="right")
+        angle = angle or Arg("angle", Ref(""), symbol="90")
+        return Instruction("turn", (side, angle), verb=_verb(c))
+
+    def drive(self, c: list[Any]) -> Instruction:
+        sense = next((x for x in c if isinstance(x, Arg) and x.sem_type == "sense"), None)
+        if sense is None:
+            word = next(str(t) for t in c if isinstance(t, LarkToken) and t.type in ("SENSE", "V_BACKUP"))
+            sign = -1 if W.SENSES.get(word, -1) < 0 else 1
+            sense = Arg("sense", Ref("backwards" if sign < 0 else "forward"), symbol=str(sign))
+        distance = next((x for x in c if isinstance(x, Arg) and x.sem_type == "distance"), None)
+        return Instruction("drive", (sense, distance or _METRE), verb=_verb(c))
+
+    def face(self, c: list[Any]) -> Instruction:
+        return Instruction("face", (self.compass([t for t in c if isinstance(t, LarkToken)]),), verb=_verb(c))
+
+    def heading(self, c: list[Any]) -> Instruction:
+        distance = next((x for x in c if isinstance(x, Arg) and x.sem_type == "distance"), None)
+        return Instruction("driveHeading", (self.compass([t for t in c if isinstance(t, LarkToken)]),
+                                            distance or _METRE), verb=_verb(c))
+
+    def through(self, c: list[Any]) -> Instruction:
+        (np,) = _refs(c)
+        return Instruction("goThrough", (Arg("location", np, role="through"),), verb=_verb(c))
+
+    def picture(self, c: list[Any]) -> Instruction:
+        return Instruction("takePicture", (), verb="take")
 
     def amount_part(self, c: list[LarkToken]) -> Arg:
         n = self.amount(c)
@@ -314,6 +372,10 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
         # "Never mind." / "Scratch that." alone drop the goal; "No!" / "Wait." alone halt and ask.
         cancels = any(t.type == "CANCEL" for t in c[0] if isinstance(t, LarkToken))
         return {"edits": [str(t) for t in c[0]], "kind": "cancel" if cancels else "edits"}
+
+
+# A drive without its distance goes a metre; the empty words say it was not said, so a refinement can add it.
+_METRE = Arg("distance", Ref("", head="metre"), symbol="1")
 
 
 def _as_part(x: Any) -> Arg:

@@ -6,6 +6,7 @@ from typing import Callable
 
 from nlu import talk
 from nlu import words as W
+from nlu.words import UNITS
 from nlu.correction import inherit_heads, is_correction, shares_structure, slots_to_try
 from nlu.inference import (
     fit_for,
@@ -178,6 +179,15 @@ def _instruction(reading: Reading, parsed: Utterance, lexicon: Lexicon, ctx: Con
         reading.problem = replace(reading.problem, corrects=reading.corrects)
 
 
+def _refines(old: Instruction, new: Instruction) -> bool:
+    """The new instruction says all the old one said, and something it did not (a value left to a default)."""
+    if old.action != new.action or len(old.args) != len(new.args):
+        return False
+    said = [(a, b) for a, b in zip(old.args, new.args) if a.ref.words]
+    added = [(a, b) for a, b in zip(old.args, new.args) if not a.ref.words and b.ref.words]
+    return bool(added) and all(a.symbol == b.symbol for a, b in said)
+
+
 def _needs_tool(ins: Instruction) -> bool:
     return ins.action in TOOL_USES and len(ins.args) < 2
 
@@ -189,6 +199,8 @@ def _corrected_part(parsed: Utterance, ins: Instruction, ctx: Context) -> int | 
             return i
         if ins.verb == "" and ctx.parts[i].action == ins.action:
             return i  # "two steps left" after a move: a move said without its verb corrects the move
+        if _refines(ctx.parts[i], ins):
+            return i  # "go east" ... "go east five feet": the same, with a value it left out
     return None
 
 
@@ -375,7 +387,7 @@ def substitute(old: Instruction, part: Arg, lexicon: Lexicon, ctx: Context,
     first_problem: Problem | None = None
     order = slots_to_try(old, part)
     order = sorted(order, key=lambda i: old.args[i].symbol not in rejected) if rejected else order
-    if part.sem_type in ("direction", "distance", "meal"):
+    if part.sem_type in ("direction", "distance", "meal", "angle", "heading", "sense"):
         return _substitute_value(old, part, lexicon, ctx)
     for i in order:
         slot = old.args[i]
@@ -411,8 +423,16 @@ def _resolve_in_slot(ref: Ref, slot: Arg, old: Instruction, lexicon: Lexicon, ct
 def _substitute_value(old: Instruction, part: Arg, lexicon: Lexicon, ctx: Context) -> Instruction | Problem:
     """A direction, a number of steps or a meal in place of the old one ("right, sorry", "no, two steps",
     "meal two"); a bare number after a meal is its number ("Deliver meal three." ... "No, two.")."""
+    numeric = [i for i, a in enumerate(old.args) if a.sem_type in ("distance", "angle")]
     for i, slot in enumerate(old.args):
-        if slot.sem_type == part.sem_type and part.sem_type in ("direction", "distance"):
+        if part.sem_type == "distance" and part.ref.head is None and slot.ref.head in UNITS and numeric:
+            # "three" after "forward two feet": three feet
+            n = float(part.symbol or 0)
+            ref = Ref(f"{part.symbol} {slot.ref.head}", head=slot.ref.head, mods=(part.symbol or "",))
+            return old.with_arg(i, Arg("distance", ref, slot.role, f"{n * UNITS[slot.ref.head]:g}"))
+        if part.sem_type == "distance" and slot.sem_type == "angle" and "distance" not in {a.sem_type for a in old.args}:
+            return old.with_arg(i, Arg("angle", Ref(f"{part.symbol} degrees"), slot.role, part.symbol))
+        if slot.sem_type == part.sem_type and part.sem_type in ("direction", "distance", "angle", "heading", "sense"):
             return old.with_arg(i, replace(part, role=slot.role))
         if slot.sem_type == "meal" and part.sem_type in ("meal", "distance"):
             ref = part.ref if part.sem_type == "meal" else replace(slot.ref, mods=(_number_word(part.symbol),))

@@ -170,7 +170,7 @@ VERBS = {
     "loosen": ("V_TOOL", "loosenWith"), "tap": ("V_TOOL", "hitWith"),
     "whack": ("V_TOOL", "hitWith"), "bang": ("V_TOOL", "hitWith"), "knock": ("V_TOOL", "hitWith"),
     "hammer in": ("V_TOOL", "hitWith"), "screw": ("V_TOOL", "turnWith"), "twist": ("V_TOOL", "turnWith"),
-    "rotate": ("V_TOOL", "turnWith"), "unscrew": ("V_TOOL", "loosenWith"),
+    "unscrew": ("V_TOOL", "loosenWith"),
     "use": ("V_USE", "use"), "try": ("V_USE", "use"), "go with": ("V_USE", "use"),
     # Changing a meal's food: "swap the grapes for fries" (the old food first).
     "swap": ("V_SWAP", "deliver"), "switch": ("V_SWAP", "deliver"), "exchange": ("V_SWAP", "deliver"),
@@ -179,6 +179,35 @@ VERBS = {
     "prepare": ("V_DELIVER", "deliver"), "cook": ("V_DELIVER", "deliver"), "fix": ("V_DELIVER", "deliver"),
     "approach": ("V_APPROACH", "approach"),
 }
+
+# Moving by distance and heading where the world is continuous (no grid): one table each, which the lexicon,
+# the grammar's terminals and the planner's steps all read.
+COMPASS = {  # word -> compass bearing in degrees, 0 = north (up in every picture), 90 = east
+    "north": 0, "north east": 45, "northeast": 45, "east": 90, "south east": 135, "southeast": 135,
+    "south": 180, "south west": 225, "southwest": 225, "west": 270, "north west": 315, "northwest": 315,
+}
+UNITS = {  # word -> metres
+    "foot": 0.3048, "feet": 0.3048, "ft": 0.3048, "yard": 0.9144, "yards": 0.9144, "inch": 0.0254,
+    "inches": 0.0254, "metre": 1.0, "metres": 1.0, "meter": 1.0, "meters": 1.0, "m": 1.0,
+    "centimetre": 0.01, "centimetres": 0.01, "centimeter": 0.01, "centimeters": 0.01, "cm": 0.01,
+}
+SENSES = {"forward": 1, "forwards": 1, "ahead": 1, "straight": 1, "straight ahead": 1, "back": -1,
+          "backward": -1, "backwards": -1, "in reverse": -1}
+DEGREE_WORDS = ("degree", "degrees", "deg")
+# Words of motion heard only where the world is continuous: "turn" names a tool use elsewhere too.
+MOTION_WORDS = {
+    "turn": "V_TURN", "rotate": "V_TURN", "pivot": "V_TURN", "spin": "V_TURN", "swing": "V_TURN",
+    "face": "V_FACE", "look": "V_FACE", "point": "V_FACE",
+    "back up": "V_BACKUP", "reverse": "V_BACKUP", "back off": "V_BACKUP",
+    "through": "THROUGH", "thru": "THROUGH", "around": "AROUND", "round": "AROUND", "your": "DET",
+    "take a picture": "V_PICTURE", "take a photo": "V_PICTURE", "take a photograph": "V_PICTURE",
+    "snap a picture": "V_PICTURE", "take a snapshot": "V_PICTURE", "take a pic": "V_PICTURE",
+    "photograph": "V_PICTURE", "snap a photo": "V_PICTURE",
+    **{w: "COMPASS" for w in COMPASS}, **{w: "UNIT" for w in UNITS}, **{w: "SENSE" for w in SENSES},
+    **{w: "DEG" for w in DEGREE_WORDS},
+}
+# What each continuous motion does, as primitives: the planner's steps for them (repl/tasking.py).
+MOTION_ACTIONS = ("turn", "drive", "face", "driveHeading", "goThrough", "takePicture")
 
 # Directions on the map: (dx, dy) per step.
 DIRECTIONS = {"up": (0, 1), "down": (0, -1), "left": (-1, 0), "right": (1, 0)}

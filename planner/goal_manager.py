@@ -38,6 +38,7 @@ class Task:
     given: list[GroundAction] | None = None  # steps given with the task (a script, a relative move): not planned
     undo: int = 0  # how many of the first steps of the plan undo what a cancelled task did
     start_facts: frozenset[Fact] | None = None  # the state when execution began
+    start_pose: tuple[float, ...] | None = None  # where the robot stood then (x, y, heading): relative motion
     undo_goal: Goal | None = None  # what must be undone, from a cancelled task, until it has been
 
     @property
@@ -54,8 +55,10 @@ class GoalManager:
 
     MAX_REPLANS = 2
 
-    def __init__(self, actions: list[GroundAction], actuator: Actuator, observe: Callable[[], frozenset[Fact]], emit: Emit) -> None:
+    def __init__(self, actions: list[GroundAction], actuator: Actuator, observe: Callable[[], frozenset[Fact]], emit: Emit,
+                 pose: Callable[[], tuple[float, ...]] | None = None) -> None:
         self.actions = actions
+        self.pose = pose
         self.actuator = actuator
         self.observe = observe
         self.emit = emit
@@ -208,6 +211,7 @@ class GoalManager:
         self.current = task
         if task.start_facts is None:
             task.start_facts = self.observe()
+            task.start_pose = self.pose() if self.pose is not None else None
         self.emit("goal", f"{task.description}: {task.goal}")
         found = self._with_undo(task) if task.undo_goal is not None else self._own_plan(task)
         if found is None:

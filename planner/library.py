@@ -76,4 +76,10 @@ GOAL_PHRASES: dict[str, str] = {
     "tightenWith": "tighten {0} with {1}",
     "loosenWith": "loosen {0} with {1}",
     "deliver": "deliver {0}",
+    "turn": "turn {0} {1}",
+    "drive": "move {0} {1}",
+    "face": "face {0}",
+    "driveHeading": "go {0} {1}",
+    "goThrough": "go through {0}",
+    "takePicture": "take a picture",
 }

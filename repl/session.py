@@ -50,7 +50,7 @@ class Session:
         schemas = [PRIMITIVES[p] for p in self.world.primitives() if p in PRIMITIVES]
         actions = ground_all(schemas, objects_by_type(self.world.spec))
         self.log: list[Event] = []
-        self.goals = GoalManager(actions, self.world, self.facts, self._emit)
+        self.goals = GoalManager(actions, self.world, self.facts, self._emit, pose=self._pose)
         self.readings: list[Reading] = []
         self.context = Context(where=lambda symbol: locations(self.facts()).get(symbol))
         # The parts of the last task asked for (one, or a sequence's), each with the instruction said for it:
@@ -60,7 +60,7 @@ class Session:
 
     def _relex(self) -> None:
         """The lexicon and labels follow the entities, which teaching can extend."""
-        self.lexicon = Lexicon(self.entities)
+        self.lexicon = Lexicon(self.entities, motion=getattr(self.world.spec, "compass", False))
         self._labels = {e.symbol: e.label for e in self.entities}
 
     # -- driving ---------------------------------------------------------------------------------
@@ -105,6 +105,14 @@ class Session:
         if cell is not None:
             facts = facts | {("cell", "robot", str(cell[0]), str(cell[1]))}
         return facts
+
+    def pose(self) -> tuple[float, float, float]:
+        return self._pose()
+
+    def _pose(self) -> tuple[float, float, float]:
+        """x, y and the heading in radians, unwrapped (a full turn is 2 pi, not 0)."""
+        body = self.world.robot_body
+        return (body.position.x, body.position.y, body.angle)
 
     def holds(self, fact: tuple[str, ...]) -> bool:
         return tuple(fact) in self.facts()
@@ -424,6 +432,7 @@ class Session:
         """How the robot says an instruction; generic: things to pick up become "something" (Scenario 2)."""
         labels = [
             "something" if (generic and a.sem_type == "object") or a.ref.pronoun == "something"
+            else _measure(a) if a.sem_type in ("distance", "angle", "heading", "sense") and ins.action != "move"
             else self._labels.get(a.symbol or "", a.symbol or a.ref.words)
             for a in ins.args
         ]
@@ -436,3 +445,10 @@ class Session:
         for new, old in ins.swaps:
             text += f" with {self._labels.get(new, new)} instead of {self._labels.get(old, old)}"
         return text
+
+
+def _measure(a: Arg) -> str:
+    """How a distance, angle, heading or sense is said back: as the person said it, or what was assumed."""
+    if a.ref.words:
+        return a.ref.words
+    return {"angle": f"{a.symbol} degrees", "distance": "1 metre"}.get(a.sem_type, a.symbol or "")

@@ -29,7 +29,9 @@ class Question:
 
     @property
     def category(self) -> str:
-        return self.task if self.task != "moves" else f"moves, {self.kind if self.kind != 'none' else 'no correction'}"
+        if self.task not in ("moves", "navigation"):
+            return self.task
+        return f"{self.task}, {self.kind if self.kind != 'none' else 'no correction'}"
 
 
 def load_questions() -> list[Question]:
@@ -66,12 +68,44 @@ def decide(q: Question) -> tuple[str, list[str]]:
     return decision(s, q.task == "moves"), [r for rs in replies for r in rs]
 
 
+def load_navigation() -> list[tuple[Question, float]]:
+    """Our own navigation questions in the paper's style (building world), with their correction delays."""
+    data = tomllib.loads(resources.files("repl").joinpath("navigation_questions.toml").read_text())
+    return [(Question("navigation", q["kind"], tuple(q["say"]), q["answer"]), float(q.get("delay", 0.0)))
+            for q in data["question"]]
+
+
+# How close a pose must come to the normative one: metres, compass degrees.
+POSE_TOLERANCE = (0.05, 2.0)
+
+
+def decide_navigation(q: Question, delay: float) -> tuple[str, bool, list[str]]:
+    """The pose reached (x, y, bearing), and whether it is the normative one within POSE_TOLERANCE."""
+    s, replies = converse("building", q.say, lambda s, i: s.advance(delay))
+    x, y, _ = s.world.robot_pose
+    bearing = s.world.heading_degrees()
+    said = [r for rs in replies for r in rs]
+    if q.answer.startswith("at "):
+        place = q.answer.removeprefix("at ")
+        return f"at {place}" if s.holds(("at", "robot", place)) else f"{x:.2f},{y:.2f},{bearing:.0f}", \
+            s.holds(("at", "robot", place)), said
+    ax, ay, ab = (float(v) for v in q.answer.split(","))
+    turn = abs((bearing - ab + 180) % 360 - 180)
+    close = abs(x - ax) <= POSE_TOLERANCE[0] and abs(y - ay) <= POSE_TOLERANCE[0] and turn <= POSE_TOLERANCE[1]
+    return f"{x:.2f},{y:.2f},{bearing:.0f}", close, said
+
+
 def run() -> dict[str, Any]:
     rows: list[dict[str, Any]] = []
     for q in load_questions():
         decision, replies = decide(q)
         rows.append({"task": q.task, "category": q.category, "say": list(q.say), "answer": q.answer,
                      "decision": decision, "agrees": decision == q.answer, "replies": replies})
+    paper = len(rows)
+    for q, delay in load_navigation():
+        decision, agrees, replies = decide_navigation(q, delay)
+        rows.append({"task": q.task, "category": q.category, "say": list(q.say), "answer": q.answer,
+                     "decision": decision, "agrees": agrees, "replies": replies})
     categories: dict[str, dict[str, Any]] = {}
     for r in rows:
         c = categories.setdefault(r["category"], {"questions": 0, "agree": 0, "paper_humans": PAPER.get(r["category"])})
@@ -79,12 +113,16 @@ def run() -> dict[str, Any]:
         c["agree"] += r["agrees"]
     for c in categories.values():
         c["agreement"] = c["agree"] / c["questions"]
-    agree = sum(r["agrees"] for r in rows)
+    agree = sum(r["agrees"] for r in rows[:paper])
+    nav = rows[paper:]
     return {
         "questions": rows,
         "categories": categories,
-        "overall": {"agree": agree, "questions": len(rows), "agreement": agree / len(rows),
+        # the paper's 35 questions; our navigation questions are reported beside them, not in this figure
+        "overall": {"agree": agree, "questions": paper, "agreement": agree / paper,
                     "paper_humans": PAPER_OVERALL[0] / PAPER_OVERALL[1]},
+        "navigation": {"agree": sum(r["agrees"] for r in nav), "questions": len(nav),
+                       "agreement": sum(r["agrees"] for r in nav) / max(1, len(nav))},
     }
 
 
@@ -99,12 +137,14 @@ def main(as_json: bool = False, verbose: bool = False) -> int:
         for name, c in result["categories"].items():
             paper = f"{c['paper_humans']:.2f}" if c["paper_humans"] is not None else "—"
             table.add_row(name, str(c["questions"]), f"{c['agreement']:.2f}", paper)
-        o = result["overall"]
-        table.add_row("overall", str(o["questions"]), f"{o['agreement']:.2f} ({o['agree']}/{o['questions']})",
+        o, n = result["overall"], result["navigation"]
+        table.add_row("overall (the paper's)", str(o["questions"]), f"{o['agreement']:.2f} ({o['agree']}/{o['questions']})",
                       f"{o['paper_humans']:.2f} ({PAPER_OVERALL[0]}/{PAPER_OVERALL[1]})")
+        table.add_row("navigation (ours)", str(n["questions"]), f"{n['agreement']:.2f} ({n['agree']}/{n['questions']})", "—")
         print(to_ansi(table, color=False, width=100), end="")
         for r in result["questions"]:
             if verbose or not r["agrees"]:
                 mark = "ok  " if r["agrees"] else "DIFF"
                 print(f"{mark} {' / '.join(r['say'])} -> {r['decision']} (normative {r['answer']}) {r['replies']}")
-    return 0 if result["overall"]["agree"] == result["overall"]["questions"] else 1
+    everything = result["overall"]["agree"] + result["navigation"]["agree"]
+    return 0 if everything == result["overall"]["questions"] + result["navigation"]["questions"] else 1

@@ -4,7 +4,8 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from nlu import Instruction, Reading
-from nlu.words import DIRECTIONS
+from nlu.words import DIRECTIONS, MOTION_ACTIONS
+from repl.motion import motion_plan
 from planner import Task
 from planner.actions import bind
 from planner.library import GOALS
@@ -27,7 +28,7 @@ class Tasking:
     ) -> tuple[Goal | None, list[GroundAction] | None, int]:
         """`after`: the goal of the task this one will wait for, which decides where a relative move begins."""
         self._after = _cell_of(after.holds) if after is not None else None
-        moves = self._move_plan(ins, corrected)
+        moves = self._move_plan(ins, corrected) or motion_plan(ins, reading.corrects, corrected, self.s.pose())
         steps, undo = moves if moves is not None else (self._script_plan(reading, ins, corrected), 0)
         goal = self.goal_for(ins, corrected)
         if goal is None and ins.action in self.s.scripts:
@@ -35,6 +36,8 @@ class Tasking:
         return goal, steps, undo
 
     def goal_for(self, ins: Instruction, corrected: Task | None = None) -> Goal | None:
+        if ins.action in MOTION_ACTIONS:
+            return Goal()  # done when its steps are: where it ends is read off the body
         if ins.action == "move":
             x, y = self._move_target(ins, corrected)
             return Goal(frozenset({("cell", "robot", str(x), str(y))}))
