@@ -5,7 +5,7 @@ from typing import TYPE_CHECKING
 
 from nlu import Instruction, Reading
 from nlu.words import DIRECTIONS, MOTION_ACTIONS
-from repl.motion import motion_plan
+from planner.motion import motion_plan
 from planner import Task
 from planner.actions import bind
 from planner.library import GOALS

@@ -8,8 +8,8 @@ from __future__ import annotations
 
 import math
 
-from nlu import Instruction
-from planner import Task
+from nlu.semantics import Instruction
+from planner.goal_manager import Task
 from planner.strips import GroundAction
 
 _RELATIVE = ("turn", "drive", "driveHeading")
