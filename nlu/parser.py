@@ -4,7 +4,7 @@ from __future__ import annotations
 from importlib import resources
 from typing import Any, Iterator
 
-from lark import Lark, Token as LarkToken, Transformer
+from lark import Lark, Token as LarkToken, Transformer, Tree
 from lark.exceptions import UnexpectedInput
 from lark.lexer import Lexer
 
@@ -418,10 +418,44 @@ def _hint(tokens: list[Token]) -> str:
     return f"I don't understand \"{said}\"."
 
 
+# Parse trees by the kinds of the tokens: the tree of "go to the Alpha desk" is the tree of "go to the Beta desk"
+# with other words at its leaves, and Earley's parse is the slow part of understanding (milliseconds).
+_TREES: dict[tuple[str, ...], Tree | UnexpectedInput] = {}
+_TREES_KEPT = 4096
+
+
+def _parse_tree(tokens: list[Token]) -> Tree:
+    kinds = tuple(t.kind for t in tokens)
+    found = _TREES.get(kinds)
+    if found is None:
+        try:
+            found = _LARK.parse(tokens)
+        except UnexpectedInput as err:
+            found = err
+        if len(_TREES) >= _TREES_KEPT:
+            _TREES.pop(next(iter(_TREES)))
+        _TREES[kinds] = found
+    if isinstance(found, UnexpectedInput):
+        raise found
+    return _with_words(found, iter(tokens))
+
+
+def _with_words(tree: Tree, words: Iterator[Token]) -> Tree:
+    """A copy of the tree whose leaves, in order, are these tokens (every token is a leaf: none is filtered)."""
+    children: list[Any] = []
+    for c in tree.children:
+        if isinstance(c, Tree):
+            children.append(_with_words(c, words))
+        else:
+            t = next(words)
+            children.append(LarkToken(t.kind, t.text))
+    return Tree(tree.data, children, tree.meta if tree._meta is not None else None)
+
+
 def parse(text: str, tokens: list[Token], lexicon: Lexicon, repaired: str = "") -> Utterance | Problem:
     """Parse already-repaired tokens; a failure becomes a Problem with a specific reply."""
     try:
-        result = _ToSemantics().transform(_LARK.parse(tokens))
+        result = _ToSemantics().transform(_parse_tree(tokens))
     except UnexpectedInput as err:
         return Problem(_hint(tokens), detail=str(err).strip().splitlines()[0])
     return Utterance(

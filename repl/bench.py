@@ -6,6 +6,7 @@ from pathlib import Path
 from typing import Callable
 
 from nlu import understand
+from nlu.parser import _TREES
 from planner.strips import Goal, plan
 from repl.replay import replay_file
 from repl.session import Session
@@ -39,7 +40,9 @@ def run(transcripts: Path | None = None) -> list[tuple[str, str]]:
     s = Session("office")
     lex = s.lexicon
     per = _rate(lambda: understand("Actually, go to the Alpha desk.", lex))
-    rows.append(("utterances understood per second", f"{per:,.0f} ({1000 / per:.2f} ms each)"))
+    rows.append(("utterances understood per second, shape seen before", f"{per:,.0f} ({1000 / per:.2f} ms each)"))
+    per = _rate(lambda: (_TREES.clear(), understand("Actually, go to the Alpha desk.", lex)))
+    rows.append(("utterances understood per second, a new shape (Earley)", f"{per:,.0f} ({1000 / per:.2f} ms each)"))
     goal = Goal(frozenset({("at", "robot", "alpha_desk")}))
     plans = _rate(lambda: plan(frozenset(), goal, s.goals.actions))
     rows.append(("office plans per second (pyperplan A*, LM-cut)", f"{plans:,.0f} ({1000 / plans:.2f} ms each)"))
@@ -49,6 +52,15 @@ def run(transcripts: Path | None = None) -> list[tuple[str, str]]:
     found = plan(kitchen.facts(), meal, kitchen.goals.actions)  # type: ignore[arg-type]
     rows.append((f"kitchen meal plan ({len(found or [])} steps, {len(kitchen.goals.actions)} ground actions)",
                  f"{(time.perf_counter() - start) * 1000:.1f} ms"))
+    building = Session("building")
+    said = ["Turn right forty five degrees.", "Move forward ten feet.", "No, north west.", "Go ten feet east."]
+    per = _rate(lambda: [(_TREES.clear(), understand(t, building.lexicon)) for t in said]) * len(said)
+    rows.append(("navigation utterances understood per second, new shapes", f"{per:,.0f} ({1000 / per:.2f} ms each)"))
+    building.say("Turn right ninety degrees.")
+    building.advance(0.5)
+    start = time.perf_counter()
+    building.say("I mean left.")  # understood, the undo planned from the pose, and started
+    rows.append(("navigation correction mid-turn, said to started", f"{(time.perf_counter() - start) * 1000:.1f} ms"))
     start = time.perf_counter()
     Session("office")
     rows.append(("session start-up", f"{(time.perf_counter() - start) * 1000:.1f} ms"))
