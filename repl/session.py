@@ -123,6 +123,16 @@ class Session:
     # -- understanding and acting ----------------------------------------------------------------
     def _emit(self, kind: str, text: str) -> None:
         self.log.append(Event(kind, text, self.world.time))
+        if kind == "finished" and text == "takePicture()" and self.world.pictures:
+            self._reply(self._what_was_seen(self.world.pictures[-1].seen))
+
+    def _what_was_seen(self, seen: tuple[str, ...]) -> str:
+        """The picture just taken, in words: what is in view, nearest first."""
+        if not seen:
+            return "I took a picture; nothing I know is in view."
+        names = [self._labels.get(x, x.replace("_", " ")) for x in seen]
+        listed = ", ".join(names[:-1]) + " and " + names[-1] if len(names) > 1 else names[0]
+        return f"I took a picture. I see {listed}."
 
     def _reply(self, text: str) -> None:
         self._emit("reply", text)

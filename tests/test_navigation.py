@@ -114,3 +114,17 @@ def test_cancels_in_the_forms_people_use_halt_and_drop_the_goal(cancel):
     s.advance(3.0)
     assert s.world.robot_pose[0] == pytest.approx(x, abs=0.3)  # braking, then still
     assert s.world.robot_pose[0] < START[0] + 2.9
+
+
+def test_a_picture_says_what_is_in_view_and_not_what_is_behind_a_wall():
+    s = Session("building")
+    s.say("Take a picture.")
+    s.run_until_idle(10)
+    said = [e.text for e in s.log if e.kind == "reply"]
+    assert said[-1] == "I took a picture. I see the kitchen doorway, the lab doorway, the exit sign and the orange cone."
+    s.say("Face north.")
+    s.run_until_idle(10)
+    s.say("Take a photo.")
+    s.run_until_idle(10)
+    last = [e.text for e in s.log if e.kind == "reply"][-1]
+    assert "kitchen table" not in last and "plant" not in last  # behind the kitchen wall
