@@ -424,6 +424,11 @@ _TREES: dict[tuple[str, ...], Tree | UnexpectedInput] = {}
 _TREES_KEPT = 4096
 
 
+def forget_parses() -> None:
+    """Drop the kept parse trees (to measure a parse of a sentence shape not seen before)."""
+    _TREES.clear()
+
+
 def _parse_tree(tokens: list[Token]) -> Tree:
     kinds = tuple(t.kind for t in tokens)
     found = _TREES.get(kinds)

@@ -6,7 +6,7 @@ from pathlib import Path
 from typing import Callable
 
 from nlu import understand
-from nlu.parser import _TREES
+from nlu.parser import forget_parses
 from planner.strips import Goal, plan
 from repl.replay import replay_file
 from repl.session import Session
@@ -41,7 +41,7 @@ def run(transcripts: Path | None = None) -> list[tuple[str, str]]:
     lex = s.lexicon
     per = _rate(lambda: understand("Actually, go to the Alpha desk.", lex))
     rows.append(("utterances understood per second, shape seen before", f"{per:,.0f} ({1000 / per:.2f} ms each)"))
-    per = _rate(lambda: (_TREES.clear(), understand("Actually, go to the Alpha desk.", lex)))
+    per = _rate(lambda: (forget_parses(), understand("Actually, go to the Alpha desk.", lex)))
     rows.append(("utterances understood per second, a new shape (Earley)", f"{per:,.0f} ({1000 / per:.2f} ms each)"))
     goal = Goal(frozenset({("at", "robot", "alpha_desk")}))
     plans = _rate(lambda: plan(frozenset(), goal, s.goals.actions))
@@ -54,7 +54,7 @@ def run(transcripts: Path | None = None) -> list[tuple[str, str]]:
                  f"{(time.perf_counter() - start) * 1000:.1f} ms"))
     building = Session("building")
     said = ["Turn right forty five degrees.", "Move forward ten feet.", "No, north west.", "Go ten feet east."]
-    per = _rate(lambda: [(_TREES.clear(), understand(t, building.lexicon)) for t in said]) * len(said)
+    per = _rate(lambda: [(forget_parses(), understand(t, building.lexicon)) for t in said]) * len(said)
     rows.append(("navigation utterances understood per second, new shapes", f"{per:,.0f} ({1000 / per:.2f} ms each)"))
     building.say("Turn right ninety degrees.")
     building.advance(0.5)
