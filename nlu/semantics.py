@@ -50,7 +50,7 @@ class Instruction:
     @property
     def relative(self) -> bool:
         """A relative move depends on where it starts, so undoing it matters (paper §5)."""
-        return self.action == "move"
+        return self.action in ("move", "turn", "drive", "driveHeading")
 
     def resolved(self) -> bool:
         return all(a.symbol is not None for a in self.args)

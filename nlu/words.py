@@ -197,7 +197,7 @@ DEGREE_WORDS = ("degree", "degrees", "deg")
 # Words of motion heard only where the world is continuous: "turn" names a tool use elsewhere too.
 MOTION_WORDS = {
     "turn": "V_TURN", "rotate": "V_TURN", "pivot": "V_TURN", "spin": "V_TURN", "swing": "V_TURN",
-    "face": "V_FACE", "look": "V_FACE", "point": "V_FACE",
+    "face": "V_FACE", "look": "V_FACE", "point": "V_FACE", "head": "V_FACE",
     "back up": "V_BACKUP", "reverse": "V_BACKUP", "back off": "V_BACKUP",
     "through": "THROUGH", "thru": "THROUGH", "around": "AROUND", "round": "AROUND", "your": "DET",
     "take a picture": "V_PICTURE", "take a photo": "V_PICTURE", "take a photograph": "V_PICTURE",

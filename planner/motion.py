@@ -64,6 +64,11 @@ def motion_plan(ins: Instruction, old: Instruction | None, corrected: Task | Non
         return steps, 0
     x0, y0, h0 = corrected.start_pose
     x, y, h = pose
+    if ins.action == "turn" and str(ins) == str(old):
+        # the same turn again (going on after "hold on"): on to where it was turning to
+        target = math.degrees(h0) + float(steps[0].args[0])
+        rest = target - math.degrees(h)
+        return ([GroundAction("turn", (_num(rest),))] if abs(rest) > _SMALL_TURN else []), 0
     old_line, new_line = _direction(old, h0), _direction(ins, h0)
     if old_line is not None and new_line is not None and math.dist(old_line, new_line) < 1e-6:
         # the same line, another distance: on from here to the corrected distance from where it began

@@ -394,7 +394,8 @@ class World:
 
     def heading_degrees(self) -> float:
         """The robot's compass bearing in degrees, 0 <= b < 360: 0 = north (+y), 90 = east (+x)."""
-        return (90.0 - math.degrees(self.robot_body.angle)) % 360.0
+        b = (90.0 - math.degrees(self.robot_body.angle)) % 360.0
+        return 0.0 if b >= 360.0 - 1e-9 else b  # float rounding can make due north 360
 
     def facing(self) -> str | None:
         """The compass word ("northwest") the robot faces, if it is within FACING_WITHIN of one."""

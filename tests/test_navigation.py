@@ -62,7 +62,7 @@ def test_a_correction_at_each_step_boundary_ends_at_the_normative_answer(case):
     ("Back up two feet.", "drive(-1,0.6096)"), ("Move backwards.", "drive(-1,1)"),
     ("Turn right forty five degrees.", "turn(right,45)"), ("Rotate left 90 degrees.", "turn(left,90)"),
     ("Turn around.", "turn(right,180)"), ("Turn to your left.", "turn(left,90)"),
-    ("Face north east.", "face(45)"), ("Turn to the west.", "face(270)"), ("Head northwest.", "driveHeading(315,1)"),
+    ("Face north east.", "face(45)"), ("Turn to the west.", "face(270)"), ("Head northwest.", "face(315)"),
     ("Go ten feet east.", "driveHeading(90,3.048)"), ("Go to the cone.", "goTo(cone)"),
     ("Go through the kitchen doorway.", "goThrough(kitchen_doorway)"), ("Take a picture.", "takePicture()"),
     ("Go to the end of the hallway.", "goTo(hallway_end)"), ("Turn the bolt with the socket.", None),
@@ -128,3 +128,17 @@ def test_a_picture_says_what_is_in_view_and_not_what_is_behind_a_wall():
     s.run_until_idle(10)
     last = [e.text for e in s.log if e.kind == "reply"][-1]
     assert "kitchen table" not in last and "plant" not in last  # behind the kitchen wall
+
+
+@pytest.mark.parametrize("first, pose", [
+    ("Move forward ten feet.", (START[0] + 3.048, 0.0, 90.0)),
+    ("Turn right ninety degrees.", (START[0], 0.0, 180.0)),
+])
+def test_hold_on_then_go_on_finishes_the_motion_begun(first, pose):
+    s = Session("building")
+    s.say(first)
+    s.advance(0.5)
+    assert s.say("Hold on.") == ["What should I do instead?"]
+    s.advance(1.0)
+    s.say("Go on.")
+    _ends(s, *pose)
