@@ -15,6 +15,7 @@ from pathlib import Path
 from repl.speech import grammar as G
 from repl.speech.audio import read_wav
 from repl.speech.errors import SpeechError
+from repl.speech.feed import has_grid
 from repl.speech.vad import split
 
 
@@ -97,7 +98,7 @@ def measure(engine, recordings: list[Recording]) -> dict[str, Score]:  # type: i
         except Exception as err:  # a world not (yet) shipped: its recordings are skipped, and said so
             print(f"  (world {world} not available: {err}; {len(recs)} recordings skipped)")
             continue
-        engine.update(session.lexicon)
+        engine.update(session.lexicon, has_grid(session))
         for r in recs:
             audio = read_wav(r.file)
             heard: list[str] = []

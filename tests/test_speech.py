@@ -22,7 +22,7 @@ from repl.speech import SpeechError, speech_for
 from repl.speech import grammar as G
 from repl.speech.audio import RATE, read_wav, write_wav
 from repl.speech.engines import PocketsphinxEngine, make_engine, shared_engine
-from repl.speech.feed import feed
+from repl.speech.feed import feed, has_grid
 from repl.speech.vad import Segmenter, split
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -36,14 +36,18 @@ def tag(voice: str) -> str:
 
 
 @lru_cache(maxsize=None)
+def session_of(world: str) -> Session:
+    return Session(world)
+
+
 def lexicon(world: str) -> Lexicon:
-    return Session(world).lexicon
+    return session_of(world).lexicon
 
 
 def engine(world: str) -> PocketsphinxEngine:
     """The engine sessions share, set to the world's grammar (each grammar is compiled once)."""
     e = shared_engine()[0]
-    e.update(lexicon(world))
+    e.update(lexicon(world), has_grid(session_of(world)))
     return e  # type: ignore[return-value]
 
 
@@ -158,12 +162,21 @@ def test_the_grammar_follows_the_lexicon_and_the_lark_frames() -> None:
     assert "peanut" not in office.words and "beta" in office.words and "<swap>" not in office.jsgf
     # what the parser knows as digits is listened for as number words (the tens factored out), and handed
     # over as heard: the parser reads number words itself
-    assert "( twenty | thirty | forty" in office.jsgf and "one hundred" in office.jsgf and "25" not in office.words
+    grid = G.build(Session("map").lexicon, grid=True)
+    assert "( twenty | thirty | forty" in grid.jsgf and "one hundred" in grid.jsgf and "25" not in grid.words
     assert G.written("move left twenty five steps".split()) == "move left twenty five steps"
     assert [t.text for t in Session("map").lexicon.tag("move left twenty five steps")] == ["move", "left", "25", "steps"]
     # the new frames are there, requests are heard around a sentence, cancelling and going on alone
-    for rule in ("<sequence>", "<contrast>", "<rejected>", "<negation>", "<put>", "<on_pp>", "<amount_part>"):
+    for rule in ("<sequence>", "<contrast>", "<rejected>", "<negation>", "<put>", "<on_pp>"):
         assert f"{rule} = " in office.jsgf, rule
+    # moves by steps only on a grid, meals only in a kitchen, tool frames only among tools: elsewhere a bare
+    # number or direction took the words ("turn it with the socket" heard as "thirty two not socket")
+    for rule in ("<move>", "<amount_part>", "<dir>"):
+        assert f"{rule} = " in grid.jsgf and f"{rule} = " not in office.jsgf, rule
+    assert "<T_NUM>" not in office.jsgf and "<meal>" not in office.jsgf and "<meal> = " in kitchen.jsgf
+    assert "<tool> = " not in office.jsgf and "<with_pp>" not in office.jsgf
+    assert "<tool> = " in G.build(Session("tools").lexicon).jsgf
+    assert "<move>" not in G.build(Session("map").lexicon).jsgf  # the grid is told apart from the lexicon
     assert "<meal_swaps>" not in kitchen.jsgf and "<meal> [ <T_BUT> ] <swaps>" in kitchen.jsgf  # an alias is no rule
     assert "public <utterance> = [ <lead> ] <start> [ <lead> ];" in office.jsgf and "could you" in office.jsgf
     assert "never mind" in office.jsgf and "<T_RESUME>" in office.jsgf and "wait for me" in office.jsgf

@@ -11,6 +11,7 @@ from __future__ import annotations
 import atexit
 import json
 import os
+import tempfile
 import threading
 import time
 from dataclasses import dataclass, field
@@ -20,6 +21,7 @@ from typing import Protocol
 import numpy as np
 
 from nlu.lexicon import Lexicon
+from repl.speech import fsg as F
 from repl.speech import grammar as G
 from repl.speech.audio import RATE
 from repl.speech.errors import SpeechError
@@ -67,7 +69,7 @@ class Engine(Protocol):
     name: str
     open_vocabulary: bool
 
-    def update(self, lexicon: Lexicon) -> list[str]: ...
+    def update(self, lexicon: Lexicon, grid: bool = False) -> list[str]: ...
 
     def decode(self, samples: np.ndarray) -> Heard: ...
 
@@ -84,15 +86,16 @@ class _GrammarEngine:
         self._built: dict[str, G.SpeechGrammar] = {}  # grammars made before, by vocabulary key
         self._lock = threading.Lock()  # the microphone's thread decodes while the REPL may change the world
 
-    def update(self, lexicon: Lexicon) -> list[str]:
-        """Follow the lexicon; returns messages for the person (words the engine cannot hear), once."""
-        key = G.vocabulary_key(lexicon)
+    def update(self, lexicon: Lexicon, grid: bool = False) -> list[str]:
+        """Follow the lexicon (and whether the world has a grid); returns messages for the person (words the
+        engine cannot hear), once."""
+        key = G.vocabulary_key(lexicon, grid)
         if self.grammar is not None and self.grammar.key == key:
             return []
         with self._lock:
             old_missing = set(self.grammar.missing) if self.grammar else set()
             cached = self._built.get(key)
-            self.grammar = cached or G.build(lexicon, self._known)
+            self.grammar = cached or G.build(lexicon, self._known, grid=grid)
             self._phrases = list(lexicon.phrases)
             if not self.open_vocabulary:
                 self._use(self.grammar)
@@ -164,11 +167,24 @@ class PocketsphinxEngine(_GrammarEngine):
             # going back to a world (or a session on the same world) is instant.
             name = f"robot{len(self._searches)}"
             try:
-                self.decoder.add_jsgf_string(name, grammar.jsgf)
+                self._add_grammar(name, grammar.jsgf)
             except ValueError as err:
                 raise SpeechError(f"speech: pocketsphinx rejected the generated grammar ({err}).") from None
             self._searches[grammar.key] = name
         self.decoder.activate_search(name)
+
+    def _add_grammar(self, name: str, jsgf: str) -> None:
+        """The JSGF grammar compiled here into a small FSG (repl/speech/fsg.py); pocketsphinx's own compile
+        of it is ten times slower to decode with, and kept for what this compiler does not take."""
+        try:
+            compiled = F.compile_jsgf(jsgf)
+        except F.CannotCompile:
+            self.decoder.add_jsgf_string(name, jsgf)
+            return
+        with tempfile.TemporaryDirectory() as tmp:
+            path = Path(tmp) / "grammar.fsg"
+            path.write_text(compiled.text(name, float(self.decoder.config["lw"])))
+            self.decoder.add_fsg(name, self.decoder.read_fsg(str(path)))
 
     def _recognise(self, samples: np.ndarray) -> list[str]:
         d = self.decoder

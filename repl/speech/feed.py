@@ -52,19 +52,20 @@ class Speech:
         from repl.speech.engines import shared_engine
 
         lexicon = self.session.lexicon  # type: ignore[attr-defined]
+        grid = has_grid(self.session)
         with self._lock:
             if self._engine is None:
                 self._engine, messages = shared_engine(self.asr, self.vosk_model, self.open_vocabulary)
                 self.tell(*messages)
             try:
-                self.tell(*self._engine.update(lexicon))
+                self.tell(*self._engine.update(lexicon, grid))
             except SpeechError as err:
                 if self._engine.name == "pocketsphinx":
                     raise
                 # A Vosk model for another language knows none of the robot's words.
                 self.tell(f"{err} Using pocketsphinx instead.")
                 self._engine = shared_engine("pocketsphinx", None, self.open_vocabulary)[0]
-                self.tell(*self._engine.update(lexicon))
+                self.tell(*self._engine.update(lexicon, grid))
             return self._engine
 
     def tell(self, *messages: str) -> None:
@@ -136,6 +137,13 @@ class Speech:
 
 
 _SPEECH: WeakKeyDictionary[object, Speech] = WeakKeyDictionary()
+
+
+def has_grid(session: object) -> bool:
+    """Whether the session's world is moved about in grid steps (its spec has a grid): only then are moves
+    by steps listened for."""
+    spec = getattr(getattr(session, "world", None), "spec", None)
+    return getattr(spec, "grid", None) is not None
 
 
 def speech_for(session: object, **options: object) -> Speech:

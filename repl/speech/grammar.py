@@ -62,6 +62,23 @@ COMMON_PHRASES = {
              "please", "robot", "i'd like you to", "i want you to", "i need you to", "let's", "just", "now"},
 }
 
+# What a world must have for a lark rule to be listened for in it (any one of these): moves by grid steps
+# only on a grid, turns by direction where the robot is steered, meals only in a kitchen, tool frames only
+# among tools. Elsewhere "turn it with the socket" was heard as "thirty two not socket" and "i mean try
+# the pliers" as "i mean eight to right not pliers": a bare number or direction the world cannot use took
+# the words. Typed, they are still read (and answered).
+NEEDS: dict[str, frozenset[str]] = {
+    "move": frozenset({"grid"}), "amount": frozenset({"grid"}), "amount_part": frozenset({"grid"}),
+    "dir": frozenset({"grid", "motion"}),
+    "meal": frozenset({"meal"}), "deliver": frozenset({"meal"}), "define_meal": frozenset({"meal"}),
+    "tool": frozenset({"tool"}), "with_pp": frozenset({"tool"}),
+}
+
+# Relative weights of a rule's alternatives, by the name of the rule (or alias) an alternative is: the
+# rare ones (a contrast, a negation, a sequence, teaching) weigh less than a plain instruction or a
+# correction, so they do not take its words. Others weigh 1.
+ALTERNATIVE_WEIGHTS: dict[str, float] = {}
+
 # Requests and politeness around an instruction ("could you ... please"): listened for before and after
 # it, weighted low so they do not take the instruction's own words.
 SKIP_WEIGHT = 0.05
@@ -114,9 +131,17 @@ class SpeechGrammar:
     structured: bool = True  # False when the lark grammar could not be followed (word loop only)
 
 
-def vocabulary_key(lexicon: Lexicon) -> str:
-    """Changes whenever the lexicon's phrases or their kinds do (a new world, a taught word)."""
+def features(lexicon: Lexicon, grid: bool = False) -> frozenset[str]:
+    """What the world has that NEEDS asks for: a grid, steering, and the sem types of its things."""
+    return frozenset({e.sem_type for e in lexicon.entities} | ({"grid"} if grid else set())
+                     | ({"motion"} if getattr(lexicon, "motion", False) else set()))
+
+
+def vocabulary_key(lexicon: Lexicon, grid: bool = False) -> str:
+    """Changes whenever the lexicon's phrases or their kinds do (a new world, a taught word), or what the
+    world has."""
     text = "\n".join(f"{' '.join(p)}\t{k}" for p, k in sorted(lexicon.phrases.items()))
+    text += "\n" + " ".join(sorted(features(lexicon, grid)))
     return hashlib.sha1(text.encode()).hexdigest()
 
 
@@ -145,20 +170,22 @@ def _fixed_words() -> frozenset[str]:
 
 
 def build(lexicon: Lexicon, known: Callable[[str], bool] | None = None, grammar_text: str | None = None,
-          loop: bool = False) -> SpeechGrammar:
-    """The speech grammar for this lexicon. `known(word)` says whether the engine can pronounce a word.
+          loop: bool = False, grid: bool = False) -> SpeechGrammar:
+    """The speech grammar for this lexicon. `known(word)` says whether the engine can pronounce a word;
+    `grid`, whether the world is moved about in grid steps (its spec has a grid).
     The sentences of the lark grammar, or (`loop`, or when the lark grammar cannot be followed) a loop over
     every word: far less accurate, as the recogniser then strings short words together freely."""
     by_kind, missing = phrases_by_kind(lexicon, known)
     words = sorted({w for ps in by_kind.values() for p in ps for w in p})
-    key = vocabulary_key(lexicon)
+    key = vocabulary_key(lexicon, grid)
     if not words:
         return SpeechGrammar("", [], missing, key, structured=False)
     word_loop = "( " + " | ".join(_token(w) for w in words) + " )+"
     things = _descriptions(lexicon, by_kind)
     try:
         text = grammar_text or resources.files("nlu").joinpath("grammar.lark").read_text()
-        rules = _from_lark(text, by_kind, {"np": things} if things else {})
+        unheard = {r for r, need in NEEDS.items() if not need & features(lexicon, grid)}
+        rules = _from_lark(text, by_kind, {"np": things} if things else {}, unheard)
     except _CannotFollow:
         rules = None
     lines = ["#JSGF V1.0;", "", "grammar doinstead;", ""]
@@ -232,6 +259,19 @@ class _CannotFollow(Exception):
     pass
 
 
+def _weight(alternative: object) -> float:
+    """An alternative's weight in ALTERNATIVE_WEIGHTS, by its alias or the one rule it is."""
+    node = alternative
+    if isinstance(node, Tree) and node.data == "alias":
+        name = node.children[1]
+        if str(name) in ALTERNATIVE_WEIGHTS:
+            return ALTERNATIVE_WEIGHTS[str(name)]
+        node = node.children[0]
+    while isinstance(node, Tree) and node.data in ("expansion", "value") and len(node.children) == 1:
+        node = node.children[0]
+    return ALTERNATIVE_WEIGHTS.get(node.name, 1.0) if isinstance(node, NonTerminal) else 1.0
+
+
 def _token(word: str) -> str:
     return word if re.fullmatch(r"[a-z0-9']+", word) else f'"{word}"'
 
@@ -253,11 +293,13 @@ def _alts(phrases: list[tuple[str, ...]], kind: str = "") -> str:
     return " | ".join(said)
 
 
-def _from_lark(text: str, by_kind: dict[str, list[tuple[str, ...]]], things: dict[str, str]) -> dict[str, str]:
+def _from_lark(text: str, by_kind: dict[str, list[tuple[str, ...]]], things: dict[str, str],
+               unheard: set[str] | frozenset[str] = frozenset()) -> dict[str, str]:
     """Each lark rule as a JSGF rule body; a terminal becomes <T_KIND>, the phrases of that kind. Parts that
     cannot be said (a terminal with no phrases) are pruned, and rules left with nothing are dropped.
     `things` maps a noun-phrase rule to the world's descriptions, which replace its alternatives built
-    from modifiers and nouns (those naming NOUN, ONE or another rule); the rest (pronouns) stay."""
+    from modifiers and nouns (those naming NOUN, ONE or another rule); the rest (pronouns) stay. Rules in
+    `unheard` are pruned like parts that cannot be said."""
     try:
         builder = GrammarBuilder()
         builder.load_grammar(text, "<nlu>")
@@ -277,6 +319,9 @@ def _from_lark(text: str, by_kind: dict[str, list[tuple[str, ...]]], things: dic
             return f"<{name}>"  # recursion: JSGF allows it (right-recursive only in pocketsphinx)
         if name not in defs:
             raise _CannotFollow(f"rule {name} not defined")
+        if name in unheard:
+            bodies[name] = None
+            return None
         visiting.add(name)
         if name in things:
             for kind in re.findall(r"<T_(\w+)>", things[name]):
@@ -312,10 +357,14 @@ def _from_lark(text: str, by_kind: dict[str, list[tuple[str, ...]]], things: dic
         if node.data == "alias":
             return conv(node.children[0])
         if node.data == "expansions":
-            alts = [a or "<NULL>" for a in (conv(c) for c in node.children) if a is not None]
-            if not alts:
+            weighed = [(_weight(c), a or "<NULL>") for c, a in ((c, conv(c)) for c in node.children) if a is not None]
+            if not weighed:
                 return None
-            return alts[0] if len(alts) == 1 else "( " + " | ".join(alts) + " )"
+            if len(weighed) == 1:
+                return weighed[0][1]
+            if any(w != 1.0 for w, _ in weighed):
+                return "( " + " | ".join(f"/{w:g}/ {a}" for w, a in weighed) + " )"
+            return "( " + " | ".join(a for _, a in weighed) + " )"
         if node.data == "expansion":
             parts = [conv(c) for c in node.children]
             if any(p is None for p in parts):
@@ -354,5 +403,12 @@ def _from_lark(text: str, by_kind: dict[str, list[tuple[str, ...]]], things: dic
     if rule("start") is None:
         raise _CannotFollow("nothing can be said")
     _later_steps(bodies)
-    # An empty body ("" from an optional that cannot be said) is <NULL> in JSGF.
-    return {name: (body or "<NULL>") for name, body in bodies.items() if body is not None}
+    # Only the rules the start reaches (a terminal met in a part that was then pruned is not), and an empty
+    # body ("" from an optional that cannot be said) is <NULL> in JSGF.
+    reached, todo = {"start"}, ["start"]
+    while todo:
+        for ref in re.findall(r"<(\w+)>", bodies.get(todo.pop()) or ""):
+            if ref not in reached and ref != "NULL":
+                reached.add(ref)
+                todo.append(ref)
+    return {name: (body or "<NULL>") for name, body in bodies.items() if body is not None and name in reached}
