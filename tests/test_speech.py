@@ -589,3 +589,42 @@ def test_bench_speech_prints_word_error_rate_and_real_time_factor(tmp_path: Path
     assert any(line.split()[:5] == ["all", "all", "2", "6", "0.0%"] for line in out.splitlines()), out
     assert bench_speech(str(tmp_path / "nowhere")) == 2
     assert "no recordings.tsv in" in capsys.readouterr().out
+
+
+def test_the_grammar_is_compiled_small_with_the_same_sentences() -> None:
+    from repl.speech import fsg as F
+    jsgf = G.build(lexicon("tools")).jsgf
+    compiled = F.compile_jsgf(jsgf)
+    # pocketsphinx's own compile of this grammar made about 1.5 million transitions, and decoded at RTF ~2
+    assert compiled.transitions() < 40_000
+    # the weights are pocketsphinx's: alternatives share by weight, an optional part is there at even odds
+    small = F.compile_jsgf("#JSGF V1.0;\ngrammar g;\npublic <u> = ( /3/ go | /1/ [ please ] stop ) now;\n")
+    sentences = _sentences(small)
+    assert {s: round(p, 3) for s, p in sentences.items()} == {"go now": 0.75, "stop now": 0.125, "please stop now": 0.125}
+    with pytest.raises(F.CannotCompile):
+        F.compile_jsgf("#JSGF V1.0;\ngrammar g;\npublic <u> = go [ <u> ];\n")  # recursion: pocketsphinx's compile
+
+
+def _sentences(fsg) -> dict[str, float]:  # type: ignore[no-untyped-def]
+    """Every sentence of a small acyclic FSG with its probability (empty moves taken one at a time)."""
+    import math
+    out: dict[str, float] = {}
+
+    def walk(state: int, words: tuple[str, ...], logp: float) -> None:
+        if state == fsg.final:
+            out[" ".join(words)] = out.get(" ".join(words), 0.0) + math.exp(logp)
+        for w, p, t in fsg.words.get(state, ()):
+            walk(t, words + (w,), logp + p)
+        if not words or state != fsg.start:
+            for p, t in fsg.nulls.get(state, ()):
+                walk_word(t, words, logp + p)
+
+    def walk_word(state: int, words: tuple[str, ...], logp: float) -> None:
+        # after an empty move only a word or the end: the closure made every empty path one move
+        if state == fsg.final:
+            out[" ".join(words)] = out.get(" ".join(words), 0.0) + math.exp(logp)
+        for w, p, t in fsg.words.get(state, ()):
+            walk(t, words + (w,), logp + p)
+
+    walk(fsg.start, (), 0.0)
+    return out

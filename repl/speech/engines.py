@@ -35,7 +35,17 @@ EXTRA_PRONUNCIATIONS = {"erm": "ER M", "uhm": "AH M", "uhh": "AH", "umm": "AH M"
 # broken off mid-phrase ("go to the beta desk that"). The beams are pocketsphinx's own: narrower ones lose
 # the right sentence in the bigger grammars ("deliver meal number one with milk instead of soda" was heard
 # as "deliver meal one instead oops").
-DECODER_CONFIG: dict[str, object] = {"bestpath": False}
+# The word-exit beam is wider than pocketsphinx's own (7e-29): with the small compiled grammar it costs
+# little, and with the default "i mean, try the pliers" lost "try" to "actually" at the word's end.
+DECODER_CONFIG: dict[str, object] = {"bestpath": False, "wbeam": 1e-35}
+
+# How much the grammar's probabilities count against the sounds: pocketsphinx's own JSGF compile counts
+# them once, and the weights of the rare alternatives (ALTERNATIVE_WEIGHTS in grammar.py) changed nothing
+# heard; three times, "i meant the alpha desk" is no longer "i meant to ...", nor "not the beta desk"
+# "not to ...", nor "thank you" "sorry cube". At 6.5 (the
+# language weight of an n-gram model) the branching of a large rule drowned the sounds ("go to the beta
+# desk" heard as "well done the beta desk"). WER on the committed recordings: 3.5% at 1, 1.9% at 3.
+GRAMMAR_SCALE = 3.0
 
 # The en-us model was trained on speech recorded in rooms, with a noise floor under it. Digitally clean
 # audio (espeak-ng's, or a sound card that gates silence to zeros) is far from that, and its quiet nasal
@@ -183,7 +193,7 @@ class PocketsphinxEngine(_GrammarEngine):
             return
         with tempfile.TemporaryDirectory() as tmp:
             path = Path(tmp) / "grammar.fsg"
-            path.write_text(compiled.text(name, float(self.decoder.config["lw"])))
+            path.write_text(compiled.text(name, float(self.decoder.config["lw"]), GRAMMAR_SCALE))
             self.decoder.add_fsg(name, self.decoder.read_fsg(str(path)))
 
     def _recognise(self, samples: np.ndarray) -> list[str]:

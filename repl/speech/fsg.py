@@ -113,15 +113,15 @@ class Fsg:
     def transitions(self) -> int:
         return sum(map(len, self.words.values())) + sum(map(len, self.nulls.values()))
 
-    def text(self, name: str, lw: float) -> str:
+    def text(self, name: str, lw: float, scale: float = 1.0) -> str:
         """In pocketsphinx's FSG file format: it reads a probability p as log(p) times the language weight,
-        so p^(1/lw) is written for the JSGF's own log(p)."""
+        so p^(scale/lw) is written for `scale` times the JSGF's own log(p) (pocketsphinx's JSGF: 1)."""
         out = [f"FSG_BEGIN {name}", f"NUM_STATES {self.states}", f"START_STATE {self.start}", f"FINAL_STATE {self.final}"]
         for a in sorted(set(self.words) | set(self.nulls)):
             for w, logp, b in sorted(self.words.get(a, ())):
-                out.append(f"TRANSITION {a} {b} {math.exp(logp / lw):.6f} {w}")
+                out.append(f"TRANSITION {a} {b} {math.exp(scale * logp / lw):.6f} {w}")
             for logp, b in sorted(self.nulls.get(a, ()), key=lambda x: x[1]):
-                out.append(f"TRANSITION {a} {b} {math.exp(logp / lw):.6f}")
+                out.append(f"TRANSITION {a} {b} {math.exp(scale * logp / lw):.6f}")
         out.append("FSG_END")
         return "\n".join(out) + "\n"
 

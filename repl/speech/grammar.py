@@ -30,10 +30,11 @@ _TENS = "_ _ twenty thirty forty fifty sixty seventy eighty ninety".split()
 
 # The most times a repeated part (`mod*`, `edit+`) is listened for: "the big red block", "no, sorry".
 MAX_REPEAT = 2
+REPEAT_WEIGHT = 0.3
 
 # Relative weights of phrases among the others of their kind: "the" is far commoner than "that", "this",
 # "a" or "an", and espeak's "the" is often heard as one of them without it. Others weigh 1.
-PHRASE_WEIGHTS = {("the",): 10.0}
+PHRASE_WEIGHTS = {("the",): 30.0}
 
 # The everyday variants of the robot's words (nlu/words.py) are understood when typed, but only the commoner
 # ones are listened for: with all of them, "go" was heard as "roll", "go to" as "nope to", "i mean try" as
@@ -77,7 +78,15 @@ NEEDS: dict[str, frozenset[str]] = {
 # Relative weights of a rule's alternatives, by the name of the rule (or alias) an alternative is: the
 # rare ones (a contrast, a negation, a sequence, teaching) weigh less than a plain instruction or a
 # correction, so they do not take its words. Others weigh 1.
-ALTERNATIVE_WEIGHTS: dict[str, float] = {}
+ALTERNATIVE_WEIGHTS: dict[str, float] = {
+    "sequence": 0.3, "contrast": 0.2, "negation": 0.2, "teaching": 0.1,
+    "to_pp": 0.3, "move_said_without_verb": 0.05,
+}
+
+# How likely an optional part is after a given part of a rule, where it is not even odds: (rule, the part it
+# follows) -> its weight against 1 for its absence. What follows the body of a sentence (editing terms,
+# what is rejected) is rarer than nothing: "put it down" was heard as "put it no wait".
+OPTIONAL_AFTER: dict[tuple[str, str], float] = {("start", "body"): 0.1}
 
 # Requests and politeness around an instruction ("could you ... please"): listened for before and after
 # it, weighted low so they do not take the instruction's own words.
@@ -259,6 +268,11 @@ class _CannotFollow(Exception):
     pass
 
 
+def _optional(node: object) -> bool:
+    return isinstance(node, Tree) and (node.data == "maybe" or (
+        node.data == "expr" and str(node.children[1]) == "?"))
+
+
 def _weight(alternative: object) -> float:
     """An alternative's weight in ALTERNATIVE_WEIGHTS, by its alias or the one rule it is."""
     node = alternative
@@ -277,10 +291,11 @@ def _token(word: str) -> str:
 
 
 def _repeat(inner: str, least: int) -> str:
-    """inner at least `least` and at most MAX_REPEAT times: `a [ a [ a ] ]`."""
+    """inner at least `least` and at most MAX_REPEAT times: `a [ a [ a ] ]`, each time more weighing
+    REPEAT_WEIGHT against none ("i mean try the pliers" was heard as "i mean actually the pliers")."""
     optional = ""
     for _ in range(MAX_REPEAT - least):
-        optional = f"[ {inner}{' ' + optional if optional else ''} ]"
+        optional = f"( /1/ <NULL> | /{REPEAT_WEIGHT:g}/ {inner}{' ' + optional if optional else ''} )"
     return " ".join([inner] * least + ([optional] if optional else []))
 
 
@@ -311,6 +326,7 @@ def _from_lark(text: str, by_kind: dict[str, list[tuple[str, ...]]], things: dic
         raise _CannotFollow("no start rule")
     bodies: dict[str, str | None] = {}
     visiting: set[str] = set()
+    current: list[str] = []  # the rules being converted, innermost last
 
     def rule(name: str) -> str | None:
         if name in bodies:
@@ -323,6 +339,7 @@ def _from_lark(text: str, by_kind: dict[str, list[tuple[str, ...]]], things: dic
             bodies[name] = None
             return None
         visiting.add(name)
+        current.append(name)
         if name in things:
             for kind in re.findall(r"<T_(\w+)>", things[name]):
                 terminal(kind)  # the descriptions name terminals ("the", "other") the rules may not reach
@@ -330,6 +347,7 @@ def _from_lark(text: str, by_kind: dict[str, list[tuple[str, ...]]], things: dic
         else:
             bodies[name] = conv(defs[name])
         visiting.discard(name)
+        current.pop()
         return None if bodies[name] is None else f"<{name}>"
 
     def terminal(name: str) -> str | None:
@@ -366,7 +384,16 @@ def _from_lark(text: str, by_kind: dict[str, list[tuple[str, ...]]], things: dic
                 return "( " + " | ".join(f"/{w:g}/ {a}" for w, a in weighed) + " )"
             return "( " + " | ".join(a for _, a in weighed) + " )"
         if node.data == "expansion":
-            parts = [conv(c) for c in node.children]
+            parts, passed = [], []
+            for c in node.children:
+                part = conv(c)
+                weight = next((OPTIONAL_AFTER[(current[-1], p)] for p in passed if (current[-1], p) in OPTIONAL_AFTER), None)
+                if weight is not None and part and part.startswith("[ ") and _optional(c):
+                    part = f"( /1/ <NULL> | /{weight:g}/ {part[2:-2]} )"
+                parts.append(part)
+                named = c.children[0] if isinstance(c, Tree) and c.data == "value" else c
+                if isinstance(named, NonTerminal):
+                    passed.append(named.name)
             if any(p is None for p in parts):
                 return None
             return " ".join(p for p in parts if p)  # "" when every part is optional and unsayable
