@@ -154,11 +154,11 @@ def test_the_segmenter_cuts_a_stream_fed_in_chunks_like_the_whole() -> None:
 
 
 def test_the_grammar_follows_the_lexicon_and_the_lark_frames() -> None:
-    kitchen = G.build(Session("kitchen").lexicon)
+    kitchen = G.build(Session("kitchen").lexicon, grid=False)
     assert kitchen.structured
     assert "peanut butter" in kitchen.jsgf and "orange juice" in kitchen.jsgf and "i mean" in kitchen.jsgf
     assert "<deliver> = <T_V_DELIVER>" in kitchen.jsgf and "<swap>" in kitchen.jsgf
-    office = G.build(Session("office").lexicon)
+    office = G.build(Session("office").lexicon, grid=False)
     assert "peanut" not in office.words and "beta" in office.words and "<swap>" not in office.jsgf
     # what the parser knows as digits is listened for as number words (the tens factored out), and handed
     # over as heard: the parser reads number words itself
@@ -175,8 +175,10 @@ def test_the_grammar_follows_the_lexicon_and_the_lark_frames() -> None:
         assert f"{rule} = " in grid.jsgf and f"{rule} = " not in office.jsgf, rule
     assert "<T_NUM>" not in office.jsgf and "<meal>" not in office.jsgf and "<meal> = " in kitchen.jsgf
     assert "<tool> = " not in office.jsgf and "<with_pp>" not in office.jsgf
-    assert "<tool> = " in G.build(Session("tools").lexicon).jsgf
-    assert "<move>" not in G.build(Session("map").lexicon).jsgf  # the grid is told apart from the lexicon
+    assert "<tool> = " in G.build(Session("tools").lexicon, grid=False).jsgf
+    assert "<move>" not in G.build(Session("map").lexicon, grid=False).jsgf  # the grid is told apart from the lexicon
+    # a world not told of: every frame (the sentences the robustness tests sample)
+    assert all(f"{rule} = " in G.build(Session("office").lexicon).jsgf for rule in ("<move>", "<tool>", "<meal>"))
     assert "<meal_swaps>" not in kitchen.jsgf and "<meal> [ <T_BUT> ] <swaps>" in kitchen.jsgf  # an alias is no rule
     assert "public <utterance> = [ <lead> ] <start> [ <lead> ];" in office.jsgf and "could you" in office.jsgf
     assert "never mind" in office.jsgf and "<T_RESUME>" in office.jsgf and "wait for me" in office.jsgf
@@ -593,7 +595,7 @@ def test_bench_speech_prints_word_error_rate_and_real_time_factor(tmp_path: Path
 
 def test_the_grammar_is_compiled_small_with_the_same_sentences() -> None:
     from repl.speech import fsg as F
-    jsgf = G.build(lexicon("tools")).jsgf
+    jsgf = G.build(lexicon("tools"), grid=False).jsgf
     compiled = F.compile_jsgf(jsgf)
     # pocketsphinx's own compile of this grammar made about 1.5 million transitions, and decoded at RTF ~2
     assert compiled.transitions() < 40_000

@@ -79,7 +79,7 @@ class Engine(Protocol):
     name: str
     open_vocabulary: bool
 
-    def update(self, lexicon: Lexicon, grid: bool = False) -> list[str]: ...
+    def update(self, lexicon: Lexicon, grid: bool | None = None) -> list[str]: ...
 
     def decode(self, samples: np.ndarray) -> Heard: ...
 
@@ -96,9 +96,9 @@ class _GrammarEngine:
         self._built: dict[str, G.SpeechGrammar] = {}  # grammars made before, by vocabulary key
         self._lock = threading.Lock()  # the microphone's thread decodes while the REPL may change the world
 
-    def update(self, lexicon: Lexicon, grid: bool = False) -> list[str]:
-        """Follow the lexicon (and whether the world has a grid); returns messages for the person (words the
-        engine cannot hear), once."""
+    def update(self, lexicon: Lexicon, grid: bool | None = None) -> list[str]:
+        """Follow the lexicon (and whether the world has a grid; None: not told, so every frame is listened
+        for); returns messages for the person (words the engine cannot hear), once."""
         key = G.vocabulary_key(lexicon, grid)
         if self.grammar is not None and self.grammar.key == key:
             return []

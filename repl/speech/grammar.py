@@ -140,13 +140,16 @@ class SpeechGrammar:
     structured: bool = True  # False when the lark grammar could not be followed (word loop only)
 
 
-def features(lexicon: Lexicon, grid: bool = False) -> frozenset[str]:
-    """What the world has that NEEDS asks for: a grid, steering, and the sem types of its things."""
+def features(lexicon: Lexicon, grid: bool | None = None) -> frozenset[str]:
+    """What the world has that NEEDS asks for: a grid, steering, and the sem types of its things. A world
+    not told of (grid None) has everything: every frame of the lark grammar is listened for."""
+    if grid is None:
+        return frozenset(n for need in NEEDS.values() for n in need)
     return frozenset({e.sem_type for e in lexicon.entities} | ({"grid"} if grid else set())
                      | ({"motion"} if getattr(lexicon, "motion", False) else set()))
 
 
-def vocabulary_key(lexicon: Lexicon, grid: bool = False) -> str:
+def vocabulary_key(lexicon: Lexicon, grid: bool | None = None) -> str:
     """Changes whenever the lexicon's phrases or their kinds do (a new world, a taught word), or what the
     world has."""
     text = "\n".join(f"{' '.join(p)}\t{k}" for p, k in sorted(lexicon.phrases.items()))
@@ -179,9 +182,10 @@ def _fixed_words() -> frozenset[str]:
 
 
 def build(lexicon: Lexicon, known: Callable[[str], bool] | None = None, grammar_text: str | None = None,
-          loop: bool = False, grid: bool = False) -> SpeechGrammar:
+          loop: bool = False, grid: bool | None = None) -> SpeechGrammar:
     """The speech grammar for this lexicon. `known(word)` says whether the engine can pronounce a word;
-    `grid`, whether the world is moved about in grid steps (its spec has a grid).
+    `grid`, whether the world is moved about in grid steps (its spec has a grid): given, only the frames
+    the world can use are listened for (NEEDS); None, all of them.
     The sentences of the lark grammar, or (`loop`, or when the lark grammar cannot be followed) a loop over
     every word: far less accurate, as the recogniser then strings short words together freely."""
     by_kind, missing = phrases_by_kind(lexicon, known)
