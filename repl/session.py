@@ -396,6 +396,10 @@ class Session:
         if corrected is not None and part is not None:
             parts = self._parts[:part] + parts
         self._parts = parts
+        # only tasks still alive are kept: an id is unique among live objects only, and a long session
+        # would otherwise keep every instruction it was ever given
+        live = {id(t) for t in self.goals.pending()} | {id(t) for _, t in parts}
+        self._said = {k: v for k, v in self._said.items() if k in live}
         self.context.recent = tuple(i for i, _ in parts) if len(parts) > 1 else ()
         self.context.last = parts[-1][0]
         return True
