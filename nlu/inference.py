@@ -10,7 +10,7 @@ from nlu.reference import Discourse
 from nlu.semantics import Instruction, Problem, Reading, Ref
 
 # A tool use said as a gerund and as a verb ("hitting", "hit").
-_USES = {"turnWith": ("turning", "turn"), "hitWith": ("hitting", "hit"), "tightenWith": ("tightening", "tighten"),
+_USES: dict[str, tuple[str, str]] = {"turnWith": ("turning", "turn"), "hitWith": ("hitting", "hit"), "tightenWith": ("tightening", "tighten"),
          "loosenWith": ("loosening", "loosen")}
 
 

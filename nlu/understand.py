@@ -7,8 +7,9 @@ from typing import Callable
 from nlu import talk
 from nlu import words as W
 from nlu.words import UNITS
-from nlu.correction import inherit_heads, is_correction, shares_structure, slots_to_try
+from nlu.correction import inherit_heads, is_correction, slots_to_try
 from nlu.inference import (
+    _USES,
     fit_for,
     place_follows_object,
     refuse_unfit_tool,
@@ -21,7 +22,7 @@ from nlu.repair import MAX_WORDS, repair
 from nlu.semantics import Arg, Instruction, Problem, Reading, Ref, Utterance
 
 ASK_INSTEAD = "What should I do instead?"
-TOOL_USES = ("turnWith", "hitWith", "tightenWith", "loosenWith")
+TOOL_USES = tuple(_USES)  # the actions that need a tool
 
 
 @dataclass
@@ -193,7 +194,8 @@ def _needs_tool(ins: Instruction) -> bool:
 
 
 def _corrected_part(parsed: Utterance, ins: Instruction, ctx: Context) -> int | None:
-    """Which part of the last task a flagged instruction corrects: the latest that shares its structure."""
+    """Which part of the last task an instruction corrects, in the order corrections search the parts: one
+    flagged that shares its structure, a move said without its verb, or a refinement of it."""
     for i in ctx.search_order():
         if is_correction(parsed, ctx.parts[i]):
             return i
@@ -276,8 +278,10 @@ def _negation(reading: Reading, parsed: Utterance, lexicon: Lexicon, ctx: Contex
 
 def _rejected_symbols(parsed: Utterance, lexicon: Lexicon, ctx: Context) -> tuple[str, ...]:
     """What "not the Beta desk" rules out."""
-    if parsed.rejected is None or parsed.rejected.symbol is not None:
-        return (parsed.rejected.symbol,) if parsed.rejected and parsed.rejected.symbol else ()
+    if parsed.rejected is None:
+        return ()
+    if parsed.rejected.symbol is not None:  # a direction or a number comes resolved
+        return (parsed.rejected.symbol,)
     got = resolve(parsed.rejected.ref, "any", lexicon.entities, ctx.discourse)
     return (got.symbol,) if isinstance(got, Entity) else ()
 
@@ -441,8 +445,7 @@ def _substitute_value(old: Instruction, part: Arg, lexicon: Lexicon, ctx: Contex
 
 
 def _number_word(digits: str | None) -> str:
-    from nlu.words import NUMBERS
-    return next((w for w, n in NUMBERS.items() if str(n) == digits), digits or "")
+    return next((w for w, n in W.NUMBERS.items() if str(n) == digits), digits or "")
 
 
 def resolve_instruction(

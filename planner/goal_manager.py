@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from collections import deque
 from dataclasses import dataclass, field
-from typing import Callable, Protocol
+from typing import Any, Callable, Protocol
 
 from planner.strips import Fact, Goal, GroundAction, fact_str, plan
 from planner.undo import undo_goal
@@ -39,6 +39,7 @@ class Task:
     undo: int = 0  # how many of the first steps of the plan undo what a cancelled task did
     start_facts: frozenset[Fact] | None = None  # the state when execution began
     start_pose: tuple[float, ...] | None = None  # where the robot stood then (x, y, heading): relative motion
+    said: Any = None  # the instruction it was asked for by (an nlu Instruction): what "don't ..." names
     undo_goal: Goal | None = None  # what must be undone, from a cancelled task, until it has been
 
     @property
@@ -81,9 +82,10 @@ class GoalManager:
         self._last_plan = (state, goal, found)
         return found
 
-    def submit(self, goal: Goal, description: str, steps: list[GroundAction] | None = None, undo: int = 0) -> Task:
+    def submit(self, goal: Goal, description: str, steps: list[GroundAction] | None = None, undo: int = 0,
+               said: Any = None) -> Task:
         """A new instruction: started now when idle, otherwise done after what is under way."""
-        task = _task(goal, description, steps, undo)
+        task = _task(goal, description, steps, undo, said)
         if self.current is None:
             self._begin(task)
         else:
@@ -92,11 +94,12 @@ class GoalManager:
         return task
 
     def replace(
-        self, old: Task | None, goal: Goal, description: str, steps: list[GroundAction] | None = None, undo: int = 0
+        self, old: Task | None, goal: Goal, description: str, steps: list[GroundAction] | None = None, undo: int = 0,
+        said: Any = None,
     ) -> Task:
         """A correction: the corrected task is cancelled (halting if it runs) and the new one takes its place.
         Every correction cancels and replans, even when the behaviour would not change (§3.3)."""
-        task = _task(goal, description, steps, undo)
+        task = _task(goal, description, steps, undo, said)
         if old is not None and old in self.queue:
             self.queue[self.queue.index(old)] = task
             self.emit("cancelled", old.description)
@@ -284,7 +287,7 @@ class GoalManager:
             self._begin(self.queue.popleft())
 
 
-def _task(goal: Goal, description: str, steps: list[GroundAction] | None, undo: int) -> Task:
+def _task(goal: Goal, description: str, steps: list[GroundAction] | None, undo: int, said: Any) -> Task:
     if steps is None:
-        return Task(goal, description)
-    return Task(goal, description, given=list(steps), undo=undo)
+        return Task(goal, description, said=said)
+    return Task(goal, description, given=list(steps), undo=undo, said=said)

@@ -50,13 +50,12 @@ class Session:
         schemas = [PRIMITIVES[p] for p in self.world.primitives() if p in PRIMITIVES]
         actions = ground_all(schemas, objects_by_type(self.world.spec))
         self.log: list[Event] = []
-        self.goals = GoalManager(actions, self.world, self.facts, self._emit, pose=self._pose)
+        self.goals = GoalManager(actions, self.world, self.facts, self._emit, pose=self.pose)
         self.readings: list[Reading] = []
         self.context = Context(where=lambda symbol: locations(self.facts()).get(symbol))
         # The parts of the last task asked for (one, or a sequence's), each with the instruction said for it:
         # what a correction replaces, "never mind" drops and "don't ..." cancels.
         self._parts: list[tuple[Instruction, Task]] = []
-        self._said: dict[int, Instruction] = {}  # id(task) -> the instruction it was asked for by
 
     def _relex(self) -> None:
         """The lexicon and labels follow the entities, which teaching can extend."""
@@ -107,9 +106,6 @@ class Session:
         return facts
 
     def pose(self) -> tuple[float, float, float]:
-        return self._pose()
-
-    def _pose(self) -> tuple[float, float, float]:
         """x, y and the heading in radians, unwrapped (a full turn is 2 pi, not 0)."""
         body = self.world.robot_body
         return (body.position.x, body.position.y, body.angle)
@@ -162,10 +158,10 @@ class Session:
             self._say_remarks(reading)
             return
         if reading.talk:
-            doing, reply = self.goals.current, small_talk(text)
+            reply = small_talk(text)
             if reading.question and reply == "OK.":
                 # "Are you going to the Alpha desk?": what it can say is what it is doing
-                reply = "I can't answer that." + (f" I am going to {doing.description}." if doing else "")
+                reply = "I can't answer that." + (f" {self._answer('what')}" if self.goals.current else "")
             self._reply(reply)
             return
         utt = reading.utterance
@@ -238,7 +234,7 @@ class Session:
         the robot stopped; anything else is planned again from here."""
         self.context.halted = False
         task = self.goals.current if self.goals.paused else None
-        told = self._said.get(id(task)) if task is not None else None
+        told = task.said if task is not None else None
         part = next((i for i, (_, t) in enumerate(self._parts) if t is task), None)
         if told is not None and told.relative and part is not None:
             again = Reading(said="go on", corrects=told, part=part)
@@ -262,7 +258,7 @@ class Session:
         steps is left out: "don't move up" names any move up."""
         said = {a.symbol for a in ins.args if a.symbol and a.sem_type != "distance"}
         for task in self.goals.pending():
-            told = self._said.get(id(task))
+            told = task.said
             if told is not None and told.action == ins.action and said <= {a.symbol for a in told.args}:
                 self.goals.cancel(task)
                 return f"OK, I won't {task.description}."
@@ -348,7 +344,7 @@ class Session:
             reading.notes.append(f"corrects {reading.corrects}")
         planned: list[tuple[Instruction, Goal, list | None, int, str]] = []
         pending = self.goals.pending()
-        ahead = self._said.get(id(pending[-1])) if pending and corrected is None else None
+        ahead = pending[-1].said if pending and corrected is None else None
         for k, ins0 in enumerate(said):
             # what is done before it: the part before, or the task it will wait for ("now put it down")
             ins = self._prepared(ins0, planned[-1][0] if planned else ahead)
@@ -388,25 +384,20 @@ class Session:
         parts: list[tuple[Instruction, Task]] = []
         for k, (ins0, goal, steps, undo, description) in enumerate(planned):
             if k == 0 and corrected is not None:
-                task = self.goals.replace(corrected, goal, description, steps, undo)
+                task = self.goals.replace(corrected, goal, description, steps, undo, said=ins0)
             else:
-                task = self.goals.submit(goal, description, steps, undo)
-            self._said[id(task)] = ins0
+                task = self.goals.submit(goal, description, steps, undo, said=ins0)
             parts.append((ins0, task))
         if corrected is not None and part is not None:
             parts = self._parts[:part] + parts
         self._parts = parts
-        # only tasks still alive are kept: an id is unique among live objects only, and a long session
-        # would otherwise keep every instruction it was ever given
-        live = {id(t) for t in self.goals.pending()} | {id(t) for _, t in parts}
-        self._said = {k: v for k, v in self._said.items() if k in live}
         self.context.recent = tuple(i for i, _ in parts) if len(parts) > 1 else ()
         self.context.last = parts[-1][0]
         return True
 
     def _already(self, ins: Instruction, goal: Goal, description: str) -> bool:
         """The same instruction again while it is under way or waiting (a relative move: said the same)."""
-        return any((t.goal == goal or str(self._said.get(id(t))) == str(ins)) and t.description == description
+        return any((t.goal == goal or str(t.said) == str(ins)) and t.description == description
                    for t in self.goals.pending())
 
     def _where_to_put(self, ins: Instruction, before: Instruction | None = None) -> Instruction | str:
