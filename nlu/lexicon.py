@@ -80,6 +80,12 @@ def _typo_of(word: str, meant: str) -> bool:
         (len(meant) == len(word) + 1 and any(meant[:i] + meant[i + 1:] == word for i in range(len(meant))))
 
 
+def _keeps_letters(typed: str, meant: str) -> bool:
+    """Every letter typed stands in the word meant, in order."""
+    letters = iter(meant)
+    return all(c in letters for c in typed)
+
+
 def _tolerance(word: str) -> int:
     """How many edits a typed word may be from the word meant: none for short words ("my" is no "me"), nor
     for words of other scripts or accents, which are named as typed ("désk")."""
@@ -185,7 +191,9 @@ class Lexicon:
         best = min(d for _, d, _ in found)
         closest = [w for w, d, _ in found if d == best]
         # Ties: letters swapped beat letters changed ("wiat" is "wait", not "what"); then the world's words.
-        for better in (lambda w: sorted(w) == sorted(word), lambda w: w in self._world_words):
+        # then a letter left out beats a letter too many ("thre" is "three", not "the")
+        for better in (lambda w: sorted(w) == sorted(word), lambda w: _keeps_letters(word, w),
+                       lambda w: w in self._world_words):
             if len(closest) > 1 and any(better(w) for w in closest):
                 closest = [w for w in closest if better(w)]
         return closest[0] if len(closest) == 1 else None
@@ -214,8 +222,9 @@ class Lexicon:
             for n in range(min(self.longest, len(ws) - i), 0, -1):
                 key = tuple(ws[i : i + n])
                 if key in self.phrases:
-                    typed = " ".join(said.get(k, ws[k]) for k in range(i, i + n)) if any(k in said for k in range(i, i + n)) else ""
-                    out.append(Token(self.phrases[key], " ".join(key), typed))
+                    guessed = any(k in said for k in range(i, i + n))
+                    as_typed = " ".join(said.get(k, ws[k]) for k in range(i, i + n)) if guessed else ""
+                    out.append(Token(self.phrases[key], " ".join(key), as_typed))
                     i += n
                     break
             else:

@@ -125,6 +125,9 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
     def turn(self, c: list[Any]) -> Instruction:
         side = next((x for x in c if isinstance(x, Arg) and x.sem_type == "direction"), None)
         angle = next((x for x in c if isinstance(x, Arg) and x.sem_type == "angle"), None)
+        bare = next((t for t in c if isinstance(t, LarkToken) and t.type == "NUM"), None)
+        if bare is not None:  # "turn right ninety": degrees, said or not
+            angle = self.angle([bare])
         if any(isinstance(t, LarkToken) and t.type == "AROUND" for t in c):
             angle = Arg("angle", Ref("180 degrees"), symbol="180")
         # "turn left" is a quarter turn; "turn 90 degrees" without a side turns right, as people mostly mean
@@ -306,8 +309,13 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
             steps.pop()  # "go to the door and stop": the stop is part of going there, not a cancel
         # "go to the lake and then the city": a part without its verb takes the verb of the part before
         steps = [_as_part(x) if isinstance(x, Ref) else x for x in steps]
-        if len(steps) == 1:
-            return ("instruction", steps[0]) if isinstance(steps[0], Instruction) else ("cannot", "")
+        if len(steps) == 1:  # "... and stop" left one part: it is that part
+            only = steps[0]
+            if isinstance(only, Instruction):
+                return ("instruction", only)
+            if isinstance(only, (str, tuple)):
+                return only  # "stop", or a frame that is not an action ("wait for me ... and then freeze")
+            return ("cannot", f"What should I do with {_what(only).removeprefix('use ')}?")
         odd = next((x for x in steps if not isinstance(x, (Instruction, Arg))), None)
         if odd is not None:
             return ("cannot", f"I can do actions on things one after another, but not \"{_what(odd)}\" among them.")

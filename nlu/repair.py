@@ -50,6 +50,10 @@ def _said_but_meant(tokens: list[Token]) -> tuple[list[Token], str]:
         return [t for t in tokens if t.kind != "SAID"], ""
     cut = end - 1 if tokens[end - 1].kind == "BUT" else end
     dropped = " ".join(t.text for t in tokens[start:cut])
+    said = tokens[start + 1 : cut]
+    if said and not any(t.kind.startswith("V_") for t in said):
+        # a part, not a whole instruction: kept as what is rejected ("I meant fries, not grapes")
+        return tokens[:start] + tokens[end:] + [Token("NOT", "not"), *said], f"replaced: '{dropped}'"
     return tokens[:start] + tokens[end:], f"replaced: '{dropped}'"
 
 

@@ -157,7 +157,7 @@ def test_the_grammar_follows_the_lexicon_and_the_lark_frames() -> None:
     kitchen = G.build(Session("kitchen").lexicon, grid=False)
     assert kitchen.structured
     assert "peanut butter" in kitchen.jsgf and "orange juice" in kitchen.jsgf and "i mean" in kitchen.jsgf
-    assert "<deliver> = <T_V_DELIVER>" in kitchen.jsgf and "<swap>" in kitchen.jsgf
+    assert "<deliver> = ( <T_V_DELIVER> | <T_V_GIVE> [ <T_ME> ] ) <meal>" in kitchen.jsgf and "<swap>" in kitchen.jsgf
     office = G.build(Session("office").lexicon, grid=False)
     assert "peanut" not in office.words and "beta" in office.words and "<swap>" not in office.jsgf
     # what the parser knows as digits is listened for as number words (the tens factored out), and handed
