@@ -5,6 +5,7 @@ from collections import deque
 from dataclasses import dataclass, field
 from typing import Any, Callable, Protocol
 
+from planner.monitor import Locate, Mismatch, Name, cap, compare, explain, objects_of, watched
 from planner.strips import Fact, Goal, GroundAction, fact_str, plan
 from planner.undo import undo_goal
 
@@ -55,10 +56,16 @@ class GoalManager:
     """Holds the current task and a queue of later ones; drives the actuator one primitive at a time."""
 
     MAX_REPLANS = 2
+    MONITOR_EVERY = 6  # physics steps between looks at what a running step relies on (10 a second)
 
     def __init__(self, actions: list[GroundAction], actuator: Actuator, observe: Callable[[], frozenset[Fact]], emit: Emit,
-                 pose: Callable[[], tuple[float, ...]] | None = None) -> None:
+                 pose: Callable[[], tuple[float, ...]] | None = None, name: Name | None = None,
+                 locate: Locate | None = None) -> None:
         self.actions = actions
+        self.name: Name = name or (lambda s: "the " + s.replace("_", " "))
+        self.locate: Locate = locate or (lambda s: "somewhere I cannot say")
+        self._watch: frozenset[Fact] = frozenset()  # what the running step and those after it rely on
+        self._ticks = 0
         self.pose = pose
         self.actuator = actuator
         self.observe = observe
@@ -184,31 +191,73 @@ class GoalManager:
 
     # -- execution -----------------------------------------------------------------------------
     def tick(self) -> None:
-        """Called after every physics step: notice a finished primitive and start the next."""
+        """Called after every physics step: watch the running primitive, notice a finished one and start
+        the next. A step that failed, or whose world is not as the plan predicted, is noticed, said and
+        planned again from what is observed."""
         task = self.current
-        if task is None or self.paused or self.actuator.status == "running":
+        if task is None or self.paused:
+            return
+        if self.actuator.status == "running":
+            self._ticks += 1
+            if self._watch and self._ticks % self.MONITOR_EVERY == 0:
+                mismatch = compare(self._watch, frozenset(), self.observe())
+                if mismatch:
+                    self._notice(task, mismatch, None)
             return
         step = task.step
         if self.actuator.status == "failed" and step is not None:
             self.emit("failed", f"{step}: {self.actuator.failure}")
-            undoing = task.undo_goal is not None and task.index < task.undo
-            if task.replans < self.MAX_REPLANS and (undoing or not task.fixed):
-                # Plans are made from a snapshot (a halted robot may still be coasting): plan again from
-                # what is observed now, keeping any undo that was not finished.
-                task.replans += 1
-                self.emit("replan", f"{task.description}: {self.actuator.failure}")
-                self._begin(task)
-                return
-            self.emit("reply", f"I could not {task.description}: {self.actuator.failure}.")
-            self.current = None
-            self._next_task()
+            self._notice(task, compare(self._watch, frozenset(), self.observe()), self.actuator.failure)
             return
         if self.actuator.status == "succeeded" and step is not None:
             self.emit("finished", str(step))
+            mismatch = compare(self._watch, step.add, self.observe())
+            if mismatch:
+                self._notice(task, mismatch, None)
+                return
             task.index += 1
             if task.undo_goal is not None and task.index >= task.undo:
                 task.undo_goal = None  # the undo is done; a later replan is for the task's own goal
         self._advance(task)
+
+    def _notice(self, task: Task, mismatch: Mismatch, failure: str | None) -> None:
+        """The world is not as the plan has it: say what happened, then try again from what is observed, or
+        after MAX_REPLANS tries give up and ask for help."""
+        said = explain(mismatch, self.name, self.locate)
+        undoing = task.undo_goal is not None and task.index < task.undo
+        retry = task.replans < self.MAX_REPLANS and (undoing or not task.fixed)
+        if not said and failure is not None and retry:
+            said = [f"{cap(failure)}; I will try again."]  # what went wrong, even when the world looks as planned
+        for text in said:
+            self.emit("reply", text)
+        if mismatch:
+            self.emit("noticed", " ".join(fact_str(f) for f in sorted(mismatch.lost | mismatch.missing)))
+        step = task.step
+        if self.actuator.status == "running" and step is not None:
+            self.actuator.halt()
+            self.emit("halted", str(step))
+        reason = failure or (said[0].rstrip(".") if said else "the world is not as I expected")
+        if retry:
+            # Plans are made from a snapshot (a halted robot may still be coasting): plan again from
+            # what is observed now, keeping any undo that was not finished.
+            task.replans += 1
+            self.emit("replan", f"{task.description}: {reason}")
+            self._begin(task)
+            return
+        self.emit("reply", f"I could not {task.description}: {reason}.")
+        self._ask_for_help(task, mismatch)
+        self.current = None
+        self._next_task()
+
+    def _ask_for_help(self, task: Task, mismatch: Mismatch) -> None:
+        """After a fault it could not get past, say where the things the task is about are now."""
+        objects = objects_of(task.goal, task.plan)
+        if not objects or (not mismatch and task.replans == 0):
+            return  # nothing to point at, or a plain failure said already: nothing was found amiss
+        where = [(obj, self.locate(obj)) for obj in objects]
+        said = [f"{cap(self.name(obj))} is {at}." if at is not None else f"I cannot find {self.name(obj)}."
+                for obj, at in where]
+        self.emit("reply", " ".join([*said, "Can you help me?"]))
 
     def _begin(self, task: Task) -> None:
         self.current = task
@@ -220,6 +269,8 @@ class GoalManager:
         if found is None:
             # The session checks feasibility before submitting, so this is a world that changed meanwhile.
             self.emit("reply", f"I cannot {task.description} from here.")
+            if task.replans:
+                self._ask_for_help(task, Mismatch())
             self.current = None
             self._next_task()
             return
@@ -256,6 +307,8 @@ class GoalManager:
     def _advance(self, task: Task) -> None:
         step = task.step
         if step is not None:
+            self._watch = watched(task.plan, task.index, task.goal, self.observe())
+            self._ticks = 0
             self.actuator.start(step.name, step.call_args)
             self.emit("started", str(step))
             return

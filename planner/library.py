@@ -9,7 +9,7 @@ PRIMITIVES: dict[str, ActionSchema] = {
         "goTo",
         params=(("to", "place"),),
         add=("at robot ?to",),
-        delete=("at robot ?any:place",),
+        delete=("at robot ?any:place", "near robot ?any:object"),
     ),
     "graspObject": ActionSchema(
         "graspObject",
@@ -30,6 +30,18 @@ PRIMITIVES: dict[str, ActionSchema] = {
     "lowerArm": ActionSchema("lowerArm", delete=("arm-up robot",)),
     # Creeping up to the desk changes nothing the planner reasons about.
     "driveUntilObstacle": ActionSchema("driveUntilObstacle"),
+}
+
+# Other ways a primitive can be used, planned beside its main schema: picking up what lies on the floor
+# near the robot (a dropped object). The world says `near` only for such objects, within a grasp's reach.
+VARIANTS: dict[str, tuple[ActionSchema, ...]] = {
+    "graspObject": (ActionSchema(
+        "graspObject",
+        params=(("o", "object"),),
+        pre=("on-floor ?o", "near robot ?o", "handempty robot"),
+        add=("holding robot ?o",),
+        delete=("on-floor ?o", "near robot ?o", "handempty robot"),
+    ),),
 }
 
 # Working on a thing with a tool in hand; what a tool did cannot be undone.
@@ -83,3 +95,8 @@ GOAL_PHRASES: dict[str, str] = {
     "goThrough": "go through {0}",
     "takePicture": "take a picture",
 }
+
+
+def schemas_for(primitives: list[str]) -> list[ActionSchema]:
+    """The planner's schemas for the primitives a world offers: each one's main schema and its variants."""
+    return [s for p in primitives if p in PRIMITIVES for s in (PRIMITIVES[p], *VARIANTS.get(p, ()))]

@@ -7,8 +7,10 @@ corrected distance from where the drive began."""
 from __future__ import annotations
 
 import math
+from typing import Callable
 
 from nlu.semantics import Instruction
+from nlu.words import DIRECTIONS
 from planner.goal_manager import Task
 from planner.strips import GroundAction
 
@@ -92,3 +94,43 @@ def motion_plan(ins: Instruction, old: Instruction | None, corrected: Task | Non
 
 def _forward(ins: Instruction) -> bool:
     return float(next(a.symbol for a in ins.args if a.sem_type == "sense") or 1) > 0
+
+
+def off_the_map(steps: list[GroundAction], pose: tuple[float, float, float], grid: float,
+                inside: Callable[[float, float], bool]) -> tuple[GroundAction, float] | None:
+    """The first step that would take the robot off the map, starting from `pose` (x, y, heading in radians),
+    with how far it can go that way (in the step's own units); None when every step stays inside, or a step
+    is not one whose end can be worked out beforehand (a goTo is routed and stays inside by itself)."""
+    x, y, h = pose
+    for step in steps:
+        match step.name, step.args:
+            case "move", (direction, units) if direction in DIRECTIONS:
+                (ux, uy), length, scale = DIRECTIONS[direction], float(units) * grid, grid
+            case "drive", (metres,):
+                (ux, uy), length, scale = (math.cos(h), math.sin(h)), float(metres), 1.0
+            case "turn", (degrees,):
+                h += math.radians(float(degrees))
+                continue
+            case "face", (bearing,) if _is_number(bearing):
+                h = math.radians(90.0 - float(bearing))
+                continue
+            case "takePicture", ():
+                continue
+            case _:
+                return None
+        sense = 1.0 if length >= 0 else -1.0
+        if not inside(x + ux * length, y + uy * length):
+            lo, hi = 0.0, abs(length)
+            for _ in range(30):  # bisect for how far it can go: the map is convex, so inside is an interval
+                mid = (lo + hi) / 2
+                lo, hi = (mid, hi) if inside(x + ux * sense * mid, y + uy * sense * mid) else (lo, mid)
+            return step, lo / scale
+        x, y = x + ux * length, y + uy * length
+    return None
+
+
+def _is_number(text: str) -> bool:
+    try:
+        return math.isfinite(float(text))
+    except ValueError:
+        return False

@@ -10,6 +10,7 @@ from nlu.parser import forget_parses
 from planner.strips import Goal, plan
 from repl.replay import replay_file
 from repl.session import Session
+from sim2d import World, list_worlds
 
 
 def _rate(fn: Callable[[], object], seconds: float = 0.5) -> float:
@@ -33,10 +34,38 @@ def _drive_steps_per_second(seconds: float = 0.5) -> float:
     return steps / (time.perf_counter() - start)
 
 
+def _step_cost(name: str, steps: int = 3000) -> tuple[float, float]:
+    """World.step against the pymunk space.step inside it, while the robot drives (to the place farthest from
+    where it stands, again and again): (World.step calls per second, World.step time / space.step time).
+    The space's step is timed in place, so both figures are for the same space in the same states."""
+    world = World.from_name(name)
+    inner = world.space.step
+    spent = [0.0]
+
+    def timed(dt: float) -> None:
+        t = time.perf_counter()
+        inner(dt)
+        spent[0] += time.perf_counter() - t
+
+    world.space.step = timed  # type: ignore[method-assign]
+    start = time.perf_counter()
+    for _ in range(steps):
+        if world.status != "running":
+            x, y, _ = world.robot_pose
+            far = max(world.spec.places, key=lambda p: (p.zone.x - x) ** 2 + (p.zone.y - y) ** 2)
+            world.start("goTo", (far.name,))
+        world.step()
+    whole = time.perf_counter() - start
+    return steps / whole, whole / spent[0]
+
+
 def run(transcripts: Path | None = None) -> list[tuple[str, str]]:
     rows: list[tuple[str, str]] = []
     steps = _drive_steps_per_second()
     rows.append(("physics steps per second while driving", f"{steps:,.0f} ({steps * Session.dt:,.0f}x real time)"))
+    for name in list_worlds():
+        rate, ratio = _step_cost(name)
+        rows.append((f"World.step while driving, {name}", f"{rate:,.0f} steps/s, {ratio:.2f}x its space.step"))
     s = Session("office")
     lex = s.lexicon
     per = _rate(lambda: understand("Actually, go to the Alpha desk.", lex))

@@ -10,6 +10,7 @@ from rich.tree import Tree
 from planner.strips import fact_str
 from repl.session import Session
 from repl.view import plan_text, script_tree
+from sim2d.faults import FAULTS
 from sim2d.render import ascii_map, describe
 
 
@@ -53,6 +54,13 @@ def _help(session: Session, arg: str) -> str:
     lines += [f"  :{c.name:<8} {c.help}" for c in COMMANDS.values()]
     lines.append("  Ctrl-C clears the line, Ctrl-D leaves.")
     return "\n".join(lines)
+
+
+@command("fault", "inject a fault to see the robot notice it (:fault alone lists them)")
+def _fault(session: Session, arg: str) -> str:
+    if not arg:
+        return "Faults:\n" + "\n".join(f"  :fault {k} {a}".rstrip() + f"   {what}" for k, (a, what) in FAULTS.items())
+    return session.inject(arg)
 
 
 @command("quit", "leave the REPL (Ctrl-D does too)")

@@ -119,6 +119,12 @@ class _Run:
         elif line.kind == "wait":
             for _ in range(round(line.seconds / self.s.dt)):
                 self.s.step()
+        elif line.kind == "fault":
+            done = self.s.inject(line.text)
+            if done.startswith("No fault"):
+                self.fail(line, done)
+                if not self.update:
+                    head = (annotate(line.raw, done), line.eol)
         elif (why := self._until(line, start)) is not None:
             self.fail(line, f"{line.raw.split('#', 1)[0].strip()}: {why}")
             if not self.update:  # update leaves `~` lines as written

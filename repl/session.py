@@ -10,14 +10,16 @@ from nlu.talk import small_talk
 from nlu.understand import ASK_INSTEAD
 from planner import GoalManager, Task
 from planner.actions import ground_all
-from planner.library import GOAL_PHRASES, NEEDS_SCRIPT, PRIMITIVES
-from planner.strips import Fact, Goal
+from planner.library import GOAL_PHRASES, NEEDS_SCRIPT, schemas_for
+from planner.motion import off_the_map
+from planner.strips import Fact, Goal, GroundAction
 from planner.scripts import ExpandError, Script, builtin_scripts
 from planner.store import Store
 from repl.tasking import Tasking
 from repl.teaching import Teacher
 from repl.world_language import FACT_VOCABULARY, entities, locations, meal_entities, meal_entity, objects_by_type
 from sim2d import DT, World
+from sim2d.faults import FaultError
 
 
 @dataclass(frozen=True)
@@ -47,10 +49,11 @@ class Session:
         self._relex()
         self.teacher = Teacher(self)
         self.tasking = Tasking(self)
-        schemas = [PRIMITIVES[p] for p in self.world.primitives() if p in PRIMITIVES]
+        schemas = schemas_for(self.world.primitives())
         actions = ground_all(schemas, objects_by_type(self.world.spec))
         self.log: list[Event] = []
-        self.goals = GoalManager(actions, self.world, self.facts, self._emit, pose=self.pose)
+        self.goals = GoalManager(actions, self.world, self.facts, self._emit, pose=self.pose, name=self.name_of,
+                                 locate=self.locate)
         self.readings: list[Reading] = []
         self.context = Context(where=lambda symbol: locations(self.facts()).get(symbol))
         # The parts of the last task asked for (one, or a sequence's), each with the instruction said for it:
@@ -109,6 +112,34 @@ class Session:
         """x, y and the heading in radians, unwrapped (a full turn is 2 pi, not 0)."""
         body = self.world.robot_body
         return (body.position.x, body.position.y, body.angle)
+
+    def inject(self, text: str) -> str:
+        """Inject a fault (`:fault`, a transcript's `!` line); returns what was done, or why it could not be.
+        The robot is not told: it must notice by itself."""
+        try:
+            done = self.world.inject(text)
+        except FaultError as err:
+            return f"No fault injected: {err}."
+        self._emit("fault", done)
+        return f"Fault: {done}."
+
+    def name_of(self, symbol: str) -> str:
+        """How the robot names a thing: "the red block"."""
+        return self._labels.get(symbol) or "the " + symbol.replace("_", " ")
+
+    def locate(self, symbol: str) -> str | None:
+        """Where an object is now, in words ("on the Beta desk", "in my hand", "on the floor at x 1.2, y 3.4");
+        None when it is not in the world."""
+        at = self.world.where(symbol)
+        if at is None:
+            return None
+        facts = self.world.facts()
+        if ("holding", "robot", symbol) in facts:
+            return "in my hand"
+        on = sorted(f[2] for f in facts if f[0] == "on" and f[1] == symbol)
+        if on:
+            return "on " + self.name_of(on[0])
+        return f"on the floor at x {at[0]:.1f}, y {at[1]:.1f}"
 
     def holds(self, fact: tuple[str, ...]) -> bool:
         return tuple(fact) in self.facts()
@@ -365,6 +396,10 @@ class Session:
             if k == 0 and steps is None and not self.goals.feasible(goal):
                 self._reply(f"I cannot {description}.")
                 return False
+            leaving = self._off_the_map(steps) if k == 0 and (corrected is not None or not pending) else None
+            if leaving is not None:
+                self._reply(f"I cannot {description}: {leaving}.")
+                return False
             planned.append((ins0, goal, steps, undo, description))
         if corrected is None and len(planned) == 1 and self._already(planned[0][0], planned[0][1], planned[0][4]):
             self._reply("I'm already doing that.")
@@ -394,6 +429,17 @@ class Session:
         self.context.recent = tuple(i for i, _ in parts) if len(parts) > 1 else ()
         self.context.last = parts[-1][0]
         return True
+
+    def _off_the_map(self, steps: list[GroundAction] | None) -> str | None:
+        """Why steps made from where the robot is would take it off the map, or None: refused, not attempted."""
+        grid = self.world.spec.grid
+        found = off_the_map(steps or [], self.pose(), grid or 1.0, self.world.within_bounds)
+        if found is None:
+            return None
+        step, far = found
+        unit = "squares" if grid else "m"
+        return f"that would take me off the map (I can go {far:.1f} {unit} that way)" if far >= 0.05 else \
+            "that would take me off the map (I am at its edge)"
 
     def _already(self, ins: Instruction, goal: Goal, description: str) -> bool:
         """The same instruction again while it is under way or waiting (a relative move: said the same)."""

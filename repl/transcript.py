@@ -6,6 +6,8 @@ import re
 from dataclasses import dataclass, field
 from typing import Iterable
 
+from sim2d.faults import FaultError, parse_fault
+
 DEFAULT_LIMIT = 120.0  # simulated seconds a `~ until` may wait before it fails
 
 _HEADER = re.compile(r"#\s*(world|seed|limit)\s*:\s*(.*?)\s*$")
@@ -18,7 +20,7 @@ _SEED = re.compile(r"-?\d+")
 _LIMIT = re.compile(r"(\d+(?:\.\d+)?)s")
 _WORLD = re.compile(r"[A-Za-z0-9_\-]+")
 
-STEP_KINDS = ("say", "wait", "until")
+STEP_KINDS = ("say", "wait", "until", "fault")
 
 
 class TranscriptError(Exception):
@@ -35,7 +37,7 @@ class Line:
     """One physical line; `raw` and `eol` together reproduce it byte for byte."""
 
     number: int
-    kind: str  # blank comment header say wait until reply action check
+    kind: str  # blank comment header say wait until fault reply action check
     raw: str
     eol: str
     text: str = ""  # say/reply/action text, header value, or the action of `until doing/done`
@@ -138,6 +140,13 @@ def _parse_line(path: str, number: int, raw: str, eol: str) -> Line:
         return mk("say", text=rest)
     if prefix == "<":
         return mk("reply", text=rest)
+    if prefix == "!":
+        body = _strip_note(rest)
+        try:
+            parse_fault(body)
+        except FaultError as err:
+            raise TranscriptError(path, number, f"bad ! line: {err}") from None
+        return mk("fault", text=body)
     if prefix == "+":
         if rest and not _ACTION.fullmatch(rest):
             raise TranscriptError(path, number, f"bad action {rest!r}; expected like goTo(beta_desk)")
@@ -165,7 +174,7 @@ def _parse_line(path: str, number: int, raw: str, eol: str) -> Line:
                 f"bad fact {body!r}; expected `(pred arg ...)` of lowercase names or integers, optionally after `not`",
             )
         return mk("check", fact=tuple(m.group(2).split()), negated=bool(m.group(1)))
-    raise TranscriptError(path, number, f"unknown line prefix {prefix!r}; lines start with > < ~ + ? or #")
+    raise TranscriptError(path, number, f"unknown line prefix {prefix!r}; lines start with > < ~ ! + ? or #")
 
 
 def parse(text: str, path: str = "<transcript>") -> Transcript:

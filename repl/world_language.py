@@ -55,4 +55,5 @@ def objects_by_type(spec: WorldSpec) -> dict[str, list[str]]:
 
 
 # Predicate -> arity of the facts sim2d reads off the physics (documented in transcripts/README.md).
-FACT_VOCABULARY = {"at": 2, "on": 2, "holding": 2, "handempty": 1, "arm-up": 1, "cell": 3, "turned": 2, "hit": 2, "tightened": 2, "loosened": 2, "facing": 2}
+FACT_VOCABULARY = {"at": 2, "on": 2, "holding": 2, "handempty": 1, "arm-up": 1, "cell": 3, "turned": 2, "hit": 2, "tightened": 2, "loosened": 2, "facing": 2,
+                   "on-floor": 1, "near": 2}

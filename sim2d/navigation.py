@@ -47,16 +47,16 @@ def doorway_waypoints(world: World) -> list[Point]:
 
 
 def corner_waypoints(world: World) -> list[Point]:
-    """Points just off the corners of solid places, where a path around one bends."""
+    """Points just off the corners of solid places and of boxes put in the way, where a path around one bends."""
+    boxes = [(p.x - p.width / 2, p.y - p.depth / 2, p.x + p.width / 2, p.y + p.depth / 2)
+             for p in world.spec.places if p.solid]
+    boxes += [(s.bb.left, s.bb.bottom, s.bb.right, s.bb.top) for s, _ in world.blocks]
     points: list[Point] = []
-    for p in world.spec.places:
-        if not p.solid:
-            continue
-        for sx in (-1, 1):
-            for sy in (-1, 1):
-                point = (p.x + sx * (p.width / 2 + CORNER), p.y + sy * (p.depth / 2 + CORNER))
-                if world.room_for(point, CLEAR):
-                    points.append(point)
+    for x0, y0, x1, y1 in boxes:
+        for x in (x0 - CORNER, x1 + CORNER):
+            for y in (y0 - CORNER, y1 + CORNER):
+                if world.room_for((x, y), CLEAR):
+                    points.append((x, y))
     return points
 
 
@@ -64,7 +64,7 @@ def route(world: World, start: Point, goal: Point) -> list[Point]:
     """Waypoints from `start` to `goal` (goal last, start not included) that keep clear of walls.
     [goal] when the straight line is clear, there are no walls, or no route is found (the robot
     then tries the straight line, and a primitive fails on its deadline)."""
-    if not world.spec.walls:
+    if not world.spec.walls and not world.blocks:
         return [goal]
     from_start = CLEAR if world.room_for(start, CLEAR) else CLEAR_FROM_START
     if world.path_clear(start, goal, from_start):

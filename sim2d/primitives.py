@@ -5,7 +5,10 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING, Literal
 
+import pymunk
+
 from .navigation import doorway_normal, path_length, route
+from .physics import DT
 from .world_file import DOORWAY
 
 if TYPE_CHECKING:
@@ -96,6 +99,8 @@ class GoTo(Primitive):
     STOPPED = 0.05  # ...and slower than this (m/s)
     FACED = math.radians(1)  # ...and facing the place's centre to within this
     FACE_MIN = 0.15  # a place centred on its zone (a map spot) has no direction to face
+    STALL_TIME = 1.5  # s of driving forward with under STALL_DIST of headway: something is in the way
+    STALL_DIST = 0.02
 
     def __init__(self, world: World, args: tuple[str, ...]) -> None:
         super().__init__(world, args)
@@ -106,6 +111,7 @@ class GoTo(Primitive):
         self.deadline = 0.0
         self.arrived = False
         self.via: list[tuple[float, float]] = []  # waypoints still to pass before the zone
+        self.stall = (0.0, (0.0, 0.0))  # (time, position) when it last made headway
 
     def _aims(self, world: World) -> tuple[tuple[float, float], tuple[float, float]]:
         """The zone centre to stop at and the place centre to face, as they are now."""
@@ -116,15 +122,27 @@ class GoTo(Primitive):
         x, y, _ = world.robot_pose
         (tx, ty), _ = self._aims(world)
         dist = math.hypot(tx - x, ty - y)
-        if world.spec.walls and not world.places[self.args[0]].carried:
+        if (world.spec.walls or world.blocks) and not world.places[self.args[0]].carried:
             self.via = route(world, (x, y), (tx, ty))[:-1]
             dist = path_length((x, y), [*self.via, (tx, ty)])
         self.deadline = world.time + dist / self.MAX_SPEED * 3 + 10 + 3 * len(self.via)  # generous: turning, bumps
+        self.stall = (world.time, (x, y))
+
+    def stuck(self, world: World) -> bool:
+        """True when it has been driving into something: commanded forward for STALL_TIME with no headway."""
+        here = (world.robot_body.position.x, world.robot_body.position.y)
+        if math.dist(here, self.stall[1]) >= self.STALL_DIST or world.control_body.velocity.length < 0.1:
+            self.stall = (world.time, here)
+            return False
+        return world.time - self.stall[0] >= self.STALL_TIME
 
     def update(self, world: World) -> Status:
         body = world.robot_body
         target, centre = self._aims(world)
         dist = math.hypot(target[0] - body.position.x, target[1] - body.position.y)
+        if not self.arrived and self.stuck(world):
+            self.failure = f"{world.blocker() or 'something'} is in the way ({dist:.2f} m from {_the(self.args[0])})"
+            return "failed"
         # once arrived, only the final turn is left (it is in place, so it cannot un-arrive)
         self.arrived = self.arrived or (dist <= self.ARRIVED and body.velocity.length < self.STOPPED)
         err = 0.0
@@ -183,12 +201,16 @@ class Move(Primitive):
     def initialise(self, world: World) -> None:
         x, y, _ = world.robot_pose
         self.target = (x + self.unit[0] * self.metres, y + self.unit[1] * self.metres)
+        if not world.within_bounds(*self.target):
+            self.failure = "that would take me off the map"  # refused, not attempted
         self.deadline = world.time + self.metres / _Steer.MAX_SPEED * 3 + 10
         # face the direction first, so a robot facing the other way turns round rather than
         # steering on a curve; _Steer alone would do it too, but only from far enough away
         self.turning = True
 
     def update(self, world: World) -> Status:
+        if self.failure is not None:
+            return "failed"
         body = world.robot_body
         dist = math.hypot(self.target[0] - body.position.x, self.target[1] - body.position.y)
         if dist <= self.ARRIVED and body.velocity.length < self.STOPPED:
@@ -274,19 +296,22 @@ class _Timed(Primitive):
         return "succeeded"
 
 
-class RaiseArm(_Timed):
-    """raiseArm(): lift the arm (about a second)."""
+class RaiseArm(Primitive):
+    """raiseArm(): lift the arm (about a second); the arm's height is moved, so a halt leaves it part way."""
 
     name = "raiseArm"
     UP = True
+    RATE = 1.0  # the arm's full travel per second
 
-    def initialise(self, world: World) -> None:
-        super().initialise(world)
-        if world.arm_up == self.UP:
-            self.done_at = world.time  # already there: nothing to wait for
-
-    def finish(self, world: World) -> None:
-        world.arm_up = self.UP
+    def update(self, world: World) -> Status:
+        world.brake()
+        goal = 1.0 if self.UP else 0.0
+        if abs(world.arm_height - goal) <= 1e-9:
+            world.arm_height = goal
+            return "succeeded"
+        step = self.RATE * DT
+        world.arm_height = min(goal, world.arm_height + step) if self.UP else max(goal, world.arm_height - step)
+        return "running"
 
 
 class LowerArm(RaiseArm):
@@ -297,38 +322,167 @@ class LowerArm(RaiseArm):
 
 
 def _object_arg(world: World, prim: str, name: str) -> None:
-    if name not in world.object_bodies:
-        known = ", ".join(world.object_bodies) or "none"
+    if name not in world.object_sizes:
+        known = ", ".join(world.object_sizes) or "none"
         raise ValueError(f"{prim}: unknown object {name!r} (known: {known})")
 
 
-class GraspObject(_Timed):
-    """graspObject(obj): pick up an object within reach; it then moves with the robot."""
+def _gone(world: World, name: str) -> str | None:
+    return None if world.present(name) else f"{_the(name)} is not there any more"
+
+
+class _Approach:
+    """Creep towards a point until it is within `reach` of the robot's centre, stopping short of desks and
+    walls: reach is geometry, so wherever a correction left the robot, the arm still gets there."""
+
+    SPEED = 0.3  # m/s: slow, so it stops within a couple of centimetres of a desk
+    CLEARANCE = 0.05
+    STOPPED = 0.05
+    TIMEOUT = 15.0
+
+    def __init__(self, reach: float) -> None:
+        self.reach = reach
+        self.deadline: float | None = None
+
+    def __call__(self, world: World, point: tuple[float, float]) -> Literal["there", "running", "blocked"]:
+        body = world.robot_body
+        dx, dy = point[0] - body.position.x, point[1] - body.position.y
+        gap = math.hypot(dx, dy)
+        if self.deadline is None:
+            self.deadline = world.time + self.TIMEOUT
+        if gap <= self.reach:
+            world.brake()
+            return "there" if body.velocity.length < self.STOPPED else "running"
+        err = _heading_error(world, math.atan2(dy, dx))
+        overhead = world.spec.robot.overhead  # above the work area: nothing is in its way
+        if world.time >= self.deadline or (not overhead and abs(err) < math.radians(10)
+                                           and world.obstacle_ahead(self.CLEARANCE)):
+            world.brake()
+            return "blocked"
+        if abs(err) > math.radians(10):
+            world.drive(0.0, err)
+        else:
+            world.drive(min(self.SPEED, 1.5 * (gap - self.reach) + 0.05), err)
+        return "running"
+
+
+class _ArmMove(Primitive):
+    """Approach until the thing is in reach, then move the arm for DURATION, then settle; subclasses say
+    what the arm does and what must hold throughout."""
+
+    DURATION = 1.0
+    CARRY = 0.8  # of DURATION the arm moves; the rest it waits for the object to sit where it put it
+    REACH = 1.0  # m, from the robot's centre
+    CREEP = 1.0  # m: it approaches a target at most this much further than REACH; further is for goTo
+
+    def __init__(self, world: World, args: tuple[str, ...]) -> None:
+        super().__init__(world, args)
+        self.approach = _Approach(self.REACH - 0.1)
+        self.started: float | None = None  # when the arm began to move
+
+    def check(self, world: World) -> str | None:
+        """Why it cannot be done now, or None; asked every step."""
+        return None
+
+    @property
+    def target_name(self) -> str:
+        """What the arm reaches for, as a failure names it."""
+        return self.args[0]
+
+    def aim(self, world: World) -> tuple[float, float]:
+        raise NotImplementedError
+
+    def begin(self, world: World) -> None:
+        """The arm starts (the target is in reach)."""
+
+    def move(self, world: World, fraction: float) -> None:
+        """The arm is `fraction` of the way (0..1)."""
+
+    def end(self, world: World) -> str | None:
+        """The arm has finished: why it did not work, or None."""
+        return None
+
+    def update(self, world: World) -> Status:
+        self.failure = self.check(world)
+        if self.failure is not None:
+            return "failed"
+        if self.started is None:
+            target = self.aim(world)
+            if self.approach.deadline is None and math.dist(target, world.robot_body.position) > self.REACH + self.CREEP:
+                gap = math.dist(target, world.robot_body.position)
+                self.failure = f"{_the(self.target_name)} is out of reach ({gap:.2f} m away)"
+                return "failed"
+            where = self.approach(world, target)
+            if where == "running":
+                return "running"
+            gap = math.dist(target, world.robot_body.position)
+            if where == "blocked" and gap > self.REACH:
+                self.failure = f"{_the(self.target_name)} is out of reach ({gap:.2f} m away)"
+                return "failed"
+            self.started = world.time
+            self.begin(world)
+        world.brake()
+        t = (world.time - self.started) / self.DURATION
+        if t + 1e-9 < 1.0:
+            self.move(world, min(1.0, t / self.CARRY))
+            return "running"
+        self.move(world, 1.0)
+        self.failure = self.end(world)
+        return "failed" if self.failure is not None else "succeeded"
+
+
+class GraspObject(_ArmMove):
+    """graspObject(obj): approach until the object is in reach, close the grip on it where it lies and carry
+    it to the hand; from then on it moves with the robot. It is held only once it is at the hand."""
 
     name = "graspObject"
     arity = 1
-    REACH = 1.0  # m, from the robot's centre to the object's centre
 
     def __init__(self, world: World, args: tuple[str, ...]) -> None:
         super().__init__(world, args)
         _object_arg(world, self.name, args[0])
+        self.start_local = (0.0, 0.0)
 
     def check(self, world: World) -> str | None:
         obj = self.args[0]
-        if world.held is not None:
-            return f"already holding {_the(world.held)}"
-        gap = world.object_bodies[obj].position.get_distance(world.robot_body.position)
-        if gap > self.REACH:
-            return f"{_the(obj)} is out of reach ({gap:.2f} m away)"
+        gone = _gone(world, obj)
+        if gone is not None:
+            return gone
+        bound = world.gripper.bound
+        if self.started is None and bound is not None:
+            return f"already holding {_the(bound)}"
+        if self.started is not None and bound != obj:
+            return f"{_the(obj)} slipped out of my hand"
         return None
 
-    def finish(self, world: World) -> None:
-        world.attach(self.args[0])
+    def aim(self, world: World) -> tuple[float, float]:
+        p = world.object_bodies[self.args[0]].position
+        return (p.x, p.y)
+
+    def begin(self, world: World) -> None:
+        world.gripper.take(self.args[0])
+        self.start_local = tuple(world.gripper.anchor)  # type: ignore[assignment]
+
+    def move(self, world: World, fraction: float) -> None:
+        a, b = self.start_local, world.gripper.hand_local(self.args[0])
+        world.gripper.carry(pymunk.Vec2d(a[0] + (b[0] - a[0]) * fraction, a[1] + (b[1] - a[1]) * fraction))
+
+    def end(self, world: World) -> str | None:
+        if world.held != self.args[0]:
+            return f"could not lift {_the(self.args[0])}"
+        world.gripper.rest = None  # in the hand: from now on it is where it is
+        return None
+
+    def terminate(self, world: World, status: str) -> None:
+        world.brake()
+        if status != "succeeded" and world.gripper.bound == self.args[0]:
+            world.gripper.stop()  # stopped half way: the arm puts it back where it lay
 
 
-class PlaceObject(_Timed):
-    """placeObject(obj, place): set the held object down on a place the robot is at.
-    It fails on a place the belt is still moving (rather than waiting for it): goTo waits."""
+class PlaceObject(_ArmMove):
+    """placeObject(obj, place): approach until a free spot on the place is in reach, carry the held object
+    there, let go and let it settle. It fails on a place the belt is still moving (rather than waiting for
+    it: goTo waits), and when the object did not come to rest on the place."""
 
     name = "placeObject"
     arity = 2
@@ -340,30 +494,65 @@ class PlaceObject(_Timed):
             known = ", ".join(world.places) or "none"
             raise ValueError(f"placeObject: unknown place {args[1]!r} (known: {known})")
         self.spot: tuple[float, float] | None = None
+        self.hand = (0.0, 0.0)
 
     def check(self, world: World) -> str | None:
         obj, place = self.args
-        if world.held != obj:
+        gone = _gone(world, obj)
+        if gone is not None:
+            return gone
+        if self.started is None and world.held != obj:
             return f"not holding {_the(obj)}"
-        if world.place_moving(place):
+        if self.started is not None and world.gripper.bound != obj:
+            return f"{_the(obj)} slipped out of my hand"
+        if self.started is None and world.place_moving(place):
             return f"{_the(place)} is still moving"
-        if ("at", "robot", place) not in world.facts():
-            return f"not at {_the(place)}"
-        self.spot = world.free_spot(world.place_now(place), obj)
         if self.spot is None:
-            return f"no room for {_the(obj)} on {_the(place)}"
+            self.spot = world.free_spot(world.place_now(place), obj)
+            if self.spot is None:
+                return f"no room for {_the(obj)} on {_the(place)}"
         return None
 
-    def finish(self, world: World) -> None:
+    @property
+    def target_name(self) -> str:
+        return self.args[1]
+
+    def aim(self, world: World) -> tuple[float, float]:
         assert self.spot is not None
-        world.release(self.args[0], self.spot)
+        return self.spot
+
+    def begin(self, world: World) -> None:
+        self.hand = tuple(world.gripper.anchor)  # type: ignore[assignment]
+        world.gripper.rest = self.spot  # from now on it is being set down there
+
+    def move(self, world: World, fraction: float) -> None:
+        assert self.spot is not None
+        b = world.robot_body.world_to_local(self.spot)
+        a = self.hand
+        world.gripper.carry(pymunk.Vec2d(a[0] + (b[0] - a[0]) * fraction, a[1] + (b[1] - a[1]) * fraction))
+
+    def end(self, world: World) -> str | None:
+        obj, place = self.args
+        world.gripper.let_go()
+        if ("on", obj, place) not in world.facts():
+            return f"{_the(obj)} did not come to rest on {_the(place)}"
+        return None
+
+    def terminate(self, world: World, status: str) -> None:
+        world.brake()
+        if status != "succeeded" and self.started is not None and world.gripper.bound == self.args[0]:
+            world.gripper.stop()  # stopped half way: the arm goes on to set it down on the spot
 
 
-class _UseTool(_Timed):
-    """turnWith(workpiece, tool) and its kin: work on a thing within reach with the tool in hand."""
+class _UseTool(_ArmMove):
+    """turnWith(workpiece, tool) and its kin: work on a thing within reach with the tool in hand. The job
+    is done bit by bit over DURATION, and the workpiece records how much of it (World.work): a tool that
+    slips stops the job where it got to."""
 
     arity = 2
     DURATION = 1.5
+    CARRY = 1.0
+    REACH = 1.5  # the tool lengthens the arm
     PAST = ""  # the fact it leaves: ("turned", "bolt", "socket")
 
     def __init__(self, world: World, args: tuple[str, ...]) -> None:
@@ -373,15 +562,24 @@ class _UseTool(_Timed):
 
     def check(self, world: World) -> str | None:
         workpiece, tool = self.args
+        gone = _gone(world, workpiece) or _gone(world, tool)
+        if gone is not None:
+            return gone
         if world.held != tool:
             return f"not holding {_the(tool)}"
-        gap = world.object_bodies[workpiece].position.get_distance(world.robot_body.position)
-        if gap > GraspObject.REACH + 0.5:  # the tool lengthens the arm
-            return f"{_the(workpiece)} is out of reach ({gap:.2f} m away)"
+        if self.started is not None:
+            gap = math.dist(self.aim(world), world.robot_body.position)
+            if gap > self.REACH:
+                return f"{_the(workpiece)} is out of reach ({gap:.2f} m away)"
         return None
 
-    def finish(self, world: World) -> None:
-        world.worked.add((self.PAST, *self.args))  # ("turned", "bolt", "socket"): which tool did it matters
+    def aim(self, world: World) -> tuple[float, float]:
+        p = world.object_bodies[self.args[0]].position
+        return (p.x, p.y)
+
+    def move(self, world: World, fraction: float) -> None:
+        job = (self.PAST, *self.args)
+        world.work[job] = max(world.work.get(job, 0.0), fraction)  # ("turned", "bolt", "socket"): which tool matters
 
 
 def _tool_use(name: str, past: str) -> type[_UseTool]:
@@ -433,13 +631,21 @@ class Drive(Primitive):
         self.unit = (math.cos(body.angle), math.sin(body.angle))
         self.deadline = world.time + abs(self.metres) / self.MAX_SPEED * 3 + 5
         self.stall = (world.time, 0.0)
+        end = (self.origin[0] + self.unit[0] * self.metres, self.origin[1] + self.unit[1] * self.metres)
+        if not world.within_bounds(*end):
+            self.failure = "that would take me off the map"  # refused, not attempted
+
+    def update(self, world: World) -> Status:
+        if self.failure is not None:
+            return "failed"
+        return self.drive_on(world)
 
     def progress(self, world: World) -> float:
         """Signed metres moved along the starting heading so far."""
         p = world.robot_body.position
         return (p.x - self.origin[0]) * self.unit[0] + (p.y - self.origin[1]) * self.unit[1]
 
-    def update(self, world: World) -> Status:
+    def drive_on(self, world: World) -> Status:
         body = world.robot_body
         got = self.progress(world)
         rem = self.metres - got

@@ -8,6 +8,13 @@ import os
 
 import pymunk
 
+from .faults import Fault, inject, parse_fault
+from .gripper import Gripper
+from .physics import (  # noqa: F401  (re-exported: tests and render read them here)
+    ALL, CAT_DESK, CAT_OBJECT, CAT_ROBOT, CAT_WALL, DT, HAND_GAP, HELD_FILTER, MAX_TURN, OBJECT_FILTER,
+    OBJECT_FRICTION_FORCE, OBJECT_FRICTION_TORQUE, OBJECT_MASS, OBSTACLES, OVERHEAD_FILTER, ROBOT_GEAR_FORCE,
+    ROBOT_MASS, ROBOT_PIVOT_FORCE, ROBOT_RADIUS, SWEEP_MARGIN,
+)
 from .primitives import PRIMITIVES, Primitive
 from .world_file import PlaceSpec, WorldSpec, load_world_spec
 
@@ -15,6 +22,7 @@ COMPASS = ("north", "northeast", "east", "southeast", "south", "southwest", "wes
 FACING_WITHIN = 5.0  # degrees: ("facing", "robot", "east") holds only this close to due east
 VIEW_ANGLE = 60.0  # degrees: takePicture's field of view, centred on the heading
 VIEW_RANGE = 10.0  # metres
+FLOOR_REACH = 1.5  # m: a grasp creeps up to an object on the floor this close (GraspObject.REACH + a little)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -27,32 +35,6 @@ class Picture:
     bearing: float  # compass degrees, 0 = north, 90 = east
     seen: tuple[str, ...]
 
-DT = 1 / 60  # fixed step: same calls give the same trajectory
-
-ROBOT_RADIUS = 0.25
-ROBOT_MASS = 10.0
-# The control body drags the robot through these joints; max_force sets how hard it can
-# accelerate/brake (25 N / 10 kg = 2.5 m/s^2) and how hard it resists being shoved.
-ROBOT_PIVOT_FORCE = 25.0
-ROBOT_GEAR_FORCE = 5.0
-MAX_TURN = 2.0  # rad/s, the gear's max_bias caps how fast it corrects heading
-
-OBJECT_MASS = 0.2
-# Top-down there is no gravity, so table friction is emulated with joints to the static body.
-OBJECT_FRICTION_FORCE = 1.0
-OBJECT_FRICTION_TORQUE = 0.01
-
-# Collision categories: blocks sit *on* desks, so they must not collide with them; walls stop everything.
-CAT_ROBOT, CAT_DESK, CAT_OBJECT, CAT_WALL = 0b0001, 0b0010, 0b0100, 0b1000
-ALL = pymunk.ShapeFilter.ALL_MASKS()
-OBSTACLES = CAT_DESK | CAT_WALL  # what the robot's range sensing sees: not loose objects, nor itself
-OBJECT_FILTER = pymunk.ShapeFilter(categories=CAT_OBJECT, mask=ALL ^ CAT_DESK)
-# A held object is lifted in the gripper: it passes over desks and other blocks alike.
-HELD_FILTER = pymunk.ShapeFilter(categories=CAT_OBJECT, mask=0)
-SWEEP_MARGIN = 0.03  # the range sensing's swept circle is this much narrower than the robot
-HAND_GAP = 0.02  # between the robot's front and a held object's near edge
-# An overhead gripper (an arm above the work area) touches nothing until it grasps.
-OVERHEAD_FILTER = pymunk.ShapeFilter(categories=CAT_ROBOT, mask=0)
 
 
 class World:
@@ -62,9 +44,12 @@ class World:
         self.spec = spec
         self.places: dict[str, PlaceSpec] = {p.name: p for p in spec.places}
         self.time = 0.0
-        self.held: str | None = None  # name of the object in the gripper
-        self.worked: set[tuple[str, ...]] = set()  # what tools did: ("turned", "bolt", "socket"); not undoable
-        self.arm_up = False
+        # what tools did, as the workpiece records it: (use, workpiece, tool) -> fraction of the job done;
+        # a job is done at 1.0 and cannot be undone
+        self.work: dict[tuple[str, str, str], float] = {}
+        self.arm_height = 0.0  # 0 = down, 1 = up; raiseArm/lowerArm move it at ARM_RATE
+        self.removed: set[str] = set()  # objects taken out of the world (a fault): named, but not there
+        self.blocks: list[tuple[pymunk.Shape, str]] = []  # obstacles put in the way (a fault), with their names
         self._status = "idle"
         self._current: Primitive | None = None
         self._last_failure: str | None = None
@@ -86,8 +71,9 @@ class World:
         # the joints holding a loose object where it lies (removed while held): table friction,
         # or a pin to a carried place so it rides the belt; and gripping (while held)
         self._friction: dict[str, tuple[pymunk.Constraint, ...]] = {}
-        self._grip: tuple[pymunk.Constraint, ...] = ()
+        self.gripper = Gripper(self)
         self._build_objects()
+        self._build_bounds()
 
     @classmethod
     def from_name(cls, name_or_path: str | os.PathLike[str]) -> World:
@@ -159,11 +145,37 @@ class World:
             shape.filter = OBJECT_FILTER
             self.space.add(body, shape)
             self.object_bodies[o.name] = body
-            self._settle(o.name)
+            self.settle(o.name)
 
-    def _settle(self, name: str) -> None:
+    def _build_bounds(self) -> None:
+        """Walls along the world's bounds, so nothing leaves the map however it is pushed."""
+        bounds = getattr(self.spec, "bounds", None)
+        if bounds is None:
+            return
+        x0, y0, x1, y1 = bounds
+        flt = pymunk.ShapeFilter(categories=CAT_WALL, mask=ALL)
+        for a, b in (((x0, y0), (x1, y0)), ((x1, y0), (x1, y1)), ((x1, y1), (x0, y1)), ((x0, y1), (x0, y0))):
+            shape = pymunk.Segment(self.space.static_body, a, b, 0.05)
+            shape.filter = flt
+            self.space.add(shape)
+            self.obstacle_names[shape] = "the edge of the map"
+
+    def within_bounds(self, x: float, y: float, margin: float = ROBOT_RADIUS) -> bool:
+        """True if a circle of `margin` at (x, y) lies inside the world's bounds (always, without bounds)."""
+        bounds = getattr(self.spec, "bounds", None)
+        if bounds is None:
+            return True
+        x0, y0, x1, y1 = bounds
+        return x0 + margin <= x <= x1 - margin and y0 + margin <= y <= y1 - margin
+
+    def unsettle(self, name: str) -> None:
+        """Free a loose object from what holds it where it lies (before the gripper takes it)."""
+        self.space.remove(*self._friction.pop(name, ()))
+
+    def settle(self, name: str) -> None:
         """Hold a loose object where it lies: pinned to a carried place it is on, else table friction."""
         body = self.object_bodies[name]
+        body.velocity, body.angular_velocity = (0.0, 0.0), 0.0  # it is set down, not thrown
         for pname, carrier in self.carried_bodies.items():
             if self.place_now(pname).contains(body.position.x, body.position.y):
                 pin = pymunk.PivotJoint(carrier, body, body.position)
@@ -220,6 +232,11 @@ class World:
             return reach, None
         return max(0.0, hit.alpha * reach - SWEEP_MARGIN), self.obstacle_names.get(hit.shape, "something")
 
+    def blocker(self) -> str | None:
+        """What solid thing (desk, wall, box) the robot is up against, if any."""
+        hit = self.space.point_query_nearest(self.robot_body.position, ROBOT_RADIUS + 0.1, pymunk.ShapeFilter(mask=OBSTACLES))
+        return None if hit is None else self.obstacle_names.get(hit.shape, "something")
+
     def path_clear(self, a: tuple[float, float], b: tuple[float, float], radius: float) -> bool:
         """True if a circle of `radius` can slide from a to b without touching a wall or solid place."""
         return self.space.segment_query_first(a, b, radius, pymunk.ShapeFilter(mask=OBSTACLES)) is None
@@ -236,43 +253,37 @@ class World:
 
     # -- the gripper, used by graspObject / placeObject ----------------------------
 
+    @property
+    def held(self) -> str | None:
+        """The object in the hand, read off the grip joint and where the object is (Gripper.holding)."""
+        return self.gripper.holding
+
+    @property
+    def arm_up(self) -> bool:
+        return self.arm_height >= 1.0 - 1e-9
+
     def hand_point(self, name: str) -> pymunk.Vec2d:
         """Where object `name`'s centre sits when held: just in front of the robot, or right
         under an overhead gripper."""
-        if self.spec.robot.overhead:
-            return self.robot_body.position
-        offset = ROBOT_RADIUS + HAND_GAP + self.object_sizes[name] / 2
-        return self.robot_body.position + self.robot_body.rotation_vector * offset
+        return self.gripper.hand_point(name)
 
-    def attach(self, name: str) -> None:
-        """Lift `name` into the hand and pin it there, so it moves with the robot from now on."""
-        body, robot = self.object_bodies[name], self.robot_body
-        self.space.remove(*self._friction.pop(name))
-        # the arm carries it from where it lay to the hand during the grasp; pinning it there
-        # now means it is never moved by hand again, only dragged along by the joints
-        body.position = self.hand_point(name)
-        body.angle = robot.angle
-        body.velocity, body.angular_velocity = robot.velocity, robot.angular_velocity
-        shape = next(iter(body.shapes))
-        shape.filter = HELD_FILTER
-        self.space.reindex_shapes_for_body(body)
-        pin = pymunk.PivotJoint(robot, body, body.position)
-        turn = pymunk.GearJoint(robot, body, 0.0, 1.0)  # it turns with the robot too
-        self.space.add(pin, turn)
-        self._grip = (pin, turn)
-        self.held = name
+    def inject(self, fault: str | Fault) -> str:
+        """Inject a fault (sim2d.faults: slip, move, push, block, remove); returns what was done.
+        Raises FaultError when it cannot be done; the world is then unchanged."""
+        return inject(self, fault if isinstance(fault, Fault) else parse_fault(fault))
 
-    def release(self, name: str, at: tuple[float, float]) -> None:
-        """Set the held object down at `at` and let go; table friction (or a plate) holds it again."""
-        body = self.object_bodies[name]
-        self.space.remove(*self._grip)
-        self._grip = ()
-        body.position = at
-        body.velocity, body.angular_velocity = (0.0, 0.0), 0.0
-        next(iter(body.shapes)).filter = OBJECT_FILTER
-        self.space.reindex_shapes_for_body(body)
-        self._settle(name)
-        self.held = None
+    def present(self, name: str) -> bool:
+        """True if object `name` is in the world (not removed by a fault)."""
+        return name in self.object_bodies
+
+    def remove_object(self, name: str) -> None:
+        """Take an object out of the world altogether (a fault: someone took it away)."""
+        if self.gripper.bound == name:
+            self.gripper.let_go()
+        body = self.object_bodies.pop(name)
+        self.unsettle(name)
+        self.space.remove(body, *body.shapes)
+        self.removed.add(name)
 
     def free_spot(self, place: PlaceSpec, name: str) -> tuple[float, float] | None:
         """A point on `place`'s footprint where `name` fits without overlapping another object:
@@ -287,7 +298,8 @@ class World:
             ((place.x + i * step, place.y + j * step) for i in range(-nx, nx + 1) for j in range(-ny, ny + 1)),
             key=lambda p: (math.hypot(p[0] - place.x, p[1] - place.y), p),
         )
-        others = [(b.position, self.object_sizes[n]) for n, b in self.object_bodies.items() if n != name]
+        others = [(b.position, self.object_sizes[n]) for n, b in self.object_bodies.items()
+                  if n != name and n != self.gripper.bound]
         for x, y in spots:
             if all(max(abs(x - pos.x), abs(y - pos.y)) >= (size + s) / 2 + HAND_GAP for pos, s in others):
                 return (x, y)
@@ -335,7 +347,10 @@ class World:
     def step(self) -> None:
         """Advance DT: update the running primitive and the belt, then the physics."""
         prim = self._current
-        if prim is not None:
+        if self.gripper.returning:  # the arm puts back what it carried before anything else moves
+            self.brake()
+            self.gripper.update()
+        elif prim is not None:
             result = prim.update(self)
             if result != "running":
                 prim.terminate(self, result)
@@ -438,27 +453,49 @@ class World:
         return out
 
     def facts(self) -> frozenset[tuple[str, ...]]:
-        """Facts read off the physics now (nothing is remembered between calls)."""
+        """Facts read off the physics now (nothing is remembered between calls). Each predicate is
+        defined here once:
+        - holding: the grip binds the object and it is at the hand (Gripper.holding);
+        - handempty: nothing is held;
+        - on: an object not held has its centre over the place's footprint;
+        - on-floor: an object not held is over no place; near: such an object within FLOOR_REACH.
+        An object the arm is still carrying to or from the hand counts as where it is, not held: that is
+        what a halt leaves (the arm opens), so a correction is planned from the state it will find.
+        - at: the robot's centre is in the place's zone;
+        - arm-up: the arm is all the way up;
+        - turned/hit/tightened/loosened: the workpiece records the job done with that tool;
+        - facing (compass worlds): the heading is within FACING_WITHIN of a compass point."""
         facts: set[tuple[str, ...]] = set()
         if self.arm_up:
             facts.add(("arm-up", "robot"))
-        if self.held is None:
+        held = self.gripper.holding
+        if held is None:
             facts.add(("handempty", "robot"))
+        else:
+            facts.add(("holding", "robot", held))
         rx, ry = self.robot_body.position
         places = [self.place_now(p.name) for p in self.spec.places]
         for p in places:
             if math.hypot(rx - p.zone.x, ry - p.zone.y) <= p.zone.radius:
                 facts.add(("at", "robot", p.name))
-        for name, b in self.object_bodies.items():
-            if name == self.held:
-                facts.add(("holding", "robot", name))
+        for name in self.object_bodies:
+            if name == held:
                 continue
-            for p in places:
-                if p.contains(b.position.x, b.position.y):
-                    facts.add(("on", name, p.name))
-        facts |= self.worked
+            x, y = self.gripper.resting_point(name)
+            under = [p.name for p in places if p.contains(x, y)]
+            facts |= {("on", name, p) for p in under}
+            if not under:  # lying on the floor: picked up from there when it is within a grasp's reach
+                facts.add(("on-floor", name))
+                if math.hypot(x - rx, y - ry) <= FLOOR_REACH:
+                    facts.add(("near", "robot", name))
+        facts |= {job for job, done in self.work.items() if done >= 1.0}
         if self.spec.compass:
             facing = self.facing()
             if facing is not None:
                 facts.add(("facing", "robot", facing))
         return frozenset(facts)
+
+    def where(self, name: str) -> tuple[float, float] | None:
+        """Where object `name` is now, or None when it is not in the world."""
+        body = self.object_bodies.get(name)
+        return None if body is None else (body.position.x, body.position.y)

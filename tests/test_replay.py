@@ -129,7 +129,7 @@ def test_missing_and_malformed_files_fail_cleanly(tmp_path: Path, capsys: pytest
     out = capsys.readouterr().out
     assert out == (
         f"FAIL {missing}\n{missing}: no such file\n"
-        f"FAIL {bad}\n{bad}:4: unknown line prefix 'w'; lines start with > < ~ + ? or #\n"
+        f"FAIL {bad}\n{bad}:4: unknown line prefix 'w'; lines start with > < ~ ! + ? or #\n"
         f"PASS {good}\n"
         "1 passed, 2 failed\n"
     )

@@ -165,7 +165,7 @@ def test_robot_cannot_drive_through_a_desk(tmp_path: Path) -> None:
     # wall front edge is at y = 1.7, so the robot's centre can get no closer than 1.7 - 0.25
     assert highest < 1.7 - 0.25 + 0.02
     assert world.status == "failed"
-    assert world.failure and "far_desk" in world.failure
+    assert world.failure == "the Wall desk is in the way (3.55 m from the far desk)"  # what stopped it, and where
 
 
 def test_render_describes_and_draws() -> None:

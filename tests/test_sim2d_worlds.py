@@ -178,7 +178,7 @@ def test_grasp_while_holding_and_bad_places_fail_with_reasons() -> None:
     assert run(world, "placeObject", "blue_round_block", "white_table", limit=3) == "failed"
     assert world.failure == "not holding the blue round block"
     assert run(world, "placeObject", "red_square_block", "blue_table", limit=3) == "failed"
-    assert world.failure == "not at the blue table"
+    assert world.failure and world.failure.startswith("the blue table is out of reach")
     assert world.held == "red_square_block"
     # putting it back where it came from: its old spot is free again
     ok(world, "placeObject", "red_square_block", "white_table", limit=3)

@@ -1,0 +1,127 @@
+"""The robot's hand: a grip joint binds an object to it, and the arm carries it by moving the joint's anchor.
+
+Nothing here sets a body's position. Grasping pins the object where it lies and then moves the pin, over
+the grasp's duration, to the hand; placing moves it from the hand to the spot and lets go. The joint drags
+the body, so a fault (a slip, an object moved away) shows in where the body is, and `holding` is read off
+that: the grip binds the object *and* the object is at the hand."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import pymunk
+
+from .physics import DT, HAND_GAP, HELD_FILTER, OBJECT_FILTER, ROBOT_RADIUS
+
+if TYPE_CHECKING:
+    from .world import World
+
+HOLD_TOLERANCE = 0.05  # m: a gripped object further than this from the hand point is not held
+ARM_SPEED = 1.5  # m/s: how fast the arm puts back what it was carrying when it is stopped
+# How fast the pin pulls the body onto it: half the remaining error each step, so a carried object lags
+# the moving anchor by a few centimetres and sits on it within a few steps once the anchor stops.
+GRIP_ERROR_BIAS = pow(1.0 - 0.5, 60.0)
+
+
+class Gripper:
+    """One grip joint at most; `bound` names what it binds, `holding` what is in the hand."""
+
+    def __init__(self, world: World) -> None:
+        self.world = world
+        self.bound: str | None = None
+        # Where the object the arm is carrying (to or from the hand) comes to rest if the arm is stopped now:
+        # where a grasp took it from, or the spot a placing is setting it on. A halt sends it there and lets
+        # go, so a correction finds the state the facts promised.
+        self.rest: tuple[float, float] | None = None
+        self.returning = False
+        self._pin: pymunk.PivotJoint | None = None
+        self._joints: tuple[pymunk.Constraint, ...] = ()
+
+    def hand_local(self, name: str) -> pymunk.Vec2d:
+        """Where `name`'s centre sits when held, in the robot's frame: just in front of it, or right under an
+        overhead gripper."""
+        if self.world.spec.robot.overhead:
+            return pymunk.Vec2d(0.0, 0.0)
+        return pymunk.Vec2d(ROBOT_RADIUS + HAND_GAP + self.world.object_sizes[name] / 2, 0.0)
+
+    def hand_point(self, name: str) -> pymunk.Vec2d:
+        return self.world.robot_body.local_to_world(self.hand_local(name))
+
+    def gap(self, name: str) -> float:
+        """How far `name`'s centre is from the hand point."""
+        return self.world.object_bodies[name].position.get_distance(self.hand_point(name))
+
+    @property
+    def holding(self) -> str | None:
+        """The object in the hand: bound by the grip and within HOLD_TOLERANCE of the hand point."""
+        name = self.bound
+        if name is None or name not in self.world.object_bodies:
+            return None
+        return name if self.gap(name) <= HOLD_TOLERANCE else None
+
+    def take(self, name: str) -> None:
+        """Close the grip on `name` where it lies and lift it (it passes over everything from now on)."""
+        world, robot = self.world, self.world.robot_body
+        body = world.object_bodies[name]
+        world.unsettle(name)
+        shape = next(iter(body.shapes))
+        shape.filter = HELD_FILTER
+        world.space.reindex_shapes_for_body(body)
+        pin = pymunk.PivotJoint(robot, body, robot.world_to_local(body.position), (0, 0))
+        pin.error_bias = GRIP_ERROR_BIAS
+        turn = pymunk.GearJoint(robot, body, body.angle - robot.angle, 1.0)  # it turns with the robot
+        world.space.add(pin, turn)
+        self.bound, self._pin, self._joints = name, pin, (pin, turn)
+        self.rest = (body.position.x, body.position.y)
+
+    def stop(self) -> None:
+        """The arm is stopped part way: it puts what it carries down where it would rest (self.rest)."""
+        if self.bound is not None and self.rest is not None and self.holding is None:
+            self.returning = True
+
+    def update(self) -> None:
+        """One step of putting back, while returning: move the pin towards the rest point, then let go."""
+        if not self.returning or self.bound is None or self.rest is None:
+            self.returning = False
+            return
+        body, robot = self.world.object_bodies[self.bound], self.world.robot_body
+        if body.position.get_distance(self.rest) <= 0.01:
+            self.let_go()
+            return
+        goal = robot.world_to_local(self.rest)
+        step = goal - self.anchor
+        reach = ARM_SPEED * DT
+        self.carry(goal if step.length <= reach else self.anchor + step.normalized() * reach)
+
+    def resting_point(self, name: str) -> tuple[float, float]:
+        """Where `name` counts as lying for the facts: its rest point while the arm carries it, else where it is."""
+        if name == self.bound and self.rest is not None and self.holding is None:
+            return self.rest
+        p = self.world.object_bodies[name].position
+        return (p.x, p.y)
+
+    def carry(self, local: pymunk.Vec2d) -> None:
+        """Move the pin (where the arm holds the object, in the robot's frame)."""
+        assert self._pin is not None
+        self._pin.anchor_a = local
+
+    @property
+    def anchor(self) -> pymunk.Vec2d:
+        assert self._pin is not None
+        return self._pin.anchor_a
+
+    def let_go(self) -> str | None:
+        """Open the grip: the object stays where it is now and settles there (on whatever is under it)."""
+        name = self.bound
+        if name is None:
+            return None
+        world = self.world
+        world.space.remove(*self._joints)
+        self.bound, self._pin, self._joints = None, None, ()
+        self.rest, self.returning = None, False
+        body = world.object_bodies.get(name)
+        if body is not None:
+            next(iter(body.shapes)).filter = OBJECT_FILTER
+            world.space.reindex_shapes_for_body(body)
+            world.settle(name)
+        return name
