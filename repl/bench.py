@@ -48,11 +48,14 @@ def _step_cost(name: str, steps: int = 3000) -> tuple[float, float]:
         spent[0] += time.perf_counter() - t
 
     world.space.step = timed  # type: ignore[method-assign]
+    home = world.robot_body.position
+    far = max(world.spec.places, key=lambda p: (p.zone.x - home.x) ** 2 + (p.zone.y - home.y) ** 2)
     start = time.perf_counter()
     for _ in range(steps):
         if world.status != "running":
-            x, y, _ = world.robot_pose
-            far = max(world.spec.places, key=lambda p: (p.zone.x - x) ** 2 + (p.zone.y - y) ** 2)
+            # back to the start for the next drive (the bench's doing, not the world's): there and again
+            world.robot_body.position = world.control_body.position = home
+            world.robot_body.velocity = (0.0, 0.0)
             world.start("goTo", (far.name,))
         world.step()
     whole = time.perf_counter() - start

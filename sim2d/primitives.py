@@ -60,20 +60,44 @@ class _Steer:
     def __init__(self, brake_radius: float) -> None:
         self.brake_radius = brake_radius  # stop commanding motion this close
 
-    def __call__(self, world: World, target: tuple[float, float]) -> float:
-        """Command one step towards `target`; returns the remaining distance."""
+    CRUISE_ERROR = math.radians(2)  # on course to within this...
+    CRUISE_REST = 0.25  # ...at full speed, the command holds for up to this long (s)
+    SLOWING_REST = 5 * DT  # slowing down on course, a command holds this long (10 Hz; the gain is 1.5/s)
+
+    def __call__(self, world: World, target: tuple[float, float], until: float = 0.0,
+                 here: tuple[float, float] | None = None) -> float:
+        """Command one step towards `target` from `here` (where the robot is, if the caller has read it);
+        returns the remaining distance. On course at full speed, the command holds (World.rest) until it is
+        time to slow down, or to be within `until` of the target."""
         body = world.robot_body
-        dx, dy = target[0] - body.position.x, target[1] - body.position.y
+        x, y = body.position if here is None else here
+        dx, dy = target[0] - x, target[1] - y
         dist = math.hypot(dx, dy)
         if dist < self.brake_radius:
             world.brake()
+            world.rest(self.SLOWING_REST)  # coming to a stop: the joints brake by themselves
             return dist
         err = _heading_error(world, math.atan2(dy, dx))
         if abs(err) > self.TURN_IN_PLACE:
             world.drive(0.0, err)
+            _rest_while_turning(world, abs(err) - self.TURN_IN_PLACE - 0.1)
         else:
             world.drive(min(self.MAX_SPEED, self.GAIN * dist) * math.cos(err), err)
+            ahead = dist - max(self.MAX_SPEED / self.GAIN, until) - 0.1  # metres before it must look again
+            if abs(err) < self.CRUISE_ERROR and ahead > 0 and body.velocity.length > 0.9 * self.MAX_SPEED:
+                world.rest(min(self.CRUISE_REST, ahead / self.MAX_SPEED))
+            else:
+                world.rest(self.SLOWING_REST)  # slowing down or curving onto course: a new command at 10 Hz will do
         return dist
+
+
+def _rest_while_turning(world: World, ahead: float) -> None:
+    """Turning with `ahead` radians to go before it must look again: the command holds, since the gear turns
+    the robot to the commanded angle by itself (at the full rate for a while, or a last small turn)."""
+    if ahead > 0 and abs(world.robot_body.angular_velocity) > 0.9 * MAX_TURN_RATE:
+        world.rest(min(_Steer.CRUISE_REST, ahead / MAX_TURN_RATE))
+    else:
+        world.rest(_Steer.SLOWING_REST)
 
 
 PASS_RADIUS = 0.2  # a waypoint on the way is passed this close, without stopping
@@ -81,7 +105,7 @@ PASS_RADIUS = 0.2  # a waypoint on the way is passed this close, without stoppin
 
 def _pass(world: World, steer: _Steer, point: tuple[float, float]) -> bool:
     """Steer one step towards a waypoint on the way; True once it is passed."""
-    return steer(world, point) <= PASS_RADIUS
+    return steer(world, point, until=PASS_RADIUS) <= PASS_RADIUS
 
 
 class GoTo(Primitive):
@@ -112,10 +136,11 @@ class GoTo(Primitive):
         self.arrived = False
         self.via: list[tuple[float, float]] = []  # waypoints still to pass before the zone
         self.stall = (0.0, (0.0, 0.0))  # (time, position) when it last made headway
+        self.carried = world.places[args[0]].carried  # a place on the belt is chased where it is now
 
     def _aims(self, world: World) -> tuple[tuple[float, float], tuple[float, float]]:
         """The zone centre to stop at and the place centre to face, as they are now."""
-        place = world.place_now(self.args[0])
+        place = world.place_now(self.args[0]) if self.carried else world.places[self.args[0]]
         return (place.zone.x, place.zone.y), (place.x, place.y)
 
     def initialise(self, world: World) -> None:
@@ -128,10 +153,9 @@ class GoTo(Primitive):
         self.deadline = world.time + dist / self.MAX_SPEED * 3 + 10 + 3 * len(self.via)  # generous: turning, bumps
         self.stall = (world.time, (x, y))
 
-    def stuck(self, world: World) -> bool:
+    def stuck(self, world: World, here: tuple[float, float]) -> bool:
         """True when it has been driving into something: commanded forward for STALL_TIME with no headway."""
-        here = (world.robot_body.position.x, world.robot_body.position.y)
-        if math.dist(here, self.stall[1]) >= self.STALL_DIST or world.control_body.velocity.length < 0.1:
+        if world.commanded_speed < 0.1 or math.dist(here, self.stall[1]) >= self.STALL_DIST:
             self.stall = (world.time, here)
             return False
         return world.time - self.stall[0] >= self.STALL_TIME
@@ -139,16 +163,17 @@ class GoTo(Primitive):
     def update(self, world: World) -> Status:
         body = world.robot_body
         target, centre = self._aims(world)
-        dist = math.hypot(target[0] - body.position.x, target[1] - body.position.y)
-        if not self.arrived and self.stuck(world):
+        x, y = body.position
+        dist = math.hypot(target[0] - x, target[1] - y)
+        if not self.arrived and self.stuck(world, (x, y)):
             self.failure = f"{world.blocker() or 'something'} is in the way ({dist:.2f} m from {_the(self.args[0])})"
             return "failed"
         # once arrived, only the final turn is left (it is in place, so it cannot un-arrive)
-        self.arrived = self.arrived or (dist <= self.ARRIVED and body.velocity.length < self.STOPPED)
+        self.arrived = self.arrived or (dist <= self.ARRIVED and body.velocity.length < self.STOPPED)  # speed read only when near
         err = 0.0
         if self.arrived:
             # face the desk, so a following driveUntilObstacle or grasp heads at it
-            dx, dy = centre[0] - body.position.x, centre[1] - body.position.y
+            dx, dy = centre[0] - x, centre[1] - y
             if math.hypot(dx, dy) < self.FACE_MIN:
                 return "succeeded"
             err = _heading_error(world, math.atan2(dy, dx))
@@ -159,11 +184,12 @@ class GoTo(Primitive):
             return "failed"
         if self.arrived:
             world.drive(0.0, err)  # turn in place
+            _rest_while_turning(world, abs(err) - 0.3)
         elif self.via:
             if _pass(world, self.steer, self.via[0]):
                 self.via.pop(0)
         else:
-            self.steer(world, target)
+            self.steer(world, target, here=(x, y))
         return "running"
 
     def terminate(self, world: World, status: str) -> None:
@@ -303,13 +329,16 @@ class RaiseArm(Primitive):
     UP = True
     RATE = 1.0  # the arm's full travel per second
 
+    def initialise(self, world: World) -> None:
+        self.last = world.time  # the arm moves by the time since it was last commanded
+
     def update(self, world: World) -> Status:
         world.brake()
         goal = 1.0 if self.UP else 0.0
         if abs(world.arm_height - goal) <= 1e-9:
             world.arm_height = goal
             return "succeeded"
-        step = self.RATE * DT
+        step, self.last = self.RATE * (world.time - self.last + DT), world.time + DT
         world.arm_height = min(goal, world.arm_height + step) if self.UP else max(goal, world.arm_height - step)
         return "running"
 
@@ -671,6 +700,9 @@ class Drive(Primitive):
             world.drive(0.0, err)
         else:
             world.drive(sense * min(self.MAX_SPEED, self.GAIN * allowed), err)
+            ahead = allowed - self.MAX_SPEED / self.GAIN - 0.1  # metres of cruise before it must look again
+            if ahead > 0 and abs(err) < _Steer.CRUISE_ERROR and speed > 0.9 * self.MAX_SPEED:
+                world.rest(min(_Steer.CRUISE_REST, ahead / self.MAX_SPEED))
         return "running"
 
     def terminate(self, world: World, status: str) -> None:
@@ -710,6 +742,7 @@ class Turn(Primitive):
             self.failure = f"did not turn {self.args[0]} degrees in time ({math.degrees(abs(err)):.1f} degrees short)"
             return "failed"
         world.drive(0.0, err)
+        _rest_while_turning(world, abs(err) - 0.3)
         return "running"
 
     def terminate(self, world: World, status: str) -> None:

@@ -22,6 +22,7 @@ COMPASS = ("north", "northeast", "east", "southeast", "south", "southwest", "wes
 FACING_WITHIN = 5.0  # degrees: ("facing", "robot", "east") holds only this close to due east
 VIEW_ANGLE = 60.0  # degrees: takePicture's field of view, centred on the heading
 VIEW_RANGE = 10.0  # metres
+CONTROL_EVERY = 3  # physics steps per controller update: primitives command at 20 Hz, the physics runs at 60
 FLOOR_REACH = 1.5  # m: a grasp creeps up to an object on the floor this close (GraspObject.REACH + a little)
 
 
@@ -52,6 +53,8 @@ class World:
         self.blocks: list[tuple[pymunk.Shape, str]] = []  # obstacles put in the way (a fault), with their names
         self._status = "idle"
         self._current: Primitive | None = None
+        self._wake = 0.0  # the running primitive is next updated at this time (World.rest)
+        self.commanded_speed = 0.0  # m/s, the last drive command's (World.drive)
         self._last_failure: str | None = None
         self.pictures: list[Picture] = []  # every takePicture, oldest first
         self.obstacle_names: dict[pymunk.Shape, str] = {}  # static shape -> how a failure names it
@@ -197,10 +200,17 @@ class World:
 
     def drive(self, speed: float, turn: float) -> None:
         """Command forward `speed` (m/s) along the robot's heading and a heading change `turn` (rad)."""
-        body = self.robot_body
-        self.control_body.velocity = body.rotation_vector * speed
-        self.control_body.angular_velocity = 0
-        self.control_body.angle = body.angle + turn  # the gear closes this at <= MAX_TURN
+        angle = self.robot_body.angle
+        control = self.control_body  # a kinematic body that never spins by itself: its angle is all it needs
+        control.velocity = (math.cos(angle) * speed, math.sin(angle) * speed)
+        control.angle = angle + turn  # the gear closes this at <= MAX_TURN
+        self.commanded_speed = abs(speed)
+
+    def rest(self, seconds: float) -> None:
+        """The running primitive's command holds for `seconds`: it is not updated again until then. A cruise
+        at a steady speed and heading needs no new command every step, and stepping then costs little more
+        than pymunk's own step."""
+        self._wake = self.time + seconds
 
     def brake(self) -> None:
         """Stop commanding motion; the joints decelerate the robot with bounded force."""
@@ -321,6 +331,7 @@ class World:
         self._current = prim
         self._status = "running"
         self._last_failure = None
+        self._wake = 0.0
         prim.initialise(self)
 
     def halt(self) -> None:
@@ -350,14 +361,17 @@ class World:
         if self.gripper.returning:  # the arm puts back what it carried before anything else moves
             self.brake()
             self.gripper.update()
-        elif prim is not None:
+        elif prim is not None and self.time + 1e-9 >= self._wake:
             result = prim.update(self)
             if result != "running":
                 prim.terminate(self, result)
                 self._current = None
                 self._status = result
                 self._last_failure = prim.failure
-        self._run_belt()
+            elif self._wake <= self.time + 1e-9:
+                self._wake = self.time + (CONTROL_EVERY - 1) * DT  # the controller's own period
+        if self.carried_bodies:
+            self._run_belt()
         self.space.step(DT)
         self.time += DT
 

@@ -102,6 +102,9 @@ SCENARIOS = [
     ("office", "Pick up the blue block.", ["blue_block"], ["alpha_desk", "beta_desk"]),
     ("tools", "Turn the bolt with the socket.", ["socket", "bolt"], ["bench"]),
     ("kitchen", "Put the soda on the plate.", ["soda"], ["fries_bin", "plate"]),
+    # the paper's Scenario 3 (a script: its steps are given, not planned) and Scenario 5 (a meal)
+    ("office", "Retrieve the block from the Alpha desk.", ["red_block"], ["beta_desk", "alpha_desk"]),
+    ("kitchen", "Deliver meal number three.", ["soda", "fries", "chicken"], ["plate", "grapes_bin"]),
 ]
 
 
@@ -111,7 +114,7 @@ def _fault(kind: str, objects: list[str], places: list[str], pick: int) -> str:
             "block": f"block {place}"}[kind]
 
 
-@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(scenario=st.sampled_from(range(len(SCENARIOS))), when=st.floats(0.0, 9.0),
        kind=st.sampled_from(["slip", "move", "remove", "push", "block"]), pick=st.integers(0, 5))
 def test_random_faults_at_random_instants_never_end_in_a_false_done(scenario: int, when: float, kind: str,
