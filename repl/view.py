@@ -44,6 +44,8 @@ _EVENTS = {
     "cancelled": ("  ✗ cancelled", "cancelled"),
     "failed": ("  ✗ failed", "failed"),
     "replan": ("  ↻ replanning", "plan"),
+    "noticed": ("  ! noticed", "failed"),
+    "fault": ("  ⚡ fault", "halted"),
     "achieved": ("  ★ done:", "achieved"),
     "learned": ("  learned", "finished"),
     "forgot": ("  forgot", "cancelled"),

@@ -148,3 +148,30 @@ def test_a_correction_at_any_instant_of_the_drive_to_a_table_still_ends_holding_
     assert s.holds(("holding", "robot", "blue_round_block")), replies(s)
     assert not s.holds(("holding", "robot", "red_square_block"))
     assert not any(r.startswith(("I could not", "I cannot")) for r in replies(s))
+
+
+# -- the REPL's :fault and the transcript's ! line ------------------------------------------------
+
+def test_the_fault_command_lists_the_faults_and_injects_one() -> None:
+    from repl.commands import dispatch
+
+    s = Session("office")
+    listing = str(dispatch(s, ":fault"))
+    for kind in ("slip", "move", "push", "block", "remove"):
+        assert f":fault {kind}" in listing
+    assert dispatch(s, ":fault remove red_block") == "Fault: red_block removed."
+    assert s.locate("red_block") is None and not s.holds(("on", "red_block", "alpha_desk"))
+    assert str(dispatch(s, ":fault remove red_block")).startswith("No fault injected: no object 'red_block'")
+
+
+def test_a_bad_fault_line_is_reported_with_its_file_and_line(tmp_path) -> None:
+    from repl.replay import replay_file
+    from repl.transcript import TranscriptError, parse
+
+    with pytest.raises(TranscriptError, match=r"t.transcript:3: bad ! line: unknown fault 'explode'"):
+        parse("# world: office\n> Go to the Beta desk.\n! explode\n", "t.transcript")
+    path = tmp_path / "slip.transcript"
+    path.write_text("# world: office\n> Go to the Beta desk.\n! slip\n~ until idle\n")
+    result = replay_file(str(path))
+    assert not result.passed
+    assert f"{path}:3: No fault injected: the gripper holds nothing." in "\n".join(result.messages)
