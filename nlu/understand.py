@@ -56,6 +56,9 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
     """Read one utterance; the Reading keeps every stage for `:why`."""
     ctx = ctx or Context()
     reading = Reading(said=text)
+    if not any(ch.isalnum() for ch in text):  # ",,,", "'", "...": marks, no words (any script's letters count)
+        reading.problem = Problem("I did not catch any words there.")
+        return reading
     tokens = lexicon.tag(text)
     if len(tokens) > MAX_WORDS:
         reading.problem = Problem(f"That is more than {MAX_WORDS} words; please say it in shorter parts.")

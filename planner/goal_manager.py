@@ -65,6 +65,7 @@ class GoalManager:
         self.name: Name = name or (lambda s: "the " + s.replace("_", " "))
         self.locate: Locate = locate or (lambda s: "somewhere I cannot say")
         self._watch: frozenset[Fact] = frozenset()  # what the running step and those after it rely on
+        self._starting = False  # _next_task's loop is running
         self._ticks = 0
         self.pose = pose
         self.actuator = actuator
@@ -336,8 +337,16 @@ class GoalManager:
         self.current = None
 
     def _next_task(self) -> None:
-        if self.queue:
-            self._begin(self.queue.popleft())
+        """Begin the next waiting task. A loop, not recursion: a task already achieved ends at once and the one
+        after it begins, so a long queue of them must not grow the stack."""
+        if self._starting:
+            return  # the loop below, further up the stack, goes on with the queue
+        self._starting = True
+        try:
+            while self.current is None and self.queue:
+                self._begin(self.queue.popleft())
+        finally:
+            self._starting = False
 
 
 def _task(goal: Goal, description: str, steps: list[GroundAction] | None, undo: int, said: Any) -> Task:

@@ -5,7 +5,6 @@ import asyncio
 import os
 import sys
 import time
-import traceback
 from pathlib import Path
 
 from prompt_toolkit import PromptSession, print_formatted_text
@@ -17,6 +16,7 @@ from prompt_toolkit.patch_stdout import patch_stdout
 from rich.text import Text
 
 from repl.commands import COMMANDS, Quit, dispatch
+from repl.guard import report
 from repl.session import Session
 from repl.speech.feed import HEARD_PROMPT, Item, feed
 from repl.view import event_text, to_ansi
@@ -122,19 +122,23 @@ async def _tick(session: Session, printer: EventPrinter) -> None:
             heard_at[0] = time.monotonic()
         try:
             say_heard(session, item, printer)
-        except Exception:  # a bug must not stop the ticker
-            emit(f"internal error (the session goes on):\n{traceback.format_exc()}", printer.color)
+        except Exception as err:  # a bug must not stop the ticker
+            emit(report("saying what was heard", err, session), printer.color)
 
     while True:
         await asyncio.sleep(TICK)
         now = time.monotonic()
         owed = min(owed + now - last, 1.0)  # after a stall, don't race to catch up
         last = now
-        while owed >= session.dt:
-            session.step()
-            owed -= session.dt
-        printer.flush()
-        feed(session, say, due=due)
+        try:
+            while owed >= session.dt:
+                session.step()
+                owed -= session.dt
+            printer.flush()
+            feed(session, say, due=due)
+        except Exception as err:  # the clock must never stop: report, halt the robot, keep ticking
+            owed = 0.0
+            emit(report("the physics clock", err, session), printer.color)
 
 
 async def run_interactive(session: Session, history: Path | None, listen: bool = False) -> None:
@@ -164,8 +168,8 @@ async def run_interactive(session: Session, history: Path | None, listen: bool =
                     handle(session, line, printer, realtime=True)
                 except Quit:
                     break
-                except Exception:  # a bug in a handler must not end the session
-                    emit(f"internal error (the session goes on):\n{traceback.format_exc()}", printer.color)
+                except Exception as err:  # a bug in a handler must not end the session
+                    emit(report(f"handling {line[:60]!r}", err, session), printer.color)
         finally:
             ticker.cancel()
             stop_listening(session)
@@ -202,7 +206,14 @@ def run_plain(session: Session, lines: list[str] | None = None, limit: float = 3
             handle(session, line, printer)
         except Quit:
             return 0
-    idle = session.run_until_idle(limit)
+        except Exception as err:  # one failing line must not lose the lines after it
+            printer.flush()
+            sys.stdout.write(report(f"handling {line[:60]!r}", err, session) + "\n")
+    try:
+        idle = session.run_until_idle(limit)
+    except Exception as err:
+        sys.stdout.write(report("running to the end", err, session) + "\n")
+        idle = True
     printer.flush()
     if not idle:
         sys.stdout.write(f"(still busy after {limit:.0f}s of simulated time)\n")

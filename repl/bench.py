@@ -102,6 +102,8 @@ def run(transcripts: Path | None = None) -> list[tuple[str, str]]:
         passed = sum(replay_file(str(f)).passed for f in files)
         wall = time.perf_counter() - start
         rows.append((f"headless replay of {len(files)} transcripts ({passed} pass)", f"{wall:.2f} s wall"))
+    elif transcripts is not None:  # run outside the checkout: say so rather than drop the row
+        rows.append(("headless replay", f"not measured: no directory {str(transcripts)!r} (give --transcripts DIR)"))
     return rows
 
 

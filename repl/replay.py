@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import difflib
-import traceback
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
+from repl.guard import report
 from repl.session import Session
+from sim2d import WorldError
 from repl.transcript import (
     Line,
     Step,
@@ -53,7 +54,7 @@ def replay_file(
     transcript = parse(expected, path)
     try:
         session = session_factory(world=transcript.world, seed=transcript.seed)
-    except Exception as e:  # the session's own error (sim2d.WorldError) says what is wrong
+    except WorldError as e:  # says what is wrong with the world; any other error is a bug, for the guard
         raise TranscriptError(path, transcript.world_line, f"cannot open world {transcript.world!r}: {e}") from e
     _check_vocabulary(transcript, session)
     run = _Run(transcript, session, update)
@@ -61,10 +62,9 @@ def replay_file(
     for step in transcript.steps:
         try:
             out += run.step(step)
-        except Exception as e:
-            # Session bugs keep their traceback, but say which transcript line triggered them.
-            e.add_note(f"while replaying {path}:{step.line.number}")
-            raise
+        except Exception as e:  # a bug in the session: reported at the line that met it, and the replay goes on
+            run.fail(step.line, report(f"replaying {path}:{step.line.number}", e, session))
+            out += [(ln.raw, ln.eol) for ln in (step.line, *step.body)]
     actual = render(out)
     result = ReplayResult(path, not run.messages, expected, actual, unified_diff(expected, actual, path), run.messages)
     if update and actual != expected:
@@ -243,8 +243,8 @@ def replay_main(paths: list[str], update: bool = False) -> int:
             print(f"FAIL {path}\n{e}")
             failed += 1
             continue
-        except Exception as e:  # a bug in the session; show it but keep going with other files
-            print(f"FAIL {path}\n{''.join(traceback.format_exception(e)).rstrip()}")
+        except Exception as e:  # a bug outside any step (the session would not start): one line, go on
+            print(f"FAIL {path}\n{path}: {report(f'replaying {path}', e)}")
             failed += 1
             continue
         if result.passed:

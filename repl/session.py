@@ -1,6 +1,8 @@
 """The headless session: one world, one parser, one goal manager; the REPL, replay and tests all drive it."""
 from __future__ import annotations
 
+import math
+import random
 from dataclasses import dataclass, replace
 from typing import assert_never
 
@@ -39,7 +41,9 @@ class Session:
     def __init__(self, world: str = "office", seed: int = 0, store: Store | None = None) -> None:
         self.world = World.from_name(world)
         self.world_name = self.world.spec.name
-        self.seed = seed  # the physics is deterministic; kept so transcripts can name one
+        self.seed = seed
+        if seed:
+            self._perturb_start(seed)
         self.store = store or Store(None)  # no path: taught things last as long as the session
         self.entities = entities(self.world.spec) + meal_entities(self.world.spec)
         self.scripts = {k: v for k, v in builtin_scripts().items() if k not in self.store.forgotten}
@@ -59,6 +63,20 @@ class Session:
         # The parts of the last task asked for (one, or a sequence's), each with the instruction said for it:
         # what a correction replaces, "never mind" drops and "don't ..." cancels.
         self._parts: list[tuple[Instruction, Task]] = []
+
+    START_JITTER = (0.05, 2.0)  # metres and degrees: how far a seed may move the robot's start
+
+    def _perturb_start(self, seed: int) -> None:
+        """A seed other than 0 starts the robot a little off its pose in the world file (up to START_JITTER),
+        drawn from the seed: the physics is deterministic, so this is what a seed varies. A transcript
+        replayed under several seeds shows it does not hang on the exact start."""
+        rnd = random.Random(seed)
+        metres, degrees = self.START_JITTER
+        body, control = self.world.robot_body, self.world.control_body
+        offset = (rnd.uniform(-metres, metres), rnd.uniform(-metres, metres))
+        turn = math.radians(rnd.uniform(-degrees, degrees))
+        body.position = control.position = body.position + offset
+        body.angle = control.angle = body.angle + turn
 
     def _relex(self) -> None:
         """The lexicon and labels follow the entities, which teaching can extend."""

@@ -9,6 +9,7 @@ from typing import Iterable
 from sim2d.faults import FaultError, parse_fault
 
 DEFAULT_LIMIT = 120.0  # simulated seconds a `~ until` may wait before it fails
+MAX_WAIT = 3600.0  # simulated seconds a `~ Ns` or a `# limit:` may ask for: an hour replays in seconds
 
 _HEADER = re.compile(r"#\s*(world|seed|limit)\s*:\s*(.*?)\s*$")
 _WAIT = re.compile(r"(\d+(?:\.\d+)?|\.\d+)s")
@@ -16,7 +17,7 @@ _UNTIL = re.compile(r"until\s+(?:(idle)|(doing|done)\s+(.*))")
 _ACTION = re.compile(r"[A-Za-z_]\w*\s*\([^()#]*\)")
 _IDENT = r"(?:[a-z_][a-z0-9_\-]*|-?\d+)"  # names, or the integers of a grid cell: (cell robot 0 -1)
 _FACT = re.compile(rf"(not\s+)?\(\s*({_IDENT}(?:\s+{_IDENT})*)\s*\)")
-_SEED = re.compile(r"-?\d+")
+_SEED = re.compile(r"\d{1,18}")  # fits a 64-bit integer
 _LIMIT = re.compile(r"(\d+(?:\.\d+)?)s")
 _WORLD = re.compile(r"[A-Za-z0-9_\-]+")
 
@@ -154,6 +155,8 @@ def _parse_line(path: str, number: int, raw: str, eol: str) -> Line:
     if prefix == "~":
         body = _strip_note(rest)
         if m := _WAIT.fullmatch(body):
+            if float(m.group(1)) > MAX_WAIT:
+                raise TranscriptError(path, number, f"a wait of {m.group(1)}s is longer than {MAX_WAIT:g}s")
             return mk("wait", seconds=float(m.group(1)))
         m = _UNTIL.fullmatch(body)
         if m and (m.group(1) or _ACTION.fullmatch(m.group(3).strip())):
@@ -225,4 +228,7 @@ def parse(text: str, path: str = "<transcript>") -> Transcript:
 def _check_header(path: str, number: int, key: str, value: str) -> None:
     pattern, example = {"world": (_WORLD, "office"), "seed": (_SEED, "0"), "limit": (_LIMIT, "300s")}[key]
     if not pattern.fullmatch(value):
-        raise TranscriptError(path, number, f"bad `# {key}:` value {value!r}; expected like `# {key}: {example}`")
+        shown = value if len(value) <= 40 else value[:40] + "..."
+        raise TranscriptError(path, number, f"bad `# {key}:` value {shown!r}; expected like `# {key}: {example}`")
+    if key == "limit" and float(value[:-1]) > MAX_WAIT:
+        raise TranscriptError(path, number, f"a limit of {value} is longer than {MAX_WAIT:g}s")

@@ -12,8 +12,12 @@ def test_bad_input_leaves_the_goal_running():
     s = Session()
     assert s.say("Go to the Beta desk.") == ["OK."]
     s.advance(1)
-    for bad in ["flibber", "Go to the flibber desk", "Go to.", "", "   ", "Go to the desk", ",,,", "'"]:
-        s.say(bad)
+    for bad in ["flibber", "Go to the flibber desk", "Go to.", "Go to the desk", ",,,", "'"]:
+        replies = s.say(bad)
+        assert len(replies) == 1 and replies[0] not in ("OK.", "") and replies[0][-1] in ".?!", (bad, replies)
+    for silent in ["", "   "]:
+        assert s.say(silent) == []  # saying nothing gets no reply
+    assert s.say("Go to the desk") == ["Which desk do you mean: the Alpha desk or the Beta desk?"]
     assert s.running() == "goTo(beta_desk)"
     run_until_idle(s)
     assert s.holds(("at", "robot", "beta_desk"))
@@ -25,7 +29,7 @@ def test_correction_replans_from_where_the_robot_is():
     s.advance(2.5)
     x_before, _, _ = s.world.robot_pose
     assert x_before > 0.5  # it really was on its way to the right-hand desk
-    s.say("Actually, go to the Alpha desk.")
+    assert s.say("Actually, go to the Alpha desk.") == ["OK."]
     kinds = [e.kind for e in s.log]
     assert "halted" in kinds and "cancelled" in kinds
     run_until_idle(s)
@@ -61,7 +65,7 @@ def test_halting_keeps_a_held_object_held_and_nothing_teleports():
     end = s.time + 60
     while not s.holds(("holding", "robot", "red_block")) and s.time < end:
         s.step()
-    s.say("Go to the Beta desk.")  # queued after the retrieval, which is already done
+    assert s.say("Go to the Beta desk.") == ["OK, after I retrieve the red block from the Alpha desk."]  # queued
     s.advance(1.5)
     x, y, _ = s.world.robot_pose
     assert s.say("Stop.") == ["OK."]
@@ -79,7 +83,7 @@ def test_plan_view_marks_undo_steps_and_the_current_one():
     end = s.time + 60
     while not s.holds(("on", "soda", "plate")) and s.time < end:
         s.step()
-    s.say("Deliver meal number one instead.")
+    assert s.say("Deliver meal number one instead.") == ["OK.", "First I must undo what I did: not (on soda plate)."]
     shown = plan_text(s)
     assert "1. undo graspObject(soda)" in shown.plain and "undo placeObject(soda,soda_bin)" in shown.plain
     assert any(span.style == "current" for span in shown.spans)
