@@ -4,6 +4,7 @@ from __future__ import annotations
 import argparse
 import asyncio
 import sys
+from importlib import metadata
 from pathlib import Path
 
 from platformdirs import user_data_dir
@@ -11,9 +12,17 @@ from platformdirs import user_data_dir
 from sim2d import WorldError, list_worlds
 
 
+def _version() -> str:
+    try:
+        return metadata.version("doinstead")
+    except metadata.PackageNotFoundError:  # run from a checkout that was never installed
+        return "(not installed)"
+
+
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="doinstead", description="A robot that takes instructions and their corrections.")
-    p.add_argument("--world", default="office", help="a shipped world name or a world .toml file (default: office)")
+    p.add_argument("--version", action="version", version=f"doinstead {_version()}")
+    p.add_argument("--world", default=None, help="a shipped world name or a world .toml file (default: office)")
     p.add_argument("--history", type=Path, default=None, help="history file (default: in the user's data directory)")
     p.add_argument("--plain", action="store_true", help="read lines from standard input without a prompt")
     sp = p.add_argument_group("speech")
@@ -46,7 +55,11 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = _parser().parse_args(argv)
+    parser = _parser()
+    args = parser.parse_args(argv)
+    if args.command is not None and args.world is not None:
+        parser.error(f"--world is for the REPL; `{args.command}` does not use it"
+                     + (" (a transcript names its world in `# world:`)" if args.command == "replay" else ""))
     if args.command == "replay":
         from repl.replay import replay_main
 
@@ -78,7 +91,7 @@ def main(argv: list[str] | None = None) -> int:
     if warning:
         print(f"doinstead: {warning}", file=sys.stderr)
     try:
-        session = Session(world=args.world, store=store)
+        session = Session(world=args.world or "office", store=store)
     except WorldError as err:
         print(f"doinstead: {err}", file=sys.stderr)
         return 2
