@@ -17,6 +17,7 @@ from repl.speech.audio import read_wav
 from repl.speech.errors import SpeechError
 from repl.speech.feed import has_grid
 from repl.speech.vad import split
+from sim2d import WorldError
 
 
 @dataclass(frozen=True)
@@ -95,7 +96,7 @@ def measure(engine, recordings: list[Recording]) -> dict[str, Score]:  # type: i
     for world, recs in by_world.items():
         try:
             session = Session(world)
-        except Exception as err:  # a world not (yet) shipped: its recordings are skipped, and said so
+        except WorldError as err:  # a world not (yet) shipped: its recordings are skipped, and said so
             print(f"  (world {world} not available: {err}; {len(recs)} recordings skipped)")
             continue
         engine.update(session.lexicon, has_grid(session))
@@ -125,19 +126,27 @@ def main(audio: str = "tests/audio", vosk_model: str | None = None, open_vocabul
     except SpeechError as err:
         print(f"doinstead bench-speech: {err}")
         return 2
-    seconds = sum(read_wav(r.file).seconds for r in recordings)
+    readable, seconds = [], 0.0
+    for r in recordings:
+        try:
+            seconds += read_wav(r.file).seconds
+            readable.append(r)
+        except SpeechError as err:  # a recording listed but missing or damaged: named, and the run fails
+            print(f"  ({err} Skipped.)")
+    failed = len(readable) < len(recordings)
+    recordings = readable
     print(f"{len(recordings)} recordings, {seconds:.0f} s, in {audio}")
     engines: list[tuple[str, object]] = [("pocketsphinx, grammar", lambda: PocketsphinxEngine())]
     if open_vocabulary:
         engines.append(("pocketsphinx, open vocabulary", lambda: PocketsphinxEngine(open_vocabulary=True)))
     model = vosk_model_dir(vosk_model)
     if model is not None:
+        print(f"  (vosk: the model in {model})")
         engines.append(("vosk, grammar", lambda: VoskEngine(model)))
         if open_vocabulary:
             engines.append(("vosk, open vocabulary", lambda: VoskEngine(model, open_vocabulary=True)))
     else:
         print("  (vosk: no model given — --vosk-model DIR or VOSK_MODEL_PATH — so not measured)")
-    failed = False
     for name, make in engines:
         try:
             engine = make()  # type: ignore[operator]
@@ -157,4 +166,8 @@ def main(audio: str = "tests/audio", vosk_model: str | None = None, open_vocabul
             print("  misheard:")
             for file, ref, heard in wrong:
                 print(f"    {file}: {ref!r} -> {heard!r}")
+        measured = scores.get("all\tall", Score()).files
+        if measured < len(recordings):
+            print(f"  {len(recordings) - measured} of {len(recordings)} recordings not measured (see above)")
+            failed = True
     return 1 if failed else 0

@@ -49,7 +49,9 @@ def _parser() -> argparse.ArgumentParser:
     b.add_argument("--transcripts", default="transcripts", help="directory of transcripts to time (default: transcripts)")
     bs = sub.add_parser("bench-speech", help="word error rate and real-time factor per speech engine on recordings")
     bs.add_argument("--audio", default="tests/audio", help="directory with recordings.tsv and its WAV files (default: tests/audio)")
-    bs.add_argument("--vosk-model", metavar="DIR", default=None, help="also measure Vosk with this model (or VOSK_MODEL_PATH)")
+    # its own dest: a subcommand's default would overwrite the global --vosk-model given before it
+    bs.add_argument("--vosk-model", metavar="DIR", dest="bench_vosk_model", default=None,
+                    help="also measure Vosk with this model (or VOSK_MODEL_PATH)")
     bs.add_argument("--open-vocabulary", action="store_true", help="measure without the grammar too")
     return p
 
@@ -79,7 +81,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.command == "bench-speech":
         from repl.bench_speech import main as bench_speech_main
 
-        return bench_speech_main(args.audio, vosk_model=args.vosk_model, open_vocabulary=args.open_vocabulary)
+        return bench_speech_main(args.audio, vosk_model=args.bench_vosk_model or args.vosk_model,
+                                 open_vocabulary=args.open_vocabulary)
     if args.command == "worlds":
         print("\n".join(list_worlds()))
         return 0

@@ -400,9 +400,13 @@ def test_no_vosk_model_in_a_session_is_a_message_and_speech_still_works(monkeypa
 def test_open_vocabulary_decodes_without_the_grammar() -> None:
     e = PocketsphinxEngine(open_vocabulary=True)
     e.update(Session("office").lexicon)
-    rec = read_wav(AUDIO / "go_beta.en-us.wav")
-    words = e.decode(rec.samples).words
-    assert isinstance(words, list) and all(isinstance(w, str) for w in words)
+    rec = read_wav(AUDIO / "actually_alpha.en-us.wav")
+    heard = e.decode(rec.samples)
+    # something is heard, and its words are the text; far less accurately than with the grammar, but some
+    # of the robot's words are there, and words it never listens for ("alphabet"): no grammar was used
+    assert heard.words and heard.text == " ".join(heard.words)
+    assert {"actually", "go", "the"} <= set(heard.words), heard.words
+    assert e.grammar is not None and set(heard.words) - set(e.grammar.words), heard.words
 
 
 def fake_sounddevice(monkeypatch: pytest.MonkeyPatch, **behaviour) -> types.ModuleType:  # type: ignore[no-untyped-def]

@@ -103,19 +103,24 @@ class _GrammarEngine:
         if self.grammar is not None and self.grammar.key == key:
             return []
         with self._lock:
-            old_missing = set(self.grammar.missing) if self.grammar else set()
+            old = self.grammar
+            old_missing = set(old.missing) if old else set()
             cached = self._built.get(key)
             self.grammar = cached or G.build(lexicon, self._known, grid=grid)
             self._phrases = list(lexicon.phrases)
             if not self.open_vocabulary:
                 self._use(self.grammar)
             self._built[key] = self.grammar
+        messages = []
+        fallback = self.grammar.fallback_message()
+        if fallback is not None and not self.open_vocabulary and (old is None or old.fallback != self.grammar.fallback):
+            messages.append(fallback)
         new = [w for w in self.grammar.missing if w not in old_missing]
-        if not new:
-            return []
-        names = ", ".join(f"'{w}'" for w in new)
-        return [f"speech: the {self.name} dictionary has no pronunciation for {names}, so "
-                f"{'it' if len(new) == 1 else 'they'} cannot be heard (type {'it' if len(new) == 1 else 'them'} instead)."]
+        if new:
+            names = ", ".join(f"'{w}'" for w in new)
+            messages.append(f"speech: the {self.name} dictionary has no pronunciation for {names}, so "
+                            f"{'it' if len(new) == 1 else 'they'} cannot be heard (type {'it' if len(new) == 1 else 'them'} instead).")
+        return messages
 
     def decode(self, samples: np.ndarray) -> Heard:
         if self.grammar is None:
@@ -252,7 +257,13 @@ class VoskEngine(_GrammarEngine):
         data = samples.astype("<i2").tobytes()
         step = 4000 * 2  # a quarter second a call, as a stream would arrive
         for at in range(0, len(data), step):
-            if rec.AcceptWaveform(data[at : at + step]):
+            try:
+                accepted = rec.AcceptWaveform(data[at : at + step])
+            except Exception as err:
+                if type(err) is not Exception:  # vosk says it failed with a bare Exception; others are bugs
+                    raise
+                raise SpeechError(f"speech: Vosk could not decode the utterance ({err}).") from None
+            if accepted:
                 texts.append(json.loads(rec.Result()).get("text", ""))
         texts.append(json.loads(rec.FinalResult()).get("text", ""))
         return [w for t in texts for w in t.split() if w != "[unk]"]

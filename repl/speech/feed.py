@@ -9,6 +9,7 @@ desk." … two seconds … "Actually, go to the Alpha desk.").
 from __future__ import annotations
 
 import threading
+import time
 from collections import deque
 from dataclasses import dataclass
 from pathlib import Path
@@ -18,10 +19,15 @@ from weakref import WeakKeyDictionary
 import numpy as np
 
 from repl.speech import vad
-from repl.speech.audio import RATE, read_wav, resample, to_int16
+from repl.speech.audio import RATE, read_wav, resample, shown, to_int16
 from repl.speech.errors import SpeechError
 
 HEARD_PROMPT = "you (heard)> "
+
+# A recording's decoding is stopped once it has taken longer than the audio lasts (and at least this long):
+# the engines decode at about a fifth of real time, so only something gone wrong takes that long. It is
+# checked between utterances (the segmenter cuts none longer than 20 s); what was heard by then is kept.
+DECODE_TIMEOUT = 60.0
 
 
 @dataclass(frozen=True)
@@ -79,7 +85,8 @@ class Speech:
 
     def hear_file(self, path: str | Path, announce: bool = False) -> str:
         """Decode a recording's utterances into the queue; returns a line saying what was done (queued
-        before the utterances too, if `announce`). A recording that cannot be read is a SpeechError."""
+        before the utterances too, if `announce`). A recording that cannot be read is a SpeechError. A
+        decoding that runs longer than the recording (and DECODE_TIMEOUT) stops; what was heard is kept."""
         rec = read_wav(path)
         engine = self.engine()
         segments = vad.split(rec.samples, rec.rate)
@@ -91,7 +98,15 @@ class Speech:
             return line
         items: list[Item] = []
         last_end = None
-        for seg in segments:
+        limit = max(DECODE_TIMEOUT, rec.seconds)
+        started = time.monotonic()
+        for done, seg in enumerate(segments):
+            took = time.monotonic() - started
+            if done and took > limit:
+                items.append(Item("message", f"speech: stopped decoding {shown(path)} after {took:.0f} s, longer "
+                                  f"than it lasts: {done} of {len(segments)} utterances heard, the rest (from "
+                                  f"{seg.start:.1f} s) left out."))
+                break
             text = engine.decode(seg.samples).text
             gap = 0.0 if last_end is None else seg.end - last_end
             last_end = seg.end

@@ -83,6 +83,8 @@ def _alternatives(tokens: list[str], at: int) -> tuple[Alternatives, int]:
                 if t == "<VOID>":
                     raise CannotCompile("<VOID>")
                 seq.append(t)
+        elif t.endswith(("+", "*")):  # repetition (the word loop): pocketsphinx's own compile takes it
+            raise CannotCompile(f"the {t[-1]} operator")
         else:
             seq.append(t.strip('"'))
     alts.append((weight, seq))

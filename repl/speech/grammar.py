@@ -19,6 +19,7 @@ from importlib import resources
 from typing import Callable
 
 from lark import Token as LarkToken, Tree
+from lark.exceptions import GrammarError
 from lark.grammar import NonTerminal, Terminal
 from lark.load_grammar import GrammarBuilder
 
@@ -138,6 +139,15 @@ class SpeechGrammar:
     missing: list[str] = field(default_factory=list)  # words left out: the engine cannot say them
     key: str = ""  # changes when the vocabulary changes
     structured: bool = True  # False when the lark grammar could not be followed (word loop only)
+    fallback: str = ""  # why the lark grammar could not be followed, when it could not
+
+    def fallback_message(self) -> str | None:
+        """What the person is told when only the word loop is listened for, because the lark grammar could
+        not be followed; None otherwise."""
+        if not self.fallback:
+            return None
+        return (f"speech: the parser's grammar could not be turned into a speech grammar ({self.fallback}), so "
+                f"any string of the robot's words is listened for instead, which is heard far less accurately.")
 
 
 def features(lexicon: Lexicon, grid: bool | None = None) -> frozenset[str]:
@@ -195,12 +205,13 @@ def build(lexicon: Lexicon, known: Callable[[str], bool] | None = None, grammar_
         return SpeechGrammar("", [], missing, key, structured=False)
     word_loop = "( " + " | ".join(_token(w) for w in words) + " )+"
     things = _descriptions(lexicon, by_kind)
+    text = grammar_text or resources.files("nlu").joinpath("grammar.lark").read_text()
+    unheard = {r for r, need in NEEDS.items() if not need & features(lexicon, grid)}
+    fallback = ""
     try:
-        text = grammar_text or resources.files("nlu").joinpath("grammar.lark").read_text()
-        unheard = {r for r, need in NEEDS.items() if not need & features(lexicon, grid)}
         rules = _from_lark(text, by_kind, {"np": things} if things else {}, unheard)
-    except _CannotFollow:
-        rules = None
+    except _CannotFollow as err:  # a grammar being edited, say: the word loop, and the person is told why
+        rules, fallback = None, str(err)
     lines = ["#JSGF V1.0;", "", "grammar doinstead;", ""]
     if rules is None or loop:
         lines.append(f"public <utterance> = {word_loop};")
@@ -214,7 +225,8 @@ def build(lexicon: Lexicon, known: Callable[[str], bool] | None = None, grammar_
         else:
             lines.append("public <utterance> = <start>;")
         lines += [f"<{name}> = {body};" for name, body in rules.items()]
-    return SpeechGrammar("\n".join(lines) + "\n", words, missing, key, structured=rules is not None and not loop)
+    return SpeechGrammar("\n".join(lines) + "\n", words, missing, key, structured=rules is not None and not loop,
+                         fallback=fallback)
 
 
 def _descriptions(lexicon: Lexicon, by_kind: dict[str, list[tuple[str, ...]]]) -> str:
@@ -323,8 +335,8 @@ def _from_lark(text: str, by_kind: dict[str, list[tuple[str, ...]]], things: dic
         builder = GrammarBuilder()
         builder.load_grammar(text, "<nlu>")
         grammar = builder.build()
-    except Exception as err:  # lark's GrammarError and friends: a grammar being edited, say
-        raise _CannotFollow(str(err)) from None
+    except GrammarError as err:  # what lark says of a grammar it cannot load: one being edited, say
+        raise _CannotFollow(str(err).strip().splitlines()[0] if str(err).strip() else "lark could not load it") from None
     defs = {str(name): tree for name, _params, tree, _opts in grammar.rule_defs}
     if "start" not in defs:
         raise _CannotFollow("no start rule")

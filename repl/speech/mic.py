@@ -7,12 +7,17 @@ from typing import Any, Callable
 
 import numpy as np
 
+from repl.guard import report
 from repl.speech.audio import RATE
 from repl.speech.errors import SpeechError
 from repl.speech.vad import Segmenter
 
 PORTAUDIO_HINT = "the PortAudio library is missing (Debian: apt-get install libportaudio2)"
 NO_DEVICE_HINT = "use --wav FILE or :hear FILE to give a recording instead"
+
+# What decoding an utterance can raise that is no bug: the engines' own SpeechError, pocketsphinx's
+# RuntimeError and ValueError (a decoder that will not start or take the audio). Anything else is a bug.
+DECODER_ERRORS = (SpeechError, RuntimeError, ValueError)
 
 
 def sounddevice() -> Any:
@@ -76,21 +81,35 @@ class Listener:
             block = self._blocks.get()
             if block is None:
                 return
-            for utterance in seg.feed(block):
+            try:
+                utterances = seg.feed(block)
+            except Exception as err:  # a bug in the segmenter: reported, and it starts afresh
+                self._report(err)
+                seg = Segmenter(self.rate)
+                continue
+            for utterance in utterances:
                 try:
                     self.on_utterance(utterance.samples, self.rate)
-                except Exception as err:  # the REPL must go on whatever a decoder does
-                    self.on_message(f"speech: could not decode an utterance ({err}).")
+                except DECODER_ERRORS as err:  # what a decoder raises on audio it cannot take: listening goes on
+                    self.on_message(f"speech: could not decode an utterance ({type(err).__name__}: {err}).")
+                except Exception as err:  # a bug: reported, not taken for a decoder's error; listening goes on
+                    self._report(err)
+
+    def _report(self, err: Exception) -> None:
+        """An unexpected exception on the worker thread: one line (its traceback in a crash file)."""
+        self.on_message(f"speech: {report('listening on the microphone', err)} Listening goes on.")
 
     def stop(self) -> None:
-        if self._stream is not None:
-            try:
-                self._stream.stop()
-                self._stream.close()
-            except Exception:
-                pass
-            self._stream = None
-        self._blocks.put(None)
-        if self._worker is not None:
-            self._worker.join(timeout=2)
-            self._worker = None
+        try:
+            if self._stream is not None:
+                try:
+                    self._stream.stop()
+                    self._stream.close()
+                except self.sd.PortAudioError:  # the device went away while listening: it is stopped all the same
+                    pass
+                self._stream = None
+        finally:
+            self._blocks.put(None)
+            if self._worker is not None:
+                self._worker.join(timeout=2)
+                self._worker = None
