@@ -37,7 +37,11 @@ def _verb(c: list[Any]) -> str:
 
 
 def _action(c: list[Any]) -> str:
-    return W.VERBS[_verb(c)][1]
+    verb = _verb(c)
+    if verb in W.VERBS:
+        return W.VERBS[verb][1]
+    # a word of turning heard only in a compass world ("swing", "pivot": MOTION_WORDS) used on a thing
+    return W.VERBS["turn"][1]
 
 
 def _refs(c: list[Any]) -> list[Any]:

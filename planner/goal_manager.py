@@ -310,7 +310,14 @@ class GoalManager:
         if step is not None:
             self._watch = watched(task.plan, task.index, task.goal, self.observe())
             self._ticks = 0
-            self.actuator.start(step.name, step.call_args)
+            try:
+                self.actuator.start(step.name, step.call_args)
+            except ValueError as err:  # the world refuses the step itself (a hand-edited script, say)
+                self.emit("failed", f"{step}: {err}")
+                self.emit("reply", f"I could not {task.description}: {err}.")
+                self.current = None
+                self._next_task()
+                return
             self.emit("started", str(step))
             return
         if task.goal.satisfied(self.observe()):

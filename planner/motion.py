@@ -7,6 +7,7 @@ corrected distance from where the drive began."""
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Callable
 
 from nlu.semantics import Instruction
@@ -96,11 +97,23 @@ def _forward(ins: Instruction) -> bool:
     return float(next(a.symbol for a in ins.args if a.sem_type == "sense") or 1) > 0
 
 
+@dataclass(frozen=True)
+class Exit:
+    """Where a planned motion would leave the map: the step, how far it can go (in the step's own units),
+    and the line it would leave along (from `start`, along the unit vector `along`, `metres` long inside)."""
+
+    step: GroundAction
+    far: float
+    start: tuple[float, float]
+    along: tuple[float, float]
+    metres: float
+
+
 def off_the_map(steps: list[GroundAction], pose: tuple[float, float, float], grid: float,
-                inside: Callable[[float, float], bool]) -> tuple[GroundAction, float] | None:
-    """The first step that would take the robot off the map, starting from `pose` (x, y, heading in radians),
-    with how far it can go that way (in the step's own units); None when every step stays inside, or a step
-    is not one whose end can be worked out beforehand (a goTo is routed and stays inside by itself)."""
+                inside: Callable[[float, float], bool]) -> Exit | None:
+    """The first step that would take the robot off the map, starting from `pose` (x, y, heading in radians);
+    None when every step stays inside, or a step is not one whose end can be worked out beforehand (a goTo is
+    routed and stays inside by itself)."""
     x, y, h = pose
     for step in steps:
         match step.name, step.args:
@@ -124,7 +137,7 @@ def off_the_map(steps: list[GroundAction], pose: tuple[float, float, float], gri
             for _ in range(30):  # bisect for how far it can go: the map is convex, so inside is an interval
                 mid = (lo + hi) / 2
                 lo, hi = (mid, hi) if inside(x + ux * sense * mid, y + uy * sense * mid) else (lo, mid)
-            return step, lo / scale
+            return Exit(step, lo / scale, (x, y), (ux * sense, uy * sense), lo)
         x, y = x + ux * length, y + uy * length
     return None
 

@@ -40,6 +40,9 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("paths", nargs="+", help="transcript files or directories")
     r.add_argument("--update", action="store_true", help="rewrite the < and + lines from the run")
     sub.add_parser("worlds", help="list the shipped worlds")
+    fz = sub.add_parser("fuzz", help="hostile and random input at random instants in every world, invariants checked")
+    fz.add_argument("--n", type=int, default=1000, help="how many cases (default: 1000)")
+    fz.add_argument("--seed", type=int, default=0, help="the random seed (default: 0)")
     st = sub.add_parser("study", help="run the paper's user study through the session and compare")
     st.add_argument("--json", action="store_true", help="print the results as JSON")
     st.add_argument("--verbose", "-v", action="store_true", help="show every question, not only disagreements")
@@ -83,6 +86,10 @@ def main(argv: list[str] | None = None) -> int:
 
         return bench_speech_main(args.audio, vosk_model=args.bench_vosk_model or args.vosk_model,
                                  open_vocabulary=args.open_vocabulary)
+    if args.command == "fuzz":
+        from repl.fuzz import main as fuzz_main
+
+        return fuzz_main(args.n, args.seed)
     if args.command == "worlds":
         print("\n".join(list_worlds()))
         return 0

@@ -414,6 +414,10 @@ class Session:
             if k == 0 and steps is None and not self.goals.feasible(goal):
                 self._reply(f"I cannot {description}.")
                 return False
+            refused = self._refused(steps)
+            if refused is not None:
+                self._reply(f"I cannot {description}: {refused}.")
+                return False
             leaving = self._off_the_map(steps) if k == 0 and (corrected is not None or not pending) else None
             if leaving is not None:
                 self._reply(f"I cannot {description}: {leaving}.")
@@ -448,16 +452,28 @@ class Session:
         self.context.last = parts[-1][0]
         return True
 
+    def _refused(self, steps: list[GroundAction] | None) -> str | None:
+        """Why the world would refuse one of the given steps ("'cone' is not a doorway ..."), or None."""
+        for step in steps or []:
+            try:
+                self.world.check(step.name, step.call_args)
+            except ValueError as err:
+                return str(err).split(": ", 1)[-1]  # without the primitive's name: the description says it
+        return None
+
     def _off_the_map(self, steps: list[GroundAction] | None) -> str | None:
         """Why steps made from where the robot is would take it off the map, or None: refused, not attempted."""
         grid = self.world.spec.grid
         found = off_the_map(steps or [], self.pose(), grid or 1.0, self.world.within_bounds)
         if found is None:
             return None
-        step, far = found
+        (x, y), (ux, uy) = found.start, found.along
+        short = max(0.0, found.metres - 0.1)
+        if not self.world.path_clear((x, y), (x + ux * short, y + uy * short), 0.2):
+            return None  # a wall comes first: it stops the robot there, and the robot says how far it got
         unit = "squares" if grid else "m"
-        return f"that would take me off the map (I can go {far:.1f} {unit} that way)" if far >= 0.05 else \
-            "that would take me off the map (I am at its edge)"
+        return f"that would take me off the map (I can go {found.far:.1f} {unit} that way)" if found.far >= 0.05 \
+            else "that would take me off the map (I am at its edge)"
 
     def _already(self, ins: Instruction, goal: Goal, description: str) -> bool:
         """The same instruction again while it is under way or waiting (a relative move: said the same)."""

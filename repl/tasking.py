@@ -69,8 +69,8 @@ class Tasking:
         """A relative move counts from where the robot stood before the move it corrects (paper §5)."""
         start = self._start_cell(corrected) or self._after or self.s.world.grid_position() or (0, 0)
         dx, dy = DIRECTIONS[ins.args[0].symbol or "up"]
-        n = int(ins.args[1].symbol or 1)
-        return start[0] + dx * n, start[1] + dy * n
+        n = float(ins.args[1].symbol or 1)  # squares; a distance in metres may be a fraction ("50 cm")
+        return round(start[0] + dx * n), round(start[1] + dy * n)
 
     def _move_plan(self, ins: Instruction, corrected: Task | None) -> tuple[list[GroundAction], int] | None:
         """Moves are relative, so their plan is made from where the robot is: first undo the part of a

@@ -28,5 +28,7 @@ OBJECT_FILTER = pymunk.ShapeFilter(categories=CAT_OBJECT, mask=ALL ^ CAT_DESK)
 HELD_FILTER = pymunk.ShapeFilter(categories=CAT_OBJECT, mask=0)
 SWEEP_MARGIN = 0.03  # the range sensing's swept circle is this much narrower than the robot
 HAND_GAP = 0.02  # between the robot's front and a held object's near edge
-# An overhead gripper (an arm above the work area) touches nothing until it grasps.
-OVERHEAD_FILTER = pymunk.ShapeFilter(categories=CAT_ROBOT, mask=0)
+# An overhead gripper (an arm above the work area) touches nothing until it grasps, but the walls along the
+# world's bounds (its rails' ends) stop it too.
+OVERHEAD_FILTER = pymunk.ShapeFilter(categories=CAT_ROBOT, mask=CAT_WALL)
+EDGE = "the edge of the map"  # how the walls along a world's bounds are named when one is in the way

@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING, Literal
 import pymunk
 
 from .navigation import doorway_normal, path_length, route
-from .physics import DT
+from .physics import DT, EDGE
 from .world_file import DOORWAY
 
 if TYPE_CHECKING:
@@ -660,9 +660,10 @@ class Drive(Primitive):
         self.unit = (math.cos(body.angle), math.sin(body.angle))
         self.deadline = world.time + abs(self.metres) / self.MAX_SPEED * 3 + 5
         self.stall = (world.time, 0.0)
-        end = (self.origin[0] + self.unit[0] * self.metres, self.origin[1] + self.unit[1] * self.metres)
-        if not world.within_bounds(*end):
-            self.failure = "that would take me off the map"  # refused, not attempted
+        sense = 1.0 if self.metres >= 0 else -1.0
+        _, what = world.clearance((self.unit[0] * sense, self.unit[1] * sense), abs(self.metres) + self.STOP_GAP)
+        if what == EDGE:  # the edge of the map is the first thing in the way: refused, not attempted
+            self.failure = "that would take me off the map"
 
     def update(self, world: World) -> Status:
         if self.failure is not None:

@@ -127,14 +127,15 @@ def ascii_map(world: World, width: int | None = None, height: int | None = None)
     for p in places:
         # so desks can be told apart; a spot on a map has no box, so its letter marks the spot
         put(p.x - p.width / 2 + cell if p.solid else p.x, p.y, letters[p.name])
-    for o in spec.objects:
+    present = [o for o in spec.objects if o.name in poses]  # one taken away (a fault) is not drawn
+    for o in present:
         ox, oy, _ = poses[o.name]
         put(ox, oy, (o.colour or o.kind)[:1].lower())
     put(rx, ry, _ARROWS[int(((rh + 45) % 360) // 90)])
 
     legend = "  ".join(
         [f"{letters[p.name]}{'#' if p.solid else ''} {p.name}" for p in spec.places]
-        + [f"{(o.colour or o.kind)[:1].lower()} {o.name}" for o in spec.objects]
+        + [f"{(o.colour or o.kind)[:1].lower()} {o.name}" for o in present]
         + [". zone", *(["= belt"] if belt is not None else []), *(["-| wall"] if spec.walls else []), "^ robot"]
     )
     border = "+" + "-" * width + "+"

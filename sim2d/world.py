@@ -11,7 +11,7 @@ import pymunk
 from .faults import Fault, inject, parse_fault
 from .gripper import Gripper
 from .physics import (  # noqa: F401  (re-exported: tests and render read them here)
-    ALL, CAT_DESK, CAT_OBJECT, CAT_ROBOT, CAT_WALL, DT, HAND_GAP, HELD_FILTER, MAX_TURN, OBJECT_FILTER,
+    ALL, CAT_DESK, CAT_OBJECT, CAT_ROBOT, CAT_WALL, DT, EDGE, HAND_GAP, HELD_FILTER, MAX_TURN, OBJECT_FILTER,
     OBJECT_FRICTION_FORCE, OBJECT_FRICTION_TORQUE, OBJECT_MASS, OBSTACLES, OVERHEAD_FILTER, ROBOT_GEAR_FORCE,
     ROBOT_MASS, ROBOT_PIVOT_FORCE, ROBOT_RADIUS, SWEEP_MARGIN,
 )
@@ -161,7 +161,7 @@ class World:
             shape = pymunk.Segment(self.space.static_body, a, b, 0.05)
             shape.filter = flt
             self.space.add(shape)
-            self.obstacle_names[shape] = "the edge of the map"
+            self.obstacle_names[shape] = EDGE
 
     def within_bounds(self, x: float, y: float, margin: float = ROBOT_RADIUS) -> bool:
         """True if a circle of `margin` at (x, y) lies inside the world's bounds (always, without bounds)."""
@@ -319,6 +319,13 @@ class World:
 
     def primitives(self) -> list[str]:
         return sorted(PRIMITIVES)
+
+    def check(self, action: str, args: tuple[str, ...] = ()) -> None:
+        """Raise ValueError, saying why, if `action(*args)` is not a primitive this world can start; change nothing."""
+        cls = PRIMITIVES.get(action)
+        if cls is None:
+            raise ValueError(f"unknown primitive {action!r} (known: {', '.join(self.primitives())})")
+        cls(self, tuple(args))  # the constructor validates and touches nothing
 
     def start(self, action: str, args: tuple[str, ...] = ()) -> None:
         """Begin primitive `action(*args)`, first terminating any running one."""

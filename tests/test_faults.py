@@ -175,3 +175,39 @@ def test_a_bad_fault_line_is_reported_with_its_file_and_line(tmp_path) -> None:
     result = replay_file(str(path))
     assert not result.passed
     assert f"{path}:3: No fault injected: the gripper holds nothing." in "\n".join(result.messages)
+
+
+# -- the world's bounds --------------------------------------------------------------------------
+
+def test_a_move_off_the_map_is_refused_with_how_far_it_can_go_and_not_attempted() -> None:
+    s = Session("map")
+    assert s.say("Move up 99.") == ["I cannot move up 99: that would take me off the map (I can go 29.7 squares that way)."]
+    assert s.idle() and not any(e.kind == "started" for e in s.log)
+    assert s.say("Move up twenty five.") == ["OK."]  # the map goes on past its landmarks
+    assert s.run_until_idle(LIMIT) and s.holds(("cell", "robot", "0", "25"))
+
+
+def test_a_wall_before_the_edge_stops_the_drive_instead() -> None:
+    s = Session("building")
+    assert s.say("Drive forward 99 metres.") == ["OK."]  # a wall of the building comes first
+    assert s.run_until_idle(LIMIT)
+    assert any("a wall is in the way after" in r for r in replies(s))
+
+
+def test_pushed_against_the_edge_the_robot_stays_in_the_world() -> None:
+    s = Session("office")
+    for _ in range(12):
+        s.inject("push -3 0")
+        s.advance(1.0)
+    x0, y0, x1, y1 = s.world.spec.bounds
+    x, y, _ = s.world.robot_pose
+    assert x0 < x < x1 and y0 < y < y1
+
+
+def test_the_map_is_drawn_without_an_object_taken_away() -> None:
+    from repl.commands import dispatch
+
+    s = Session("blocks")
+    s.inject("remove yellow_arch_block")
+    drawn = str(dispatch(s, ":where"))
+    assert "yellow_arch_block" not in drawn and "red_square_block" in drawn

@@ -7,7 +7,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from repl.session import Session
-from grammar_sentences import Sentences
+from repl.sentences import Sentences
 
 WORLDS = ["office", "blocks", "tools", "map", "kitchen"]
 _VOCAB = {w: Session(w).lexicon.vocabulary() for w in WORLDS}

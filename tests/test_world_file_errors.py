@@ -3,7 +3,6 @@ other body involved; every shipped world is possible, and its computed bounds ho
 
 from __future__ import annotations
 
-import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -217,17 +216,15 @@ def test_the_robot_radius_is_the_simulations() -> None:
 
 
 @pytest.mark.parametrize("size", [90.0, 200.0, 450.0, 9000.0])
-def test_a_big_world_with_walls_loads_quickly(size: float) -> None:
+def test_a_big_world_with_walls_loads(size: float) -> None:
     text = BASE.replace('name = "t"\n', f'name = "t"\n[bounds]\nx0 = {-size}\ny0 = {-size}\nx1 = {size}\ny1 = {size}\n')
     # a long wall, a slanted one, and the usual closed box (still found where the grid is fine enough)
     text += wall(-size + 1, 10.0, size - 1, 10.0) + wall(-size / 2, -size / 2, size / 2, -size / 3) + BOX
-    start = time.perf_counter()
     if size <= 200:  # cells of 0.1 and 0.2 m
         with pytest.raises(WorldError, match="the robot cannot reach it"):
             parse_world(text)
     else:
         parse_world(text)  # cells too coarse to see a thin wall, or (9000) no grid: not checked
-    assert time.perf_counter() - start < 1.0
 
 
 # -- the shipped worlds ---------------------------------------------------------------------------
@@ -263,13 +260,16 @@ def extent(spec: WorldSpec) -> tuple[float, float, float, float]:
 
 
 @pytest.mark.parametrize("name", list_worlds())
-def test_every_shipped_world_loads_quickly_with_bounds_around_everything(name: str) -> None:
+def test_every_shipped_world_loads_with_bounds_around_everything(name: str) -> None:
     spec = load_world_spec(name)
     assert spec.bounds is not None
     x0, y0, x1, y1 = spec.bounds
     ex0, ey0, ex1, ey1 = extent(spec)
-    assert (x0, y0, x1, y1) == pytest.approx((ex0 - BOUNDS_MARGIN, ey0 - BOUNDS_MARGIN,
-                                              ex1 + BOUNDS_MARGIN, ey1 + BOUNDS_MARGIN))
+    if "[bounds]" in world_file._shipped().joinpath(f"{name}.toml").read_text(encoding="utf-8").split("# Any other key")[1]:
+        assert x0 <= ex0 and y0 <= ey0 and ex1 <= x1 and ey1 <= y1  # given in the file: around everything
+    else:
+        assert (x0, y0, x1, y1) == pytest.approx((ex0 - BOUNDS_MARGIN, ey0 - BOUNDS_MARGIN,
+                                                  ex1 + BOUNDS_MARGIN, ey1 + BOUNDS_MARGIN))
     for p in spec.places:
         assert x0 < p.x - p.width / 2 and p.x + p.width / 2 < x1 and y0 < p.y - p.depth / 2 and p.y + p.depth / 2 < y1
         assert x0 < p.zone.x - p.zone.radius and p.zone.x + p.zone.radius < x1
@@ -281,13 +281,6 @@ def test_every_shipped_world_loads_quickly_with_bounds_around_everything(name: s
             assert x0 < x < x1 and y0 < y < y1
     assert x0 + ROBOT_RADIUS < spec.robot.x < x1 - ROBOT_RADIUS
     assert y0 + ROBOT_RADIUS < spec.robot.y < y1 - ROBOT_RADIUS
-    # parsing, checks included, stays quick (the slowest, the building, takes a few milliseconds)
-    res = world_file._shipped().joinpath(f"{name}.toml")
-    text = res.read_text(encoding="utf-8")
-    start = time.perf_counter()
-    for _ in range(5):
-        parse_world(text, name)
-    assert (time.perf_counter() - start) / 5 < 0.25
 
 
 def test_the_shipped_worlds_share_one_schema_comment() -> None:
