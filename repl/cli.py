@@ -55,7 +55,8 @@ def _parser() -> argparse.ArgumentParser:
     # its own dest: a subcommand's default would overwrite the global --vosk-model given before it
     bs.add_argument("--vosk-model", metavar="DIR", dest="bench_vosk_model", default=None,
                     help="also measure Vosk with this model (or VOSK_MODEL_PATH)")
-    bs.add_argument("--open-vocabulary", action="store_true", help="measure without the grammar too")
+    bs.add_argument("--open-vocabulary", action="store_true", dest="bench_open_vocabulary",
+                    help="measure without the grammar too")
     return p
 
 
@@ -85,7 +86,7 @@ def main(argv: list[str] | None = None) -> int:
         from repl.bench_speech import main as bench_speech_main
 
         return bench_speech_main(args.audio, vosk_model=args.bench_vosk_model or args.vosk_model,
-                                 open_vocabulary=args.open_vocabulary)
+                                 open_vocabulary=args.bench_open_vocabulary or args.open_vocabulary)
     if args.command == "fuzz":
         from repl.fuzz import main as fuzz_main
 
