@@ -127,9 +127,15 @@ def test_the_other_one_among_several_asks_which_and_takes_the_answer():
     assert Session("office").say("Go to the other desk.") == ["Which desk do you mean: the Alpha desk or the Beta desk?"]
 
 
-def test_relative_moves_are_marked_relative():
+def test_relative_moves_are_marked_relative_and_a_corrected_one_counts_from_where_it_began():
     a, b = conversation("map", "Move down.", "Move up instead.")
     assert a.resolved.relative and b.resolved.relative
+    s = Session("map")
+    assert s.say("Move down.") == ["OK."]
+    s.advance(2.5)  # part of the way down
+    assert s.say("Move up instead.") == ["OK."]
+    assert s.run_until_idle(60)
+    assert s.holds(("cell", "robot", "0", "1"))  # one up from where the move down began, not from where it got to
 
 
 def _kitchen_lexicon() -> Lexicon:
