@@ -61,7 +61,7 @@ class _Steer:
         self.brake_radius = brake_radius  # stop commanding motion this close
 
     CRUISE_ERROR = math.radians(2)  # on course to within this...
-    CRUISE_REST = 0.25  # ...at full speed, the command holds for up to this long (s)
+    CRUISE_REST = 0.4  # ...at full speed, the command holds for up to this long (s)
     SLOWING_REST = 5 * DT  # slowing down on course, a command holds this long (10 Hz; the gain is 1.5/s)
 
     def __call__(self, world: World, target: tuple[float, float], until: float = 0.0,
