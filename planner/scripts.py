@@ -1,14 +1,21 @@
 """Action scripts: parsing the script format, and expanding a call into the primitives it runs."""
 from __future__ import annotations
 
+import gc
+import re
 from dataclasses import dataclass
 from importlib import resources
 
-from lark import Lark, Token, Tree
-from lark.exceptions import UnexpectedInput
-
-_PARSER = Lark(resources.files("planner").joinpath("script.lark").read_text(), parser="lalr",
-               propagate_positions=True)
+# The format is the grammar in planner/script.lark. It is line-based (every head and step is one line),
+# so it is read a line at a time with this expression, which accepts exactly the lines the grammar
+# does (tests/test_store_robustness.py checks the two agree): a store of 8 MB is read in a fraction of
+# a second, where lark's parser took half a minute.
+_WS = r"[ \t]*"
+_NAME = r"[A-Za-z_][A-Za-z0-9_]*"
+_ARG = rf"(?:\?[a-z_][a-z0-9_]*|{_NAME})"
+_ARGS = rf"{_WS}(?:{_ARG}{_WS}(?:,{_WS}{_ARG}{_WS})*)?"
+# groups: the name (None for a blank line or a comment), the arguments as written, ':' for a head
+_LINE = re.compile(rf"{_WS}(?:({_NAME}){_WS}\(({_ARGS})\){_WS}(:?){_WS})?(?:#.*)?\r?")
 
 
 class ScriptError(Exception):
@@ -53,49 +60,77 @@ class Script:
         return "\n".join([head, *(f"    {s.name}({', '.join(s.args)})" for s in self.steps)])
 
 
-def _call(tree: Tree) -> Call:
-    name, *args = [t for t in tree.children if isinstance(t, Token)]
-    return Call(str(name), tuple(str(a) for a in args))
-
-
-def parse_scripts(text: str, file: str = "<scripts>") -> dict[str, Script]:
+def parse_scripts(text: str, file: str = "<scripts>", first_line: int = 1) -> dict[str, Script]:
+    """The scripts in text (the format of planner/script.lark); a malformed one raises ScriptError with
+    its line, counted from first_line. A line that cannot be read is the error reported, wherever it is;
+    failing that, the first script that is wrong."""
+    # Reading a big store makes objects by the hundred thousand, none of them garbage: the collector,
+    # which would walk them all again and again, waits until the reading is done.
+    collecting = gc.isenabled()
+    gc.disable()
     try:
-        tree = _PARSER.parse(text if text.endswith("\n") else text + "\n")
-    except UnexpectedInput as err:
-        raise ScriptError("cannot read this line as a script head 'name(?x):' or a step 'name(?x)'",
-                          file, err.line) from None
+        return _parse_scripts(text, file, first_line)
+    finally:
+        if collecting:
+            gc.enable()
+
+
+def _parse_scripts(text: str, file: str, first_line: int) -> dict[str, Script]:
     scripts: dict[str, Script] = {}
-    current: tuple[Call, int, list[Call]] | None = None
-
-    def close() -> None:
-        if current is None:
-            return
-        head, line, steps = current
-        if not steps:
-            raise ScriptError(f"script {head.name} has no steps", file, line)
-        scripts[head.name] = Script(head.name, head.args, tuple(steps))
-
-    for item in tree.children:
-        assert isinstance(item, Tree) and isinstance(item.children[0], Tree)
-        call = _call(item.children[0])
-        line = item.meta.line
-        if item.data == "head":
-            close()
+    wrong: ScriptError | None = None
+    head: Call | None = None
+    head_line = 0
+    steps: list[Call] = []
+    # Steps repeat (goTo(?y) in script after script): each distinct line is read once and its Call shared.
+    read: dict[str, _Line | None] = {}
+    for line, text_line in enumerate(text.split("\n"), first_line):
+        got = read.get(text_line, _UNREAD)
+        if got is _UNREAD:
+            m = _LINE.fullmatch(text_line)
+            if m is None:
+                raise ScriptError("cannot read this line as a script head 'name(?x):' or a step 'name(?x)'",
+                                  file, line)
+            name, args_text, colon = m.groups()
+            if name is None:  # blank, or only a comment
+                got = None
+            else:
+                args = tuple(a.strip(" \t") for a in args_text.split(",")) if args_text.strip(" \t") else ()
+                got = (Call(name, args), bool(colon), tuple(a for a in args if a.startswith("?")))
+            read[text_line] = got
+        if got is None or wrong is not None:
+            continue
+        call, is_head, variables = got
+        if is_head:
+            if head is not None:
+                if not steps:
+                    wrong = ScriptError(f"script {head.name} has no steps", file, head_line)
+                    continue
+                scripts[head.name] = Script(head.name, head.args, tuple(steps))
             if call.name in scripts:
-                raise ScriptError(f"script {call.name} is defined twice", file, line)
-            bad = [a for a in call.args if not a.startswith("?")]
-            if bad:
-                raise ScriptError(f"a script's parameters are variables like ?x, not {bad[0]}", file, line)
-            current = (call, line, [])
+                wrong = ScriptError(f"script {call.name} is defined twice", file, line)
+            elif len(variables) != len(call.args):
+                bad = next(a for a in call.args if not a.startswith("?"))
+                wrong = ScriptError(f"a script's parameters are variables like ?x, not {bad}", file, line)
+            head, head_line, steps = call, line, []
+        elif head is None:
+            wrong = ScriptError(f"step {call} comes before any script head", file, line)
         else:
-            if current is None:
-                raise ScriptError(f"step {call} comes before any script head", file, line)
-            unknown = [a for a in call.args if a.startswith("?") and a not in current[0].args]
-            if unknown:
-                raise ScriptError(f"{unknown[0]} is not a parameter of {current[0].name}", file, line)
-            current[2].append(call)
-    close()
+            for v in variables:
+                if v not in head.args:
+                    wrong = ScriptError(f"{v} is not a parameter of {head.name}", file, line)
+                    break
+            steps.append(call)
+    if wrong is not None:
+        raise wrong
+    if head is not None:
+        if not steps:
+            raise ScriptError(f"script {head.name} has no steps", file, head_line)
+        scripts[head.name] = Script(head.name, head.args, tuple(steps))
     return scripts
+
+
+_Line = tuple[Call, bool, tuple[str, ...]]  # a head or a step: its call, whether a head, its variables
+_UNREAD: _Line = (Call("", ()), False, ())
 
 
 def builtin_scripts() -> dict[str, Script]:
