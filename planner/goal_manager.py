@@ -5,6 +5,7 @@ from collections import deque
 from dataclasses import dataclass, field
 from typing import Any, Callable, Protocol
 
+from planner.domain import Domain
 from planner.monitor import Locate, Mismatch, Name, cap, compare, explain, objects_of, watched
 from planner.strips import Fact, Goal, GroundAction, fact_str, plan
 from planner.undo import undo_goal
@@ -58,10 +59,12 @@ class GoalManager:
     MAX_REPLANS = 2
     MONITOR_EVERY = 6  # physics steps between looks at what a running step relies on (10 a second)
 
-    def __init__(self, actions: list[GroundAction], actuator: Actuator, observe: Callable[[], frozenset[Fact]], emit: Emit,
-                 pose: Callable[[], tuple[float, ...]] | None = None, name: Name | None = None,
+    def __init__(self, actions: list[GroundAction] | Domain, actuator: Actuator, observe: Callable[[], frozenset[Fact]],
+                 emit: Emit, pose: Callable[[], tuple[float, ...]] | None = None, name: Name | None = None,
                  locate: Locate | None = None) -> None:
-        self.actions = actions
+        # A Domain grounds each problem over only what it involves; a list is planned over as it is.
+        self.domain = actions if isinstance(actions, Domain) else None
+        self.actions = [] if isinstance(actions, Domain) else actions
         self.name: Name = name or (lambda s: "the " + s.replace("_", " "))
         self.locate: Locate = locate or (lambda s: "somewhere I cannot say")
         self._watch: frozenset[Fact] = frozenset()  # what the running step and those after it rely on
@@ -86,9 +89,13 @@ class GoalManager:
         state = self.observe()
         if self._last_plan is not None and self._last_plan[:2] == (state, goal):
             return self._last_plan[2]
-        found = plan(state, goal, self.actions)
+        found = self.plan(state, goal)
         self._last_plan = (state, goal, found)
         return found
+
+    def plan(self, state: frozenset[Fact], goal: Goal) -> list[GroundAction] | None:
+        """A plan from `state` to `goal` over the actions the problem involves."""
+        return plan(state, goal, self.domain.ground(state, goal) if self.domain is not None else self.actions)
 
     def submit(self, goal: Goal, description: str, steps: list[GroundAction] | None = None, undo: int = 0,
                said: Any = None) -> Task:
@@ -288,7 +295,7 @@ class GoalManager:
         """The undo steps first, then the task's own plan from the state the undo leaves."""
         assert task.undo_goal is not None
         state = self.observe()
-        undo = plan(state, task.undo_goal, self.actions)
+        undo = self.plan(state, task.undo_goal)
         self.emit("undo-goal", str(task.undo_goal))
         if undo is None:
             self.emit("reply", f"I cannot undo {task.undo_goal}.")
@@ -299,7 +306,7 @@ class GoalManager:
             self.emit("reply", f"First I must undo what I did: {undone}.")
         for step in undo:
             state = step.apply(state)
-        rest = list(task.given) if task.given is not None else plan(state, task.goal, self.actions)
+        rest = list(task.given) if task.given is not None else self.plan(state, task.goal)
         if rest is None:
             return None
         task.undo = len(undo)

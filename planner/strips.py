@@ -149,10 +149,11 @@ def _plan(state: frozenset[Fact], goal: Goal, actions: list[GroundAction]) -> li
     # pyperplan's heuristics print facts, so they must be strings.
     S = lambda fs: frozenset(fact_str(f) for f in fs)  # noqa: E731
     operators = [Operator(c.name, S(c.pre), S(c.add), S(c.delete)) for c in compiled]
-    facts = S(init) | S(goals)
+    facts = S(goals)
     for o in operators:
         facts |= o.preconditions | o.add_effects | o.del_effects
-    task = Task("doinstead", facts, S(init), S(goals), operators)
+    # Facts no operator tests or changes (where the other 79 foods lie) only make every search state bigger.
+    task = Task("doinstead", facts, S(init) & facts, S(goals), operators)
     if len(operators) <= OPTIMAL_UP_TO:
         found = astar_search(task, LmCutHeuristic(task))
     else:

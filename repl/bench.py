@@ -7,6 +7,8 @@ from typing import Callable
 
 from nlu import understand
 from nlu.parser import forget_parses
+from planner.domain import Domain
+from planner.library import schemas_for
 from planner.strips import Goal, plan
 from repl.replay import replay_file
 from repl.session import Session
@@ -62,6 +64,54 @@ def _step_cost(name: str, steps: int = 3000) -> tuple[float, float]:
     return steps / whole, whole / spent[0]
 
 
+def _median_ms(fn: Callable[[], object], times: int = 5) -> float:
+    spent = []
+    for _ in range(times):
+        start = time.perf_counter()
+        fn()
+        spent.append(time.perf_counter() - start)
+    return sorted(spent)[len(spent) // 2] * 1000
+
+
+def _meal_problem(foods: int, plates: int, meal: int) -> tuple[Domain, frozenset, Goal]:
+    """A kitchen of `foods` foods in their bins and `plates` plates; the meal is the first `meal` foods on plate 1."""
+    names = [f"food{i}" for i in range(foods)]
+    places = [f"bin{i}" for i in range(foods)] + [f"plate{j}" for j in range(plates)]
+    schemas = schemas_for(["goTo", "graspObject", "placeObject"])
+    domain = Domain.of(schemas, {"place": places, "object": names})
+    state = frozenset({("handempty", "robot")} | {("on", f, f"bin{i}") for i, f in enumerate(names)})
+    order = tuple(("on", f, "plate0") for f in names[:meal])
+    return domain, state, Goal(frozenset(order), order=order)
+
+
+def _office_problem(desks: int) -> tuple[Domain, frozenset]:
+    """An office of `desks` desks, a block on each, the robot at the first desk."""
+    blocks, places = [f"block{i}" for i in range(desks)], [f"desk{i}" for i in range(desks)]
+    domain = Domain.of(schemas_for(["goTo", "graspObject", "placeObject"]), {"place": places, "object": blocks})
+    state = frozenset({("handempty", "robot"), ("at", "robot", "desk0")} | {("on", b, f"desk{i}") for i, b in enumerate(blocks)})
+    return domain, state
+
+
+def _scale_rows() -> list[tuple[str, str]]:
+    """Planning as the world grows (issue 14): the cost follows the goal, not the number of places."""
+    rows = []
+    for foods, plates, meal in ((9, 1, 3), (20, 1, 3), (40, 1, 3), (80, 1, 3), (80, 3, 4)):
+        domain, state, goal = _meal_problem(foods, plates, meal)
+        found = plan(state, goal, domain.ground(state, goal))
+        ms = _median_ms(lambda: plan(state, goal, domain.ground(state, goal)))
+        rows.append((f"meal of {meal} foods among {foods}, {plates} plate(s): {len(found or [])} steps, "
+                     f"{len(domain.ground(state, goal))} of {domain.size:,} ground actions", f"{ms:.1f} ms"))
+    for desks in (20, 80, 200):
+        domain, state = _office_problem(desks)
+        pick = Goal(frozenset({("holding", "robot", f"block{desks - 1}")}))
+        ms = _median_ms(lambda: plan(state, pick, domain.ground(state, pick)))
+        rows.append((f"pick up a block in an office of {desks} desks ({domain.size:,} ground actions)", f"{ms:.2f} ms"))
+    domain, state = _office_problem(200)
+    go = Goal(frozenset({("at", "robot", "desk199")}))
+    rows.append(("go to one of 200 places", f"{_median_ms(lambda: plan(state, go, domain.ground(state, go))):.2f} ms"))
+    return rows
+
+
 def run(transcripts: Path | None = None) -> list[tuple[str, str]]:
     rows: list[tuple[str, str]] = []
     steps = _drive_steps_per_second()
@@ -76,14 +126,18 @@ def run(transcripts: Path | None = None) -> list[tuple[str, str]]:
     per = _rate(lambda: (forget_parses(), understand("Actually, go to the Alpha desk.", lex)))
     rows.append(("utterances understood per second, a new shape (Earley)", f"{per:,.0f} ({1000 / per:.2f} ms each)"))
     goal = Goal(frozenset({("at", "robot", "alpha_desk")}))
-    plans = _rate(lambda: plan(frozenset(), goal, s.goals.actions))
+    plans = _rate(lambda: s.goals.plan(frozenset(), goal))
     rows.append(("office plans per second (pyperplan A*, LM-cut)", f"{plans:,.0f} ({1000 / plans:.2f} ms each)"))
     kitchen = Session("kitchen")
     meal = kitchen.tasking.goal_for(understand("Deliver meal number three.", kitchen.lexicon).resolved)  # type: ignore[arg-type]
+    state = kitchen.facts()
+    assert kitchen.goals.domain is not None and meal is not None
     start = time.perf_counter()
-    found = plan(kitchen.facts(), meal, kitchen.goals.actions)  # type: ignore[arg-type]
-    rows.append((f"kitchen meal plan ({len(found or [])} steps, {len(kitchen.goals.actions)} ground actions)",
+    found = kitchen.goals.plan(state, meal)
+    used = len(kitchen.goals.domain.ground(state, meal))
+    rows.append((f"kitchen meal plan ({len(found or [])} steps, {used} of {kitchen.goals.domain.size} ground actions)",
                  f"{(time.perf_counter() - start) * 1000:.1f} ms"))
+    rows += _scale_rows()
     building = Session("building")
     said = ["Turn right forty five degrees.", "Move forward ten feet.", "No, north west.", "Go ten feet east."]
     per = _rate(lambda: [(forget_parses(), understand(t, building.lexicon)) for t in said]) * len(said)

@@ -11,7 +11,7 @@ from nlu.semantics import Arg, Ref
 from nlu.talk import small_talk
 from nlu.understand import ASK_INSTEAD
 from planner import GoalManager, Task
-from planner.actions import ground_all
+from planner.domain import Domain
 from planner.library import GOAL_PHRASES, NEEDS_SCRIPT, schemas_for
 from planner.motion import off_the_map
 from planner.strips import Fact, Goal, GroundAction
@@ -53,10 +53,9 @@ class Session:
         self._relex()
         self.teacher = Teacher(self)
         self.tasking = Tasking(self)
-        schemas = schemas_for(self.world.primitives())
-        actions = ground_all(schemas, objects_by_type(self.world.spec))
+        domain = Domain.of(schemas_for(self.world.primitives()), objects_by_type(self.world.spec))
         self.log: list[Event] = []
-        self.goals = GoalManager(actions, self.world, self.facts, self._emit, pose=self.pose, name=self.name_of,
+        self.goals = GoalManager(domain, self.world, self.facts, self._emit, pose=self.pose, name=self.name_of,
                                  locate=self.locate)
         self.readings: list[Reading] = []
         self.context = Context(where=lambda symbol: locations(self.facts()).get(symbol))

@@ -113,7 +113,9 @@ class Tasking:
     def _ground(self, call: Call) -> GroundAction:
         """The planner's model of a primitive call, for its effects and whether they can be undone."""
         here = self.s.facts()
-        matches = [a for a in self.s.goals.actions if a.name == call.name and a.call_args == call.args]
+        domain = self.s.goals.domain
+        matches = domain.matching(call.name, call.args, here) if domain is not None else \
+            [a for a in self.s.goals.actions if a.name == call.name and a.call_args == call.args]
         fitting = [a for a in matches if a.pre <= here]
         return (fitting or matches or [GroundAction(call.name, call.args)])[0]
 
