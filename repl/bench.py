@@ -13,6 +13,7 @@ from planner.strips import Goal, plan
 from repl.replay import replay_file
 from repl.session import Session
 from sim2d import World, list_worlds
+from sim2d.world_file import parse_world
 
 
 def _rate(fn: Callable[[], object], seconds: float = 0.5) -> float:
@@ -92,6 +93,18 @@ def _office_problem(desks: int) -> tuple[Domain, frozenset]:
     return domain, state
 
 
+def office_world(desks: int) -> World:
+    """An office world of `desks` desks in rows of 20, 3 m apart, a block on each (for the bench)."""
+    lines = ['name = "office"', "[robot]", "x = -3.0", "y = -3.0"]
+    for i in range(desks):
+        x, y = (i % 20) * 3.0, (i // 20) * 3.0
+        lines += ["[[place]]", f'name = "desk{i}"', f'label = "desk {i}"', 'kind = "desk"', f"x = {x}", f"y = {y}",
+                  "width = 1.2", "depth = 0.6", f"zone = {{ x = {x}, y = {y - 0.9}, radius = 0.4 }}"]
+    for i in range(desks):
+        lines += ["[[object]]", f'name = "block{i}"', 'kind = "block"', "size = 0.1", f'on = "desk{i}"']
+    return World(parse_world("\n".join(lines), f"<office of {desks} desks>"))
+
+
 def _scale_rows() -> list[tuple[str, str]]:
     """Planning as the world grows (issue 14): the cost follows the goal, not the number of places."""
     rows = []
@@ -109,6 +122,9 @@ def _scale_rows() -> list[tuple[str, str]]:
     domain, state = _office_problem(200)
     go = Goal(frozenset({("at", "robot", "desk199")}))
     rows.append(("go to one of 200 places", f"{_median_ms(lambda: plan(state, go, domain.ground(state, go))):.2f} ms"))
+    world = office_world(200)
+    per = _rate(world.facts)
+    rows.append(("World.facts() with 200 objects and 200 places", f"{1000 / per:.2f} ms"))
     return rows
 
 

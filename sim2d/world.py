@@ -16,6 +16,7 @@ from .physics import (  # noqa: F401  (re-exported: tests and render read them h
     ROBOT_MASS, ROBOT_PIVOT_FORCE, ROBOT_RADIUS, SWEEP_MARGIN,
 )
 from .primitives import PRIMITIVES, Primitive
+from .spatial import PlaceGrid
 from .world_file import PlaceSpec, WorldSpec, load_world_spec
 
 COMPASS = ("north", "northeast", "east", "southeast", "south", "southwest", "west", "northwest")
@@ -75,6 +76,9 @@ class World:
         # or a pin to a carried place so it rides the belt; and gripping (while held)
         self._friction: dict[str, tuple[pymunk.Constraint, ...]] = {}
         self.gripper = Gripper(self)
+        # places that never move, indexed by where their footprints lie: what an object is on is found fast
+        self._fixed_places = [p for p in spec.places if not p.carried]
+        self._place_grid = PlaceGrid(self._fixed_places)
         self._build_objects()
         self._build_bounds()
 
@@ -495,15 +499,15 @@ class World:
         else:
             facts.add(("holding", "robot", held))
         rx, ry = self.robot_body.position
-        places = [self.place_now(p.name) for p in self.spec.places]
-        for p in places:
+        carried = [self.place_now(name) for name in self.carried_bodies]
+        for p in (*self._fixed_places, *carried):
             if math.hypot(rx - p.zone.x, ry - p.zone.y) <= p.zone.radius:
                 facts.add(("at", "robot", p.name))
         for name in self.object_bodies:
             if name == held:
                 continue
             x, y = self.gripper.resting_point(name)
-            under = [p.name for p in places if p.contains(x, y)]
+            under = self._place_grid.under(x, y) + [p.name for p in carried if p.contains(x, y)]
             facts |= {("on", name, p) for p in under}
             if not under:  # lying on the floor: picked up from there when it is within a grasp's reach
                 facts.add(("on-floor", name))
