@@ -77,25 +77,34 @@ class GoalManager:
         self.current: Task | None = None
         self.queue: deque[Task] = deque()
         self.paused = False  # halted by "Wait." / a correction not understood, until resumed or replaced
-        self._last_plan: tuple[frozenset[Fact], Goal, list[GroundAction] | None] | None = None
+        self._plans: dict[tuple[frozenset[Fact], Goal], list[GroundAction] | None] = {}  # plan's last answers
 
     # -- what the session asks for -------------------------------------------------------------
-    def feasible(self, goal: Goal) -> bool:
-        return self._plan(goal) is not None
-
-    def _plan(self, goal: Goal) -> list[GroundAction] | None:
-        """Plan from the observed state; the session's feasibility check and the start of the task
-        that follows it ask the same question of the same state, so the answer is kept once."""
+    def feasible(self, goal: Goal, corrected: Task | None = None) -> bool:
+        """Whether `goal` can be reached from the observed state; for a correction of `corrected`, by undoing
+        what it did first (§3.6) and then reaching the goal, as the task will be planned when it starts. The
+        plans are kept, so starting the task plans nothing again."""
         state = self.observe()
-        if self._last_plan is not None and self._last_plan[:2] == (state, goal):
-            return self._last_plan[2]
-        found = self.plan(state, goal)
-        self._last_plan = (state, goal, found)
-        return found
+        if corrected is not None and corrected.start_facts is not None:
+            undo = undo_goal(corrected.start_facts, state, goal, corrected.plan[: corrected.index + 1])
+            if undo.needed:
+                steps = self.plan(state, undo.goal)
+                if steps is not None:
+                    for step in steps:
+                        state = step.apply(state)
+                    return self.plan(state, goal) is not None
+        return self.plan(state, goal) is not None
 
     def plan(self, state: frozenset[Fact], goal: Goal) -> list[GroundAction] | None:
-        """A plan from `state` to `goal` over the actions the problem involves."""
-        return plan(state, goal, self.domain.ground(state, goal) if self.domain is not None else self.actions)
+        """A plan from `state` to `goal` over the actions the problem involves. The last few answers are
+        kept: the feasibility check and the start of the task that follows it ask the same questions."""
+        key = (state, goal)
+        if key not in self._plans:
+            if len(self._plans) >= 16:
+                del self._plans[next(iter(self._plans))]
+            self._plans[key] = plan(state, goal, self.domain.ground(state, goal) if self.domain is not None else self.actions)
+        found = self._plans[key]
+        return None if found is None else list(found)
 
     def submit(self, goal: Goal, description: str, steps: list[GroundAction] | None = None, undo: int = 0,
                said: Any = None) -> Task:
@@ -289,7 +298,7 @@ class GoalManager:
         self._advance(task)
 
     def _own_plan(self, task: Task) -> list[GroundAction] | None:
-        return list(task.given) if task.given is not None else self._plan(task.goal)
+        return list(task.given) if task.given is not None else self.plan(self.observe(), task.goal)
 
     def _with_undo(self, task: Task) -> list[GroundAction] | None:
         """The undo steps first, then the task's own plan from the state the undo leaves."""

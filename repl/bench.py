@@ -128,6 +128,33 @@ def _scale_rows() -> list[tuple[str, str]]:
     return rows
 
 
+def _reply_latency(transcripts: Path) -> tuple[int, float, float, float] | None:
+    """Said to replied, for every utterance of the paper's scenario transcripts (scenario*.transcript), each
+    replayed in full: (utterances, p50, p99, slowest) in ms; None when there are none."""
+    spent: list[float] = []
+
+    class Timed(Session):
+        def say(self, text: str) -> list[str]:
+            start = time.perf_counter()
+            try:
+                return super().say(text)
+            finally:
+                spent.append((time.perf_counter() - start) * 1000)
+
+    files = sorted(transcripts.rglob("scenario*.transcript"))
+    for f in files:  # a first round warms the parse cache (a sentence shape heard before): its slowest is kept
+        replay_file(str(f), session_factory=Timed)
+    cold = max(spent, default=0.0)
+    spent.clear()
+    for _ in range(3):
+        for f in files:
+            replay_file(str(f), session_factory=Timed)
+    if not spent:
+        return None
+    spent.sort()
+    return len(spent), spent[len(spent) // 2], spent[min(len(spent) - 1, int(len(spent) * 0.99))], cold
+
+
 def run(transcripts: Path | None = None) -> list[tuple[str, str]]:
     rows: list[tuple[str, str]] = []
     steps = _drive_steps_per_second()
@@ -172,6 +199,11 @@ def run(transcripts: Path | None = None) -> list[tuple[str, str]]:
         passed = sum(replay_file(str(f)).passed for f in files)
         wall = time.perf_counter() - start
         rows.append((f"headless replay of {len(files)} transcripts ({passed} pass)", f"{wall:.2f} s wall"))
+        latency = _reply_latency(transcripts)
+        if latency is not None:
+            n, p50, p99, worst = latency
+            rows.append((f"reply to an utterance of the paper's scenarios ({n} said)",
+                         f"p50 {p50:.1f} ms, p99 {p99:.1f} ms (target < 20); a shape not heard before: up to {worst:.0f} ms"))
     elif transcripts is not None:  # run outside the checkout: say so rather than drop the row
         rows.append(("headless replay", f"not measured: no directory {str(transcripts)!r} (give --transcripts DIR)"))
     return rows

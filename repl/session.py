@@ -410,7 +410,8 @@ class Session:
                 phrase = self.describe(ins, generic=True)
                 self._reply(f"I cannot {phrase} because I do not know how to {phrase}.")
                 return False
-            if k == 0 and steps is None and not self.goals.feasible(goal):
+            live = corrected if corrected is not None and corrected in self.goals.pending() else None
+            if k == 0 and steps is None and not self.goals.feasible(goal, live):  # planned once, with any undo
                 self._reply(f"I cannot {description}.")
                 return False
             refused = self._refused(steps)
