@@ -351,10 +351,10 @@ class Session:
 
     def _saved(self, reply: str = "OK.") -> str:
         try:
-            self.store.save()
+            note = self.store.save()
         except OSError as err:
             return f"{reply} But I could not save it: {err}."
-        return reply
+        return f"{reply} ({note})" if note else reply  # a spoilt store set aside on the way, say
 
     def _answer(self, question: str) -> str:
         if question == "what":
