@@ -57,12 +57,28 @@ def _parser() -> argparse.ArgumentParser:
                     help="also measure Vosk with this model (or VOSK_MODEL_PATH)")
     bs.add_argument("--open-vocabulary", action="store_true", dest="bench_open_vocabulary",
                     help="measure without the grammar too")
+    pd = sub.add_parser("pddl", help="say an instruction to a fresh session and write its task as PDDL domain and problem files")
+    pd.add_argument("instruction", help='what to say, e.g. "Deliver meal number three."')
+    # its own dest: the global --world is for the REPL
+    pd.add_argument("--world", dest="pddl_world", metavar="WORLD", default=None, help="a shipped world name or a world .toml file (default: office)")
+    pd.add_argument("--out", metavar="DIR", default=".", help="directory for domain.pddl and problem.pddl (default: the current one)")
+    pd.add_argument("--strips", action="store_true",
+                    help="plain STRIPS: a delete of every object of a type is listed out, not a forall")
+    pd.add_argument("--check", action="store_true",
+                    help="solve the files with Fast Downward (the fd extra) and show its plan beside doinstead's")
+    pd.add_argument("--search", default=None,
+                    help="with --check: an FD alias or search (default: astar(lmcut()), optimal; or lama-first)")
     return p
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = _parser()
     args = parser.parse_args(argv)
+    if args.command == "pddl":
+        from repl.pddl_export import main as pddl_main
+
+        return pddl_main(args.pddl_world or args.world or "office", args.instruction, args.out, strips=args.strips,
+                         check=args.check, search=args.search)
     if args.command is not None and args.world is not None:
         parser.error(f"--world is for the REPL; `{args.command}` does not use it"
                      + (" (a transcript names its world in `# world:`)" if args.command == "replay" else ""))

@@ -151,6 +151,13 @@ def _why(session: Session, arg: str) -> str:
     return "\n".join(lines)
 
 
+@command("pddl", "write the current task as PDDL: domain.pddl and problem.pddl in a directory (:pddl DIR)")
+def _pddl(session: Session, arg: str) -> Text:
+    from repl.pddl_export import write
+
+    return Text(write(session, arg.strip().strip("'\"")))
+
+
 @command("hear", "decode a WAV recording (one or more utterances) and say what was heard")
 def _hear(session: Session, arg: str) -> Text:
     from repl.speech import SpeechError, speech_for

@@ -1,0 +1,290 @@
+"""The robot's task as PDDL: a domain from the lifted action schemas and a problem from the observed facts
+and the goal, for other planners (Fast Downward, pyperplan's own PDDL front end) to solve.
+
+A delete with a free variable ('at robot ?any:place': wherever the robot was) becomes a universal effect,
+`(forall (?any - place) (not (at robot ?any)))`; with `strips=True` it is listed out over the world's
+objects instead, which makes the domain name them as constants but keeps it plain STRIPS with typing.
+Negative goals (`Goal.absent`, what an undo must make false) are `(not ...)` in the goal, which needs
+`:negative-preconditions`. The goal's order (a meal's foods) is not PDDL: the problem file says so.
+
+The planner type `object` is PDDL's root type, so it is written `thing`; other names that are not PDDL
+names (the map world's grid numbers) are renamed, and `PddlTask.names` maps them back.
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from planner.actions import ActionSchema, bind
+from planner.strips import Fact, Goal, GroundAction
+
+# Planner types whose names PDDL keeps for itself.
+_TYPE_NAMES = {"object": "thing"}
+_RESERVED = {"object", "either", "and", "or", "not", "forall", "exists", "when", "imply", "define", "domain",
+             "problem", "increase", "decrease", "total-cost", "number"}
+_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_-]*\Z")
+
+
+class PddlError(ValueError):
+    """The task cannot be written as PDDL (types PDDL cannot express, a goal no action reaches)."""
+
+
+@dataclass
+class PddlTask:
+    """A domain and a problem, with what a planner's plan needs to be read back."""
+
+    domain: str
+    problem: str
+    names: dict[str, str] = field(default_factory=dict)  # PDDL name, lower case -> the planner's name
+    actions: dict[str, ActionSchema] = field(default_factory=dict)  # PDDL action name, lower case -> schema
+
+    def write(self, directory: str | Path) -> tuple[Path, Path]:
+        """domain.pddl and problem.pddl in the directory (made if needed); returns their paths."""
+        out = Path(directory)
+        out.mkdir(parents=True, exist_ok=True)
+        domain, problem = out / "domain.pddl", out / "problem.pddl"
+        domain.write_text(self.domain, encoding="utf-8")
+        problem.write_text(self.problem, encoding="utf-8")
+        return domain, problem
+
+    def read_plan(self, steps: list[tuple[str, ...]], objects: dict[str, list[str]],
+                  state: frozenset[Fact] | None = None) -> list[GroundAction]:
+        """A plan as a planner prints it ('(goto beta_desk)' split into words) as the robot's ground actions;
+        with `state`, each step is checked to be applicable in turn."""
+        out = []
+        for words in steps:
+            schema = self.actions.get(words[0].lower())
+            if schema is None:
+                raise PddlError(f"the plan names an action the domain does not have: {words[0]}")
+            values = tuple(self.names.get(w.lower(), w) for w in words[1:])
+            if len(values) != len(schema.params):
+                raise PddlError(f"{words[0]} takes {len(schema.params)} arguments, the plan gives {len(values)}")
+            step = instantiate(schema, values, objects)
+            if state is not None:
+                if not step.applicable(state):
+                    raise PddlError(f"the plan's step {step} cannot be taken: it needs {sorted(step.pre - state)}")
+                state = step.apply(state)
+            out.append(step)
+        return out
+
+
+def instantiate(schema: ActionSchema, values: tuple[str, ...], objects: dict[str, list[str]]) -> GroundAction:
+    """The ground action of a schema for these parameter values: what `ActionSchema.ground` makes for them."""
+    binding = {f"?{v}": x for (v, _), x in zip(schema.params, values)}
+
+    def facts(templates: tuple[str, ...]) -> frozenset[Fact]:
+        return frozenset(f for t in templates for f in bind(t, binding, objects))
+
+    return GroundAction(schema.name, tuple(values), facts(schema.pre), facts(schema.add), facts(schema.delete),
+                        schema.reversible, None if schema.call is None else tuple(binding[f"?{v}"] for v in schema.call))
+
+
+def merged_goal(goal: Goal, undo: Goal | None) -> Goal:
+    """A task's goal together with the undo a correction left it (what must be undone first): one goal
+    for a planner that is given one. The order of the task's goal is kept."""
+    if undo is None:
+        return goal
+    holds = goal.holds | undo.holds
+    return Goal(holds, (goal.absent | undo.absent) - holds, goal.order)
+
+
+class Names:
+    """Planner names -> PDDL names, one-to-one and case-insensitively distinct."""
+
+    def __init__(self) -> None:
+        self.to_pddl: dict[str, str] = {}
+        self.taken: set[str] = set()
+
+    def __call__(self, name: str) -> str:
+        if name in self.to_pddl:
+            return self.to_pddl[name]
+        pddl = name
+        if not _NAME.match(pddl) or pddl.lower() in _RESERVED or pddl.lower() in self.taken:
+            pddl = re.sub(r"[^A-Za-z0-9_-]", "_", pddl)
+            if not pddl[:1].isalpha():
+                pddl = "n" + pddl  # '3' -> 'n3', '-1' -> 'n-1'
+            base, k = pddl, 2
+            while pddl.lower() in self.taken or pddl.lower() in _RESERVED:
+                pddl, k = f"{base}_{k}", k + 1
+        self.to_pddl[name] = pddl
+        self.taken.add(pddl.lower())
+        return pddl
+
+    def back(self) -> dict[str, str]:
+        return {p.lower(): n for n, p in self.to_pddl.items()}
+
+
+def type_tree(objects: dict[str, list[str]]) -> tuple[dict[str, str | None], dict[str, str]]:
+    """PDDL types from the planner's types, which are sets of names (a tool is an object too): each type's
+    parent is the smallest type that contains it, and each name is declared with the smallest type it is in.
+    Returns (type -> parent type, None for PDDL's root `object`; name -> type), in planner names. The sets
+    must nest or be apart: PDDL gives each object one type."""
+    order = list(objects)
+    members = {t: set(v) for t, v in objects.items()}
+    for i, a in enumerate(order):
+        for b in order[i + 1:]:
+            common = members[a] & members[b]
+            if common and not (members[a] <= members[b] or members[b] <= members[a]):
+                raise PddlError(f"the types {a} and {b} overlap without one containing the other "
+                                f"({sorted(common)[0]} is in both): PDDL gives each object one type")
+
+    def contains(outer: str, inner: str) -> bool:
+        # equal sets: the type listed first contains the other
+        return members[inner] <= members[outer] and (members[inner] < members[outer] or order.index(outer) < order.index(inner))
+
+    parent: dict[str, str | None] = {}
+    for t in order:
+        if not members[t]:
+            parent[t] = None  # no objects of it: it can hang anywhere
+            continue
+        above = [s for s in order if s != t and members[s] and contains(s, t)]
+        # the smallest containing type is the one every other containing type contains
+        parent[t] = next((s for s in above if all(o == s or contains(o, s) for o in above)), None)
+    of: dict[str, str] = {}
+    for t in order:
+        for name in objects[t]:
+            if name not in of or contains(of[name], t):
+                of[name] = t
+    return parent, of
+
+
+def _fact(f: Fact, name: Names, var: dict[str, str] | None = None) -> str:
+    words = [f[0]] + [(var or {}).get(w) or name(w) for w in f[1:]]
+    return "(" + " ".join(words) + ")"
+
+
+def _template(t: str, name: Names) -> tuple[str, ...]:
+    """'at robot ?to' -> ('at', 'robot', '?to'), constants renamed, variables kept."""
+    words = t.split()
+    return (words[0], *(w if w.startswith("?") else name(w) for w in words[1:]))
+
+
+def _pddl_type(t: str | None) -> str:
+    return "object" if t is None else _TYPE_NAMES.get(t, t)
+
+
+def export(schemas: list[ActionSchema], objects: dict[str, list[str]], state: frozenset[Fact], goal: Goal, *,
+           world: str = "world", description: str = "", strips: bool = False) -> PddlTask:
+    """The domain of the schemas and the problem of reaching `goal` from `state`, over `objects` (the
+    planner's types: place, object, tool, ...). `strips`: free variables of deletes listed out, no forall."""
+    name = Names()
+    parent, type_of = type_tree(objects)
+    domain_name = "doinstead-" + re.sub(r"[^a-z0-9-]", "-", world.lower())
+    # Predicates and their arities, from the schemas and the facts.
+    arity: dict[str, int] = {}
+
+    def note(pred: str, n: int) -> None:
+        if arity.setdefault(pred, n) != n:
+            raise PddlError(f"the predicate {pred} is used with {arity[pred]} and with {n} arguments")
+
+    for s in schemas:
+        for t in (*s.pre, *s.add, *s.delete):
+            words = t.split()
+            note(words[0], len(words) - 1)
+    for f in state | goal.holds | goal.absent:
+        note(f[0], len(f) - 1)
+    for pred in arity:
+        if not _NAME.match(pred):
+            raise PddlError(f"the predicate {pred} is not a PDDL name")
+    # Constants: the names schemas write literally ('robot'), and with `strips` what free variables range over.
+    constants: dict[str, str | None] = {}
+    for s in schemas:
+        for t in (*s.pre, *s.add, *s.delete):
+            for w in t.split()[1:]:
+                if w.startswith("?") and ":" in w and strips:
+                    for x in objects.get(w.split(":", 1)[1], []):
+                        constants[x] = type_of.get(x)
+                elif not w.startswith("?"):
+                    constants.setdefault(w, type_of.get(w))
+    # Action names: a primitive's variants (picking up from the floor) need names of their own.
+    action_names: dict[str, ActionSchema] = {}
+    pddl_action: list[tuple[str, ActionSchema]] = []
+    for s in schemas:
+        n, k = s.name, 2
+        while n.lower() in action_names:
+            n, k = f"{s.name}-{k}", k + 1
+        action_names[n.lower()] = s
+        pddl_action.append((n, s))
+
+    requirements = [":strips", ":typing"]
+    if not strips and any(":" in w for s in schemas for t in s.delete for w in t.split() if w.startswith("?")):
+        requirements.append(":conditional-effects")  # PDDL files a forall in an effect under it
+    d: list[str] = [
+        f"; The robot's actions in the {world} world, written by doinstead from its action schemas "
+        "(planner/library.py).",
+        "; A delete of 'every object of a type' (wherever the robot was) is "
+        + ("listed out over the world's objects." if strips else "a forall."),
+        f"(define (domain {domain_name})",
+        f"  (:requirements {' '.join(requirements)})",
+    ]
+    children: dict[str | None, list[str]] = {}
+    for t, up in parent.items():
+        children.setdefault(up, []).append(t)
+    type_lines = []
+    for up in [None, *parent]:
+        if children.get(up):
+            type_lines.append(" ".join(_pddl_type(c) for c in children[up]) + " - " + _pddl_type(up))
+    d.append("  (:types " + "\n           ".join(type_lines) + ")")
+    if constants:
+        d.append("  (:constants " + _typed(constants, name) + ")")
+    preds = " ".join("(" + " ".join([q, *(f"?a{i}" for i in range(n))]) + ")" for q, n in sorted(arity.items()))
+    d.append(f"  (:predicates {preds})")
+    for n, s in pddl_action:
+        params = " ".join(f"?{v} - {_pddl_type(t)}" for v, t in s.params)
+        pre = [" ".join(_template(t, name)) for t in s.pre]
+        eff = [" ".join(_template(t, name)) for t in s.add]
+        for t in s.delete:
+            atom = _template(t, name)
+            free = [w for w in atom[1:] if w.startswith("?") and ":" in w]
+            if not free:
+                eff.append(f"not ({' '.join(atom)})")
+            elif strips:
+                binding = {f"?{v}": f"?{v}" for v, _ in s.params}
+                for f in bind(t, binding, objects):
+                    eff.append("not " + _fact(f, name, {w: w for w in f if w.startswith("?")}))
+            else:
+                typed = " ".join(f"{w.split(':')[0]} - {_pddl_type(w.split(':', 1)[1])}" for w in dict.fromkeys(free))
+                plain = " ".join(w.split(":")[0] for w in atom)
+                eff.append(f"forall ({typed}) (not ({plain}))")
+        d.append(f"  (:action {n}")
+        d.append(f"    :parameters ({params})")
+        d.append(f"    :precondition (and {' '.join(f'({x})' for x in pre)})".replace("(and )", "(and)"))
+        d.append(f"    :effect (and {' '.join(f'({x})' for x in eff)}))".replace("(and )", "(and)"))
+    d.append(")")
+
+    # The problem: every typed name, and any other name the facts use (the robot, grid numbers).
+    declared: dict[str, str | None] = {x: t for x, t in type_of.items() if x not in constants}
+    for f in sorted(state | goal.holds | goal.absent):
+        for w in f[1:]:
+            if w not in constants and w not in declared:
+                declared[w] = None
+    p: list[str] = [f"; {description}" if description else "; The robot's task", "(define (problem doinstead-task)",
+                    f"  (:domain {domain_name})"]
+    if goal.absent:
+        p.append("  (:requirements :negative-preconditions)")
+    p.append("  (:objects " + _typed(declared, name) + ")")
+    p.append("  ; the facts observed now")
+    p.append("  (:init " + "\n         ".join(_fact(f, name) for f in sorted(state)) + ")")
+    if goal.order:
+        said = ", then ".join(" ".join(f) for f in goal.order)
+        p.append(f"  ; doinstead reaches these in order ({said}), each planned from the state the last one leaves;")
+        p.append("  ; PDDL has no order of goals, so a planner may reach them in any order.")
+    parts = [_fact(f, name) for f in sorted(goal.holds)] + [f"(not {_fact(f, name)})" for f in sorted(goal.absent)]
+    p.append("  (:goal (and " + " ".join(parts) + ")))")
+    return PddlTask("\n".join(d) + "\n", "\n".join(p) + "\n", name.back(),
+                    {k: s for k, s in action_names.items()})
+
+
+def _typed(names: dict[str, str | None], name: Names) -> str:
+    """'a b - place c - thing robot - object', grouped by type in the order first met."""
+    groups: dict[str, list[str]] = {}
+    for x, t in names.items():
+        groups.setdefault(_pddl_type(t), []).append(name(x))
+    return "\n    ".join(" ".join(xs) + f" - {t}" for t, xs in groups.items())
+
+
+def unreachable(goal: Goal, state: frozenset[Fact], schemas: list[ActionSchema]) -> list[Fact]:
+    """Goal facts that do not hold and that no schema adds or deletes: no PDDL planner can reach them."""
+    changed = {t.split()[0] for s in schemas for t in (*s.add, *s.delete)}
+    return sorted(f for f in (goal.holds - state) | (goal.absent & state) if f[0] not in changed)
