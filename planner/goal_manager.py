@@ -26,6 +26,7 @@ class Actuator(Protocol):
 
 
 Emit = Callable[[str, str], None]
+Solver = Callable[[frozenset[Fact], Goal], "list[GroundAction] | None"]
 
 
 @dataclass
@@ -61,7 +62,8 @@ class GoalManager:
 
     def __init__(self, actions: list[GroundAction] | Domain, actuator: Actuator, observe: Callable[[], frozenset[Fact]],
                  emit: Emit, pose: Callable[[], tuple[float, ...]] | None = None, name: Name | None = None,
-                 locate: Locate | None = None) -> None:
+                 locate: Locate | None = None, solver: Solver | None = None) -> None:
+        self.solver = solver  # another planner (Fast Downward) in place of pyperplan: (state, goal) -> plan
         # A Domain grounds each problem over only what it involves; a list is planned over as it is.
         self.domain = actions if isinstance(actions, Domain) else None
         self.actions = [] if isinstance(actions, Domain) else actions
@@ -102,7 +104,8 @@ class GoalManager:
         if key not in self._plans:
             if len(self._plans) >= 16:
                 del self._plans[next(iter(self._plans))]
-            self._plans[key] = plan(state, goal, self.domain.ground(state, goal) if self.domain is not None else self.actions)
+            self._plans[key] = self.solver(state, goal) if self.solver is not None else \
+                plan(state, goal, self.domain.ground(state, goal) if self.domain is not None else self.actions)
         found = self._plans[key]
         return None if found is None else list(found)
 

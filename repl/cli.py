@@ -9,6 +9,7 @@ from pathlib import Path
 
 from platformdirs import user_data_dir
 
+from planner.fd import FDError
 from sim2d import WorldError, list_worlds
 
 
@@ -23,6 +24,8 @@ def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="doinstead", description="A robot that takes instructions and their corrections.")
     p.add_argument("--version", action="version", version=f"doinstead {_version()}")
     p.add_argument("--world", default=None, help="a shipped world name or a world .toml file (default: office)")
+    p.add_argument("--planner", choices=("pyperplan", "fd"), default="pyperplan",
+                   help="pyperplan in process (default), or Fast Downward (pip install -e '.[fd]')")
     p.add_argument("--history", type=Path, default=None, help="history file (default: in the user's data directory)")
     p.add_argument("--plain", action="store_true", help="read lines from standard input without a prompt")
     sp = p.add_argument_group("speech")
@@ -118,8 +121,8 @@ def main(argv: list[str] | None = None) -> int:
     if warning:
         print(f"doinstead: {warning}", file=sys.stderr)
     try:
-        session = Session(world=args.world or "office", store=store)
-    except WorldError as err:
+        session = Session(world=args.world or "office", store=store, planner=args.planner)
+    except (WorldError, FDError) as err:
         print(f"doinstead: {err}", file=sys.stderr)
         return 2
     plain = args.plain or not (sys.stdin.isatty() and sys.stdout.isatty())

@@ -4,7 +4,7 @@ from __future__ import annotations
 import math
 import random
 from dataclasses import dataclass, replace
-from typing import assert_never
+from typing import Callable, assert_never
 
 from nlu import Context, Instruction, Lexicon, Reading, understand
 from nlu.semantics import Arg, Ref
@@ -38,7 +38,7 @@ class Session:
 
     dt = DT
 
-    def __init__(self, world: str = "office", seed: int = 0, store: Store | None = None) -> None:
+    def __init__(self, world: str = "office", seed: int = 0, store: Store | None = None, planner: str = "pyperplan") -> None:
         self.world = World.from_name(world)
         self.world_name = self.world.spec.name
         self.seed = seed
@@ -56,7 +56,7 @@ class Session:
         domain = Domain.of(schemas_for(self.world.primitives()), objects_by_type(self.world.spec))
         self.log: list[Event] = []
         self.goals = GoalManager(domain, self.world, self.facts, self._emit, pose=self.pose, name=self.name_of,
-                                 locate=self.locate)
+                                 locate=self.locate, solver=_solver(planner, domain))
         self.readings: list[Reading] = []
         self.context = Context(where=lambda symbol: locations(self.facts()).get(symbol))
         # The parts of the last task asked for (one, or a sequence's), each with the instruction said for it:
@@ -537,3 +537,17 @@ def _measure(a: Arg) -> str:
     if a.ref.words:
         return a.ref.words
     return {"angle": f"{a.symbol} degrees", "distance": "1 metre"}.get(a.sem_type, a.symbol or "")
+
+
+def _solver(planner: str, domain: Domain) -> Callable[[frozenset[Fact], Goal], list[GroundAction] | None] | None:
+    """None for the built-in planner (pyperplan, grounded per problem); a Fast Downward call for "fd"."""
+    if planner == "pyperplan":
+        return None
+    if planner != "fd":
+        raise ValueError(f"unknown planner {planner!r} (planners: pyperplan, fd)")
+    from planner.fd import FDError, available, solve_with_fd
+
+    if not available():
+        raise FDError("Fast Downward is not installed: pip install -e '.[fd]'")
+    objects = {t: list(n) for t, n in domain.objects}
+    return lambda state, goal: solve_with_fd(state, goal, [], schemas=list(domain.schemas), objects=objects)

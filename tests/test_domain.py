@@ -75,3 +75,15 @@ def test_the_ground_set_follows_the_goal_not_the_world() -> None:
     found = plan(large[1], large[2], large[0].ground(large[1], large[2]))
     assert found is not None and len(found) == 12
     assert [str(a) for a in found][:4] == ["goTo(bin0)", "graspObject(food0)", "goTo(plate)", "placeObject(food0,plate)"]
+
+
+def test_fast_downward_can_plan_for_the_session_when_installed() -> None:
+    from planner import fd
+
+    with pytest.raises(ValueError, match="unknown planner 'nope'"):
+        Session("office", planner="nope")
+    if not fd.available():
+        pytest.skip("Fast Downward is not installed (pip install -e '.[fd]')")
+    s = Session("office", planner="fd")
+    assert s.say("Put the red block on the Beta desk.") == ["OK."]
+    assert s.run_until_idle(120) and s.holds(("on", "red_block", "beta_desk"))
