@@ -2,7 +2,9 @@
 from __future__ import annotations
 
 import logging
+from collections import deque
 from dataclasses import dataclass
+from typing import Any
 
 from pyperplan.heuristics.lm_cut import LmCutHeuristic
 from pyperplan.heuristics.relaxation import hFFHeuristic
@@ -103,8 +105,42 @@ def relevant(state: frozenset[Fact], goals: frozenset[Fact], actions: list[Groun
     return [a for i, a in enumerate(possible) if i in keep]
 
 
-# Up to this many operators the plan is optimal (A*, LM-cut); beyond, greedy best-first with hFF.
+# Up to this many operators the plan is optimal: breadth-first while the states stay few (most problems, once
+# grounded over what they involve: a food to the plate is a few thousand states), else A* with LM-cut, whose
+# heuristic costs a millisecond a state in Python; beyond, greedy best-first with hFF.
 OPTIMAL_UP_TO = 150
+BFS_STATES = 20_000
+_TOO_BIG: Any = object()
+
+
+def _breadth_first(task: Task, limit: int) -> list[Operator] | None:
+    """The shortest plan by breadth-first search over states; _TOO_BIG after `limit` states (search it otherwise)."""
+    start = task.initial_state
+    if task.goal_reached(start):
+        return []
+    came: dict[frozenset[str], tuple[frozenset[str], Operator] | None] = {start: None}
+    frontier = deque([start])
+    while frontier:
+        state = frontier.popleft()
+        for op in task.operators:
+            if not op.applicable(state):
+                continue
+            succ = op.apply(state)
+            if succ in came:
+                continue
+            came[succ] = (state, op)
+            if task.goal_reached(succ):
+                steps: list[Operator] = []
+                back: frozenset[str] | None = succ
+                while back is not None and came[back] is not None:
+                    prev, used = came[back]  # type: ignore[misc]
+                    steps.append(used)
+                    back = prev
+                return steps[::-1]
+            if len(came) > limit:
+                return _TOO_BIG
+            frontier.append(succ)
+    return None
 
 
 def plan(state: frozenset[Fact], goal: Goal, actions: list[GroundAction]) -> list[GroundAction] | None:
@@ -154,9 +190,10 @@ def _plan(state: frozenset[Fact], goal: Goal, actions: list[GroundAction]) -> li
         facts |= o.preconditions | o.add_effects | o.del_effects
     # Facts no operator tests or changes (where the other 79 foods lie) only make every search state bigger.
     task = Task("doinstead", facts, S(init) & facts, S(goals), operators)
-    if len(operators) <= OPTIMAL_UP_TO:
+    found = _breadth_first(task, BFS_STATES) if len(operators) <= OPTIMAL_UP_TO else None
+    if found is _TOO_BIG:
         found = astar_search(task, LmCutHeuristic(task))
-    else:
+    elif len(operators) > OPTIMAL_UP_TO:
         found = greedy_best_first_search(task, hFFHeuristic(task))
     if found is None:
         return None

@@ -1,6 +1,12 @@
 """`doinstead bench`: speed figures for the parts a person waits on, printed, never asserted."""
 from __future__ import annotations
 
+import json
+import os
+import platform
+import resource
+import subprocess
+import sys
 import time
 from pathlib import Path
 from typing import Callable
@@ -105,6 +111,30 @@ def office_world(desks: int) -> World:
     return World(parse_world("\n".join(lines), f"<office of {desks} desks>"))
 
 
+def _fd_figure(domain: Domain, state: frozenset, goal: Goal, ours_ms: float) -> str:
+    """Fast Downward's whole process on the same problem, when the fd extra is installed (target: ours 2x faster)."""
+    from planner import fd
+
+    if not fd.available():
+        return " (FD not installed: pip install -e '.[fd]')"
+    start = time.perf_counter()
+    found = fd.solve_with_fd(state, goal, [], schemas=list(domain.schemas), objects={t: list(n) for t, n in domain.objects},
+                             search=fd.SATISFICING)
+    took = (time.perf_counter() - start) * 1000
+    return f"; FD lama-first, whole process: {took:,.0f} ms, {len(found or [])} steps ({took / ours_ms:,.0f}x ours; target >= 2x)"
+
+
+def _startup_seconds() -> float:
+    """A new process to a session ready for the prompt: imports, world, lexicon, grammar (median of 3)."""
+    spent = []
+    for _ in range(3):
+        start = time.perf_counter()
+        subprocess.run([sys.executable, "-c", "import repl.app; from repl.session import Session; Session('office')"],
+                       check=True)
+        spent.append(time.perf_counter() - start)
+    return sorted(spent)[1]
+
+
 def _scale_rows() -> list[tuple[str, str]]:
     """Planning as the world grows (issue 14): the cost follows the goal, not the number of places."""
     rows = []
@@ -113,7 +143,8 @@ def _scale_rows() -> list[tuple[str, str]]:
         found = plan(state, goal, domain.ground(state, goal))
         ms = _median_ms(lambda: plan(state, goal, domain.ground(state, goal)))
         rows.append((f"meal of {meal} foods among {foods}, {plates} plate(s): {len(found or [])} steps, "
-                     f"{len(domain.ground(state, goal))} of {domain.size:,} ground actions", f"{ms:.1f} ms"))
+                     f"{len(domain.ground(state, goal))} of {domain.size:,} ground actions",
+                     f"{ms:.1f} ms{_fd_figure(domain, state, goal, ms)}"))
     for desks in (20, 80, 200):
         domain, state = _office_problem(desks)
         pick = Goal(frozenset({("holding", "robot", f"block{desks - 1}")}))
@@ -121,10 +152,10 @@ def _scale_rows() -> list[tuple[str, str]]:
         rows.append((f"pick up a block in an office of {desks} desks ({domain.size:,} ground actions)", f"{ms:.2f} ms"))
     domain, state = _office_problem(200)
     go = Goal(frozenset({("at", "robot", "desk199")}))
-    rows.append(("go to one of 200 places", f"{_median_ms(lambda: plan(state, go, domain.ground(state, go))):.2f} ms"))
+    rows.append(("go to one of 200 places", f"{_median_ms(lambda: plan(state, go, domain.ground(state, go))):.2f} ms (target < 20)"))
     world = office_world(200)
     per = _rate(world.facts)
-    rows.append(("World.facts() with 200 objects and 200 places", f"{1000 / per:.2f} ms"))
+    rows.append(("World.facts() with 200 objects and 200 places", f"{1000 / per:.2f} ms (target < 1)"))
     return rows
 
 
@@ -161,7 +192,8 @@ def run(transcripts: Path | None = None) -> list[tuple[str, str]]:
     rows.append(("physics steps per second while driving", f"{steps:,.0f} ({steps * Session.dt:,.0f}x real time)"))
     for name in list_worlds():
         rate, ratio = _step_cost(name)
-        rows.append((f"World.step while driving, {name}", f"{rate:,.0f} steps/s, {ratio:.2f}x its space.step"))
+        rows.append((f"World.step while driving, {name}",
+                     f"{rate:,.0f} steps/s (target >= 20,000), {ratio:.2f}x its space.step (target <= 2)"))
     s = Session("office")
     lex = s.lexicon
     per = _rate(lambda: understand("Actually, go to the Alpha desk.", lex))
@@ -169,8 +201,10 @@ def run(transcripts: Path | None = None) -> list[tuple[str, str]]:
     per = _rate(lambda: (forget_parses(), understand("Actually, go to the Alpha desk.", lex)))
     rows.append(("utterances understood per second, a new shape (Earley)", f"{per:,.0f} ({1000 / per:.2f} ms each)"))
     goal = Goal(frozenset({("at", "robot", "alpha_desk")}))
-    plans = _rate(lambda: s.goals.plan(frozenset(), goal))
-    rows.append(("office plans per second (pyperplan A*, LM-cut)", f"{plans:,.0f} ({1000 / plans:.2f} ms each)"))
+    assert s.goals.domain is not None
+    office = s.goals.domain
+    plans = _rate(lambda: plan(frozenset(), goal, office.ground(frozenset(), goal)))  # not the goal manager's kept answer
+    rows.append(("office plans per second (grounded per problem, breadth-first)", f"{plans:,.0f} ({1000 / plans:.2f} ms each)"))
     kitchen = Session("kitchen")
     meal = kitchen.tasking.goal_for(understand("Deliver meal number three.", kitchen.lexicon).resolved)  # type: ignore[arg-type]
     state = kitchen.facts()
@@ -192,7 +226,8 @@ def run(transcripts: Path | None = None) -> list[tuple[str, str]]:
     rows.append(("navigation correction mid-turn, said to started", f"{(time.perf_counter() - start) * 1000:.1f} ms"))
     start = time.perf_counter()
     Session("office")
-    rows.append(("session start-up", f"{(time.perf_counter() - start) * 1000:.1f} ms"))
+    rows.append(("session start-up, in a process that has imported everything", f"{(time.perf_counter() - start) * 1000:.1f} ms"))
+    rows.append(("start-up of a new process to a session ready for the prompt", f"{_startup_seconds():.2f} s (target < 0.3)"))
     if transcripts is not None and transcripts.is_dir():
         files = sorted(transcripts.rglob("*.transcript"))
         start = time.perf_counter()
@@ -209,10 +244,26 @@ def run(transcripts: Path | None = None) -> list[tuple[str, str]]:
     return rows
 
 
-def main(transcripts: str | None) -> int:
+def _machine() -> str:
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    return f"{platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}, load {load:.2f}"
+
+
+def _memory_row() -> tuple[str, str]:
+    """The most memory this process has held, after everything above: a session and its worlds, idle."""
+    peak_kb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss  # kilobytes on Linux
+    return ("peak memory of the bench process (sessions of every world, idle)", f"{peak_kb / 1024:.0f} MB")
+
+
+def main(transcripts: str | None, as_json: bool = False) -> int:
     rows = run(Path(transcripts) if transcripts else None)
+    rows.append(_memory_row())
+    if as_json:
+        print(json.dumps({"date": time.strftime("%Y-%m-%d"), "machine": _machine(),
+                          "figures": [{"what": k, "measured": v} for k, v in rows]}, indent=2))
+        return 0
     width = max(len(k) for k, _ in rows)
-    print(f"doinstead bench, {time.strftime('%Y-%m-%d')}")
+    print(f"doinstead bench, {time.strftime('%Y-%m-%d')}, {_machine()}")
     for k, v in rows:
         print(f"  {k:<{width}}  {v}")
     return 0

@@ -53,6 +53,7 @@ def _parser() -> argparse.ArgumentParser:
                     help="the questions and the paper's scenarios in other words, and things that are not corrections")
     b = sub.add_parser("bench", help="measure physics, parsing, planning and replay speed")
     b.add_argument("--transcripts", default="transcripts", help="directory of transcripts to time (default: transcripts)")
+    b.add_argument("--json", action="store_true", dest="bench_json", help="print the figures as JSON")
     bs = sub.add_parser("bench-speech", help="word error rate and real-time factor per speech engine on recordings")
     bs.add_argument("--audio", default="tests/audio", help="directory with recordings.tsv and its WAV files (default: tests/audio)")
     # its own dest: a subcommand's default would overwrite the global --vosk-model given before it
@@ -100,7 +101,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.command == "bench":
         from repl.bench import main as bench_main
 
-        return bench_main(args.transcripts)
+        return bench_main(args.transcripts, as_json=args.bench_json)
     if args.command == "bench-speech":
         from repl.bench_speech import main as bench_speech_main
 
