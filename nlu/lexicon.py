@@ -4,7 +4,6 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from lemminflect import getAllLemmas
 from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
@@ -52,6 +51,14 @@ def split_words(text: str) -> list[str]:
 def typed_words(text: str) -> list[str]:
     """The words as typed, capitals and all, so an unknown one is named exactly ("Schreibtisch")."""
     return _WORD.findall(text.replace("\u2019", "'").replace("\u2018", "'"))
+
+
+def getAllLemmas(word: str) -> dict[str, tuple[str, ...]]:
+    """lemminflect's lemmas of a word, imported when first needed: its tables take 0.15 s to load, and most
+    sessions start without an unknown word."""
+    from lemminflect import getAllLemmas as lemmas
+
+    return lemmas(word)
 
 
 def is_verb(word: str) -> bool:

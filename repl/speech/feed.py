@@ -13,14 +13,15 @@ import time
 from collections import deque
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable
+from typing import TYPE_CHECKING, Callable
 from weakref import WeakKeyDictionary
 
-import numpy as np
-
-from repl.speech import vad
 from repl.speech.audio import RATE, read_wav, resample, shown, to_int16
 from repl.speech.errors import SpeechError
+
+if TYPE_CHECKING:
+    import numpy as np
+# numpy and the segmenter are imported when audio first arrives: the REPL starts without them (0.15 s).
 
 HEARD_PROMPT = "you (heard)> "
 
@@ -89,6 +90,8 @@ class Speech:
         decoding that runs longer than the recording (and DECODE_TIMEOUT) stops; what was heard is kept."""
         rec = read_wav(path)
         engine = self.engine()
+        from repl.speech import vad
+
         segments = vad.split(rec.samples, rec.rate)
         name = Path(path).name
         if not segments:
@@ -125,6 +128,8 @@ class Speech:
     def heard_live(self, samples: np.ndarray, rate: int) -> None:
         """An utterance from the microphone (any rate): decode it and queue it to be said now."""
         if rate != RATE:
+            import numpy as np
+
             samples = to_int16(resample(samples.astype(np.float64) / 32768.0, rate, RATE))
         try:
             text = self.decode(samples)
