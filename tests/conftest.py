@@ -1,8 +1,48 @@
-"""Test settings: on CI, property tests draw the same examples every run so a landing is reproducible."""
+"""Test settings: how hard property tests try, and reproducible examples on CI.
+
+The default run (`python -m pytest`, as the README and .ci/run say) is sized to finish in under 3 minutes on a
+2-core machine: property tests draw fewer examples (each test's quick count is the first argument of
+`thorough.examples(quick, thorough)`), and the word-error-rate test decodes a fixed subset of the committed
+recordings (one voice per utterance, every set and world).
+
+The thorough run draws every property test's full count and decodes all the recordings:
+
+    DOINSTEAD_THOROUGH=1 python -m pytest
+
+On CI (CI set) property tests draw the same examples every run, so a landing is reproducible; the thorough run
+does too when both are set. `doinstead bench-speech` measures word error rate on all the recordings as well.
+"""
 import os
 
+import pytest
 from hypothesis import settings
 
+from thorough import THOROUGH
+
 settings.register_profile("ci", derandomize=True, print_blob=True)
-if os.environ.get("CI"):
+# Property tests without a count of their own draw 10x Hypothesis's default of 100 in the thorough run.
+settings.register_profile("thorough", max_examples=1000)
+settings.register_profile("ci-thorough", parent=settings.get_profile("ci"), max_examples=1000)
+
+if THOROUGH:
+    settings.load_profile("ci-thorough" if os.environ.get("CI") else "thorough")
+elif os.environ.get("CI"):
     settings.load_profile("ci")
+
+
+def pytest_collection_finish(session: pytest.Session) -> None:
+    """When the word-error-rate test is to run, start decoding its recordings in a helper process at once
+    (tests/speech_decode.py), so that the decoding overlaps the tests that run before it."""
+    import speech_decode
+
+    if session.config.option.collectonly or not any(item.nodeid.endswith(speech_decode.TEST) for item in session.items):
+        return
+    session.config.stash[speech_decode.BACKGROUND] = speech_decode.Background()
+
+
+def pytest_sessionfinish(session: pytest.Session) -> None:
+    import speech_decode
+
+    background = session.config.stash.get(speech_decode.BACKGROUND, None)
+    if background is not None:  # killed if the run ended before the test read it
+        background.stop()

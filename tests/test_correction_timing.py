@@ -8,6 +8,7 @@ from typing import Callable
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from thorough import examples
 
 from repl.session import Session
 
@@ -90,7 +91,7 @@ def test_correction_at_every_step_boundary(name):
 
 
 @pytest.mark.parametrize("name", CASES)
-@settings(max_examples=15, deadline=None)
+@settings(max_examples=examples(15, 60), deadline=None)
 @given(fraction=st.floats(min_value=0.0, max_value=1.0))
 def test_correction_at_instants_inside_actions(name, fraction):
     case = CASES[name]

@@ -6,6 +6,7 @@ from __future__ import annotations
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from thorough import examples
 
 from repl.session import Session
 from sim2d.faults import FaultError, parse_fault
@@ -114,7 +115,7 @@ def _fault(kind: str, objects: list[str], places: list[str], pick: int) -> str:
             "block": f"block {place}"}[kind]
 
 
-@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=examples(40, 200), deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(scenario=st.sampled_from(range(len(SCENARIOS))), when=st.floats(0.0, 9.0),
        kind=st.sampled_from(["slip", "move", "remove", "push", "block"]), pick=st.integers(0, 5))
 def test_random_faults_at_random_instants_never_end_in_a_false_done(scenario: int, when: float, kind: str,

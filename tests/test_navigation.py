@@ -6,6 +6,7 @@ from __future__ import annotations
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from thorough import examples
 
 from nlu import understand
 from repl.session import Session
@@ -33,7 +34,7 @@ def _ends(s: Session, x: float, y: float, bearing: float) -> None:
         (px, py, s.world.heading_degrees())
 
 
-@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=examples(40, 200), deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.sampled_from(CASES), st.floats(0.0, 4.0))
 def test_a_correction_at_any_instant_ends_at_the_normative_answer(case, instant):
     first, then, x, y, bearing = case

@@ -7,12 +7,18 @@ from pathlib import Path
 import pexpect
 import pytest
 
+# The REPL as shipped, its ticker on a clock that runs 4x the wall clock (tests/fast_repl.py): the physics keeps
+# pace with that clock while the prompt waits, as it keeps pace with the wall clock for a person, so the drives
+# below take about 1.5 s instead of 6 s. Corrections are still typed while the robot drives.
+FAST_REPL = str(Path(__file__).resolve().parent / "fast_repl.py")
+SCALE = "4"
+
 
 @pytest.fixture
 def repl(tmp_path):
     child = pexpect.spawn(
         sys.executable,
-        ["-m", "repl", "--history", str(tmp_path / "history")],
+        [FAST_REPL, SCALE, "--history", str(tmp_path / "history")],
         # No colour and no cursor-position requests, so the screen text can be matched as typed.
         env={"TERM": "xterm", "PATH": "/usr/bin:/bin", "HOME": str(tmp_path), "NO_COLOR": "1", "PROMPT_TOOLKIT_NO_CPR": "1"},
         encoding="utf-8",
@@ -29,7 +35,7 @@ def test_typed_instruction_is_acknowledged_and_the_robot_arrives(repl, tmp_path)
     repl.sendline("Go to the Beta desk.")
     repl.expect("robot: OK.")
     repl.expect(r"started goTo\(beta_desk\)")
-    # The physics runs in real time while the prompt waits: the drive takes about six seconds.
+    # The physics runs on the ticker's clock while the prompt waits: the drive takes about six seconds of it.
     repl.expect(r"done: go to the Beta desk", timeout=30)
     repl.sendline(":facts")
     repl.expect(r"\(at robot beta_desk\)")

@@ -5,6 +5,7 @@ import random
 
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from thorough import examples
 
 from repl.session import Session
 from repl.sentences import Sentences
@@ -13,7 +14,7 @@ WORLDS = ["office", "blocks", "tools", "map", "kitchen"]
 _VOCAB = {w: Session(w).lexicon.vocabulary() for w in WORLDS}
 
 
-@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=examples(150, 1000), deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.sampled_from(WORLDS), st.data())
 def test_any_words_get_a_reply_and_the_session_goes_on(world, data):
     words = st.sampled_from(_VOCAB[world] + [",", ".", "?", "flibber", "'", "-", "42"])
@@ -32,7 +33,8 @@ def test_any_words_get_a_reply_and_the_session_goes_on(world, data):
 _SENTENCES = {w: Sentences(Session(w).lexicon) for w in WORLDS}
 
 
-@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+# 60 examples: with the fixes of bd8450e undone, 60 found a crash with each of 9 seeds tried.
+@settings(max_examples=examples(60, 500), deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.sampled_from(WORLDS), st.integers(0, 2**32), st.lists(st.sampled_from([0.0, 0.3, 1.0, 4.0]), min_size=5, max_size=5))
 def test_sentences_the_grammar_allows_get_a_reply_while_the_robot_acts(world, seed, pauses):
     # Grammatical but odd sentences reach further than word salad: "let me teach you how to stop",
@@ -49,7 +51,9 @@ def test_sentences_the_grammar_allows_get_a_reply_while_the_robot_acts(world, se
     assert s.idle()
 
 
-@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+# 300 examples even in the quick run: with the fix of b9ddbe5 undone, 100 found the crash with 6 of 10 seeds,
+# 150 with 9 of 10, 300 with all 10.
+@settings(max_examples=examples(300, 1000), deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.sampled_from(WORLDS), st.integers(0, 2**32), st.booleans(), st.integers(1, 3))
 def test_lessons_made_of_sentences_the_grammar_allows_get_replies_and_leave_runnable_scripts(world, seed, shown, steps):
     # A step with a "something" the phrase does not name, or shown steps that could not be done, once made

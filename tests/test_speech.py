@@ -12,6 +12,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from speech_decode import BACKGROUND, wer_recordings
+from thorough import THOROUGH
 
 from nlu.lexicon import Entity, Lexicon
 from repl.app import EventPrinter, feed_speech, handle, start_listening
@@ -231,24 +233,57 @@ def test_a_word_missing_from_the_dictionary_is_named_and_the_rest_still_heard(tm
 # -- accuracy and the scenarios --------------------------------------------------------------------
 
 
-def word_error_rate(recordings: list) -> tuple[int, int]:  # type: ignore[type-arg]
-    """(errors, words) over recordings, both sides in spoken form ("meal number three")."""
+def word_error_rate(recordings: list, heard_in: dict | None = None) -> tuple[int, int]:  # type: ignore[type-arg]
+    """(errors, words) over recordings, both sides in spoken form ("meal number three"); what was heard in
+    each file from `heard_in` when given, else decoded here."""
     words = errors = 0
     for r in recordings:
         ref = [w for u in r.utterances for w in reference_words(u)]
-        hyp = [w for u in heard(r.file.name, r.world) for w in reference_words(u)]
+        said = heard_in[r.file.name] if heard_in is not None else heard(r.file.name, r.world)
+        hyp = [w for u in said for w in reference_words(u)]
         words += len(ref)
         errors += edit_distance(ref, hyp)
     return errors, words
 
 
-def test_word_error_rate_on_the_committed_recordings_is_at_most_5_percent() -> None:
-    errors, words = word_error_rate(RECORDINGS)
-    assert words > 300
+@pytest.fixture(scope="session")
+def wer_heard(request: pytest.FixtureRequest) -> dict[str, tuple[str, ...]]:
+    """What was heard in each of WER_RECORDINGS: decoded by the helper process that conftest.py started when
+    the run began (tests/speech_decode.py), or here when there is none."""
+    background = request.config.stash.get(BACKGROUND, None)
+    if background is None:
+        return {r.file.name: heard(r.file.name, r.world) for r in WER_RECORDINGS}
+    return background.result()
+
+
+# The default run decodes a third of the recordings: one voice per utterance, every set, world and voice
+# (speech_decode.one_voice_per_utterance). DOINSTEAD_THOROUGH=1 python -m pytest decodes all 129, and so does
+# `doinstead bench-speech tests/audio`.
+WER_RECORDINGS = wer_recordings()
+
+
+def test_word_error_rate_on_the_committed_recordings_is_at_most_5_percent(
+        wer_heard: dict[str, tuple[str, ...]]) -> None:
+    assert {(r.set, r.world) for r in WER_RECORDINGS} == {(r.set, r.world) for r in RECORDINGS}
+    assert {r.voice for r in WER_RECORDINGS} == set(VOICES)
+    assert {r.utterances for r in WER_RECORDINGS} == {r.utterances for r in RECORDINGS}
+    assert set(wer_heard) == {r.file.name for r in WER_RECORDINGS}
+    errors, words = word_error_rate(WER_RECORDINGS, wer_heard)
+    assert words > (300 if THOROUGH else 200)
     assert errors / words <= 0.05, f"WER {errors / words:.1%} ({errors} of {words} words)"
     # the scenario recordings hold every one of the paper's utterances
-    errors, words = word_error_rate([r for r in RECORDINGS if r.set == "paper" and r.file.name.startswith("scenario")])
-    assert words > 90 and errors / words <= 0.05, f"WER {errors / words:.1%} on the paper's scenarios"
+    scenarios = [r for r in WER_RECORDINGS if r.set == "paper" and r.file.name.startswith("scenario")]
+    assert {r.file.name.split(".")[0] for r in scenarios} == {"scenario1", "scenario3", "scenario5"}
+    errors, words = word_error_rate(scenarios, wer_heard)
+    assert words > (90 if THOROUGH else 30)
+    assert errors / words <= 0.05, f"WER {errors / words:.1%} on the paper's scenarios"
+
+
+def test_the_helper_process_hears_what_this_one_does(wer_heard: dict[str, tuple[str, ...]]) -> None:
+    # The word-error-rate test reads what tests/speech_decode.py heard in its own process: the same as here.
+    some = [r for r in WER_RECORDINGS if r.file.name.startswith(("go_beta.", "move_up."))]
+    assert {r.world for r in some} == {"office", "map"}
+    assert all(wer_heard[r.file.name] == heard(r.file.name, r.world) for r in some)
 
 
 @pytest.mark.parametrize("voice", VOICES)
@@ -258,6 +293,7 @@ def test_it_and_something_are_heard(voice: str) -> None:
     assert "<T_PRONOUN> | <T_SOMETHING>" in G.build(lexicon("office")).jsgf
 
 
+@lru_cache(maxsize=None)
 def final_facts_typed(transcript: str) -> frozenset:  # type: ignore[type-arg]
     sessions: list[Session] = []
 
@@ -293,8 +329,14 @@ SCENARIOS = [
 ]
 
 
-@pytest.mark.parametrize("voice", VOICES)
-@pytest.mark.parametrize("world, name, transcript", SCENARIOS, ids=[s[1] for s in SCENARIOS])
+# Each scenario in every voice in the thorough run; in the default run each in one voice, a different one for
+# each (the word-error-rate test decodes the scenarios too, in the voices of its own subset).
+HEARD_SCENARIOS = [(*s, v) for i, s in enumerate(SCENARIOS) for j, v in enumerate(VOICES)
+                   if THOROUGH or j == i % len(VOICES)]
+
+
+@pytest.mark.parametrize("world, name, transcript, voice", HEARD_SCENARIOS,
+                         ids=[f"{s[1]}-{s[3]}" for s in HEARD_SCENARIOS])
 def test_a_scenario_heard_ends_as_its_typed_transcript(world: str, name: str, transcript: str, voice: str,
                                                          capsys: pytest.CaptureFixture[str]) -> None:
     if not (ROOT / "transcripts" / transcript).is_file():
@@ -567,7 +609,10 @@ def test_in_the_terminal_heard_lines_are_marked_and_typing_goes_on(tmp_path: Pat
     import pexpect
 
     env = {"TERM": "xterm", "PATH": "/usr/bin:/bin", "HOME": str(tmp_path), "NO_COLOR": "1", "PROMPT_TOOLKIT_NO_CPR": "1"}
-    repl = pexpect.spawn(sys.executable, ["-m", "repl", "--wav", str(AUDIO / "scenario1.en-us.wav"),
+    # The REPL as shipped, its ticker on a clock 3x the wall clock (tests/fast_repl.py): the recording's pause and
+    # the drive are both a third as long, so the correction is still heard while the robot drives.
+    fast_repl = str(ROOT / "tests" / "fast_repl.py")
+    repl = pexpect.spawn(sys.executable, [fast_repl, "3", "--wav", str(AUDIO / "scenario1.en-us.wav"),
                                           "--history", str(tmp_path / "h")],
                          cwd=str(ROOT), env=env, encoding="utf-8", timeout=30, dimensions=(40, 160))
     repl.expect("you>")
