@@ -17,7 +17,7 @@ from pathlib import Path
 
 from planner.actions import ActionSchema
 from planner.pddl import Names, PddlTask, export
-from planner.strips import Fact, Goal, GroundAction
+from planner.strips import Fact, Goal, GroundAction, in_order
 
 # Optimal (A* with LM-cut), as doinstead's own planner is on small tasks; "lama-first" is FD's fast satisficing one.
 OPTIMAL = "astar(lmcut())"
@@ -104,18 +104,8 @@ def solve_with_fd(state: frozenset[Fact], goal: Goal, actions: list[GroundAction
     actions were ground from, FD is given the lifted domain (its own grounding is much faster than reading
     every ground action); without, each ground action is a PDDL action of its own."""
     if goal.order:
-        steps: list[GroundAction] = []
-        for i in range(1, len(goal.order) + 1):
-            last = i == len(goal.order)
-            part = Goal(frozenset(goal.order[:i]) | (goal.holds if last else frozenset()),
-                        goal.absent if last else frozenset())
-            found = solve_with_fd(state, part, actions, schemas=schemas, objects=objects, search=search, timeout=timeout)
-            if found is None:
-                return None
-            for a in found:
-                state = a.apply(state)
-            steps += found
-        return steps
+        return in_order(state, goal, lambda s, part: solve_with_fd(s, part, actions, schemas=schemas, objects=objects,
+                                                                    search=search, timeout=timeout))
     if goal.satisfied(state):
         return []
     if schemas is not None and objects is not None:

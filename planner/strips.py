@@ -4,7 +4,7 @@ from __future__ import annotations
 import logging
 from collections import deque
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Callable
 
 from pyperplan.heuristics.lm_cut import LmCutHeuristic
 from pyperplan.heuristics.relaxation import hFFHeuristic
@@ -147,18 +147,26 @@ def plan(state: frozenset[Fact], goal: Goal, actions: list[GroundAction]) -> lis
     """A plan from state to goal — optimal when the task is small — or None if there is none.
     A goal with an order is planned fact by fact, each part from the state the last one leaves."""
     if goal.order:
-        steps: list[GroundAction] = []
-        for i in range(1, len(goal.order) + 1):
-            part = Goal(frozenset(goal.order[:i]) | (goal.holds if i == len(goal.order) else frozenset()),
-                        goal.absent if i == len(goal.order) else frozenset())
-            found = _plan(state, part, actions)
-            if found is None:
-                return None
-            for a in found:
-                state = a.apply(state)
-            steps += found
-        return steps
+        return in_order(state, goal, lambda s, g: _plan(s, g, actions))
     return _plan(state, goal, actions)
+
+
+def in_order(state: frozenset[Fact], goal: Goal,
+             solve: Callable[[frozenset[Fact], Goal], list[GroundAction] | None]) -> list[GroundAction] | None:
+    """Plan a goal with an order fact by fact with `solve`, each part from the state the last one leaves;
+    the last part holds the whole goal."""
+    steps: list[GroundAction] = []
+    for i in range(1, len(goal.order) + 1):
+        last = i == len(goal.order)
+        part = Goal(frozenset(goal.order[:i]) | (goal.holds if last else frozenset()),
+                    goal.absent if last else frozenset())
+        found = solve(state, part)
+        if found is None:
+            return None
+        for a in found:
+            state = a.apply(state)
+        steps += found
+    return steps
 
 
 def _plan(state: frozenset[Fact], goal: Goal, actions: list[GroundAction]) -> list[GroundAction] | None:
