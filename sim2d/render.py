@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 from .world import ROBOT_RADIUS, World
 from .world_file import DOORWAY, WorldSpec
@@ -35,24 +36,37 @@ def describe(world: World) -> str:
 
 
 _ARROWS = ">^<v"  # heading 0, 90, 180, 270 degrees
+# Drawn for things other than places and objects, so no place or object is marked with one of them.
+_RESERVED = set(" #.=:-|/\\<>^v")
 
 
-def _letters(spec: WorldSpec) -> dict[str, str]:
-    """Place name -> the letter that marks it. In a world with walls, where many labels share a word
-    ("kitchen", "kitchen table", "kitchen doorway"), each gets its own: the kind's initial, else
-    another word's, else another letter of its label; doorways are drawn as `:` in their gap."""
-    if not spec.walls:
-        return {p.name: p.label[:1].upper() for p in spec.places}
-    taken: set[str] = set()
+def marks(spec: WorldSpec) -> dict[str, str]:
+    """Name -> the one character that marks it on a map and in its legend, a different one for every place
+    and object (`:where` and the live view share it). Places get capitals: an initial of their label (in a
+    world with walls, where many labels share a word - "kitchen", "kitchen table" - the kind's first),
+    else another letter of it. Objects get lower case: their colour's initial, their kind's, else
+    another letter of their name. Doorways are drawn as `:` in their gap. Digits when
+    letters run out."""
+    taken: set[str] = set(_RESERVED)
     out: dict[str, str] = {}
+
+    def pick(tries: list[str]) -> str:
+        mark = next((c for c in tries if c not in taken), "?")
+        taken.add(mark)
+        return mark
+
     for p in spec.places:
         if p.kind == DOORWAY:
             out[p.name] = ":"
             continue
         words = p.label.upper().split()
-        tries = [w[0] for w in words[::-1]] + [c for w in words for c in w if c.isalpha()] + list("0123456789")
-        out[p.name] = next((c for c in tries if c not in taken), "?")
-        taken.add(out[p.name])
+        initials = [w[0] for w in (words[::-1] if spec.walls else words)]
+        out[p.name] = pick(initials + [c for w in words for c in w if c.isalpha()]
+                           + list("ABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789"))
+    for o in spec.objects:
+        said = [w for part in (o.colour, o.kind) if part for w in part.lower().split()]
+        letters = [c for c in o.name.lower() if c.isalpha()]
+        out[o.name] = pick([w[0] for w in said] + letters + list("abcdefghijklmnopqrstuwxyz0123456789"))
     return out
 
 
@@ -61,15 +75,23 @@ def _wall_char(dx: float, dy: float) -> str:
     return "-" if angle < 22.5 or angle >= 157.5 else "/" if angle < 67.5 else "|" if angle < 112.5 else "\\"
 
 
-def ascii_map(world: World, width: int | None = None, height: int | None = None) -> str:
-    """Top-down map: `#` desks, `.` zones, `=` a conveyor belt, first letter of a block's colour
-    (or kind), robot as an arrow. A place the belt carries is drawn where it is now. A world with
-    walls draws them (`-`, `|`, `/`, `\\`) and its doorways as `:` in the gaps; a compass world marks
-    north (always up) on the top border."""
+@dataclass
+class MapGrid:
+    """A top-down map as cells: each holds its ASCII character and what it shows (`what`): "belt", "desk",
+    "zone", "wall", "robot", or a place's or object's name where its mark is drawn; "" for floor."""
+
+    chars: list[list[str]]
+    what: list[list[str]]
+    marks: dict[str, str]  # name -> its mark, for every place and every object drawn
+    drawn: list[str]  # the objects drawn (one taken away by a fault is not)
+    held: str | None  # the object the robot holds (drawn under it)
+    heading: float  # the robot's heading, degrees
+
+
+def map_grid(world: World, width: int, height: int) -> MapGrid:
+    """The map's cells, `width` columns by `height` rows: everything worth showing, scaled to fit. A place
+    the belt carries is drawn where it is now; its mark goes in a cell of its footprint no object covers."""
     spec = world.spec
-    # a building needs finer cells than a room of desks, or a 2 m hallway is lost between its walls
-    width = width or (60 if spec.walls else 40)
-    height = height or (18 if spec.walls else 12)
     belt = spec.conveyor
     places = [world.place_now(p.name) for p in spec.places]
     poses = world.body_positions()
@@ -101,42 +123,78 @@ def ascii_map(world: World, width: int | None = None, height: int | None = None)
     def to_cell(x: float, y: float) -> tuple[int, int]:
         return int(math.floor((x - cx) / cell + width / 2)), int(math.floor((cy - y) / (2 * cell) + height / 2))
 
-    grid = [[" "] * width for _ in range(height)]
-    for row in range(height):
-        for col in range(width):
-            wx, wy = to_world(col, row)
-            if belt is not None and belt.x0 <= wx <= belt.x1 and abs(wy - belt.y) <= belt.width / 2:
-                grid[row][col] = "="  # under the places: the plate rides on it
-            for p in places:
-                if p.contains(wx, wy):
-                    grid[row][col] = "#"
-                elif math.hypot(wx - p.zone.x, wy - p.zone.y) <= p.zone.radius and grid[row][col] in " =":
-                    grid[row][col] = "."
+    def cells_around(xa: float, xb: float, ya: float, yb: float) -> list[tuple[int, int]]:
+        """The cells whose centres may lie in the box from (xa, ya) to (xb, yb): only they need a test."""
+        (ca, rb), (cb, ra) = to_cell(xa, ya), to_cell(xb, yb)
+        return [(c, r) for r in range(max(ra - 1, 0), min(rb + 2, height))
+                for c in range(max(ca - 1, 0), min(cb + 2, width))]
 
-    def put(x: float, y: float, ch: str) -> None:
+    chars = [[" "] * width for _ in range(height)]
+    what = [[""] * width for _ in range(height)]
+
+    def mark(col: int, row: int, ch: str, thing: str) -> None:
+        chars[row][col], what[row][col] = ch, thing
+
+    if belt is not None:  # under the places: the plate rides on it
+        for col, row in cells_around(belt.x0, belt.x1, belt.y - belt.width / 2, belt.y + belt.width / 2):
+            wx, wy = to_world(col, row)
+            if belt.x0 <= wx <= belt.x1 and abs(wy - belt.y) <= belt.width / 2:
+                mark(col, row, "=", "belt")
+    for p in places:
+        z = p.zone
+        box = cells_around(min(p.x - p.width / 2, z.x - z.radius), max(p.x + p.width / 2, z.x + z.radius),
+                           min(p.y - p.depth / 2, z.y - z.radius), max(p.y + p.depth / 2, z.y + z.radius))
+        for col, row in box:
+            wx, wy = to_world(col, row)
+            if p.contains(wx, wy):
+                mark(col, row, "#", "desk")
+            elif math.hypot(wx - z.x, wy - z.y) <= z.radius and chars[row][col] in " =":
+                mark(col, row, ".", "zone")
+
+    def put(x: float, y: float, ch: str, thing: str) -> None:
         col, row = to_cell(x, y)
         if 0 <= row < height and 0 <= col < width:
-            grid[row][col] = ch
+            mark(col, row, ch, thing)
 
     for w in spec.walls:
         length = math.hypot(w.x1 - w.x0, w.y1 - w.y0)
         n = max(1, int(length / (cell / 2)))
         for i in range(n + 1):
-            put(w.x0 + (w.x1 - w.x0) * i / n, w.y0 + (w.y1 - w.y0) * i / n, _wall_char(w.x1 - w.x0, w.y1 - w.y0))
-    letters = _letters(spec)
-    for p in places:
-        # so desks can be told apart; a spot on a map has no box, so its letter marks the spot
-        put(p.x - p.width / 2 + cell if p.solid else p.x, p.y, letters[p.name])
+            put(w.x0 + (w.x1 - w.x0) * i / n, w.y0 + (w.y1 - w.y0) * i / n, _wall_char(w.x1 - w.x0, w.y1 - w.y0), "wall")
+    letters = marks(spec)
     present = [o for o in spec.objects if o.name in poses]  # one taken away (a fault) is not drawn
+    under_objects = {to_cell(poses[o.name][0], poses[o.name][1]) for o in present}
+    for p in places:
+        # so desks can be told apart; a spot on a map has no box, so its letter marks the spot. The letter
+        # goes in a cell of the box's middle row that no object covers (a bin's food sits in its middle).
+        col, row = to_cell(p.x - p.width / 2 + cell if p.solid else p.x, p.y)
+        if p.width > 0 and (col, row) in under_objects:
+            inside = [c for c in range(width) if p.contains(to_world(c, row)[0], p.y)]
+            col = next((c for c in inside if (c, row) not in under_objects), col)
+        if 0 <= row < height and 0 <= col < width:
+            mark(col, row, letters[p.name], p.name)
     for o in present:
         ox, oy, _ = poses[o.name]
-        put(ox, oy, (o.colour or o.kind)[:1].lower())
-    put(rx, ry, _ARROWS[int(((rh + 45) % 360) // 90)])
+        put(ox, oy, letters[o.name], o.name)
+    put(rx, ry, _ARROWS[int(((rh + 45) % 360) // 90)], "robot")
+    shown = {p.name: letters[p.name] for p in spec.places} | {o.name: letters[o.name] for o in present}
+    return MapGrid(chars, what, shown, [o.name for o in present], world.held, rh)
 
+
+def ascii_map(world: World, width: int | None = None, height: int | None = None) -> str:
+    """Top-down map: `#` desks, `.` zones, `=` a conveyor belt, each place's and object's own mark
+    (`marks`), robot as an arrow. A place the belt carries is drawn where it is now. A world with
+    walls draws them (`-`, `|`, `/`, `\\`) and its doorways as `:` in the gaps; a compass world marks
+    north (always up) on the top border."""
+    spec = world.spec
+    # a building needs finer cells than a room of desks, or a 2 m hallway is lost between its walls
+    width = width or (60 if spec.walls else 40)
+    height = height or (18 if spec.walls else 12)
+    grid = map_grid(world, width, height)
     legend = "  ".join(
-        [f"{letters[p.name]}{'#' if p.solid else ''} {p.name}" for p in spec.places]
-        + [f"{(o.colour or o.kind)[:1].lower()} {o.name}" for o in present]
-        + [". zone", *(["= belt"] if belt is not None else []), *(["-| wall"] if spec.walls else []), "^ robot"]
+        [f"{grid.marks[p.name]}{'#' if p.solid else ''} {p.name}" for p in spec.places]
+        + [f"{grid.marks[name]} {name}" for name in grid.drawn]
+        + [". zone", *(["= belt"] if spec.conveyor is not None else []), *(["-| wall"] if spec.walls else []), "^ robot"]
     )
     border = "+" + "-" * width + "+"
     top = border
@@ -144,4 +202,4 @@ def ascii_map(world: World, width: int | None = None, height: int | None = None)
         mark = " N ^ north "
         at = (len(border) - len(mark)) // 2
         top = border[:at] + mark + border[at + len(mark):]
-    return "\n".join([top, *("|" + "".join(r) + "|" for r in grid), border, legend])
+    return "\n".join([top, *("|" + "".join(r) + "|" for r in grid.chars), border, legend])
