@@ -6,21 +6,27 @@ import os
 import sys
 import time
 from pathlib import Path
+from typing import Callable
 
 from prompt_toolkit import PromptSession, print_formatted_text
-from prompt_toolkit.completion import Completer, WordCompleter
+from prompt_toolkit.application import get_app_or_none
+from prompt_toolkit.auto_suggest import AutoSuggestFromHistory
 from prompt_toolkit.formatted_text import ANSI
 from prompt_toolkit.history import FileHistory, History, InMemoryHistory
+from prompt_toolkit.output import ColorDepth
 from prompt_toolkit.patch_stdout import patch_stdout
+from prompt_toolkit.styles import Style
 
 from rich.text import Text
 
 from repl.commands import COMMANDS, Quit, dispatch
+from repl.completion import LiveCompleter
 from repl.guard import report
+from repl.live_view import toolbar_text, view_of
+from repl.pace import WorldClock
 from repl.session import Session
 from repl.speech.feed import HEARD_PROMPT, Item, feed
 from repl.view import event_text, to_ansi
-from sim2d.render import describe
 
 TICK = 1 / 30  # how often the ticker wakes; the physics itself always steps at Session.dt
 
@@ -57,6 +63,8 @@ def handle(session: Session, line: str, printer: EventPrinter, realtime: bool = 
     between utterances, unless `realtime`, when the REPL's ticker says it as the wall clock passes."""
     if line.strip().startswith(":"):
         emit(dispatch(session, line), printer.color)
+    elif asks_for_help(line):
+        emit(help_pointer(session), printer.color)
     else:
         session.say(line)
     printer.flush()
@@ -84,15 +92,15 @@ def feed_speech(session: Session, printer: EventPrinter) -> int:
     return feed(session, lambda item: say_heard(session, item, printer), advance=advance)
 
 
-class _LiveCompleter(Completer):
-    """Completes the robot's words and the meta-commands, read from the session each time."""
+def asks_for_help(line: str) -> bool:
+    """`help` or `?` typed as an instruction: a person looking for the REPL's help, not talking to the robot."""
+    return line.strip().lower().rstrip("!.") in ("help", "?", "help?", "h")
 
-    def __init__(self, session: Session) -> None:
-        self.session = session
 
-    def get_completions(self, document, complete_event):  # type: ignore[no-untyped-def]
-        words = self.session.lexicon.vocabulary() + [f":{c}" for c in COMMANDS]
-        yield from WordCompleter(words, ignore_case=True, sentence=False).get_completions(document, complete_event)
+def help_pointer(session: Session) -> Text:
+    place = next((e.label for e in session.entities if e.sem_type == "location"), None)
+    example = f" Or tell the robot what to do, e.g. 'Go to {place}.'" if place else ""
+    return Text(f"Type :help for the meta-commands (:where, :plan, :view on ...).{example}", style="dim")
 
 
 def history_at(path: Path | None) -> History:
@@ -107,19 +115,24 @@ def history_at(path: Path | None) -> History:
         return InMemoryHistory()
 
 
-async def _tick(session: Session, printer: EventPrinter) -> None:
-    """Step the physics to keep pace with the wall clock while the prompt waits for typing; say what was
-    heard (microphone, `--wav`, `:hear`) when its time comes."""
-    last = time.monotonic()
+STEP_BUDGET = TICK / 2  # wall seconds a tick may spend stepping: a fast --speed beyond the machine keeps the prompt quick
+
+
+async def _tick(session: Session, printer: EventPrinter, speed: float = 1.0,
+                redraw: Callable[[], None] | None = None) -> None:
+    """Step the physics to keep pace with the wall clock (`speed` times as fast) while the prompt waits for
+    typing; say what was heard (microphone, `--wav`, `:hear`) when its time comes; `redraw` the live view."""
+    clock = WorldClock(speed)
+    last = clock()
     owed = 0.0
-    heard_at = [time.monotonic()]  # when the last heard utterance was said
+    heard_at = [clock()]  # when the last heard utterance was said
 
     def due(item: Item) -> bool:
-        return item.kind != "heard" or time.monotonic() - heard_at[0] >= item.gap
+        return item.kind != "heard" or clock() - heard_at[0] >= item.gap
 
     def say(item: Item) -> None:
         if item.kind == "heard":
-            heard_at[0] = time.monotonic()
+            heard_at[0] = clock()
         try:
             say_heard(session, item, printer)
         except Exception as err:  # a bug must not stop the ticker
@@ -127,35 +140,62 @@ async def _tick(session: Session, printer: EventPrinter) -> None:
 
     while True:
         await asyncio.sleep(TICK)
-        now = time.monotonic()
-        owed = min(owed + now - last, 1.0)  # after a stall, don't race to catch up
+        now = clock()
+        owed = min(owed + now - last, speed)  # after a stall, don't race to catch up (a wall second at most)
         last = now
         try:
-            while owed >= session.dt:
+            began = time.monotonic()
+            while owed >= session.dt and time.monotonic() - began < STEP_BUDGET:
                 session.step()
                 owed -= session.dt
             printer.flush()
             feed(session, say, due=due)
+            if redraw is not None:
+                redraw()
         except Exception as err:  # the clock must never stop: report, halt the robot, keep ticking
             owed = 0.0
             emit(report("the physics clock", err, session), printer.color)
 
 
-async def run_interactive(session: Session, history: Path | None, listen: bool = False) -> None:
-    # NO_COLOR (no-color.org) turns colour off, which also makes the output easy to match in tests.
-    printer = EventPrinter(session, color="NO_COLOR" not in os.environ)
+def default_color() -> bool:
+    """NO_COLOR (no-color.org) turns colour off, which also makes the output easy to match in tests."""
+    return "NO_COLOR" not in os.environ
+
+
+async def run_interactive(session: Session, history: Path | None, listen: bool = False, speed: float = 1.0,
+                          view: bool = False, color: bool | None = None) -> None:
+    color = default_color() if color is None else color
+    printer = EventPrinter(session, color=color)
+    live = view_of(session)
+    live.interactive, live.on = True, view
+
+    def toolbar() -> ANSI:
+        app = get_app_or_none()
+        size = app.output.get_size() if app is not None else os.get_terminal_size()
+        return ANSI(toolbar_text(session, size.columns, size.rows, color))
+
+    def redraw() -> None:
+        app = get_app_or_none()
+        if app is not None and live.due():
+            app.invalidate()
+
     prompt: PromptSession[str] = PromptSession(
         history=history_at(history),
-        completer=_LiveCompleter(session),
+        completer=LiveCompleter(session, COMMANDS),
         complete_while_typing=False,
-        bottom_toolbar=lambda: describe(session.world),
+        auto_suggest=AutoSuggestFromHistory(),
+        bottom_toolbar=toolbar,
+        # the toolbar draws its own reverse status line; without colour, prompt-toolkit's menus have none either
+        style=Style.from_dict({"bottom-toolbar": "noreverse"}),
+        color_depth=None if color and default_color() else ColorDepth.DEFAULT if color else ColorDepth.MONOCHROME,
         refresh_interval=0.5,
     )
     emit(f"doinstead — world '{session.world_name}'. Type an instruction, or :help.", printer.color)
     if listen:
         emit(Text(start_listening(session)), printer.color)
     with patch_stdout(raw=True):
-        ticker = asyncio.create_task(_tick(session, printer))
+        ticker = asyncio.create_task(_tick(session, printer, speed=speed, redraw=redraw))
+        warned = False  # Ctrl-D while the robot moves asks once
         try:
             while True:
                 try:
@@ -163,7 +203,13 @@ async def run_interactive(session: Session, history: Path | None, listen: bool =
                 except KeyboardInterrupt:
                     continue  # Ctrl-C clears the line
                 except EOFError:
-                    break
+                    if session.idle() or warned:
+                        break
+                    warned = True
+                    emit(Text(f"The robot is still busy ({session.running() or 'between steps'}). Press Ctrl-D "
+                              "again to leave, or say 'stop' first.", style="problem"), printer.color)
+                    continue
+                warned = False
                 try:
                     handle(session, line, printer, realtime=True)
                 except Quit:

@@ -6,10 +6,14 @@ import asyncio
 import sys
 from importlib import metadata
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from platformdirs import user_data_dir
 
 from planner.fd import FDError
+
+if TYPE_CHECKING:
+    from repl.config import Config
 from sim2d import WorldError, list_worlds
 
 
@@ -28,6 +32,12 @@ def _parser() -> argparse.ArgumentParser:
                    help="pyperplan in process (default), or Fast Downward (pip install -e '.[fd]')")
     p.add_argument("--history", type=Path, default=None, help="history file (default: in the user's data directory)")
     p.add_argument("--plain", action="store_true", help="read lines from standard input without a prompt")
+    p.add_argument("--speed", type=_speed, default=None, metavar="N",
+                   help="run the world N times as fast as the wall clock (0.5: half as fast; default 1)")
+    p.add_argument("--view", action=argparse.BooleanOptionalAction, default=None,
+                   help="start with the live view on (:view on|off switches it)")
+    p.add_argument("--config", type=Path, default=None, metavar="FILE",
+                   help="the config file (default: config.toml in the user's config directory, or $DOINSTEAD_CONFIG)")
     sp = p.add_argument_group("speech")
     sp.add_argument("--speech", action="store_true", help="listen on the default microphone as well as reading typing")
     sp.add_argument("--wav", metavar="FILE", help="say the utterances of a WAV recording, in order")
@@ -75,6 +85,15 @@ def _parser() -> argparse.ArgumentParser:
     return p
 
 
+def _speed(text: str) -> float:
+    from repl.pace import parse_speed
+
+    try:
+        return parse_speed(text)
+    except ValueError as err:
+        raise argparse.ArgumentTypeError(str(err)) from None
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = _parser()
     args = parser.parse_args(argv)
@@ -118,12 +137,20 @@ def main(argv: list[str] | None = None) -> int:
     from repl.app import run_interactive, run_plain
     from repl.session import Session
 
+    config = _configure(args)
     store, warning = Store.open(args.store or Path(user_data_dir("doinstead")) / "store.json")
     if warning:
         print(f"doinstead: {warning}", file=sys.stderr)
     try:
         session = Session(world=args.world or "office", store=store, planner=args.planner)
-    except (WorldError, FDError) as err:
+    except WorldError as err:
+        if not args.world_from_config:
+            print(f"doinstead: {err}", file=sys.stderr)
+            return 2
+        # the config file's world: a warning naming its line, and the REPL starts in the default world
+        print(f"doinstead: {config.where('world')}: {err}; using the office", file=sys.stderr)
+        session = Session(world="office", store=store, planner=args.planner)
+    except FDError as err:
         print(f"doinstead: {err}", file=sys.stderr)
         return 2
     plain = args.plain or not (sys.stdin.isatty() and sys.stdout.isatty())
@@ -135,8 +162,35 @@ def main(argv: list[str] | None = None) -> int:
         # --wav is the script: standard input is not read then.
         return run_plain(session, [] if args.wav else None)
     history = args.history or Path(user_data_dir("doinstead")) / "history"
-    asyncio.run(run_interactive(session, history, listen=args.speech))
+    if args.history is None and config.history is not None:
+        history = config.history or None  # false in the file: keep none
+    asyncio.run(run_interactive(session, history, listen=args.speech, speed=args.speed or 1.0, view=bool(args.view),
+                                color=config.colours))
     return 0
+
+
+def _configure(args: argparse.Namespace) -> "Config":
+    """The config file's settings under the flags given: each flag left out takes the file's value. A
+    problem with the file is a warning, and the REPL starts with the defaults for what it could not use."""
+    from repl.config import config_path, load_config
+    from repl.live_view import STYLES
+    from repl.view import THEME
+
+    config = load_config(args.config or config_path(), styles=frozenset(THEME.styles) | frozenset(STYLES))
+    for warning in config.warnings:
+        print(f"doinstead: {warning}", file=sys.stderr)
+    args.world_from_config = args.world is None and config.world is not None
+    args.world = args.world or config.world
+    args.speed = args.speed or config.speed
+    args.view = config.view if args.view is None else args.view
+    args.asr = args.asr or config.speech_engine
+    args.vosk_model = args.vosk_model or config.vosk_model
+    if config.styles:
+        from rich.style import Style
+
+        THEME.styles.update({name: Style.parse(style) for name, style in config.styles.items()})
+        STYLES.update(config.styles)
+    return config
 
 
 def _start_speech(session: object, args: argparse.Namespace, plain: bool) -> bool:

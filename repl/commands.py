@@ -83,6 +83,13 @@ def _where(session: Session, arg: str) -> str:
     return describe(session.world) + "\n" + ascii_map(session.world)
 
 
+@command("view", "show or hide the live view: the world from above, the plan beside it (:view on|off)")
+def _view(session: Session, arg: str) -> str:
+    from repl.live_view import set_view
+
+    return set_view(session, arg)
+
+
 @command("world", "the places and things the robot knows")
 def _world(session: Session, arg: str) -> str:
     lines = [f"world {session.world_name}: {session.world.spec.description}"]
@@ -92,7 +99,8 @@ def _world(session: Session, arg: str) -> str:
 
 @command("words", "every word the robot understands")
 def _words(session: Session, arg: str) -> str:
-    return " ".join(session.lexicon.vocabulary())
+    # numbers as numbers: 2 before 10
+    return " ".join(sorted(session.lexicon.vocabulary(), key=lambda w: (0, int(w), "") if w.isdigit() else (1, 0, w)))
 
 
 @command("scripts", "the action scripts the robot knows")

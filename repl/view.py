@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import io
 import shutil
+import sys
 
 from rich.console import Console
 from rich.text import Text
@@ -82,12 +83,21 @@ def plan_text(session: Session) -> Text:
 
 
 def to_ansi(renderable: object, color: bool = True, width: int | None = None) -> str:
-    """Render through one themed rich Console into a string that prompt-toolkit can print."""
+    """Render through one themed rich Console into a string that prompt-toolkit can print. In a terminal, long
+    lines wrap at its width; piped output is not wrapped (each line stays whole for a script or a file)."""
+    piped = width is None and not _is_terminal(sys.stdout)
     width = width or shutil.get_terminal_size((100, 24)).columns
     buf = io.StringIO()
     Console(file=buf, theme=THEME, force_terminal=color, no_color=not color, width=width,
-            highlight=False).print(renderable)
+            highlight=False).print(renderable, soft_wrap=piped)
     return buf.getvalue()
+
+
+def _is_terminal(stream: object) -> bool:
+    try:
+        return bool(stream.isatty())  # type: ignore[attr-defined]
+    except (AttributeError, ValueError):  # no isatty, or closed
+        return False
 
 
 def script_tree(script: Script, scripts: dict[str, Script]) -> Tree:

@@ -177,7 +177,7 @@ def load_world_spec(name_or_path: str | os.PathLike[str]) -> WorldSpec:
         if not path.is_file():
             raise WorldError("no such file", file=s)
         return parse_world(path.read_text(encoding="utf-8"), s)
-    res = _shipped().joinpath(f"{s}.toml")
+    res = _shipped().joinpath(f"{s.lower()}.toml")  # "Office" is the office: a shipped name ignores case
     if not res.is_file():
         raise WorldError(f"no world named {s!r} (known: {', '.join(list_worlds())})")
     return parse_world(res.read_text(encoding="utf-8"), str(res))

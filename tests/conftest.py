@@ -19,6 +19,9 @@ from hypothesis import settings
 
 from thorough import THOROUGH
 
+# The tests run with no config file of the person running them (repl/config.py); a test that wants one names it.
+os.environ["DOINSTEAD_CONFIG"] = os.path.join(os.path.dirname(__file__), "no-such-config.toml")
+
 settings.register_profile("ci", derandomize=True, print_blob=True)
 # Property tests without a count of their own draw 10x Hypothesis's default of 100 in the thorough run.
 settings.register_profile("thorough", max_examples=1000)
