@@ -85,4 +85,4 @@ class LiveCompleter(Completer):
                 yield from found
                 return
         words = self.session.lexicon.vocabulary() + [f":{c}" for c in self.commands]
-        yield from WordCompleter(words, ignore_case=True, sentence=False).get_completions(document, complete_event)
+        yield from WordCompleter(words, ignore_case=True, WORD=True).get_completions(document, complete_event)
