@@ -177,6 +177,8 @@ def _configure(args: argparse.Namespace) -> "Config":
     from repl.view import THEME
 
     config = load_config(args.config or config_path(), styles=frozenset(THEME.styles) | frozenset(STYLES))
+    if args.config is not None and config.path is None and not config.warnings:
+        config.warnings.append(f"{args.config}: no such file; using the defaults")
     for warning in config.warnings:
         print(f"doinstead: {warning}", file=sys.stderr)
     args.world_from_config = args.world is None and config.world is not None
@@ -189,7 +191,6 @@ def _configure(args: argparse.Namespace) -> "Config":
         from rich.style import Style
 
         THEME.styles.update({name: Style.parse(style) for name, style in config.styles.items()})
-        STYLES.update(config.styles)
     return config
 
 

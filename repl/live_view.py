@@ -6,6 +6,7 @@ from __future__ import annotations
 import io
 import time
 from dataclasses import dataclass
+from functools import lru_cache
 from weakref import WeakKeyDictionary
 
 from rich import box
@@ -37,6 +38,7 @@ class LiveView:
     on: bool = False
     interactive: bool = False  # the REPL draws it; a piped run has no toolbar to draw it in
     drawn_at: float = 0.0
+    shown: tuple[object, str] | None = None  # (what it was drawn from, the drawing): unchanged, not redrawn
 
     def due(self) -> bool:
         """Whether to redraw now (at most REFRESH apart)."""
@@ -68,6 +70,7 @@ def set_view(session: Session, arg: str) -> str:
 
 # -- drawing -------------------------------------------------------------------------------------
 
+@lru_cache(maxsize=None)
 def _colour_style(colour: str) -> str:
     """A block's colour word as a rich style: "red" -> "bold red"; a colour rich does not know is plain bold."""
     for name in (colour, f"{colour}1", f"dark_{colour}"):
@@ -82,25 +85,30 @@ def _colour_style(colour: str) -> str:
 def map_text(session: Session, grid: MapGrid) -> Text:
     """The map cells as rich Text: walls in box-drawing lines, desks shaded, marks in their object's colour."""
     colours = {o.name: o.colour for o in session.world.spec.objects}
-    out = Text()
+    arrow = ARROWS[round(grid.heading % 360 / 45) % 8]
+    out = Text(no_wrap=True, overflow="crop")
     for r, row in enumerate(grid.chars):
-        if r:
-            out.append("\n")
+        runs: list[tuple[str, str]] = [("\n" if r else "", "")]
         for c, ch in enumerate(row):
             what = grid.what[r][c]
             if what in GLYPHS:
-                glyph, style = GLYPHS[what]
-                out.append(glyph, style)
+                cell = GLYPHS[what]
             elif what == "wall":
-                out.append(WALLS.get(ch, ch), "view.wall")
+                cell = (WALLS.get(ch, ch), "view.wall")
             elif what == "robot":
-                out.append(ARROWS[round(grid.heading % 360 / 45) % 8], "view.robot")
+                cell = (arrow, "view.robot")
             elif what in colours:
-                out.append(ch, _colour_style(colours[what]) if colours[what] else "bold")
+                cell = (ch, _colour_style(colours[what]) if colours[what] else "bold")
             elif what:
-                out.append(WALLS.get(ch, ch), "view.place")
+                cell = (WALLS.get(ch, ch), "view.place")
             else:
-                out.append(" ")
+                cell = (" ", "")
+            if cell[1] == runs[-1][1]:  # one span per run of a style: rich draws it many times faster
+                runs[-1] = (runs[-1][0] + cell[0], cell[1])
+            else:
+                runs.append(cell)
+        for text, style in runs:
+            out.append(text, style)
     return out
 
 
@@ -135,7 +143,8 @@ def side_text(session: Session, width: int, height: int) -> Text:
     highlighted (▶), steps done ticked, undo steps marked ↶; the goals queued after it."""
     world = session.world
     out = Text()
-    out.append(f"t {session.time:.1f} s  ", "dim")
+    if world.status == "running" or session.goals.current is not None:  # the clock, while there is something to time
+        out.append(f"t {session.time:.1f} s  ", "dim")
     at = sorted(f[2] for f in world.facts() if f[:2] == ("at", "robot"))
     out.append(f"at {', '.join(session.name_of(a).removeprefix('the ') for a in at)}" if at
                else "on the way" if world.status == "running" else "at no place")
@@ -200,14 +209,36 @@ def render(session: Session, columns: int, rows: int, color: bool = True) -> str
 
 
 def _console(width: int, color: bool) -> Console:
-    return Console(file=io.StringIO(), theme=Theme(THEME.styles | STYLES), force_terminal=color, no_color=not color,
+    return Console(file=io.StringIO(), theme=Theme(STYLES | THEME.styles), force_terminal=color, no_color=not color,
                    width=width, highlight=False)
 
 
+SMALLEST = (50, 14)  # columns, rows: below this the view does not fit beside a prompt
+
+
 def toolbar_text(session: Session, columns: int, rows: int, color: bool) -> str:
-    """The REPL's bottom toolbar: the live view when it is on, and the one-line status below it."""
+    """The REPL's bottom toolbar: the live view when it is on, and the one-line status below it. Drawn
+    again only when what it shows has changed (it is asked for at every key press)."""
     status = describe(session.world)[:columns].ljust(columns)
     line = ("\x1b[7m" + status + "\x1b[0m") if color else status
-    if not view_of(session).on:
+    view = view_of(session)
+    if not view.on:
         return line
-    return render(session, columns, rows, color) + line
+    if columns < SMALLEST[0] or rows < SMALLEST[1]:
+        return f"(the live view needs {SMALLEST[0]}×{SMALLEST[1]}; this terminal is {columns}×{rows})\n" + line
+    key = (_state(session), columns, rows, color)
+    if view.shown is None or view.shown[0] != key:
+        view.shown = (key, render(session, columns, rows, color))
+    return view.shown[1] + line
+
+
+def _state(session: Session) -> tuple[object, ...]:
+    """What the view shows, to the precision it shows it: the same state draws the same view."""
+    world = session.world
+    poses = tuple((n, round(x, 2), round(y, 2), round(h)) for n, (x, y, h) in sorted(world.body_positions().items()))
+    carried = tuple((p.name, round(world.place_now(p.name).x, 2)) for p in world.spec.places if p.carried)
+    task = session.goals.current
+    plan = None if task is None else (id(task), task.index, tuple(map(str, task.plan)), task.undo, task.description)
+    busy = world.status == "running" or task is not None
+    return (poses, carried, plan, tuple(t.description for t in session.goals.queue), world.status, world.held,
+            round(session.time, 1) if busy else None, session.world_name)

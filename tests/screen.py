@@ -48,16 +48,17 @@ class Terminal:
     def text(self) -> str:
         return "\n".join(self.lines())
 
-    def wait_for(self, pattern: str, timeout: float = 20.0) -> str:
-        """Read until the screen shows `pattern` (a regular expression); the screen's text."""
+    def wait_for(self, *patterns: str, timeout: float = 20.0) -> str:
+        """Read until the screen shows every one of `patterns` (regular expressions) at once; the screen's text.
+        (A screen being redrawn shows part of the old drawing and part of the new.)"""
         end = time.monotonic() + timeout
         while time.monotonic() < end:
             self.read(0.1)
-            if re.search(pattern, self.text()):
+            if all(re.search(p, self.text()) for p in patterns):
                 return self.text()
             if not self.child.isalive():
                 break
-        raise AssertionError(f"{pattern!r} not on the screen:\n{self.text()}")
+        raise AssertionError(f"{patterns!r} not on the screen:\n{self.text()}")
 
     def type(self, line: str) -> None:
         self.child.sendline(line)

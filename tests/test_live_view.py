@@ -90,23 +90,25 @@ def test_view_on_outside_a_terminal_says_where_to_look() -> None:
 def test_the_live_view_in_a_terminal_follows_the_robot(tmp_path, rows: int, columns: int) -> None:
     term = Terminal(["--speed", "2", "--history", str(tmp_path / "h")], tmp_path, rows=rows, columns=columns,
                     env={"NO_COLOR": "1"})
+    whole = (r"╭─ office", r"A Alpha desk  B Beta desk .* robot", r"robot \(")  # the view drawn to its last line
     try:
         term.wait_for("you>")
         term.type(":view on")
-        term.wait_for(r"╭─ office")
+        term.wait_for(*whole)
         term.type("Go to the Beta desk.")
-        first = term.wait_for(r"▶  goTo\(beta_desk\)")
+        term.wait_for(r"▶  goTo\(beta_desk\)", r"goal: go to the Beta desk", *whole)
         lines = term.lines()
         top = next(i for i, line in enumerate(lines) if "╭─ office" in line)
-        box = lines[top:]
-        assert "plan" in box[0] and "goal: go to the Beta desk" in first
-        assert len(box) <= panel_rows(rows) + 1  # the view, then the status line
-        assert "A Alpha desk" in first and "B Beta desk" in first and "robot (" in lines[-1]
-        where = _arrow_at(box)
-        term.read(1.0)
-        assert _arrow_at(term.lines()[top:]) != where  # redrawn while the robot drives
+        assert "plan" in lines[top] and lines[-1].startswith("robot (")
+        assert len(lines[top:]) <= panel_rows(rows) + 1  # the view, then the status line
+        where = _arrow_at(lines[top:])
+        moved = False  # redrawn while the robot drives
+        for _ in range(50):
+            term.read(0.1)
+            moved = moved or _arrow_at(term.lines()[top:]) not in (where, None)
+        assert moved
         term.wait_for(r"done: go to the Beta desk")
-        term.wait_for(r"at Beta desk")
+        term.wait_for(r"at Beta desk", *whole)
         if rows == 50:  # more room: a map twice as wide
             assert max(len(line) for line in term.lines()) > 150
         term.type(":view off")
@@ -117,5 +119,7 @@ def test_the_live_view_in_a_terminal_follows_the_robot(tmp_path, rows: int, colu
         term.close()
 
 
-def _arrow_at(lines: list[str]) -> tuple[int, int]:
-    return next((r, c) for r, line in enumerate(lines) for c, ch in enumerate(line) if ch in ARROWS)
+def _arrow_at(lines: list[str]) -> tuple[int, int] | None:
+    """Where the robot's arrow is in the map box (the rows before the legend)."""
+    box = [line for line in lines if line.startswith(("│", "╭", "╰"))]
+    return next(((r, c) for r, line in enumerate(box) for c, ch in enumerate(line) if ch in ARROWS), None)

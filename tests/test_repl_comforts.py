@@ -10,6 +10,7 @@ from pathlib import Path
 
 import pytest
 from prompt_toolkit.document import Document
+from rich.text import Text
 
 from repl.app import EventPrinter, _tick, run_plain
 from repl.cli import main
@@ -85,6 +86,26 @@ def test_a_malformed_config_file_is_named_by_line_and_the_repl_starts(tmp_path: 
     assert loaded.view is True and loaded.speed is None  # the good key is kept, the bad ones left out
     assert [w.split(": ")[0] for w in loaded.warnings] == [f"{config}:{n}" for n in (1, 3, 4)]
     assert "unknown key 'worlds'" in loaded.warnings[2]
+
+
+def test_a_config_file_given_that_is_missing_is_said_and_the_repl_starts(tmp_path: Path) -> None:
+    run = _run(["--config", str(tmp_path / "nope.toml"), "--plain"], ":world\n")
+    assert f"doinstead: {tmp_path / 'nope.toml'}: no such file; using the defaults" in run.stderr
+    assert "world office:" in run.stdout
+
+
+def test_the_config_file_colours_the_robots_replies(tmp_path: Path) -> None:
+    from repl.cli import _configure, _parser
+    from repl.view import THEME, to_ansi
+
+    config = tmp_path / "config.toml"
+    config.write_text('[colours]\nrobot = "bold magenta"\n')
+    before = THEME.styles["robot"]
+    try:
+        _configure(_parser().parse_args(["--config", str(config)]))
+        assert "\x1b[1;35m" in to_ansi(Text("OK.", style="robot"), color=True, width=40)
+    finally:
+        THEME.styles["robot"] = before
 
 
 def test_a_config_world_that_does_not_exist_starts_the_office(tmp_path: Path) -> None:
