@@ -206,7 +206,7 @@ MOTION_WORDS = {
     **{w: "COMPASS" for w in COMPASS}, **{w: "UNIT" for w in UNITS}, **{w: "SENSE" for w in SENSES},
     **{w: "DEG" for w in DEGREE_WORDS},
 }
-# What each continuous motion does, as primitives: the planner's steps for them (repl/tasking.py).
+# What each continuous motion does, as primitives: the planner's steps for them (planner/tasking.py).
 MOTION_ACTIONS = ("turn", "drive", "face", "driveHeading", "goThrough", "takePicture")
 
 # Directions on the map: (dx, dy) per step.

@@ -8,7 +8,7 @@ from typing import Any, Callable, Protocol
 from planner.domain import Domain
 from planner.monitor import Locate, Mismatch, Name, cap, compare, explain, objects_of, watched
 from planner.strips import Fact, Goal, GroundAction, fact_str, plan
-from planner.undo import undo_goal
+from planner.undo import undo_for
 
 
 class Actuator(Protocol):
@@ -44,6 +44,7 @@ class Task:
     start_pose: tuple[float, ...] | None = None  # where the robot stood then (x, y, heading): relative motion
     said: Any = None  # the instruction it was asked for by (an nlu Instruction): what "don't ..." names
     undo_goal: Goal | None = None  # what must be undone, from a cancelled task, until it has been
+    prepared: Prepared | None = None  # the Planned it was asked with (planner/tasking.py): its first plan, made already
 
     @property
     def fixed(self) -> bool:
@@ -82,21 +83,6 @@ class GoalManager:
         self._plans: dict[tuple[frozenset[Fact], Goal], list[GroundAction] | None] = {}  # plan's last answers
 
     # -- what the session asks for -------------------------------------------------------------
-    def feasible(self, goal: Goal, corrected: Task | None = None) -> bool:
-        """Whether `goal` can be reached from the observed state; for a correction of `corrected`, by undoing
-        what it did first (§3.6) and then reaching the goal, as the task will be planned when it starts. The
-        plans are kept, so starting the task plans nothing again."""
-        state = self.observe()
-        if corrected is not None and corrected.start_facts is not None:
-            undo = undo_goal(corrected.start_facts, state, goal, corrected.plan[: corrected.index + 1])
-            if undo.needed:
-                steps = self.plan(state, undo.goal)
-                if steps is not None:
-                    for step in steps:
-                        state = step.apply(state)
-                    return self.plan(state, goal) is not None
-        return self.plan(state, goal) is not None
-
     def plan(self, state: frozenset[Fact], goal: Goal) -> list[GroundAction] | None:
         """A plan from `state` to `goal` over the actions the problem involves. The last few answers are
         kept: the feasibility check and the start of the task that follows it ask the same questions."""
@@ -109,10 +95,9 @@ class GoalManager:
         found = self._plans[key]
         return None if found is None else list(found)
 
-    def submit(self, goal: Goal, description: str, steps: list[GroundAction] | None = None, undo: int = 0,
-               said: Any = None) -> Task:
+    def submit(self, planned: Prepared, description: str, said: Any = None) -> Task:
         """A new instruction: started now when idle, otherwise done after what is under way."""
-        task = _task(goal, description, steps, undo, said)
+        task = _task(planned, description, said)
         if self.current is None:
             self._begin(task)
         else:
@@ -120,13 +105,10 @@ class GoalManager:
             self.emit("queued", description)
         return task
 
-    def replace(
-        self, old: Task | None, goal: Goal, description: str, steps: list[GroundAction] | None = None, undo: int = 0,
-        said: Any = None,
-    ) -> Task:
+    def replace(self, old: Task | None, planned: Prepared, description: str, said: Any = None) -> Task:
         """A correction: the corrected task is cancelled (halting if it runs) and the new one takes its place.
         Every correction cancels and replans, even when the behaviour would not change (§3.3)."""
-        task = _task(goal, description, steps, undo, said)
+        task = _task(planned, description, said)
         if old is not None and old in self.queue:
             self.queue[self.queue.index(old)] = task
             self.emit("cancelled", old.description)
@@ -145,9 +127,8 @@ class GoalManager:
 
     def _plan_undo(self, old: Task, task: Task) -> None:
         """What the cancelled task changed that the new one does not want becomes an undo goal (§3.6)."""
-        executed = old.plan[: old.index + 1]
-        assert old.start_facts is not None
-        undo = undo_goal(old.start_facts, self.observe(), task.goal, executed)
+        undo = undo_for(old, self.observe(), task.goal)
+        assert undo is not None
         for fact in sorted(undo.irreversible):
             self.emit("reply", f"I cannot undo {fact_str(fact)}; I will go on with what I can.")
         if undo.needed:
@@ -285,7 +266,9 @@ class GoalManager:
             task.start_facts = self.observe()
             task.start_pose = self.pose() if self.pose is not None else None
         self.emit("goal", f"{task.description}: {task.goal}")
-        found = self._with_undo(task) if task.undo_goal is not None else self._own_plan(task)
+        found = self._prepared(task)
+        if found is None:
+            found = self._with_undo(task) if task.undo_goal is not None else self._own_plan(task)
         if found is None:
             # The session checks feasibility before submitting, so this is a world that changed meanwhile.
             self.emit("reply", f"I cannot {task.description} from here.")
@@ -300,6 +283,25 @@ class GoalManager:
         self.emit("plan", " → ".join(map(str, found[task.undo :])) if found else "(nothing to do)")
         self._advance(task)
 
+    def _prepared(self, task: Task) -> list[GroundAction] | None:
+        """The plan the task was asked with, when the world is still as it was planned from and it undoes
+        what there is to undo; used once: a replan plans afresh."""
+        planned, task.prepared = task.prepared, None
+        if planned is None or planned.steps is None or planned.undo_goal != task.undo_goal \
+                or planned.state != self.observe():
+            return None
+        if task.undo_goal is not None:
+            self.emit("undo-goal", str(task.undo_goal))
+            self._say_undo(task)
+            task.undo = planned.undo
+        return list(planned.steps)
+
+    def _say_undo(self, task: Task) -> None:
+        assert task.undo_goal is not None
+        if task.undo_goal.absent and not task.replans:
+            undone = " and ".join(f"not {fact_str(f)}" for f in sorted(task.undo_goal.absent))
+            self.emit("reply", f"First I must undo what I did: {undone}.")
+
     def _own_plan(self, task: Task) -> list[GroundAction] | None:
         return list(task.given) if task.given is not None else self.plan(self.observe(), task.goal)
 
@@ -313,9 +315,7 @@ class GoalManager:
             self.emit("reply", f"I cannot undo {task.undo_goal}.")
             task.undo_goal, task.undo = None, 0
             return self._own_plan(task)
-        if task.undo_goal.absent and not task.replans:
-            undone = " and ".join(f"not {fact_str(f)}" for f in sorted(task.undo_goal.absent))
-            self.emit("reply", f"First I must undo what I did: {undone}.")
+        self._say_undo(task)
         for step in undo:
             state = step.apply(state)
         rest = list(task.given) if task.given is not None else self.plan(state, task.goal)
@@ -375,7 +375,32 @@ class GoalManager:
             self._starting = False
 
 
-def _task(goal: Goal, description: str, steps: list[GroundAction] | None, undo: int, said: Any) -> Task:
-    if steps is None:
-        return Task(goal, description, said=said)
-    return Task(goal, description, given=list(steps), undo=undo, said=said)
+class Prepared(Protocol):
+    """What the goal manager takes a task with: planner/tasking.py's Planned (read only)."""
+
+    @property
+    def goal(self) -> Goal: ...
+
+    @property
+    def given(self) -> tuple[GroundAction, ...] | None: ...  # fixed steps (a script, a move); None: planned
+
+    @property
+    def given_undo(self) -> int: ...
+
+    @property
+    def steps(self) -> tuple[GroundAction, ...] | None: ...  # the first plan, undo first; None: plan at start
+
+    @property
+    def undo(self) -> int: ...
+
+    @property
+    def undo_goal(self) -> Goal | None: ...
+
+    @property
+    def state(self) -> frozenset[Fact]: ...  # what `steps` was planned from
+
+
+def _task(planned: Prepared, description: str, said: Any) -> Task:
+    given = list(planned.given) if planned.given is not None else None
+    return Task(planned.goal, description, given=given, undo=planned.given_undo if given is not None else 0,
+                said=said, prepared=planned)

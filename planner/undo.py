@@ -3,6 +3,7 @@ does not want, negated into an undo goal; irreversible effects are named, not pr
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Protocol
 
 from planner.strips import Fact, Goal, GroundAction
 
@@ -44,3 +45,19 @@ def undo_goal(start: frozenset[Fact], now: frozenset[Fact], new_goal: Goal, exec
     # Put things back where they were: "the soda goes back to its bin", not merely off the plate.
     restore = {f for f in removed if _subject(f) in undone and f not in new_goal.absent}
     return Undo(Goal(frozenset(restore), frozenset(undo_absent)), frozenset(cannot))
+
+
+class Begun(Protocol):
+    """A task as the goal manager keeps it: the state it began in, its plan and how far it got."""
+
+    start_facts: frozenset[Fact] | None
+    plan: list[GroundAction]
+    index: int
+
+
+def undo_for(corrected: Begun | None, now: frozenset[Fact], goal: Goal) -> Undo | None:
+    """What a correction to `goal` must undo of the task it corrects, from the state `now` (§3.6); None when
+    that task never began."""
+    if corrected is None or corrected.start_facts is None:
+        return None
+    return undo_goal(corrected.start_facts, now, goal, corrected.plan[: corrected.index + 1])

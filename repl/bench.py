@@ -16,6 +16,7 @@ from nlu.parser import forget_parses
 from planner.domain import Domain
 from planner.library import schemas_for
 from planner.strips import Goal, plan
+from planner.tasking import goal_for
 from repl.replay import replay_file
 from repl.session import Session
 from sim2d import World, list_worlds
@@ -206,7 +207,7 @@ def run(transcripts: Path | None = None) -> list[tuple[str, str]]:
     plans = _rate(lambda: plan(frozenset(), goal, office.ground(frozenset(), goal)))  # not the goal manager's kept answer
     rows.append(("office plans per second (grounded per problem, breadth-first)", f"{plans:,.0f} ({1000 / plans:.2f} ms each)"))
     kitchen = Session("kitchen")
-    meal = kitchen.tasking.goal_for(understand("Deliver meal number three.", kitchen.lexicon).resolved)  # type: ignore[arg-type]
+    meal = goal_for(kitchen.situation(), understand("Deliver meal number three.", kitchen.lexicon).resolved)  # type: ignore[arg-type]
     state = kitchen.facts()
     assert kitchen.goals.domain is not None and meal is not None
     start = time.perf_counter()

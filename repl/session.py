@@ -4,6 +4,7 @@ from __future__ import annotations
 import math
 import random
 from dataclasses import dataclass, replace
+from types import MappingProxyType
 from typing import Callable, assert_never
 
 from nlu import Context, Instruction, Lexicon, Reading, understand
@@ -17,8 +18,8 @@ from planner.motion import off_the_map
 from planner.strips import Fact, Goal, GroundAction
 from planner.scripts import ExpandError, Script, builtin_scripts
 from planner.store import Store
-from repl.tasking import Tasking
-from repl.teaching import Teacher
+from planner.tasking import Planned, Refusal, Request, Situation, plan_instruction
+from planner.teaching import Taught, Teacher
 from repl.world_language import FACT_VOCABULARY, entities, locations, meal_entities, meal_entity, objects_by_type
 from sim2d import DT, World
 from sim2d.faults import FaultError
@@ -51,8 +52,7 @@ class Session:
         for number, foods in self.store.meals.items():
             self._add_meal(number, foods)
         self._relex()
-        self.teacher = Teacher(self)
-        self.tasking = Tasking(self)
+        self.teacher = Teacher(self.describe, frozenset(self.world.primitives()))
         domain = Domain.of(schemas_for(self.world.primitives()), objects_by_type(self.world.spec))
         self.log: list[Event] = []
         self.goals = GoalManager(domain, self.world, self.facts, self._emit, pose=self.pose, name=self.name_of,
@@ -116,6 +116,13 @@ class Session:
     def running(self) -> str | None:
         current = self.world.current
         return None if current is None else f"{current[0]}({','.join(current[1])})"
+
+    def situation(self) -> Situation:
+        """What planning reads, taken once per utterance."""
+        plate = next((p.name for p in self.world.spec.places if p.kind == "plate"), None)
+        meals = {e.symbol: tuple(e.parts) for e in self.entities if e.parts}
+        return Situation(self.facts(), self.pose(), frozenset(self.world.primitives()), self.world.spec.grid,
+                         MappingProxyType(dict(self.scripts)), MappingProxyType(meals), plate)
 
     def facts(self) -> frozenset[Fact]:
         """The world's facts, plus the robot's grid cell on a map world."""
@@ -197,7 +204,7 @@ class Session:
         if lesson is not None and not lesson.while_doing and reading.utterance is not None \
                 and reading.utterance.kind in ("instruction", "fragment"):
             # A step of a lesson: what it means is settled when teaching ends (§3.4), not against what runs now.
-            self._reply(self.teacher.take(text))
+            self._reply(self.teacher.take(text, self.lexicon))
             return
         if reading.halt:
             self._halt()
@@ -227,11 +234,14 @@ class Session:
             case "define_meal":
                 self._reply(self._define_meal(*utt.reply))
             case "teach" | "teach_while_doing":
-                self._reply(self.teacher.start(utt.reply, while_doing=utt.kind == "teach_while_doing"))
-            case "teach_end" | "forget" | "edit_script":
-                reply = self.teacher.end(utt.reply) if utt.kind == "teach_end" else \
-                    self.teacher.forget(utt.reply) if utt.kind == "forget" else self.teacher.edit(*utt.reply)
-                self._reply(self._saved(reply) if reply == "OK." else reply)
+                self._reply(self.teacher.start(utt.reply, utt.kind == "teach_while_doing", locations(self.facts())))
+            case "teach_end":
+                self._reply(self._keep(self.teacher.end(utt.reply, self.lexicon, self.scripts)))
+            case "forget":
+                self._reply(self._keep(self.teacher.forget(utt.reply, self.scripts)))
+            case "edit_script":
+                script, old, new = utt.reply
+                self._reply(self._keep(self.teacher.edit(script, old, new, self.lexicon, self.scripts, self.context.where)))
             case "cancel":
                 self._reply(self._cancel_last())
             case "resume":
@@ -258,7 +268,7 @@ class Session:
         if self.teacher.lesson is not None and reading.resolved is not None and not reading.steps:
             # Teaching while doing: each step is carried out as it is taught; corrections (and any undo they
             # need) run for real, but the script is still pruned from what was said.
-            reply = self.teacher.take(text)
+            reply = self.teacher.take(text, self.lexicon)
             if reply != "OK.":
                 self._reply(reply)
             elif not self._instruct(reading, reading.resolved):  # it says why, and the step is not kept
@@ -334,6 +344,15 @@ class Session:
             self.entities = [e for e in self.entities if e.symbol != meal.symbol] + [meal]
 
     # -- what teaching changes -------------------------------------------------------------------
+    def _keep(self, taught: Taught) -> str:
+        """Keep what teaching learnt or forgot, and save it; the reply to say."""
+        if taught.learn is not None:
+            self.learn(taught.learn)
+        if taught.forget is not None:
+            self.unlearn(taught.forget)
+        changed = taught.learn is not None or taught.forget is not None
+        return self._saved(taught.reply) if changed else taught.reply
+
     def learn(self, script: Script) -> None:
         self.scripts[script.name] = script
         self.store.scripts[script.name] = script
@@ -390,9 +409,10 @@ class Session:
         corrected = self._parts[part][1] if part is not None and reading.corrects is not None else None
         if reading.corrects is not None:
             reading.notes.append(f"corrects {reading.corrects}")
-        planned: list[tuple[Instruction, Goal, list | None, int, str]] = []
+        planned: list[tuple[Instruction, Planned, str]] = []
         pending = self.goals.pending()
         ahead = pending[-1].said if pending and corrected is None else None
+        at = self.situation()
         for k, ins0 in enumerate(said):
             # what is done before it: the part before, or the task it will wait for ("now put it down")
             ins = self._prepared(ins0, planned[-1][0] if planned else ahead)
@@ -400,30 +420,35 @@ class Session:
                 self._reply(ins)
                 return False
             description = self.describe(ins)
-            after = planned[-1][1] if planned else (pending[-1].goal if pending and corrected is None else None)
+            after = planned[-1][1].goal if planned else (pending[-1].goal if pending and corrected is None else None)
+            # The first part is planned now, from here (a task behind one under way, too: whether it can be
+            # done is said before "OK"); a part after it is planned when it starts, from where the robot is then.
+            request = Request(ins, reading.corrects, corrected if k == 0 else None, after,
+                              now=k == 0)
             try:
-                goal, steps, undo = self.tasking.plan_for(reading, ins, corrected if k == 0 else None, after)
+                found = plan_instruction(at, request, self.goals)
             except ExpandError as err:  # a script from a hand-edited store, say: the robot says so and goes on
                 self._reply(f"I cannot {description}: {err}.")
                 return False
-            if goal is None or (ins.action in NEEDS_SCRIPT and ins.action not in self.scripts):
+            if isinstance(found, Refusal) or (ins.action in NEEDS_SCRIPT and ins.action not in self.scripts):
+                if isinstance(found, Refusal) and found.kind == "unreachable":
+                    self._reply(f"I cannot {description}.")
+                    return False
                 phrase = self.describe(ins, generic=True)
                 self._reply(f"I cannot {phrase} because I do not know how to {phrase}.")
                 return False
-            live = corrected if corrected is not None and corrected in self.goals.pending() else None
-            if k == 0 and steps is None and not self.goals.feasible(goal, live):  # planned once, with any undo
-                self._reply(f"I cannot {description}.")
-                return False
-            refused = self._refused(steps)
+            reading.notes.extend(found.notes)
+            given = list(found.given) if found.given is not None else None
+            refused = self._refused(given)
             if refused is not None:
                 self._reply(f"I cannot {description}: {refused}.")
                 return False
-            leaving = self._off_the_map(steps) if k == 0 and (corrected is not None or not pending) else None
+            leaving = self._off_the_map(given) if k == 0 and (corrected is not None or not pending) else None
             if leaving is not None:
                 self._reply(f"I cannot {description}: {leaving}.")
                 return False
-            planned.append((ins0, goal, steps, undo, description))
-        if corrected is None and len(planned) == 1 and self._already(planned[0][0], planned[0][1], planned[0][4]):
+            planned.append((ins0, found, description))
+        if corrected is None and len(planned) == 1 and self._already(planned[0][0], planned[0][1].goal, planned[0][2]):
             self._reply("I'm already doing that.")
             return True
         waiting = self.goals.pending()
@@ -432,18 +457,18 @@ class Session:
         else:
             self._reply("OK.")
         if len(planned) > 1:
-            self._emit("sequence", " → ".join(f"{i + 1}. {p[4]}" for i, p in enumerate(planned)))
+            self._emit("sequence", " → ".join(f"{i + 1}. {p[2]}" for i, p in enumerate(planned)))
         self._say_remarks(reading)
         if corrected is not None and part is not None:
             # A correction of an earlier part of a sequence: the parts after it are asked again after it.
             for _, t in reversed(self._parts[part + 1:]):  # the last first, so none starts as another is dropped
                 self.goals.cancel(t)
         parts: list[tuple[Instruction, Task]] = []
-        for k, (ins0, goal, steps, undo, description) in enumerate(planned):
+        for k, (ins0, found, description) in enumerate(planned):
             if k == 0 and corrected is not None:
-                task = self.goals.replace(corrected, goal, description, steps, undo, said=ins0)
+                task = self.goals.replace(corrected, found, description, said=ins0)
             else:
-                task = self.goals.submit(goal, description, steps, undo, said=ins0)
+                task = self.goals.submit(found, description, said=ins0)
             parts.append((ins0, task))
         if corrected is not None and part is not None:
             parts = self._parts[:part] + parts

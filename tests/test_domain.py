@@ -87,3 +87,29 @@ def test_fast_downward_can_plan_for_the_session_when_installed() -> None:
     s = Session("office", planner="fd")
     assert s.say("Put the red block on the Beta desk.") == ["OK."]
     assert s.run_until_idle(120) and s.holds(("on", "red_block", "beta_desk"))
+
+
+def test_each_instruction_is_planned_once_with_its_undo() -> None:
+    """A correction is planned once when it is said (the undo, then the goal from what the undo leaves) and
+    started from that plan: starting it asks the planner nothing again."""
+    from planner.goal_manager import GoalManager
+
+    asked: list[str] = []
+    s = Session("kitchen")
+    planned = s.goals.plan
+
+    def counted(state, goal):  # type: ignore[no-untyped-def]
+        asked.append(str(goal))
+        return planned(state, goal)
+
+    s.goals.plan = counted  # type: ignore[method-assign]
+    assert s.say("Deliver meal number three.") == ["OK."]
+    assert len(asked) == 1
+    s.advance(12.0)
+    asked.clear()
+    assert s.say("Actually, deliver meal number one.")[0] == "OK."
+    assert asked == ["(on soda soda_bin) and not (on soda plate)",
+                     "(on cereal plate) and (on milk plate) and (on peaches plate)"]
+    s.advance(0.5)
+    assert len(asked) == 2  # started from the plan made when it was said
+    assert isinstance(s.goals, GoalManager) and s.goals.current is not None and s.goals.current.undo == 4

@@ -10,6 +10,7 @@ from pathlib import Path
 import pytest
 
 from planner.strips import Goal
+from planner.tasking import Planned
 from repl.replay import replay_file
 from repl.session import Session
 from repl.transcript import TranscriptError, parse
@@ -40,7 +41,7 @@ def test_a_long_queue_of_goals_already_met_does_not_overflow_the_stack() -> None
     s = Session("office")
     assert s.say("Go to the Beta desk.") == ["OK."]
     for i in range(3000):  # more than Python's recursion limit
-        s.goals.submit(Goal(), f"nothing {i}")
+        s.goals.submit(Planned.goal_only(Goal()), f"nothing {i}")
     assert s.run_until_idle(60)
     achieved = [e.text for e in s.log if e.kind == "achieved"]
     assert len(achieved) == 3001 and achieved[-1] == "nothing 2999"

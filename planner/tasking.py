@@ -1,0 +1,227 @@
+"""What an instruction asks of this world, planned once: its goal state, its steps (a script's or a move's, or
+the planner's) and the undo steps a correction needs first (paper §3.3-3.6, §4.1.3, §5).
+
+`plan_instruction` is the one planning function the session calls per instruction. It reads a `Situation`
+taken once, and returns a frozen `Planned` (or a `Refusal`) that the goal manager starts from as it is, so
+nothing is planned twice."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import Literal, Mapping, Protocol
+
+from nlu.semantics import Instruction
+from nlu.words import DIRECTIONS, MOTION_ACTIONS
+from planner.domain import Domain
+from planner.goal_manager import Task
+from planner.library import GOALS
+from planner.actions import bind
+from planner.motion import motion_plan
+from planner.scripts import Call, Script, expand
+from planner.strips import Fact, Goal, GroundAction
+from planner.undo import undo_for
+
+
+@dataclass(frozen=True)
+class Situation:
+    """What planning reads of the world and of what the robot knows, taken once per utterance."""
+
+    facts: frozenset[Fact]
+    pose: tuple[float, float, float]  # x, y (metres) and the heading in radians, unwrapped
+    primitives: frozenset[str]
+    grid: float | None = None  # a map world's square, in metres
+    scripts: Mapping[str, Script] = field(default_factory=lambda: MappingProxyType({}))
+    meals: Mapping[str, tuple[str, ...]] = field(default_factory=lambda: MappingProxyType({}))  # meal -> foods
+    plate: str | None = None
+
+
+@dataclass(frozen=True)
+class Request:
+    """One instruction to plan, and where it stands in the conversation."""
+
+    ins: Instruction
+    corrects: Instruction | None = None  # what the person said before, that this corrects
+    corrected: Task | None = None  # the task that instruction became, when this replaces it
+    after: Goal | None = None  # the goal of the task this one will wait for: where a relative move begins
+    now: bool = True  # planned now, from the situation; a later part of a sequence is planned when it starts
+
+
+@dataclass(frozen=True)
+class Planned:
+    """An instruction's goal and how to reach it."""
+
+    goal: Goal
+    given: tuple[GroundAction, ...] | None  # fixed steps (a script, a move), undo moves first; None: planned
+    given_undo: int  # how many of the given steps undo a corrected move
+    steps: tuple[GroundAction, ...] | None  # the whole plan from `state`, undo first; None: plan at the start
+    undo: int  # how many of `steps` undo what the corrected task did
+    undo_goal: Goal | None  # what those steps achieve
+    state: frozenset[Fact]  # the state it was planned from: the goal manager uses `steps` only from there
+    notes: tuple[str, ...] = ()  # for :why ("changes step 2 of retrieveFrom: ...")
+
+    @classmethod
+    def goal_only(cls, goal: Goal) -> Planned:
+        """A goal to be planned when its task starts."""
+        return cls(goal, None, 0, None, 0, None, frozenset())
+
+
+@dataclass(frozen=True)
+class Refusal:
+    """Why an instruction cannot be planned: no way to do it is known, or its goal cannot be reached."""
+
+    kind: Literal["unknown", "unreachable"]
+
+
+class Planner(Protocol):
+    """What planning needs of the goal manager: its plans (kept, so starting a task plans nothing again)
+    and its model of the primitives."""
+
+    domain: Domain | None
+    actions: list[GroundAction]
+
+    def plan(self, state: frozenset[Fact], goal: Goal) -> list[GroundAction] | None: ...
+
+
+def plan_instruction(at: Situation, req: Request, planner: Planner) -> Planned | Refusal:
+    """The goal of `req.ins`, its steps and the undo steps a correction needs, from the situation `at`."""
+    ins, corrected = req.ins, req.corrected
+    notes: list[str] = []
+    moves = _move_plan(at, req) or motion_plan(ins, req.corrects, corrected, at.pose)
+    given, given_undo = moves if moves is not None else (_script_plan(at, req, notes, planner), 0)
+    goal = goal_for(at, ins, corrected, _cell_of(req.after.holds) if req.after is not None else None)
+    if goal is None and ins.action in at.scripts:
+        goal = Goal()  # a script with no goal state: done when its steps are
+    if goal is None:
+        return Refusal("unknown")
+    undo = undo_for(corrected, at.facts, goal)
+    wanted = undo.goal if undo is not None and undo.needed else None
+    steps: list[GroundAction] | None = None
+    undo_steps = planner.plan(at.facts, wanted) if wanted is not None and req.now else None
+    if req.now and given is None:
+        after = at.facts
+        for step in undo_steps or []:
+            after = step.apply(after)
+        rest = planner.plan(after, goal)
+        if rest is None and undo_steps is not None:
+            rest, undo_steps = planner.plan(at.facts, goal), None  # the undo is given up at the start, and said
+        if rest is None:
+            return Refusal("unreachable")
+        steps = (undo_steps or []) + rest
+    elif req.now and given is not None:
+        steps = (undo_steps or []) + list(given)
+    if wanted is not None and undo_steps is None:
+        steps = None  # an undo that cannot be planned: the goal manager says so when it starts, and goes on
+    return Planned(
+        goal=goal,
+        given=tuple(given) if given is not None else None,
+        given_undo=given_undo,
+        steps=tuple(steps) if steps is not None else None,
+        undo=len(undo_steps) if undo_steps is not None else given_undo,
+        undo_goal=wanted if undo_steps is not None else None,
+        state=at.facts,
+        notes=tuple(notes),
+    )
+
+
+def goal_for(at: Situation, ins: Instruction, corrected: Task | None = None,
+             after: tuple[int, int] | None = None) -> Goal | None:
+    """The goal state an instruction asks for; None when nothing known reaches it."""
+    if ins.action in MOTION_ACTIONS:
+        return Goal()  # done when its steps are: where it ends is read off the body
+    if ins.action == "move":
+        x, y = _move_target(at, ins, corrected, after)
+        return Goal(frozenset({("cell", "robot", str(x), str(y))}))
+    if ins.action == "deliver":
+        return _meal_goal(at, ins)
+    if ins.action not in GOALS:
+        return None
+    params, templates = GOALS[ins.action]
+    binding = {p: a.symbol or "" for p, a in zip(params, ins.args)}
+    return Goal(frozenset(f for t in templates for f in bind(t, binding)))
+
+
+def _meal_goal(at: Situation, ins: Instruction) -> Goal | None:
+    """A meal is its foods on the plate; "with fries instead of grapes" swaps items (paper §4.2.1)."""
+    foods = list(at.meals.get(ins.args[0].symbol or "", ()))
+    if not foods or at.plate is None:
+        return None
+    for new, old in ins.swaps:
+        foods = [new if f == old else f for f in foods]
+    facts = tuple(("on", f, at.plate) for f in foods)
+    return Goal(frozenset(facts), order=facts)
+
+
+def _move_target(at: Situation, ins: Instruction, corrected: Task | None,
+                 after: tuple[int, int] | None) -> tuple[int, int]:
+    """A relative move counts from where the robot stood before the move it corrects (paper §5)."""
+    start = _cell_of(corrected.start_facts if corrected is not None else None) or after or _cell_of(at.facts) \
+        or (0, 0)
+    dx, dy = DIRECTIONS[ins.args[0].symbol or "up"]
+    n = float(ins.args[1].symbol or 1)  # squares; a distance in metres may be a fraction ("50 cm")
+    return round(start[0] + dx * n), round(start[1] + dy * n)
+
+
+def _move_plan(at: Situation, req: Request) -> tuple[list[GroundAction], int] | None:
+    """Moves are relative, so their plan is made from where the robot is: first undo the part of a
+    corrected move already made, then make the new move (paper §5). Returns the steps and how many undo."""
+    ins, corrected = req.ins, req.corrected
+    if ins.action != "move" or "move" not in at.primitives:
+        return None
+    grid = at.grid or 1.0
+    x, y = at.pose[0] / grid, at.pose[1] / grid
+    after = _cell_of(req.after.holds) if req.after is not None else None
+    if after is not None and corrected is None:  # queued: it begins where the task before it ends
+        x, y = after
+    undo: list[GroundAction] = []
+    start = _cell_of(corrected.start_facts if corrected is not None else None)
+    target = _move_target(at, ins, corrected, after)
+    if corrected is not None and corrected.goal == Goal(frozenset({("cell", "robot", str(target[0]), str(target[1]))})):
+        start = None  # the same move again (going on after a halt): straight on to where it was going
+    if start is not None:
+        undo = _axis_moves(x, y, *start)
+        x, y = start
+    return undo + _axis_moves(x, y, *target), len(undo)
+
+
+def _script_plan(at: Situation, req: Request, notes: list[str], planner: Planner) -> list[GroundAction] | None:
+    """An action with a script runs the script's primitives. A correction of a running script changes
+    the step found by searching its steps in reverse chronological order (paper §4.1.3)."""
+    ins, corrected, old = req.ins, req.corrected, req.corrects
+    if ins.action not in at.scripts:
+        return None
+    call = Call(ins.action, tuple(a.symbol or "" for a in ins.args))
+    steps = [_ground(at, e.call, planner) for e in expand(call, dict(at.scripts), set(at.primitives))]
+    if corrected is None or old is None or not corrected.fixed or old.action != ins.action:
+        return steps
+    changed = {a.symbol for a, b in zip(old.args, ins.args) if a.symbol != b.symbol}
+    done = corrected.plan[: corrected.index + 1]
+    k = next((i for i in range(len(done) - 1, -1, -1) if changed & set(done[i].call_args)), None)
+    if k is None:
+        return steps
+    notes.append(f"changes step {k + 1} of {old.action}: {done[k]} → {steps[k]}")
+    unchanged = [str(x) for x in steps[:k]] == [str(x) for x in corrected.plan[:k]]
+    return steps[k:] if unchanged else steps
+
+
+def _ground(at: Situation, call: Call, planner: Planner) -> GroundAction:
+    """The planner's model of a primitive call, for its effects and whether they can be undone."""
+    domain = planner.domain
+    matches = domain.matching(call.name, call.args, at.facts) if domain is not None else \
+        [a for a in planner.actions if a.name == call.name and a.call_args == call.args]
+    fitting = [a for a in matches if a.pre <= at.facts]
+    return (fitting or matches or [GroundAction(call.name, call.args)])[0]
+
+
+def _cell_of(facts: frozenset[Fact] | None) -> tuple[int, int] | None:
+    cell = next((f for f in facts or () if f[:2] == ("cell", "robot")), None)
+    return (int(cell[2]), int(cell[3])) if cell else None
+
+
+def _axis_moves(x: float, y: float, tx: int, ty: int) -> list[GroundAction]:
+    """Moves along the axes from (x, y) to the cell (tx, ty); a fraction undoes a move cut short."""
+    out = []
+    for delta, positive, negative in ((tx - x, "right", "left"), (ty - y, "up", "down")):
+        if abs(delta) > 0.05:
+            distance = f"{abs(delta):.2f}".rstrip("0").rstrip(".")
+            out.append(GroundAction("move", (positive if delta > 0 else negative, distance)))
+    return out
