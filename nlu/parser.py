@@ -1,6 +1,7 @@
 """Parsing tagged words with lark into typed semantics, and turning failed parses into specific replies."""
 from __future__ import annotations
 
+import threading
 from importlib import resources
 from typing import Any, Iterator
 
@@ -27,9 +28,24 @@ class _TaggedLexer(Lexer):
 
 
 _GRAMMAR = resources.files("nlu").joinpath("grammar.lark").read_text()
-# Earley: optional words and slots in either order ("move two steps left", "move left two steps") need no
-# lookahead tricks; utterances are a few words, so it costs a millisecond or two.
-_LARK = Lark(_GRAMMAR, parser="earley", lexer=_TaggedLexer, ambiguity="resolve")
+_built: list[Lark] = []
+_building = threading.Lock()
+
+
+def grammar() -> Lark:
+    """The parser, built on first use. Earley: optional words and slots in either order ("move two steps left",
+    "move left two steps") need no lookahead tricks; utterances are a few words, so a parse costs a
+    millisecond or two. Building it analyses the grammar (about a tenth of a second), so the REPL has it
+    built in the background while the prompt first shows (`build_in_background`)."""
+    with _building:
+        if not _built:
+            _built.append(Lark(_GRAMMAR, parser="earley", lexer=_TaggedLexer, ambiguity="resolve"))
+    return _built[0]
+
+
+def build_in_background() -> None:
+    """Build the parser in a thread now, so the first utterance does not wait for it."""
+    threading.Thread(target=grammar, name="grammar", daemon=True).start()
 
 
 def _verb(c: list[Any]) -> str:
@@ -446,7 +462,7 @@ def _parse_tree(tokens: list[Token]) -> Tree:
     found = _TREES.get(kinds)
     if found is None:
         try:
-            found = _LARK.parse(tokens)
+            found = grammar().parse(tokens)
         except UnexpectedInput as err:
             found = err
         if len(_TREES) >= _TREES_KEPT:

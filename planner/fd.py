@@ -13,11 +13,12 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 from planner.actions import ActionSchema
 from planner.pddl import Names, PddlTask, export
-from planner.strips import Fact, Goal, GroundAction, in_order
+from planner.strips import Check, Fact, Goal, GroundAction, Stopped, in_order
 
 # Optimal (A* with LM-cut), as doinstead's own planner is on small tasks; "lama-first" is FD's fast satisficing one.
 OPTIMAL = "astar(lmcut())"
@@ -51,7 +52,7 @@ def available() -> bool:
     return driver() is not None
 
 
-def run(domain: Path, problem: Path, search: str = OPTIMAL, timeout: float | None = 300.0,
+def run(domain: Path, problem: Path, search: str = OPTIMAL, timeout: float | None = 300.0, check: Check | None = None,
         workdir: Path | None = None) -> list[tuple[str, ...]] | None:
     """Run FD on PDDL files: the plan's steps as words ('goto', 'beta_desk'), or None when FD proves there is
     none. `search`: an alias ('lama-first', 'seq-opt-lmcut') or a search string ('astar(lmcut())')."""
@@ -65,16 +66,32 @@ def run(domain: Path, problem: Path, search: str = OPTIMAL, timeout: float | Non
     args = [*command, *how, "--plan-file", str(plan_file), str(domain), str(problem)]
     if not how:
         args += ["--search", search]
-    try:
-        done = subprocess.run(args, cwd=work, capture_output=True, text=True, timeout=timeout)
-    except subprocess.TimeoutExpired as err:
-        raise FDError(f"Fast Downward found no plan in {timeout:g} s") from err
+    done = _finish(args, work, timeout, check)
     if done.returncode in _UNSOLVABLE:
         return None
     if done.returncode != 0 or not plan_file.is_file():
         tail = (done.stderr or done.stdout).strip().splitlines()[-5:]
         raise FDError(f"Fast Downward failed (exit {done.returncode}): " + " | ".join(tail))
     return read_plan_file(plan_file)
+
+
+def _finish(args: list[str], work: Path, timeout: float | None, check: Check | None) -> subprocess.CompletedProcess[str]:
+    """Run FD to its end, or until `check` says to stop (Stopped), or the timeout (FDError)."""
+    with subprocess.Popen(args, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) as proc:
+        start = time.monotonic()
+        while True:
+            try:
+                out, err = proc.communicate(timeout=0.05 if check is not None else timeout)
+                return subprocess.CompletedProcess(args, proc.returncode, out, err)
+            except subprocess.TimeoutExpired:
+                stop = check is not None and check()
+                late = timeout is not None and time.monotonic() - start > timeout
+                if stop or late or check is None:
+                    proc.kill()
+                    proc.communicate()
+                    if stop:
+                        raise Stopped from None
+                    raise FDError(f"Fast Downward found no plan in {timeout:g} s") from None
 
 
 def read_plan_file(path: Path) -> list[tuple[str, ...]]:
@@ -88,33 +105,35 @@ def read_plan_file(path: Path) -> list[tuple[str, ...]]:
 
 
 def solve_pddl(task: PddlTask, objects: dict[str, list[str]], state: frozenset[Fact] | None = None,
-               search: str = OPTIMAL, timeout: float | None = 300.0) -> list[GroundAction] | None:
+               search: str = OPTIMAL, timeout: float | None = 300.0, check: Check | None = None,
+               ) -> list[GroundAction] | None:
     """Solve an exported task with FD: the plan as the robot's ground actions (checked from `state`)."""
     with tempfile.TemporaryDirectory(prefix="doinstead-fd-") as tmp:
         domain, problem = task.write(tmp)
-        steps = run(domain, problem, search, timeout)
+        steps = run(domain, problem, search, timeout, check=check)
     return None if steps is None else task.read_plan(steps, objects, state)
 
 
 def solve_with_fd(state: frozenset[Fact], goal: Goal, actions: list[GroundAction], *,
                   schemas: list[ActionSchema] | None = None, objects: dict[str, list[str]] | None = None,
-                  search: str = OPTIMAL, timeout: float | None = 300.0) -> list[GroundAction] | None:
+                  search: str = OPTIMAL, timeout: float | None = 300.0,
+                  check: Check | None = None) -> list[GroundAction] | None:
     """`planner.strips.plan` with FD: a plan from state to goal of the given ground actions, or None if there
     is none. A goal with an order is planned fact by fact, as `plan` does. With the schemas and objects the
     actions were ground from, FD is given the lifted domain (its own grounding is much faster than reading
     every ground action); without, each ground action is a PDDL action of its own."""
     if goal.order:
         return in_order(state, goal, lambda s, part: solve_with_fd(s, part, actions, schemas=schemas, objects=objects,
-                                                                    search=search, timeout=timeout))
+                                                                    search=search, timeout=timeout, check=check))
     if goal.satisfied(state):
         return []
     if schemas is not None and objects is not None:
         # the steps read back are equal to the ground actions `ActionSchema.ground` makes of the schemas
-        return solve_pddl(export(schemas, objects, state, goal), objects, state, search, timeout)
+        return solve_pddl(export(schemas, objects, state, goal), objects, state, search, timeout, check)
     ground = ground_task(state, goal, actions)
     with tempfile.TemporaryDirectory(prefix="doinstead-fd-") as tmp:
         domain, problem = ground.write(tmp)
-        plan = run(domain, problem, search, timeout)
+        plan = run(domain, problem, search, timeout, check=check)
     if plan is None:
         return None
     return [actions[int(words[0].lower().rsplit("-", 1)[1])] for words in plan]

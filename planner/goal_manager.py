@@ -1,13 +1,16 @@
 """The goal manager: the current goal, its plan and how far execution has got; adopt, queue, replace, cancel."""
 from __future__ import annotations
 
+import threading
 from collections import deque
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Any, Callable, Protocol
 
 from planner.domain import Domain
 from planner.monitor import Locate, Mismatch, Name, cap, compare, explain, objects_of, watched
-from planner.strips import Fact, Goal, GroundAction, fact_str, plan
+from planner.strips import Check, Fact, Goal, GroundAction, fact_str, plan
 from planner.undo import undo_for
 
 
@@ -26,7 +29,7 @@ class Actuator(Protocol):
 
 
 Emit = Callable[[str, str], None]
-Solver = Callable[[frozenset[Fact], Goal], "list[GroundAction] | None"]
+Solver = Callable[[frozenset[Fact], Goal, "Check | None"], "list[GroundAction] | None"]
 
 
 @dataclass
@@ -81,8 +84,22 @@ class GoalManager:
         self.queue: deque[Task] = deque()
         self.paused = False  # halted by "Wait." / a correction not understood, until resumed or replaced
         self._plans: dict[tuple[frozenset[Fact], Goal], list[GroundAction] | None] = {}  # plan's last answers
+        # Set from another thread to stop the planning of what was just said (strips.Stopped is raised).
+        self.interrupt = threading.Event()
+        self._check: Check | None = None
 
     # -- what the session asks for -------------------------------------------------------------
+    @contextmanager
+    def interruptible(self) -> Iterator[None]:
+        """Planning inside may be stopped by `interrupt` (whoever sets it clears it before the next utterance):
+        the planning of an instruction as it is said. A task that starts later from the queue is planned to its
+        end: it has been accepted already."""
+        self._check = self.interrupt.is_set
+        try:
+            yield
+        finally:
+            self._check = None
+
     def plan(self, state: frozenset[Fact], goal: Goal) -> list[GroundAction] | None:
         """A plan from `state` to `goal` over the actions the problem involves. The last few answers are
         kept: the feasibility check and the start of the task that follows it ask the same questions."""
@@ -90,8 +107,8 @@ class GoalManager:
         if key not in self._plans:
             if len(self._plans) >= 16:
                 del self._plans[next(iter(self._plans))]
-            self._plans[key] = self.solver(state, goal) if self.solver is not None else \
-                plan(state, goal, self.domain.ground(state, goal) if self.domain is not None else self.actions)
+            self._plans[key] = self.solver(state, goal, self._check) if self.solver is not None else \
+                plan(state, goal, self.domain.ground(state, goal) if self.domain is not None else self.actions, self._check)
         found = self._plans[key]
         return None if found is None else list(found)
 

@@ -113,7 +113,26 @@ BFS_STATES = 20_000
 _TOO_BIG: Any = object()
 
 
-def _breadth_first(task: Task, limit: int) -> list[Operator] | None:
+class Stopped(Exception):
+    """Planning was stopped from outside (the person said something else meanwhile)."""
+
+
+Check = Callable[[], bool]  # whether to stop planning now; asked every few hundred states
+
+
+class _Stoppable:
+    """A pyperplan heuristic that stops the search when asked: the search calls it once per state."""
+
+    def __init__(self, heuristic: Any, check: Check) -> None:
+        self.heuristic, self.check = heuristic, check
+
+    def __call__(self, node: Any) -> Any:
+        if self.check():
+            raise Stopped
+        return self.heuristic(node)
+
+
+def _breadth_first(task: Task, limit: int, check: Check | None = None) -> list[Operator] | None:
     """The shortest plan by breadth-first search over states; _TOO_BIG after `limit` states (search it otherwise)."""
     start = task.initial_state
     if task.goal_reached(start):
@@ -139,16 +158,20 @@ def _breadth_first(task: Task, limit: int) -> list[Operator] | None:
                 return steps[::-1]
             if len(came) > limit:
                 return _TOO_BIG
+            if check is not None and len(came) % 64 == 0 and check():
+                raise Stopped
             frontier.append(succ)
     return None
 
 
-def plan(state: frozenset[Fact], goal: Goal, actions: list[GroundAction]) -> list[GroundAction] | None:
+def plan(state: frozenset[Fact], goal: Goal, actions: list[GroundAction],
+         check: Check | None = None) -> list[GroundAction] | None:
     """A plan from state to goal — optimal when the task is small — or None if there is none.
-    A goal with an order is planned fact by fact, each part from the state the last one leaves."""
+    A goal with an order is planned fact by fact, each part from the state the last one leaves.
+    `check`: asked now and then during the search; when it says so, Stopped is raised."""
     if goal.order:
-        return in_order(state, goal, lambda s, g: _plan(s, g, actions))
-    return _plan(state, goal, actions)
+        return in_order(state, goal, lambda s, g: _plan(s, g, actions, check))
+    return _plan(state, goal, actions, check)
 
 
 def in_order(state: frozenset[Fact], goal: Goal,
@@ -169,7 +192,10 @@ def in_order(state: frozenset[Fact], goal: Goal,
     return steps
 
 
-def _plan(state: frozenset[Fact], goal: Goal, actions: list[GroundAction]) -> list[GroundAction] | None:
+def _plan(state: frozenset[Fact], goal: Goal, actions: list[GroundAction],
+          check: Check | None = None) -> list[GroundAction] | None:
+    if check is not None and check():
+        raise Stopped
     if goal.satisfied(state):
         return []
     # pyperplan rejects negative goals: each negated fact gets a complementary "not-" fact.
@@ -198,11 +224,12 @@ def _plan(state: frozenset[Fact], goal: Goal, actions: list[GroundAction]) -> li
         facts |= o.preconditions | o.add_effects | o.del_effects
     # Facts no operator tests or changes (where the other 79 foods lie) only make every search state bigger.
     task = Task("doinstead", facts, S(init) & facts, S(goals), operators)
-    found = _breadth_first(task, BFS_STATES) if len(operators) <= OPTIMAL_UP_TO else None
+    found = _breadth_first(task, BFS_STATES, check) if len(operators) <= OPTIMAL_UP_TO else None
+    stoppable = (lambda h: _Stoppable(h, check)) if check is not None else (lambda h: h)  # noqa: E731
     if found is _TOO_BIG:
-        found = astar_search(task, LmCutHeuristic(task))
+        found = astar_search(task, stoppable(LmCutHeuristic(task)))
     elif len(operators) > OPTIMAL_UP_TO:
-        found = greedy_best_first_search(task, hFFHeuristic(task))
+        found = greedy_best_first_search(task, stoppable(hFFHeuristic(task)))
     if found is None:
         return None
     return [by_name[o.name] for o in found]

@@ -15,11 +15,13 @@ from prompt_toolkit.patch_stdout import patch_stdout
 
 from rich.text import Text
 
+from nlu.parser import build_in_background
 from repl.commands import COMMANDS, Quit, dispatch
 from repl.guard import report
 from repl.session import Session
 from repl.speech.feed import HEARD_PROMPT, Item, feed
 from repl.view import event_text, to_ansi
+from repl.worker import Worker
 from sim2d.render import describe
 
 TICK = 1 / 30  # how often the ticker wakes; the physics itself always steps at Session.dt
@@ -107,9 +109,10 @@ def history_at(path: Path | None) -> History:
         return InMemoryHistory()
 
 
-async def _tick(session: Session, printer: EventPrinter) -> None:
+async def _tick(session: Session, printer: EventPrinter, worker: Worker | None = None) -> None:
     """Step the physics to keep pace with the wall clock while the prompt waits for typing; say what was
-    heard (microphone, `--wav`, `:hear`) when its time comes."""
+    heard (microphone, `--wav`, `:hear`) when its time comes. While the worker plans what was said, the world
+    waits for it."""
     last = time.monotonic()
     owed = 0.0
     heard_at = [time.monotonic()]  # when the last heard utterance was said
@@ -130,6 +133,10 @@ async def _tick(session: Session, printer: EventPrinter) -> None:
         now = time.monotonic()
         owed = min(owed + now - last, 1.0)  # after a stall, don't race to catch up
         last = now
+        if worker is not None and worker.busy:
+            owed = 0.0  # simulated time stands still while the plan is made: the plan is for the world it saw
+            printer.flush()
+            continue
         try:
             while owed >= session.dt:
                 session.step()
@@ -143,36 +150,65 @@ async def _tick(session: Session, printer: EventPrinter) -> None:
 
 async def run_interactive(session: Session, history: Path | None, listen: bool = False) -> None:
     # NO_COLOR (no-color.org) turns colour off, which also makes the output easy to match in tests.
+    build_in_background()  # the parser is analysed while the prompt first shows
     printer = EventPrinter(session, color="NO_COLOR" not in os.environ)
+    worker = Worker(session)
+    shown = [describe(session.world)]
+
+    def toolbar() -> str:
+        if worker.busy:  # the worker thread has the world: show what it is doing, not a half-made state
+            return worker.progress() or shown[0]
+        shown[0] = describe(session.world)
+        return shown[0]
+
     prompt: PromptSession[str] = PromptSession(
         history=history_at(history),
         completer=_LiveCompleter(session),
         complete_while_typing=False,
-        bottom_toolbar=lambda: describe(session.world),
-        refresh_interval=0.5,
+        bottom_toolbar=toolbar,
+        refresh_interval=0.25,
     )
     emit(f"doinstead — world '{session.world_name}'. Type an instruction, or :help.", printer.color)
     if listen:
         emit(Text(start_listening(session)), printer.color)
+    lines: asyncio.Queue[str] = asyncio.Queue()
     with patch_stdout(raw=True):
-        ticker = asyncio.create_task(_tick(session, printer))
+        ticker = asyncio.create_task(_tick(session, printer, worker))
+        handler = asyncio.create_task(_handle_lines(session, printer, worker, lines, prompt))
         try:
-            while True:
+            while not handler.done():
                 try:
                     line = await prompt.prompt_async("you> ")
                 except KeyboardInterrupt:
                     continue  # Ctrl-C clears the line
                 except EOFError:
                     break
-                try:
-                    handle(session, line, printer, realtime=True)
-                except Quit:
-                    break
-                except Exception as err:  # a bug in a handler must not end the session
-                    emit(report(f"handling {line[:60]!r}", err, session), printer.color)
+                worker.typed(line)
+                lines.put_nowait(line)
         finally:
             ticker.cancel()
+            handler.cancel()
             stop_listening(session)
+
+
+async def _handle_lines(session: Session, printer: EventPrinter, worker: Worker, lines: asyncio.Queue[str],
+                        prompt: PromptSession[str]) -> None:
+    """Handle typed lines in order: a meta-command on the loop, an utterance in the worker. `:quit` ends
+    the prompt."""
+    while True:
+        line = await lines.get()
+        try:
+            if line.strip().startswith(":") or not line.strip():
+                handle(session, line, printer, realtime=True)
+            else:
+                await worker.say(line)
+                printer.flush()
+        except Quit:
+            if prompt.app.is_running:
+                prompt.app.exit(exception=EOFError())
+            return
+        except Exception as err:  # a bug in a handler must not end the session
+            emit(report(f"handling {line[:60]!r}", err, session), printer.color)
 
 
 def start_listening(session: Session) -> str:

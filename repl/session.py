@@ -15,7 +15,7 @@ from planner import GoalManager, Task
 from planner.domain import Domain
 from planner.library import GOAL_PHRASES, NEEDS_SCRIPT, schemas_for
 from planner.motion import off_the_map
-from planner.strips import Fact, Goal, GroundAction
+from planner.strips import Check, Fact, Goal, GroundAction, Stopped
 from planner.scripts import ExpandError, Script, builtin_scripts
 from planner.store import Store
 from planner.tasking import Planned, Refusal, Request, Situation, plan_instruction
@@ -426,9 +426,13 @@ class Session:
             request = Request(ins, reading.corrects, corrected if k == 0 else None, after,
                               now=k == 0)
             try:
-                found = plan_instruction(at, request, self.goals)
+                with self.goals.interruptible():
+                    found = plan_instruction(at, request, self.goals)
             except ExpandError as err:  # a script from a hand-edited store, say: the robot says so and goes on
                 self._reply(f"I cannot {description}: {err}.")
+                return False
+            except Stopped:  # something else was said while it was planned (the REPL plans off its loop)
+                self._reply(f"I stopped planning {description}.")
                 return False
             if isinstance(found, Refusal) or (ins.action in NEEDS_SCRIPT and ins.action not in self.scripts):
                 if isinstance(found, Refusal) and found.kind == "unreachable":
@@ -564,7 +568,7 @@ def _measure(a: Arg) -> str:
     return {"angle": f"{a.symbol} degrees", "distance": "1 metre"}.get(a.sem_type, a.symbol or "")
 
 
-def _solver(planner: str, domain: Domain) -> Callable[[frozenset[Fact], Goal], list[GroundAction] | None] | None:
+def _solver(planner: str, domain: Domain) -> Callable[[frozenset[Fact], Goal, Check | None], list[GroundAction] | None] | None:
     """None for the built-in planner (pyperplan, grounded per problem); a Fast Downward call for "fd"."""
     if planner == "pyperplan":
         return None
@@ -575,4 +579,5 @@ def _solver(planner: str, domain: Domain) -> Callable[[frozenset[Fact], Goal], l
     if not available():
         raise FDError("Fast Downward is not installed: pip install -e '.[fd]'")
     objects = {t: list(n) for t, n in domain.objects}
-    return lambda state, goal: solve_with_fd(state, goal, [], schemas=list(domain.schemas), objects=objects)
+    return lambda state, goal, check: solve_with_fd(state, goal, [], schemas=list(domain.schemas), objects=objects,
+                                                    check=check)

@@ -1,0 +1,51 @@
+"""Saying things to the robot off the REPL's event loop, so a long plan freezes neither the prompt nor the clock.
+
+While an utterance is understood and planned in the worker thread, the ticker leaves the world alone (it
+waits, in simulated time, so nothing moves that the plan did not see), the toolbar shows "planning … 2.1 s",
+and a correction or a "stop" typed meanwhile stops the planning (nlu/interrupt.py decides which lines do).
+Lines typed meanwhile are handled in order once it ends."""
+from __future__ import annotations
+
+import asyncio
+import time
+
+from nlu.interrupt import interrupts
+from repl.session import Session
+
+FRAME = 1 / 30  # a plan quicker than this is not worth a word
+
+
+class Worker:
+    """Runs `Session.say` in a thread, one utterance at a time."""
+
+    def __init__(self, session: Session) -> None:
+        self.session = session
+        self.line: str | None = None  # what is being said (understood and planned) now
+        self.since = 0.0
+
+    @property
+    def busy(self) -> bool:
+        return self.line is not None
+
+    def progress(self) -> str | None:
+        """'planning "Go to the Beta desk." … 2.1 s' once a plan takes longer than a frame, else None."""
+        if self.line is None:
+            return None
+        took = time.monotonic() - self.since
+        return f"planning \u201c{self.line[:50]}\u201d \u2026 {took:.1f} s (a correction or \u201cstop\u201d stops it)" \
+            if took >= FRAME else None
+
+    def typed(self, line: str) -> bool:
+        """A line typed while busy: a correction or a stop stops the planning. Returns whether it did."""
+        if self.busy and not line.strip().startswith(":") and interrupts(line):
+            self.session.goals.interrupt.set()
+            return True
+        return False
+
+    async def say(self, line: str) -> None:
+        self.session.goals.interrupt.clear()  # a stop meant for the utterance before this one
+        self.line, self.since = line, time.monotonic()
+        try:
+            await asyncio.to_thread(self.session.say, line)
+        finally:
+            self.line = None

@@ -1,0 +1,109 @@
+"""A plan can be stopped part way (the REPL plans off its loop, and a correction said meanwhile stops it), and
+stopping it changes nothing the person would notice but the reply."""
+from __future__ import annotations
+
+import asyncio
+import time
+
+import pytest
+
+from nlu.interrupt import interrupts
+from planner import fd
+from planner.strips import OPTIMAL_UP_TO, Stopped, plan
+from repl.bench import _meal_problem
+from repl.session import Session
+from repl.worker import Worker
+
+
+def _asked_after(n: int):  # type: ignore[no-untyped-def]
+    """A check that says 'stop' the n-th time it is asked."""
+    asked = [0]
+
+    def check() -> bool:
+        asked[0] += 1
+        return asked[0] >= n
+
+    return check, asked
+
+
+@pytest.mark.parametrize("foods, plates, meal", [(20, 1, 3), (80, 3, 4)])
+def test_a_search_stops_when_asked_and_plans_in_full_when_not(foods: int, plates: int, meal: int) -> None:
+    domain, state, goal = _meal_problem(foods, plates, meal)
+    actions = domain.ground(state, goal)
+    check, asked = _asked_after(1)
+    with pytest.raises(Stopped):
+        plan(state, goal, actions, check)
+    assert asked[0] == 1
+    never, asked = _asked_after(10**9)
+    found = plan(state, goal, actions, never)
+    assert found is not None and len(found) == 4 * meal and asked[0] > 0  # asked along the way, never stopped
+
+
+def test_the_big_searches_stop_too() -> None:
+    """Beyond breadth-first search (more operators than OPTIMAL_UP_TO), the heuristic search is stopped."""
+    domain, state, goal = _meal_problem(80, 3, 4)
+    actions = domain.everything() if hasattr(domain, "everything") else domain.ground(state, goal)
+    assert len(actions) > OPTIMAL_UP_TO
+    check, _ = _asked_after(3)
+    with pytest.raises(Stopped):
+        plan(state, goal.__class__(goal.holds), actions, check)
+
+
+def test_a_stopped_instruction_is_said_and_changes_nothing() -> None:
+    s = Session("kitchen")
+    before = s.facts()
+    s.goals.interrupt.set()  # a correction was typed while this was planned
+    assert s.say("Deliver meal number three.") == ["I stopped planning deliver meal number three."]
+    assert s.goals.idle() and s.facts() == before
+    s.goals.interrupt.clear()
+    assert s.say("Deliver meal number one.") == ["OK."]  # the next utterance is planned as ever
+    assert s.goals.current is not None and s.goals.current.plan
+
+
+def test_a_correction_stops_a_plan_under_way_and_a_stop_does_too() -> None:
+    stoppers = ["Actually, go to the Alpha desk.", "Stop!", "No, the red block.", "Never mind.",
+                "Go to the Alpha desk instead.", "I meant the Beta desk.", "Halt."]
+    others = ["Go to the Alpha desk.", "Pick up the red block.", "Then put it on the Beta desk.", ""]
+    assert all(interrupts(t) for t in stoppers)
+    assert not any(interrupts(t) for t in others)
+
+
+def test_the_worker_says_in_a_thread_and_a_correction_typed_meanwhile_stops_it() -> None:
+    s = Session("office")
+    worker = Worker(s)
+
+    async def run() -> tuple[bool, bool, bool]:
+        said = asyncio.create_task(worker.say("Go to the Beta desk."))
+        await asyncio.sleep(0)  # it starts: the line is being said
+        busy = worker.busy
+        quiet = worker.typed("Go to the Alpha desk.")  # waits its turn, stops nothing
+        stopping = worker.typed(":facts") is False and worker.typed("Actually, go to the Alpha desk.")
+        await said
+        return busy, quiet, stopping
+
+    busy, quiet, stopping = asyncio.run(run())
+    assert busy and not quiet and stopping
+    assert not worker.busy and worker.progress() is None
+    # The plan was quick, or it was stopped; either way the reply says which, and the session goes on.
+    replies = [e.text for e in s.log if e.kind == "reply"]
+    assert replies in (["OK."], ["I stopped planning go to the Beta desk."])
+    asyncio.run(worker.say("Actually, go to the Alpha desk."))  # the line typed meanwhile: the stop is cleared first
+    assert s.goals.current is not None and "alpha_desk" in str(s.goals.current.goal)
+
+
+def test_progress_is_shown_once_a_plan_takes_longer_than_a_frame() -> None:
+    worker = Worker(Session("office"))
+    worker.line, worker.since = "Go to the Beta desk.", time.monotonic() - 2.1
+    shown = worker.progress()
+    assert shown is not None and shown.startswith("planning \u201cGo to the Beta desk.\u201d \u2026 2.1 s")
+
+
+@pytest.mark.skipif(not fd.available(), reason="Fast Downward is not installed (the fd extra)")
+def test_fast_downward_is_stopped_when_asked() -> None:
+    domain, state, goal = _meal_problem(20, 1, 3)
+    objects = {t: list(n) for t, n in domain.objects}
+    check, _ = _asked_after(2)
+    start = time.monotonic()
+    with pytest.raises(Stopped):
+        fd.solve_with_fd(state, goal, [], schemas=list(domain.schemas), objects=objects, check=check)
+    assert time.monotonic() - start < 5  # killed, not waited for (FD takes seconds here)
