@@ -136,6 +136,9 @@ async def _tick(session: Session, printer: EventPrinter, worker: Worker | None =
         if worker is not None and worker.busy:
             owed = 0.0  # simulated time stands still while the plan is made: the plan is for the world it saw
             printer.flush()
+            said = worker.announce()
+            if said:
+                emit(Text(said, style="dim"), printer.color)
             continue
         try:
             while owed >= session.dt:

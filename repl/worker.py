@@ -12,7 +12,8 @@ import time
 from nlu.interrupt import interrupts
 from repl.session import Session
 
-FRAME = 1 / 30  # a plan quicker than this is not worth a word
+FRAME = 1 / 30  # a plan quicker than this is not worth a word in the toolbar
+SAY_AFTER = 0.5  # seconds: a plan longer than this is also said above the prompt, once
 
 
 class Worker:
@@ -22,6 +23,7 @@ class Worker:
         self.session = session
         self.line: str | None = None  # what is being said (understood and planned) now
         self.since = 0.0
+        self._said = False
 
     @property
     def busy(self) -> bool:
@@ -35,6 +37,14 @@ class Worker:
         return f"planning \u201c{self.line[:50]}\u201d \u2026 {took:.1f} s (a correction or \u201cstop\u201d stops it)" \
             if took >= FRAME else None
 
+    def announce(self) -> str | None:
+        """Once per utterance whose planning takes longer than SAY_AFTER: the line to show above the prompt
+        (the toolbar, which not every terminal draws, counts the seconds)."""
+        if self.line is None or self._said or time.monotonic() - self.since < SAY_AFTER:
+            return None
+        self._said = True
+        return "planning … (a correction or “stop” stops it)"
+
     def typed(self, line: str) -> bool:
         """A line typed while busy: a correction or a stop stops the planning. Returns whether it did."""
         if self.busy and not line.strip().startswith(":") and interrupts(line):
@@ -44,7 +54,7 @@ class Worker:
 
     async def say(self, line: str) -> None:
         self.session.goals.interrupt.clear()  # a stop meant for the utterance before this one
-        self.line, self.since = line, time.monotonic()
+        self.line, self.since, self._said = line, time.monotonic(), False
         try:
             await asyncio.to_thread(self.session.say, line)
         finally:

@@ -67,3 +67,24 @@ def test_bad_input_and_ctrl_c_keep_the_session(repl):
     repl.expect("you>")  # Ctrl-D at the next prompt, as a person would press it
     repl.sendcontrol("d")
     repl.expect(pexpect.EOF)
+
+
+@pytest.mark.skipif(not __import__("planner.fd").fd.available(), reason="Fast Downward is not installed (the fd extra)")
+def test_a_slow_plan_shows_progress_and_a_stop_typed_meanwhile_stops_it(tmp_path):
+    """Fast Downward plans a meal in about a second, a process per food: the prompt stays, the toolbar says
+    it is planning ("planning …" above the prompt, the seconds in the toolbar), and "Stop." typed meanwhile stops the planning; the next instruction is planned as ever."""
+    child = pexpect.spawn(
+        sys.executable, [FAST_REPL, "1", "--world", "kitchen", "--planner", "fd", "--history", str(tmp_path / "h")],
+        env={"TERM": "xterm", "PATH": "/usr/bin:/bin", "HOME": str(tmp_path), "NO_COLOR": "1", "PROMPT_TOOLKIT_NO_CPR": "1"},
+        encoding="utf-8", dimensions=(40, 160), timeout=60, cwd=str(Path(__file__).resolve().parents[1]),
+    )
+    try:
+        child.expect("you>")
+        child.sendline("Deliver meal number three.")
+        child.expect("planning \u2026")  # said once above the prompt; the toolbar counts the seconds
+        child.sendline("Stop.")
+        child.expect("I stopped planning deliver meal number three.")
+        child.sendline("Go to the plate.")
+        child.expect(r"started goTo\(plate\)")
+    finally:
+        child.terminate(force=True)
