@@ -39,6 +39,9 @@ class Token:
 # spoken repair starts.
 _WORD = re.compile(r"[^\W_]+(?:'[^\W_]+)?|,")
 
+# The kinds of token a name of the world's several words can be: taken whole before the robot's own words.
+_WHOLE_KINDS = ("NAME", "NOUN", "FOOD")
+
 # Kinds of token that belong to no instruction: skipped before parsing (and shown by `:why`).
 SKIPPED_KINDS = ("SKIP", "FILLER")
 
@@ -161,6 +164,11 @@ class Lexicon:
                 self._add(noun, "NOUN")
         for word, kind in W.FALLBACK_WORDS.items():
             self._add(word, kind)
+        # The world's names of several words ("seven up", "energy drink", "peanut butter") are taken whole
+        # before anything else, so a word of one that is also the robot's own ("up", "seven") stays in it.
+        self.whole_names = {k: self.phrases[k] for k in (
+            tuple(split_words(w)) for e in self.entities if e.sem_type != "meal"
+            for w in (*e.names, e.kind, *e.synonyms)) if len(k) > 1 and self.phrases.get(k) in _WHOLE_KINDS}
         self.longest = max(len(p) for p in self.phrases)
         self.words = frozenset(w for p in self.phrases for w in p)
         # Misspellings are taken for the words of the world first, then for the robot's own words.
@@ -212,7 +220,11 @@ class Lexicon:
         lower = [w.lower() for w in typed]
         # Misspellings first, so a misspelt number word is read as a number.
         spelt = [w if w == "," or w.isdigit() else (self.spelling(w) or w) for w in lower]
-        ws, origin = as_digits(_ordinal_meals(spelt))
+        words = _ordinal_meals(spelt)
+        whole = self._whole_names(words)
+        ws, origin = as_digits(words, frozenset(k for start, n in whole.items() for k in range(start, start + n)))
+        # where each whole name starts among the words out (its words stayed words, so it spans as many)
+        starts = {j: whole[k] for j, k in enumerate(origin) if k in whole}
         said: dict[int, str] = {}  # as typed, where it was read as another word: a misspelling
         unknown_as_typed: dict[int, str] = {}  # an unknown word, capitals and all ("Schreibtisch")
         for j, k in enumerate(origin):  # the meal ordinals keep the count of words, so k indexes `typed` too
@@ -226,7 +238,9 @@ class Lexicon:
                 out.append(Token("COMMA", ","))
                 i += 1
                 continue
-            for n in range(min(self.longest, len(ws) - i), 0, -1):
+            # A phrase stops short of the next whole name: "pick up the seven up" keeps "seven up" whole.
+            upto = next((j for j in sorted(starts) if j > i), len(ws))
+            for n in ((starts[i],) if i in starts else range(min(self.longest, upto - i), 0, -1)):
                 key = tuple(ws[i : i + n])
                 if key in self.phrases:
                     guessed = any(k in said for k in range(i, i + n))
@@ -239,6 +253,22 @@ class Lexicon:
                 out.append(Token(kind, ws[i], said.get(i, "") or (unknown_as_typed.get(i, "") if kind == "UNKNOWN" else "")))
                 i += 1
         return out
+
+    def _whole_names(self, words: list[str]) -> dict[int, int]:
+        """Where the world's names of several words stand among the words: start -> how many words, leftmost
+        and longest first."""
+        found: dict[int, int] = {}
+        longest = max((len(k) for k in self.whole_names), default=0)
+        i = 0
+        while i < len(words):
+            n = next((n for n in range(min(longest, len(words) - i), 1, -1)
+                      if tuple(words[i : i + n]) in self.whole_names), 0)
+            if n:
+                found[i] = n
+                i += n
+            else:
+                i += 1
+        return found
 
     def vocabulary(self) -> list[str]:
         """Every word the robot understands, for completion and speech grammars."""

@@ -28,16 +28,21 @@ def _value(words: tuple[str, ...]) -> int | None:
         return None
 
 
-def as_digits(words: list[str]) -> tuple[list[str], list[int]]:
+def as_digits(words: list[str], keep: frozenset[int] = frozenset()) -> tuple[list[str], list[int]]:
     """The words with each number phrase as digits ('twenty five' -> '25'), and for each word out the index of
     the word in that it starts at. A lone "one" stays a word: it is also the anaphor ("the red one") and the
-    grammar tells the two apart."""
+    grammar tells the two apart. Words at the indices in `keep` stay words (the "seven" of "seven up")."""
     out: list[str] = []
     origin: list[int] = []
     i = 0
     while i < len(words):
         origin.append(i)
-        span = ["one" if k == 0 and w == "a" else w for k, w in enumerate(words[i : i + _LONGEST])]
+        if i in keep:
+            out.append(words[i])
+            i += 1
+            continue
+        end = next((k for k in range(i, min(i + _LONGEST, len(words))) if k in keep), i + _LONGEST)
+        span = ["one" if k == 0 and w == "a" else w for k, w in enumerate(words[i : end])]
         if span[0] == "one" and words[i] == "a" and not (len(span) > 1 and span[1] in _MULTIPLIERS):
             out.append(words[i])
             i += 1

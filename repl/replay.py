@@ -53,8 +53,9 @@ def replay_file(
         raise TranscriptError(path, None, f"cannot read: {e}") from None
     transcript = parse(expected, path)
     try:
-        session = session_factory(world=transcript.world, seed=transcript.seed)
+        session = session_factory(world=transcript.world_source(), seed=transcript.seed)
     except WorldError as e:  # says what is wrong with the world; any other error is a bug, for the guard
+        # A world file's own FILE:LINE comes after the header's, so both lines are there to open.
         raise TranscriptError(path, transcript.world_line, f"cannot open world {transcript.world!r}: {e}") from e
     _check_vocabulary(transcript, session)
     run = _Run(transcript, session, update)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Iterable
 
 from sim2d.faults import FaultError, parse_fault
@@ -19,7 +20,8 @@ _IDENT = r"(?:[a-z_][a-z0-9_\-]*|-?\d+)"  # names, or the integers of a grid cel
 _FACT = re.compile(rf"(not\s+)?\(\s*({_IDENT}(?:\s+{_IDENT})*)\s*\)")
 _SEED = re.compile(r"\d{1,18}")  # fits a 64-bit integer
 _LIMIT = re.compile(r"(\d+(?:\.\d+)?)s")
-_WORLD = re.compile(r"[A-Za-z0-9_\-]+")
+_WORLD = re.compile(r"[A-Za-z0-9_\-]+")  # a shipped world's name
+_WORLD_FILE = re.compile(r"[^\x00-\x1f#]*[^\x00-\x1f#/\\]\.toml")  # or a world file: "shop.toml", "../worlds/shop.toml"
 
 STEP_KINDS = ("say", "wait", "until", "fault")
 
@@ -72,6 +74,13 @@ class Transcript:
 
     def render(self) -> str:
         return render((ln.raw, ln.eol) for ln in self.lines)
+
+    def world_source(self) -> str:
+        """What to load: a shipped world's name as written, or a world file's path; a relative path is read
+        from the transcript's own directory, so a transcript and its world file travel together."""
+        if not _WORLD_FILE.fullmatch(self.world):
+            return self.world
+        return str(Path(self.path).parent / self.world)  # an absolute path stays as it is
 
 
 def norm_reply(text: str) -> str:
@@ -208,7 +217,7 @@ def parse(text: str, path: str = "<transcript>") -> Transcript:
         else:
             prelude.append(ln)
     if "world" not in headers:
-        raise TranscriptError(path, 1, "missing `# world: NAME` header")
+        raise TranscriptError(path, 1, "missing `# world: NAME` (or `# world: FILE.toml`) header")
 
     def header(key: str) -> str:
         return headers[key].text.split(":", 1)[1]
@@ -227,8 +236,11 @@ def parse(text: str, path: str = "<transcript>") -> Transcript:
 
 def _check_header(path: str, number: int, key: str, value: str) -> None:
     pattern, example = {"world": (_WORLD, "office"), "seed": (_SEED, "0"), "limit": (_LIMIT, "300s")}[key]
-    if not pattern.fullmatch(value):
+    if not pattern.fullmatch(value) and not (key == "world" and _WORLD_FILE.fullmatch(value)):
         shown = value if len(value) <= 40 else value[:40] + "..."
-        raise TranscriptError(path, number, f"bad `# {key}:` value {shown!r}; expected like `# {key}: {example}`")
+        also = " or `# world: my_world.toml`" if key == "world" else ""
+        raise TranscriptError(
+            path, number, f"bad `# {key}:` value {shown!r}; expected like `# {key}: {example}`{also}"
+        )
     if key == "limit" and float(value[:-1]) > MAX_WAIT:
         raise TranscriptError(path, number, f"a limit of {value} is longer than {MAX_WAIT:g}s")

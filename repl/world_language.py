@@ -7,7 +7,8 @@ from sim2d import WorldSpec
 
 
 def entities(spec: WorldSpec) -> list[Entity]:
-    """Places are locations named by their label ("Alpha desk"); objects are described by colour and shape."""
+    """Places are locations named by their label ("Alpha desk"); objects are described by colour and shape, and
+    named by their label when the world file gives one ("seven up")."""
     out = []
     synonyms = dict(getattr(spec, "synonyms", ()))  # kind -> other nouns for it, from the world file's [synonyms]
     for p in spec.places:
@@ -20,10 +21,12 @@ def entities(spec: WorldSpec) -> list[Entity]:
         # "cube" is the default shape, too plain to say; a chosen shape is part of how people tell blocks apart.
         shape = o.shape if o.shape not in ("cube", "box") and getattr(o, "type", "object") == "object" else ""
         said = [w for w in (size_word, o.colour, shape) if w]
-        label = " ".join(["the", *said, o.kind])
+        # A label the world file gives ("seven up") is a name said whole, and how the robot says it too.
+        own = getattr(o, "label", "")
+        label = f"the {own}" if own else " ".join(["the", *said, o.kind])
         affords = tuple(f"{use}With" for use in getattr(o, "affords", ()))
         out.append(Entity(
-            o.name, o.kind, getattr(o, "type", "object"), (), descriptors, label,
+            o.name, o.kind, getattr(o, "type", "object"), (own.lower(),) if own else (), descriptors, label,
             affords=affords, synonyms=synonyms.get(o.kind, ()),
         ))
     return out

@@ -6,7 +6,7 @@ import math
 import os
 import re
 import tomllib
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import partial
 from collections.abc import Callable
 from importlib import resources
@@ -78,6 +78,7 @@ class ObjectSpec:
     type: str = "object"  # semantic type for language: one of OBJECT_TYPES
     size_word: str | None = None  # "small" / "large", when language should be able to say so
     affords: tuple[str, ...] = ()  # a tool's uses, its usual one first: ("hit",) for a hammer
+    label: str = ""  # a name people call it by, said whole: "seven up", "energy drink"; "" for none
 
 
 @dataclass(frozen=True)
@@ -176,7 +177,11 @@ def load_world_spec(name_or_path: str | os.PathLike[str]) -> WorldSpec:
         path = Path(s)
         if not path.is_file():
             raise WorldError("no such file", file=s)
-        return parse_world(path.read_text(encoding="utf-8"), s)
+        try:
+            text = path.read_text(encoding="utf-8")
+        except (OSError, UnicodeDecodeError) as e:  # unreadable, or not text: said, not a traceback
+            raise WorldError(f"cannot read: {e}", file=s) from None
+        return parse_world(text, s)
     res = _shipped().joinpath(f"{s}.toml")
     if not res.is_file():
         raise WorldError(f"no world named {s!r} (known: {', '.join(list_worlds())})")
@@ -339,7 +344,7 @@ _ROBOT = {"x", "y", "heading", "overhead"}
 _CONVEYOR = {"y", "x0", "x1", "start", "station", "speed", "width"}
 _PLACE = {"name", "label", "kind", "x", "y", "width", "depth", "zone", "solid", "carried"}
 _ZONE = {"x", "y", "radius"}
-_OBJECT = {"name", "kind", "type", "colour", "shape", "size", "size_word", "on", "x", "y", "affords"}
+_OBJECT = {"name", "kind", "type", "colour", "shape", "size", "size_word", "on", "x", "y", "affords", "label"}
 TOOL_USES = ("turn", "hit", "tighten", "loosen")  # the tool primitives, turnWith ... loosenWith
 _MEAL = {"name", "number", "foods"}
 _WALL = {"x0", "y0", "x1", "y1", "thickness"}
@@ -458,8 +463,10 @@ def parse_world(text: str, file: str = "<world>") -> WorldSpec:
             name=oname, kind=t.get("kind", str), colour=t.get("colour", str, default=""),
             shape=t.get("shape", str, default="cube"), size=t.positive("size"), on=on, x=x, y=y,
             type=otype, size_word=t.choice("size_word", SIZE_WORDS, None), affords=tuple(affords),
+            label=t.get("label", str, default=""),
         ))
         object_tables.append(t)
+    _check_object_labels(places, objects, object_tables)
 
     meals = _meals(top.get("meal", list, default=[], desc="an array of [[meal]] tables"), seen, file, lines)
     synonyms = _synonyms(top.get("synonyms", dict, default=None), places, objects, file, lines)
@@ -571,6 +578,28 @@ def _meals(raws: list[Any], seen: dict[str, str], file: str, lines: _Lines) -> t
 _NOUN = re.compile(r"[a-z]+(?: [a-z]+)*")  # lowercase words, one space apart: "table", "work table"
 
 
+_LABEL = re.compile(r"[A-Za-z]+(?: [A-Za-z]+)*")  # words of letters, one space apart: "seven up", "Energy Drink"
+
+
+def _check_object_labels(places: list[PlaceSpec], objects: list[ObjectSpec], tables: list[_Table]) -> None:
+    """An object's label is a name said whole; it must be words, and tell that object apart: no other
+    object's label, nor a word the world already uses for something else (a kind, colour, shape ...)."""
+    words = _world_words(places, [replace(o, label="") for o in objects])
+    given: dict[str, str] = {}
+    for o, t in zip(objects, tables):
+        if not o.label:
+            continue
+        if not _LABEL.fullmatch(o.label):
+            t.fail(f"{t.what}: label {o.label!r} must be words of letters, one space apart, e.g. \"seven up\"",
+                   "label")
+        said = o.label.lower()
+        if said in given:
+            t.fail(f"{t.what}: label {o.label!r} is already the label of {given[said]!r}", "label")
+        if said in words:
+            t.fail(f"{t.what}: label {o.label!r} is already {words[said]} in this world", "label")
+        given[said] = o.name
+
+
 def _world_words(places: list[PlaceSpec], objects: list[ObjectSpec]) -> dict[str, str]:
     """Every word language already reads off this world's things -> what it is, for messages.
     Kinds first, so a word both a kind and a descriptor is reported as the kind."""
@@ -588,6 +617,8 @@ def _world_words(places: list[PlaceSpec], objects: list[ObjectSpec]) -> dict[str
         for what, word in (("colour", o.colour), ("shape", o.shape), ("size word", o.size_word)):
             if word:
                 words.setdefault(word.lower(), f"the {what} of {o.name!r}")
+        if o.label:
+            words.setdefault(o.label.lower(), f"the label of {o.name!r}")
     return words
 
 

@@ -234,17 +234,19 @@ def _descriptions(lexicon: Lexicon, by_kind: dict[str, list[tuple[str, ...]]]) -
     order, each optional, then its noun or "one" ("the red square block", "the square one", "the Alpha
     desk", "the workbench"). Tighter than any modifier before any noun, which the recogniser strays in."""
     sayable = {p[0] for ps in by_kind.values() for p in ps if len(p) == 1}
+    said = {p for ps in by_kind.values() for p in ps}  # a name of several words ("seven up") is said whole
     alts: list[str] = []
     for e in lexicon.entities:
         if lexicon.phrases.get((e.kind,)) != "NOUN" or e.kind not in sayable:
             continue
         mods = [m for m in dict.fromkeys(e.names + e.descriptors)
-                if lexicon.phrases.get((m,)) in ("NAME", "ADJ") and m in sayable][:3]
+                if lexicon.phrases.get(tuple(m.split())) in ("NAME", "ADJ") and tuple(m.split()) in said][:3]
         head = f"( {_token(e.kind)} | one )" if ("one",) in lexicon.phrases and "one" in sayable else _token(e.kind)
         options = [_token(e.kind)]
         if mods:
             # every ordered, non-empty choice of the modifiers, then the head (which may be left out)
-            chains = [" ".join(_token(m) for m in mods[i:j]) for i in range(len(mods)) for j in range(i + 1, len(mods) + 1)]
+            chains = [" ".join(_token(w) for m in mods[i:j] for w in m.split())
+                      for i in range(len(mods)) for j in range(i + 1, len(mods) + 1)]
             options.append(f"( {' | '.join(chains)} ) [ {head} ]")
         alt = " | ".join(options)
         if alt not in alts:
