@@ -20,6 +20,7 @@ from repl.guard import report
 from repl.session import Session
 from repl.speech.feed import HEARD_PROMPT, Item, feed
 from repl.view import event_text, to_ansi
+from repl.waiting import DEFAULT_LIMIT, Until, is_wait_command, not_reached, now, outcome, wait_for
 from sim2d.render import describe
 
 TICK = 1 / 30  # how often the ticker wakes; the physics itself always steps at Session.dt
@@ -56,7 +57,10 @@ def handle(session: Session, line: str, printer: EventPrinter, realtime: bool = 
     What a command heard (`:hear FILE.wav`) is said next: at once, simulated time advancing by the gaps
     between utterances, unless `realtime`, when the REPL's ticker says it as the wall clock passes."""
     if line.strip().startswith(":"):
-        emit(dispatch(session, line), printer.color)
+        shown = dispatch(session, line)
+        if is_wait_command(line):
+            printer.flush()  # what happened while time passed comes before the wait's outcome
+        emit(shown, printer.color)
     else:
         session.say(line)
     printer.flush()
@@ -165,6 +169,9 @@ async def run_interactive(session: Session, history: Path | None, listen: bool =
                 except EOFError:
                     break
                 try:
+                    if is_wait_command(line):
+                        await wait_live(session, line.strip()[len(":wait"):], printer)
+                        continue
                     handle(session, line, printer, realtime=True)
                 except Quit:
                     break
@@ -173,6 +180,32 @@ async def run_interactive(session: Session, history: Path | None, listen: bool =
         finally:
             ticker.cancel()
             stop_listening(session)
+
+
+async def wait_live(session: Session, arg: str, printer: EventPrinter) -> None:
+    """`:wait` in the REPL: the ticker keeps the physics running while this waits for the wait to be over,
+    so what happens meanwhile is shown as it happens; Ctrl-C stops waiting."""
+    wait = wait_for(session, arg)
+    if isinstance(wait, str):
+        emit(wait, printer.color)
+        return
+    began = session.time
+    until = Until(session, wait) if wait.until else None
+    end = began + (wait.seconds if until is None else DEFAULT_LIMIT)
+    why: str | None = None
+    try:
+        while not (until is not None and until.reached()):
+            if session.time >= end - session.dt / 2:
+                why = None if until is None else not_reached(session, DEFAULT_LIMIT)
+                break
+            await asyncio.sleep(TICK)
+    except asyncio.CancelledError:  # Ctrl-C: asyncio.run cancels the REPL's task; it goes on, not waiting
+        task = asyncio.current_task()
+        if task is None or task.uncancel() > 0:
+            raise  # cancelled for another reason too: leave
+        why = f"Ctrl-C after {session.time - began:.1f}s (now: {now(session)})"
+    printer.flush()
+    emit(outcome(wait, why, session.time - began), printer.color)
 
 
 def start_listening(session: Session) -> str:

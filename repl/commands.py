@@ -158,6 +158,13 @@ def _pddl(session: Session, arg: str) -> Text:
     return Text(write(session, arg.strip().strip("'\"")))
 
 
+@command("wait", "let time pass: ':wait 2s', ':wait until idle', ':wait until done goTo(alpha_desk)'")
+def _wait(session: Session, arg: str) -> str:
+    from repl.waiting import wait_now
+
+    return wait_now(session, arg)  # the interactive REPL waits on its ticker instead (repl/app.py)
+
+
 @command("hear", "decode a WAV recording (one or more utterances) and say what was heard")
 def _hear(session: Session, arg: str) -> Text:
     from repl.speech import SpeechError, speech_for

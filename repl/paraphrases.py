@@ -16,6 +16,7 @@ from repl import study
 from repl.session import Session
 from repl.transcript import norm_action
 from repl.view import to_ansi
+from repl.waiting import advance, parse_wait
 from sim2d import list_worlds
 
 CATEGORIES = ("request", "editing term", "contrast", "synonym", "number", "fragment", "no editing term", "typo",
@@ -159,23 +160,8 @@ def load(text: str | None = None) -> tuple[list[Item], list[Item]]:
 # -- running -------------------------------------------------------------------------------------------
 def _until(s: Session, spec: str) -> str | None:
     """Step until the condition of an "until ..." delay holds; None when it did, else why not."""
-    m = _UNTIL.match(spec)
-    assert m is not None
-    kind, target = m[1], norm_action(m[2] or "")
-    seen = len(s.log)
-    end = s.time + UNTIL_LIMIT
-    while True:
-        if kind == "idle" and s.idle():
-            return None
-        if kind == "doing" and s.running() is not None and norm_action(s.running() or "") == target:
-            return None
-        if kind == "done":
-            if any(e.kind == "finished" and norm_action(e.text) == target for e in s.log[seen:]):
-                return None
-            seen = len(s.log)
-        if s.time >= end:
-            return f"{spec}: not reached after {UNTIL_LIMIT:g}s"
-        s.step()
+    why = advance(s, parse_wait(spec), UNTIL_LIMIT)
+    return None if why is None else f"{spec}: {why}"
 
 
 def _delay(s: Session, wait: Wait, missed: list[str]) -> None:

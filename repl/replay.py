@@ -9,6 +9,7 @@ from typing import Any, Callable
 
 from repl.guard import report
 from repl.session import Session
+from repl.waiting import Wait, advance
 from sim2d import WorldError
 from repl.transcript import (
     Line,
@@ -118,8 +119,7 @@ class _Run:
         if line.kind == "say":
             self.s.say(line.text)
         elif line.kind == "wait":
-            for _ in range(round(line.seconds / self.s.dt)):
-                self.s.step()
+            advance(self.s, Wait(seconds=line.seconds))
         elif line.kind == "fault":
             done = self.s.inject(line.text)
             if done.startswith("No fault"):
@@ -190,30 +190,7 @@ class _Run:
 
     def _until(self, line: Line, start: int) -> str | None:
         """Step until the condition holds; None if reached, else why not."""
-        target = norm_action(line.text)
-        seen = start
-
-        def reached() -> bool:
-            nonlocal seen
-            if line.until == "idle":
-                return bool(self.s.idle())
-            if line.until == "doing":
-                running = self.s.running()
-                return running is not None and norm_action(running) == target
-            log = self.s.log
-            found = any(e.kind == "finished" and norm_action(e.text) == target for e in log[seen:])
-            seen = len(log)
-            return found
-
-        steps = round(self.t.limit / self.s.dt)
-        for i in range(steps + 1):
-            if reached():
-                return None
-            if i < steps:
-                self.s.step()
-        running = self.s.running()
-        now = f"running {running}" if running else ("idle" if self.s.idle() else "busy, no action running")
-        return f"not reached after {self.t.limit:g}s (now: {now})"
+        return advance(self.s, Wait(until=line.until, action=line.text), self.t.limit, start)
 
     def _check(self, ln: Line) -> Out:
         if bool(self.s.holds(ln.fact)) != ln.negated:

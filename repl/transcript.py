@@ -7,15 +7,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable
 
+from repl.waiting import ACTION as _ACTION
+from repl.waiting import DEFAULT_LIMIT, MAX_WAIT, WaitError, WaitTooLong, norm_action, parse_wait
 from sim2d.faults import FaultError, parse_fault
 
-DEFAULT_LIMIT = 120.0  # simulated seconds a `~ until` may wait before it fails
-MAX_WAIT = 3600.0  # simulated seconds a `~ Ns` or a `# limit:` may ask for: an hour replays in seconds
+__all__ = ["DEFAULT_LIMIT", "MAX_WAIT", "norm_action"]  # kept here too: the format's names
 
 _HEADER = re.compile(r"#\s*(world|seed|limit)\s*:\s*(.*?)\s*$")
-_WAIT = re.compile(r"(\d+(?:\.\d+)?|\.\d+)s")
-_UNTIL = re.compile(r"until\s+(?:(idle)|(doing|done)\s+(.*))")
-_ACTION = re.compile(r"[A-Za-z_]\w*\s*\([^()#]*\)")
 _IDENT = r"(?:[a-z_][a-z0-9_\-]*|-?\d+)"  # names, or the integers of a grid cell: (cell robot 0 -1)
 _FACT = re.compile(rf"(not\s+)?\(\s*({_IDENT}(?:\s+{_IDENT})*)\s*\)")
 _SEED = re.compile(r"\d{1,18}")  # fits a 64-bit integer
@@ -89,11 +87,6 @@ def norm_reply(text: str) -> str:
     return " ".join(text.split()).rstrip(".!? ").lower()
 
 
-def norm_action(text: str) -> str:
-    """Actions compare like replies and also ignore spaces inside: `goTo( a )` == `goto(a)`."""
-    return "".join(text.split()).rstrip(".!?").lower()
-
-
 def split_lines(text: str) -> list[tuple[str, str]]:
     """Split into (content, line ending); str.splitlines would also split on \\f, \\u2028 etc."""
     parts = text.split("\n")
@@ -163,20 +156,19 @@ def _parse_line(path: str, number: int, raw: str, eol: str) -> Line:
         return mk("action", text=rest)
     if prefix == "~":
         body = _strip_note(rest)
-        if m := _WAIT.fullmatch(body):
-            if float(m.group(1)) > MAX_WAIT:
-                raise TranscriptError(path, number, f"a wait of {m.group(1)}s is longer than {MAX_WAIT:g}s")
-            return mk("wait", seconds=float(m.group(1)))
-        m = _UNTIL.fullmatch(body)
-        if m and (m.group(1) or _ACTION.fullmatch(m.group(3).strip())):
-            if m.group(1):
-                return mk("until", until="idle")
-            return mk("until", until=m.group(2), text=m.group(3).strip())
-        raise TranscriptError(
-            path, number,
-            f"bad ~ line {body!r}; expected `~ 2s`, `~ until idle`, "
-            "`~ until doing ACTION(ARGS)` or `~ until done ACTION(ARGS)`",
-        )
+        try:
+            wait = parse_wait(body)
+        except WaitTooLong as err:
+            raise TranscriptError(path, number, str(err)) from None
+        except WaitError:
+            raise TranscriptError(
+                path, number,
+                f"bad ~ line {body!r}; expected `~ 2s`, `~ until idle`, "
+                "`~ until doing ACTION(ARGS)` or `~ until done ACTION(ARGS)`",
+            ) from None
+        if not wait.until:
+            return mk("wait", seconds=wait.seconds)
+        return mk("until", until=wait.until, text=wait.action)
     if prefix == "?":
         body = _strip_note(rest)
         m = _FACT.fullmatch(body)
