@@ -14,6 +14,8 @@ def entities(spec: WorldSpec) -> list[Entity]:
     for p in spec.places:
         words = p.label.split()
         names = tuple(w.lower() for w in words if w.lower() != p.kind)
+        if len(names) > 1:  # "lost and found" is a name said whole too, though "and" is the robot's own word
+            names += (" ".join(names),)
         out.append(Entity(p.name, p.kind, "location", names, (), f"the {p.label}", synonyms=synonyms.get(p.kind, ())))
     for o in spec.objects:
         size_word = getattr(o, "size_word", None)
