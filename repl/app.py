@@ -21,6 +21,7 @@ from repl.guard import report
 from repl.session import Session
 from repl.speech.feed import HEARD_PROMPT, Item, feed
 from repl.view import event_text, to_ansi
+from repl.waiting import DEFAULT_LIMIT, Until, is_wait_command, not_reached, now, outcome, wait_for
 from repl.worker import Worker
 from sim2d.render import describe
 
@@ -58,7 +59,10 @@ def handle(session: Session, line: str, printer: EventPrinter, realtime: bool = 
     What a command heard (`:hear FILE.wav`) is said next: at once, simulated time advancing by the gaps
     between utterances, unless `realtime`, when the REPL's ticker says it as the wall clock passes."""
     if line.strip().startswith(":"):
-        emit(dispatch(session, line), printer.color)
+        shown = dispatch(session, line)
+        if is_wait_command(line):
+            printer.flush()  # what happened while time passed comes before the wait's outcome
+        emit(shown, printer.color)
     else:
         session.say(line)
     printer.flush()
@@ -177,12 +181,15 @@ async def run_interactive(session: Session, history: Path | None, listen: bool =
     lines: asyncio.Queue[str] = asyncio.Queue()
     with patch_stdout(raw=True):
         ticker = asyncio.create_task(_tick(session, printer, worker))
-        handler = asyncio.create_task(_handle_lines(session, printer, worker, lines, prompt))
+        waiting: list[asyncio.Task[None]] = []  # the :wait under way, which Ctrl-C stops
+        handler = asyncio.create_task(_handle_lines(session, printer, worker, lines, prompt, waiting))
         try:
             while not handler.done():
                 try:
                     line = await prompt.prompt_async("you> ")
                 except KeyboardInterrupt:
+                    if waiting:
+                        waiting[0].cancel()  # Ctrl-C during :wait stops waiting
                     continue  # Ctrl-C clears the line
                 except EOFError:
                     break
@@ -195,13 +202,17 @@ async def run_interactive(session: Session, history: Path | None, listen: bool =
 
 
 async def _handle_lines(session: Session, printer: EventPrinter, worker: Worker, lines: asyncio.Queue[str],
-                        prompt: PromptSession[str]) -> None:
-    """Handle typed lines in order: a meta-command on the loop, an utterance in the worker. `:quit` ends
-    the prompt."""
+                        prompt: PromptSession[str], waiting: list[asyncio.Task[None]]) -> None:
+    """Handle typed lines in order: a meta-command on the loop, an utterance in the worker, a `:wait` while
+    the ticker runs (lines typed meanwhile wait for it, as in a piped script). `:quit` ends the prompt."""
     while True:
         line = await lines.get()
         try:
-            if line.strip().startswith(":") or not line.strip():
+            if is_wait_command(line):
+                waiting[:] = [asyncio.create_task(wait_live(session, line.strip()[len(":wait"):], printer))]
+                await asyncio.wait(waiting)
+                waiting.clear()
+            elif line.strip().startswith(":") or not line.strip():
                 handle(session, line, printer, realtime=True)
             else:
                 await worker.say(line)
@@ -212,6 +223,32 @@ async def _handle_lines(session: Session, printer: EventPrinter, worker: Worker,
             return
         except Exception as err:  # a bug in a handler must not end the session
             emit(report(f"handling {line[:60]!r}", err, session), printer.color)
+
+
+async def wait_live(session: Session, arg: str, printer: EventPrinter) -> None:
+    """`:wait` in the REPL: the ticker keeps the physics running while this waits for the wait to be over,
+    so what happens meanwhile is shown as it happens; Ctrl-C stops waiting."""
+    wait = wait_for(session, arg)
+    if isinstance(wait, str):
+        emit(wait, printer.color)
+        return
+    began = session.time
+    until = Until(session, wait) if wait.until else None
+    end = began + (wait.seconds if until is None else DEFAULT_LIMIT)
+    why: str | None = None
+    try:
+        while not (until is not None and until.reached()):
+            if session.time >= end - session.dt / 2:
+                why = None if until is None else not_reached(session, DEFAULT_LIMIT)
+                break
+            await asyncio.sleep(TICK)
+    except asyncio.CancelledError:  # Ctrl-C at the prompt cancels this wait's task; the REPL goes on
+        task = asyncio.current_task()
+        if task is None or task.uncancel() > 0:
+            raise  # cancelled for another reason too: leave
+        why = f"Ctrl-C after {session.time - began:.1f}s (now: {now(session)})"
+    printer.flush()
+    emit(outcome(wait, why, session.time - began), printer.color)
 
 
 def start_listening(session: Session) -> str:
