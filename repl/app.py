@@ -19,6 +19,7 @@ from prompt_toolkit.styles import Style
 
 from rich.text import Text
 
+from nlu.parser import build_in_background
 from repl.commands import COMMANDS, Quit, dispatch
 from repl.completion import LiveCompleter
 from repl.guard import report
@@ -27,6 +28,9 @@ from repl.pace import WorldClock
 from repl.session import Session
 from repl.speech.feed import HEARD_PROMPT, Item, feed
 from repl.view import event_text, to_ansi
+from repl.waiting import DEFAULT_LIMIT, Until, is_wait_command, not_reached, now, outcome, wait_for
+from repl.worker import Worker
+from sim2d.render import describe
 
 TICK = 1 / 30  # how often the ticker wakes; the physics itself always steps at Session.dt
 
@@ -62,7 +66,10 @@ def handle(session: Session, line: str, printer: EventPrinter, realtime: bool = 
     What a command heard (`:hear FILE.wav`) is said next: at once, simulated time advancing by the gaps
     between utterances, unless `realtime`, when the REPL's ticker says it as the wall clock passes."""
     if line.strip().startswith(":"):
-        emit(dispatch(session, line), printer.color)
+        shown = dispatch(session, line)
+        if is_wait_command(line):
+            printer.flush()  # what happened while time passed comes before the wait's outcome
+        emit(shown, printer.color)
     elif asks_for_help(line):
         emit(help_pointer(session), printer.color)
     else:
@@ -118,10 +125,11 @@ def history_at(path: Path | None) -> History:
 STEP_BUDGET = TICK / 2  # wall seconds a tick may spend stepping: a fast --speed beyond the machine keeps the prompt quick
 
 
-async def _tick(session: Session, printer: EventPrinter, speed: float = 1.0,
+async def _tick(session: Session, printer: EventPrinter, worker: Worker | None = None, speed: float = 1.0,
                 redraw: Callable[[], None] | None = None) -> None:
     """Step the physics to keep pace with the wall clock (`speed` times as fast) while the prompt waits for
-    typing; say what was heard (microphone, `--wav`, `:hear`) when its time comes; `redraw` the live view."""
+    typing; say what was heard (microphone, `--wav`, `:hear`) when its time comes; `redraw` the live view.
+    While the worker plans what was said, the world waits for it."""
     clock = WorldClock(speed)
     last = clock()
     owed = 0.0
@@ -143,6 +151,13 @@ async def _tick(session: Session, printer: EventPrinter, speed: float = 1.0,
         now = clock()
         owed = min(owed + now - last, speed)  # after a stall, don't race to catch up (a wall second at most)
         last = now
+        if worker is not None and worker.busy:
+            owed = 0.0  # simulated time stands still while the plan is made: the plan is for the world it saw
+            printer.flush()
+            said = worker.announce()
+            if said:
+                emit(Text(said, style="dim"), printer.color)
+            continue
         try:
             began = time.monotonic()
             while owed >= session.dt and time.monotonic() - began < STEP_BUDGET:
@@ -164,14 +179,20 @@ def default_color() -> bool:
 
 async def run_interactive(session: Session, history: Path | None, listen: bool = False, speed: float = 1.0,
                           view: bool = False, color: bool | None = None) -> None:
+    build_in_background()  # the parser is analysed while the prompt first shows
     color = default_color() if color is None else color
     printer = EventPrinter(session, color=color)
+    worker = Worker(session)
+    shown = [describe(session.world)]
     live = view_of(session)
     live.interactive, live.on = True, view
 
     def toolbar() -> ANSI:
         app = get_app_or_none()
         size = app.output.get_size() if app is not None else os.get_terminal_size()
+        if worker.busy:  # the worker thread has the world: show what it is doing, not a half-made state
+            return ANSI(toolbar_text(session, size.columns, size.rows, color, busy=worker.progress() or shown[0]))
+        shown[0] = describe(session.world)
         return ANSI(toolbar_text(session, size.columns, size.rows, color))
 
     def redraw() -> None:
@@ -188,37 +209,90 @@ async def run_interactive(session: Session, history: Path | None, listen: bool =
         # the toolbar draws its own reverse status line; without colour, prompt-toolkit's menus have none either
         style=Style.from_dict({"bottom-toolbar": "noreverse"}),
         color_depth=None if color and default_color() else ColorDepth.DEFAULT if color else ColorDepth.MONOCHROME,
-        refresh_interval=0.5,
+        refresh_interval=0.25,
     )
     emit(f"doinstead — world '{session.world_name}'. Type an instruction, or :help.", printer.color)
     if listen:
         emit(Text(start_listening(session)), printer.color)
+    lines: asyncio.Queue[str] = asyncio.Queue()
     with patch_stdout(raw=True):
-        ticker = asyncio.create_task(_tick(session, printer, speed=speed, redraw=redraw))
+        ticker = asyncio.create_task(_tick(session, printer, worker, speed=speed, redraw=redraw))
+        waiting: list[asyncio.Task[None]] = []  # the :wait under way, which Ctrl-C stops
+        handler = asyncio.create_task(_handle_lines(session, printer, worker, lines, prompt, waiting))
         warned = False  # Ctrl-D while the robot moves asks once
         try:
-            while True:
+            while not handler.done():
                 try:
                     line = await prompt.prompt_async("you> ")
                 except KeyboardInterrupt:
+                    if waiting:
+                        waiting[0].cancel()  # Ctrl-C during :wait stops waiting
                     continue  # Ctrl-C clears the line
                 except EOFError:
-                    if session.idle() or warned:
-                        break
+                    if handler.done() or warned or (session.idle() and not worker.busy):
+                        break  # (:quit ends the prompt this way too)
                     warned = True
-                    emit(Text(f"The robot is still busy ({session.running() or 'between steps'}). Press Ctrl-D "
-                              "again to leave, or say 'stop' first.", style="problem"), printer.color)
+                    doing = "planning" if worker.busy else session.running() or "between steps"
+                    emit(Text(f"The robot is still busy ({doing}). Press Ctrl-D again to leave, or say "
+                              "'stop' first.", style="problem"), printer.color)
                     continue
                 warned = False
-                try:
-                    handle(session, line, printer, realtime=True)
-                except Quit:
-                    break
-                except Exception as err:  # a bug in a handler must not end the session
-                    emit(report(f"handling {line[:60]!r}", err, session), printer.color)
+                worker.typed(line)
+                lines.put_nowait(line)
         finally:
             ticker.cancel()
+            handler.cancel()
             stop_listening(session)
+
+
+async def _handle_lines(session: Session, printer: EventPrinter, worker: Worker, lines: asyncio.Queue[str],
+                        prompt: PromptSession[str], waiting: list[asyncio.Task[None]]) -> None:
+    """Handle typed lines in order: a meta-command on the loop, an utterance in the worker, a `:wait` while
+    the ticker runs (lines typed meanwhile wait for it, as in a piped script). `:quit` ends the prompt."""
+    while True:
+        line = await lines.get()
+        try:
+            if is_wait_command(line):
+                waiting[:] = [asyncio.create_task(wait_live(session, line.strip()[len(":wait"):], printer))]
+                await asyncio.wait(waiting)
+                waiting.clear()
+            elif line.strip().startswith(":") or not line.strip() or asks_for_help(line):
+                handle(session, line, printer, realtime=True)
+            else:
+                await worker.say(line)
+                printer.flush()
+        except Quit:
+            if prompt.app.is_running:
+                prompt.app.exit(exception=EOFError())
+            return
+        except Exception as err:  # a bug in a handler must not end the session
+            emit(report(f"handling {line[:60]!r}", err, session), printer.color)
+
+
+async def wait_live(session: Session, arg: str, printer: EventPrinter) -> None:
+    """`:wait` in the REPL: the ticker keeps the physics running while this waits for the wait to be over,
+    so what happens meanwhile is shown as it happens; Ctrl-C stops waiting."""
+    wait = wait_for(session, arg)
+    if isinstance(wait, str):
+        emit(wait, printer.color)
+        return
+    began = session.time
+    until = Until(session, wait) if wait.until else None
+    end = began + (wait.seconds if until is None else DEFAULT_LIMIT)
+    why: str | None = None
+    try:
+        while not (until is not None and until.reached()):
+            if session.time >= end - session.dt / 2:
+                why = None if until is None else not_reached(session, DEFAULT_LIMIT)
+                break
+            await asyncio.sleep(TICK)
+    except asyncio.CancelledError:  # Ctrl-C at the prompt cancels this wait's task; the REPL goes on
+        task = asyncio.current_task()
+        if task is None or task.uncancel() > 0:
+            raise  # cancelled for another reason too: leave
+        why = f"Ctrl-C after {session.time - began:.1f}s (now: {now(session)})"
+    printer.flush()
+    emit(outcome(wait, why, session.time - began), printer.color)
 
 
 def start_listening(session: Session) -> str:

@@ -120,8 +120,10 @@ def _set(config: Config, key: str, value: object, styles: frozenset[str]) -> Non
     elif key == "history":
         if value is False:
             config.history = False
+        elif isinstance(value, str) and value.strip():
+            config.history = Path(value).expanduser()
         else:
-            config.history = Path(_string(key, value)).expanduser()
+            raise ValueError("history must be a file name in quotes, or false to keep none")
     elif key == "view":
         if not isinstance(value, bool):
             raise ValueError("view must be true or false")

@@ -216,16 +216,20 @@ def _console(width: int, color: bool) -> Console:
 SMALLEST = (50, 14)  # columns, rows: below this the view does not fit beside a prompt
 
 
-def toolbar_text(session: Session, columns: int, rows: int, color: bool) -> str:
+def toolbar_text(session: Session, columns: int, rows: int, color: bool, busy: str | None = None) -> str:
     """The REPL's bottom toolbar: the live view when it is on, and the one-line status below it. Drawn
-    again only when what it shows has changed (it is asked for at every key press)."""
-    status = describe(session.world)[:columns].ljust(columns)
+    again only when what it shows has changed (it is asked for at every key press). `busy`: what the
+    planning worker is doing, for the status line; the view is not drawn from the world meanwhile (the
+    worker has it), the last drawing stays."""
+    status = (busy or describe(session.world))[:columns].ljust(columns)
     line = ("\x1b[7m" + status + "\x1b[0m") if color else status
     view = view_of(session)
     if not view.on:
         return line
     if columns < SMALLEST[0] or rows < SMALLEST[1]:
         return f"(the live view needs {SMALLEST[0]}×{SMALLEST[1]}; this terminal is {columns}×{rows})\n" + line
+    if busy is not None:
+        return (view.shown[1] if view.shown is not None else "") + line
     key = (_state(session), columns, rows, color)
     if view.shown is None or view.shown[0] != key:
         view.shown = (key, render(session, columns, rows, color))

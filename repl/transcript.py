@@ -4,22 +4,22 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Iterable
 
+from repl.waiting import ACTION as _ACTION
+from repl.waiting import DEFAULT_LIMIT, MAX_WAIT, WaitError, WaitTooLong, norm_action, parse_wait
 from sim2d.faults import FaultError, parse_fault
 
-DEFAULT_LIMIT = 120.0  # simulated seconds a `~ until` may wait before it fails
-MAX_WAIT = 3600.0  # simulated seconds a `~ Ns` or a `# limit:` may ask for: an hour replays in seconds
+__all__ = ["DEFAULT_LIMIT", "MAX_WAIT", "norm_action"]  # kept here too: the format's names
 
 _HEADER = re.compile(r"#\s*(world|seed|limit)\s*:\s*(.*?)\s*$")
-_WAIT = re.compile(r"(\d+(?:\.\d+)?|\.\d+)s")
-_UNTIL = re.compile(r"until\s+(?:(idle)|(doing|done)\s+(.*))")
-_ACTION = re.compile(r"[A-Za-z_]\w*\s*\([^()#]*\)")
 _IDENT = r"(?:[a-z_][a-z0-9_\-]*|-?\d+)"  # names, or the integers of a grid cell: (cell robot 0 -1)
 _FACT = re.compile(rf"(not\s+)?\(\s*({_IDENT}(?:\s+{_IDENT})*)\s*\)")
 _SEED = re.compile(r"\d{1,18}")  # fits a 64-bit integer
 _LIMIT = re.compile(r"(\d+(?:\.\d+)?)s")
-_WORLD = re.compile(r"[A-Za-z0-9_\-]+")
+_WORLD = re.compile(r"[A-Za-z0-9_\-]+")  # a shipped world's name
+_WORLD_FILE = re.compile(r"[^\x00-\x1f#]*[^\x00-\x1f#/\\]\.toml")  # or a world file: "shop.toml", "../worlds/shop.toml"
 
 STEP_KINDS = ("say", "wait", "until", "fault")
 
@@ -73,16 +73,18 @@ class Transcript:
     def render(self) -> str:
         return render((ln.raw, ln.eol) for ln in self.lines)
 
+    def world_source(self) -> str:
+        """What to load: a shipped world's name as written, or a world file's path; a relative path is read
+        from the transcript's own directory, so a transcript and its world file travel together."""
+        if not _WORLD_FILE.fullmatch(self.world):
+            return self.world
+        return str(Path(self.path).parent / self.world)  # an absolute path stays as it is
+
 
 def norm_reply(text: str) -> str:
     """Replies compare ignoring case, spacing and final punctuation."""
     # Collapsing inner whitespace too lets a multi-line reply match its one-line rendering.
     return " ".join(text.split()).rstrip(".!? ").lower()
-
-
-def norm_action(text: str) -> str:
-    """Actions compare like replies and also ignore spaces inside: `goTo( a )` == `goto(a)`."""
-    return "".join(text.split()).rstrip(".!?").lower()
 
 
 def split_lines(text: str) -> list[tuple[str, str]]:
@@ -154,20 +156,19 @@ def _parse_line(path: str, number: int, raw: str, eol: str) -> Line:
         return mk("action", text=rest)
     if prefix == "~":
         body = _strip_note(rest)
-        if m := _WAIT.fullmatch(body):
-            if float(m.group(1)) > MAX_WAIT:
-                raise TranscriptError(path, number, f"a wait of {m.group(1)}s is longer than {MAX_WAIT:g}s")
-            return mk("wait", seconds=float(m.group(1)))
-        m = _UNTIL.fullmatch(body)
-        if m and (m.group(1) or _ACTION.fullmatch(m.group(3).strip())):
-            if m.group(1):
-                return mk("until", until="idle")
-            return mk("until", until=m.group(2), text=m.group(3).strip())
-        raise TranscriptError(
-            path, number,
-            f"bad ~ line {body!r}; expected `~ 2s`, `~ until idle`, "
-            "`~ until doing ACTION(ARGS)` or `~ until done ACTION(ARGS)`",
-        )
+        try:
+            wait = parse_wait(body)
+        except WaitTooLong as err:
+            raise TranscriptError(path, number, str(err)) from None
+        except WaitError:
+            raise TranscriptError(
+                path, number,
+                f"bad ~ line {body!r}; expected `~ 2s`, `~ until idle`, "
+                "`~ until doing ACTION(ARGS)` or `~ until done ACTION(ARGS)`",
+            ) from None
+        if not wait.until:
+            return mk("wait", seconds=wait.seconds)
+        return mk("until", until=wait.until, text=wait.action)
     if prefix == "?":
         body = _strip_note(rest)
         m = _FACT.fullmatch(body)
@@ -208,7 +209,7 @@ def parse(text: str, path: str = "<transcript>") -> Transcript:
         else:
             prelude.append(ln)
     if "world" not in headers:
-        raise TranscriptError(path, 1, "missing `# world: NAME` header")
+        raise TranscriptError(path, 1, "missing `# world: NAME` (or `# world: FILE.toml`) header")
 
     def header(key: str) -> str:
         return headers[key].text.split(":", 1)[1]
@@ -227,8 +228,11 @@ def parse(text: str, path: str = "<transcript>") -> Transcript:
 
 def _check_header(path: str, number: int, key: str, value: str) -> None:
     pattern, example = {"world": (_WORLD, "office"), "seed": (_SEED, "0"), "limit": (_LIMIT, "300s")}[key]
-    if not pattern.fullmatch(value):
+    if not pattern.fullmatch(value) and not (key == "world" and _WORLD_FILE.fullmatch(value)):
         shown = value if len(value) <= 40 else value[:40] + "..."
-        raise TranscriptError(path, number, f"bad `# {key}:` value {shown!r}; expected like `# {key}: {example}`")
+        also = " or `# world: my_world.toml`" if key == "world" else ""
+        raise TranscriptError(
+            path, number, f"bad `# {key}:` value {shown!r}; expected like `# {key}: {example}`{also}"
+        )
     if key == "limit" and float(value[:-1]) > MAX_WAIT:
         raise TranscriptError(path, number, f"a limit of {value} is longer than {MAX_WAIT:g}s")
