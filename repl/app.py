@@ -149,7 +149,8 @@ async def _tick(session: Session, printer: EventPrinter, worker: Worker | None =
     while True:
         await asyncio.sleep(TICK)
         now = clock()
-        owed = min(owed + now - last, speed)  # after a stall, don't race to catch up (a wall second at most)
+        # after a stall, don't race to catch up: a second of the world at most, or two ticks' worth when faster
+        owed = min(owed + now - last, max(1.0, 2 * speed * TICK))
         last = now
         if worker is not None and worker.busy:
             owed = 0.0  # simulated time stands still while the plan is made: the plan is for the world it saw
