@@ -42,6 +42,8 @@ def _parser() -> argparse.ArgumentParser:
     r = sub.add_parser("replay", help="replay transcripts headless and report any that differ")
     r.add_argument("paths", nargs="+", help="transcript files or directories")
     r.add_argument("--update", action="store_true", help="rewrite the < and + lines from the run")
+    r.add_argument("--frames", metavar="DIR", default=None, help="write a PNG of the world after each step into DIR")
+    r.add_argument("--gif", metavar="FILE", default=None, help="write an animated GIF of the run, captioned with what was said")
     sub.add_parser("worlds", help="list the shipped worlds")
     fz = sub.add_parser("fuzz", help="hostile and random input at random instants in every world, invariants checked")
     fz.add_argument("--n", type=int, default=1000, help="how many cases (default: 1000)")
@@ -89,7 +91,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.command == "replay":
         from repl.replay import replay_main
 
-        return replay_main(args.paths, update=args.update)
+        return replay_main(args.paths, update=args.update, frames=args.frames, gif=args.gif)
     if args.command == "study":
         if args.paraphrases:
             from repl.paraphrases import main as paraphrases_main

@@ -39,9 +39,11 @@ class ReplayResult:
 
 
 def replay_file(
-    path: str | Path, session_factory: Callable[..., Any] = Session, update: bool = False
+    path: str | Path, session_factory: Callable[..., Any] = Session, update: bool = False, watch: Any = None
 ) -> ReplayResult:
-    """Run one transcript; raises TranscriptError if it is unreadable, malformed or names an unknown world."""
+    """Run one transcript; raises TranscriptError if it is unreadable, malformed or names an unknown world.
+    A `watch` (repl.pictures.Recorder) sees the run begin, every physics step and every step's end; it only
+    looks, so the result is the same with or without it."""
     path = str(path)
     try:
         # newline="" keeps \r\n so a passing run can reproduce the file byte for byte.
@@ -57,14 +59,19 @@ def replay_file(
     except WorldError as e:  # says what is wrong with the world; any other error is a bug, for the guard
         raise TranscriptError(path, transcript.world_line, f"cannot open world {transcript.world!r}: {e}") from e
     _check_vocabulary(transcript, session)
-    run = _Run(transcript, session, update)
+    run = _Run(transcript, session, update, watch)
+    if watch is not None:
+        watch.begin(transcript, session)
     out: list[Out] = [(ln.raw, ln.eol) for ln in transcript.prelude]
     for step in transcript.steps:
+        start = len(session.log)
         try:
             out += run.step(step)
         except Exception as e:  # a bug in the session: reported at the line that met it, and the replay goes on
             run.fail(step.line, report(f"replaying {path}:{step.line.number}", e, session))
             out += [(ln.raw, ln.eol) for ln in (step.line, *step.body)]
+        if watch is not None:
+            watch.after(step.line, session, session.log[start:])
     actual = render(out)
     result = ReplayResult(path, not run.messages, expected, actual, unified_diff(expected, actual, path), run.messages)
     if update and actual != expected:
@@ -102,9 +109,14 @@ def _check_vocabulary(transcript: Transcript, session: Any) -> None:
 class _Run:
     """Runs steps in order against one session, collecting failure messages."""
 
-    def __init__(self, transcript: Transcript, session: Any, update: bool) -> None:
-        self.t, self.s, self.update = transcript, session, update
+    def __init__(self, transcript: Transcript, session: Any, update: bool, watch: Any = None) -> None:
+        self.t, self.s, self.update, self.watch = transcript, session, update, watch
         self.messages: list[str] = []
+
+    def _advance(self) -> None:
+        self.s.step()
+        if self.watch is not None:
+            self.watch.tick(self.s)
 
     def fail(self, line: Line, message: str) -> None:
         self.messages.append(f"{self.t.path}:{line.number}: {message}")
@@ -118,7 +130,7 @@ class _Run:
             self.s.say(line.text)
         elif line.kind == "wait":
             for _ in range(round(line.seconds / self.s.dt)):
-                self.s.step()
+                self._advance()
         elif line.kind == "fault":
             done = self.s.inject(line.text)
             if done.startswith("No fault"):
@@ -209,7 +221,7 @@ class _Run:
             if reached():
                 return None
             if i < steps:
-                self.s.step()
+                self._advance()
         running = self.s.running()
         now = f"running {running}" if running else ("idle" if self.s.idle() else "busy, no action running")
         return f"not reached after {self.t.limit:g}s (now: {now})"
@@ -233,12 +245,22 @@ def collect(paths: list[str]) -> list[str]:
     return found
 
 
-def replay_main(paths: list[str], update: bool = False) -> int:
-    """The `replay` command: run each transcript, print PASS/FAIL and a summary; 0 if all passed."""
+def replay_main(paths: list[str], update: bool = False, frames: str | None = None, gif: str | None = None) -> int:
+    """The `replay` command: run each transcript, print PASS/FAIL and a summary; 0 if all passed.
+    `frames` DIR gets a PNG per step, `gif` FILE an animated GIF of the run (repl.pictures); they only
+    watch, so what passes and fails is the same."""
     passed = failed = 0
-    for path in collect(paths):
+    files = collect(paths)
+    if frames is not None or gif is not None:
+        from repl.pictures import check_outputs
+
+        problem = check_outputs(frames, gif, len(files))
+        if problem is not None:
+            print(f"doinstead: {problem}")
+            return 2
+    for path in files:
         try:
-            result = replay_file(path, update=update)
+            result = _replay_watched(path, update, frames, gif, len(files))
         except TranscriptError as e:
             print(f"FAIL {path}\n{e}")
             failed += 1
@@ -258,3 +280,22 @@ def replay_main(paths: list[str], update: bool = False) -> int:
             failed += 1
     print(f"{passed} passed, {failed} failed")
     return 0 if failed == 0 else 1
+
+
+def _replay_watched(path: str, update: bool, frames: str | None, gif: str | None, count: int) -> ReplayResult:
+    """replay_file, with the pictures asked for written as it runs; what was written is said after it."""
+    if frames is None and gif is None:
+        return replay_file(path, update=update)
+    from repl.pictures import recorder_for
+
+    watch = recorder_for(path, frames, gif, count)
+    result = replay_file(path, update=update, watch=watch)
+    written = watch.finish() if watch is not None else []
+    if watch is not None and watch.problem:  # the replay's verdict stands; the missing picture is said
+        print(f"doinstead: {watch.problem}")
+    pngs = [w for w in written if w.suffix == ".png"]
+    if pngs:
+        print(f"wrote {len(pngs)} frames in {pngs[0].parent}")
+    if gif is not None and any(w.suffix == ".gif" for w in written):
+        print(f"wrote {gif}")
+    return result
