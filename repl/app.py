@@ -6,6 +6,7 @@ import os
 import sys
 import time
 from pathlib import Path
+from typing import Callable
 
 from prompt_toolkit import PromptSession, print_formatted_text
 from prompt_toolkit.completion import Completer, WordCompleter
@@ -141,7 +142,7 @@ async def _tick(session: Session, printer: EventPrinter) -> None:
             emit(report("the physics clock", err, session), printer.color)
 
 
-async def run_interactive(session: Session, history: Path | None, listen: bool = False) -> None:
+async def run_interactive(session: Session, history: Path | None, listen: bool = False, window: bool = False) -> None:
     # NO_COLOR (no-color.org) turns colour off, which also makes the output easy to match in tests.
     printer = EventPrinter(session, color="NO_COLOR" not in os.environ)
     prompt: PromptSession[str] = PromptSession(
@@ -156,6 +157,7 @@ async def run_interactive(session: Session, history: Path | None, listen: bool =
         emit(Text(start_listening(session)), printer.color)
     with patch_stdout(raw=True):
         ticker = asyncio.create_task(_tick(session, printer))
+        close_window = _window(session, printer) if window else None
         try:
             while True:
                 try:
@@ -173,6 +175,15 @@ async def run_interactive(session: Session, history: Path | None, listen: bool =
         finally:
             ticker.cancel()
             stop_listening(session)
+            if close_window is not None:
+                close_window()
+
+
+def _window(session: Session, printer: EventPrinter) -> Callable[[], None]:
+    """`--window`: mirror the world in a pygame window (repl/window.py); without pygame, one line."""
+    from repl.window import start_window
+
+    return start_window(session, lambda line: emit(Text(line), printer.color))
 
 
 def start_listening(session: Session) -> str:

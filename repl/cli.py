@@ -28,6 +28,8 @@ def _parser() -> argparse.ArgumentParser:
                    help="pyperplan in process (default), or Fast Downward (pip install -e '.[fd]')")
     p.add_argument("--history", type=Path, default=None, help="history file (default: in the user's data directory)")
     p.add_argument("--plain", action="store_true", help="read lines from standard input without a prompt")
+    p.add_argument("--window", action="store_true",
+                   help="mirror the world in a window as well (pip install -e '.[window]' for pygame)")
     sp = p.add_argument_group("speech")
     sp.add_argument("--speech", action="store_true", help="listen on the default microphone as well as reading typing")
     sp.add_argument("--wav", metavar="FILE", help="say the utterances of a WAV recording, in order")
@@ -132,12 +134,14 @@ def main(argv: list[str] | None = None) -> int:
     if args.speech or args.wav or args.asr or args.vosk_model or args.open_vocabulary:
         if not _start_speech(session, args, plain):
             return 2
+    if plain and args.window:
+        print("doinstead: --window mirrors the interactive REPL; piped input runs without it.", file=sys.stderr)
     if plain:
         # A prompt needs a terminal; scripted runs get plain line-by-line mode. A recording given with
         # --wav is the script: standard input is not read then.
         return run_plain(session, [] if args.wav else None)
     history = args.history or Path(user_data_dir("doinstead")) / "history"
-    asyncio.run(run_interactive(session, history, listen=args.speech))
+    asyncio.run(run_interactive(session, history, listen=args.speech, window=args.window))
     return 0
 
 

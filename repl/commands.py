@@ -168,3 +168,10 @@ def _hear(session: Session, arg: str) -> Text:
         return Text(speech_for(session).hear_file(arg.strip().strip("'\"")))
     except SpeechError as err:  # an unreadable recording, no engine: said, and the session goes on
         return Text(str(err))
+
+
+@command("snapshot", "write a picture of the world as it is now (:snapshot FILE.png)")
+def _snapshot(session: Session, arg: str) -> Text:
+    from repl.pictures import snapshot
+
+    return Text(snapshot(session, arg))

@@ -35,6 +35,8 @@ class PictureError(Exception):
 def why_not_written(path: Path, err: OSError) -> str:
     """One line for a file that could not be written, naming what a person can fix."""
     parent = path.parent if str(path.parent) else Path(".")
+    if err.errno == errno.ENOTDIR or (parent.exists() and not parent.is_dir()):
+        return f"Cannot write {path}: {parent} is a file, not a directory."
     if err.errno == errno.ENOENT or not parent.exists():
         return f"Cannot write {path}: there is no directory {parent}."
     if err.errno in (errno.EACCES, errno.EPERM, errno.EROFS):
@@ -57,6 +59,8 @@ def snapshot(session: Any, arg: str) -> str:
     if not name:
         return "Usage: :snapshot FILE.png"
     path = Path(os.path.expanduser(name))
+    if path.is_dir():
+        return f"{path} is a directory: give a file name, e.g. :snapshot {path / 'world.png'}"
     if path.suffix == "":
         path = path.with_suffix(".png")
     if path.suffix.lower() != ".png":
@@ -87,6 +91,7 @@ class Recorder:
     frames: Path | None = None
     gif: Path | None = None
     written: list[Path] = field(default_factory=list)
+    captions: list[list[str]] = field(default_factory=list)  # each GIF frame's caption, in order
     _png_view: Viewport | None = None
     _gif_view: Viewport | None = None
     _gif: list[tuple[Image.Image, int, bool]] = field(default_factory=list)  # frame, ms, a caption frame
@@ -158,8 +163,9 @@ class Recorder:
         self.written.append(path)
 
     def _add_gif(self, session: Any, ms: int, keep: bool) -> None:
-        img = draw(session.world, self._gif_view, caption=caption(self._said, self._replies, session),
-                   caption_lines=CAPTION_LINES)
+        lines = caption(self._said, self._replies, session)
+        self.captions.append(lines)
+        img = draw(session.world, self._gif_view, caption=lines, caption_lines=CAPTION_LINES)
         self._last_poses = session.world.body_positions()
         # one palette for all frames: colours hold still from frame to frame, and the GIF stays small
         self._gif.append((img.quantize(palette=_gif_palette(), dither=Image.Dither.NONE), ms, keep))
@@ -227,12 +233,18 @@ def check_outputs(frames: str | None, gif: str | None, count: int) -> str | None
         if g.suffix.lower() != ".gif":
             return f"--gif writes a GIF: name it {g.with_suffix('.gif').name}, not {g.name}."
         parent = g.parent if str(g.parent) else Path(".")
+        if g.is_dir():
+            return f"--gif needs a file name: {g} is a directory."
+        if parent.exists() and not parent.is_dir():
+            return f"Cannot write {g}: {parent} is a file, not a directory."
         if not parent.is_dir():
             return f"Cannot write {g}: there is no directory {parent}."
         if not os.access(parent, os.W_OK):
             return f"Cannot write {g}: not allowed to write in {parent}."
     if frames is not None:
         d = Path(frames)
+        if d.exists() and not d.is_dir():
+            return f"Cannot write frames in {d}: it is a file, not a directory."
         try:
             d.mkdir(parents=True, exist_ok=True)
         except OSError as err:

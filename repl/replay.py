@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import difflib
+import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
@@ -256,7 +257,7 @@ def replay_main(paths: list[str], update: bool = False, frames: str | None = Non
 
         problem = check_outputs(frames, gif, len(files))
         if problem is not None:
-            print(f"doinstead: {problem}")
+            print(f"doinstead: {problem}", file=sys.stderr)
             return 2
     for path in files:
         try:
@@ -292,7 +293,7 @@ def _replay_watched(path: str, update: bool, frames: str | None, gif: str | None
     result = replay_file(path, update=update, watch=watch)
     written = watch.finish() if watch is not None else []
     if watch is not None and watch.problem:  # the replay's verdict stands; the missing picture is said
-        print(f"doinstead: {watch.problem}")
+        print(f"doinstead: {watch.problem}", file=sys.stderr)
     pngs = [w for w in written if w.suffix == ".png"]
     if pngs:
         print(f"wrote {len(pngs)} frames in {pngs[0].parent}")

@@ -15,7 +15,7 @@ from typing import Iterable, Sequence
 from PIL import Image, ImageColor, ImageDraw, ImageFont
 
 from .world import ROBOT_RADIUS, World
-from .world_file import DOORWAY
+from .world_file import DOORWAY, ObjectSpec
 
 RGB = tuple[int, int, int]
 
@@ -164,8 +164,10 @@ def draw(
     _places(d, world, vp, small if labels else None)
     _walls(d, world, vp)
     _obstacles(d, world, vp)
-    _objects(d, world, vp)
+    held = world.held
+    _objects(d, world, vp, [o for o in world.spec.objects if o.name != held])
     _robot(d, world, vp)
+    _objects(d, world, vp, [o for o in world.spec.objects if o.name == held])  # in the hand, over the arm
     if world.spec.compass:
         _north(d, vp, small)
     if lines:
@@ -297,12 +299,12 @@ def _obstacles(d: ImageDraw.ImageDraw, world: World, vp: Viewport) -> None:
         d.polygon([c for v in verts for c in vp.to_pixel(v.x, v.y)], fill=OBSTACLE, outline=_mix(OBSTACLE, (0, 0, 0), 0.4))
 
 
-def _objects(d: ImageDraw.ImageDraw, world: World, vp: Viewport) -> None:
+def _objects(d: ImageDraw.ImageDraw, world: World, vp: Viewport, objects: Iterable[ObjectSpec]) -> None:
     held = world.held
     poses = world.body_positions()
-    specs = [o for o in world.spec.objects if o.name in world.object_bodies]
-    specs.sort(key=lambda o: o.name == held)  # the held one last, on top
-    for o in specs:
+    for o in objects:
+        if o.name not in world.object_bodies:
+            continue  # taken out of the world (a fault): not drawn
         x, y, angle = poses[o.name]
         fill = object_colour(o.name, o.colour)
         edge = HELD_EDGE if o.name == held else _mix(fill, (0, 0, 0), 0.45)
