@@ -269,3 +269,12 @@ def test_repl_with_window_takes_instructions(tmp_path: Path) -> None:
         child.expect(pexpect.EOF)
     finally:
         child.terminate(force=True)
+
+
+def test_readme_shows_committed_frames_of_scenarios_1_and_5_and_they_are_small() -> None:
+    readme = (ROOT / "README.md").read_text()
+    for name in ("scenario1.png", "scenario5.png", "scenario1.gif"):
+        path = ROOT / "transcripts/pictures" / name
+        assert f"transcripts/pictures/{name}" in readme
+        assert path.stat().st_size < 150_000
+        assert Image.open(path).size[0] in (SNAPSHOT_SIZE, GIF_SIZE)
