@@ -244,9 +244,10 @@ def _belt(d: ImageDraw.ImageDraw, world: World, vp: Viewport) -> None:
 
 
 def _places(d: ImageDraw.ImageDraw, world: World, vp: Viewport, label_font: object) -> None:
-    for spec_place in world.spec.places:
-        p = world.place_now(spec_place.name)  # a carried plate is drawn where the belt has it
+    now = [world.place_now(p.name) for p in world.spec.places]  # a carried plate is drawn where the belt has it
+    for p in now:  # the zones first: a zone's outline never crosses another place's name
         d.ellipse(_disc(vp, p.zone.x, p.zone.y, p.zone.radius), outline=ZONE)
+    for p in now:
         fill = place_colour(p.kind, p.label, p.solid)
         if p.kind == DOORWAY:
             d.ellipse(_disc(vp, p.x, p.y, 0.12), fill=fill)
@@ -260,23 +261,30 @@ def _places(d: ImageDraw.ImageDraw, world: World, vp: Viewport, label_font: obje
                 d.rectangle(box, fill=fill, outline=edge, width=2)
             else:  # a bin the arm reaches into, or a spot: light, with its own edge
                 d.rectangle(box, fill=_mix(fill, FLOOR, 0.55), outline=edge, width=2)
-            below = box[3]
+            above, below = box[1], box[3]
         else:  # a spot on a map, or a room known by its name
             d.ellipse(_disc(vp, p.x, p.y, 0.18), fill=fill, outline=edge)
-            below = vp.to_pixel(p.x, p.y)[1] + vp.length(0.18)
+            above, below = vp.to_pixel(p.x, p.y)[1] - vp.length(0.18), vp.to_pixel(p.x, p.y)[1] + vp.length(0.18)
         if label_font is not None:
-            _label(d, vp, p.x, below + 2, _short_label(p.label, p.kind), max(vp.length(p.width), 40.0), label_font)
+            _label(d, vp, p.x, (above - 2, below + 2), _short_label(p.label, p.kind), max(vp.length(p.width), 40.0),
+                   label_font)
 
 
-def _label(d: ImageDraw.ImageDraw, vp: Viewport, x: float, top: float, text: str, room: float, f: object) -> None:
-    """A place's name under it: a word a line when it is wider than the place (bins side by side), and
-    kept inside the picture."""
+def _label(d: ImageDraw.ImageDraw, vp: Viewport, x: float, edges: tuple[float, float], text: str, room: float,
+           f: object) -> None:
+    """A place's name under it (above it at the picture's foot): a word a line when it is wider than the
+    place (bins side by side), and kept inside the picture."""
     if f.getlength(text) > room * 1.2:  # type: ignore[attr-defined]
         text = "\n".join(text.split())
     px, _ = vp.to_pixel(x, 0.0)
     half = max(f.getlength(line) for line in text.split("\n")) / 2  # type: ignore[attr-defined]
     px = min(max(px, half + 2), vp.width - half - 2)
-    d.multiline_text((px, top), text, fill=TEXT, font=f, anchor="ma", align="center", spacing=1)  # type: ignore[arg-type]
+    above, top = edges
+    left, up, right, down = d.multiline_textbbox((px, top), text, font=f, anchor="ma", spacing=1)  # type: ignore[arg-type]
+    if down > vp.height:
+        top = above - (down - up)
+    d.multiline_text((px, top), text, fill=TEXT, font=f, anchor="ma", align="center", spacing=1,  # type: ignore[arg-type]
+                     stroke_width=1, stroke_fill=FLOOR)  # a rim of floor, so a wall or belt under it does not hide it
 
 
 def _short_label(label: str, kind: str) -> str:
