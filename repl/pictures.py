@@ -35,13 +35,15 @@ class PictureError(Exception):
 def why_not_written(path: Path, err: OSError) -> str:
     """One line for a file that could not be written, naming what a person can fix."""
     parent = path.parent if str(path.parent) else Path(".")
-    if err.errno == errno.ENOTDIR or (parent.exists() and not parent.is_dir()):
+    if err.errno == errno.ENAMETOOLONG:
+        return f"Cannot write {path}: the name is too long."
+    if err.errno == errno.ENOTDIR or (_exists(parent) and not _is_dir(parent)):
         return f"Cannot write {path}: {parent} is a file, not a directory."
-    if err.errno == errno.ENOENT or not parent.exists():
+    if err.errno == errno.ENOENT or not _exists(parent):
         return f"Cannot write {path}: there is no directory {parent}."
     if err.errno in (errno.EACCES, errno.EPERM, errno.EROFS):
         return f"Cannot write {path}: not allowed to write in {parent}."
-    if err.errno == errno.EISDIR or path.is_dir():
+    if err.errno == errno.EISDIR or _is_dir(path):
         return f"Cannot write {path}: it is a directory."
     return f"Cannot write {path}: {err.strerror or err}."
 
@@ -51,6 +53,23 @@ def save(img: Image.Image, path: Path, **options: Any) -> None:
         img.save(path, **options)
     except OSError as err:
         raise PictureError(why_not_written(path, err)) from None
+    except ValueError:  # a NUL in the name: no system takes it
+        raise PictureError(f"Cannot write {str(path)!r}: that is not a file name.") from None
+
+
+def _exists(path: Path) -> bool:
+    try:
+        return path.exists()
+    except (OSError, ValueError):
+        return False
+
+
+def _is_dir(path: Path) -> bool:
+    """Path.is_dir, but False for a name no system can look up (too long, a NUL in it)."""
+    try:
+        return path.is_dir()
+    except (OSError, ValueError):
+        return False
 
 
 def snapshot(session: Any, arg: str) -> str:
@@ -59,7 +78,7 @@ def snapshot(session: Any, arg: str) -> str:
     if not name:
         return "Usage: :snapshot FILE.png"
     path = Path(os.path.expanduser(name))
-    if path.is_dir():
+    if _is_dir(path):
         return f"{path} is a directory: give a file name, e.g. :snapshot {path / 'world.png'}"
     if path.suffix == "":
         path = path.with_suffix(".png")
@@ -233,17 +252,17 @@ def check_outputs(frames: str | None, gif: str | None, count: int) -> str | None
         if g.suffix.lower() != ".gif":
             return f"--gif writes a GIF: name it {g.with_suffix('.gif').name}, not {g.name}."
         parent = g.parent if str(g.parent) else Path(".")
-        if g.is_dir():
+        if _is_dir(g):
             return f"--gif needs a file name: {g} is a directory."
-        if parent.exists() and not parent.is_dir():
+        if _exists(parent) and not _is_dir(parent):
             return f"Cannot write {g}: {parent} is a file, not a directory."
-        if not parent.is_dir():
+        if not _is_dir(parent):
             return f"Cannot write {g}: there is no directory {parent}."
         if not os.access(parent, os.W_OK):
             return f"Cannot write {g}: not allowed to write in {parent}."
     if frames is not None:
         d = Path(frames)
-        if d.exists() and not d.is_dir():
+        if _exists(d) and not _is_dir(d):
             return f"Cannot write frames in {d}: it is a file, not a directory."
         try:
             d.mkdir(parents=True, exist_ok=True)

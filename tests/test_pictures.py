@@ -103,6 +103,8 @@ def test_snapshot_draws_what_the_robot_holds_where_it_holds_it(tmp_path: Path) -
     ("{tmp}", "is a directory"),
     ("{tmp}/x.jpg", "A snapshot is a PNG picture"),
     ("", "Usage: :snapshot FILE.png"),
+    ("{tmp}/x\x00y.png", "not a file name"),  # found by `doinstead fuzz`
+    ("{tmp}/" + "x" * 300 + ".png", "the name is too long"),
 ])
 def test_snapshot_that_cannot_be_written_is_one_line_and_the_session_goes_on(tmp_path: Path, given: str, said: str) -> None:
     (tmp_path / "a_file").write_text("not a directory")
