@@ -10,6 +10,7 @@ import math
 import sys
 from pathlib import Path
 
+import numpy as np
 import pexpect
 import pytest
 from PIL import Image, ImageSequence
@@ -141,13 +142,9 @@ def test_replay_frames_writes_a_png_per_step(tmp_path: Path, transcript: Path, c
 
 def robot_centre(frame: Image.Image) -> tuple[float, float] | None:
     """Where the robot's red is in a GIF frame (a mean of its pixels), or None when it is not there."""
-    rgb = frame.convert("RGB")
-    w, h = rgb.size
-    data = rgb.load()
-    pts = [(x, y) for y in range(h) for x in range(w) if near(data[x, y], ROBOT, 20)]
-    if not pts:
-        return None
-    return sum(p[0] for p in pts) / len(pts), sum(p[1] for p in pts) / len(pts)
+    rgb = np.asarray(frame.convert("RGB")).astype(int)
+    rows, cols = np.nonzero((np.abs(rgb - np.array(ROBOT)) <= 20).all(axis=2))
+    return None if len(rows) == 0 else (float(cols.mean()), float(rows.mean()))
 
 
 def test_replay_gif_of_scenario_1_shows_the_robot_drive_and_the_utterances(tmp_path: Path) -> None:
