@@ -80,9 +80,7 @@ def snapshot(session: Any, arg: str) -> str:
     path = Path(os.path.expanduser(name))
     if _is_dir(path):
         return f"{path} is a directory: give a file name, e.g. :snapshot {path / 'world.png'}"
-    if path.suffix == "":
-        path = path.with_suffix(".png")
-    if path.suffix.lower() != ".png":
+    if path.suffix.lower() != ".png":  # asked for by name, so a stray word never leaves a file behind
         return f"A snapshot is a PNG picture: name it {path.with_suffix('.png').name}, not {path.name}."
     world = session.world
     img = draw(world, caption=[f"{session.world_name}, {world.time:.1f} s", describe(world)], size=SNAPSHOT_SIZE)

@@ -116,10 +116,13 @@ def test_snapshot_that_cannot_be_written_is_one_line_and_the_session_goes_on(tmp
     assert s.run_until_idle(60) and ("at", "robot", "alpha_desk") in s.facts()
 
 
-def test_snapshot_without_suffix_writes_a_png(tmp_path: Path) -> None:
+def test_snapshot_is_written_only_to_a_name_ending_in_png(tmp_path: Path) -> None:
+    """A stray word after :snapshot (or the fuzzer's "-1") leaves no file behind; a kitchen.png is written."""
     s = Session(world="kitchen")
-    assert str(dispatch(s, f":snapshot {tmp_path / 'kitchen'}")).startswith("Wrote")
-    assert Image.open(tmp_path / "kitchen.png").format == "PNG"
+    assert str(dispatch(s, f":snapshot {tmp_path / 'kitchen'}")) == "A snapshot is a PNG picture: name it kitchen.png, not kitchen."
+    assert not list(tmp_path.iterdir())
+    assert str(dispatch(s, f":snapshot {tmp_path / 'kitchen.PNG'}")).startswith("Wrote")
+    assert Image.open(tmp_path / "kitchen.PNG").format == "PNG"
 
 
 # -- replay --frames and --gif --------------------------------------------------------------------------
