@@ -6,6 +6,7 @@ import os
 import sys
 import time
 from pathlib import Path
+from typing import Callable
 
 from prompt_toolkit import PromptSession, print_formatted_text
 from prompt_toolkit.completion import Completer, WordCompleter
@@ -155,7 +156,7 @@ async def _tick(session: Session, printer: EventPrinter, worker: Worker | None =
             emit(report("the physics clock", err, session), printer.color)
 
 
-async def run_interactive(session: Session, history: Path | None, listen: bool = False) -> None:
+async def run_interactive(session: Session, history: Path | None, listen: bool = False, window: bool = False) -> None:
     # NO_COLOR (no-color.org) turns colour off, which also makes the output easy to match in tests.
     build_in_background()  # the parser is analysed while the prompt first shows
     printer = EventPrinter(session, color="NO_COLOR" not in os.environ)
@@ -183,6 +184,7 @@ async def run_interactive(session: Session, history: Path | None, listen: bool =
         ticker = asyncio.create_task(_tick(session, printer, worker))
         waiting: list[asyncio.Task[None]] = []  # the :wait under way, which Ctrl-C stops
         handler = asyncio.create_task(_handle_lines(session, printer, worker, lines, prompt, waiting))
+        close_window = _window(session, printer) if window else None
         try:
             while not handler.done():
                 try:
@@ -199,6 +201,15 @@ async def run_interactive(session: Session, history: Path | None, listen: bool =
             ticker.cancel()
             handler.cancel()
             stop_listening(session)
+            if close_window is not None:
+                close_window()
+
+
+def _window(session: Session, printer: EventPrinter) -> Callable[[], None]:
+    """`--window`: mirror the world in a pygame window (repl/window.py); without pygame, one line."""
+    from repl.window import start_window
+
+    return start_window(session, lambda line: emit(Text(line), printer.color))
 
 
 async def _handle_lines(session: Session, printer: EventPrinter, worker: Worker, lines: asyncio.Queue[str],
