@@ -184,7 +184,7 @@ async def run_interactive(session: Session, history: Path | None, listen: bool =
         ticker = asyncio.create_task(_tick(session, printer, worker))
         waiting: list[asyncio.Task[None]] = []  # the :wait under way, which Ctrl-C stops
         handler = asyncio.create_task(_handle_lines(session, printer, worker, lines, prompt, waiting))
-        close_window = _window(session, printer) if window else None
+        close_window = _window(session, printer, worker) if window else None
         try:
             while not handler.done():
                 try:
@@ -205,11 +205,11 @@ async def run_interactive(session: Session, history: Path | None, listen: bool =
                 close_window()
 
 
-def _window(session: Session, printer: EventPrinter) -> Callable[[], None]:
+def _window(session: Session, printer: EventPrinter, worker: Worker) -> Callable[[], None]:
     """`--window`: mirror the world in a pygame window (repl/window.py); without pygame, one line."""
     from repl.window import start_window
 
-    return start_window(session, lambda line: emit(Text(line), printer.color))
+    return start_window(session, lambda line: emit(Text(line), printer.color), busy=lambda: worker.busy)
 
 
 async def _handle_lines(session: Session, printer: EventPrinter, worker: Worker, lines: asyncio.Queue[str],

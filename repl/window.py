@@ -58,10 +58,11 @@ class Window:
             self.open = False
             self.pygame.display.quit()
 
-    async def run(self, told: Callable[[str], None]) -> None:
-        """Keep the window up to date until it is closed (then say so) or the task is cancelled."""
+    async def run(self, told: Callable[[str], None], busy: Callable[[], bool] = lambda: False) -> None:
+        """Keep the window up to date until it is closed (then say so) or the task is cancelled. While `busy`
+        (the REPL's worker thread has the world, planning), the world is not read."""
         try:
-            while self.update():
+            while busy() or self.update():
                 await asyncio.sleep(REFRESH)
             told("The window was closed; the REPL goes on.")
         finally:
@@ -83,7 +84,8 @@ def open_window(session: Any) -> tuple[Window | None, str | None]:
         return None, f"No window: {err}. The REPL goes on without it."
 
 
-def start_window(session: Any, told: Callable[[str], None]) -> Callable[[], None]:
+def start_window(session: Any, told: Callable[[str], None],
+                 busy: Callable[[], bool] = lambda: False) -> Callable[[], None]:
     """Open the window and keep it up to date from the running event loop; returns what closes it.
     Without pygame or a display, `told` gets one line and the returned function does nothing."""
     window, problem = open_window(session)
@@ -91,7 +93,7 @@ def start_window(session: Any, told: Callable[[str], None]) -> Callable[[], None
         told(problem or NO_PYGAME)
         return lambda: None
     told("The world is shown in a window; close it at any time.")
-    task = asyncio.get_running_loop().create_task(window.run(told))
+    task = asyncio.get_running_loop().create_task(window.run(told, busy))
 
     def stop() -> None:
         task.cancel()
