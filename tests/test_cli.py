@@ -46,3 +46,18 @@ def test_replay_exit_codes(tmp_path):
     assert out.returncode == 1
     assert "-< No." in out.stdout and "+< OK." in out.stdout and "no such file" in out.stdout
     assert "0 passed, 2 failed" in out.stdout
+
+
+def test_a_reader_that_stops_reading_ends_the_run_quietly(tmp_path):
+    """`doinstead < script | head -1`: when the reader leaves, no traceback, and the pipe's exit code."""
+    script = "Go to the Beta desk.\n" + ":facts\n" * 3000
+    proc = subprocess.Popen([sys.executable, "-m", "repl", "--store", str(tmp_path / "s.json")],
+                            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            cwd=ROOT, env={**os.environ, "XDG_DATA_HOME": str(tmp_path)})
+    assert proc.stdin is not None and proc.stdout is not None and proc.stderr is not None
+    proc.stdin.write(script)
+    proc.stdin.close()
+    assert proc.stdout.readline().startswith("you> Go to the Beta desk.")
+    proc.stdout.close()  # the reader leaves
+    assert proc.wait(timeout=60) == 141
+    assert "Traceback" not in proc.stderr.read()
