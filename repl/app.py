@@ -178,8 +178,8 @@ def default_color() -> bool:
     return "NO_COLOR" not in os.environ
 
 
-async def run_interactive(session: Session, history: Path | None, listen: bool = False, speed: float = 1.0,
-                          view: bool = False, color: bool | None = None) -> None:
+async def run_interactive(session: Session, history: Path | None, listen: bool = False, window: bool = False,
+                          speed: float = 1.0, view: bool = False, color: bool | None = None) -> None:
     build_in_background()  # the parser is analysed while the prompt first shows
     color = default_color() if color is None else color
     printer = EventPrinter(session, color=color)
@@ -220,6 +220,7 @@ async def run_interactive(session: Session, history: Path | None, listen: bool =
         ticker = asyncio.create_task(_tick(session, printer, worker, speed=speed, redraw=redraw))
         waiting: list[asyncio.Task[None]] = []  # the :wait under way, which Ctrl-C stops
         handler = asyncio.create_task(_handle_lines(session, printer, worker, lines, prompt, waiting))
+        close_window = _window(session, printer, worker) if window else None
         warned = False  # Ctrl-D while the robot moves asks once
         try:
             while not handler.done():
@@ -244,6 +245,15 @@ async def run_interactive(session: Session, history: Path | None, listen: bool =
             ticker.cancel()
             handler.cancel()
             stop_listening(session)
+            if close_window is not None:
+                close_window()
+
+
+def _window(session: Session, printer: EventPrinter, worker: Worker) -> Callable[[], None]:
+    """`--window`: mirror the world in a pygame window (repl/window.py); without pygame, one line."""
+    from repl.window import start_window
+
+    return start_window(session, lambda line: emit(Text(line), printer.color), busy=lambda: worker.busy)
 
 
 async def _handle_lines(session: Session, printer: EventPrinter, worker: Worker, lines: asyncio.Queue[str],

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import argparse
 import asyncio
+import os
 import sys
 from importlib import metadata
 from pathlib import Path
@@ -32,6 +33,8 @@ def _parser() -> argparse.ArgumentParser:
                    help="pyperplan in process (default), or Fast Downward (pip install -e '.[fd]')")
     p.add_argument("--history", type=Path, default=None, help="history file (default: in the user's data directory)")
     p.add_argument("--plain", action="store_true", help="read lines from standard input without a prompt")
+    p.add_argument("--window", action="store_true",
+                   help="mirror the world in a window as well (pip install -e '.[window]' for pygame)")
     p.add_argument("--speed", type=_speed, default=None, metavar="N",
                    help="run the world N times as fast as the wall clock (0.5: half as fast; default 1)")
     p.add_argument("--view", action=argparse.BooleanOptionalAction, default=None,
@@ -52,6 +55,8 @@ def _parser() -> argparse.ArgumentParser:
     r = sub.add_parser("replay", help="replay transcripts headless and report any that differ")
     r.add_argument("paths", nargs="+", help="transcript files or directories")
     r.add_argument("--update", action="store_true", help="rewrite the < and + lines from the run")
+    r.add_argument("--frames", metavar="DIR", default=None, help="write a PNG of the world after each step into DIR")
+    r.add_argument("--gif", metavar="FILE", default=None, help="write an animated GIF of the run, captioned with what was said")
     sub.add_parser("worlds", help="list the shipped worlds")
     fz = sub.add_parser("fuzz", help="hostile and random input at random instants in every world, invariants checked")
     fz.add_argument("--n", type=int, default=1000, help="how many cases (default: 1000)")
@@ -95,6 +100,17 @@ def _speed(text: str) -> float:
 
 
 def main(argv: list[str] | None = None) -> int:
+    try:
+        return _main(argv)
+    except BrokenPipeError:
+        # The reader of our output went away (`doinstead ... | head`): stop quietly, as other tools do. Python
+        # would report the pipe again when it flushes stdout at exit, so stdout is pointed at /dev/null first.
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 141  # 128 + SIGPIPE, the shell's code for a writer whose reader left
+
+
+def _main(argv: list[str] | None) -> int:
     parser = _parser()
     args = parser.parse_args(argv)
     if args.command == "pddl":
@@ -108,7 +124,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.command == "replay":
         from repl.replay import replay_main
 
-        return replay_main(args.paths, update=args.update)
+        return replay_main(args.paths, update=args.update, frames=args.frames, gif=args.gif)
     if args.command == "study":
         if args.paraphrases:
             from repl.paraphrases import main as paraphrases_main
@@ -157,6 +173,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.speech or args.wav or args.asr or args.vosk_model or args.open_vocabulary:
         if not _start_speech(session, args, plain):
             return 2
+    if plain and args.window:
+        print("doinstead: --window mirrors the interactive REPL; piped input runs without it.", file=sys.stderr)
     if plain:
         # A prompt needs a terminal; scripted runs get plain line-by-line mode. A recording given with
         # --wav is the script: standard input is not read then.
@@ -164,8 +182,8 @@ def main(argv: list[str] | None = None) -> int:
     history = args.history or Path(user_data_dir("doinstead")) / "history"
     if args.history is None and config.history is not None:
         history = config.history or None  # false in the file: keep none
-    asyncio.run(run_interactive(session, history, listen=args.speech, speed=args.speed or 1.0, view=bool(args.view),
-                                color=config.colours))
+    asyncio.run(run_interactive(session, history, listen=args.speech, window=args.window, speed=args.speed or 1.0,
+                                view=bool(args.view), color=config.colours))
     return 0
 
 

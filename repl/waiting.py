@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Callable
 
 DEFAULT_LIMIT = 120.0  # simulated seconds an `until` may wait before it fails
 MAX_WAIT = 3600.0  # simulated seconds a timed wait (or a transcript's `# limit:`) may ask for
@@ -82,12 +82,15 @@ def not_reached(session: Any, limit: float) -> str:
     return f"not reached after {limit:g}s (now: {now(session)})"
 
 
-def advance(session: Any, wait: Wait, limit: float = DEFAULT_LIMIT, start: int | None = None) -> str | None:
+def advance(session: Any, wait: Wait, limit: float = DEFAULT_LIMIT, start: int | None = None,
+            step: Callable[[], None] | None = None) -> str | None:
     """Step the session through the wait at once: None when it is over (its time passed, its condition came),
-    else why not (the condition did not come within `limit` simulated seconds)."""
+    else why not (the condition did not come within `limit` simulated seconds). `step`: one physics step
+    (a replay's also lets its pictures look), by default the session's."""
+    step = step or session.step
     if not wait.until:
         for _ in range(round(wait.seconds / session.dt)):
-            session.step()
+            step()
         return None
     until = Until(session, wait, start)
     steps = round(limit / session.dt)
@@ -95,7 +98,7 @@ def advance(session: Any, wait: Wait, limit: float = DEFAULT_LIMIT, start: int |
         if until.reached():
             return None
         if i < steps:
-            session.step()
+            step()
     return not_reached(session, limit)
 
 
