@@ -10,6 +10,7 @@ from __future__ import annotations
 import importlib.util
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -77,7 +78,10 @@ def run(domain: Path, problem: Path, search: str = OPTIMAL, timeout: float | Non
 
 def _finish(args: list[str], work: Path, timeout: float | None, check: Check | None) -> subprocess.CompletedProcess[str]:
     """Run FD to its end, or until `check` says to stop (Stopped), or the timeout (FDError)."""
-    with subprocess.Popen(args, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) as proc:
+    # A session of its own: FD's driver runs the translator and the search as its children, which hold the
+    # pipes open, so stopping it means killing the whole group.
+    with subprocess.Popen(args, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                          start_new_session=True) as proc:
         start = time.monotonic()
         while True:
             try:
@@ -87,11 +91,18 @@ def _finish(args: list[str], work: Path, timeout: float | None, check: Check | N
                 stop = check is not None and check()
                 late = timeout is not None and time.monotonic() - start > timeout
                 if stop or late or check is None:
-                    proc.kill()
+                    _kill_group(proc)
                     proc.communicate()
                     if stop:
                         raise Stopped from None
                     raise FDError(f"Fast Downward found no plan in {timeout:g} s") from None
+
+
+def _kill_group(proc: subprocess.Popen[str]) -> None:
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)
+    except ProcessLookupError:  # it ended meanwhile
+        pass
 
 
 def read_plan_file(path: Path) -> list[tuple[str, ...]]:

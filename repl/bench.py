@@ -102,6 +102,11 @@ def _office_problem(desks: int) -> tuple[Domain, frozenset]:
 
 def office_world(desks: int) -> World:
     """An office world of `desks` desks in rows of 20, 3 m apart, a block on each (for the bench)."""
+    return World(parse_world(office_world_text(desks), f"<office of {desks} desks>"))
+
+
+def office_world_text(desks: int) -> str:
+    """The world file of `office_world`."""
     lines = ['name = "office"', "[robot]", "x = -3.0", "y = -3.0"]
     for i in range(desks):
         x, y = (i % 20) * 3.0, (i // 20) * 3.0
@@ -109,7 +114,7 @@ def office_world(desks: int) -> World:
                   "width = 1.2", "depth = 0.6", f"zone = {{ x = {x}, y = {y - 0.9}, radius = 0.4 }}"]
     for i in range(desks):
         lines += ["[[object]]", f'name = "block{i}"', 'kind = "block"', "size = 0.1", f'on = "desk{i}"']
-    return World(parse_world("\n".join(lines), f"<office of {desks} desks>"))
+    return "\n".join(lines) + "\n"
 
 
 def _fd_figure(domain: Domain, state: frozenset, goal: Goal, ours_ms: float) -> str:

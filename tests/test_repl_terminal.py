@@ -69,22 +69,39 @@ def test_bad_input_and_ctrl_c_keep_the_session(repl):
     repl.expect(pexpect.EOF)
 
 
+def _office_with_a_gamma_desk(desks: int) -> str:
+    """The bench's office of `desks` desks, each labelled with a made-up word, desk 150 "gamma desk"."""
+    from itertools import product
+
+    from repl.bench import office_world_text
+
+    text = office_world_text(desks)
+    syllables = ["ka", "lo", "mi", "nu", "pe", "ri", "so", "tu", "va", "ze", "bo", "di", "fa", "gu", "he"]
+    words = ["".join(p) for p in product(syllables, syllables)]
+    for i in range(desks):
+        text = text.replace(f'label = "desk {i}"\n', f'label = "{"gamma" if i == 150 else words[i]} desk"\n')
+    return text
+
+
 @pytest.mark.skipif(not __import__("planner.fd").fd.available(), reason="Fast Downward is not installed (the fd extra)")
 def test_a_slow_plan_shows_progress_and_a_stop_typed_meanwhile_stops_it(tmp_path):
-    """Fast Downward plans a meal in about a second, a process per food: the prompt stays, the toolbar says
-    it is planning ("planning …" above the prompt, the seconds in the toolbar), and "Stop." typed meanwhile stops the planning; the next instruction is planned as ever."""
+    """Fast Downward takes about ten seconds to go to one of 200 desks (it grounds every pair of them): the
+    prompt stays, "planning …" is said, and "Stop." typed meanwhile stops the planning at once."""
+    world = tmp_path / "office200.toml"
+    world.write_text(_office_with_a_gamma_desk(200))
     child = pexpect.spawn(
-        sys.executable, [FAST_REPL, "1", "--world", "kitchen", "--planner", "fd", "--history", str(tmp_path / "h")],
-        env={"TERM": "xterm", "PATH": "/usr/bin:/bin", "HOME": str(tmp_path), "NO_COLOR": "1", "PROMPT_TOOLKIT_NO_CPR": "1"},
+        sys.executable, ["-m", "repl", "--world", str(world), "--planner", "fd", "--history", str(tmp_path / "h")],
+        env={"TERM": "xterm", "PATH": "/usr/bin:/bin", "HOME": str(tmp_path), "NO_COLOR": "1", "PROMPT_TOOLKIT_NO_CPR": "1",
+             "DOINSTEAD_CONFIG": str(tmp_path / "none.toml")},
         encoding="utf-8", dimensions=(40, 160), timeout=60, cwd=str(Path(__file__).resolve().parents[1]),
     )
     try:
         child.expect("you>")
-        child.sendline("Deliver meal number three.")
+        child.sendline("Go to the gamma desk.")
         child.expect("planning \u2026")  # said once above the prompt; the toolbar counts the seconds
         child.sendline("Stop.")
-        child.expect("I stopped planning deliver meal number three.")
-        child.sendline("Go to the plate.")
-        child.expect(r"started goTo\(plate\)")
+        child.expect("I stopped planning go to the gamma desk.", timeout=5)
+        child.sendline(":facts")
+        child.expect(r"\(on block150 desk150\)")
     finally:
         child.terminate(force=True)
