@@ -1,9 +1,14 @@
-"""`doinstead bench-speech`: word error rate and real-time factor per speech engine on recordings.
+"""`doinstead bench-speech`: word error rate and real-time factor per speech engine on recordings, and how
+many sentences come back exactly as said in each voice.
 
-The recordings are listed in `recordings.tsv` (file, world, voice, set, text; see tests/audio/make_recordings.py).
-Each file is cut into utterances by the segmenter and decoded with the grammar of its world's session,
-exactly as `--wav` does. WER is the word-level edit distance from the reference text (spoken form:
-digits as words, punctuation dropped) over the reference's length; RTF is decoding time over audio time.
+The recordings are listed in `recordings.tsv` (file, world, voice, set, text; see tests/audio/make_recordings.py);
+a `voices/` folder beside it (tests/audio/voices/make_voices.py: eleven espeak-ng voices, American and British,
+male and female) adds the accent recordings, whose `group` column says which voices the decoder's settings
+were tuned on and which were held out. Each file is cut into utterances by the segmenter and decoded with
+the grammar of its world's session, exactly as `--wav` does. WER is the word-level edit distance from the
+reference text (spoken form: digits as words, punctuation dropped) over the reference's length; RTF is
+decoding time over audio time. A sentence is right when every word comes back as said; one heard wrong
+that the robot would still understand, as something else, is "misheard as another valid command".
 """
 from __future__ import annotations
 
@@ -27,6 +32,7 @@ class Recording:
     voice: str
     set: str
     utterances: tuple[str, ...]
+    group: str = "tuned"  # "tuned" or "held-out": whether the decoder's settings were chosen on this voice
 
 
 @dataclass
@@ -36,6 +42,11 @@ class Score:
     audio: float = 0.0
     decoding: float = 0.0
     files: int = 0
+    sentences: int = 0  # utterances
+    right: int = 0  # utterances heard exactly as said
+    paper: int = 0  # of them, the paper's scenario sentences (each once: not again in the scenario files)
+    paper_right: int = 0
+    as_other: int = 0  # utterances heard wrong as something else the robot understands
     wrong: list[tuple[str, str, str]] = field(default_factory=list)  # file, reference, heard
 
     @property
@@ -52,6 +63,11 @@ class Score:
         self.audio += other.audio
         self.decoding += other.decoding
         self.files += other.files
+        self.sentences += other.sentences
+        self.right += other.right
+        self.paper += other.paper
+        self.paper_right += other.paper_right
+        self.as_other += other.as_other
         self.wrong += other.wrong
 
 
@@ -81,8 +97,28 @@ def load(directory: str | Path) -> list[Recording]:
             continue
         row = dict(zip(header, line.split("\t")))
         out.append(Recording(directory / row["file"], row["world"], row["voice"], row.get("set", ""),
-                             tuple(t.strip() for t in row["text"].split(" | "))))
+                             tuple(t.strip() for t in row["text"].split(" | ")), row.get("group") or "tuned"))
     return out
+
+
+def load_all(directory: str | Path) -> list[Recording]:
+    """The recordings of `directory` and, when it has them, of its `voices/` folder (the accent recordings)."""
+    out = load(directory)
+    voices = Path(directory) / "voices"
+    if (voices / "recordings.tsv").is_file():
+        out += load(voices)
+    return out
+
+
+def meaning(text: str, session) -> tuple[str, ...] | None:  # type: ignore[no-untyped-def]
+    """What the robot would do on hearing `text` in a fresh conversation of the session's world: None when it
+    would not take it as a command (a problem, talk, nothing parsed)."""
+    from nlu.understand import Context, understand
+
+    r = understand(text, session.lexicon, Context())
+    if r.problem is not None or r.talk or r.utterance is None:
+        return None
+    return (r.utterance.kind, str(r.resolved), " ".join(map(str, r.steps)), str(r.negated), str(r.utterance.reply))
 
 
 def measure(engine, recordings: list[Recording]) -> dict[str, Score]:  # type: ignore[no-untyped-def]
@@ -102,30 +138,64 @@ def measure(engine, recordings: list[Recording]) -> dict[str, Score]:  # type: i
         engine.update(session.lexicon, has_grid(session))
         for r in recs:
             audio = read_wav(r.file)
-            heard: list[str] = []
+            heard: list[list[str]] = []
             s = Score(files=1, audio=audio.seconds)
             for seg in split(audio.samples, audio.rate):
                 t0 = time.perf_counter()
                 h = engine.decode(seg.samples)
                 s.decoding += time.perf_counter() - t0
-                heard += h.words
-            ref = [w for u in r.utterances for w in reference_words(u)]
-            s.words, s.errors = len(ref), edit_distance(ref, heard)
+                heard.append(h.words)
+            said = [reference_words(u) for u in r.utterances]
+            ref = [w for u in said for w in u]
+            flat = [w for u in heard for w in u]
+            s.words, s.errors = len(ref), edit_distance(ref, flat)
             if s.errors:
-                s.wrong.append((r.file.name, " ".join(ref), " ".join(heard)))
-            for key in (f"{r.set}\t{r.voice}", f"{r.set}\tall", "all\tall"):
+                s.wrong.append((r.file.name, " ".join(ref), " ".join(flat)))
+            # sentence by sentence where the segmenter cut as many utterances as were said, else all wrong
+            pairs = list(zip(said, heard)) if len(heard) == len(said) else [(u, None) for u in said]
+            s.sentences = len(said)
+            s.right = sum(h == u for u, h in pairs)
+            if r.set == "paper" and len(said) == 1:
+                s.paper, s.paper_right = 1, s.right
+            for u, h in pairs:
+                if h is not None and h != u:
+                    m = meaning(" ".join(h), session)
+                    s.as_other += m is not None and m != meaning(" ".join(u), session)
+            for key in (f"{r.set}\t{r.voice}", f"{r.set}\tall", "all\tall", f"voice\t{r.voice}",
+                        f"group\t{r.group}"):
                 scores.setdefault(key, Score()).add(s)
     return scores
 
 
-def main(audio: str = "tests/audio", vosk_model: str | None = None, open_vocabulary: bool = False) -> int:
+def voice_table(scores: dict[str, Score], recordings: list[Recording]) -> list[str]:
+    """Per voice: the paper's scenario sentences right, all sentences right, WER, and sentences misheard as
+    another valid command; the tuned voices, then the held-out ones, each group with its total."""
+    group_of = {r.voice: r.group for r in recordings}
+    lines = [f"  {'voice':<16} {'paper':>6} {'sentences':>10} {'WER':>7} {'as other':>9}"]
+    for group in ("tuned", "held-out"):
+        voices = sorted(v for v, g in group_of.items() if g == group and f"voice\t{v}" in scores)
+        if not voices:
+            continue
+        lines.append(f"  {group}:")
+        for name in [*voices, "all"]:
+            s = scores[f"voice\t{name}"] if name != "all" else scores[f"group\t{group}"]
+            label = name if name != "all" else f"all {group}"
+            lines.append(f"  {label:<16} {f'{s.paper_right}/{s.paper}':>6} {f'{s.right}/{s.sentences}':>10} "
+                         f"{s.wer:>7.1%} {s.as_other:>9}")
+    return lines
+
+
+def main(audio: str = "tests/audio", vosk_model: str | None = None, open_vocabulary: bool = False,
+         voices: list[str] | None = None, sets: list[str] | None = None) -> int:
+    """`voices`, `sets`: only the recordings of these voices and sets (a subset, while tuning)."""
     from repl.speech.engines import PocketsphinxEngine, VoskEngine, vosk_model_dir
 
     try:
-        recordings = load(audio)
+        recordings = load_all(audio)
     except SpeechError as err:
         print(f"doinstead bench-speech: {err}")
         return 2
+    recordings = [r for r in recordings if (not voices or r.voice in voices) and (not sets or r.set in sets)]
     readable, seconds = [], 0.0
     for r in recordings:
         try:
@@ -157,16 +227,24 @@ def main(audio: str = "tests/audio", vosk_model: str | None = None, open_vocabul
             continue
         print(f"\n{name}")
         print(f"  {'set':<6} {'voice':<14} {'files':>5} {'words':>6} {'WER':>7} {'RTF':>6}")
-        for key in sorted(scores, key=lambda k: (k.startswith("all"), k)):
+        for key in sorted((k for k in scores if not k.startswith(("voice\t", "group\t"))),
+                          key=lambda k: (k.startswith("all"), k)):
             s = scores[key]
             group, voice = key.split("\t")
             print(f"  {group:<6} {voice:<14} {s.files:>5} {s.words:>6} {s.wer:>7.1%} {s.rtf:>6.3f}")
-        wrong = scores.get("all\tall", Score()).wrong
+        print("\n  per voice: the paper's scenario sentences right, all sentences right, word error rate, and")
+        print("  sentences misheard as another command the robot would carry out")
+        print("\n".join(voice_table(scores, recordings)))
+        total = scores.get("all\tall", Score())
+        if total.sentences:
+            print(f"  misheard as another valid command: {total.as_other} of {total.sentences} sentences "
+                  f"({total.as_other / total.sentences:.1%})")
+        wrong = total.wrong
         if wrong:
             print("  misheard:")
             for file, ref, heard in wrong:
                 print(f"    {file}: {ref!r} -> {heard!r}")
-        measured = scores.get("all\tall", Score()).files
+        measured = total.files
         if measured < len(recordings):
             print(f"  {len(recordings) - measured} of {len(recordings)} recordings not measured (see above)")
             failed = True

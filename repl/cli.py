@@ -61,6 +61,10 @@ def _parser() -> argparse.ArgumentParser:
                     help="also measure Vosk with this model (or VOSK_MODEL_PATH)")
     bs.add_argument("--open-vocabulary", action="store_true", dest="bench_open_vocabulary",
                     help="measure without the grammar too")
+    bs.add_argument("--voice", action="append", dest="bench_voices", metavar="VOICE",
+                    help="only this voice's recordings (repeatable), e.g. --voice en-gb")
+    bs.add_argument("--set", action="append", dest="bench_sets", metavar="SET",
+                    help="only this set's recordings (repeatable): paper, more, tolerant")
     pd = sub.add_parser("pddl", help="say an instruction to a fresh session and write its task as PDDL domain and problem files")
     pd.add_argument("instruction", help='what to say, e.g. "Deliver meal number three."')
     # its own dest: the global --world is for the REPL
@@ -106,7 +110,8 @@ def main(argv: list[str] | None = None) -> int:
         from repl.bench_speech import main as bench_speech_main
 
         return bench_speech_main(args.audio, vosk_model=args.bench_vosk_model or args.vosk_model,
-                                 open_vocabulary=args.bench_open_vocabulary or args.open_vocabulary)
+                                 open_vocabulary=args.bench_open_vocabulary or args.open_vocabulary,
+                                 voices=args.bench_voices, sets=args.bench_sets)
     if args.command == "fuzz":
         from repl.fuzz import main as fuzz_main
 
