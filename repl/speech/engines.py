@@ -23,6 +23,7 @@ import numpy as np
 from nlu.lexicon import Lexicon
 from repl.speech import fsg as F
 from repl.speech import grammar as G
+from repl.speech import pronunciations as P
 from repl.speech.audio import RATE
 from repl.speech.errors import SpeechError
 
@@ -37,7 +38,13 @@ EXTRA_PRONUNCIATIONS = {"erm": "ER M", "uhm": "AH M", "uhh": "AH", "umm": "AH M"
 # as "deliver meal one instead oops").
 # The word-exit beam is wider than pocketsphinx's own (7e-29): with the small compiled grammar it costs
 # little, and with the default "i mean, try the pliers" lost "try" to "actually" at the word's end.
-DECODER_CONFIG: dict[str, object] = {"bestpath": False, "wbeam": 1e-35}
+# The word insertion penalty is lower than pocketsphinx's own (0.65): with it, a word the model hears poorly
+# in a British voice ("desk", "deliver") was traded for two or three short ones ("that is", "get me the");
+# on the paper's sentences in the eight tuned voices, 53 of 66 right at 0.2, 50 at 0.65, 47 at 2.
+# Tried and left at the model's own: cepstral mean normalisation (batch; live helped two female voices and
+# lost others), spectral noise removal (on), 20 mel filters instead of 25, vocal tract warping (1.1 and
+# 1.2 gained one female voice a sentence and lost the British male ones one).
+DECODER_CONFIG: dict[str, object] = {"bestpath": False, "wbeam": 1e-35, "wip": 0.2}
 
 # How much the grammar's probabilities count against the sounds: pocketsphinx's own JSGF compile counts
 # them once, and the weights of the rare alternatives (ALTERNATIVE_WEIGHTS in grammar.py) changed nothing
@@ -51,8 +58,12 @@ GRAMMAR_SCALE = 3.0
 # audio (espeak-ng's, or a sound card that gates silence to zeros) is far from that, and its quiet nasal
 # words score as silence and go unheard: "meal number one" was heard as "meal one", "and milk" as "milk".
 # A faint floor of noise, below most rooms' own, puts that back. It is the same noise each time, so a
-# recording is always heard the same way.
-NOISE_FLOOR_DBFS = -60.0
+# recording is always heard the same way. On the paper's sentences in the eight tuned voices (with the
+# British pronunciations): 55 of 66 right at -50 dBFS, 54 at -45, 46 at -40, 53 at -60, 44 at -70.
+NOISE_FLOOR_DBFS = -50.0
+
+# Every word of the grammar is listened for in its British pronunciations too (pronunciations.py).
+PRONUNCIATION_VARIANTS = True
 
 
 def with_noise_floor(samples: np.ndarray) -> np.ndarray:
@@ -169,6 +180,22 @@ class PocketsphinxEngine(_GrammarEngine):
             if self.decoder.lookup_word(word) is None:
                 self.decoder.add_word(word, phones, False)
         self._searches: dict[str, str] = {}  # vocabulary key -> pocketsphinx search name
+        self._varied: set[str] = set()  # words given their variants already
+
+    def _add_variants(self, words: list[str]) -> None:
+        """Each word's British pronunciations beside its own (pronunciations.py), added as word(2), word(3)
+        ... before the grammar's search is made: the search takes the pronunciations there are then."""
+        for word in words:
+            if word in self._varied:
+                continue
+            self._varied.add(word)
+            own, n = [], 1
+            while (phones := self.decoder.lookup_word(word if n == 1 else f"{word}({n})")) is not None:
+                own.append(phones)
+                n += 1
+            for v in P.variants(word, own) if own else ():
+                self.decoder.add_word(f"{word}({n})", v, False)
+                n += 1
 
     def _known(self, word: str) -> bool:
         return self.decoder.lookup_word(word) is not None
@@ -181,6 +208,8 @@ class PocketsphinxEngine(_GrammarEngine):
             # Compiling a grammar takes pocketsphinx most of a second: each vocabulary's is kept, so
             # going back to a world (or a session on the same world) is instant.
             name = f"robot{len(self._searches)}"
+            if PRONUNCIATION_VARIANTS:
+                self._add_variants(grammar.words)
             try:
                 self._add_grammar(name, grammar.jsgf)
             except ValueError as err:
