@@ -47,6 +47,9 @@ class Score:
     paper: int = 0  # of them, the paper's scenario sentences (each once: not again in the scenario files)
     paper_right: int = 0
     as_other: int = 0  # utterances heard wrong as something else the robot understands
+    acted: int = 0  # of those, how many the robot would act on without asking (nlu/confirm.py)
+    asked: int = 0  # utterances the robot would ask about ("Did you say ...?")
+    asked_right: int = 0  # of those, how many were heard right (asked needlessly)
     wrong: list[tuple[str, str, str]] = field(default_factory=list)  # file, reference, heard
 
     @property
@@ -68,6 +71,9 @@ class Score:
         self.paper += other.paper
         self.paper_right += other.paper_right
         self.as_other += other.as_other
+        self.acted += other.acted
+        self.asked += other.asked
+        self.asked_right += other.asked_right
         self.wrong += other.wrong
 
 
@@ -121,6 +127,18 @@ def meaning(text: str, session) -> tuple[str, ...] | None:  # type: ignore[no-un
     return (r.utterance.kind, str(r.resolved), " ".join(map(str, r.steps)), str(r.negated), str(r.utterance.reply))
 
 
+def asked(text: str, confidence: float | None, session) -> bool:  # type: ignore[no-untyped-def]
+    """Whether the robot would ask "Did you say ...?" before acting on `text` heard with `confidence`. A
+    sentence with an editing term ("Actually, ...") is taken as said while the work it corrects is under
+    way, as in the paper's scenarios; any other, as said to an idle robot."""
+    from nlu.confirm import Confirmation, kind_of
+    from nlu.understand import Context, understand
+
+    r = understand(text, session.lexicon, Context())
+    busy = r.utterance is not None and bool(r.utterance.edit_terms)
+    return Confirmation().heard(text, confidence, kind_of(r, busy)).act is None
+
+
 def measure(engine, recordings: list[Recording]) -> dict[str, Score]:  # type: ignore[no-untyped-def]
     """Scores per (set, voice), decoding each recording's utterances with its world's grammar."""
     from repl.session import Session
@@ -139,12 +157,14 @@ def measure(engine, recordings: list[Recording]) -> dict[str, Score]:  # type: i
         for r in recs:
             audio = read_wav(r.file)
             heard: list[list[str]] = []
+            sure: list[float | None] = []
             s = Score(files=1, audio=audio.seconds)
             for seg in split(audio.samples, audio.rate):
                 t0 = time.perf_counter()
                 h = engine.decode(seg.samples)
                 s.decoding += time.perf_counter() - t0
                 heard.append(h.words)
+                sure.append(h.confidence)
             said = [reference_words(u) for u in r.utterances]
             ref = [w for u in said for w in u]
             flat = [w for u in heard for w in u]
@@ -157,10 +177,17 @@ def measure(engine, recordings: list[Recording]) -> dict[str, Score]:  # type: i
             s.right = sum(h == u for u, h in pairs)
             if r.set == "paper" and len(said) == 1:
                 s.paper, s.paper_right = 1, s.right
-            for u, h in pairs:
-                if h is not None and h != u:
+            for (u, h), c in zip(pairs, sure if len(heard) == len(said) else [None] * len(said)):
+                if h is None or not h:
+                    continue
+                ask = asked(" ".join(h), c, session)
+                s.asked += ask
+                s.asked_right += ask and h == u
+                if h != u:
                     m = meaning(" ".join(h), session)
-                    s.as_other += m is not None and m != meaning(" ".join(u), session)
+                    other = m is not None and m != meaning(" ".join(u), session)
+                    s.as_other += other
+                    s.acted += other and not ask
             for key in (f"{r.set}\t{r.voice}", f"{r.set}\tall", "all\tall", f"voice\t{r.voice}",
                         f"group\t{r.group}"):
                 scores.setdefault(key, Score()).add(s)
@@ -171,7 +198,7 @@ def voice_table(scores: dict[str, Score], recordings: list[Recording]) -> list[s
     """Per voice: the paper's scenario sentences right, all sentences right, WER, and sentences misheard as
     another valid command; the tuned voices, then the held-out ones, each group with its total."""
     group_of = {r.voice: r.group for r in recordings}
-    lines = [f"  {'voice':<16} {'paper':>6} {'sentences':>10} {'WER':>7} {'as other':>9}"]
+    lines = [f"  {'voice':<16} {'paper':>6} {'sentences':>10} {'WER':>7} {'as other':>9} {'acted':>6} {'asked':>6} {'needless':>9}"]
     for group in ("tuned", "held-out"):
         voices = sorted(v for v, g in group_of.items() if g == group and f"voice\t{v}" in scores)
         if not voices:
@@ -181,7 +208,7 @@ def voice_table(scores: dict[str, Score], recordings: list[Recording]) -> list[s
             s = scores[f"voice\t{name}"] if name != "all" else scores[f"group\t{group}"]
             label = name if name != "all" else f"all {group}"
             lines.append(f"  {label:<16} {f'{s.paper_right}/{s.paper}':>6} {f'{s.right}/{s.sentences}':>10} "
-                         f"{s.wer:>7.1%} {s.as_other:>9}")
+                         f"{s.wer:>7.1%} {s.as_other:>9} {s.acted:>6} {s.asked:>6} {s.asked_right:>9}")
     return lines
 
 
@@ -232,13 +259,15 @@ def main(audio: str = "tests/audio", vosk_model: str | None = None, open_vocabul
             s = scores[key]
             group, voice = key.split("\t")
             print(f"  {group:<6} {voice:<14} {s.files:>5} {s.words:>6} {s.wer:>7.1%} {s.rtf:>6.3f}")
-        print("\n  per voice: the paper's scenario sentences right, all sentences right, word error rate, and")
-        print("  sentences misheard as another command the robot would carry out")
+        print("\n  per voice: the paper's scenario sentences right, all sentences right, word error rate, sentences")
+        print("  misheard as another command the robot would carry out (as other), of those the ones it would carry")
+        print("  out without asking (acted), sentences it would ask about first (asked), of those heard right (needless)")
         print("\n".join(voice_table(scores, recordings)))
         total = scores.get("all\tall", Score())
         if total.sentences:
             print(f"  misheard as another valid command: {total.as_other} of {total.sentences} sentences "
-                  f"({total.as_other / total.sentences:.1%})")
+                  f"({total.as_other / total.sentences:.1%}); acted on without asking: {total.acted} "
+                  f"({total.acted / total.sentences:.1%}); asked about: {total.asked}, {total.asked_right} of them heard right")
         wrong = total.wrong
         if wrong:
             print("  misheard:")

@@ -182,7 +182,8 @@ def test_the_grammar_follows_the_lexicon_and_the_lark_frames() -> None:
     # a world not told of: every frame (the sentences the robustness tests sample)
     assert all(f"{rule} = " in G.build(Session("office").lexicon).jsgf for rule in ("<move>", "<tool>", "<meal>"))
     assert "<meal_swaps>" not in kitchen.jsgf and "<meal> [ <T_BUT> ] <swaps>" in kitchen.jsgf  # an alias is no rule
-    assert "public <utterance> = [ <lead> ] <start> [ <lead> ];" in office.jsgf and "could you" in office.jsgf
+    assert "public <utterance> = ( /1/ [ <lead> ] <start> [ <lead> ] | /0.1/ <answer> );" in office.jsgf
+    assert "could you" in office.jsgf and "<answer> = yes | yeah" in office.jsgf  # "Did you say ...?" answered
     assert "never mind" in office.jsgf and "<T_RESUME>" in office.jsgf and "wait for me" in office.jsgf
     # the robot's own words the dictionary lacks ("belay that") are left out without a message
     without_belay = G.build(Session("office").lexicon, known=lambda w: w != "belay")

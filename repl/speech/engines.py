@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import atexit
 import json
+import math
 import os
 import tempfile
 import threading
@@ -77,13 +78,31 @@ VOSK_HINT = (
 )
 
 
+# How sure the decoder is of a sentence: how much better the sounds fit the grammar's best sentence than any
+# string of phones at all (a phone loop: pocketsphinx's allphone search), per frame, in thousandths of the
+# decoder's natural-log score. A sentence the sounds fit well scores near 0 or above; one the grammar forced
+# onto sounds that are something else scores far below (the paper's sentences in the tuned voices: heard
+# right mostly above -0.9, heard wrong mostly below -0.5). CONFIDENCE_MIDDLE is the margin at confidence
+# one half, CONFIDENCE_SLOPE how fast confidence rises with the margin.
+CONFIDENCE_MIDDLE = -0.6
+CONFIDENCE_SLOPE = 4.0
+
+
+def confidence_of(margin: float) -> float:
+    """The margin (see above) as a confidence between 0 and 1."""
+    return 1.0 / (1.0 + math.exp(-CONFIDENCE_SLOPE * (margin - CONFIDENCE_MIDDLE)))
+
+
 @dataclass
 class Heard:
-    """What the engine made of one utterance: the text for the parser and the time decoding took."""
+    """What the engine made of one utterance: the text for the parser, how sure the decoder is of it, and the
+    time decoding took."""
 
     text: str
     words: list[str] = field(default_factory=list)
     seconds: float = 0.0  # decoding time
+    confidence: float | None = None  # 0..1; None: the engine gives none (Vosk)
+    margin: float | None = None  # what the confidence was made from (pocketsphinx: see confidence_of)
 
 
 class Engine(Protocol):
@@ -139,8 +158,12 @@ class _GrammarEngine:
         t0 = time.perf_counter()
         with self._lock:
             words = self._recognise(np.asarray(samples, dtype=np.int16))
+            margin = self._margin if words else None
         text = G.written(words)
-        return Heard(text, words, time.perf_counter() - t0)
+        confidence = None if margin is None else confidence_of(margin)
+        return Heard(text, words, time.perf_counter() - t0, confidence, margin)
+
+    _margin: float | None = None  # the last utterance's, set by _recognise where the engine has one
 
     # -- per engine --
     def _known(self, word: str) -> bool:
@@ -180,6 +203,13 @@ class PocketsphinxEngine(_GrammarEngine):
             if self.decoder.lookup_word(word) is None:
                 self.decoder.add_word(word, phones, False)
         self._searches: dict[str, str] = {}  # vocabulary key -> pocketsphinx search name
+        # the phone loop the confidence is measured against (confidence_of)
+        self._phones: str | None = None
+        try:
+            self.decoder.add_allphone_file("phones", str(model / "en-us" / "en-us-phone.lm.bin"))
+            self._phones = "phones"
+        except (RuntimeError, ValueError):  # a model without the phone LM: no confidence, nothing asked
+            pass
         self._varied: set[str] = set()  # words given their variants already
 
     def _add_variants(self, words: list[str]) -> None:
@@ -232,13 +262,34 @@ class PocketsphinxEngine(_GrammarEngine):
 
     def _recognise(self, samples: np.ndarray) -> list[str]:
         d = self.decoder
+        raw = with_noise_floor(samples).astype("<i2").tobytes()
         d.start_utt()
-        d.process_raw(with_noise_floor(samples).astype("<i2").tobytes(), False, True)
+        d.process_raw(raw, False, True)
         d.end_utt()
         hyp = d.hyp()
+        self._margin = None
         if hyp is None:
             return []
-        return [w.split("(")[0] for w in hyp.hypstr.split() if not w.startswith(("<", "["))]
+        words = [w.split("(")[0] for w in hyp.hypstr.split() if not w.startswith(("<", "["))]
+        if words and self._phones is not None and hyp.score > 0:
+            self._margin = self._phone_margin(raw, math.log(hyp.score), d.n_frames())
+        return words
+
+    def _phone_margin(self, raw: bytes, score: float, frames: int) -> float | None:
+        """The grammar's best sentence against the phone loop on the same sounds (confidence_of)."""
+        d = self.decoder
+        grammar = d.current_search()
+        d.activate_search(self._phones)
+        try:
+            d.start_utt()
+            d.process_raw(raw, False, True)
+            d.end_utt()
+            free = d.hyp()
+        finally:
+            d.activate_search(grammar)
+        if free is None or free.score <= 0 or frames <= 0:
+            return None
+        return (score - math.log(free.score)) / frames * 1000
 
 
 def vosk_model_dir(option: str | None) -> Path | None:

@@ -23,6 +23,7 @@ from lark.exceptions import GrammarError
 from lark.grammar import NonTerminal, Terminal
 from lark.load_grammar import GrammarBuilder
 
+from nlu.confirm import NO, YES
 from nlu.lexicon import Lexicon
 from nlu.words import GENERAL_NOUNS
 
@@ -88,6 +89,10 @@ ALTERNATIVE_WEIGHTS: dict[str, float] = {
 # follows) -> its weight against 1 for its absence. What follows the body of a sentence (editing terms,
 # what is rejected) is rarer than nothing: "put it down" was heard as "put it no wait".
 OPTIONAL_AFTER: dict[tuple[str, str], float] = {("start", "body"): 0.1}
+
+# The answers to "Did you say ...?" (nlu/confirm.py), listened for alone beside the robot's sentences,
+# weighted low so that they do not take a sentence's words.
+ANSWER_WEIGHT = 0.1
 
 # Requests and politeness around an instruction ("could you ... please"): listened for before and after
 # it, weighted low so they do not take the instruction's own words.
@@ -199,7 +204,8 @@ def build(lexicon: Lexicon, known: Callable[[str], bool] | None = None, grammar_
     The sentences of the lark grammar, or (`loop`, or when the lark grammar cannot be followed) a loop over
     every word: far less accurate, as the recogniser then strings short words together freely."""
     by_kind, missing = phrases_by_kind(lexicon, known)
-    words = sorted({w for ps in by_kind.values() for p in ps for w in p})
+    answers = [a for a in YES + NO if known is None or all(known(w) for w in a.split())]
+    words = sorted({w for ps in by_kind.values() for p in ps for w in p} | {w for a in answers for w in a.split()})
     key = vocabulary_key(lexicon, grid)
     if not words:
         return SpeechGrammar("", [], missing, key, structured=False)
@@ -217,13 +223,16 @@ def build(lexicon: Lexicon, known: Callable[[str], bool] | None = None, grammar_
         lines.append(f"public <utterance> = {word_loop};")
     else:
         skip = _alts(by_kind.get("SKIP", []), "SKIP") if by_kind.get("SKIP") else ""
+        sentence = "[ <lead> ] <start> [ <lead> ]" if skip else "<start>"
+        if answers:
+            lines.append(f"public <utterance> = ( /1/ {sentence} | /{ANSWER_WEIGHT:g}/ <answer> );")
+            lines.append(f"<answer> = {' | '.join(' '.join(_token(w) for w in a.split()) for a in answers)};")
+        else:
+            lines.append(f"public <utterance> = {sentence};")
         if skip:
             # "could you ... please": heard around the sentence, never instead of its words
-            lines.append("public <utterance> = [ <lead> ] <start> [ <lead> ];")
             lines.append(f"<lead> = /1/ <NULL> | /{SKIP_WEIGHT:g}/ <T_SKIP>;")
             lines.append(f"<T_SKIP> = {skip};")
-        else:
-            lines.append("public <utterance> = <start>;")
         lines += [f"<{name}> = {body};" for name, body in rules.items()]
     return SpeechGrammar("\n".join(lines) + "\n", words, missing, key, structured=rules is not None and not loop,
                          fallback=fallback)

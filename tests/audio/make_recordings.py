@@ -6,7 +6,7 @@ writes, so they need neither. Run from anywhere: `python tests/audio/make_record
 16 kHz, mono, 16-bit PCM. `recordings.tsv` lists each file, the world it belongs to, the voice, the set (`paper`: the paper's
 scenario utterances; `more`: the rest of the robot's language; `tolerant`: the phrasings the tolerant
 understanding added, requests, everyday editing terms, cancelling, putting down, numbers in words,
-sequences, contrast) and what is said in it (utterances of a multi-utterance file separated by ' | '); the
+sequences, contrast; `answers`: the answers to "Did you say ...?") and what is said in it (utterances of a multi-utterance file separated by ' | '); the
 tests and `doinstead bench-speech` read it for the reference words.
 
 A recording already there is kept (espeak-ng's output differs a little between its versions, and the
@@ -70,7 +70,11 @@ UTTERANCES = {
     "alpha_and_pick": ("office", "Go to the Alpha desk and pick up the red block."),
     "not_beta": ("office", "Not the Beta desk, the Alpha desk."),
     "chicken_instead": ("kitchen", "Chicken instead of peaches."),
+    # the answers to "Did you say ...?" (set `answers`)
+    "yes": ("office", "Yes."),
+    "no_answer": ("office", "No."),
 }
+ANSWERS = ("yes", "no_answer")
 TOLERANT = ("could_beta", "meant_alpha", "never_mind", "put_down", "move_left_25", "alpha_and_pick", "not_beta",
             "chicken_instead")
 PAPER = ("go_beta", "actually_alpha", "retrieve_alpha", "use_beta", "meal_three", "meal_one_instead")
@@ -109,7 +113,7 @@ def write(path: Path, data: bytes) -> None:
 
 
 def set_of(name: str) -> str:
-    return "paper" if name in PAPER else "tolerant" if name in TOLERANT else "more"
+    return "paper" if name in PAPER else "tolerant" if name in TOLERANT else "answers" if name in ANSWERS else "more"
 
 
 def main(again: bool = False) -> None:

@@ -1,0 +1,107 @@
+"""Asking before acting on speech the recogniser is unsure of: "Did you say 'go to the Beta desk'?".
+
+Each heard utterance comes with the decoder's confidence (0..1). Below a threshold the robot asks instead
+of acting, and the next utterance answers: a yes carries out what was asked about, a no drops it, and the
+same words said again are taken as said (heard twice). Anything else is a new utterance, weighed afresh.
+A correction that would cancel work in progress ("Actually, go to the Alpha desk." while the robot drives)
+undoes something real if it was misheard, so it needs more confidence to be acted on without asking than a
+new instruction, which waits its turn or can be cancelled. A stop (or a bare "No!", "Wait!" that halts) is
+never asked about: halting is safe, and a stop that waits for a yes is no stop.
+
+Typed text is never asked about: only what was heard comes here.
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from nlu.semantics import Reading
+
+# Below these confidences the robot asks before acting: a new instruction, and one that would cancel work in
+# progress. The paper's six sentences in the eleven tuned voices (tests/audio/voices): at 0.15, 4 of the 10
+# heard wrong are asked about, and 2 of the 56 heard right; at 0.25 also the main American voice's "go to
+# the beta desk" (0.21) was asked about. `doinstead bench-speech` counts what is asked, and how needlessly.
+ASK_BELOW = 0.15
+ASK_CORRECTION_BELOW = 0.5
+
+# The answers to "Did you say ...?" (the speech grammar listens for them too).
+YES = ("yes", "yeah", "yep", "yes please", "yes i did", "correct", "that's right", "right")
+NO = ("no", "nope", "no i didn't", "wrong", "no that's wrong")
+
+
+def _words(text: str) -> str:
+    return " ".join(re.findall(r"[a-z0-9']+", text.lower()))
+
+
+def answer_of(text: str) -> str | None:
+    """'yes', 'no', or None when `text` is neither answer."""
+    w = _words(text)
+    return "yes" if w in YES else "no" if w in NO else None
+
+
+KINDS = ("stop", "correction", "instruction")  # what an utterance heard would do, for its threshold
+
+
+def kind_of(reading: Reading, busy: bool) -> str:
+    """What acting on `reading` would do (`busy`: a task runs): "stop" (a stop, or a bare editing term that
+    halts), "correction" (it cancels or changes work in progress: a correction of it, a cancel, a negation,
+    a correction not understood that halts and asks) or "instruction" (anything else)."""
+    u = reading.utterance
+    if u is not None and (u.kind == "stop" or (u.kind == "edits" and busy)):
+        return "stop"
+    if busy and (reading.halt or reading.corrects is not None or (
+            u is not None and (u.kind in ("cancel", "negation") or bool(u.edit_terms)))):
+        return "correction"
+    return "instruction"
+
+
+@dataclass(frozen=True)
+class Decision:
+    """What to do with an utterance heard: say `act` to the robot (None: nothing), after the robot says
+    `reply` (None: nothing); `why` is for :why."""
+
+    act: str | None
+    reply: str | None
+    why: str
+
+
+@dataclass(frozen=True)
+class Pending:
+    text: str  # what was heard and asked about
+    shown: str  # as the question shows it ("go to the Beta desk")
+    confidence: float
+
+
+class Confirmation:
+    """The question waiting for its answer, if any, and the decision for each utterance heard."""
+
+    def __init__(self) -> None:
+        self.pending: Pending | None = None
+
+    @staticmethod
+    def threshold(kind: str) -> float:
+        return {"stop": 0.0, "correction": ASK_CORRECTION_BELOW}.get(kind, ASK_BELOW)
+
+    def heard(self, text: str, confidence: float | None, kind: str = "instruction", shown: str | None = None) -> Decision:
+        """Decide on `text` heard with `confidence` (None: the engine gives none, so it is acted on); `kind`:
+        what acting on it would do (kind_of); `shown`: the text as the question would show it."""
+        pending, self.pending = self.pending, None
+        if pending is not None:
+            answer = answer_of(text)
+            if answer == "yes":
+                return Decision(pending.text, None, f"'{pending.text}' confirmed by '{text}'")
+            if answer == "no":
+                return Decision(None, "OK, I won't. Please say it again.", f"'{pending.text}' denied by '{text}'")
+            if _words(text) == _words(pending.text):
+                return Decision(text, None, f"'{text}' heard again: taken as said")
+        elif answer_of(text) == "yes":
+            return Decision(text, None, "a yes with no question asked")
+        if confidence is None:
+            return Decision(text, None, "no confidence from the engine: acted on")
+        limit = self.threshold(kind)
+        kind = {"stop": "a stop", "correction": "a correction of work in progress"}.get(kind, "an instruction")
+        if confidence >= limit:
+            return Decision(text, None, f"confidence {confidence:.2f} ≥ {limit:.2f} for {kind}: acted on")
+        self.pending = Pending(text, shown or text, confidence)
+        return Decision(None, f"Did you say '{shown or text}'?",
+                        f"confidence {confidence:.2f} < {limit:.2f} for {kind}: asked")
