@@ -18,7 +18,7 @@ from rich.text import Text
 from repl.commands import COMMANDS, Quit, dispatch
 from repl.guard import report
 from repl.session import Session
-from repl.speech.feed import HEARD_PROMPT, Item, feed
+from repl.speech.feed import HEARD_PROMPT, Item, feed, say_heard_text
 from repl.view import event_text, to_ansi
 from sim2d.render import describe
 
@@ -68,7 +68,7 @@ def say_heard(session: Session, item: Item, printer: EventPrinter) -> None:
     """An utterance heard is shown marked as speech and said like a typed line; a speech message is shown."""
     if item.kind == "heard":
         emit(Text(HEARD_PROMPT, style="dim") + Text(item.text), printer.color)
-        session.say(item.text)
+        say_heard_text(session, item.text, item.confidence)  # asked about first when heard unsurely
     else:
         emit(Text(item.text, style="problem"), printer.color)
     printer.flush()

@@ -114,10 +114,13 @@ def _show(session: Session, arg: str) -> Tree | str:
 
 @command("why", "how the last utterance was heard, parsed and resolved")
 def _why(session: Session, arg: str) -> str:
+    from repl.speech.feed import heard_lines
+
+    heard = heard_lines(session)  # speech: the confidence, whether it was asked about
     if not session.readings:
-        return "Nothing has been said yet."
+        return "\n".join(heard) or "Nothing has been said yet."
     r = session.readings[-1]
-    lines = [f"said:      {r.said!r}"]
+    lines = [*heard, f"said:      {r.said!r}"]
     if r.skipped:
         lines.append(f"skipped:   {', '.join(repr(w) for w in r.skipped)}")
     if r.guessed:

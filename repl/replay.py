@@ -114,7 +114,11 @@ class _Run:
         line = step.line
         start = len(self.s.log)
         head = (line.raw, line.eol)
-        if line.kind == "say":
+        if line.kind == "say" and line.confidence is not None:
+            from repl.speech.feed import say_heard_text
+
+            say_heard_text(self.s, line.text, line.confidence)
+        elif line.kind == "say":
             self.s.say(line.text)
         elif line.kind == "wait":
             for _ in range(round(line.seconds / self.s.dt)):

@@ -109,6 +109,10 @@ class Session:
             self._hear(text.strip())
         return [e.text for e in self.log[start:] if e.kind == "reply"]
 
+    def reply(self, text: str) -> None:
+        """The robot says `text` of its own accord: speech asking "Did you say ...?" before acting."""
+        self._reply(text)
+
     # -- reading the state -----------------------------------------------------------------------
     def idle(self) -> bool:
         return self.goals.idle() and self.world.status != "running"

@@ -20,6 +20,7 @@ _FACT = re.compile(rf"(not\s+)?\(\s*({_IDENT}(?:\s+{_IDENT})*)\s*\)")
 _SEED = re.compile(r"\d{1,18}")  # fits a 64-bit integer
 _LIMIT = re.compile(r"(\d+(?:\.\d+)?)s")
 _WORLD = re.compile(r"[A-Za-z0-9_\-]+")
+_HEARD = re.compile(r"\(heard\s+(0(?:\.\d+)?|1(?:\.0+)?|\.\d+)\)\s*(.*)")
 
 STEP_KINDS = ("say", "wait", "until", "fault")
 
@@ -46,6 +47,7 @@ class Line:
     until: str = ""  # idle | doing | done
     fact: tuple[str, ...] = ()
     negated: bool = False
+    confidence: float | None = None  # say: heard by speech with this confidence, `> (heard 0.42) text`
 
 
 @dataclass
@@ -138,6 +140,8 @@ def _parse_line(path: str, number: int, raw: str, eol: str) -> Line:
         m = _HEADER.fullmatch(s)
         return mk("header", text=m.group(1) + ":" + m.group(2)) if m else mk("comment")
     if prefix == ">":
+        if m := _HEARD.match(rest):  # heard, not typed: what was heard passes the confirmation first
+            return mk("say", text=m.group(2).strip(), confidence=float(m.group(1)))
         return mk("say", text=rest)
     if prefix == "<":
         return mk("reply", text=rest)

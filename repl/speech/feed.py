@@ -2,7 +2,9 @@
 to the session as if typed, in order, marked as heard.
 
 A Speech belongs to one session (kept beside it, so the session itself needs no change). What is heard
-waits in a queue with the gap since the utterance before it: a scripted run advances simulated time by
+carries the decoder's confidence; heard unsurely, it is asked about before the session acts on it
+(nlu/confirm.py: "Did you say 'go to the Beta desk'?"), and a yes, a no or the same words again answer.
+What is heard waits in a queue with the gap since the utterance before it: a scripted run advances simulated time by
 that gap, the REPL waits for it on the wall clock, so a recording's timing is kept ("Go to the Beta
 desk." … two seconds … "Actually, go to the Alpha desk.").
 """
@@ -38,6 +40,7 @@ class Item:
     kind: str  # "heard" or "message"
     text: str
     gap: float = 0.0  # seconds after the item before it (heard items of one recording)
+    confidence: float | None = None  # the decoder's, of a heard item (None: the engine gives none)
 
 
 class Speech:
@@ -51,6 +54,11 @@ class Speech:
         self.queue: deque[Item] = deque()
         self.listener = None
         self._lock = threading.Lock()
+        from nlu.confirm import Confirmation
+
+        self.confirmation = Confirmation()
+        self.why: list[str] = []  # how the last utterance heard was weighed, for :why
+        self.why_at = -1  # how many readings the session had then
 
     # -- the engine --
     def engine(self):  # type: ignore[no-untyped-def]
@@ -110,11 +118,12 @@ class Speech:
                                   f"than it lasts: {done} of {len(segments)} utterances heard, the rest (from "
                                   f"{seg.start:.1f} s) left out."))
                 break
-            text = engine.decode(seg.samples).text
+            heard = engine.decode(seg.samples)
+            text = heard.text
             gap = 0.0 if last_end is None else seg.end - last_end
             last_end = seg.end
             if text:
-                items.append(Item("heard", text, gap))
+                items.append(Item("heard", text, gap, heard.confidence))
             else:
                 items.append(Item("message", f"speech: could not make out the utterance at {seg.start:.1f}–{seg.end:.1f} s."))
         notes = f" ({'; '.join(rec.notes)})" if rec.notes else ""
@@ -132,12 +141,12 @@ class Speech:
 
             samples = to_int16(resample(samples.astype(np.float64) / 32768.0, rate, RATE))
         try:
-            text = self.decode(samples)
+            heard = self.engine().decode(samples)
         except SpeechError as err:
             self.tell(str(err))
             return
-        if text:
-            self.queue.append(Item("heard", text))
+        if heard.text:
+            self.queue.append(Item("heard", heard.text, confidence=heard.confidence))
 
     # -- listening --
     def listen(self) -> str:
@@ -176,6 +185,50 @@ def speech_for(session: object, **options: object) -> Speech:
 
 def has_speech(session: object) -> bool:
     return session in _SPEECH
+
+
+def say_heard_text(session: object, text: str, confidence: float | None) -> None:
+    """Something heard, said to the session: at once when the decoder is sure enough, else asked about
+    first ("Did you say ...?"), the answer coming as the next utterance heard (nlu/confirm.py)."""
+    from nlu.confirm import kind_of
+
+    speech = speech_for(session)
+    busy = not session.idle()  # type: ignore[attr-defined]
+    decision = speech.confirmation.heard(text, confidence, kind_of(preview(session, text), busy),
+                                         shown=as_asked(session, text))
+    speech.why = [f"heard:     {text!r}" + ("" if confidence is None else f" with confidence {confidence:.2f}"),
+                  f"decided:   {decision.why}"]
+    if decision.reply is not None:
+        session.reply(decision.reply)  # type: ignore[attr-defined]
+    if decision.act is not None:
+        session.say(decision.act)  # type: ignore[attr-defined]
+    speech.why_at = len(session.readings)  # type: ignore[attr-defined]
+
+
+def heard_lines(session: object) -> list[str]:
+    """For :why: how the last utterance was heard and weighed, while nothing was said since (typed or heard)."""
+    speech = _SPEECH.get(session)
+    if speech is None or not speech.why or speech.why_at != len(session.readings):  # type: ignore[attr-defined]
+        return []
+    return speech.why
+
+
+def preview(session: object, text: str):  # type: ignore[no-untyped-def]
+    """How the session would read `text` now, without reading it: on a copy of what it understands against."""
+    import copy
+    from dataclasses import replace
+
+    from nlu.understand import understand
+
+    ctx = session.context  # type: ignore[attr-defined]
+    return understand(text, session.lexicon, replace(ctx, discourse=copy.deepcopy(ctx.discourse),  # type: ignore[attr-defined]
+                                                     told=set(ctx.told)))
+
+
+def as_asked(session: object, text: str) -> str:
+    """Heard text as the robot repeats it in a question: the world's names capitalised ("the Beta desk")."""
+    phrases = session.lexicon.phrases  # type: ignore[attr-defined]
+    return " ".join(w.capitalize() if phrases.get((w,)) == "NAME" else w for w in text.split())
 
 
 def feed(session: object, say: Callable[[Item], None], advance: Callable[[float], None] | None = None,

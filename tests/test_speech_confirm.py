@@ -1,0 +1,140 @@
+"""Confidence and confirmation: what is heard unsurely is asked about before the robot acts ("Did you say
+'go to the Beta desk'?"), and a yes, a no or the same words again answer. Real recordings (tests/audio,
+tests/audio/voices) decoded by pocketsphinx, fed to real sessions."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from nlu.confirm import ASK_BELOW, ASK_CORRECTION_BELOW, Confirmation, answer_of, kind_of
+from repl.app import EventPrinter, handle
+from repl.session import Session
+from repl.speech.feed import preview, speech_for
+
+ROOT = Path(__file__).resolve().parents[1]
+AUDIO = ROOT / "tests" / "audio"
+VOICES = AUDIO / "voices"
+
+
+def hear(session: Session, path: Path, capsys: pytest.CaptureFixture[str]) -> str:
+    printer = EventPrinter(session, color=False)
+    handle(session, f":hear {path}", printer)
+    printer.flush()
+    return capsys.readouterr().out
+
+
+# -- the decision, alone ---------------------------------------------------------------------------
+
+
+def test_below_the_threshold_it_asks_and_a_yes_acts_on_what_was_asked_about() -> None:
+    c = Confirmation()
+    d = c.heard("go to the beta desk", 0.1, shown="go to the Beta desk")
+    assert d.act is None and d.reply == "Did you say 'go to the Beta desk'?"
+    d = c.heard("yeah", 0.9)
+    assert d.act == "go to the beta desk" and d.reply is None and c.pending is None
+
+
+def test_a_no_drops_it_the_same_words_again_act_anything_else_is_weighed_afresh() -> None:
+    c = Confirmation()
+    c.heard("go to the beta desk", 0.1)
+    d = c.heard("no", 0.05)  # an answer is an answer, however unsure
+    assert d.act is None and d.reply == "OK, I won't. Please say it again." and c.pending is None
+    c.heard("go to the beta desk", 0.1)
+    assert c.heard("Go to the Beta desk.", 0.1).act == "Go to the Beta desk."
+    c.heard("go to the beta desk", 0.1)
+    d = c.heard("go to the alpha desk", 0.9)
+    assert d.act == "go to the alpha desk" and c.pending is None
+    c.heard("go to the beta desk", 0.1)
+    assert c.heard("go to the alpha desk", 0.1).reply == "Did you say 'go to the alpha desk'?"
+
+
+def test_a_correction_of_work_in_progress_asks_on_lower_confidence_than_an_instruction_and_a_stop_never() -> None:
+    assert ASK_BELOW < ASK_CORRECTION_BELOW
+    between = (ASK_BELOW + ASK_CORRECTION_BELOW) / 2
+    assert Confirmation().heard("go to the alpha desk", between, "instruction").act is not None
+    assert Confirmation().heard("actually go to the alpha desk", between, "correction").act is None
+    assert Confirmation().heard("stop", 0.01, "stop").act == "stop"
+    assert Confirmation().heard("go to the alpha desk", None).act is not None  # no confidence: acted on
+    assert answer_of("Yes.") == "yes" and answer_of("no") == "no" and answer_of("no the beta desk") is None
+
+
+def test_what_an_utterance_would_do_is_read_from_the_session_now() -> None:
+    s = Session("office")
+    assert kind_of(preview(s, "actually go to the alpha desk"), busy=not s.idle()) == "instruction"
+    s.say("Go to the Beta desk.")
+    s.advance(1.0)
+    busy = not s.idle()
+    assert busy
+    assert kind_of(preview(s, "actually go to the alpha desk"), busy) == "correction"
+    assert kind_of(preview(s, "go to the alpha desk"), busy) == "instruction"  # queued after: cancels nothing
+    assert kind_of(preview(s, "stop"), busy) == "stop" and kind_of(preview(s, "wait"), busy) == "stop"
+    assert s.context.last is not None and len(s.readings) == 1  # previewing read nothing into the session
+
+
+# -- real recordings -------------------------------------------------------------------------------
+
+
+def test_heard_unsurely_it_asks_and_a_recorded_yes_carries_it_out(capsys: pytest.CaptureFixture[str]) -> None:
+    # The RP voice's "go to the beta desk" is heard right, but the sounds fit it poorly
+    session = Session("office")
+    out = hear(session, VOICES / "go_beta.en-gb-x-rp.wav", capsys)
+    assert "you (heard)> go to the beta desk" in out
+    assert "robot: Did you say 'go to the Beta desk'?" in out
+    assert session.goals.current is None and session.idle()
+    heard = speech_for(session).why
+    assert "with confidence 0.0" in heard[0] and heard[1].endswith("for an instruction: asked")
+    out = hear(session, AUDIO / "yes.en-us.wav", capsys)
+    assert "you (heard)> yes" in out and "robot: OK." in out
+    session.run_until_idle(120)
+    assert session.holds(("at", "robot", "beta_desk"))
+
+
+def test_misheard_and_denied_by_a_recorded_no_nothing_is_done(capsys: pytest.CaptureFixture[str]) -> None:
+    # "go to the beta desk" in the high female voice is heard as "go to the beta then stop", unsurely
+    session = Session("office")
+    out = hear(session, VOICES / "go_beta.en-us_f4.wav", capsys)
+    assert "robot: Did you say 'go to the Beta then stop'?" in out
+    out = hear(session, VOICES / "no_answer.en-gb.wav", capsys)
+    assert "you (heard)> no" in out and "robot: OK, I won't. Please say it again." in out
+    assert session.goals.current is None and session.idle()
+    assert session.holds(("on", "red_block", "alpha_desk"))  # nothing moved
+    # said again, in a voice heard surely: carried out at once
+    out = hear(session, AUDIO / "go_beta.en-us_klatt4.wav", capsys)
+    assert "Did you say" not in out and "robot: OK." in out and session.goals.current is not None
+
+
+def test_a_recorded_correction_heard_with_middling_confidence_is_asked_about_only_while_work_runs(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    # Scenario 5's correction in the RP voice: confident enough for an instruction, not for a correction
+    said = VOICES / "meal_one_instead.en-gb-x-rp.wav"
+    idle = Session("kitchen")
+    out = hear(idle, said, capsys)
+    assert "Did you say" not in out and idle.goals.current is not None
+    busy = Session("kitchen")
+    busy.say("Deliver meal number three.")
+    busy.advance(9.0)
+    out = hear(busy, said, capsys)
+    assert "robot: Did you say 'deliver meal number one instead'?" in out
+    assert "for a correction of work in progress: asked" in speech_for(busy).why[1]
+    out = hear(busy, AUDIO / "yes.en-us_linda.wav", capsys)
+    assert "robot: OK." in out
+    busy.run_until_idle(300)
+    typed = Session("kitchen")  # the same said by typing: meal one on the plate, meal three's food undone
+    typed.say("Deliver meal number three.")
+    typed.advance(9.0)
+    typed.say("Deliver meal number one instead.")
+    typed.run_until_idle(300)
+    on_plate = {f[1] for f in busy.facts() if f[0] == "on" and f[2] == "plate"}
+    assert on_plate == {f[1] for f in typed.facts() if f[0] == "on" and f[2] == "plate"} and on_plate
+
+
+def test_why_shows_the_confidence_and_whether_it_was_asked_about(capsys: pytest.CaptureFixture[str]) -> None:
+    from repl.commands import dispatch
+
+    session = Session("office")
+    hear(session, VOICES / "go_beta.en-gb-x-rp.wav", capsys)
+    why = str(dispatch(session, ":why"))
+    assert why.startswith("heard:     'go to the beta desk' with confidence 0.0") and "asked" in why
+    session.say("Go to the Alpha desk.")  # typed after: :why is of the typed line alone
+    assert "heard:" not in str(dispatch(session, ":why"))
