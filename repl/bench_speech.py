@@ -50,6 +50,9 @@ class Score:
     acted: int = 0  # of those, how many the robot would act on without asking (nlu/confirm.py)
     asked: int = 0  # utterances the robot would ask about ("Did you say ...?")
     asked_right: int = 0  # of those, how many were heard right (asked needlessly)
+    decoded_right: int = 0  # utterances the decoder's own best sentence had right (before re-ranking)
+    decoded_as_other: int = 0  # utterances the decoder's own best sentence had as another valid command
+    reranked: int = 0  # utterances where re-ranking the n-best took another sentence than the decoder's
     wrong: list[tuple[str, str, str]] = field(default_factory=list)  # file, reference, heard
 
     @property
@@ -74,6 +77,9 @@ class Score:
         self.acted += other.acted
         self.asked += other.asked
         self.asked_right += other.asked_right
+        self.decoded_right += other.decoded_right
+        self.decoded_as_other += other.decoded_as_other
+        self.reranked += other.reranked
         self.wrong += other.wrong
 
 
@@ -116,31 +122,46 @@ def load_all(directory: str | Path) -> list[Recording]:
     return out
 
 
-def meaning(text: str, session) -> tuple[str, ...] | None:  # type: ignore[no-untyped-def]
-    """What the robot would do on hearing `text` in a fresh conversation of the session's world: None when it
-    would not take it as a command (a problem, talk, nothing parsed)."""
-    from nlu.understand import Context, understand
+class Reader:
+    """How the robot reads what it hears in a world, as said while the world's first recorded instruction is
+    under way ("Go to the Beta desk." in the office): corrections and fragments mean something there, as in
+    the paper's scenarios. Each text is read on a copy of that conversation, never into it."""
 
-    r = understand(text, session.lexicon, Context())
-    if r.problem is not None or r.talk or r.utterance is None:
-        return None
-    return (r.utterance.kind, str(r.resolved), " ".join(map(str, r.steps)), str(r.negated), str(r.utterance.reply))
+    def __init__(self, session, first: str) -> None:  # type: ignore[no-untyped-def]
+        session.say(first)
+        self.session = session
+        self.busy = not session.idle()
 
+    def read(self, text: str):  # type: ignore[no-untyped-def]
+        from repl.speech.feed import preview
 
-def asked(text: str, confidence: float | None, session) -> bool:  # type: ignore[no-untyped-def]
-    """Whether the robot would ask "Did you say ...?" before acting on `text` heard with `confidence`. A
-    sentence with an editing term ("Actually, ...") is taken as said while the work it corrects is under
-    way, as in the paper's scenarios; any other, as said to an idle robot."""
-    from nlu.confirm import Confirmation, kind_of
-    from nlu.understand import Context, understand
+        return preview(self.session, text)
 
-    r = understand(text, session.lexicon, Context())
-    busy = r.utterance is not None and bool(r.utterance.edit_terms)
-    return Confirmation().heard(text, confidence, kind_of(r, busy)).act is None
+    def meaning(self, text: str) -> str | None:
+        """What the robot would do on hearing `text`: None when it would not take it as a command."""
+        from nlu.rerank import means
+
+        return means(self.read(text))
+
+    def asked(self, text: str, confidence: float | None) -> bool:
+        """Whether the robot would ask "Did you say ...?" before acting on `text` heard with `confidence`."""
+        from nlu.confirm import Confirmation, kind_of
+
+        return Confirmation().heard(text, confidence, kind_of(self.read(text), self.busy)).act is None
+
+    def taken(self, h) -> list[str]:  # type: ignore[no-untyped-def]
+        """What is taken of an utterance heard: its n-best re-ranked by what the robot understands now
+        (nlu/rerank.py); the decoded words without an n-best."""
+        from nlu.rerank import rank
+
+        if len(h.nbest) < 2:
+            return h.words
+        return rank([(c.text, c.score, c.how) for c in h.nbest], self.read, self.busy)[0].text.split()
 
 
 def measure(engine, recordings: list[Recording]) -> dict[str, Score]:  # type: ignore[no-untyped-def]
-    """Scores per (set, voice), decoding each recording's utterances with its world's grammar."""
+    """Scores per (set, voice), decoding each recording's utterances with its world's grammar; what is scored
+    is what the session takes (the n-best re-ranked), beside what the decoder made of it first."""
     from repl.session import Session
 
     by_world: dict[str, list[Recording]] = {}
@@ -154,17 +175,21 @@ def measure(engine, recordings: list[Recording]) -> dict[str, Score]:  # type: i
             print(f"  (world {world} not available: {err}; {len(recs)} recordings skipped)")
             continue
         engine.update(session.lexicon, has_grid(session))
+        reader = Reader(session, recs[0].utterances[0])
         for r in recs:
             audio = read_wav(r.file)
             heard: list[list[str]] = []
+            decoded: list[list[str]] = []
             sure: list[float | None] = []
             s = Score(files=1, audio=audio.seconds)
             for seg in split(audio.samples, audio.rate):
                 t0 = time.perf_counter()
                 h = engine.decode(seg.samples)
                 s.decoding += time.perf_counter() - t0
-                heard.append(h.words)
+                decoded.append(h.words)
+                heard.append(reader.taken(h))
                 sure.append(h.confidence)
+                s.reranked += heard[-1] != h.words
             said = [reference_words(u) for u in r.utterances]
             ref = [w for u in said for w in u]
             flat = [w for u in heard for w in u]
@@ -175,17 +200,21 @@ def measure(engine, recordings: list[Recording]) -> dict[str, Score]:  # type: i
             pairs = list(zip(said, heard)) if len(heard) == len(said) else [(u, None) for u in said]
             s.sentences = len(said)
             s.right = sum(h == u for u, h in pairs)
+            if len(decoded) == len(said):
+                s.decoded_right = sum(h == u for u, h in zip(said, decoded))
+                s.decoded_as_other = sum(h != u and (m := reader.meaning(" ".join(h))) is not None
+                                         and m != reader.meaning(" ".join(u)) for u, h in zip(said, decoded) if h)
             if r.set == "paper" and len(said) == 1:
                 s.paper, s.paper_right = 1, s.right
             for (u, h), c in zip(pairs, sure if len(heard) == len(said) else [None] * len(said)):
                 if h is None or not h:
                     continue
-                ask = asked(" ".join(h), c, session)
+                ask = reader.asked(" ".join(h), c)
                 s.asked += ask
                 s.asked_right += ask and h == u
                 if h != u:
-                    m = meaning(" ".join(h), session)
-                    other = m is not None and m != meaning(" ".join(u), session)
+                    m = reader.meaning(" ".join(h))
+                    other = m is not None and m != reader.meaning(" ".join(u))
                     s.as_other += other
                     s.acted += other and not ask
             for key in (f"{r.set}\t{r.voice}", f"{r.set}\tall", "all\tall", f"voice\t{r.voice}",
@@ -265,6 +294,9 @@ def main(audio: str = "tests/audio", vosk_model: str | None = None, open_vocabul
         print("\n".join(voice_table(scores, recordings)))
         total = scores.get("all\tall", Score())
         if total.sentences:
+            print(f"  the n-best re-ranked by what the robot understands (nlu/rerank.py): another sentence taken in "
+                  f"{total.reranked}; sentences right {total.decoded_right} -> {total.right}, misheard as another "
+                  f"valid command {total.decoded_as_other} -> {total.as_other}")
             print(f"  misheard as another valid command: {total.as_other} of {total.sentences} sentences "
                   f"({total.as_other / total.sentences:.1%}); acted on without asking: {total.acted} "
                   f"({total.acted / total.sentences:.1%}); asked about: {total.asked}, {total.asked_right} of them heard right")

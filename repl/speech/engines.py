@@ -24,6 +24,7 @@ import numpy as np
 from nlu.lexicon import Lexicon
 from repl.speech import fsg as F
 from repl.speech import grammar as G
+from repl.speech import nbest as N
 from repl.speech import pronunciations as P
 from repl.speech.audio import RATE
 from repl.speech.errors import SpeechError
@@ -66,6 +67,9 @@ NOISE_FLOOR_DBFS = -50.0
 # Every word of the grammar is listened for in its British pronunciations too (pronunciations.py).
 PRONUNCIATION_VARIANTS = True
 
+# Each utterance's n-best list is made (nbest.py) for the session to choose from by what it understands.
+NBEST = True
+
 
 def with_noise_floor(samples: np.ndarray) -> np.ndarray:
     noise = np.random.default_rng(0).standard_normal(len(samples)) * (32768 * 10 ** (NOISE_FLOOR_DBFS / 20))
@@ -103,6 +107,7 @@ class Heard:
     seconds: float = 0.0  # decoding time
     confidence: float | None = None  # 0..1; None: the engine gives none (Vosk)
     margin: float | None = None  # what the confidence was made from (pocketsphinx: see confidence_of)
+    nbest: list[N.Candidate] = field(default_factory=list)  # the decoded sentence first (pocketsphinx)
 
 
 class Engine(Protocol):
@@ -159,11 +164,17 @@ class _GrammarEngine:
         with self._lock:
             words = self._recognise(np.asarray(samples, dtype=np.int16))
             margin = self._margin if words else None
+            nbest = self._nbest(words) if words and NBEST else []
         text = G.written(words)
         confidence = None if margin is None else confidence_of(margin)
-        return Heard(text, words, time.perf_counter() - t0, confidence, margin)
+        return Heard(text, words, time.perf_counter() - t0, confidence, margin, nbest)
 
     _margin: float | None = None  # the last utterance's, set by _recognise where the engine has one
+
+    def _nbest(self, words: list[str]) -> list[N.Candidate]:
+        """The decoded sentence and its neighbours (nbest.py), scored on the last utterance's sounds; empty
+        where the engine cannot score a given sentence."""
+        return []
 
     # -- per engine --
     def _known(self, word: str) -> bool:
@@ -210,6 +221,8 @@ class PocketsphinxEngine(_GrammarEngine):
             self._phones = "phones"
         except (RuntimeError, ValueError):  # a model without the phone LM: no confidence, nothing asked
             pass
+        self._raw = b""  # the last utterance's sounds, for scoring its n-best
+        self._lexicon: Lexicon | None = None
         self._varied: set[str] = set()  # words given their variants already
 
     def _add_variants(self, words: list[str]) -> None:
@@ -271,9 +284,46 @@ class PocketsphinxEngine(_GrammarEngine):
         if hyp is None:
             return []
         words = [w.split("(")[0] for w in hyp.hypstr.split() if not w.startswith(("<", "["))]
+        self._raw, self._frames = raw, d.n_frames()
         if words and self._phones is not None and hyp.score > 0:
             self._margin = self._phone_margin(raw, math.log(hyp.score), d.n_frames())
         return words
+
+    def update(self, lexicon: Lexicon, grid: bool | None = None) -> list[str]:
+        self._lexicon = lexicon
+        return super().update(lexicon, grid)
+
+    def _nbest(self, words: list[str]) -> list[N.Candidate]:
+        if self.grammar is None or self._lexicon is None or self.open_vocabulary:
+            return []
+        own = self._aligned(words)
+        if own is None:
+            return []
+        out = [N.Candidate(tuple(words), own, "decoded")]
+        for ws, how in N.neighbours(words, self._lexicon, set(self.grammar.words)):
+            score = self._aligned(list(ws))
+            if score is not None:
+                out.append(N.Candidate(ws, score, how))
+        return out
+
+    def _aligned(self, words: list[str]) -> float | None:
+        """How well `words` fit the last utterance's sounds: forced alignment's log score per frame, in
+        thousandths; None when they cannot be aligned within the beams."""
+        d = self.decoder
+        grammar = d.current_search()
+        try:
+            d.set_align_text(" ".join(words))
+            d.start_utt()
+            d.process_raw(self._raw, False, True)
+            d.end_utt()
+            hyp = d.hyp()
+        except (RuntimeError, ValueError):
+            return None
+        finally:
+            d.activate_search(grammar)
+        if hyp is None or hyp.score <= 0 or not self._frames:
+            return None
+        return math.log(hyp.score) / self._frames * 1000
 
     def _phone_margin(self, raw: bytes, score: float, frames: int) -> float | None:
         """The grammar's best sentence against the phone loop on the same sounds (confidence_of)."""
