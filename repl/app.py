@@ -18,7 +18,7 @@ from rich.text import Text
 from repl.commands import COMMANDS, Quit, dispatch
 from repl.guard import report
 from repl.session import Session
-from repl.speech.feed import HEARD_PROMPT, Item, feed, say_heard_text
+from repl.speech.feed import HEARD_PROMPT, Item, feed, heard_text, say_heard_text
 from repl.view import event_text, to_ansi
 from sim2d.render import describe
 
@@ -67,8 +67,9 @@ def handle(session: Session, line: str, printer: EventPrinter, realtime: bool = 
 def say_heard(session: Session, item: Item, printer: EventPrinter) -> None:
     """An utterance heard is shown marked as speech and said like a typed line; a speech message is shown."""
     if item.kind == "heard":
-        emit(Text(HEARD_PROMPT, style="dim") + Text(item.text), printer.color)
-        say_heard_text(session, item.text, item.confidence)  # asked about first when heard unsurely
+        text = heard_text(session, item)  # the n-best re-ranked by what the session understands now
+        emit(Text(HEARD_PROMPT, style="dim") + Text(text), printer.color)
+        say_heard_text(session, text, item.confidence)  # asked about first when heard unsurely
     else:
         emit(Text(item.text, style="problem"), printer.color)
     printer.flush()

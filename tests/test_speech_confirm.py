@@ -83,7 +83,7 @@ def test_heard_unsurely_it_asks_and_a_recorded_yes_carries_it_out(capsys: pytest
     assert "robot: Did you say 'go to the Beta desk'?" in out
     assert session.goals.current is None and session.idle()
     heard = speech_for(session).why
-    assert "with confidence 0.0" in heard[0] and heard[1].endswith("for an instruction: asked")
+    assert "with confidence 0.0" in heard[0] and heard[-1].endswith("for an instruction: asked")
     out = hear(session, AUDIO / "yes.en-us.wav", capsys)
     assert "you (heard)> yes" in out and "robot: OK." in out
     session.run_until_idle(120)
@@ -91,10 +91,10 @@ def test_heard_unsurely_it_asks_and_a_recorded_yes_carries_it_out(capsys: pytest
 
 
 def test_misheard_and_denied_by_a_recorded_no_nothing_is_done(capsys: pytest.CaptureFixture[str]) -> None:
-    # "go to the beta desk" in the high female voice is heard as "go to the beta then stop", unsurely
+    # "go to the beta desk" in a British female voice is heard as "no to the beta desk", unsurely
     session = Session("office")
-    out = hear(session, VOICES / "go_beta.en-us_f4.wav", capsys)
-    assert "robot: Did you say 'go to the Beta then stop'?" in out
+    out = hear(session, VOICES / "go_beta.en_f3.wav", capsys)
+    assert "robot: Did you say 'no to the Beta desk'?" in out
     out = hear(session, VOICES / "no_answer.en-gb.wav", capsys)
     assert "you (heard)> no" in out and "robot: OK, I won't. Please say it again." in out
     assert session.goals.current is None and session.idle()
@@ -102,6 +102,42 @@ def test_misheard_and_denied_by_a_recorded_no_nothing_is_done(capsys: pytest.Cap
     # said again, in a voice heard surely: carried out at once
     out = hear(session, AUDIO / "go_beta.en-us_klatt4.wav", capsys)
     assert "Did you say" not in out and "robot: OK." in out and session.goals.current is not None
+
+
+def test_the_n_best_puts_back_a_lost_noun_and_why_shows_the_choice(capsys: pytest.CaptureFixture[str]) -> None:
+    # The high female voice's "go to the beta desk" is decoded "go to the beta then stop": the n-best's
+    # "go to the beta desk" fits the sounds better and means something, so it is taken (and asked about)
+    from repl.commands import dispatch
+
+    session = Session("office")
+    out = hear(session, VOICES / "go_beta.en-us_f4.wav", capsys)
+    assert "you (heard)> go to the beta desk" in out and "Did you say 'go to the Beta desk'?" in out
+    why = str(dispatch(session, ":why"))
+    assert "n-best:" in why and "'go to the beta then stop': decoded" in why
+    taken = next(line for line in why.splitlines() if line.startswith("taken"))
+    assert "'go to the beta desk': 'desk' put back after 'beta'; means goTo(beta_desk)" in taken
+    hear(session, AUDIO / "yes.en-us.wav", capsys)
+    session.run_until_idle(120)
+    assert session.holds(("at", "robot", "beta_desk"))
+
+
+def test_re_ranking_prefers_what_means_something_and_while_a_task_runs_a_correction_of_it() -> None:
+    from nlu.rerank import rank
+
+    session = Session("office")
+    session.say("Retrieve the block from the Alpha desk.")
+    session.advance(1.0)
+    read = lambda text: preview(session, text)  # noqa: E731
+    # the decoder's "beta block" names nothing here; the "beta desk" that fits a little worse is taken
+    ranked = rank([("actually use the beta block", -2.0, "decoded"), ("actually use the beta desk", -2.1, "'desk'")],
+                  read, busy=True)
+    assert ranked[0].text == "actually use the beta desk" and "means retrieveFrom(blue_block,beta_desk)" in ranked[0].why
+    # a correction that fits the sounds a little better wins while the task runs, not when nothing runs
+    candidates = [("go to the alpha desk", -2.0, "decoded"), ("no the alpha desk", -1.95, "'no' for 'go to'")]
+    assert rank(candidates, read, busy=True)[0].text == "no the alpha desk"
+    assert rank(candidates, read, busy=False)[0].text == "go to the alpha desk"
+    # the decoder's own sentence wins a tie
+    assert rank([("go to the alpha desk", -2.0, "decoded"), ("go to the alpha desk", -1.9, "again")], read, True)[0].why.startswith("decoded")
 
 
 def test_a_recorded_correction_heard_with_middling_confidence_is_asked_about_only_while_work_runs(
@@ -116,7 +152,7 @@ def test_a_recorded_correction_heard_with_middling_confidence_is_asked_about_onl
     busy.advance(9.0)
     out = hear(busy, said, capsys)
     assert "robot: Did you say 'deliver meal number one instead'?" in out
-    assert "for a correction of work in progress: asked" in speech_for(busy).why[1]
+    assert "for a correction of work in progress: asked" in speech_for(busy).why[-1]
     out = hear(busy, AUDIO / "yes.en-us_linda.wav", capsys)
     assert "robot: OK." in out
     busy.run_until_idle(300)

@@ -41,6 +41,7 @@ class Item:
     text: str
     gap: float = 0.0  # seconds after the item before it (heard items of one recording)
     confidence: float | None = None  # the decoder's, of a heard item (None: the engine gives none)
+    nbest: tuple[tuple[str, float, str], ...] = ()  # (text, score, how made), the decoded first (nbest.py)
 
 
 class Speech:
@@ -59,6 +60,7 @@ class Speech:
         self.confirmation = Confirmation()
         self.why: list[str] = []  # how the last utterance heard was weighed, for :why
         self.why_at = -1  # how many readings the session had then
+        self.ranked: list[str] = []  # the last utterance's n-best as chosen from, for :why
 
     # -- the engine --
     def engine(self):  # type: ignore[no-untyped-def]
@@ -123,7 +125,7 @@ class Speech:
             gap = 0.0 if last_end is None else seg.end - last_end
             last_end = seg.end
             if text:
-                items.append(Item("heard", text, gap, heard.confidence))
+                items.append(Item("heard", text, gap, heard.confidence, _nbest(heard)))
             else:
                 items.append(Item("message", f"speech: could not make out the utterance at {seg.start:.1f}–{seg.end:.1f} s."))
         notes = f" ({'; '.join(rec.notes)})" if rec.notes else ""
@@ -146,7 +148,7 @@ class Speech:
             self.tell(str(err))
             return
         if heard.text:
-            self.queue.append(Item("heard", heard.text, confidence=heard.confidence))
+            self.queue.append(Item("heard", heard.text, confidence=heard.confidence, nbest=_nbest(heard)))
 
     # -- listening --
     def listen(self) -> str:
@@ -187,6 +189,26 @@ def has_speech(session: object) -> bool:
     return session in _SPEECH
 
 
+def _nbest(heard) -> tuple[tuple[str, float, str], ...]:  # type: ignore[no-untyped-def]
+    return tuple((c.text, c.score, c.how) for c in heard.nbest)
+
+
+def heard_text(session: object, item: Item) -> str:
+    """What is taken of an utterance heard: its n-best re-ranked by what the session understands now
+    (nlu/rerank.py: a sentence that means something, while a task runs one that corrects it); the decoded
+    text when there is no n-best."""
+    from nlu.rerank import rank
+
+    speech = speech_for(session)
+    speech.ranked = []
+    if len(item.nbest) < 2:
+        return item.text
+    ranked = rank(item.nbest, lambda text: preview(session, text), not session.idle())  # type: ignore[attr-defined]
+    speech.ranked = [f"{'taken' if i == 0 else '':<10} {r.total:+.2f} ({r.score:+.2f} sounds) {r.text!r}: {r.why}"
+                     for i, r in enumerate(ranked)]
+    return ranked[0].text
+
+
 def say_heard_text(session: object, text: str, confidence: float | None) -> None:
     """Something heard, said to the session: at once when the decoder is sure enough, else asked about
     first ("Did you say ...?"), the answer coming as the next utterance heard (nlu/confirm.py)."""
@@ -197,7 +219,10 @@ def say_heard_text(session: object, text: str, confidence: float | None) -> None
     decision = speech.confirmation.heard(text, confidence, kind_of(preview(session, text), busy),
                                          shown=as_asked(session, text))
     speech.why = [f"heard:     {text!r}" + ("" if confidence is None else f" with confidence {confidence:.2f}"),
+                  *(["n-best:    (by the sounds' fit, and what the robot understands now)", *speech.ranked]
+                    if speech.ranked else []),
                   f"decided:   {decision.why}"]
+    speech.ranked = []
     if decision.reply is not None:
         session.reply(decision.reply)  # type: ignore[attr-defined]
     if decision.act is not None:
