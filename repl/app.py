@@ -19,6 +19,7 @@ from repl.commands import COMMANDS, Quit, dispatch
 from repl.guard import report
 from repl.session import Session
 from repl.speech.feed import HEARD_PROMPT, Item, feed, heard_text, say_heard_text
+from repl.speech.speak import speaker_of
 from repl.view import event_text, to_ansi
 from sim2d.render import describe
 
@@ -35,10 +36,13 @@ class EventPrinter:
 
     def flush(self) -> None:
         log = self.session.log
+        speaker = speaker_of(self.session)  # --say
         for e in log[self.seen :]:
             shown = event_text(e)
             if shown is not None:
                 emit(shown, self.color)
+            if speaker is not None and e.kind == "reply":
+                speaker.say(e.text)
         self.seen = len(log)
 
 

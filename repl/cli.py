@@ -36,6 +36,7 @@ def _parser() -> argparse.ArgumentParser:
     sp.add_argument("--vosk-model", metavar="DIR", default=None, help="Vosk model directory (or VOSK_MODEL_PATH)")
     sp.add_argument("--open-vocabulary", action="store_true",
                     help="let the engine hear any word, not only the robot's (much less accurate)")
+    sp.add_argument("--say", action="store_true", help="speak the robot's replies with espeak-ng (when installed)")
     p.add_argument("--store", type=Path, default=None,
                    help="where taught scripts and meals are kept (default: in the user's data directory)")
     sub = p.add_subparsers(dest="command")
@@ -132,6 +133,11 @@ def main(argv: list[str] | None = None) -> int:
         print(f"doinstead: {err}", file=sys.stderr)
         return 2
     plain = args.plain or not (sys.stdin.isatty() and sys.stdout.isatty())
+    if args.say:
+        from repl.speech.speak import start_saying
+
+        if (message := start_saying(session)) is not None:
+            print(message)
     if args.speech or args.wav or args.asr or args.vosk_model or args.open_vocabulary:
         if not _start_speech(session, args, plain):
             return 2
