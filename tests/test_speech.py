@@ -258,7 +258,7 @@ def wer_heard(request: pytest.FixtureRequest) -> dict[str, tuple[str, ...]]:
 
 
 # The default run decodes a third of the recordings: one voice per utterance, every set, world and voice
-# (speech_decode.one_voice_per_utterance). DOINSTEAD_THOROUGH=1 python -m pytest decodes all 129, and so does
+# (speech_decode.one_voice_per_utterance). DOINSTEAD_THOROUGH=1 python -m pytest decodes them all, and so does
 # `doinstead bench-speech tests/audio`.
 WER_RECORDINGS = wer_recordings()
 
