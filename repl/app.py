@@ -26,7 +26,8 @@ from repl.guard import report
 from repl.live_view import toolbar_text, view_of
 from repl.pace import WorldClock
 from repl.session import Session
-from repl.speech.feed import HEARD_PROMPT, Item, feed
+from repl.speech.feed import HEARD_PROMPT, Item, feed, heard_text, say_heard_text
+from repl.speech.speak import speaker_of
 from repl.view import event_text, to_ansi
 from repl.waiting import DEFAULT_LIMIT, Until, is_wait_command, not_reached, now, outcome, wait_for
 from repl.worker import Worker
@@ -45,10 +46,13 @@ class EventPrinter:
 
     def flush(self) -> None:
         log = self.session.log
+        speaker = speaker_of(self.session)  # --say
         for e in log[self.seen :]:
             shown = event_text(e)
             if shown is not None:
                 emit(shown, self.color)
+            if speaker is not None and e.kind == "reply":
+                speaker.say(e.text)
         self.seen = len(log)
 
 
@@ -82,8 +86,9 @@ def handle(session: Session, line: str, printer: EventPrinter, realtime: bool = 
 def say_heard(session: Session, item: Item, printer: EventPrinter) -> None:
     """An utterance heard is shown marked as speech and said like a typed line; a speech message is shown."""
     if item.kind == "heard":
-        emit(Text(HEARD_PROMPT, style="dim") + Text(item.text), printer.color)
-        session.say(item.text)
+        text = heard_text(session, item)  # the n-best re-ranked by what the session understands now
+        emit(Text(HEARD_PROMPT, style="dim") + Text(text), printer.color)
+        say_heard_text(session, text, item.confidence)  # asked about first when heard unsurely
     else:
         emit(Text(item.text, style="problem"), printer.color)
     printer.flush()

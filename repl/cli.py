@@ -49,6 +49,7 @@ def _parser() -> argparse.ArgumentParser:
     sp.add_argument("--vosk-model", metavar="DIR", default=None, help="Vosk model directory (or VOSK_MODEL_PATH)")
     sp.add_argument("--open-vocabulary", action="store_true",
                     help="let the engine hear any word, not only the robot's (much less accurate)")
+    sp.add_argument("--say", action="store_true", help="speak the robot's replies with espeak-ng (when installed)")
     p.add_argument("--store", type=Path, default=None,
                    help="where taught scripts and meals are kept (default: in the user's data directory)")
     sub = p.add_subparsers(dest="command")
@@ -76,6 +77,10 @@ def _parser() -> argparse.ArgumentParser:
                     help="also measure Vosk with this model (or VOSK_MODEL_PATH)")
     bs.add_argument("--open-vocabulary", action="store_true", dest="bench_open_vocabulary",
                     help="measure without the grammar too")
+    bs.add_argument("--voice", action="append", dest="bench_voices", metavar="VOICE",
+                    help="only this voice's recordings (repeatable), e.g. --voice en-gb")
+    bs.add_argument("--set", action="append", dest="bench_sets", metavar="SET",
+                    help="only this set's recordings (repeatable): paper, more, tolerant")
     pd = sub.add_parser("pddl", help="say an instruction to a fresh session and write its task as PDDL domain and problem files")
     pd.add_argument("instruction", help='what to say, e.g. "Deliver meal number three."')
     # its own dest: the global --world is for the REPL
@@ -141,7 +146,8 @@ def _main(argv: list[str] | None) -> int:
         from repl.bench_speech import main as bench_speech_main
 
         return bench_speech_main(args.audio, vosk_model=args.bench_vosk_model or args.vosk_model,
-                                 open_vocabulary=args.bench_open_vocabulary or args.open_vocabulary)
+                                 open_vocabulary=args.bench_open_vocabulary or args.open_vocabulary,
+                                 voices=args.bench_voices, sets=args.bench_sets)
     if args.command == "fuzz":
         from repl.fuzz import main as fuzz_main
 
@@ -170,6 +176,11 @@ def _main(argv: list[str] | None) -> int:
         print(f"doinstead: {err}", file=sys.stderr)
         return 2
     plain = args.plain or not (sys.stdin.isatty() and sys.stdout.isatty())
+    if args.say:
+        from repl.speech.speak import start_saying
+
+        if (message := start_saying(session)) is not None:
+            print(message)
     if args.speech or args.wav or args.asr or args.vosk_model or args.open_vocabulary:
         if not _start_speech(session, args, plain):
             return 2

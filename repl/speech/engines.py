@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import atexit
 import json
+import math
 import os
 import tempfile
 import threading
@@ -23,6 +24,8 @@ import numpy as np
 from nlu.lexicon import Lexicon
 from repl.speech import fsg as F
 from repl.speech import grammar as G
+from repl.speech import nbest as N
+from repl.speech import pronunciations as P
 from repl.speech.audio import RATE
 from repl.speech.errors import SpeechError
 
@@ -37,7 +40,13 @@ EXTRA_PRONUNCIATIONS = {"erm": "ER M", "uhm": "AH M", "uhh": "AH", "umm": "AH M"
 # as "deliver meal one instead oops").
 # The word-exit beam is wider than pocketsphinx's own (7e-29): with the small compiled grammar it costs
 # little, and with the default "i mean, try the pliers" lost "try" to "actually" at the word's end.
-DECODER_CONFIG: dict[str, object] = {"bestpath": False, "wbeam": 1e-35}
+# The word insertion penalty is lower than pocketsphinx's own (0.65): with it, a word the model hears poorly
+# in a British voice ("desk", "deliver") was traded for two or three short ones ("that is", "get me the");
+# on the paper's sentences in the eight tuned voices, 53 of 66 right at 0.2, 50 at 0.65, 47 at 2.
+# Tried and left at the model's own: cepstral mean normalisation (batch; live helped two female voices and
+# lost others), spectral noise removal (on), 20 mel filters instead of 25, vocal tract warping (1.1 and
+# 1.2 gained one female voice a sentence and lost the British male ones one).
+DECODER_CONFIG: dict[str, object] = {"bestpath": False, "wbeam": 1e-35, "wip": 0.2}
 
 # How much the grammar's probabilities count against the sounds: pocketsphinx's own JSGF compile counts
 # them once, and the weights of the rare alternatives (ALTERNATIVE_WEIGHTS in grammar.py) changed nothing
@@ -51,8 +60,15 @@ GRAMMAR_SCALE = 3.0
 # audio (espeak-ng's, or a sound card that gates silence to zeros) is far from that, and its quiet nasal
 # words score as silence and go unheard: "meal number one" was heard as "meal one", "and milk" as "milk".
 # A faint floor of noise, below most rooms' own, puts that back. It is the same noise each time, so a
-# recording is always heard the same way.
-NOISE_FLOOR_DBFS = -60.0
+# recording is always heard the same way. On the paper's sentences in the eight tuned voices (with the
+# British pronunciations): 55 of 66 right at -50 dBFS, 54 at -45, 46 at -40, 53 at -60, 44 at -70.
+NOISE_FLOOR_DBFS = -50.0
+
+# Every word of the grammar is listened for in its British pronunciations too (pronunciations.py).
+PRONUNCIATION_VARIANTS = True
+
+# Each utterance's n-best list is made (nbest.py) for the session to choose from by what it understands.
+NBEST = True
 
 
 def with_noise_floor(samples: np.ndarray) -> np.ndarray:
@@ -66,13 +82,32 @@ VOSK_HINT = (
 )
 
 
+# How sure the decoder is of a sentence: how much better the sounds fit the grammar's best sentence than any
+# string of phones at all (a phone loop: pocketsphinx's allphone search), per frame, in thousandths of the
+# decoder's natural-log score. A sentence the sounds fit well scores near 0 or above; one the grammar forced
+# onto sounds that are something else scores far below (the paper's sentences in the tuned voices: heard
+# right mostly above -0.9, heard wrong mostly below -0.5). CONFIDENCE_MIDDLE is the margin at confidence
+# one half, CONFIDENCE_SLOPE how fast confidence rises with the margin.
+CONFIDENCE_MIDDLE = -0.6
+CONFIDENCE_SLOPE = 4.0
+
+
+def confidence_of(margin: float) -> float:
+    """The margin (see above) as a confidence between 0 and 1."""
+    return 1.0 / (1.0 + math.exp(-CONFIDENCE_SLOPE * (margin - CONFIDENCE_MIDDLE)))
+
+
 @dataclass
 class Heard:
-    """What the engine made of one utterance: the text for the parser and the time decoding took."""
+    """What the engine made of one utterance: the text for the parser, how sure the decoder is of it, and the
+    time decoding took."""
 
     text: str
     words: list[str] = field(default_factory=list)
     seconds: float = 0.0  # decoding time
+    confidence: float | None = None  # 0..1; None: the engine gives none (Vosk)
+    margin: float | None = None  # what the confidence was made from (pocketsphinx: see confidence_of)
+    nbest: list[N.Candidate] = field(default_factory=list)  # the decoded sentence first (pocketsphinx)
 
 
 class Engine(Protocol):
@@ -128,8 +163,18 @@ class _GrammarEngine:
         t0 = time.perf_counter()
         with self._lock:
             words = self._recognise(np.asarray(samples, dtype=np.int16))
+            margin = self._margin if words else None
+            nbest = self._nbest(words) if words and NBEST else []
         text = G.written(words)
-        return Heard(text, words, time.perf_counter() - t0)
+        confidence = None if margin is None else confidence_of(margin)
+        return Heard(text, words, time.perf_counter() - t0, confidence, margin, nbest)
+
+    _margin: float | None = None  # the last utterance's, set by _recognise where the engine has one
+
+    def _nbest(self, words: list[str]) -> list[N.Candidate]:
+        """The decoded sentence and its neighbours (nbest.py), scored on the last utterance's sounds; empty
+        where the engine cannot score a given sentence."""
+        return []
 
     # -- per engine --
     def _known(self, word: str) -> bool:
@@ -169,6 +214,31 @@ class PocketsphinxEngine(_GrammarEngine):
             if self.decoder.lookup_word(word) is None:
                 self.decoder.add_word(word, phones, False)
         self._searches: dict[str, str] = {}  # vocabulary key -> pocketsphinx search name
+        # the phone loop the confidence is measured against (confidence_of)
+        self._phones: str | None = None
+        try:
+            self.decoder.add_allphone_file("phones", str(model / "en-us" / "en-us-phone.lm.bin"))
+            self._phones = "phones"
+        except (RuntimeError, ValueError):  # a model without the phone LM: no confidence, nothing asked
+            pass
+        self._raw = b""  # the last utterance's sounds, for scoring its n-best
+        self._lexicon: Lexicon | None = None
+        self._varied: set[str] = set()  # words given their variants already
+
+    def _add_variants(self, words: list[str]) -> None:
+        """Each word's British pronunciations beside its own (pronunciations.py), added as word(2), word(3)
+        ... before the grammar's search is made: the search takes the pronunciations there are then."""
+        for word in words:
+            if word in self._varied:
+                continue
+            self._varied.add(word)
+            own, n = [], 1
+            while (phones := self.decoder.lookup_word(word if n == 1 else f"{word}({n})")) is not None:
+                own.append(phones)
+                n += 1
+            for v in P.variants(word, own) if own else ():
+                self.decoder.add_word(f"{word}({n})", v, False)
+                n += 1
 
     def _known(self, word: str) -> bool:
         return self.decoder.lookup_word(word) is not None
@@ -181,6 +251,8 @@ class PocketsphinxEngine(_GrammarEngine):
             # Compiling a grammar takes pocketsphinx most of a second: each vocabulary's is kept, so
             # going back to a world (or a session on the same world) is instant.
             name = f"robot{len(self._searches)}"
+            if PRONUNCIATION_VARIANTS:
+                self._add_variants(grammar.words)
             try:
                 self._add_grammar(name, grammar.jsgf)
             except ValueError as err:
@@ -203,13 +275,71 @@ class PocketsphinxEngine(_GrammarEngine):
 
     def _recognise(self, samples: np.ndarray) -> list[str]:
         d = self.decoder
+        raw = with_noise_floor(samples).astype("<i2").tobytes()
         d.start_utt()
-        d.process_raw(with_noise_floor(samples).astype("<i2").tobytes(), False, True)
+        d.process_raw(raw, False, True)
         d.end_utt()
         hyp = d.hyp()
+        self._margin = None
         if hyp is None:
             return []
-        return [w.split("(")[0] for w in hyp.hypstr.split() if not w.startswith(("<", "["))]
+        words = [w.split("(")[0] for w in hyp.hypstr.split() if not w.startswith(("<", "["))]
+        self._raw, self._frames = raw, d.n_frames()
+        if words and self._phones is not None and hyp.score > 0:
+            self._margin = self._phone_margin(raw, math.log(hyp.score), d.n_frames())
+        return words
+
+    def update(self, lexicon: Lexicon, grid: bool | None = None) -> list[str]:
+        self._lexicon = lexicon
+        return super().update(lexicon, grid)
+
+    def _nbest(self, words: list[str]) -> list[N.Candidate]:
+        if self.grammar is None or self._lexicon is None or self.open_vocabulary:
+            return []
+        own = self._aligned(words)
+        if own is None:
+            return []
+        out = [N.Candidate(tuple(words), own, "decoded")]
+        for ws, how in N.neighbours(words, self._lexicon, set(self.grammar.words)):
+            score = self._aligned(list(ws))
+            if score is not None:
+                out.append(N.Candidate(ws, score, how))
+        return out
+
+    def _aligned(self, words: list[str]) -> float | None:
+        """How well `words` fit the last utterance's sounds: forced alignment's log score per frame, in
+        thousandths; None when they cannot be aligned within the beams."""
+        d = self.decoder
+        grammar = d.current_search()
+        try:
+            d.set_align_text(" ".join(words))
+            d.start_utt()
+            d.process_raw(self._raw, False, True)
+            d.end_utt()
+            hyp = d.hyp()
+        except (RuntimeError, ValueError):
+            return None
+        finally:
+            d.activate_search(grammar)
+        if hyp is None or hyp.score <= 0 or not self._frames:
+            return None
+        return math.log(hyp.score) / self._frames * 1000
+
+    def _phone_margin(self, raw: bytes, score: float, frames: int) -> float | None:
+        """The grammar's best sentence against the phone loop on the same sounds (confidence_of)."""
+        d = self.decoder
+        grammar = d.current_search()
+        d.activate_search(self._phones)
+        try:
+            d.start_utt()
+            d.process_raw(raw, False, True)
+            d.end_utt()
+            free = d.hyp()
+        finally:
+            d.activate_search(grammar)
+        if free is None or free.score <= 0 or frames <= 0:
+            return None
+        return (score - math.log(free.score)) / frames * 1000
 
 
 def vosk_model_dir(option: str | None) -> Path | None:
