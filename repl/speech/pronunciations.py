@@ -48,10 +48,26 @@ def r_dropped(phones: str) -> str:
     return " ".join(out)
 
 
+def high_voiced(phones: str) -> list[str]:
+    """A word as a high voice's formants make it sound to a model of mostly lower voices: the short i (IH)
+    heard as IY, one at a time, in a word of two or more vowels ("deliver" D IH L IH V ER -> D IH L IY V ER;
+    in the high female voices it was heard as "get me the")."""
+    ps = phones.split()
+    if sum(_base(p) in VOWELS for p in ps) < HIGH_VOICED_MIN_VOWELS:
+        return []
+    return [" ".join(ps[:i] + ["IY"] + ps[i + 1:]) for i, p in enumerate(ps) if _base(p) == "IH"]
+
+
+HIGH_VOICED_MIN_VOWELS = 2
+HIGH_VOICED = True
+
+
 def variants(word: str, own: list[str]) -> list[str]:
     """The pronunciations to add for `word`, whose dictionary pronunciations are `own` (none of them again)."""
     said = {" ".join(_base(p) for p in o.split()) for o in own}
     extra = list(british().get(word, ())) or [r_dropped(o) for o in own]
+    if HIGH_VOICED:
+        extra += [h for o in [*own, *extra] for h in high_voiced(o)]
     out: list[str] = []
     for v in extra:
         v = " ".join(_base(p) for p in v.split())
