@@ -45,7 +45,13 @@ EXTRA_PRONUNCIATIONS = {"erm": "ER M", "uhm": "AH M", "uhh": "AH", "umm": "AH M"
 # on the paper's sentences in the eight tuned voices, 53 of 66 right at 0.2, 50 at 0.65, 47 at 2.
 # Tried and left at the model's own: cepstral mean normalisation (batch; live helped two female voices and
 # lost others), spectral noise removal (on), 20 mel filters instead of 25, vocal tract warping (1.1 and
-# 1.2 gained one female voice a sentence and lost the British male ones one).
+# 1.2 gained one female voice a sentence and lost the British male ones one). Warping chosen per utterance
+# (inverse_linear 0.9, 1.0, 1.1, 1.2, keeping the sentence with the best confidence) was worse: the margins
+# at different warps are not comparable enough (en-us+f4 4/6 -> 3/6 of the paper's sentences, en+f3 no
+# better), and no one warp per speaker helped either high female voice. What helped them was the short i
+# heard as IY (pronunciations.py: "deliver" no longer "get me the"). Silence put before each utterance (the
+# recordings start speaking at once) brought every tuned voice to 5/6 of the paper's sentences at 0.1 s, but
+# over all their sentences lost 8 of 416, raised WER 5.9 -> 6.8% and doubled needless confirmations.
 DECODER_CONFIG: dict[str, object] = {"bestpath": False, "wbeam": 1e-35, "wip": 0.2}
 
 # How much the grammar's probabilities count against the sounds: pocketsphinx's own JSGF compile counts

@@ -58,6 +58,9 @@ def high_voiced(phones: str) -> list[str]:
     return [" ".join(ps[:i] + ["IY"] + ps[i + 1:]) for i, p in enumerate(ps) if _base(p) == "IH"]
 
 
+# Words of one vowel keep their own: "pick" as "peak" is a word, not an accent. On all the tuned voices'
+# sentences: 412 -> 416 of 480 right and WER 7.4 -> 5.9%; the paper's sentences 58 -> 61 of 66 (en+f3 2 -> 4,
+# en-us+f4 4 -> 5 of 6), every other voice as before.
 HIGH_VOICED_MIN_VOWELS = 2
 HIGH_VOICED = True
 
