@@ -59,8 +59,8 @@ def high_voiced(phones: str) -> list[str]:
 
 
 # Words of one vowel keep their own: "pick" as "peak" is a word, not an accent. On all the tuned voices'
-# sentences: 412 -> 416 of 480 right and WER 7.4 -> 5.9%; the paper's sentences 58 -> 61 of 66 (en+f3 2 -> 4,
-# en-us+f4 4 -> 5 of 6), every other voice as before.
+# recordings: WER 7.4 -> 5.9% (en+f3 26.2 -> 17.6%, en-us+f4 29.0 -> 20.5%); the paper's sentences 58 -> 61 of
+# 66 (en+f3 2 -> 4, en-us+f4 4 -> 5 of 6); every other voice as before.
 HIGH_VOICED_MIN_VOWELS = 2
 HIGH_VOICED = True
 
