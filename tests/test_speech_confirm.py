@@ -142,27 +142,29 @@ def test_re_ranking_prefers_what_means_something_and_while_a_task_runs_a_correct
 
 def test_a_recorded_correction_heard_with_middling_confidence_is_asked_about_only_while_work_runs(
         capsys: pytest.CaptureFixture[str]) -> None:
-    # Scenario 5's correction in the RP voice: confident enough for an instruction, not for a correction
-    said = VOICES / "meal_one_instead.en-gb-x-rp.wav"
-    idle = Session("kitchen")
+    # Scenario 3's correction in a tuned American voice: confident enough for an instruction, not for a
+    # correction (Scenario 5's in the RP voice was, until the high-voice pronunciations made it sure)
+    said = VOICES / "sorry_alpha.en-us_m3.wav"
+    idle = Session("office")
     out = hear(idle, said, capsys)
-    assert "Did you say" not in out and idle.goals.current is not None
-    busy = Session("kitchen")
-    busy.say("Deliver meal number three.")
-    busy.advance(9.0)
+    # with nothing to correct it is taken as said, without asking ("What should I do with the alpha desk?")
+    assert "Did you say" not in out and speech_for(idle).why[-1].endswith("for an instruction: acted on")
+    busy = Session("office")
+    busy.say("Go to the Beta desk.")
+    busy.advance(2.0)
     out = hear(busy, said, capsys)
-    assert "robot: Did you say 'deliver meal number one instead'?" in out
+    assert "robot: Did you say 'sorry use the Alpha desk'?" in out
     assert "for a correction of work in progress: asked" in speech_for(busy).why[-1]
     out = hear(busy, AUDIO / "yes.en-us_linda.wav", capsys)
     assert "robot: OK." in out
     busy.run_until_idle(300)
-    typed = Session("kitchen")  # the same said by typing: meal one on the plate, meal three's food undone
-    typed.say("Deliver meal number three.")
-    typed.advance(9.0)
-    typed.say("Deliver meal number one instead.")
+    typed = Session("office")  # the same said by typing: the robot at the Alpha desk, not the Beta one
+    typed.say("Go to the Beta desk.")
+    typed.advance(2.0)
+    typed.say("Sorry, use the Alpha desk.")
     typed.run_until_idle(300)
-    on_plate = {f[1] for f in busy.facts() if f[0] == "on" and f[2] == "plate"}
-    assert on_plate == {f[1] for f in typed.facts() if f[0] == "on" and f[2] == "plate"} and on_plate
+    at = {f for f in busy.facts() if f[0] == "at" and f[1] == "robot"}
+    assert at == {f for f in typed.facts() if f[0] == "at" and f[1] == "robot"} and at
 
 
 def test_why_shows_the_confidence_and_whether_it_was_asked_about(capsys: pytest.CaptureFixture[str]) -> None:
