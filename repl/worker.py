@@ -46,8 +46,10 @@ class Worker:
         return "planning … (a correction or “stop” stops it)"
 
     def typed(self, line: str) -> bool:
-        """A line typed while busy: a correction or a stop stops the planning. Returns whether it did."""
-        if self.busy and not line.strip().startswith(":") and interrupts(line):
+        """A line typed while busy: a correction, a stop or `:quit` stops the planning. Returns whether it did."""
+        said = line.strip()
+        leaving = said.lower().split(" ")[0] == ":quit"
+        if self.busy and (leaving or not said.startswith(":") and interrupts(said)):
             self.session.goals.interrupt.set()
             return True
         return False

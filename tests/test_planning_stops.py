@@ -77,7 +77,8 @@ def test_the_worker_says_in_a_thread_and_a_correction_typed_meanwhile_stops_it()
         await asyncio.sleep(0)  # it starts: the line is being said
         busy = worker.busy
         quiet = worker.typed("Go to the Alpha desk.")  # waits its turn, stops nothing
-        stopping = worker.typed(":facts") is False and worker.typed("Actually, go to the Alpha desk.")
+        stopping = worker.typed(":facts") is False and worker.typed("Actually, go to the Alpha desk.") \
+            and worker.typed(":quit")
         await said
         return busy, quiet, stopping
 
