@@ -427,8 +427,7 @@ class Session:
             after = planned[-1][1].goal if planned else (pending[-1].goal if pending and corrected is None else None)
             # The first part is planned now, from here (a task behind one under way, too: whether it can be
             # done is said before "OK"); a part after it is planned when it starts, from where the robot is then.
-            request = Request(ins, reading.corrects, corrected if k == 0 else None, after,
-                              now=k == 0)
+            request = Request(ins, reading.corrects, corrected if k == 0 else None, after, now=k == 0)
             try:
                 with self.goals.interruptible():
                     found = plan_instruction(at, request, self.goals)
@@ -438,12 +437,13 @@ class Session:
             except Stopped:  # something else was said while it was planned (the REPL plans off its loop)
                 self._reply(f"I stopped planning {description}.")
                 return False
-            if isinstance(found, Refusal) or (ins.action in NEEDS_SCRIPT and ins.action not in self.scripts):
-                if isinstance(found, Refusal) and found.kind == "unreachable":
-                    self._reply(f"I cannot {description}.")
-                    return False
+            unknown = ins.action in NEEDS_SCRIPT and ins.action not in self.scripts
+            if unknown or (isinstance(found, Refusal) and found.kind == "unknown"):
                 phrase = self.describe(ins, generic=True)
                 self._reply(f"I cannot {phrase} because I do not know how to {phrase}.")
+                return False
+            if isinstance(found, Refusal):  # its goal cannot be reached from here
+                self._reply(f"I cannot {description}.")
                 return False
             reading.notes.extend(found.notes)
             given = list(found.given) if found.given is not None else None
