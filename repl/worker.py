@@ -49,7 +49,7 @@ class Worker:
         """A line typed while busy: a correction, a stop or `:quit` stops the planning. Returns whether it did."""
         said = line.strip()
         leaving = said.lower().split(" ")[0] == ":quit"
-        if self.busy and (leaving or not said.startswith(":") and interrupts(said)):
+        if self.busy and (leaving or not said.startswith(":") and interrupts(said, self.session.lexicon)):
             self.session.goals.interrupt.set()
             return True
         return False

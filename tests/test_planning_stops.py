@@ -60,12 +60,58 @@ def test_a_stopped_instruction_is_said_and_changes_nothing() -> None:
     assert s.goals.current is not None and s.goals.current.plan
 
 
+# Said while "Go to the Beta desk." is being planned, written by someone who had not read the parser.
+STOPPERS = [
+    'stop!',
+    'Stop.',
+    'STOP',
+    'stpo',
+    'wait',
+    'no no, wait',
+    'hold on',
+    'cancel',
+    'cancle that',
+    'forget it',
+    'never mind',
+    'actually, go to the Alpha desk instead',
+    'I said the Alpha desk, not Beta',
+    'not beta, alpha',
+    'change of plan, go to the Alpha desk',
+    'Sorry, I meant the Alpha desk.',
+    'uh, hmm, actually make that the alpha desk',
+    'no wait, rather the Alpha desk',
+    'scratch that, alpha desk',
+    'oops, wrong desk - the Alpha one',
+    "hang on a sec, I've changed my mind",
+    "Could you please stop? I'd rather you went to the Alpha desk.",
+    "Hold on, don't go to Beta, go to Alpha instead.",
+    'no no no... the ALPHA desk',
+    'Hmm, on second thoughts, cancel that and head to the Alpha desk please.',
+]
+NOT_STOPPERS = [
+    'and then pick up the red block',
+    'thanks',
+    'after that go to the Alpha desk',
+    'what are you doing?',
+    'Thank you!',
+    'ok',
+    'great, then come back here',
+    'also grab the blue cup on the way',
+    'when you get there, put the box down',
+    'how long will that take?',
+    'cheers',
+    'and after that, go to the Alpha desk too',
+    'next, pick up the green block',
+    'then wait there for me',
+    'nice one, keep going',
+]
+
+
 def test_a_correction_stops_a_plan_under_way_and_a_stop_does_too() -> None:
-    stoppers = ["Actually, go to the Alpha desk.", "Stop!", "No, the red block.", "Never mind.",
-                "Go to the Alpha desk instead.", "I meant the Beta desk.", "Halt."]
-    others = ["Go to the Alpha desk.", "Pick up the red block.", "Then put it on the Beta desk.", ""]
-    assert all(interrupts(t) for t in stoppers)
-    assert not any(interrupts(t) for t in others)
+    """Read as every layer reads words: typos repaired ("stpo"), fillers passed over, a contrast a correction."""
+    lexicon = Session("office").lexicon
+    assert [t for t in STOPPERS if not interrupts(t, lexicon)] == []
+    assert [t for t in NOT_STOPPERS if interrupts(t, lexicon)] == []
 
 
 def test_the_worker_says_in_a_thread_and_a_correction_typed_meanwhile_stops_it() -> None:
