@@ -37,7 +37,7 @@ class Token:
 
 # Words of any script, so an unknown word is named as typed ("désk"); commas kept because they mark where a
 # spoken repair starts.
-_WORD = re.compile(r"[^\W_]+(?:'[^\W_]+)?|,")
+_WORD = re.compile(r"\d+|[^\W\d_]+(?:'[^\W_]+)?|,")  # digits stand apart: "50cm" is 50 cm, "7up" 7 up
 
 # The kinds of token a name of the world's several words can be: taken whole before the robot's own words.
 _WHOLE_KINDS = ("NAME", "NOUN", "FOOD")
@@ -169,6 +169,10 @@ class Lexicon:
         self.whole_names = {k: self.phrases[k] for k in (
             tuple(split_words(w)) for e in self.entities if e.sem_type != "meal"
             for w in (*e.names, e.kind, *e.synonyms)) if len(k) > 1 and self.phrases.get(k) in _WHOLE_KINDS}
+        # A name with a number word in it may be typed with digits: "7 up", "7up", "7-Up" for "seven up".
+        self._digit_names = {tuple(as_digits([w])[0][0] if w in NUMBER_WORDS else w for w in k): k
+                             for k in self.whole_names}
+        self._digit_names = {d: k for d, k in self._digit_names.items() if d != k}
         self.longest = max(len(p) for p in self.phrases)
         self.words = frozenset(w for p in self.phrases for w in p)
         # Misspellings are taken for the words of the world first, then for the robot's own words.
@@ -219,7 +223,7 @@ class Lexicon:
         typed = typed_words(text)
         lower = [w.lower() for w in typed]
         # Misspellings first, so a misspelt number word is read as a number.
-        spelt = [w if w == "," or w.isdigit() else (self.spelling(w) or w) for w in lower]
+        spelt = self._digits_as_names([w if w == "," or w.isdigit() else (self.spelling(w) or w) for w in lower])
         words = _ordinal_meals(spelt)
         whole = self._whole_names(words)
         ws, origin = as_digits(words, frozenset(k for start, n in whole.items() for k in range(start, start + n)))
@@ -252,6 +256,16 @@ class Lexicon:
                 kind = "NUM" if ws[i].isdigit() else "UNKNOWN"
                 out.append(Token(kind, ws[i], said.get(i, "") or (unknown_as_typed.get(i, "") if kind == "UNKNOWN" else "")))
                 i += 1
+        return out
+
+    def _digits_as_names(self, words: list[str]) -> list[str]:
+        """The words with a name typed with digits ("7 up") written as the world writes it ("seven up")."""
+        out = list(words)
+        for digits, name in self._digit_names.items():
+            n = len(digits)
+            for i in range(len(out) - n + 1):
+                if tuple(out[i : i + n]) == digits:
+                    out[i : i + n] = name
         return out
 
     def _whole_names(self, words: list[str]) -> dict[int, int]:
