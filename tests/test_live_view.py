@@ -105,7 +105,9 @@ def test_the_live_view_in_a_terminal_follows_the_robot(tmp_path, rows: int, colu
         moved = False  # redrawn while the robot drives
         for _ in range(50):
             term.read(0.1)
-            moved = moved or _arrow_at(term.lines()[top:]) not in (where, None)
+            moved = _arrow_at(term.lines()[top:]) not in (where, None)
+            if moved:
+                break
         assert moved
         term.wait_for(r"done: go to the Beta desk")
         term.wait_for(r"at Beta desk", *whole)
