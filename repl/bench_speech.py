@@ -32,7 +32,9 @@ class Recording:
     voice: str
     set: str
     utterances: tuple[str, ...]
-    group: str = "tuned"  # "tuned" or "held-out": whether the decoder's settings were chosen on this voice
+    # "tuned": the decoder's settings were chosen on this voice; "held-out": kept aside while tuning;
+    # "unseen": recorded only after the tuning was done (the paper's sentences)
+    group: str = "tuned"
 
 
 @dataclass
@@ -225,10 +227,11 @@ def measure(engine, recordings: list[Recording]) -> dict[str, Score]:  # type: i
 
 def voice_table(scores: dict[str, Score], recordings: list[Recording]) -> list[str]:
     """Per voice: the paper's scenario sentences right, all sentences right, WER, and sentences misheard as
-    another valid command; the tuned voices, then the held-out ones, each group with its total."""
+    another valid command; the tuned voices, then the held-out ones, then the unseen ones, each group with
+    its total."""
     group_of = {r.voice: r.group for r in recordings}
     lines = [f"  {'voice':<16} {'paper':>6} {'sentences':>10} {'WER':>7} {'as other':>9} {'acted':>6} {'asked':>6} {'needless':>9}"]
-    for group in ("tuned", "held-out"):
+    for group in ("tuned", "held-out", "unseen"):
         voices = sorted(v for v, g in group_of.items() if g == group and f"voice\t{v}" in scores)
         if not voices:
             continue

@@ -287,6 +287,21 @@ def test_the_helper_process_hears_what_this_one_does(wer_heard: dict[str, tuple[
     assert all(wer_heard[r.file.name] == heard(r.file.name, r.world) for r in some)
 
 
+def test_a_recording_is_heard_the_same_whatever_was_heard_before() -> None:
+    # pocketsphinx's front end carried what it made of one utterance into the next: the British female
+    # voice's "go to the beta desk" was heard right first, and as "no to the beta desk" after an American one
+    def decoded() -> tuple[tuple[str, ...], list[float]]:
+        rec = read_wav(AUDIO / "voices" / "go_beta.en_f3.wav")
+        h = engine("office").decode(split(rec.samples, rec.rate)[0].samples)
+        return tuple(h.words), [c.score for c in h.nbest]  # the n-best, scored on the same sounds too
+
+    first = decoded()
+    assert first[0] == ("go", "to", "the", "beta", "desk")
+    for before in ("go_beta.en-us.wav", "voices/retrieve_alpha.en-gb.wav", "voices/go_beta.en_f3.wav"):
+        heard(before, "office")
+        assert decoded() == first
+
+
 @pytest.mark.parametrize("voice", VOICES)
 def test_it_and_something_are_heard(voice: str) -> None:
     # "it" was once missing from the speech grammar, and "turn it with the socket" was heard as "to the socket"

@@ -91,10 +91,13 @@ def test_heard_unsurely_it_asks_and_a_recorded_yes_carries_it_out(capsys: pytest
 
 
 def test_misheard_and_denied_by_a_recorded_no_nothing_is_done(capsys: pytest.CaptureFixture[str]) -> None:
-    # "go to the beta desk" in a British female voice is heard as "no to the beta desk", unsurely
+    # "Not the Beta desk, the Alpha desk." in a high American female voice is heard as "walk the beta desk",
+    # the opposite of what was said, and unsurely: it is asked about, not done
     session = Session("office")
-    out = hear(session, VOICES / "go_beta.en_f3.wav", capsys)
-    assert "robot: Did you say 'no to the Beta desk'?" in out
+    out = hear(session, VOICES / "not_beta.en-us_f4.wav", capsys)
+    assert "you (heard)> walk the beta desk" in out
+    assert "robot: Did you say 'walk the Beta desk'?" in out
+    assert session.goals.current is None and session.idle()
     out = hear(session, VOICES / "no_answer.en-gb.wav", capsys)
     assert "you (heard)> no" in out and "robot: OK, I won't. Please say it again." in out
     assert session.goals.current is None and session.idle()

@@ -73,6 +73,17 @@ NOISE_FLOOR_DBFS = -50.0
 # Every word of the grammar is listened for in its British pronunciations too (pronunciations.py).
 PRONUNCIATION_VARIANTS = True
 
+# Each pass over an utterance (the grammar's search, the phone loop, each n-best alignment) starts from the
+# front end's first state: pocketsphinx's front end otherwise carries what it made of the last utterance into
+# the next, so a sentence was heard one way after one recording and another way after another ("go to the
+# beta desk" in en+f3: right when heard first, "no to the beta desk" after an en-us sentence), and the n-best
+# were scored on sounds the decoder had not heard them on. On all 606 recorded sentences (tuned voices, then
+# held out): carried over, 61/66 and 18/18 of the paper's sentences, WER 5.9% and 4.9%, 16 misheard as
+# another command; fresh, 62/66 (every voice at 5/6 or more) and 18/18, 6.4% and 6.8%, 13. Fresh after
+# 0.3 s of the noise floor alone, to seed the front end's noise estimate: 62/66 (en+f3 4/6), 6.0% and 6.8%,
+# and every pass costs a third more.
+FRESH_FRONT_END = True
+
 # Each utterance's n-best list is made (nbest.py) for the session to choose from by what it understands.
 NBEST = True
 
@@ -279,12 +290,21 @@ class PocketsphinxEngine(_GrammarEngine):
             path.write_text(compiled.text(name, float(self.decoder.config["lw"]), GRAMMAR_SCALE))
             self.decoder.add_fsg(name, self.decoder.read_fsg(str(path)))
 
-    def _recognise(self, samples: np.ndarray) -> list[str]:
+    def _decode_raw(self, raw: bytes) -> None:
+        """One pass of the active search over a whole utterance, from the front end's first state: the
+        front end otherwise carries what it heard last into the next utterance, and a recording was heard
+        differently after another one ("go to the beta desk" in en+f3: right first, "no to ..." after)."""
         d = self.decoder
-        raw = with_noise_floor(samples).astype("<i2").tobytes()
+        if FRESH_FRONT_END:
+            d.reinit_feat()
         d.start_utt()
         d.process_raw(raw, False, True)
         d.end_utt()
+
+    def _recognise(self, samples: np.ndarray) -> list[str]:
+        d = self.decoder
+        raw = with_noise_floor(samples).astype("<i2").tobytes()
+        self._decode_raw(raw)
         hyp = d.hyp()
         self._margin = None
         if hyp is None:
@@ -319,9 +339,7 @@ class PocketsphinxEngine(_GrammarEngine):
         grammar = d.current_search()
         try:
             d.set_align_text(" ".join(words))
-            d.start_utt()
-            d.process_raw(self._raw, False, True)
-            d.end_utt()
+            self._decode_raw(self._raw)
             hyp = d.hyp()
         except (RuntimeError, ValueError):
             return None
@@ -337,9 +355,7 @@ class PocketsphinxEngine(_GrammarEngine):
         grammar = d.current_search()
         d.activate_search(self._phones)
         try:
-            d.start_utt()
-            d.process_raw(raw, False, True)
-            d.end_utt()
+            self._decode_raw(raw)
             free = d.hyp()
         finally:
             d.activate_search(grammar)
