@@ -302,6 +302,14 @@ def test_a_recording_is_heard_the_same_whatever_was_heard_before() -> None:
         assert decoded() == first
 
 
+def test_a_names_noun_is_listened_for_before_the_words_that_can_follow_a_name() -> None:
+    # "the other desk" in a held-out British voice was heard as "the beta out of it", and "no, the beta desk"
+    # in a held-out American one as "move the beta on desk": the desk's sounds taken by words that may follow
+    # a name, where people say the noun
+    assert heard("voices/other_desk.en-gb-x-rp_m4.wav", "office") == ("actually go to the other desk",)
+    assert heard("voices/no_beta.en-us_m7.wav", "office") == ("no the beta desk",)
+
+
 @pytest.mark.parametrize("voice", VOICES)
 def test_it_and_something_are_heard(voice: str) -> None:
     # "it" was once missing from the speech grammar, and "turn it with the socket" was heard as "to the socket"

@@ -90,6 +90,16 @@ ALTERNATIVE_WEIGHTS: dict[str, float] = {
 # what is rejected) is rarer than nothing: "put it down" was heard as "put it no wait".
 OPTIONAL_AFTER: dict[tuple[str, str], float] = {("start", "body"): 0.1}
 
+# How much likelier a thing's noun (or "one") is after its name or descriptors than nothing: "the Beta desk"
+# is said far more often than "the Beta", and at even odds the noun's sounds, in a voice the model hears
+# poorly, went to words that may follow a name: "actually go to the other desk" was heard as "actually get
+# the beta out of it", "actually use the hammer" as "actually cube not from it", "go to the beta desk" as
+# "walk to the beta please". Heard with or without it, a name means the same thing. Sentences right (tuned,
+# held-out, unseen voices): 416/480, 105/126, 75/96 at 1; 417, 107, 75 at 4; 418, 109, 76 at 10; 419, 110,
+# 77 at 30.
+HEAD_AFTER_NAME = 30.0
+
+
 # The answers to "Did you say ...?" (nlu/confirm.py), listened for alone beside the robot's sentences,
 # weighted low so that they do not take a sentence's words.
 ANSWER_WEIGHT = 0.1
@@ -256,7 +266,7 @@ def _descriptions(lexicon: Lexicon, by_kind: dict[str, list[tuple[str, ...]]]) -
             # every ordered, non-empty choice of the modifiers, then the head (which may be left out)
             chains = [" ".join(_token(w) for m in mods[i:j] for w in m.split())
                       for i in range(len(mods)) for j in range(i + 1, len(mods) + 1)]
-            options.append(f"( {' | '.join(chains)} ) [ {head} ]")
+            options.append(f"( {' | '.join(chains)} ) ( /1/ <NULL> | /{HEAD_AFTER_NAME:g}/ {head} )")
         alt = " | ".join(options)
         if alt not in alts:
             alts.append(alt)
