@@ -26,7 +26,7 @@ from repl.guard import report
 from repl.live_view import toolbar_text, view_of
 from repl.pace import WorldClock
 from repl.session import Session
-from repl.speech.feed import HEARD_PROMPT, Item, feed, heard_text, say_heard_text
+from repl.speech.feed import HEARD_PROMPT, Item, feed, heard_text, say_heard_text, waiting_speech
 from repl.speech.speak import speaker_of
 from repl.view import event_text, to_ansi
 from repl.waiting import DEFAULT_LIMIT, Until, is_wait_command, not_reached, now, outcome, wait_for
@@ -86,11 +86,28 @@ def handle(session: Session, line: str, printer: EventPrinter, realtime: bool = 
 def say_heard(session: Session, item: Item, printer: EventPrinter) -> None:
     """An utterance heard is shown marked as speech and said like a typed line; a speech message is shown."""
     if item.kind == "heard":
-        text = heard_text(session, item)  # the n-best re-ranked by what the session understands now
-        emit(Text(HEARD_PROMPT, style="dim") + Text(text), printer.color)
+        text = show_heard(session, item, printer)
         say_heard_text(session, text, item.confidence)  # asked about first when heard unsurely
     else:
         emit(Text(item.text, style="problem"), printer.color)
+    printer.flush()
+
+
+def show_heard(session: Session, item: Item, printer: EventPrinter) -> str:
+    """The words taken of an utterance heard (its n-best re-ranked by what the session understands now),
+    shown marked as speech."""
+    text = heard_text(session, item)
+    emit(Text(HEARD_PROMPT, style="dim") + Text(text), printer.color)
+    return text
+
+
+async def say_heard_in(worker: Worker, item: Item, printer: EventPrinter) -> None:
+    """say_heard, with what is heard understood and planned in the worker's thread as a typed line is."""
+    if item.kind != "heard":
+        say_heard(worker.session, item, printer)
+        return
+    text = show_heard(worker.session, item, printer)
+    await worker.run(text, lambda: say_heard_text(worker.session, text, item.confidence))
     printer.flush()
 
 
@@ -131,10 +148,11 @@ STEP_BUDGET = TICK / 2  # wall seconds a tick may spend stepping: a fast --speed
 
 
 async def _tick(session: Session, printer: EventPrinter, worker: Worker | None = None, speed: float = 1.0,
-                redraw: Callable[[], None] | None = None) -> None:
+                redraw: Callable[[], None] | None = None, heard: Callable[[Item], None] | None = None) -> None:
     """Step the physics to keep pace with the wall clock (`speed` times as fast) while the prompt waits for
-    typing; say what was heard (microphone, `--wav`, `:hear`) when its time comes; `redraw` the live view.
-    While the worker plans what was said, the world waits for it."""
+    typing; say what was heard (microphone, `--wav`, `:hear`) when its time comes, or hand it to `heard`
+    (which queues it with the typed lines, for the worker); `redraw` the live view. While the worker plans
+    what was said, the world waits for it, and a stop or a correction heard meanwhile stops the planning."""
     clock = WorldClock(speed)
     last = clock()
     owed = 0.0
@@ -147,7 +165,10 @@ async def _tick(session: Session, printer: EventPrinter, worker: Worker | None =
         if item.kind == "heard":
             heard_at[0] = clock()
         try:
-            say_heard(session, item, printer)
+            if heard is not None:
+                heard(item)
+            else:
+                say_heard(session, item, printer)
         except Exception as err:  # a bug must not stop the ticker
             emit(report("saying what was heard", err, session), printer.color)
 
@@ -163,6 +184,8 @@ async def _tick(session: Session, printer: EventPrinter, worker: Worker | None =
             said = worker.announce()
             if said:
                 emit(Text(said, style="dim"), printer.color)
+            for item in waiting_speech(session):  # heard meanwhile: said once the plan is made, but a
+                worker.typed(item.text)  # stop or a correction among it stops the planning now
             continue
         try:
             began = time.monotonic()
@@ -220,10 +243,18 @@ async def run_interactive(session: Session, history: Path | None, listen: bool =
     emit(f"doinstead — world '{session.world_name}'. Type an instruction, or :help.", printer.color)
     if listen:
         emit(Text(start_listening(session)), printer.color)
-    lines: asyncio.Queue[str] = asyncio.Queue()
+    lines: asyncio.Queue[str | Item] = asyncio.Queue()  # typed lines and utterances heard, in order
+    waiting: list[asyncio.Task[None]] = []  # the :wait under way, which Ctrl-C stops
+
+    def heard(item: Item) -> None:
+        # what is heard during a :wait is said as it comes, as the wait is for what happens meanwhile
+        if waiting:
+            say_heard(session, item, printer)
+        else:
+            lines.put_nowait(item)
+
     with patch_stdout(raw=True):
-        ticker = asyncio.create_task(_tick(session, printer, worker, speed=speed, redraw=redraw))
-        waiting: list[asyncio.Task[None]] = []  # the :wait under way, which Ctrl-C stops
+        ticker = asyncio.create_task(_tick(session, printer, worker, speed=speed, redraw=redraw, heard=heard))
         handler = asyncio.create_task(_handle_lines(session, printer, worker, lines, prompt, waiting))
         close_window = _window(session, printer, worker) if window else None
         warned = False  # Ctrl-D while the robot moves asks once
@@ -261,14 +292,18 @@ def _window(session: Session, printer: EventPrinter, worker: Worker) -> Callable
     return start_window(session, lambda line: emit(Text(line), printer.color), busy=lambda: worker.busy)
 
 
-async def _handle_lines(session: Session, printer: EventPrinter, worker: Worker, lines: asyncio.Queue[str],
+async def _handle_lines(session: Session, printer: EventPrinter, worker: Worker, lines: asyncio.Queue[str | Item],
                         prompt: PromptSession[str], waiting: list[asyncio.Task[None]]) -> None:
-    """Handle typed lines in order: a meta-command on the loop, an utterance in the worker, a `:wait` while
-    the ticker runs (lines typed meanwhile wait for it, as in a piped script). `:quit` ends the prompt."""
+    """Handle typed lines and utterances heard in order: a meta-command on the loop, an utterance in the
+    worker, a `:wait` while the ticker runs (lines typed meanwhile wait for it, as in a piped script). `:quit`
+    ends the prompt."""
     while True:
         line = await lines.get()
+        label = line.text if isinstance(line, Item) else line
         try:
-            if is_wait_command(line):
+            if isinstance(line, Item):
+                await say_heard_in(worker, line, printer)
+            elif is_wait_command(line):
                 waiting[:] = [asyncio.create_task(wait_live(session, line.strip()[len(":wait"):], printer))]
                 await asyncio.wait(waiting)
                 waiting.clear()
@@ -282,7 +317,7 @@ async def _handle_lines(session: Session, printer: EventPrinter, worker: Worker,
                 prompt.app.exit(exception=EOFError())
             return
         except Exception as err:  # a bug in a handler must not end the session
-            emit(report(f"handling {line[:60]!r}", err, session), printer.color)
+            emit(report(f"handling {label[:60]!r}", err, session), printer.color)
 
 
 async def wait_live(session: Session, arg: str, printer: EventPrinter) -> None:

@@ -3,11 +3,13 @@
 While an utterance is understood and planned in the worker thread, the ticker leaves the world alone (it
 waits, in simulated time, so nothing moves that the plan did not see), the toolbar shows "planning … 2.1 s",
 and a correction or a "stop" typed meanwhile stops the planning (nlu/interrupt.py decides which lines do).
-Lines typed meanwhile are handled in order once it ends."""
+Lines typed meanwhile are handled in order once it ends. What is heard (the microphone, `:hear`) is said the
+same way, and a stop or a correction heard meanwhile stops the planning as a typed one does."""
 from __future__ import annotations
 
 import asyncio
 import time
+from typing import Callable
 
 from nlu.interrupt import interrupts
 from repl.session import Session
@@ -55,9 +57,13 @@ class Worker:
         return False
 
     async def say(self, line: str) -> None:
+        await self.run(line, lambda: self.session.say(line))
+
+    async def run(self, line: str, saying: Callable[[], object]) -> None:
+        """`saying` (which says `line` to the session: typed, or heard and perhaps asked about) in the thread."""
         self.session.goals.interrupt.clear()  # a stop meant for the utterance before this one
         self.line, self.since, self._said = line, time.monotonic(), False
         try:
-            await asyncio.to_thread(self.session.say, line)
+            await asyncio.to_thread(saying)
         finally:
             self.line = None

@@ -154,3 +154,36 @@ def test_fast_downward_is_stopped_when_asked() -> None:
     with pytest.raises(Stopped):
         fd.solve_with_fd(state, goal, [], schemas=list(domain.schemas), objects=objects, check=check)
     assert time.monotonic() - start < 5  # killed, not waited for (FD takes seconds here)
+
+
+def test_what_is_heard_waits_for_the_plan_under_way_and_a_stop_heard_meanwhile_stops_it(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    from repl.app import EventPrinter, _tick, say_heard_in
+    from repl.speech.feed import Item, speech_for
+
+    s = Session("office")
+    worker = Worker(s)
+    printer = EventPrinter(s, color=False)
+    handed: list[Item] = []  # what the ticker hands on to be said, in the REPL with the typed lines
+
+    async def run() -> tuple[float, list[Item]]:
+        ticker = asyncio.create_task(_tick(s, printer, worker, heard=handed.append))
+        # a plan that goes on until it is stopped (as Fast Downward's does in a big world)
+        planning = asyncio.create_task(worker.run("Go to the Beta desk.", lambda: s.goals.interrupt.wait(10)))
+        await asyncio.sleep(0.1)
+        began = time.monotonic()
+        speech_for(s).queue.append(Item("heard", "stop", confidence=0.9))  # heard from the microphone
+        await planning
+        took = time.monotonic() - began
+        during = list(handed)
+        await asyncio.sleep(0.2)  # the worker is free: the ticker hands the stop on
+        ticker.cancel()
+        return took, during
+
+    took, during = asyncio.run(run())
+    assert took < 2 and during == []  # stopped at the next tick; said only once the planning had ended
+    assert [i.text for i in handed] == ["stop"]
+    # what is heard is understood and planned in the worker, as a typed line is
+    asyncio.run(say_heard_in(worker, Item("heard", "go to the alpha desk", confidence=0.9), printer))
+    assert "you (heard)> go to the alpha desk" in capsys.readouterr().out
+    assert not worker.busy and s.goals.current is not None and "alpha_desk" in str(s.goals.current.goal)

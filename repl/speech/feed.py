@@ -256,6 +256,12 @@ def as_asked(session: object, text: str) -> str:
     return " ".join(w.capitalize() if phrases.get((w,)) == "NAME" else w for w in text.split())
 
 
+def waiting_speech(session: object) -> list[Item]:
+    """The utterances heard and not yet said, in order (left queued)."""
+    speech = _SPEECH.get(session)
+    return [i for i in list(speech.queue) if i.kind == "heard"] if speech is not None else []  # (the microphone's thread adds to it)
+
+
 def feed(session: object, say: Callable[[Item], None], advance: Callable[[float], None] | None = None,
          due: Callable[[Item], bool] | None = None) -> int:
     """Hand queued items to `say` in order. With `advance`, the gap before each heard item is passed to it
