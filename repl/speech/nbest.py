@@ -8,6 +8,12 @@ grammar's end, so the neighbours are made from the lexicon instead, where mishea
   - a name left without its noun and words after it ("go to the beta then stop"), the noun put back ("go to
     the beta desk"): a quiet noun's sound taken by an editing term or a second step.
 Each is aligned to the sounds (some 15 ms each); what cannot be aligned within the beams is left out.
+
+Tried and left: swapping a word or two, of any kind, for a phrase of the robot's whose phones differ in at
+most half of them ("no" / "go", "into" / "go to"). In four voices (en+f3, en-us+f4, en-gb, en-us+m7)
+sentences right fell from 128 to 119 of 168 and RTF rose from 0.44 to 0.57: the real mishearings ("grab" as
+"not", "try" as "actually") are not near in the dictionary's phones, and the near ones that were added won
+on sounds alone where the decoder had been right.
 """
 from __future__ import annotations
 

@@ -6,6 +6,12 @@ beta that is", "deliver meal number three" as nothing at all. Each word the gram
 beside its own pronunciations, the British ones of british.dict (espeak-ng's en-gb and RP dictionaries,
 made by make_british.py for the shipped worlds' words), or for a word the file lacks (a world of one's own,
 a taught word), its CMUdict pronunciation with the r dropped where British English drops it.
+
+Tried and left: every English accent of espeak-ng's (Lancaster, West Midlands, Scots, Caribbean, New York
+beside en-gb and RP) read from its IPA, where the accents differ, into 933 pronunciations of the 449 words
+instead of these 450. The paper's sentences in the sixteen voices recorded after the tuning fell from 76 to
+71 of 96, and en+f3's sentences from 28 to 22 of 42: more pronunciations gave the grammar's words more ways
+to take each other's sounds than they gave the accents a way to be heard.
 """
 from __future__ import annotations
 
