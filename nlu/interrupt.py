@@ -5,6 +5,7 @@ anything else waits its turn. The utterance is read with the lexicon's own taggi
 "i mean" one token), not parsed: it is understood only once the planning it may stop has ended."""
 from __future__ import annotations
 
+from nlu.confirm import ASK_CORRECTION_BELOW
 from nlu.lexicon import Lexicon
 from nlu.parser import EDIT_KINDS
 
@@ -22,3 +23,15 @@ def interrupts(text: str, lexicon: Lexicon) -> bool:
     if not kinds:
         return False
     return kinds[0] in _AT_AN_END or kinds[-1] in _AT_AN_END or any(k in _ANYWHERE for k in kinds)
+
+
+def heard_interrupts(text: str, confidence: float | None, lexicon: Lexicon) -> bool:
+    """Whether an utterance heard while a plan is made stops the planning: as a typed one would (above), and
+    only if it would be acted on without asking (nlu/confirm.py): a stop (a word for stopping, or editing
+    terms alone: "wait!", "no, no") always, a correction when heard surely enough. A correction that would
+    be asked about leaves the plan be: "no" to the question would otherwise have lost it."""
+    if not interrupts(text, lexicon):
+        return False
+    kinds = [t.kind for t in lexicon.tag(text) if t.kind not in _AROUND]
+    stop = "V_STOP" in kinds or all(k in EDIT_KINDS for k in kinds)
+    return stop or confidence is None or confidence >= ASK_CORRECTION_BELOW

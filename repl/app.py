@@ -185,7 +185,7 @@ async def _tick(session: Session, printer: EventPrinter, worker: Worker | None =
             if said:
                 emit(Text(said, style="dim"), printer.color)
             for item in waiting_speech(session):  # heard meanwhile: said once the plan is made, but a
-                worker.typed(item.text)  # stop or a correction among it stops the planning now
+                worker.heard(item.text, item.confidence)  # stop or a sure correction stops it now
             continue
         try:
             began = time.monotonic()

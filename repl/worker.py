@@ -11,7 +11,7 @@ import asyncio
 import time
 from typing import Callable
 
-from nlu.interrupt import interrupts
+from nlu.interrupt import heard_interrupts, interrupts
 from repl.session import Session
 
 FRAME = 1 / 30  # a plan quicker than this is not worth a word in the toolbar
@@ -52,6 +52,13 @@ class Worker:
         said = line.strip()
         leaving = said.lower().split(" ")[0] == ":quit"
         if self.busy and (leaving or not said.startswith(":") and interrupts(said, self.session.lexicon)):
+            self.session.goals.interrupt.set()
+            return True
+        return False
+
+    def heard(self, text: str, confidence: float | None) -> bool:
+        """An utterance heard while busy: a stop, or a correction heard surely, stops the planning."""
+        if self.busy and heard_interrupts(text, confidence, self.session.lexicon):
             self.session.goals.interrupt.set()
             return True
         return False

@@ -187,3 +187,17 @@ def test_what_is_heard_waits_for_the_plan_under_way_and_a_stop_heard_meanwhile_s
     asyncio.run(say_heard_in(worker, Item("heard", "go to the alpha desk", confidence=0.9), printer))
     assert "you (heard)> go to the alpha desk" in capsys.readouterr().out
     assert not worker.busy and s.goals.current is not None and "alpha_desk" in str(s.goals.current.goal)
+
+
+def test_a_stop_heard_always_stops_the_planning_and_a_correction_only_when_heard_surely() -> None:
+    # A correction that would be asked about ("Did you say ...?") leaves the plan be: a "no" to the question
+    # would otherwise have lost the instruction under way. A stop is never asked about.
+    from nlu.interrupt import heard_interrupts
+
+    lexicon = Session("office").lexicon
+    for stop in ("stop", "halt", "wait", "no no", "hold on", "freeze"):
+        assert heard_interrupts(stop, 0.01, lexicon), stop
+    for correction in ("actually go to the alpha desk", "i meant the alpha desk", "go to the alpha desk instead"):
+        assert heard_interrupts(correction, 0.9, lexicon) and heard_interrupts(correction, None, lexicon)
+        assert not heard_interrupts(correction, 0.2, lexicon), correction
+    assert not heard_interrupts("go to the alpha desk", 0.95, lexicon)  # a new instruction waits its turn
