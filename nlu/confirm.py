@@ -8,7 +8,7 @@ undoes something real if it was misheard, so it needs more confidence to be acte
 new instruction, which waits its turn or can be cancelled. A stop (or a bare "No!", "Wait!" that halts) is
 never asked about: halting is safe, and a stop that waits for a yes is no stop.
 
-Typed text is never asked about: only what was heard comes here.
+Typed text is never asked about; but a yes, a no or the words again typed while a question waits answer it.
 """
 from __future__ import annotations
 
@@ -81,6 +81,17 @@ class Confirmation:
     @staticmethod
     def threshold(kind: str) -> float:
         return {"stop": 0.0, "correction": ASK_CORRECTION_BELOW}.get(kind, ASK_BELOW)
+
+    def typed(self, text: str) -> Decision | None:
+        """A line typed while a question waits: a yes, a no or the same words again answer it, as heard ones
+        would ("no" typed after "Did you say ...?" is not a correction of the task under way); anything else
+        drops the question and is said as typed (None). None too when nothing was asked."""
+        if self.pending is None:
+            return None
+        if answer_of(text) is None and _words(text) != _words(self.pending.text):
+            self.pending = None
+            return None
+        return self.heard(text, None)
 
     def heard(self, text: str, confidence: float | None, kind: str = "instruction", shown: str | None = None) -> Decision:
         """Decide on `text` heard with `confidence` (None: the engine gives none, so it is acted on); `kind`:

@@ -26,7 +26,7 @@ from repl.guard import report
 from repl.live_view import toolbar_text, view_of
 from repl.pace import WorldClock
 from repl.session import Session
-from repl.speech.feed import HEARD_PROMPT, Item, feed, heard_text, say_heard_text, waiting_speech
+from repl.speech.feed import HEARD_PROMPT, Item, feed, heard_text, say_heard_text, say_typed, waiting_speech
 from repl.speech.speak import speaker_of
 from repl.view import event_text, to_ansi
 from repl.waiting import DEFAULT_LIMIT, Until, is_wait_command, not_reached, now, outcome, wait_for
@@ -77,7 +77,7 @@ def handle(session: Session, line: str, printer: EventPrinter, realtime: bool = 
     elif asks_for_help(line):
         emit(help_pointer(session), printer.color)
     else:
-        session.say(line)
+        say_typed(session, line)
     printer.flush()
     if not realtime:
         feed_speech(session, printer)

@@ -129,12 +129,13 @@ class _Run:
         line = step.line
         start = len(self.s.log)
         head = (line.raw, line.eol)
-        if line.kind == "say" and line.confidence is not None:
-            from repl.speech.feed import say_heard_text
+        if line.kind == "say":
+            from repl.speech.feed import say_heard_text, say_typed
 
-            say_heard_text(self.s, line.text, line.confidence)
-        elif line.kind == "say":
-            self.s.say(line.text)
+            if line.confidence is not None:
+                say_heard_text(self.s, line.text, line.confidence)
+            else:
+                say_typed(self.s, line.text)  # an answer to "Did you say ...?" when one was asked
         elif line.kind == "wait":
             advance(self.s, Wait(seconds=line.seconds), step=self._advance)
         elif line.kind == "fault":

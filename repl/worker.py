@@ -13,6 +13,7 @@ from typing import Callable
 
 from nlu.interrupt import heard_interrupts, interrupts
 from repl.session import Session
+from repl.speech.feed import say_typed
 
 FRAME = 1 / 30  # a plan quicker than this is not worth a word in the toolbar
 SAY_AFTER = 0.5  # seconds: a plan longer than this is also said above the prompt, once
@@ -64,7 +65,7 @@ class Worker:
         return False
 
     async def say(self, line: str) -> None:
-        await self.run(line, lambda: self.session.say(line))
+        await self.run(line, lambda: say_typed(self.session, line))
 
     async def run(self, line: str, saying: Callable[[], object]) -> None:
         """`saying` (which says `line` to the session: typed, or heard and perhaps asked about) in the thread."""

@@ -179,3 +179,19 @@ def test_why_shows_the_confidence_and_whether_it_was_asked_about(capsys: pytest.
     assert why.startswith("heard:     'go to the beta desk' with confidence 0.0") and "asked" in why
     session.say("Go to the Alpha desk.")  # typed after: :why is of the typed line alone
     assert "heard:" not in str(dispatch(session, ":why"))
+
+
+def test_a_typed_answer_answers_the_question_and_anything_else_typed_drops_it() -> None:
+    c = Confirmation()
+    assert c.typed("no") is None  # nothing asked: said as typed
+    c.heard("go to the beta desk", 0.05, shown="go to the Beta desk")
+    d = c.typed("No.")
+    assert d is not None and d.act is None and d.reply == "OK, I won't. Please say it again." and c.pending is None
+    c.heard("go to the beta desk", 0.05)
+    d = c.typed("yes please")
+    assert d is not None and d.act == "go to the beta desk"
+    c.heard("go to the beta desk", 0.05)
+    d = c.typed("Go to the Beta desk!")  # the words again
+    assert d is not None and d.act == "Go to the Beta desk!"
+    c.heard("go to the beta desk", 0.05)
+    assert c.typed("pick up the red block") is None and c.pending is None  # a new instruction: the question dropped

@@ -223,6 +223,22 @@ def say_heard_text(session: object, text: str, confidence: float | None) -> None
                     if speech.ranked else []),
                   f"decided:   {decision.why}"]
     speech.ranked = []
+    _carry_out(session, speech, decision)
+
+
+def say_typed(session: object, line: str) -> None:
+    """A line typed, said to the session; but while the robot waits for the answer to "Did you say ...?", a
+    yes, a no or the same words again typed answer it (nlu/confirm.py)."""
+    speech = _SPEECH.get(session)
+    decision = speech.confirmation.typed(line) if speech is not None else None
+    if speech is None or decision is None:
+        session.say(line)  # type: ignore[attr-defined]
+        return
+    speech.why = [f"typed:     {line!r}", f"decided:   {decision.why}"]
+    _carry_out(session, speech, decision)
+
+
+def _carry_out(session: object, speech: Speech, decision) -> None:  # type: ignore[no-untyped-def]
     if decision.reply is not None:
         session.reply(decision.reply)  # type: ignore[attr-defined]
     if decision.act is not None:
