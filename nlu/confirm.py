@@ -33,10 +33,19 @@ def _words(text: str) -> str:
     return " ".join(re.findall(r"[a-z0-9']+", text.lower()))
 
 
+# More ways to answer, understood (typed, mostly) but not listened for: with them in the speech grammar,
+# short answers would take the sounds of short commands.
+MORE_YES = ("yup", "sure", "exactly", "yes i did", "affirmative", "uh huh", "of course", "indeed", "that's it",
+            "ok", "okay", "yes that's right", "yes correct", "i did", "that's what i said", "you got it")
+MORE_NO = ("nah", "no i did not", "i didn't", "i did not", "negative", "incorrect", "not what i said",
+           "that's not what i said", "no that's not what i said", "no that's not it", "that's not it",
+           "no that's not right", "no wrong", "nope wrong")
+
+
 def answer_of(text: str) -> str | None:
     """'yes', 'no', or None when `text` is neither answer."""
     w = _words(text)
-    return "yes" if w in YES else "no" if w in NO else None
+    return "yes" if w in YES or w in MORE_YES else "no" if w in NO or w in MORE_NO else None
 
 
 KINDS = ("stop", "correction", "instruction")  # what an utterance heard would do, for its threshold

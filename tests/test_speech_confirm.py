@@ -195,3 +195,20 @@ def test_a_typed_answer_answers_the_question_and_anything_else_typed_drops_it() 
     assert d is not None and d.act == "Go to the Beta desk!"
     c.heard("go to the beta desk", 0.05)
     assert c.typed("pick up the red block") is None and c.pending is None  # a new instruction: the question dropped
+
+
+# Typed answers to "Did you say 'go to the Beta desk'?", written before the answer words were widened.
+TYPED_YES = ["yes", "Yes.", "yeah", "yep", "yup", "sure", "correct", "right", "that's right", "exactly", "yes I did",
+             "yes please", "affirmative", "uh huh", "of course", "indeed", "that's it", "ok", "okay",
+             "yes, that's right", "Yes!"]
+TYPED_NO = ["no", "No.", "nope", "nah", "no I didn't", "no I did not", "wrong", "negative", "not what I said",
+            "that's not what I said", "no that's wrong", "no, that's not it", "incorrect", "No!"]
+
+
+@pytest.mark.parametrize("typed", TYPED_YES + TYPED_NO)
+def test_the_everyday_answers_typed_answer_the_question(typed: str) -> None:
+    c = Confirmation()
+    c.heard("go to the beta desk", 0.05)
+    d = c.typed(typed)
+    assert d is not None and c.pending is None
+    assert d.act == ("go to the beta desk" if typed in TYPED_YES else None)
