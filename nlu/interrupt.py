@@ -19,10 +19,15 @@ _AROUND = frozenset({"FILLER", "COMMA", "SKIP"})  # "uh, hmm, actually ...", "co
 def interrupts(text: str, lexicon: Lexicon) -> bool:
     """An editing, cancel, contrast or "don't" term at the start or the end, "instead", or a word for
     stopping anywhere."""
-    kinds = [t.kind for t in lexicon.tag(text) if t.kind not in _AROUND]
-    if not kinds:
-        return False
-    return kinds[0] in _AT_AN_END or kinds[-1] in _AT_AN_END or any(k in _ANYWHERE for k in kinds)
+    return _stops_or_corrects(_kinds(text, lexicon))
+
+
+def _kinds(text: str, lexicon: Lexicon) -> list[str]:
+    return [t.kind for t in lexicon.tag(text) if t.kind not in _AROUND]
+
+
+def _stops_or_corrects(kinds: list[str]) -> bool:
+    return bool(kinds) and (kinds[0] in _AT_AN_END or kinds[-1] in _AT_AN_END or any(k in _ANYWHERE for k in kinds))
 
 
 def heard_interrupts(text: str, confidence: float | None, lexicon: Lexicon) -> bool:
@@ -30,8 +35,8 @@ def heard_interrupts(text: str, confidence: float | None, lexicon: Lexicon) -> b
     only if it would be acted on without asking (nlu/confirm.py): a stop (a word for stopping, or editing
     terms alone: "wait!", "no, no") always, a correction when heard surely enough. A correction that would
     be asked about leaves the plan be: "no" to the question would otherwise have lost it."""
-    if not interrupts(text, lexicon):
+    kinds = _kinds(text, lexicon)
+    if not _stops_or_corrects(kinds):
         return False
-    kinds = [t.kind for t in lexicon.tag(text) if t.kind not in _AROUND]
     stop = "V_STOP" in kinds or all(k in EDIT_KINDS for k in kinds)
     return stop or confidence is None or confidence >= ASK_CORRECTION_BELOW
