@@ -33,19 +33,77 @@ def _words(text: str) -> str:
     return " ".join(re.findall(r"[a-z0-9']+", text.lower()))
 
 
-# More ways to answer, understood (typed, mostly) but not listened for: with them in the speech grammar,
-# short answers would take the sounds of short commands.
-MORE_YES = ("yup", "sure", "exactly", "yes i did", "affirmative", "uh huh", "of course", "indeed", "that's it",
-            "ok", "okay", "yes that's right", "yes correct", "i did", "that's what i said", "you got it")
-MORE_NO = ("nah", "no i did not", "i didn't", "i did not", "negative", "incorrect", "not what i said",
-           "that's not what i said", "no that's not what i said", "no that's not it", "that's not it",
-           "no that's not right", "no wrong", "nope wrong")
+# How people answer "Did you say ...?" beyond YES and NO, understood (typed, mostly) but not listened for:
+# with more answers in the speech grammar, short answers would take the sounds of short commands. An answer
+# is a word that says yes or no ("yup", "nah", "negative", "yse" misspelt), or words that affirm or deny
+# ("that's right", "I didn't say that", "definitely not"), with fillers, politeness and words of the
+# question's own around it ("um yes", "no thanks", "yes, the Beta desk"). Anything else in it ("no, the Alpha
+# desk", "yes, but then come back") makes it something other than an answer.
+YES_WORDS = frozenset("yes yeah yep yup yea ya y aye sure correct right exactly affirmative indeed true "
+                      "mhm ok okay".split())
+NO_WORDS = frozenset("no nope nah nay n negative wrong incorrect".split())
+NEGATIONS = frozenset("not didn't don't isn't wasn't never".split())
+AFFIRMING = frozenset("right correct true exactly".split())  # a yes that a negation before it undoes
+ANSWER_FILLERS = frozenset("um uh er erm hmm oh well so please thanks thank you definitely absolutely really "
+                           "totally of course huh".split())
+ANSWER_REST = frozenset("that's that is it what i said say did meant mean go ahead at all way".split())
 
 
-def answer_of(text: str) -> str | None:
-    """'yes', 'no', or None when `text` is neither answer."""
+def _answer_word(word: str) -> str | None:
+    """'yes', 'no' or None for one word, repeated letters and one slip of a key forgiven ("yess", "noo",
+    "yse", "nop")."""
+    squeezed = "".join(c for i, c in enumerate(word) if i == 0 or c != word[i - 1])
+    for w in (word, squeezed):
+        if w in YES_WORDS:
+            return "yes"
+        if w in NO_WORDS:
+            return "no"
+    for head, answer in (("yes", "yes"), ("yeah", "yes"), ("yup", "yes"), ("no", "no"), ("nope", "no")):
+        if len(squeezed) >= 3 and _one_slip(squeezed, head):  # ("on", "ye": words, or too short to tell)
+            return answer
+    return None
+
+
+def _one_slip(a: str, b: str) -> bool:
+    """One letter changed, added, dropped, or two swapped."""
+    if a == b or abs(len(a) - len(b)) > 1:
+        return False
+    if len(a) == len(b):
+        diff = [i for i in range(len(a)) if a[i] != b[i]]
+        return len(diff) == 1 or (len(diff) == 2 and diff[1] == diff[0] + 1 and a[diff[0]] == b[diff[1]]
+                                  and a[diff[1]] == b[diff[0]])
+    short, long = sorted((a, b), key=len)
+    return any(long[:i] + long[i + 1:] == short for i in range(len(long)))
+
+
+def answer_of(text: str, asked: str | None = None) -> str | None:
+    """'yes', 'no', or None when `text` is neither answer (`asked`: what the question asked about, whose
+    words may be said again in the answer)."""
     w = _words(text)
-    return "yes" if w in YES or w in MORE_YES else "no" if w in NO or w in MORE_NO else None
+    if w in YES:
+        return "yes"
+    if w in NO:
+        return "no"
+    own = set(_words(asked).split()) if asked else set()
+    said: set[str] = set()
+    negated = False
+    for word in w.split():
+        if word in ANSWER_FILLERS:
+            continue
+        if word in NEGATIONS:
+            negated = True
+            continue
+        answer = _answer_word(word) if word not in ANSWER_REST and word not in own else None
+        if answer is not None:
+            # a negation turns what affirms into a no ("not right", "that's not correct"), not a plain yes
+            if negated and answer == "yes" and word not in AFFIRMING:
+                return None  # "not sure", "yes, not that": neither
+            said.add("no" if negated and answer == "yes" else answer)
+        elif word not in ANSWER_REST and word not in own:
+            return None  # a word that is not an answer's: something else was said
+    if negated and not said:
+        return "no"  # "I didn't say that", "not at all"
+    return said.pop() if len(said) == 1 else None
 
 
 KINDS = ("stop", "correction", "instruction")  # what an utterance heard would do, for its threshold
@@ -97,7 +155,7 @@ class Confirmation:
         drops the question and is said as typed (None). None too when nothing was asked."""
         if self.pending is None:
             return None
-        if answer_of(text) is None and _words(text) != _words(self.pending.text):
+        if answer_of(text, self.pending.text) is None and _words(text) != _words(self.pending.text):
             self.pending = None
             return None
         return self.heard(text, None)
@@ -107,7 +165,7 @@ class Confirmation:
         what acting on it would do (kind_of); `shown`: the text as the question would show it."""
         pending, self.pending = self.pending, None
         if pending is not None:
-            answer = answer_of(text)
+            answer = answer_of(text, pending.text)
             if answer == "yes":
                 return Decision(pending.text, None, f"'{pending.text}' confirmed by '{text}'")
             if answer == "no":

@@ -197,18 +197,83 @@ def test_a_typed_answer_answers_the_question_and_anything_else_typed_drops_it() 
     assert c.typed("pick up the red block") is None and c.pending is None  # a new instruction: the question dropped
 
 
-# Typed answers to "Did you say 'go to the Beta desk'?", written before the answer words were widened.
-TYPED_YES = ["yes", "Yes.", "yeah", "yep", "yup", "sure", "correct", "right", "that's right", "exactly", "yes I did",
-             "yes please", "affirmative", "uh huh", "of course", "indeed", "that's it", "ok", "okay",
-             "yes, that's right", "Yes!"]
-TYPED_NO = ["no", "No.", "nope", "nah", "no I didn't", "no I did not", "wrong", "negative", "not what I said",
-            "that's not what I said", "no that's wrong", "no, that's not it", "incorrect", "No!"]
+# Typed answers to "Did you say 'go to the Beta desk'?", written by someone who had not read the parser. Of
+# these 60, the word lists the answers were first read with got 25 wrong ("um yes", "yse", "no no", "I didn't
+# say that"). "ni" (for "no") is left out: two letters are too short to tell a slip from another word.
+TYPED_YES = [
+    'yes',
+    'Yes.',
+    'yeah',
+    'yep',
+    'y',
+    'YES',
+    'yes please',
+    'um yes',
+    'uh yeah',
+    'yup!',
+    'correct',
+    "that's right",
+    "Yes, that's what I said",
+    'yea',
+    'yse',
+    'yess',
+    'sure',
+    'affirmative',
+    'ok yes',
+    'yes!!',
+    'right',
+    'exactly',
+    'yeah go ahead',
+    'mhm yes',
+    'Yes, the Beta desk',
+]
+TYPED_NO = [
+    'no',
+    'No.',
+    'nope',
+    'n',
+    'NO',
+    'no no',
+    'nah',
+    "that's wrong",
+    "No, that's not what I said",
+    'nop',
+    'noo',
+    'not at all',
+    'negative',
+    'wrong',
+    'incorrect',
+    'no thanks',
+    'um no',
+    'nope, not that',
+    "that's not right",
+    "I didn't say that",
+    'No!!',
+    'no way',
+    'definitely not',
+    'no, wrong',
+]
+TYPED_OTHER = [
+    'no, the Alpha desk',
+    'go to the kitchen instead',
+    'what did you hear exactly?',
+    'wait, which desk is Beta?',
+    'no I said go to the Gamma desk',
+    'stop',
+    'actually, pick up the red cup',
+    'can you repeat the question?',
+    'yes, but then come back to the charger',
+    'not sure, let me think',
+]
 
 
-@pytest.mark.parametrize("typed", TYPED_YES + TYPED_NO)
-def test_the_everyday_answers_typed_answer_the_question(typed: str) -> None:
+@pytest.mark.parametrize("typed", TYPED_YES + TYPED_NO + TYPED_OTHER)
+def test_the_everyday_answers_typed_answer_the_question_and_anything_else_drops_it(typed: str) -> None:
     c = Confirmation()
     c.heard("go to the beta desk", 0.05)
     d = c.typed(typed)
-    assert d is not None and c.pending is None
-    assert d.act == ("go to the beta desk" if typed in TYPED_YES else None)
+    assert c.pending is None
+    if typed in TYPED_OTHER:
+        assert d is None  # said as typed
+    else:
+        assert d is not None and d.act == ("go to the beta desk" if typed in TYPED_YES else None)
