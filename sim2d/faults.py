@@ -8,14 +8,8 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
-
-import pymunk
-
-from .physics import ALL, CAT_DESK, ROBOT_MASS, ROBOT_PIVOT_FORCE, ROBOT_RADIUS
-
-if TYPE_CHECKING:
-    from .world import World
+from .physics import ROBOT_MASS, ROBOT_PIVOT_FORCE, ROBOT_RADIUS
+from .rooms import Rooms
 
 BOX = 0.6  # m: the edge of the box that `block` puts in the way
 
@@ -68,27 +62,27 @@ def _number(text: str) -> float:
     return value
 
 
-def _object(world: World, name: str) -> str:
-    if name not in world.object_bodies:
-        known = ", ".join(world.object_bodies) or "none"
+def _object(world: Rooms, name: str) -> str:
+    if name not in world.objects.bodies:
+        known = ", ".join(world.objects.bodies) or "none"
         raise FaultError(f"no object {name!r} in the world (objects: {known})")
     return name
 
 
-def _place_or_point(world: World, args: tuple[str, ...]) -> tuple[str | None, tuple[float, float]]:
+def _place_or_point(world: Rooms, args: tuple[str, ...]) -> tuple[str | None, tuple[float, float]]:
     if len(args) == 2:
         x, y = _number(args[0]), _number(args[1])
-        if not world.within_bounds(x, y, margin=0.0):
+        if not world.scene.within_bounds(x, y, 0.0):
             raise FaultError(f"({x:g}, {y:g}) is outside the world")
         return None, (x, y)
     name = args[0]
     if name not in world.places:
         raise FaultError(f"no place {name!r} in the world (places: {', '.join(world.places)})")
-    place = world.place_now(name)
+    place = world.conveyor.place_now(name)
     return name, (place.x, place.y)
 
 
-def inject(world: World, fault: Fault) -> str:
+def inject(world: Rooms, fault: Fault) -> str:
     """Do the fault to the world; returns what was done, for the log. FaultError when it cannot be done."""
     match fault.kind:
         case "slip":
@@ -100,17 +94,17 @@ def inject(world: World, fault: Fault) -> str:
             name = _object(world, fault.args[0])
             place, point = _place_or_point(world, fault.args[1:])
             if place is not None:
-                spot = world.free_spot(world.place_now(place), name)
+                spot = world.objects.free_spot(world.conveyor.place_now(place), name, world.gripper.bound)
                 if spot is None:
                     raise FaultError(f"no room for {name} on {place}")
                 point = spot
             if world.gripper.bound == name:
                 world.gripper.let_go()
-            world.unsettle(name)
-            body = world.object_bodies[name]
+            world.objects.unsettle(name)
+            body = world.objects.bodies[name]
             body.position = point  # a person carried it there: the one teleport, and it is the fault
-            world.space.reindex_shapes_for_body(body)
-            world.settle(name)
+            world.scene.space.reindex_shapes_for_body(body)
+            world.objects.settle(name)
             return f"{name} moved to {place or f'({point[0]:g}, {point[1]:g})'}"
         case "push":
             dx, dy = _number(fault.args[0]), _number(fault.args[1])
@@ -119,31 +113,27 @@ def inject(world: World, fault: Fault) -> str:
                 raise FaultError("push by nothing")
             # the drive's joints brake at ROBOT_PIVOT_FORCE / ROBOT_MASS, so this speed coasts about d metres
             speed = math.sqrt(2 * ROBOT_PIVOT_FORCE / ROBOT_MASS * d)
-            world.robot_body.velocity += (dx / d * speed, dy / d * speed)
+            world.body.body.velocity += (dx / d * speed, dy / d * speed)
             return f"robot pushed by ({dx:g}, {dy:g})"
         case "block":
             place, point = _place_or_point(world, fault.args)
             if place is not None:
-                zone = world.place_now(place).zone
-                rx, ry = world.robot_body.position
+                zone = world.conveyor.place_now(place).zone
+                rx, ry = world.body.position
                 point = ((rx + zone.x) / 2, (ry + zone.y) / 2)
             return _add_box(world, point, place)
         case "remove":
             name = _object(world, fault.args[0])
-            world.remove_object(name)
+            if world.gripper.bound == name:
+                world.gripper.let_go()
+            world.objects.remove(name)
             return f"{name} removed"
     raise FaultError(f"unknown fault {fault.kind!r}")
 
 
-def _add_box(world: World, point: tuple[float, float], place: str | None) -> str:
+def _add_box(world: Rooms, point: tuple[float, float], place: str | None) -> str:
     x, y = point
-    if math.dist(point, world.robot_body.position) < BOX / 2 * math.sqrt(2) + ROBOT_RADIUS:
+    if math.dist(point, world.body.position) < BOX / 2 * math.sqrt(2) + ROBOT_RADIUS:
         raise FaultError(f"no room for a box at ({x:g}, {y:g}): the robot is there")
-    h = BOX / 2
-    shape = pymunk.Poly(world.space.static_body, [(x - h, y - h), (x + h, y - h), (x + h, y + h), (x - h, y + h)])
-    shape.friction = 0.5
-    shape.filter = pymunk.ShapeFilter(categories=CAT_DESK, mask=ALL)  # solid like a desk: sensed and routed round
-    world.space.add(shape)
-    world.obstacle_names[shape] = "a box"
-    world.blocks.append((shape, "a box"))
+    world.scene.add_box(x, y, BOX / 2, "a box")
     return f"a box put at ({x:.2f}, {y:.2f})" + (f" on the way to {place}" if place else "")

@@ -7,14 +7,10 @@ that: the grip binds the object *and* the object is at the hand."""
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 import pymunk
 
+from .objects import LooseObjects
 from .physics import DT, HAND_GAP, HELD_FILTER, OBJECT_FILTER, ROBOT_RADIUS
-
-if TYPE_CHECKING:
-    from .world import World
 
 HOLD_TOLERANCE = 0.05  # m: a gripped object further than this from the hand point is not held
 ARM_SPEED = 1.5  # m/s: how fast the arm puts back what it was carrying when it is stopped
@@ -23,11 +19,22 @@ ARM_SPEED = 1.5  # m/s: how fast the arm puts back what it was carrying when it 
 GRIP_ERROR_BIAS = pow(1.0 - 0.5, 60.0)
 
 
+class Arm:
+    """How high the arm is: 0 = down, 1 = up; raiseArm and lowerArm move it."""
+
+    def __init__(self) -> None:
+        self.height = 0.0
+
+    @property
+    def up(self) -> bool:
+        return self.height >= 1.0 - 1e-9
+
+
 class Gripper:
     """One grip joint at most; `bound` names what it binds, `holding` what is in the hand."""
 
-    def __init__(self, world: World) -> None:
-        self.world = world
+    def __init__(self, space: pymunk.Space, robot: pymunk.Body, objects: LooseObjects, overhead: bool) -> None:
+        self.space, self.robot, self.objects, self.overhead = space, robot, objects, overhead
         self.bound: str | None = None
         # Where the object the arm is carrying (to or from the hand) comes to rest if the arm is stopped now:
         # where a grasp took it from, or the spot a placing is setting it on. A halt sends it there and lets
@@ -40,37 +47,37 @@ class Gripper:
     def hand_local(self, name: str) -> pymunk.Vec2d:
         """Where `name`'s centre sits when held, in the robot's frame: just in front of it, or right under an
         overhead gripper."""
-        if self.world.spec.robot.overhead:
+        if self.overhead:
             return pymunk.Vec2d(0.0, 0.0)
-        return pymunk.Vec2d(ROBOT_RADIUS + HAND_GAP + self.world.object_sizes[name] / 2, 0.0)
+        return pymunk.Vec2d(ROBOT_RADIUS + HAND_GAP + self.objects.sizes[name] / 2, 0.0)
 
     def hand_point(self, name: str) -> pymunk.Vec2d:
-        return self.world.robot_body.local_to_world(self.hand_local(name))
+        return self.robot.local_to_world(self.hand_local(name))
 
     def gap(self, name: str) -> float:
         """How far `name`'s centre is from the hand point."""
-        return self.world.object_bodies[name].position.get_distance(self.hand_point(name))
+        return self.objects.bodies[name].position.get_distance(self.hand_point(name))
 
     @property
     def holding(self) -> str | None:
         """The object in the hand: bound by the grip and within HOLD_TOLERANCE of the hand point."""
         name = self.bound
-        if name is None or name not in self.world.object_bodies:
+        if name is None or name not in self.objects.bodies:
             return None
         return name if self.gap(name) <= HOLD_TOLERANCE else None
 
     def take(self, name: str) -> None:
         """Close the grip on `name` where it lies and lift it (it passes over everything from now on)."""
-        world, robot = self.world, self.world.robot_body
-        body = world.object_bodies[name]
-        world.unsettle(name)
+        robot = self.robot
+        body = self.objects.bodies[name]
+        self.objects.unsettle(name)
         shape = next(iter(body.shapes))
         shape.filter = HELD_FILTER
-        world.space.reindex_shapes_for_body(body)
+        self.space.reindex_shapes_for_body(body)
         pin = pymunk.PivotJoint(robot, body, robot.world_to_local(body.position), (0, 0))
         pin.error_bias = GRIP_ERROR_BIAS
         turn = pymunk.GearJoint(robot, body, body.angle - robot.angle, 1.0)  # it turns with the robot
-        world.space.add(pin, turn)
+        self.space.add(pin, turn)
         self.bound, self._pin, self._joints = name, pin, (pin, turn)
         self.rest = (body.position.x, body.position.y)
 
@@ -84,7 +91,7 @@ class Gripper:
         if not self.returning or self.bound is None or self.rest is None:
             self.returning = False
             return
-        body, robot = self.world.object_bodies[self.bound], self.world.robot_body
+        body, robot = self.objects.bodies[self.bound], self.robot
         if body.position.get_distance(self.rest) <= 0.01:
             self.let_go()
             return
@@ -97,7 +104,7 @@ class Gripper:
         """Where `name` counts as lying for the facts: its rest point while the arm carries it, else where it is."""
         if name == self.bound and self.rest is not None and self.holding is None:
             return self.rest
-        p = self.world.object_bodies[name].position
+        p = self.objects.bodies[name].position
         return (p.x, p.y)
 
     def carry(self, local: pymunk.Vec2d) -> None:
@@ -115,13 +122,12 @@ class Gripper:
         name = self.bound
         if name is None:
             return None
-        world = self.world
-        world.space.remove(*self._joints)
+        self.space.remove(*self._joints)
         self.bound, self._pin, self._joints = None, None, ()
         self.rest, self.returning = None, False
-        body = world.object_bodies.get(name)
+        body = self.objects.bodies.get(name)
         if body is not None:
             next(iter(body.shapes)).filter = OBJECT_FILTER
-            world.space.reindex_shapes_for_body(body)
-            world.settle(name)
+            self.space.reindex_shapes_for_body(body)
+            self.objects.settle(name)
         return name

@@ -4,12 +4,8 @@ from __future__ import annotations
 
 import heapq
 import math
-from typing import TYPE_CHECKING
-
+from .scene import Scene
 from .world_file import DOORWAY, PlaceSpec
-
-if TYPE_CHECKING:
-    from .world import World
 
 Point = tuple[float, float]
 
@@ -26,53 +22,53 @@ CLEAR_FROM_START = 0.2
 CORNER = 0.45
 
 
-def doorway_normal(world: World, door: PlaceSpec) -> Point:
+def doorway_normal(scene: Scene, door: PlaceSpec) -> Point:
     """A unit vector square to the wall the doorway is a gap in (either of the two)."""
     zx, zy = door.zone.x, door.zone.y
-    wall = min(world.spec.walls, key=lambda w: w.line_distance(zx, zy))
+    wall = min(scene.spec.walls, key=lambda w: w.line_distance(zx, zy))
     dx, dy = wall.x1 - wall.x0, wall.y1 - wall.y0
     n = math.hypot(dx, dy)
     return (-dy / n, dx / n)
 
 
-def doorway_waypoints(world: World) -> list[Point]:
+def doorway_waypoints(scene: Scene) -> list[Point]:
     points: list[Point] = []
-    for p in world.spec.places:
+    for p in scene.spec.places:
         if p.kind != DOORWAY:
             continue
-        nx, ny = doorway_normal(world, p)
+        nx, ny = doorway_normal(scene, p)
         cx, cy = p.zone.x, p.zone.y
         points += [(cx, cy), (cx + nx * APPROACH, cy + ny * APPROACH), (cx - nx * APPROACH, cy - ny * APPROACH)]
     return points
 
 
-def corner_waypoints(world: World) -> list[Point]:
+def corner_waypoints(scene: Scene) -> list[Point]:
     """Points just off the corners of solid places and of boxes put in the way, where a path around one bends."""
     boxes = [(p.x - p.width / 2, p.y - p.depth / 2, p.x + p.width / 2, p.y + p.depth / 2)
-             for p in world.spec.places if p.solid]
-    boxes += [(s.bb.left, s.bb.bottom, s.bb.right, s.bb.top) for s, _ in world.blocks]
+             for p in scene.spec.places if p.solid]
+    boxes += [(s.bb.left, s.bb.bottom, s.bb.right, s.bb.top) for s, _ in scene.blocks]
     points: list[Point] = []
     for x0, y0, x1, y1 in boxes:
         for x in (x0 - CORNER, x1 + CORNER):
             for y in (y0 - CORNER, y1 + CORNER):
-                if world.room_for((x, y), CLEAR):
+                if scene.room_for((x, y), CLEAR):
                     points.append((x, y))
     return points
 
 
-def route(world: World, start: Point, goal: Point) -> list[Point]:
+def route(scene: Scene, start: Point, goal: Point) -> list[Point]:
     """Waypoints from `start` to `goal` (goal last, start not included) that keep clear of walls.
     [goal] when the straight line is clear, there are no walls, or no route is found (the robot
     then tries the straight line, and a primitive fails on its deadline)."""
-    if not world.spec.walls and not world.blocks:
+    if not scene.spec.walls and not scene.blocks:
         return [goal]
-    from_start = CLEAR if world.room_for(start, CLEAR) else CLEAR_FROM_START
-    if world.path_clear(start, goal, from_start):
+    from_start = CLEAR if scene.room_for(start, CLEAR) else CLEAR_FROM_START
+    if scene.path_clear(start, goal, from_start):
         return [goal]
-    nodes = [start, goal, *doorway_waypoints(world), *corner_waypoints(world)]
+    nodes = [start, goal, *doorway_waypoints(scene), *corner_waypoints(scene)]
 
     def clear(i: int, j: int) -> bool:
-        return world.path_clear(nodes[i], nodes[j], from_start if 0 in (i, j) else CLEAR)
+        return scene.path_clear(nodes[i], nodes[j], from_start if 0 in (i, j) else CLEAR)
 
     best = {0: 0.0}
     came: dict[int, int] = {}

@@ -14,7 +14,8 @@ from typing import Iterable, Sequence
 
 from PIL import Image, ImageColor, ImageDraw, ImageFont
 
-from .world import ROBOT_RADIUS, World
+from .physics import ROBOT_RADIUS
+from .world import World
 from .world_file import DOORWAY, ObjectSpec
 
 RGB = tuple[int, int, int]
@@ -302,7 +303,7 @@ def _walls(d: ImageDraw.ImageDraw, world: World, vp: Viewport) -> None:
 
 def _obstacles(d: ImageDraw.ImageDraw, world: World, vp: Viewport) -> None:
     """Boxes a fault put in the way: static polygons, drawn from their own vertices."""
-    for shape, _ in world.blocks:
+    for shape, _ in world.scene.blocks:
         verts = [shape.body.local_to_world(v) for v in shape.get_vertices()]
         d.polygon([c for v in verts for c in vp.to_pixel(v.x, v.y)], fill=OBSTACLE, outline=_mix(OBSTACLE, (0, 0, 0), 0.4))
 

@@ -5,7 +5,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from .world import ROBOT_RADIUS, World
+from .physics import ROBOT_RADIUS
+from .world import World
 from .world_file import DOORWAY, WorldSpec
 
 

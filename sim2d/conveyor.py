@@ -1,0 +1,57 @@
+"""The conveyor: a belt that carries one place (a plate) to its station, and where every place is now."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import pymunk
+
+from .physics import DT
+from .world_file import PlaceSpec, WorldSpec
+
+
+class Conveyor:
+    """The world's places by name, and the kinematic body of each carried one (its footprint and zone follow it)."""
+
+    def __init__(self, space: pymunk.Space, spec: WorldSpec) -> None:
+        self.spec = spec
+        self.places: dict[str, PlaceSpec] = {p.name: p for p in spec.places}
+        self.carried: dict[str, pymunk.Body] = {}
+        # The belt itself is only drawn: nothing rests on it but the carried place, which is a
+        # shapeless kinematic body (the arm passes over it, and what is on it is pinned to it).
+        for p in spec.places:
+            if p.carried:
+                body = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
+                body.position = (p.x, p.y)
+                space.add(body)
+                self.carried[p.name] = body
+
+    def run(self) -> None:
+        """Carry the carried place towards the station at the belt's speed; stop it there."""
+        belt = self.spec.conveyor
+        for body in self.carried.values():
+            assert belt is not None  # the loader allows carried places only with a conveyor
+            remaining = belt.station - body.position.x
+            # the last step covers just the remainder, so it stops exactly at the station
+            vx = max(-belt.speed, min(belt.speed, remaining / DT)) if abs(remaining) > 1e-9 else 0.0
+            body.velocity = (vx, 0.0)
+
+    @property
+    def running(self) -> bool:
+        """True while the belt is still carrying something to the station."""
+        return any(self.moving(name) for name in self.carried)
+
+    def place_now(self, name: str) -> PlaceSpec:
+        """Place `name` where it is now: a carried place's footprint and zone moved with its body."""
+        p = self.places[name]
+        body = self.carried.get(name)
+        if body is None:
+            return p
+        dx, dy = body.position.x - p.x, body.position.y - p.y
+        zone = dataclasses.replace(p.zone, x=p.zone.x + dx, y=p.zone.y + dy)
+        return dataclasses.replace(p, x=body.position.x, y=body.position.y, zone=zone)
+
+    def moving(self, name: str) -> bool:
+        """True if `name` is a carried place not yet at the station (the belt is still moving it)."""
+        body, belt = self.carried.get(name), self.spec.conveyor
+        return body is not None and belt is not None and abs(body.position.x - belt.station) > 1e-9
