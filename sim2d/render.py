@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 from .physics import ROBOT_RADIUS
 from .world import World
-from .world_file import DOORWAY, WorldSpec
+from .world_file import DOORWAY, PlaceSpec, WorldSpec
 
 
 def describe(world: World) -> str:
@@ -89,16 +89,37 @@ class MapGrid:
     heading: float  # the robot's heading, degrees
 
 
-def map_grid(world: World, width: int, height: int) -> MapGrid:
-    """The map's cells, `width` columns by `height` rows: everything worth showing, scaled to fit. A place
-    the belt carries is drawn where it is now; its mark goes in a cell of its footprint no object covers."""
-    spec = world.spec
-    belt = spec.conveyor
-    places = [world.place_now(p.name) for p in spec.places]
-    poses = world.body_positions()
-    # bounds of everything worth showing, with a margin so nothing sits on the border; the
-    # robot's start pose is included so the map does not rescale every time it moves
-    rx, ry, rh = poses["robot"]
+@dataclass(frozen=True)
+class _Frame:
+    """How world metres map to the cells of a map `width` columns by `height` rows, centred on (cx, cy)."""
+
+    cx: float
+    cy: float
+    cell: float  # metres per column; a row covers twice that
+    width: int
+    height: int
+
+    def to_world(self, col: int, row: int) -> tuple[float, float]:
+        return (self.cx + (col + 0.5 - self.width / 2) * self.cell,
+                self.cy - (row + 0.5 - self.height / 2) * 2 * self.cell)
+
+    def to_cell(self, x: float, y: float) -> tuple[int, int]:
+        return (int(math.floor((x - self.cx) / self.cell + self.width / 2)),
+                int(math.floor((self.cy - y) / (2 * self.cell) + self.height / 2)))
+
+    def cells_around(self, xa: float, xb: float, ya: float, yb: float) -> list[tuple[int, int]]:
+        """The cells whose centres may lie in the box from (xa, ya) to (xb, yb): only they need a test."""
+        (ca, rb), (cb, ra) = self.to_cell(xa, ya), self.to_cell(xb, yb)
+        return [(c, r) for r in range(max(ra - 1, 0), min(rb + 2, self.height))
+                for c in range(max(ca - 1, 0), min(cb + 2, self.width))]
+
+
+def _frame(world: World, places: list[PlaceSpec], poses: dict[str, tuple[float, float, float]], width: int,
+           height: int) -> _Frame:
+    """Bounds of everything worth showing, with a margin so nothing sits on the border; the robot's start
+    pose is included so the map does not rescale every time it moves."""
+    spec, belt = world.spec, world.spec.conveyor
+    rx, ry, _ = poses["robot"]
     xs: list[float] = [spec.robot.x - ROBOT_RADIUS, spec.robot.x + ROBOT_RADIUS, rx]
     ys: list[float] = [spec.robot.y - ROBOT_RADIUS, spec.robot.y + ROBOT_RADIUS, ry]
     if belt is not None:  # it spans every position a carried place can have
@@ -116,70 +137,85 @@ def map_grid(world: World, width: int, height: int) -> MapGrid:
     x0, x1, y0, y1 = min(xs) - 0.5, max(xs) + 0.5, min(ys) - 0.5, max(ys) + 0.5
     # terminal cells are about twice as tall as wide, so a row covers twice a column's metres
     cell = max((x1 - x0) / width, (y1 - y0) / (2 * height))
-    cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
+    return _Frame((x0 + x1) / 2, (y0 + y1) / 2, cell, width, height)
 
-    def to_world(col: int, row: int) -> tuple[float, float]:
-        return cx + (col + 0.5 - width / 2) * cell, cy - (row + 0.5 - height / 2) * 2 * cell
 
-    def to_cell(x: float, y: float) -> tuple[int, int]:
-        return int(math.floor((x - cx) / cell + width / 2)), int(math.floor((cy - y) / (2 * cell) + height / 2))
+class _Canvas:
+    """The cells being drawn: a character and what it shows, per cell."""
 
-    def cells_around(xa: float, xb: float, ya: float, yb: float) -> list[tuple[int, int]]:
-        """The cells whose centres may lie in the box from (xa, ya) to (xb, yb): only they need a test."""
-        (ca, rb), (cb, ra) = to_cell(xa, ya), to_cell(xb, yb)
-        return [(c, r) for r in range(max(ra - 1, 0), min(rb + 2, height))
-                for c in range(max(ca - 1, 0), min(cb + 2, width))]
+    def __init__(self, frame: _Frame) -> None:
+        self.frame = frame
+        self.chars = [[" "] * frame.width for _ in range(frame.height)]
+        self.what = [[""] * frame.width for _ in range(frame.height)]
 
-    chars = [[" "] * width for _ in range(height)]
-    what = [[""] * width for _ in range(height)]
+    def mark(self, col: int, row: int, ch: str, thing: str) -> None:
+        self.chars[row][col], self.what[row][col] = ch, thing
 
-    def mark(col: int, row: int, ch: str, thing: str) -> None:
-        chars[row][col], what[row][col] = ch, thing
+    def put(self, x: float, y: float, ch: str, thing: str) -> None:
+        col, row = self.frame.to_cell(x, y)
+        if 0 <= row < self.frame.height and 0 <= col < self.frame.width:
+            self.mark(col, row, ch, thing)
 
-    if belt is not None:  # under the places: the plate rides on it
-        for col, row in cells_around(belt.x0, belt.x1, belt.y - belt.width / 2, belt.y + belt.width / 2):
-            wx, wy = to_world(col, row)
+
+def _draw_floor(canvas: _Canvas, world: World, places: list[PlaceSpec]) -> None:
+    """The belt, under the places (the plate rides on it); then each place's box `#` and zone `.`."""
+    frame, belt = canvas.frame, world.spec.conveyor
+    if belt is not None:
+        for col, row in frame.cells_around(belt.x0, belt.x1, belt.y - belt.width / 2, belt.y + belt.width / 2):
+            wx, wy = frame.to_world(col, row)
             if belt.x0 <= wx <= belt.x1 and abs(wy - belt.y) <= belt.width / 2:
-                mark(col, row, "=", "belt")
+                canvas.mark(col, row, "=", "belt")
     for p in places:
         z = p.zone
-        box = cells_around(min(p.x - p.width / 2, z.x - z.radius), max(p.x + p.width / 2, z.x + z.radius),
-                           min(p.y - p.depth / 2, z.y - z.radius), max(p.y + p.depth / 2, z.y + z.radius))
+        box = frame.cells_around(min(p.x - p.width / 2, z.x - z.radius), max(p.x + p.width / 2, z.x + z.radius),
+                                 min(p.y - p.depth / 2, z.y - z.radius), max(p.y + p.depth / 2, z.y + z.radius))
         for col, row in box:
-            wx, wy = to_world(col, row)
+            wx, wy = frame.to_world(col, row)
             if p.contains(wx, wy):
-                mark(col, row, "#", "desk")
-            elif math.hypot(wx - z.x, wy - z.y) <= z.radius and chars[row][col] in " =":
-                mark(col, row, ".", "zone")
-
-    def put(x: float, y: float, ch: str, thing: str) -> None:
-        col, row = to_cell(x, y)
-        if 0 <= row < height and 0 <= col < width:
-            mark(col, row, ch, thing)
-
-    for w in spec.walls:
+                canvas.mark(col, row, "#", "desk")
+            elif math.hypot(wx - z.x, wy - z.y) <= z.radius and canvas.chars[row][col] in " =":
+                canvas.mark(col, row, ".", "zone")
+    for w in world.spec.walls:
         length = math.hypot(w.x1 - w.x0, w.y1 - w.y0)
-        n = max(1, int(length / (cell / 2)))
+        n = max(1, int(length / (frame.cell / 2)))
         for i in range(n + 1):
-            put(w.x0 + (w.x1 - w.x0) * i / n, w.y0 + (w.y1 - w.y0) * i / n, _wall_char(w.x1 - w.x0, w.y1 - w.y0), "wall")
+            canvas.put(w.x0 + (w.x1 - w.x0) * i / n, w.y0 + (w.y1 - w.y0) * i / n,
+                       _wall_char(w.x1 - w.x0, w.y1 - w.y0), "wall")
+
+
+def _draw_place_marks(canvas: _Canvas, places: list[PlaceSpec], letters: dict[str, str],
+                      under_objects: set[tuple[int, int]]) -> None:
+    """So desks can be told apart; a spot on a map has no box, so its letter marks the spot. The letter
+    goes in a cell of the box's middle row that no object covers (a bin's food sits in its middle)."""
+    frame = canvas.frame
+    for p in places:
+        col, row = frame.to_cell(p.x - p.width / 2 + frame.cell if p.solid else p.x, p.y)
+        if p.width > 0 and (col, row) in under_objects:
+            inside = [c for c in range(frame.width) if p.contains(frame.to_world(c, row)[0], p.y)]
+            col = next((c for c in inside if (c, row) not in under_objects), col)
+        if 0 <= row < frame.height and 0 <= col < frame.width:
+            canvas.mark(col, row, letters[p.name], p.name)
+
+
+def map_grid(world: World, width: int, height: int) -> MapGrid:
+    """The map's cells, `width` columns by `height` rows: everything worth showing, scaled to fit. A place
+    the belt carries is drawn where it is now; its mark goes in a cell of its footprint no object covers."""
+    spec = world.spec
+    places = [world.place_now(p.name) for p in spec.places]
+    poses = world.body_positions()
+    canvas = _Canvas(_frame(world, places, poses, width, height))
+    _draw_floor(canvas, world, places)
     letters = marks(spec)
     present = [o for o in spec.objects if o.name in poses]  # one taken away (a fault) is not drawn
-    under_objects = {to_cell(poses[o.name][0], poses[o.name][1]) for o in present}
-    for p in places:
-        # so desks can be told apart; a spot on a map has no box, so its letter marks the spot. The letter
-        # goes in a cell of the box's middle row that no object covers (a bin's food sits in its middle).
-        col, row = to_cell(p.x - p.width / 2 + cell if p.solid else p.x, p.y)
-        if p.width > 0 and (col, row) in under_objects:
-            inside = [c for c in range(width) if p.contains(to_world(c, row)[0], p.y)]
-            col = next((c for c in inside if (c, row) not in under_objects), col)
-        if 0 <= row < height and 0 <= col < width:
-            mark(col, row, letters[p.name], p.name)
+    under_objects = {canvas.frame.to_cell(poses[o.name][0], poses[o.name][1]) for o in present}
+    _draw_place_marks(canvas, places, letters, under_objects)
     for o in present:
         ox, oy, _ = poses[o.name]
-        put(ox, oy, letters[o.name], o.name)
-    put(rx, ry, _ARROWS[int(((rh + 45) % 360) // 90)], "robot")
+        canvas.put(ox, oy, letters[o.name], o.name)
+    rx, ry, rh = poses["robot"]
+    canvas.put(rx, ry, _ARROWS[int(((rh + 45) % 360) // 90)], "robot")
     shown = {p.name: letters[p.name] for p in spec.places} | {o.name: letters[o.name] for o in present}
-    return MapGrid(chars, what, shown, [o.name for o in present], world.held, rh)
+    return MapGrid(canvas.chars, canvas.what, shown, [o.name for o in present], world.held, rh)
 
 
 def ascii_map(world: World, width: int | None = None, height: int | None = None) -> str:
