@@ -34,7 +34,3 @@ class Rooms:
     @property
     def places(self) -> dict[str, PlaceSpec]:
         return self.conveyor.places
-
-    @property
-    def time(self) -> float:
-        return self.clock.time

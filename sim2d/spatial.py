@@ -1,5 +1,5 @@
 """A uniform grid over the places' footprints, so which places a point lies on is found without looking at
-every place: World.facts with 200 objects and 200 places stays under a millisecond."""
+every place: Observation.facts with 200 objects and 200 places stays under a millisecond."""
 
 from __future__ import annotations
 

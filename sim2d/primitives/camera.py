@@ -35,7 +35,7 @@ class Timed(Primitive):
 
 class TakePicture(Timed):
     """takePicture(): stand still for a short shutter time, then record what is in view
-    (World.in_view: places and objects within 60 degrees and 10 m, not behind a wall) in World.pictures."""
+    (Camera.in_view: places and objects within 60 degrees and 10 m, not behind a wall) in Camera.pictures."""
 
     name = "takePicture"
     DURATION = 0.25

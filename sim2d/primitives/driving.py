@@ -239,7 +239,7 @@ BEARINGS = {"north": 0.0, "northeast": 45.0, "east": 90.0, "southeast": 135.0, "
 class Face(Turn):
     """face(bearing): turn the shortest way to an absolute compass bearing in degrees, 0 = north (+y),
     90 = east (+x), 180 = south, 270 = west (any number; taken modulo 360). A compass word
-    ("northwest", as World.facts spells it) is accepted too."""
+    ("northwest", as Observation.facts spells it) is accepted too."""
 
     name = "face"
 

@@ -34,7 +34,7 @@ class Steer:
     def __call__(self, world: Rooms, target: tuple[float, float], until: float = 0.0,
                  here: tuple[float, float] | None = None) -> float:
         """Command one step towards `target` from `here` (where the robot is, if the caller has read it);
-        returns the remaining distance. On course at full speed, the command holds (World.rest) until it is
+        returns the remaining distance. On course at full speed, the command holds (Clock.rest) until it is
         time to slow down, or to be within `until` of the target."""
         body = world.body
         x, y = body.position if here is None else here

@@ -11,7 +11,7 @@ from .base import gone, object_arg, the
 
 class UseTool(ArmMove):
     """turnWith(workpiece, tool) and its kin: work on a thing within reach with the tool in hand. The job
-    is done bit by bit over DURATION, and the workpiece records how much of it (World.work): a tool that
+    is done bit by bit over DURATION, and the workpiece records how much of it (Rooms.work): a tool that
     slips stops the job where it got to."""
 
     arity = 2
