@@ -5,13 +5,16 @@ import threading
 from collections import deque
 from collections.abc import Iterator
 from contextlib import contextmanager
-from dataclasses import dataclass, field
-from typing import Any, Callable, Protocol
+from typing import Callable, Protocol
 
+from nlu.semantics import Instruction
+from planner.course import Course, Planned, plan_course
 from planner.domain import Domain
 from planner.monitor import Locate, Mismatch, Name, cap, compare, explain, objects_of, watched
 from planner.strips import Check, Fact, Goal, GroundAction, fact_str, plan
-from planner.undo import undo_for
+from planner.task import Status, Task
+
+__all__ = ["Actuator", "GoalManager", "Task"]
 
 
 class Actuator(Protocol):
@@ -30,32 +33,6 @@ class Actuator(Protocol):
 
 Emit = Callable[[str, str], None]
 Solver = Callable[[frozenset[Fact], Goal, "Check | None"], "list[GroundAction] | None"]
-
-
-@dataclass
-class Task:
-    """A goal the person asked for, with the plan chosen for it and the position reached."""
-
-    goal: Goal
-    description: str  # "go to the Beta desk"
-    plan: list[GroundAction] = field(default_factory=list)  # the plan being carried out
-    index: int = 0
-    replans: int = 0
-    given: list[GroundAction] | None = None  # steps given with the task (a script, a relative move): not planned
-    undo: int = 0  # how many of the first steps of the plan undo what a cancelled task did
-    start_facts: frozenset[Fact] | None = None  # the state when execution began
-    start_pose: tuple[float, ...] | None = None  # where the robot stood then (x, y, heading): relative motion
-    said: Any = None  # the instruction it was asked for by (an nlu Instruction): what "don't ..." names
-    undo_goal: Goal | None = None  # what must be undone, from a cancelled task, until it has been
-    prepared: Prepared | None = None  # the Planned it was asked with (planner/tasking.py): its first plan, made already
-
-    @property
-    def fixed(self) -> bool:
-        return self.given is not None
-
-    @property
-    def step(self) -> GroundAction | None:
-        return self.plan[self.index] if self.index < len(self.plan) else None
 
 
 class GoalManager:
@@ -112,9 +89,9 @@ class GoalManager:
         found = self._plans[key]
         return None if found is None else list(found)
 
-    def submit(self, planned: Prepared, description: str, said: Any = None) -> Task:
+    def submit(self, planned: Planned, description: str, said: Instruction | None = None) -> Task:
         """A new instruction: started now when idle, otherwise done after what is under way."""
-        task = _task(planned, description, said)
+        task = Task.of(planned, description, said)
         if self.current is None:
             self._begin(task)
         else:
@@ -122,13 +99,14 @@ class GoalManager:
             self.emit("queued", description)
         return task
 
-    def replace(self, old: Task | None, planned: Prepared, description: str, said: Any = None) -> Task:
+    def replace(self, old: Task | None, planned: Planned, description: str, said: Instruction | None = None) -> Task:
         """A correction: the corrected task is cancelled (halting if it runs) and the new one takes its place.
-        Every correction cancels and replans, even when the behaviour would not change (§3.3)."""
-        task = _task(planned, description, said)
+        Every correction cancels and replans, even when the behaviour would not change (§3.3). The new task
+        starts from what was planned for it, which undoes what the corrected task did, if it began."""
+        task = Task.of(planned, description, said)
         if old is not None and old in self.queue:
             self.queue[self.queue.index(old)] = task
-            self.emit("cancelled", old.description)
+            self._end(old, "cancelled")
             self.emit("queued", description)
             return task
         if self.current is not None and (old is None or old is self.current):
@@ -138,18 +116,9 @@ class GoalManager:
             self.queue.appendleft(task)
             return task
         if old is not None and old.start_facts is not None:
-            self._plan_undo(old, task)
+            task.progress.corrects = old.standing()
         self._begin(task)
         return task
-
-    def _plan_undo(self, old: Task, task: Task) -> None:
-        """What the cancelled task changed that the new one does not want becomes an undo goal (§3.6)."""
-        undo = undo_for(old, self.observe(), task.goal)
-        assert undo is not None
-        for fact in sorted(undo.irreversible):
-            self.emit("reply", f"I cannot undo {fact_str(fact)}; I will go on with what I can.")
-        if undo.needed:
-            task.undo_goal = undo.goal
 
     def pause(self) -> bool:
         """Halt the running step and wait: the person is about to say what to do instead. Returns whether
@@ -160,6 +129,7 @@ class GoalManager:
             self.actuator.halt()
             self.emit("halted", str(self.current.step))
         self.paused = True
+        self.current.progress.status = "paused"
         return True
 
     def resume(self) -> bool:
@@ -175,7 +145,7 @@ class GoalManager:
         """Drop one task ("never mind", "don't hit it"), whether it runs or waits. Returns whether it did either."""
         if task in self.queue:
             self.queue.remove(task)
-            self.emit("cancelled", task.description)
+            self._end(task, "cancelled")
             return True
         if task is self.current:
             self._drop_current("cancelled")
@@ -193,7 +163,7 @@ class GoalManager:
         self.paused = False
         busy = self.current is not None or bool(self.queue)
         for t in self.queue:
-            self.emit("cancelled", t.description)
+            self._end(t, "cancelled")
         self.queue.clear()
         if self.current is not None:
             self._drop_current("cancelled")
@@ -233,9 +203,10 @@ class GoalManager:
             if mismatch:
                 self._notice(task, mismatch, None)
                 return
-            task.index += 1
-            if task.undo_goal is not None and task.index >= task.undo:
-                task.undo_goal = None  # the undo is done; a later replan is for the task's own goal
+            p = task.progress
+            p.index += 1
+            if p.undo_goal is not None and p.index >= p.undo:
+                p.undo_goal = None  # the undo is done; a later replan is for the task's own goal
         self._advance(task)
 
     def _notice(self, task: Task, mismatch: Mismatch, failure: str | None) -> None:
@@ -258,14 +229,13 @@ class GoalManager:
         if retry:
             # Plans are made from a snapshot (a halted robot may still be coasting): plan again from
             # what is observed now, keeping any undo that was not finished.
-            task.replans += 1
+            task.progress.replans += 1
             self.emit("replan", f"{task.description}: {reason}")
             self._begin(task)
             return
         self.emit("reply", f"I could not {task.description}: {reason}.")
         self._ask_for_help(task, mismatch)
-        self.current = None
-        self._next_task()
+        self._finish(task, "failed")
 
     def _ask_for_help(self, task: Task, mismatch: Mismatch) -> None:
         """After a fault it could not get past, say where the things the task is about are now."""
@@ -278,68 +248,55 @@ class GoalManager:
         self.emit("reply", " ".join([*said, "Can you help me?"]))
 
     def _begin(self, task: Task) -> None:
+        """Start a task, or start it again (a replan, a resume): follow its course and its first step."""
         self.current = task
-        if task.start_facts is None:
-            task.start_facts = self.observe()
-            task.start_pose = self.pose() if self.pose is not None else None
+        p = task.progress
+        p.status = "under way"
+        first = p.start_facts is None
+        if first:
+            p.start_facts = self.observe()
+            p.start_pose = self.pose() if self.pose is not None else None
+        course = self._course(task, first)
+        if first and p.corrects is not None:
+            for fact in sorted(course.irreversible):
+                self.emit("reply", f"I cannot undo {fact_str(fact)}; I will go on with what I can.")
         self.emit("goal", f"{task.description}: {task.goal}")
-        found = self._prepared(task)
-        if found is None:
-            found = self._with_undo(task) if task.undo_goal is not None else self._own_plan(task)
-        if found is None:
+        if course.steps is None:
             # The session checks feasibility before submitting, so this is a world that changed meanwhile.
             self.emit("reply", f"I cannot {task.description} from here.")
             if task.replans:
                 self._ask_for_help(task, Mismatch())
-            self.current = None
-            self._next_task()
+            self._finish(task, "failed")
             return
-        task.plan, task.index = found, 0
-        if task.undo:
-            self.emit("undo", " → ".join(map(str, found[: task.undo])))
-        self.emit("plan", " → ".join(map(str, found[task.undo :])) if found else "(nothing to do)")
+        self._adopt(task, course)
         self._advance(task)
 
-    def _prepared(self, task: Task) -> list[GroundAction] | None:
-        """The plan the task was asked with, when the world is still as it was planned from and it undoes
-        what there is to undo; used once: a replan plans afresh."""
-        planned, task.prepared = task.prepared, None
-        if planned is None or planned.steps is None or planned.undo_goal != task.undo_goal \
-                or planned.state != self.observe():
-            return None
-        if task.undo_goal is not None:
-            self.emit("undo-goal", str(task.undo_goal))
-            self._say_undo(task)
-            task.undo = planned.undo
-        return list(planned.steps)
+    def _course(self, task: Task, first: bool) -> Course:
+        """What was planned for the task when it was said, if the world is still as it was planned from; else
+        its course planned again from here by the same planning function. A replan goes on with any undo
+        not finished."""
+        state, planned, p = self.observe(), task.spec.planned, task.progress
+        if first and planned.course is not None and planned.fits(state, p.corrects):
+            return planned.course
+        return plan_course(state, task.goal, task.given, planned.given_undo, p.corrects if first else None, self,
+                           undo=None if first else p.undo_goal)
 
-    def _say_undo(self, task: Task) -> None:
-        assert task.undo_goal is not None
-        if task.undo_goal.absent and not task.replans:
-            undone = " and ".join(f"not {fact_str(f)}" for f in sorted(task.undo_goal.absent))
+    def _adopt(self, task: Task, course: Course) -> None:
+        """Take the course's steps as the task's plan, saying what it undoes first."""
+        p = task.progress
+        wanted = course.undo_goal or course.given_up
+        if wanted is not None:
+            self.emit("undo-goal", str(wanted))
+        if course.given_up is not None:
+            self.emit("reply", f"I cannot undo {course.given_up}.")
+        elif course.undo_goal is not None and course.undo_goal.absent and not p.replans:
+            undone = " and ".join(f"not {fact_str(f)}" for f in sorted(course.undo_goal.absent))
             self.emit("reply", f"First I must undo what I did: {undone}.")
-
-    def _own_plan(self, task: Task) -> list[GroundAction] | None:
-        return list(task.given) if task.given is not None else self.plan(self.observe(), task.goal)
-
-    def _with_undo(self, task: Task) -> list[GroundAction] | None:
-        """The undo steps first, then the task's own plan from the state the undo leaves."""
-        assert task.undo_goal is not None
-        state = self.observe()
-        undo = self.plan(state, task.undo_goal)
-        self.emit("undo-goal", str(task.undo_goal))
-        if undo is None:
-            self.emit("reply", f"I cannot undo {task.undo_goal}.")
-            task.undo_goal, task.undo = None, 0
-            return self._own_plan(task)
-        self._say_undo(task)
-        for step in undo:
-            state = step.apply(state)
-        rest = list(task.given) if task.given is not None else self.plan(state, task.goal)
-        if rest is None:
-            return None
-        task.undo = len(undo)
-        return undo + rest
+        assert course.steps is not None
+        p.plan, p.index, p.undo, p.undo_goal = list(course.steps), 0, course.undo, course.undo_goal
+        if p.undo:
+            self.emit("undo", " → ".join(map(str, p.plan[: p.undo])))
+        self.emit("plan", " → ".join(map(str, p.plan[p.undo :])) if p.plan else "(nothing to do)")
 
     def _advance(self, task: Task) -> None:
         step = task.step
@@ -351,32 +308,39 @@ class GoalManager:
             except ValueError as err:  # the world refuses the step itself (a hand-edited script, say)
                 self.emit("failed", f"{step}: {err}")
                 self.emit("reply", f"I could not {task.description}: {err}.")
-                self.current = None
-                self._next_task()
+                self._finish(task, "failed")
                 return
             self.emit("started", str(step))
             return
         if task.goal.satisfied(self.observe()):
             self.emit("achieved", task.description)
-            self.current = None
-            self._next_task()
+            self._finish(task, "achieved")
         elif task.replans < self.MAX_REPLANS and not task.fixed:
             # The plan ran but the world disagrees with its predicted effects: plan again from what is observed.
-            task.replans += 1
+            task.progress.replans += 1
             self.emit("replan", task.description)
             self._begin(task)
         else:
             self.emit("reply", f"I could not {task.description}.")
-            self.current = None
-            self._next_task()
+            self._finish(task, "failed")
 
-    def _drop_current(self, why: str) -> None:
+    def _finish(self, task: Task, status: Status) -> None:
+        """The current task has ended (achieved, or given up): on to the next."""
+        task.progress.status = status
+        self.current = None
+        self._next_task()
+
+    def _end(self, task: Task, why: Status) -> None:
+        task.progress.status = why
+        self.emit(why, task.description)
+
+    def _drop_current(self, why: Status) -> None:
         task = self.current
         assert task is not None
         if self.actuator.status == "running" and task.step is not None:
             self.actuator.halt()
             self.emit("halted", str(task.step))
-        self.emit(why, task.description)
+        self._end(task, why)
         self.current = None
 
     def _next_task(self) -> None:
@@ -390,34 +354,3 @@ class GoalManager:
                 self._begin(self.queue.popleft())
         finally:
             self._starting = False
-
-
-class Prepared(Protocol):
-    """What the goal manager takes a task with: planner/tasking.py's Planned (read only)."""
-
-    @property
-    def goal(self) -> Goal: ...
-
-    @property
-    def given(self) -> tuple[GroundAction, ...] | None: ...  # fixed steps (a script, a move); None: planned
-
-    @property
-    def given_undo(self) -> int: ...
-
-    @property
-    def steps(self) -> tuple[GroundAction, ...] | None: ...  # the first plan, undo first; None: plan at start
-
-    @property
-    def undo(self) -> int: ...
-
-    @property
-    def undo_goal(self) -> Goal | None: ...
-
-    @property
-    def state(self) -> frozenset[Fact]: ...  # what `steps` was planned from
-
-
-def _task(planned: Prepared, description: str, said: Any) -> Task:
-    given = list(planned.given) if planned.given is not None else None
-    return Task(planned.goal, description, given=given, undo=planned.given_undo if given is not None else 0,
-                said=said, prepared=planned)

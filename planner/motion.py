@@ -12,7 +12,7 @@ from typing import Callable
 
 from nlu.semantics import Instruction
 from nlu.words import DIRECTIONS
-from planner.goal_manager import Task
+from planner.undo import Corrected
 from planner.strips import GroundAction
 
 _RELATIVE = ("turn", "drive", "driveHeading")
@@ -56,7 +56,7 @@ def _direction(ins: Instruction, start_heading: float) -> tuple[float, float] | 
     return None
 
 
-def motion_plan(ins: Instruction, old: Instruction | None, corrected: Task | None,
+def motion_plan(ins: Instruction, old: Instruction | None, corrected: Corrected | None,
                 pose: tuple[float, float, float]) -> tuple[list[GroundAction], int] | None:
     """(steps, how many of them undo) for a motion, or None when it is not one."""
     try:

@@ -2,24 +2,27 @@
 the planner's) and the undo steps a correction needs first (paper §3.3-3.6, §4.1.3, §5).
 
 `plan_instruction` is the one planning function the session calls per instruction. It reads a `Situation`
-taken once, and returns a frozen `Planned` (or a `Refusal`) that the goal manager starts from as it is, so
-nothing is planned twice."""
+taken once, and returns a frozen `Planned` (or a `Refusal`) whose course (planner/course.py: the undo first,
+then the task's own steps) the goal manager follows as it is; only if the world has moved on before the task
+starts does the goal manager plan that course again, by the same `plan_course`."""
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 from types import MappingProxyType
-from typing import Literal, Mapping, Protocol
+from typing import Literal, Mapping
 
 from nlu.semantics import Instruction
 from nlu.words import DIRECTIONS, MOTION_ACTIONS
-from planner.domain import Domain
-from planner.goal_manager import Task
+from planner.course import Planned, Planner, plan_course
 from planner.library import GOALS
 from planner.actions import bind
 from planner.motion import motion_plan
 from planner.scripts import Call, Script, expand
 from planner.strips import Fact, Goal, GroundAction
-from planner.undo import undo_for
+from planner.task import Task
+from planner.undo import Corrected
+
+__all__ = ["Planned", "Planner", "Refusal", "Request", "Situation", "goal_for", "plan_instruction"]
 
 
 @dataclass(frozen=True)
@@ -47,83 +50,33 @@ class Request:
 
 
 @dataclass(frozen=True)
-class Planned:
-    """An instruction's goal and how to reach it."""
-
-    goal: Goal
-    given: tuple[GroundAction, ...] | None  # fixed steps (a script, a move), undo moves first; None: planned
-    given_undo: int  # how many of the given steps undo a corrected move
-    steps: tuple[GroundAction, ...] | None  # the whole plan from `state`, undo first; None: plan at the start
-    undo: int  # how many of `steps` undo what the corrected task did
-    undo_goal: Goal | None  # what those steps achieve
-    state: frozenset[Fact]  # the state it was planned from: the goal manager uses `steps` only from there
-    notes: tuple[str, ...] = ()  # for :why ("changes step 2 of retrieveFrom: ...")
-
-    @classmethod
-    def goal_only(cls, goal: Goal) -> Planned:
-        """A goal to be planned when its task starts."""
-        return cls(goal, None, 0, None, 0, None, frozenset())
-
-
-@dataclass(frozen=True)
 class Refusal:
     """Why an instruction cannot be planned: no way to do it is known, or its goal cannot be reached."""
 
     kind: Literal["unknown", "unreachable"]
 
 
-class Planner(Protocol):
-    """What planning needs of the goal manager: its plans (kept, so starting a task plans nothing again)
-    and its model of the primitives."""
-
-    domain: Domain | None
-    actions: list[GroundAction]
-
-    def plan(self, state: frozenset[Fact], goal: Goal) -> list[GroundAction] | None: ...
-
-
 def plan_instruction(at: Situation, req: Request, planner: Planner) -> Planned | Refusal:
     """The goal of `req.ins`, its steps and the undo steps a correction needs, from the situation `at`."""
-    ins, corrected = req.ins, req.corrected
+    ins = req.ins
+    corrected = req.corrected.standing() if req.corrected is not None else None
     notes: list[str] = []
-    moves = _move_plan(at, req) or motion_plan(ins, req.corrects, corrected, at.pose)
-    given, given_undo = moves if moves is not None else (_script_plan(at, req, notes, planner), 0)
+    moves = _move_plan(at, req, corrected) or motion_plan(ins, req.corrects, corrected, at.pose)
+    given, given_undo = moves if moves is not None else (_script_plan(at, req, corrected, notes, planner), 0)
     goal = goal_for(at, ins, corrected, _cell_of(req.after.holds) if req.after is not None else None)
     if goal is None and ins.action in at.scripts:
         goal = Goal()  # a script with no goal state: done when its steps are
     if goal is None:
         return Refusal("unknown")
-    undo = undo_for(corrected, at.facts, goal)
-    wanted = undo.goal if undo is not None and undo.needed else None
-    steps: list[GroundAction] | None = None
-    undo_steps = planner.plan(at.facts, wanted) if wanted is not None and req.now else None
-    if req.now and given is None:
-        after = at.facts
-        for step in undo_steps or []:
-            after = step.apply(after)
-        rest = planner.plan(after, goal)
-        if rest is None and undo_steps is not None:
-            rest, undo_steps = planner.plan(at.facts, goal), None  # the undo is given up at the start, and said
-        if rest is None:
-            return Refusal("unreachable")
-        steps = (undo_steps or []) + rest
-    elif req.now and given is not None:
-        steps = (undo_steps or []) + list(given)
-    if wanted is not None and undo_steps is None:
-        steps = None  # an undo that cannot be planned: the goal manager says so when it starts, and goes on
-    return Planned(
-        goal=goal,
-        given=tuple(given) if given is not None else None,
-        given_undo=given_undo,
-        steps=tuple(steps) if steps is not None else None,
-        undo=len(undo_steps) if undo_steps is not None else given_undo,
-        undo_goal=wanted if undo_steps is not None else None,
-        state=at.facts,
-        notes=tuple(notes),
-    )
+    steps = tuple(given) if given is not None else None
+    undoes = corrected if corrected is not None and corrected.began else None
+    course = plan_course(at.facts, goal, steps, given_undo, undoes, planner) if req.now else None
+    if course is not None and course.steps is None:
+        return Refusal("unreachable")
+    return Planned(goal, steps, given_undo, course, at.facts, undoes, tuple(notes))
 
 
-def goal_for(at: Situation, ins: Instruction, corrected: Task | None = None,
+def goal_for(at: Situation, ins: Instruction, corrected: Corrected | None = None,
              after: tuple[int, int] | None = None) -> Goal | None:
     """The goal state an instruction asks for; None when nothing known reaches it."""
     if ins.action in MOTION_ACTIONS:
@@ -151,7 +104,7 @@ def _meal_goal(at: Situation, ins: Instruction) -> Goal | None:
     return Goal(frozenset(facts), order=facts)
 
 
-def _move_target(at: Situation, ins: Instruction, corrected: Task | None,
+def _move_target(at: Situation, ins: Instruction, corrected: Corrected | None,
                  after: tuple[int, int] | None) -> tuple[int, int]:
     """A relative move counts from where the robot stood before the move it corrects (paper §5)."""
     start = _cell_of(corrected.start_facts if corrected is not None else None) or after or _cell_of(at.facts) \
@@ -161,10 +114,10 @@ def _move_target(at: Situation, ins: Instruction, corrected: Task | None,
     return round(start[0] + dx * n), round(start[1] + dy * n)
 
 
-def _move_plan(at: Situation, req: Request) -> tuple[list[GroundAction], int] | None:
+def _move_plan(at: Situation, req: Request, corrected: Corrected | None) -> tuple[list[GroundAction], int] | None:
     """Moves are relative, so their plan is made from where the robot is: first undo the part of a
     corrected move already made, then make the new move (paper §5). Returns the steps and how many undo."""
-    ins, corrected = req.ins, req.corrected
+    ins = req.ins
     if ins.action != "move" or "move" not in at.primitives:
         return None
     grid = at.grid or 1.0
@@ -183,10 +136,11 @@ def _move_plan(at: Situation, req: Request) -> tuple[list[GroundAction], int] | 
     return undo + _axis_moves(x, y, *target), len(undo)
 
 
-def _script_plan(at: Situation, req: Request, notes: list[str], planner: Planner) -> list[GroundAction] | None:
+def _script_plan(at: Situation, req: Request, corrected: Corrected | None, notes: list[str],
+                 planner: Planner) -> list[GroundAction] | None:
     """An action with a script runs the script's primitives. A correction of a running script changes
     the step found by searching its steps in reverse chronological order (paper §4.1.3)."""
-    ins, corrected, old = req.ins, req.corrected, req.corrects
+    ins, old = req.ins, req.corrects
     if ins.action not in at.scripts:
         return None
     call = Call(ins.action, tuple(a.symbol or "" for a in ins.args))

@@ -2,8 +2,8 @@
 does not want, negated into an undo goal; irreversible effects are named, not pretended away."""
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Protocol
 
 from planner.strips import Fact, Goal, GroundAction
 
@@ -30,7 +30,7 @@ class Undo:
         return bool(self.goal.holds or self.goal.absent)
 
 
-def undo_goal(start: frozenset[Fact], now: frozenset[Fact], new_goal: Goal, executed: list[GroundAction]) -> Undo:
+def undo_goal(start: frozenset[Fact], now: frozenset[Fact], new_goal: Goal, executed: Sequence[GroundAction]) -> Undo:
     """start: the state when the cancelled task began; now: the state after halting it;
     executed: its steps that ran (they say which effects cannot be undone)."""
     added = {f for f in now - start if not _incidental(f)}
@@ -47,17 +47,32 @@ def undo_goal(start: frozenset[Fact], now: frozenset[Fact], new_goal: Goal, exec
     return Undo(Goal(frozenset(restore), frozenset(undo_absent)), frozenset(cannot))
 
 
-class Begun(Protocol):
-    """A task as the goal manager keeps it: the state it began in, its plan and how far it got."""
+@dataclass(frozen=True)
+class Corrected:
+    """The task a correction replaces, as it stood when the correction came: what it was for, its steps, how far
+    it got, and the state and pose it began in (None: it never began). A value: planning reads it, and the goal
+    manager compares the one a correction was planned against with the one it replaces."""
 
-    start_facts: frozenset[Fact] | None
-    plan: list[GroundAction]
-    index: int
+    goal: Goal
+    fixed: bool  # its steps were given (a script, a move), not planned
+    plan: tuple[GroundAction, ...] = ()
+    index: int = 0
+    start_facts: frozenset[Fact] | None = None
+    start_pose: tuple[float, ...] | None = None
+
+    @property
+    def began(self) -> bool:
+        return self.start_facts is not None
+
+    @property
+    def executed(self) -> tuple[GroundAction, ...]:
+        """Its steps that ran, the one under way with them: they say which effects cannot be undone."""
+        return self.plan[: self.index + 1]
 
 
-def undo_for(corrected: Begun | None, now: frozenset[Fact], goal: Goal) -> Undo | None:
+def undo_for(corrected: Corrected | None, now: frozenset[Fact], goal: Goal) -> Undo | None:
     """What a correction to `goal` must undo of the task it corrects, from the state `now` (§3.6); None when
     that task never began."""
     if corrected is None or corrected.start_facts is None:
         return None
-    return undo_goal(corrected.start_facts, now, goal, corrected.plan[: corrected.index + 1])
+    return undo_goal(corrected.start_facts, now, goal, corrected.executed)
