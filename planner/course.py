@@ -7,7 +7,7 @@ from typing import Protocol
 
 from planner.domain import Domain
 from planner.strips import Fact, Goal, GroundAction
-from planner.undo import Corrected, Undo, undo_for
+from planner.undo import Corrected, undo_for
 
 
 class Planner(Protocol):

@@ -10,7 +10,7 @@ from typing import Callable, Protocol
 from nlu.semantics import Instruction
 from planner.course import Course, Planned, plan_course
 from planner.domain import Domain
-from planner.monitor import Locate, Mismatch, Name, cap, compare, explain, objects_of, watched
+from planner.monitor import Locate, Mismatch, Name, cap, compare, explain, help_request, watched
 from planner.strips import Check, Fact, Goal, GroundAction, fact_str, plan
 from planner.task import Status, Task
 
@@ -238,14 +238,12 @@ class GoalManager:
         self._finish(task, "failed")
 
     def _ask_for_help(self, task: Task, mismatch: Mismatch) -> None:
-        """After a fault it could not get past, say where the things the task is about are now."""
-        objects = objects_of(task.goal, task.plan)
-        if not objects or (not mismatch and task.replans == 0):
-            return  # nothing to point at, or a plain failure said already: nothing was found amiss
-        where = [(obj, self.locate(obj)) for obj in objects]
-        said = [f"{cap(self.name(obj))} is {at}." if at is not None else f"I cannot find {self.name(obj)}."
-                for obj, at in where]
-        self.emit("reply", " ".join([*said, "Can you help me?"]))
+        """After a fault it could not get past, say where the things the task is about are now; not after a
+        plain failure, said already, where nothing was found amiss."""
+        if mismatch or task.replans:
+            asked = help_request(task.goal, task.plan, self.name, self.locate)
+            if asked is not None:
+                self.emit("reply", asked)
 
     def _begin(self, task: Task) -> None:
         """Start a task, or start it again (a replan, a resume): follow its course and its first step."""

@@ -108,5 +108,16 @@ def objects_of(task_goal: Goal, plan: Iterable[GroundAction]) -> list[str]:
     return seen
 
 
+def help_request(goal: Goal, plan: Iterable[GroundAction], name: Name, locate: Locate) -> str | None:
+    """Where the things a task is about are now, and a request for help ("The soda is on the floor. Can you
+    help me?"); None when it is about nothing to point at."""
+    objects = objects_of(goal, plan)
+    if not objects:
+        return None
+    where = [(obj, locate(obj)) for obj in objects]
+    said = [f"{cap(name(obj))} is {at}." if at is not None else f"I cannot find {name(obj)}." for obj, at in where]
+    return " ".join([*said, "Can you help me?"])
+
+
 def cap(text: str) -> str:
     return text[:1].upper() + text[1:]
