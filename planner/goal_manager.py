@@ -79,7 +79,7 @@ class GoalManager:
 
     def plan(self, state: frozenset[Fact], goal: Goal) -> list[GroundAction] | None:
         """A plan from `state` to `goal` over the actions the problem involves. The last few answers are
-        kept: the feasibility check and the start of the task that follows it ask the same questions."""
+        kept: the same question comes again (a replan from a state seen before, the parts of a course)."""
         key = (state, goal)
         if key not in self._plans:
             if len(self._plans) >= 16:
