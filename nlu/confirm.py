@@ -15,7 +15,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from nlu.semantics import Reading
+from nlu.semantics import Cancel, Halt, Negate, Reading, Stop
 
 # Below these confidences the robot asks before acting: a new instruction, and one that would cancel work in
 # progress. The paper's six sentences in the eleven tuned voices (tests/audio/voices): at 0.15, 4 of the 10
@@ -114,10 +114,10 @@ def kind_of(reading: Reading, busy: bool) -> str:
     halts), "correction" (it cancels or changes work in progress: a correction of it, a cancel, a negation,
     a correction not understood that halts and asks) or "instruction" (anything else)."""
     u = reading.utterance
-    if u is not None and (u.kind == "stop" or (u.kind == "edits" and busy)):
+    if isinstance(u, Stop) or (isinstance(u, Halt) and busy):
         return "stop"
     if busy and (reading.halt or reading.corrects is not None or (
-            u is not None and (u.kind in ("cancel", "negation") or bool(u.edit_terms)))):
+            u is not None and (isinstance(u, (Cancel, Negate)) or bool(u.edit_terms)))):
         return "correction"
     return "instruction"
 

@@ -1,7 +1,7 @@
 """Corrections across utterances: confirmation by shared structure, and substitution by type and head noun."""
 from __future__ import annotations
 
-from nlu.semantics import Arg, Instruction, Utterance
+from nlu.semantics import Arg, Instruct, Instruction
 from nlu.words import MOTION_ACTIONS
 
 # Direction and distance always travel together in a move; they are not "shared structure" on their own.
@@ -18,13 +18,11 @@ def shares_structure(old: Instruction, new: Instruction) -> bool:
     return bool(old_types & {a.sem_type for a in new.args})
 
 
-def is_correction(utt: Utterance, old: Instruction | None) -> bool:
+def is_correction(utt: Instruct, old: Instruction | None) -> bool:
     """Flagged by an editing term (or an inline "instead of") and confirmed by structure."""
     if old is None or not utt.flagged_correction:
         return False
-    if utt.kind == "instruction" and utt.instruction is not None:
-        return shares_structure(old, utt.instruction)
-    return utt.kind == "fragment"
+    return shares_structure(old, utt.instruction)
 
 
 def slots_to_try(old: Instruction, part: Arg) -> list[int]:

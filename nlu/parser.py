@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import threading
+from dataclasses import dataclass, replace
 from importlib import resources
 from typing import Any, Iterator
 
@@ -11,7 +12,10 @@ from lark.lexer import Lexer
 
 from nlu import words as W
 from nlu.lexicon import Lexicon, Token
-from nlu.semantics import Arg, Instruction, Problem, Ref, Utterance
+from nlu.semantics import (
+    Arg, Cancel, Cannot, DefineMeal, EditScript, Forget, Fragment, Halt, Instruct, Instruction, Negate, Problem,
+    Question, Ref, Resume, Sequence, Social, Stop, SwapFoods, Teach, TeachEnd, Utterance,
+)
 
 EDIT_KINDS = ("EDIT", "WAIT", "WELL", "NO", "INSTEAD", "CANCEL")
 
@@ -71,8 +75,20 @@ def _as_arg(x: Ref | Arg, sem_type: str) -> Arg:
     return Arg(sem_type, x)
 
 
+# What a frame in an instruction's place makes: an action, a placeholder ("use the Beta desk"), or a frame that
+# is no action ("stop", "wait for me").
+Frame = Instruction | Arg | Stop | Social
+
+
+@dataclass(frozen=True)
+class _Rejected:
+    """"not the Beta desk" said after the body of an utterance."""
+
+    part: Arg
+
+
 class _ToSemantics(Transformer):  # type: ignore[type-arg]
-    """Tree -> Utterance pieces: each frame gives its slots their semantic types."""
+    """Tree -> typed semantics: each frame gives its slots their semantic types; the whole is an Utterance."""
 
     # -- noun phrases ------------------------------------------------------------------------------
     def mod(self, c: list[LarkToken]) -> LarkToken:
@@ -203,8 +219,8 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
         word = str(c[0])
         return int(word) if word.isdigit() else W.NUMBERS[word]
 
-    def stop(self, c: list[Any]) -> str:
-        return "stop"
+    def stop(self, c: list[Any]) -> Stop:
+        return Stop()
 
     def approach(self, c: list[Any]) -> Instruction:
         (np,) = _refs(c)
@@ -276,153 +292,143 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
     def foods(self, c: list[LarkToken]) -> list[str]:
         return [str(t) for t in c if t.type == "FOOD"]
 
-    def define_meal(self, c: list[Any]) -> tuple[str, Any]:
+    def define_meal(self, c: list[Any]) -> DefineMeal:
         meal, foods = c[0], c[-1]
-        return ("define_meal", (meal.mods[0], tuple(foods)))
+        return DefineMeal(meal.mods[0], tuple(foods))
 
     # Teaching: the instructions inside stay unresolved here; the session decides what they mean. Only an
     # action on things can be taught, forgotten or edited: "stop", "wait for me" and the placeholder verbs
     # ("use the Beta desk", which takes its verb from what it corrects) get a reply saying so.
-    def teach(self, c: list[Any]) -> tuple[str, Any]:
-        return _teachable("teach", c[1], "I can't be taught how to {}; teach me an action on things, "
-                                         "like \"I will teach you how to retrieve the block.\"")
+    def teach(self, c: list[Any]) -> Teach | Cannot:
+        x = c[1]
+        return Teach(x) if isinstance(x, Instruction) else Cannot(
+            f"I can't be taught how to {_what(x)}; teach me an action on things, "
+            "like \"I will teach you how to retrieve the block.\"")
 
-    def teach_while_doing(self, c: list[Any]) -> tuple[str, Any]:
-        return _teachable("teach_while_doing", c[1], "I can't be shown how to {}; show me an action on things, "
-                                                     "like \"I will show you how to retrieve the block.\"")
+    def teach_while_doing(self, c: list[Any]) -> Teach | Cannot:
+        x = c[1]
+        return Teach(x, while_doing=True) if isinstance(x, Instruction) else Cannot(
+            f"I can't be shown how to {_what(x)}; show me an action on things, "
+            "like \"I will show you how to retrieve the block.\"")
 
-    def teach_end(self, c: list[Any]) -> tuple[str, Any]:
-        return _teachable("teach_end", c[1], "I can't learn how to {}.")
+    def teach_end(self, c: list[Any]) -> TeachEnd | Cannot:
+        x = c[1]
+        return TeachEnd(x) if isinstance(x, Instruction) else Cannot(f"I can't learn how to {_what(x)}.")
 
-    def forget(self, c: list[Any]) -> tuple[str, Any]:
-        return _teachable("forget", c[1], "I have no steps for how to {}, so there is nothing to forget.")
+    def forget(self, c: list[Any]) -> Forget | Cannot:
+        x = c[1]
+        return Forget(x) if isinstance(x, Instruction) else Cannot(
+            f"I have no steps for how to {_what(x)}, so there is nothing to forget.")
 
-    def edit_script(self, c: list[Any]) -> tuple[str, Any]:
+    def edit_script(self, c: list[Any]) -> EditScript | Cannot:
         parts = [x for x in c if not isinstance(x, LarkToken)]
         odd = next((x for x in parts if not isinstance(x, Instruction)), None)
         if odd is not None or len(parts) != 3:
-            return ("cannot", f"Each part of \"when you …, replace … with …\" must be an action on things, and "
+            return Cannot(f"Each part of \"when you …, replace … with …\" must be an action on things, and "
                               f"\"{_what(odd)}\" is not one; say, for instance, \"When you retrieve the block, "
                               "replace approach the Alpha desk with approach the Beta desk.\"")
-        return ("edit_script", tuple(parts))
+        script, old, new = parts
+        return EditScript(script, old, new)
 
-    def wait(self, c: list[Any]) -> tuple[str, str]:
-        return ("social", "OK, I'll wait.")
+    def wait(self, c: list[Any]) -> Social:
+        return Social("OK, I'll wait.")
 
-    def fragment(self, c: list[Any]) -> Arg | tuple[str, Any]:
+    def fragment(self, c: list[Any]) -> Fragment | SwapFoods:
         swaps = next((x for x in c if isinstance(x, tuple)), None)
         if swaps is not None:  # "chicken instead of peaches", "make it with soda instead of milk"
-            return ("swaps", (None, swaps))
-        x = self._meal_arg(c[0])
-        return x if isinstance(x, Arg) else Arg("any", x)
+            return SwapFoods(None, swaps)
+        return Fragment(_as_part(self._meal_arg(c[0])))
 
-    def meal_swaps(self, c: list[Any]) -> tuple[str, Any]:
+    def meal_swaps(self, c: list[Any]) -> SwapFoods:
         swaps = next(x for x in c if isinstance(x, tuple))
-        return ("swaps", (Arg("meal", c[0]), swaps))
+        return SwapFoods(Arg("meal", c[0]), swaps)
 
     def ack(self, c: list[Any]) -> None:
         return None  # "Great, now ...": nothing of the instruction
 
-    def sequence(self, c: list[Any]) -> tuple[str, Any]:
+    def sequence(self, c: list[Any]) -> Utterance:
         steps = [x for x in c if not isinstance(x, LarkToken)]
-        while len(steps) > 1 and steps[-1] == "stop":
+        while len(steps) > 1 and isinstance(steps[-1], Stop):
             steps.pop()  # "go to the door and stop": the stop is part of going there, not a cancel
         # "go to the lake and then the city": a part without its verb takes the verb of the part before
         steps = [_as_part(x) if isinstance(x, Ref) else x for x in steps]
         if len(steps) == 1:  # "... and stop" left one part: it is that part
             only = steps[0]
             if isinstance(only, Instruction):
-                return ("instruction", only)
-            if isinstance(only, (str, tuple)):
+                return Instruct(only)
+            if isinstance(only, (Stop, Social)):
                 return only  # "stop", or a frame that is not an action ("wait for me ... and then freeze")
-            return ("cannot", f"What should I do with {_what(only).removeprefix('use ')}?")
+            return Cannot(f"What should I do with {_what(only).removeprefix('use ')}?")
         odd = next((x for x in steps if not isinstance(x, (Instruction, Arg))), None)
         if odd is not None:
-            return ("cannot", f"I can do actions on things one after another, but not \"{_what(odd)}\" among them.")
-        return ("sequence", tuple(steps))
+            return Cannot(f"I can do actions on things one after another, but not \"{_what(odd)}\" among them.")
+        return Sequence(tuple(steps))
 
-    def negation(self, c: list[Any]) -> tuple[str, Any]:
-        return ("negation", c[-1])
+    def negation(self, c: list[Any]) -> Negate:
+        ins = c[-1]
+        return Negate(ins if isinstance(ins, Instruction) else None)
 
-    def contrast(self, c: list[Any]) -> tuple[str, Any]:
+    def contrast(self, c: list[Any]) -> Fragment:
         rejected, new = [self._meal_arg(x) for x in c if not isinstance(x, LarkToken)]
-        return ("contrast", (_as_part(new), _as_part(rejected)))
+        return Fragment(_as_part(new), rejected=_as_part(rejected))
 
-    def rejected(self, c: list[Any]) -> tuple[str, Any]:
-        return ("rejected", _as_part(self._meal_arg(c[-1])))
+    def rejected(self, c: list[Any]) -> _Rejected:
+        return _Rejected(_as_part(self._meal_arg(c[-1])))
 
-    def resume(self, c: list[Any]) -> dict[str, Any]:
+    def resume(self, c: list[Any]) -> Resume:
         edits = next((x for x in c if isinstance(x, list)), [])
-        return {"edits": edits, "kind": "resume"}
+        return Resume(edit_terms=tuple(map(str, edits)))
 
-    def praise(self, c: list[Any]) -> tuple[str, str]:
-        return ("social", "Thank you.")
+    def praise(self, c: list[Any]) -> Social:
+        return Social("Thank you.")
 
-    def thanks(self, c: list[Any]) -> tuple[str, str]:
-        return ("social", "You're welcome.")
+    def thanks(self, c: list[Any]) -> Social:
+        return Social("You're welcome.")
 
-    def where(self, c: list[Any]) -> tuple[str, str]:
-        return ("question", "where")
+    def where(self, c: list[Any]) -> Question:
+        return Question("where")
 
-    def what(self, c: list[Any]) -> tuple[str, str]:
-        return ("question", "what")
+    def what(self, c: list[Any]) -> Question:
+        return Question("what")
 
     # -- the whole utterance -----------------------------------------------------------------------
     def edits(self, c: list[LarkToken]) -> list[Any]:
         return list(c)
 
-    def start(self, c: list[Any]) -> dict[str, Any]:
-        out: dict[str, Any] = {"edits": [], "kind": "edits"}
-        for x in c:
-            if isinstance(x, list):
-                out["edits"] += x
-            elif isinstance(x, Instruction):
-                out.update(kind="instruction", instruction=x)
-            elif isinstance(x, Arg):
-                out.update(kind="fragment", fragment=x)
-            elif x == "stop":
-                out["kind"] = "stop"
-            elif isinstance(x, tuple) and x[0] == "rejected":
-                out["rejected"] = x[1]
-            elif isinstance(x, tuple) and x[0] == "contrast":
-                out.update(kind="fragment", fragment=x[1][0], rejected=x[1][1])
-            elif isinstance(x, tuple) and x[0] == "swaps":
-                out.update(kind="fragment", fragment=x[1][0], swaps=x[1][1])
-            elif isinstance(x, tuple) and x[0] == "sequence":
-                out.update(kind="sequence", steps=x[1])
-            elif isinstance(x, tuple) and x[0] == "instruction":
-                out.update(kind="instruction", instruction=x[1])
-            elif isinstance(x, tuple):
-                out.update(kind=x[0], reply=x[1])
-        return out
+    def start(self, c: list[Any]) -> Utterance:
+        edits = tuple(str(t) for x in c if isinstance(x, list) for t in x)
+        rejected = next((x.part for x in c if isinstance(x, _Rejected)), None)
+        body = next(x for x in c if x is not None and not isinstance(x, (list, _Rejected)))
+        said: Utterance = Instruct(body) if isinstance(body, Instruction) else \
+            Fragment(body) if isinstance(body, Arg) else body
+        if rejected is not None and isinstance(said, (Instruct, Sequence, Fragment)):
+            said = replace(said, rejected=rejected)
+        return replace(said, edit_terms=edits)
 
-    def only_edits(self, c: list[Any]) -> dict[str, Any]:
+    def only_edits(self, c: list[Any]) -> Cancel | Halt:
         # "Never mind." / "Scratch that." alone drop the goal; "No!" / "Wait." alone halt and ask.
+        edits = tuple(str(t) for t in c[0])
         cancels = any(t.type == "CANCEL" for t in c[0] if isinstance(t, LarkToken))
-        return {"edits": [str(t) for t in c[0]], "kind": "cancel" if cancels else "edits"}
+        return Cancel(edit_terms=edits) if cancels else Halt(edit_terms=edits)
 
 
 # A drive without its distance goes a metre; the empty words say it was not said, so a refinement can add it.
 _METRE = Arg("distance", Ref("", head="metre"), symbol="1")
 
 
-def _as_part(x: Any) -> Arg:
+def _as_part(x: Arg | Ref) -> Arg:
     return x if isinstance(x, Arg) else Arg("any", x)
 
 
-def _what(x: Any) -> str:
+def _what(x: Frame | None) -> str:
     """What a phrase that is not an action on things asks for, in a few words."""
-    if x == "stop":
+    if isinstance(x, Stop):
         return "stop"
     if isinstance(x, Arg):
         return f"use {x.ref.words}"  # the placeholder verbs "use" and "try"
-    if isinstance(x, tuple) and x and x[0] == "social":
+    if isinstance(x, Social):
         return "wait for me"  # the only other frame that can follow "how to"
     return "do that"
-
-
-def _teachable(kind: str, x: Any, refusal: str) -> tuple[str, Any]:
-    return (kind, x) if isinstance(x, Instruction) else ("cannot", refusal.format(_what(x)))
 
 
 # A failed parse that has a frame's verb but not what the frame needs: the question for the missing part.
@@ -491,16 +497,4 @@ def parse(text: str, tokens: list[Token], lexicon: Lexicon, repaired: str = "") 
         result = _ToSemantics().transform(_parse_tree(tokens))
     except UnexpectedInput as err:
         return Problem(_hint(tokens), detail=str(err).strip().splitlines()[0])
-    return Utterance(
-        text=text,
-        words=tuple(t.text for t in tokens),
-        kind=result["kind"],
-        edit_terms=tuple(result["edits"]),
-        instruction=result.get("instruction"),
-        fragment=result.get("fragment"),
-        reply=result.get("reply", ""),
-        repaired=repaired,
-        steps=tuple(result.get("steps", ())),
-        rejected=result.get("rejected"),
-        swaps=tuple(result.get("swaps", ())),
-    )
+    return replace(result, text=text, words=tuple(t.text for t in tokens), repaired=repaired)

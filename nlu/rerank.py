@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable, Sequence
 
-from nlu.semantics import Reading
+from nlu.semantics import Cannot, Reading, label
 
 # Added to a sentence's score (alignment log score per frame, in thousandths; a sentence heard right and
 # one wrong differ by some 0.1 to 0.5): the decoder's own (the grammar's weights chose it; alignment has
@@ -30,13 +30,13 @@ class Ranked:
 
 def means(reading: Reading) -> str | None:
     """What `reading` would have the robot do, shortly; None if nothing (a problem, talk, nothing parsed)."""
-    if reading.problem is not None or reading.talk or reading.utterance is None or reading.utterance.kind == "cannot":
+    if reading.problem is not None or reading.talk or reading.utterance is None or isinstance(reading.utterance, Cannot):
         return None
     if reading.steps:
         return " → ".join(map(str, reading.steps))
     if reading.resolved is not None:
         return str(reading.resolved)
-    return reading.utterance.kind
+    return label(reading.utterance)
 
 
 def rank(candidates: Sequence[tuple[str, float, str]], read: Callable[[str], Reading], busy: bool) -> list[Ranked]:

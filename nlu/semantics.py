@@ -2,14 +2,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
-from typing import Any, Literal
-
-# What an utterance is, as the parser tells it; the session handles each kind in one `match`.
-UtteranceKind = Literal[
-    "instruction", "sequence", "fragment", "negation", "stop", "cancel", "resume", "social", "question", "edits",
-    "define_meal", "teach", "teach_while_doing", "teach_end", "forget", "edit_script", "cannot",
-]
-
+from typing import Literal, assert_never
 
 @dataclass(frozen=True)
 class Ref:
@@ -61,28 +54,203 @@ class Instruction:
         return replace(self, args=tuple(args))
 
 
-@dataclass(frozen=True)
-class Utterance:
-    """What the parser made of one utterance before it meets the world."""
+@dataclass(frozen=True, kw_only=True)
+class Said:
+    """What every utterance keeps of how it was said, whatever it means."""
 
-    text: str
-    words: tuple[str, ...]  # after repair: what the parser saw
-    kind: UtteranceKind
+    text: str = ""
+    words: tuple[str, ...] = ()  # after repair: what the parser saw
     edit_terms: tuple[str, ...] = ()
-    instruction: Instruction | None = None
-    fragment: Arg | None = None  # ellipsis or placeholder argument: "from the blue table", "use the Beta desk"
-    reply: Any = ""  # social phrases and questions: what they call for; define_meal: (number, foods)
     repaired: str = ""  # a repair made inside the utterance, shown by :why
-    # a sequence: "go to the Alpha desk and pick up the red block"; a part said without its verb is an Arg
-    steps: tuple[Instruction | Arg, ...] = ()
-    rejected: Arg | None = None  # contrast: "not the Beta desk" in "the Alpha desk, not the Beta desk"
-    swaps: tuple[tuple[str, str], ...] = ()  # a verbless meal change: "chicken instead of peaches"
 
     @property
     def flagged_correction(self) -> bool:
         """Marked as a fresh start: an editing term, or an inline substitution ("X instead of Y")."""
-        return bool(self.edit_terms) or bool(self.instruction and self.instruction.swaps) or bool(self.swaps) \
-            or self.rejected is not None
+        return bool(self.edit_terms)
+
+
+@dataclass(frozen=True)
+class Instruct(Said):
+    """One instruction: "Go to the Beta desk."; `rejected`: "not the Alpha desk" said after it."""
+
+    instruction: Instruction
+    rejected: Arg | None = None
+
+    @property
+    def flagged_correction(self) -> bool:
+        return bool(self.edit_terms) or bool(self.instruction.swaps) or self.rejected is not None
+
+
+@dataclass(frozen=True)
+class Sequence(Said):
+    """Parts one after another: "go to the Alpha desk and pick up the red block"; a part said without its
+    verb ("... and then the city") is an Arg."""
+
+    steps: tuple[Instruction | Arg, ...]
+    rejected: Arg | None = None
+
+    @property
+    def flagged_correction(self) -> bool:
+        return bool(self.edit_terms) or self.rejected is not None
+
+
+@dataclass(frozen=True)
+class Fragment(Said):
+    """Only the changed part: an ellipsis or a placeholder argument ("from the blue table", "use the Beta
+    desk"); `rejected`: the contrast ("the Alpha desk, not the Beta desk")."""
+
+    part: Arg
+    rejected: Arg | None = None
+
+    @property
+    def flagged_correction(self) -> bool:
+        return bool(self.edit_terms) or self.rejected is not None
+
+
+@dataclass(frozen=True)
+class SwapFoods(Said):
+    """A meal changed without its verb: "chicken instead of peaches", "meal two with fries instead of grapes"
+    (`meal`: the meal named, if one is)."""
+
+    meal: Arg | None
+    swaps: tuple[tuple[str, str], ...]  # (new, old) kinds of food
+
+    @property
+    def flagged_correction(self) -> bool:
+        return True
+
+
+@dataclass(frozen=True)
+class Negate(Said):
+    """"Don't hit it": what not to do (None: a frame that is no action, "don't stop")."""
+
+    instruction: Instruction | None
+
+
+@dataclass(frozen=True)
+class Stop(Said):
+    """"Stop.": everything is dropped."""
+
+
+@dataclass(frozen=True)
+class Cancel(Said):
+    """"Never mind." / "Scratch that.": the last task asked for is dropped."""
+
+
+@dataclass(frozen=True)
+class Halt(Said):
+    """Only editing terms ("No!", "Wait."): halt, and the next utterance says what to do instead."""
+
+
+@dataclass(frozen=True)
+class Resume(Said):
+    """"Go on." after a halt."""
+
+
+@dataclass(frozen=True)
+class Social(Said):
+    """Thanks, praise or "wait for me": what they call for is a fixed reply."""
+
+    reply: str
+
+
+@dataclass(frozen=True)
+class Question(Said):
+    """"Where are you?" / "What are you doing?"."""
+
+    about: Literal["where", "what"]
+
+
+@dataclass(frozen=True)
+class DefineMeal(Said):
+    """"Meal number four is soda, grapes and milk."."""
+
+    number: str  # the number's word: "four"
+    foods: tuple[str, ...]  # kinds of food
+
+
+@dataclass(frozen=True)
+class Teach(Said):
+    """"I will teach you how to ..." (one-shot teaching, §3.4); while_doing: "I will show you how to ..."."""
+
+    instruction: Instruction
+    while_doing: bool = False
+
+
+@dataclass(frozen=True)
+class TeachEnd(Said):
+    """"That is how you ...": the lesson ends."""
+
+    instruction: Instruction
+
+
+@dataclass(frozen=True)
+class Forget(Said):
+    """"Forget how to ..."."""
+
+    instruction: Instruction
+
+
+@dataclass(frozen=True)
+class EditScript(Said):
+    """"When you retrieve the block, replace approach the Alpha desk with approach the Beta desk" (§2.3)."""
+
+    script: Instruction
+    old: Instruction
+    new: Instruction
+
+
+@dataclass(frozen=True)
+class Cannot(Said):
+    """A frame that parses but asks what cannot be done ("teach me how to stop"): the reply says why."""
+
+    reply: str
+
+
+# What the parser makes of an utterance: one of these, each handled by one `match` ending in `assert_never`.
+Utterance = (Instruct | Sequence | Fragment | SwapFoods | Negate | Stop | Cancel | Halt | Resume | Social | Question
+             | DefineMeal | Teach | TeachEnd | Forget | EditScript | Cannot)
+# The utterances that ask for something to be done (or corrected) in the world.
+TaskUtterance = Instruct | Sequence | Fragment | SwapFoods
+
+
+def label(u: Utterance) -> str:
+    """How `:why` and the speech re-ranker name an utterance's kind."""
+    match u:
+        case Instruct():
+            return "instruction"
+        case Sequence():
+            return "sequence"
+        case Fragment() | SwapFoods():
+            return "fragment"
+        case Negate():
+            return "negation"
+        case Stop():
+            return "stop"
+        case Cancel():
+            return "cancel"
+        case Halt():
+            return "edits"
+        case Resume():
+            return "resume"
+        case Social():
+            return "social"
+        case Question():
+            return "question"
+        case DefineMeal():
+            return "define_meal"
+        case Teach(while_doing=while_doing):
+            return "teach_while_doing" if while_doing else "teach"
+        case TeachEnd():
+            return "teach_end"
+        case Forget():
+            return "forget"
+        case EditScript():
+            return "edit_script"
+        case Cannot():
+            return "cannot"
+        case _:
+            assert_never(u)
 
 
 @dataclass(frozen=True)

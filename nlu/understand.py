@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
-from typing import Callable
+from typing import Callable, assert_never
 
 from nlu import talk
 from nlu import words as W
@@ -19,7 +19,10 @@ from nlu.lexicon import SKIPPED_KINDS, Entity, Lexicon, Token
 from nlu.parser import parse
 from nlu.reference import Discourse, resolve
 from nlu.repair import MAX_WORDS, repair
-from nlu.semantics import Arg, Instruction, Problem, Reading, Ref, Utterance
+from nlu.semantics import (
+    Arg, Cancel, Cannot, DefineMeal, EditScript, Forget, Fragment, Halt, Instruct, Instruction, Negate, Problem,
+    Question, Reading, Ref, Resume, Sequence, Social, Stop, SwapFoods, TaskUtterance, Teach, TeachEnd,
+)
 
 ASK_INSTEAD = "What should I do instead?"
 TOOL_USES = tuple(_USES)  # the actions that need a tool
@@ -140,33 +143,45 @@ def _read(reading: Reading, tokens: list[Token], lexicon: Lexicon, ctx: Context)
         named = [w for w in reading.unknown if w.lower() not in W.TALK_WORDS]
         reading.problem = Problem(f"I don't know the word '{named[0]}'.") if named else parsed
         return
-    if ctx.halted and not parsed.edit_terms and parsed.kind in ("instruction", "fragment", "sequence"):
+    if ctx.halted and not parsed.edit_terms and isinstance(parsed, TaskUtterance):
         parsed = replace(parsed, edit_terms=("(after the halt)",))  # the person was asked what to do instead
     reading.utterance = parsed
     if note:
         reading.notes.append(note)
-    if parsed.kind == "instruction" and parsed.instruction is not None:
-        _instruction(reading, parsed, lexicon, ctx)
-    elif parsed.kind == "sequence":
-        _sequence(reading, parsed, lexicon, ctx)
-    elif parsed.kind == "negation":
-        _negation(reading, parsed, lexicon, ctx)
-    elif parsed.kind == "fragment" and parsed.fragment is None and parsed.swaps:
-        _settle(reading, _swap_meal(ctx, None, parsed.swaps, lexicon, reading))
-    elif parsed.kind == "fragment" and parsed.fragment is not None and ctx.question and ctx.question.pending:
-        _settle(reading, answer(ctx.question, parsed.fragment, lexicon, ctx))
-        _refuse_unfit_tool(reading, lexicon)  # the question's instruction said its verb
-        if reading.problem is not None and not reading.problem.candidates:  # the question stays open
-            reading.problem = replace(reading.problem, pending=ctx.question.pending,
-                                      candidates=ctx.question.candidates, corrects=ctx.question.corrects)
-        reading.corrects = ctx.question.corrects
-        reading.notes.append("answers the question asked")
-    elif parsed.kind == "fragment" and parsed.fragment is not None:
-        _fragment(reading, parsed, lexicon, ctx)
+    match parsed:
+        case Instruct():
+            _instruction(reading, parsed, lexicon, ctx)
+        case Sequence():
+            _sequence(reading, parsed, lexicon, ctx)
+        case Negate():
+            _negation(reading, parsed, lexicon, ctx)
+        case SwapFoods(meal=None):
+            _settle(reading, _swap_meal(ctx, None, parsed.swaps, lexicon, reading))
+        case Fragment(part=part) | SwapFoods(meal=Arg() as part) if ctx.question and ctx.question.pending:
+            _answer_question(reading, ctx.question, part, lexicon, ctx)
+        case Fragment():
+            _fragment(reading, parsed, lexicon, ctx)
+        case SwapFoods(meal=Arg() as meal):
+            _settle(reading, _meal_swapped(meal, parsed.swaps, lexicon, ctx, reading))
+        case Stop() | Cancel() | Halt() | Resume() | Social() | Question() | DefineMeal() | Teach() | TeachEnd() \
+                | Forget() | EditScript() | Cannot():
+            pass  # nothing to resolve against the world here: the conversation policy acts on them
+        case _:
+            assert_never(parsed)
 
 
-def _instruction(reading: Reading, parsed: Utterance, lexicon: Lexicon, ctx: Context) -> None:
-    assert parsed.instruction is not None
+def _answer_question(reading: Reading, question: Problem, part: Arg, lexicon: Lexicon, ctx: Context) -> None:
+    """A part said while a "Which block do you mean ...?" waits: it answers the question."""
+    _settle(reading, answer(question, part, lexicon, ctx))
+    _refuse_unfit_tool(reading, lexicon)  # the question's instruction said its verb
+    if reading.problem is not None and not reading.problem.candidates:  # the question stays open
+        reading.problem = replace(reading.problem, pending=question.pending,
+                                  candidates=question.candidates, corrects=question.corrects)
+    reading.corrects = question.corrects
+    reading.notes.append("answers the question asked")
+
+
+def _instruction(reading: Reading, parsed: Instruct, lexicon: Lexicon, ctx: Context) -> None:
     ins = parsed.instruction
     heads: dict[int, str] = {}
     part = _corrected_part(parsed, ins, ctx)
@@ -196,7 +211,7 @@ def _needs_tool(ins: Instruction) -> bool:
     return ins.action in TOOL_USES and len(ins.args) < 2
 
 
-def _corrected_part(parsed: Utterance, ins: Instruction, ctx: Context) -> int | None:
+def _corrected_part(parsed: Instruct, ins: Instruction, ctx: Context) -> int | None:
     """Which part of the last task an instruction corrects, in the order corrections search the parts: one
     flagged that shares its structure, a move said without its verb, or a refinement of it."""
     for i in ctx.search_order():
@@ -209,7 +224,7 @@ def _corrected_part(parsed: Utterance, ins: Instruction, ctx: Context) -> int | 
     return None
 
 
-def _sequence(reading: Reading, parsed: Utterance, lexicon: Lexicon, ctx: Context) -> None:
+def _sequence(reading: Reading, parsed: Sequence, lexicon: Lexicon, ctx: Context) -> None:
     """'Go to the Alpha desk and pick up the red block': each part resolved in order, so "it" in a later
     part is what an earlier one named."""
     steps: list[Instruction] = []
@@ -269,17 +284,17 @@ def reread_after(parts: tuple[Instruction, ...], k: int, new: Instruction, lexic
     return steps
 
 
-def _negation(reading: Reading, parsed: Utterance, lexicon: Lexicon, ctx: Context) -> None:
+def _negation(reading: Reading, parsed: Negate, lexicon: Lexicon, ctx: Context) -> None:
     """'Don't hit it': resolved as far as it can be; the session cancels what it names."""
-    ins = parsed.reply
-    if not isinstance(ins, Instruction):
+    ins = parsed.instruction
+    if ins is None:
         reading.problem = Problem("What should I not do?")
         return
     got = resolve_instruction(ins, lexicon, ctx, {})
     reading.negated = got if isinstance(got, Instruction) else ins
 
 
-def _rejected_symbols(parsed: Utterance, lexicon: Lexicon, ctx: Context) -> tuple[str, ...]:
+def _rejected_symbols(parsed: Instruct | Fragment, lexicon: Lexicon, ctx: Context) -> tuple[str, ...]:
     """What "not the Beta desk" rules out."""
     if parsed.rejected is None:
         return ()
@@ -289,21 +304,16 @@ def _rejected_symbols(parsed: Utterance, lexicon: Lexicon, ctx: Context) -> tupl
     return (got.symbol,) if isinstance(got, Entity) else ()
 
 
-def _fragment(reading: Reading, parsed: Utterance, lexicon: Lexicon, ctx: Context) -> None:
+def _fragment(reading: Reading, parsed: Fragment, lexicon: Lexicon, ctx: Context) -> None:
     """Only the changed part ("the Beta desk", "two steps", "right", "meal two", "with the wrench"): it goes into
     the slot of the last task's parts (the latest first) that its type fits; with no editing term too, as people
     correct themselves (beyond the paper)."""
-    frag = parsed.fragment
-    assert frag is not None
+    frag = parsed.part
     if not ctx.parts:
         if frag.sem_type == "meal":  # "Meal two." with nothing to correct: deliver it
-            ins = Instruction("deliver", (frag,), verb="deliver", swaps=parsed.swaps)
-            _settle(reading, resolve_instruction(ins, lexicon, ctx, {}))
+            _settle(reading, _meal_swapped(frag, (), lexicon, ctx, reading))
             return
         reading.problem = Problem(f"What should I do with {frag.ref.words}?")
-        return
-    if parsed.swaps:
-        _settle(reading, _swap_meal(ctx, frag, parsed.swaps, lexicon, reading))
         return
     foods = {e.kind for e in lexicon.entities if e.sem_type == "food"}
     if parsed.rejected is not None and frag.ref.head in foods and parsed.rejected.ref.head in foods \
@@ -333,6 +343,16 @@ def _fragment(reading: Reading, parsed: Utterance, lexicon: Lexicon, ctx: Contex
         reading.resolved = same[1]
         return
     reading.problem = first or Problem(f"I don't see how {frag.ref.words} fits what you asked.")
+
+
+def _meal_swapped(meal: Arg, swaps: tuple[tuple[str, str], ...], lexicon: Lexicon, ctx: Context,
+                  reading: Reading) -> Instruction | Problem:
+    """A meal named with its swaps ("meal two with fries instead of grapes"): with nothing to correct it is
+    delivered; otherwise the last meal asked for changes."""
+    if not ctx.parts:
+        ins = Instruction("deliver", (meal,), verb="deliver", swaps=swaps)
+        return resolve_instruction(ins, lexicon, ctx, {})
+    return _swap_meal(ctx, meal, swaps, lexicon, reading)
 
 
 def _swap_meal(ctx: Context, meal: Arg | None, swaps: tuple[tuple[str, str], ...], lexicon: Lexicon,

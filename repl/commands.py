@@ -7,6 +7,7 @@ from typing import Callable
 from rich.text import Text
 from rich.tree import Tree
 
+from nlu.semantics import Arg, Fragment, Instruct, SwapFoods, Utterance, label
 from planner.strips import fact_str
 from repl.session import Session
 from repl.view import plan_text, script_tree
@@ -138,12 +139,7 @@ def _why(session: Session, arg: str) -> str:
         lines.append(f"parsed:    {' '.join(u.words)}")
         if u.edit_terms:
             lines.append(f"editing:   {', '.join(u.edit_terms)}")
-        if u.instruction is not None:
-            lines.append(f"as:        {u.instruction}")
-        elif u.fragment is not None:
-            lines.append(f"as:        part of an instruction: {u.fragment.ref.words}")
-        else:
-            lines.append(f"as:        {u.kind}")
+        lines.append(f"as:        {_parsed_as(u)}")
     if r.corrects is not None:
         lines.append(f"corrects:  {r.corrects}")
     if r.steps:
@@ -160,6 +156,17 @@ def _why(session: Session, arg: str) -> str:
     if r.problem is not None:
         lines.append(f"problem:   {r.problem.reply}")
     return "\n".join(lines)
+
+
+def _parsed_as(u: Utterance) -> str:
+    """What `:why` says the parser made of an utterance: its instruction, the part said, or its kind."""
+    match u:
+        case Instruct(instruction=ins):
+            return str(ins)
+        case Fragment(part=part) | SwapFoods(meal=Arg() as part):
+            return f"part of an instruction: {part.ref.words}"
+        case _:
+            return label(u)
 
 
 @command("pddl", "write the current task as PDDL: domain.pddl and problem.pddl in a directory (:pddl DIR)")

@@ -8,7 +8,10 @@ from types import MappingProxyType
 from typing import Callable, assert_never
 
 from nlu import Context, Instruction, Lexicon, Reading, understand
-from nlu.semantics import Arg, Ref
+from nlu.semantics import (
+    Arg, Cancel, Cannot, DefineMeal, EditScript, Forget, Fragment, Halt, Instruct, Negate, Question, Ref, Resume,
+    Sequence, Social, Stop, SwapFoods, Teach, TeachEnd,
+)
 from nlu.talk import small_talk
 from nlu.understand import ASK_INSTEAD
 from planner import GoalManager, Task
@@ -202,11 +205,11 @@ class Session:
         # A question asked is answered by the next utterance or not at all.
         self.context.question = reading.problem if reading.problem and reading.problem.candidates else None
         lesson = self.teacher.lesson
-        if lesson is not None and reading.utterance is not None and reading.utterance.kind == "sequence":
+        if lesson is not None and isinstance(reading.utterance, Sequence):
             self._reply("Please teach me one step at a time.")
             return
-        if lesson is not None and not lesson.while_doing and reading.utterance is not None \
-                and reading.utterance.kind in ("instruction", "fragment"):
+        if lesson is not None and not lesson.while_doing \
+                and isinstance(reading.utterance, (Instruct, Fragment, SwapFoods)):
             # A step of a lesson: what it means is settled when teaching ends (§3.4), not against what runs now.
             self._reply(self.teacher.take(text, self.lexicon))
             return
@@ -225,39 +228,38 @@ class Session:
             return
         utt = reading.utterance
         assert utt is not None
-        if utt.kind not in ("social", "question", "edits"):
+        if not isinstance(utt, (Social, Question, Halt)):
             self.context.halted = False
-        match utt.kind:
-            case "stop":
+        match utt:
+            case Stop():
                 self.goals.cancel_all()
                 self._reply("OK.")
-            case "social" | "cannot":
-                self._reply(utt.reply)
-            case "question":
-                self._reply(self._answer(utt.reply))
-            case "define_meal":
-                self._reply(self._define_meal(*utt.reply))
-            case "teach" | "teach_while_doing":
-                self._reply(self.teacher.start(utt.reply, utt.kind == "teach_while_doing", locations(self.facts())))
-            case "teach_end":
-                self._reply(self._keep(self.teacher.end(utt.reply, self.lexicon, self.scripts)))
-            case "forget":
-                self._reply(self._keep(self.teacher.forget(utt.reply, self.scripts)))
-            case "edit_script":
-                script, old, new = utt.reply
+            case Social(reply=reply) | Cannot(reply=reply):
+                self._reply(reply)
+            case Question(about=about):
+                self._reply(self._answer(about))
+            case DefineMeal(number=number, foods=foods):
+                self._reply(self._define_meal(number, foods))
+            case Teach(instruction=ins, while_doing=while_doing):
+                self._reply(self.teacher.start(ins, while_doing, locations(self.facts())))
+            case TeachEnd(instruction=ins):
+                self._reply(self._keep(self.teacher.end(ins, self.lexicon, self.scripts)))
+            case Forget(instruction=ins):
+                self._reply(self._keep(self.teacher.forget(ins, self.scripts)))
+            case EditScript(script=script, old=old, new=new):
                 self._reply(self._keep(self.teacher.edit(script, old, new, self.lexicon, self.scripts, self.context.where)))
-            case "cancel":
+            case Cancel():
                 self._reply(self._cancel_last())
-            case "resume":
+            case Resume():
                 reply = self._resume()
                 if reply:
                     self._reply(reply)
-            case "negation":
+            case Negate():
                 assert reading.negated is not None
                 self._reply(self._negate(reading.negated))
-            case "instruction" | "fragment" | "sequence":
+            case Instruct() | Fragment() | SwapFoods() | Sequence():
                 self._act(reading, text)
-            case "edits":
+            case Halt():
                 # Only editing terms ("No!", "Wait."): halt, and the next utterance says what to do instead.
                 if self.context.last is not None:
                     self._halt()
@@ -265,7 +267,7 @@ class Session:
                 else:
                     self._reply("OK.")
             case _:
-                assert_never(utt.kind)
+                assert_never(utt)
 
     def _act(self, reading: Reading, text: str) -> None:
         """An instruction, a sequence or the part of one that corrects what came before."""
