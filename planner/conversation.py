@@ -1,0 +1,168 @@
+"""The conversation policy: what to do about an utterance understood, as commands for the session to carry
+out. The REPL, piped input, replay and speech all drive the session, so they all follow this one policy."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import assert_never
+
+from nlu import semantics as U
+from nlu.lexicon import Lexicon
+from nlu.semantics import Instruction, Reading
+from nlu.talk import small_talk
+from nlu.understand import ASK_INSTEAD
+from planner.dialogue import (
+    Ask, Cancel, CancelAll, Command, Conversation, Learn, LearnMeal, Note, Pause, Reply, Resume, Scene, Unhalt,
+)
+from planner.instructing import Planning, instruct
+from planner.phrasing import answer
+from planner.teaching import Taught, Teacher
+
+
+@dataclass(frozen=True)
+class Means:
+    """What the policy acts with besides the values it reads: the planner (the goal manager's plans), the
+    lesson being taught, and the words of this world."""
+
+    planner: Planning
+    teacher: Teacher
+    lexicon: Lexicon
+
+
+def decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> tuple[Command, ...]:
+    """The commands that answer `reading`, read against `talk` in `scene`, in the order to carry them out."""
+    out: list[Command] = [Ask(reading.problem if reading.problem and reading.problem.candidates else None)]
+    lesson, said = means.teacher.lesson, reading.utterance
+    if lesson is not None and isinstance(said, U.Sequence):
+        return (*out, Reply("Please teach me one step at a time."))
+    if lesson is not None and not lesson.while_doing and isinstance(said, (U.Instruct, U.Fragment, U.SwapFoods)):
+        # A step of a lesson: what it means is settled when teaching ends (§3.4), not against what runs now.
+        return (*out, Reply(means.teacher.take(reading.said, means.lexicon)))
+    if reading.halt:  # the person rejected what is under way: stop moving and wait for the correction
+        out.append(Pause(anyway=bool(talk.parts)))
+    if reading.problem is not None:
+        return (*out, Reply(reading.problem.reply), *(Reply(r) for r in reading.remarks))
+    if reading.talk:
+        return (*out, Reply(_small_talk(reading, scene)))
+    assert said is not None
+    if not isinstance(said, (U.Social, U.Question, U.Halt)):
+        out.append(Unhalt())
+    return (*out, *_answer(said, reading, scene, talk, means))
+
+
+def _small_talk(reading: Reading, scene: Scene) -> str:
+    reply = small_talk(reading.said)
+    if reading.question and reply == "OK.":
+        # "Are you going to the Alpha desk?": what it can say is what it is doing
+        doing = f" {answer('what', scene.current.description, scene.at.facts, scene.labels, scene.robot)}" \
+            if scene.current else ""
+        return "I can't answer that." + doing
+    return reply
+
+
+def _answer(said: U.Utterance, reading: Reading, scene: Scene, talk: Conversation,
+            means: Means) -> tuple[Command, ...]:
+    """What each kind of utterance asks for."""
+    teacher, scripts = means.teacher, scene.at.scripts
+    match said:
+        case U.Stop():
+            return (CancelAll(), Reply("OK."))
+        case U.Social(reply=reply) | U.Cannot(reply=reply):
+            return (Reply(reply),)
+        case U.Question(about=about):
+            doing = scene.current.description if scene.current else None
+            return (Reply(answer(about, doing, scene.at.facts, scene.labels, scene.robot)),)
+        case U.DefineMeal(number=number, foods=foods):
+            missing = [f for f in foods if f not in scene.foods]
+            return (Reply(f"I don't know the food '{missing[0]}'."),) if missing else \
+                (LearnMeal(number, tuple(scene.foods[f] for f in foods)),)
+        case U.Teach(instruction=ins, while_doing=while_doing):
+            return (Reply(teacher.start(ins, while_doing, dict(scene.where))),)
+        case U.TeachEnd(instruction=ins):
+            return _keep(teacher.end(ins, means.lexicon, scripts))
+        case U.Forget(instruction=ins):
+            return _keep(teacher.forget(ins, scripts))
+        case U.EditScript(script=script, old=old, new=new):
+            return _keep(teacher.edit(script, old, new, means.lexicon, scripts, scene.where.get))
+        case U.Cancel():
+            return _cancel_last(scene, talk)
+        case U.Resume():
+            return _resume(scene, talk, means)
+        case U.Negate():
+            assert reading.negated is not None
+            return _negate(reading.negated, scene, talk)
+        case U.Instruct() | U.Fragment() | U.SwapFoods() | U.Sequence():
+            return _act(reading, scene, talk, means)
+        case U.Halt():
+            # Only editing terms ("No!", "Wait."): halt, and the next utterance says what to do instead.
+            return (Pause(anyway=True), Reply(ASK_INSTEAD)) if talk.parts else (Reply("OK."),)
+        case _:
+            assert_never(said)
+
+
+def _act(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> tuple[Command, ...]:
+    """An instruction, a sequence or the part of one that corrects what came before. A correction of an
+    earlier part of a sequence comes with the parts after it, read again (`reading.steps`)."""
+    def act_on(ins: Instruction) -> tuple[bool, tuple[Command, ...]]:
+        said = reading.steps if reading.corrects is not None and reading.steps else [ins]
+        acted = instruct(reading, said, scene, talk, means.planner)
+        return acted.ok, acted.commands
+
+    teacher = means.teacher
+    if teacher.lesson is not None and reading.resolved is not None and not reading.steps:
+        # Teaching while doing: each step is carried out as it is taught; corrections (and any undo they
+        # need) run for real, but the script is still pruned from what was said.
+        reply = teacher.take(reading.said, means.lexicon)
+        if reply != "OK.":
+            return (Reply(reply),)
+        ok, commands = act_on(reading.resolved)
+        if not ok:  # it says why, and the step is not kept
+            teacher.drop_last_step()
+        return commands
+    if reading.steps and reading.corrects is None:
+        return instruct(reading, reading.steps, scene, talk, means.planner).commands
+    if reading.resolved is not None:
+        return act_on(reading.resolved)[1]
+    return ()
+
+
+def _keep(taught: Taught) -> tuple[Command, ...]:
+    """What teaching learnt or forgot is kept and saved; its reply said."""
+    if taught.learn is None and taught.forget is None:
+        return (Reply(taught.reply),)
+    return (Learn(taught.learn, taught.forget, taught.reply),)
+
+
+def _resume(scene: Scene, talk: Conversation, means: Means) -> tuple[Command, ...]:
+    """'Go on.' after a halt. A relative move is made again towards the cell it was going to, from where
+    the robot stopped; anything else is planned again from here."""
+    task = scene.current if scene.paused else None
+    told = task.said if task is not None else None
+    part = talk.part_of(task) if task is not None else None
+    if told is not None and told.relative and part is not None:
+        again = Reading(said="go on", corrects=told, part=part)
+        acted = instruct(again, [told], scene, talk, means.planner)
+        commands = tuple(c for c in acted.commands if not isinstance(c, Note))  # notes of a reading not kept
+        return commands if acted.ok else (*commands, Reply("I cannot go on."))
+    return (Resume("OK.", "OK, but I was not doing anything."),)
+
+
+def _cancel_last(scene: Scene, talk: Conversation) -> tuple[Command, ...]:
+    """'Never mind.' / 'Scratch that.': the last task asked for is dropped, whatever part of it is left."""
+    live = talk.live(scene.pending)
+    return (*(Cancel(p.task) for p in reversed(live)), Reply("OK." if live else "OK, I was not doing anything."))
+
+
+def _negate(ins: Instruction, scene: Scene, talk: Conversation) -> tuple[Command, ...]:
+    """'Don't hit it.': the task under way or waiting that it names is cancelled. A move's number of
+    steps is left out: "don't move up" names any move up."""
+    said = {a.symbol for a in ins.args if a.symbol and a.sem_type != "distance"}
+    for task in scene.pending:
+        told = task.said
+        if told is not None and told.action == ins.action and said <= {a.symbol for a in told.args}:
+            return (Cancel(task), Reply(f"OK, I won't {task.description}."))
+    for part in reversed(talk.parts):
+        told = part.said
+        if told.action == ins.action and said <= {a.symbol for a in told.args} \
+                and part.task.goal.satisfied(scene.at.facts):
+            return (Reply(f"That is done already: I did {part.task.description}."),)
+    return (Reply("OK, I won't."),)

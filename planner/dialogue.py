@@ -1,0 +1,193 @@
+"""The conversation's values: the task parts asked for, what the policy reads of the world, and its commands."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import Callable, Mapping
+
+from nlu.reference import Discourse
+from nlu.semantics import Instruction, Problem
+from nlu.understand import Context
+from planner.goal_manager import Task
+from planner.scripts import Script
+from planner.tasking import Planned, Situation
+
+
+@dataclass(frozen=True)
+class Part:
+    """One part of the last task asked for (one, or a sequence's): the instruction said for it and its task."""
+
+    said: Instruction
+    task: Task
+
+
+@dataclass(frozen=True)
+class Conversation:
+    """Where the conversation stands: the parts a correction may reach, "never mind" drops and "don't ..."
+    cancels; the question waiting for its answer; whether the robot halted to hear what to do instead."""
+
+    parts: tuple[Part, ...] = ()
+    question: Problem | None = None  # a "Which block do you mean ...?" just asked
+    halted: bool = False
+
+    def context(self, pending: tuple[Task, ...], facts: frozenset[tuple[str, ...]], discourse: Discourse,
+                told: set[tuple[str, str]], where: Callable[[str], str | None]) -> Context:
+        """What nlu understands the next utterance against, derived from the parts (`discourse` and `told`
+        are nlu's own memory of the conversation, kept across utterances)."""
+        said = tuple(p.said for p in self.parts)
+        return Context(discourse=discourse, last=said[-1] if said else None, recent=said if len(said) > 1 else (),
+                       where=where, question=self.question, halted=self.halted,
+                       under_way=next((i for i, p in enumerate(self.parts) if p.task in pending), None),
+                       held=tuple(f[2] for f in facts if f[:2] == ("holding", "robot")), told=told)
+
+    def live(self, pending: tuple[Task, ...]) -> tuple[Part, ...]:
+        """The parts that are under way or waiting."""
+        return tuple(p for p in self.parts if p.task in pending)
+
+    def part_of(self, task: Task | None) -> int | None:
+        return next((i for i, p in enumerate(self.parts) if p.task is task), None)
+
+
+@dataclass(frozen=True)
+class Spot:
+    """A place, as far as putting something down on it goes."""
+
+    name: str
+    x: float
+    y: float
+    solid: bool = True
+
+
+@dataclass(frozen=True)
+class Scene:
+    """What the conversation policy reads of the world, the robot and its tasks, taken once per utterance."""
+
+    at: Situation  # what planning reads
+    labels: Mapping[str, str]  # symbol -> how the robot names it ("the Beta desk")
+    where: Mapping[str, str]  # object -> the place it is on now
+    spots: tuple[Spot, ...]
+    robot: tuple[float, float]  # where the robot stands (x, y)
+    pending: tuple[Task, ...] = ()  # the task under way, then those waiting
+    paused: bool = False
+    foods: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))  # kind of food -> symbol
+    # What the world would say of a primitive call (raises ValueError to refuse it), whether a point is on the
+    # map, and whether a straight path is clear: asked of the steps planned, before "OK".
+    check: Callable[[str, tuple[str, ...]], object] = lambda name, args: None
+    within_bounds: Callable[[float, float], bool] = lambda x, y: True
+    path_clear: Callable[[tuple[float, float], tuple[float, float], float], bool] = lambda a, b, r: True
+
+    @property
+    def current(self) -> Task | None:
+        return self.pending[0] if self.pending else None
+
+    def holds(self, fact: tuple[str, ...]) -> bool:
+        return fact in self.at.facts
+
+
+# -- commands: what the policy asks the session to do, in order -------------------------------------------
+@dataclass(frozen=True)
+class Reply:
+    text: str
+
+
+@dataclass(frozen=True)
+class Emit:
+    """An event for the log other than a reply ("sequence": the parts of a sequence, as planned)."""
+
+    kind: str
+    text: str
+
+
+@dataclass(frozen=True)
+class Note:
+    """A note for `:why` on the reading acted on."""
+
+    text: str
+
+
+@dataclass(frozen=True)
+class Submit:
+    planned: Planned
+    description: str
+    said: Instruction
+
+
+@dataclass(frozen=True)
+class Replace:
+    """A correction: `old` is cancelled and the new task takes its place."""
+
+    old: Task
+    planned: Planned
+    description: str
+    said: Instruction
+
+
+@dataclass(frozen=True)
+class Cancel:
+    task: Task
+
+
+@dataclass(frozen=True)
+class CancelAll:
+    pass
+
+
+@dataclass(frozen=True)
+class Pause:
+    """Halt what runs and wait for what to do instead; halted even if nothing ran when `anyway`."""
+
+    anyway: bool
+
+
+@dataclass(frozen=True)
+class Resume:
+    """Go on with the paused task, replying `done`, or `otherwise` when nothing was paused."""
+
+    done: str
+    otherwise: str
+
+
+@dataclass(frozen=True)
+class Unhalt:
+    pass
+
+
+@dataclass(frozen=True)
+class Ask:
+    """The question waiting for its answer from now on (None: none)."""
+
+    question: Problem | None
+
+
+@dataclass(frozen=True)
+class Record:
+    """The parts of the last task from now on: the first `keep` parts, then the tasks submitted (or replaced)
+    by this decision, in order."""
+
+    keep: int
+
+
+@dataclass(frozen=True)
+class Learn:
+    """Keep a script learnt (or forget one) and save it; `reply`, with what saving says."""
+
+    script: Script | None
+    forget: str | None
+    reply: str
+
+
+@dataclass(frozen=True)
+class LearnMeal:
+    """'Meal number four is soda, grapes and milk.': a new goal state named in words, saved."""
+
+    number: str
+    foods: tuple[str, ...]  # symbols
+
+
+Command = (Reply | Emit | Note | Submit | Replace | Cancel | CancelAll | Pause | Resume | Unhalt | Ask | Record | Learn
+           | LearnMeal)
+
+
+def after(conversation: Conversation, keep: int, submitted: list[Part]) -> Conversation:
+    """The conversation once a Record is applied."""
+    return Conversation(conversation.parts[:keep] + tuple(submitted), conversation.question, conversation.halted)

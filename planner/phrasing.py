@@ -1,0 +1,55 @@
+"""How the robot says things back: an instruction, where it is, what it is doing, what a picture shows."""
+from __future__ import annotations
+
+from typing import Literal, Mapping
+
+from nlu.semantics import Arg, Instruction
+from planner.library import GOAL_PHRASES
+from planner.strips import Fact
+
+
+def describe(ins: Instruction, labels: Mapping[str, str], generic: bool = False) -> str:
+    """How the robot says an instruction; generic: things to pick up become "something" (Scenario 2)."""
+    said = [
+        "something" if (generic and a.sem_type == "object") or a.ref.pronoun == "something"
+        else _measure(a) if a.sem_type in ("distance", "angle", "heading", "sense") and ins.action != "move"
+        else labels.get(a.symbol or "", a.symbol or a.ref.words)
+        for a in ins.args
+    ]
+    template = GOAL_PHRASES.get(ins.action, ins.action)
+    if template.count("{") > len(said):
+        template = template.split(" from ")[0]  # "retrieve something" without its place
+    if template.count("{") > len(said):  # "turn the bolt" without its tool, in a lesson or a negation
+        template = template.split(" with ")[0].split(" on ")[0]
+    text = template.format(*said)
+    for new, old in ins.swaps:
+        text += f" with {labels.get(new, new)} instead of {labels.get(old, old)}"
+    return text
+
+
+def _measure(a: Arg) -> str:
+    """How a distance, angle, heading or sense is said back: as the person said it, or what was assumed."""
+    if a.ref.words:
+        return a.ref.words
+    return {"angle": f"{a.symbol} degrees", "distance": "1 metre"}.get(a.sem_type, a.symbol or "")
+
+
+def answer(about: Literal["where", "what"], doing: str | None, facts: frozenset[Fact], labels: Mapping[str, str],
+           robot: tuple[float, float]) -> str:
+    """'What are you doing?' (`doing`: the running task's description) / 'Where are you?'."""
+    if about == "what":
+        return f"I am going to {doing}." if doing else "Nothing."
+    at = [labels.get(f[2], f[2]) for f in facts if f[:2] == ("at", "robot")]
+    if at:
+        return f"I am at {at[0]}."
+    x, y = robot
+    return f"I am at ({x:.1f}, {y:.1f})."
+
+
+def what_was_seen(seen: tuple[str, ...], labels: Mapping[str, str]) -> str:
+    """The picture just taken, in words: what is in view, nearest first."""
+    if not seen:
+        return "I took a picture; nothing I know is in view."
+    names = [labels.get(x, x.replace("_", " ")) for x in seen]
+    listed = ", ".join(names[:-1]) + " and " + names[-1] if len(names) > 1 else names[0]
+    return f"I took a picture. I see {listed}."
