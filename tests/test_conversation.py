@@ -1,0 +1,158 @@
+"""The conversation policy on its own: a reading, the scene and the parts of the last task in, commands out.
+
+The session is used only to build the inputs (a world, its words, a task under way); `decide` is called
+directly and nothing it returns is carried out, so these check the decisions, not their effects."""
+from __future__ import annotations
+
+import typing
+
+from nlu import semantics as U
+from nlu import understand
+from nlu.semantics import Instruction, Reading
+from planner.conversation import Means, decide
+from planner.dialogue import (
+    Ask, Cancel, CancelAll, Command, Learn, LearnMeal, Pause, Record, Replace, Reply, Resume, Submit, Unhalt,
+)
+from repl.session import Session
+
+
+def _decide(s: Session, text: str) -> tuple[Command, ...]:
+    """What the policy would do about `text` said now, read as the session would read it; nothing done."""
+    reading = understand(text, s.lexicon, s.context)
+    return decide(reading, s.scene(), s.talk, Means(s.goals, s.teacher, s.lexicon))
+
+
+def _started(world: str, *said: str, seconds: float = 1.0) -> Session:
+    s = Session(world)
+    for text in said:
+        assert s.say(text)[0].startswith("OK")
+    s.advance(seconds)
+    return s
+
+
+def test_a_correction_of_a_running_task_replaces_that_part() -> None:
+    s = _started("office", "Go to the Beta desk.")
+    running = s.talk.parts[0].task
+    commands = _decide(s, "Actually, the Alpha desk.")
+    replaced = [c for c in commands if isinstance(c, Replace)]
+    assert len(replaced) == 1 and replaced[0].old is running
+    assert str(replaced[0].said) == "goTo(alpha_desk)" and replaced[0].description == "go to the Alpha desk"
+    assert Reply("OK.") in commands and not any(isinstance(c, Submit) for c in commands)
+    assert commands[-1] == Record(0)
+    assert s.goals.current is running  # deciding changed nothing
+
+
+def test_never_mind_cancels_the_live_parts_latest_first() -> None:
+    s = _started("office", "Go to the Alpha desk and pick up the red block.")
+    live = [p.task for p in s.talk.parts]
+    assert len(live) == 2
+    commands = _decide(s, "Never mind.")
+    assert [c.task for c in commands if isinstance(c, Cancel)] == live[::-1]
+    assert commands[-1] == Reply("OK.")
+
+
+def test_never_mind_with_nothing_under_way_cancels_nothing() -> None:
+    commands = _decide(Session("office"), "Never mind.")
+    assert not any(isinstance(c, Cancel) for c in commands) and commands[-1] == Reply("OK, I was not doing anything.")
+
+
+def test_put_it_down_at_a_desk_submits_placing_it_on_that_desk() -> None:
+    s = Session("office")
+    s.say("Pick up the red block.")
+    assert s.run_until_idle(120)
+    commands = _decide(s, "Put it down.")
+    (submit,) = [c for c in commands if isinstance(c, Submit)]
+    assert submit.description == "put the red block on the Alpha desk"
+    assert s.scene().holds(("at", "robot", "alpha_desk"))
+
+
+def test_put_it_down_when_not_holding_it_says_so_and_submits_nothing() -> None:
+    s = Session("office")
+    commands = _decide(s, "Put the red block down.")
+    assert not any(isinstance(c, Submit) for c in commands)
+    assert commands[-1] == Reply("I am not holding the red block.")
+
+
+def test_stop_cancels_everything_and_a_bare_wait_halts_only_with_a_task() -> None:
+    s = _started("office", "Go to the Beta desk.")
+    assert _decide(s, "Stop.")[-2:] == (CancelAll(), Reply("OK."))
+    assert _decide(s, "Wait.")[-2:] == (Pause(anyway=True), Reply("What should I do instead?"))
+    assert _decide(Session("office"), "Wait.")[-1] == Reply("OK.")
+
+
+def test_an_ambiguous_description_asks_and_remembers_the_question() -> None:
+    s = Session("blocks")
+    commands = _decide(s, "Pick up the box.")
+    asked = commands[0]
+    assert isinstance(asked, Ask) and asked.question is not None and asked.question.candidates
+    assert isinstance(commands[-1], Reply) and commands[-1].text.startswith("Which box")
+
+
+def test_a_meal_defined_is_learnt_as_foods_and_an_unknown_food_is_refused() -> None:
+    s = Session("kitchen")
+    assert LearnMeal("four", ("soda", "grapes", "milk")) in _decide(s, "Meal number four is soda, grapes and milk.")
+    refused = _decide(s, "Meal number five is soda and pizza.")
+    assert refused[-1] == Reply("I don't know the word 'pizza'.") and not any(isinstance(c, LearnMeal) for c in refused)
+
+
+def test_the_parts_derive_the_context_nlu_reads() -> None:
+    s = _started("office", "Go to the Alpha desk and pick up the red block.")
+    ctx = s.context
+    assert ctx.last == s.talk.parts[-1].said and ctx.recent == tuple(p.said for p in s.talk.parts)
+    assert ctx.under_way == 0 and not ctx.halted
+    s.say("Wait.")
+    assert s.context.halted and s.talk.halted
+
+
+# One utterance of every kind, with what the policy's answer to it must contain.
+EVERY_KIND: list[tuple[str, type]] = [
+    ("Go to the Alpha desk.", Submit), ("Go to the Alpha desk and pick up the red block.", Submit),
+    ("Actually, the Alpha desk.", Replace), ("Don't go to the Beta desk.", Cancel), ("Stop.", CancelAll),
+    ("Never mind.", Cancel), ("Wait.", Pause), ("Go on.", Resume), ("Thank you.", Reply),
+    ("Where are you?", Reply), ("I will teach you how to retrieve the block.", Reply),
+    ("That is how you retrieve the block.", Reply), ("Forget how to retrieve the block.", Learn),
+    ("When you retrieve the block, replace approach the Alpha desk with approach the Beta desk.", Learn),
+    ("I will teach you how to stop.", Reply),
+]
+
+
+def test_every_kind_of_utterance_gets_its_command() -> None:
+    kinds = set()
+    for text, wanted in EVERY_KIND:
+        s = _started("office", "Go to the Beta desk.")
+        reading = understand(text, s.lexicon, s.context)
+        assert reading.problem is None, (text, reading.problem)
+        kinds.add(type(reading.utterance))
+        commands = decide(reading, s.scene(), s.talk, Means(s.goals, s.teacher, s.lexicon))
+        assert any(isinstance(c, wanted) for c in commands), (text, commands)
+        assert isinstance(commands[0], Ask)
+        halting = isinstance(reading.utterance, (U.Social, U.Question, U.Halt))
+        assert (Unhalt() in commands) != halting, text
+    # the kitchen's: a meal defined, and a meal changed without its verb
+    s = _started("kitchen", "Deliver meal number one.")
+    for text in ("Meal number four is soda, grapes and milk.", "Peaches instead of grapes."):
+        reading = understand(text, s.lexicon, s.context)
+        kinds.add(type(reading.utterance))
+        assert decide(reading, s.scene(), s.talk, Means(s.goals, s.teacher, s.lexicon))
+    assert kinds == set(typing.get_args(U.Utterance))
+
+
+def test_the_policy_module_matches_every_kind_of_utterance() -> None:
+    """The one `match` on utterances in the policy names every kind (and ends in assert_never)."""
+    import inspect
+
+    from planner import conversation
+
+    source = inspect.getsource(conversation._answer)
+    assert "assert_never(said)" in source
+    for kind in typing.get_args(U.Utterance):
+        assert f"U.{kind.__name__}()" in source or f"U.{kind.__name__}(" in source, kind.__name__
+
+
+def test_decide_reads_frozen_values() -> None:
+    s = _started("office", "Go to the Beta desk.")
+    import dataclasses
+
+    for value in (s.scene(), s.talk, s.talk.parts[0]):
+        assert dataclasses.is_dataclass(value) and type(value).__dataclass_params__.frozen  # type: ignore[attr-defined]
+    assert isinstance(s.talk.parts[0].said, Instruction) and not isinstance(s.talk, Reading)
