@@ -1,78 +1,23 @@
-"""Parsing tagged words with lark into typed semantics, and turning failed parses into specific replies."""
+"""Parse trees of tagged words into typed semantics: one Utterance per grammar alternative (lark's
+create_ast example), or a Problem with a specific reply."""
 from __future__ import annotations
 
-import threading
 from dataclasses import dataclass, replace
-from importlib import resources
-from typing import Any, Iterator
+from typing import Any
 
-from lark import Lark, Token as LarkToken, Transformer, Tree
+from lark import Token as LarkToken, Transformer
 from lark.exceptions import UnexpectedInput
-from lark.lexer import Lexer
 
 from nlu import words as W
+from nlu.earley import EDIT_KINDS, build_in_background, forget_parses, grammar, hint, parse_tree
 from nlu.lexicon import Lexicon, Token
+from nlu.motion_frames import MotionFrames, action_of, as_arg, refs_in, verb_of
 from nlu.semantics import (
     Arg, Cancel, Cannot, DefineMeal, EditScript, Forget, Fragment, Halt, Instruct, Instruction, Negate, Problem,
     Question, Ref, Resume, Sequence, Social, Stop, SwapFoods, Teach, TeachEnd, Utterance,
 )
 
-EDIT_KINDS = ("EDIT", "WAIT", "WELL", "NO", "INSTEAD", "CANCEL")
-
-
-class _TaggedLexer(Lexer):
-    """Feeds lark the tokens the lexicon already tagged (lark's custom-lexer hook)."""
-
-    def __init__(self, lexer_conf: Any) -> None:
-        pass
-
-    def lex(self, data: Any, *_: Any) -> Iterator[LarkToken]:  # type: ignore[override]
-        for tok in data:
-            yield LarkToken(tok.kind, tok.text)
-
-
-_GRAMMAR = resources.files("nlu").joinpath("grammar.lark").read_text()
-_built: list[Lark] = []
-_building = threading.Lock()
-
-
-def grammar() -> Lark:
-    """The parser, built on first use. Earley: optional words and slots in either order ("move two steps left",
-    "move left two steps") need no lookahead tricks; utterances are a few words, so a parse costs a
-    millisecond or two. Building it analyses the grammar (about a tenth of a second), so the REPL has it
-    built in the background while the prompt first shows (`build_in_background`)."""
-    with _building:
-        if not _built:
-            _built.append(Lark(_GRAMMAR, parser="earley", lexer=_TaggedLexer, ambiguity="resolve"))
-    return _built[0]
-
-
-def build_in_background() -> None:
-    """Build the parser in a thread now, so the first utterance does not wait for it."""
-    threading.Thread(target=grammar, name="grammar", daemon=True).start()
-
-
-def _verb(c: list[Any]) -> str:
-    return next(str(t) for t in c if isinstance(t, LarkToken) and t.type.startswith("V_"))
-
-
-def _action(c: list[Any]) -> str:
-    verb = _verb(c)
-    if verb in W.VERBS:
-        return W.VERBS[verb][1]
-    # a word of turning heard only in a compass world ("swing", "pivot": MOTION_WORDS) used on a thing
-    return W.VERBS["turn"][1]
-
-
-def _refs(c: list[Any]) -> list[Any]:
-    return [x for x in c if isinstance(x, (Ref, Arg))]
-
-
-def _as_arg(x: Ref | Arg, sem_type: str) -> Arg:
-    """A bare noun phrase becomes a direct-object slot; a prepositional phrase keeps its role and gets a type."""
-    if isinstance(x, Arg):
-        return Arg(sem_type, x.ref, x.role)
-    return Arg(sem_type, x)
+__all__ = ["EDIT_KINDS", "build_in_background", "forget_parses", "grammar", "parse"]
 
 
 # What a frame in an instruction's place makes: an action, a placeholder ("use the Beta desk"), or a frame that
@@ -87,7 +32,7 @@ class _Rejected:
     part: Arg
 
 
-class _ToSemantics(Transformer):  # type: ignore[type-arg]
+class _ToSemantics(MotionFrames, Transformer):  # type: ignore[type-arg]
     """Tree -> typed semantics: each frame gives its slots their semantic types; the whole is an Utterance."""
 
     # -- noun phrases ------------------------------------------------------------------------------
@@ -139,75 +84,15 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
         word = next(str(t) for t in c if t.type in ("DIRECTION", "UP", "DOWN"))
         return Arg("direction", Ref(word), symbol=word)
 
-    # -- motion by distance, angle and compass -----------------------------------------------------
-    def angle(self, c: list[LarkToken]) -> Arg:
-        n = self.amount(c[:1])
-        return Arg("angle", Ref(f"{n} degrees"), symbol=str(n))
-
-    def distance(self, c: list[LarkToken]) -> Arg:
-        unit = str(c[-1])
-        n = 1 if c[0].type == "DET" else self.amount(c[:1])  # "a foot"
-        metres = n * W.UNITS[unit]
-        return Arg("distance", Ref(f"{n} {unit}", head=unit, mods=(str(n),)), symbol=f"{metres:g}")
-
-    def compass(self, c: list[LarkToken]) -> Arg:
-        word = next(str(t) for t in c if t.type == "COMPASS")
-        return Arg("heading", Ref(word), symbol=str(W.COMPASS[word]))
-
-    def sense(self, c: list[Any]) -> Arg:
-        word = str(c[0])
-        return Arg("sense", Ref("backwards" if W.SENSES[word] < 0 else "forward"), symbol=str(W.SENSES[word]))
-
-    def turn(self, c: list[Any]) -> Instruction:
-        side = next((x for x in c if isinstance(x, Arg) and x.sem_type == "direction"), None)
-        angle = next((x for x in c if isinstance(x, Arg) and x.sem_type == "angle"), None)
-        bare = next((t for t in c if isinstance(t, LarkToken) and t.type == "NUM"), None)
-        if bare is not None:  # "turn right ninety": degrees, said or not
-            angle = self.angle([bare])
-        if any(isinstance(t, LarkToken) and t.type == "AROUND" for t in c):
-            angle = Arg("angle", Ref("180 degrees"), symbol="180")
-        # "turn left" is a quarter turn; "turn 90 degrees" without a side turns right, as people mostly mean
-        side = side or Arg("direction", Ref(""), symbol="right")
-        angle = angle or Arg("angle", Ref(""), symbol="90")
-        return Instruction("turn", (side, angle), verb=_verb(c))
-
-    def drive(self, c: list[Any]) -> Instruction:
-        sense = next((x for x in c if isinstance(x, Arg) and x.sem_type == "sense"), None)
-        if sense is None:
-            word = next(str(t) for t in c if isinstance(t, LarkToken) and t.type in ("SENSE", "V_BACKUP"))
-            sign = -1 if W.SENSES.get(word, -1) < 0 else 1
-            sense = Arg("sense", Ref("backwards" if sign < 0 else "forward"), symbol=str(sign))
-        distance = next((x for x in c if isinstance(x, Arg) and x.sem_type == "distance"), None)
-        return Instruction("drive", (sense, distance or _METRE), verb=_verb(c))
-
-    def face(self, c: list[Any]) -> Instruction:
-        return Instruction("face", (self.compass([t for t in c if isinstance(t, LarkToken)]),), verb=_verb(c))
-
-    def heading(self, c: list[Any]) -> Instruction:
-        distance = next((x for x in c if isinstance(x, Arg) and x.sem_type == "distance"), None)
-        return Instruction("driveHeading", (self.compass([t for t in c if isinstance(t, LarkToken)]),
-                                            distance or _METRE), verb=_verb(c))
-
-    def through(self, c: list[Any]) -> Instruction:
-        (np,) = _refs(c)
-        return Instruction("goThrough", (Arg("location", np, role="through"),), verb=_verb(c))
-
-    def picture(self, c: list[Any]) -> Instruction:
-        return Instruction("takePicture", (), verb="take")
-
-    def amount_part(self, c: list[LarkToken]) -> Arg:
-        n = self.amount(c)
-        return Arg("distance", Ref(str(n)), symbol=str(n))
-
     # -- frames ------------------------------------------------------------------------------------
     def go(self, c: list[Any]) -> Instruction:
-        (np,) = _refs(c)
-        return Instruction("goTo", (Arg("location", np, role="to"),), verb=_verb(c))
+        (np,) = refs_in(c)
+        return Instruction("goTo", (Arg("location", np, role="to"),), verb=verb_of(c))
 
     def move(self, c: list[Any]) -> Instruction:
         direction = next(x for x in c if isinstance(x, Arg))
         steps = next((x for x in c if isinstance(x, int)), 1)
-        return Instruction("move", (direction, Arg("distance", Ref(str(steps)), symbol=str(steps))), verb=_verb(c))
+        return Instruction("move", (direction, Arg("distance", Ref(str(steps)), symbol=str(steps))), verb=verb_of(c))
 
     def move_said_without_verb(self, c: list[Any]) -> Instruction:
         # "One step up instead": a whole move without its verb, a correction of a move (verb "").
@@ -215,60 +100,56 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
         steps = next(x for x in c if isinstance(x, int))
         return Instruction("move", (direction, Arg("distance", Ref(str(steps)), symbol=str(steps))), verb="")
 
-    def amount(self, c: list[LarkToken]) -> int:
-        word = str(c[0])
-        return int(word) if word.isdigit() else W.NUMBERS[word]
-
     def stop(self, c: list[Any]) -> Stop:
         return Stop()
 
     def approach(self, c: list[Any]) -> Instruction:
-        (np,) = _refs(c)
-        return Instruction("approach", (_as_arg(np, "location"),), verb=_verb(c))
+        (np,) = refs_in(c)
+        return Instruction("approach", (as_arg(np, "location"),), verb=verb_of(c))
 
     def retrieve(self, c: list[Any]) -> Instruction:
         # "Retrieve the block." alone leaves the place to ask for; "forget how to retrieve something" needs none.
-        obj, *place = _refs(c)
-        return Instruction("retrieveFrom", (_as_arg(obj, "object"), *place), verb=_verb(c))
+        obj, *place = refs_in(c)
+        return Instruction("retrieveFrom", (as_arg(obj, "object"), *place), verb=verb_of(c))
 
     def _take(self, c: list[Any]) -> Instruction:
-        refs = _refs(c)
-        obj = _as_arg(refs[0], "object")
+        refs = refs_in(c)
+        obj = as_arg(refs[0], "object")
         if len(refs) > 1:  # "pick up a box from the white table": retrieving from a place
-            return Instruction("retrieveFrom", (obj, refs[1]), verb=_verb(c))
-        return Instruction(_action(c), (obj,), verb=_verb(c))
+            return Instruction("retrieveFrom", (obj, refs[1]), verb=verb_of(c))
+        return Instruction(action_of(c), (obj,), verb=verb_of(c))
 
     pick = grasp = give = _take
 
     def put(self, c: list[Any]) -> Instruction:
         """'Put the block on the Beta desk'; 'put it down' leaves the place to where the robot is."""
-        obj, *place = _refs(c)
-        return Instruction("placeObject", (_as_arg(obj, "object"), *place), verb=_verb(c))
+        obj, *place = refs_in(c)
+        return Instruction("placeObject", (as_arg(obj, "object"), *place), verb=verb_of(c))
 
     def tool(self, c: list[Any]) -> Instruction:
         # "Hit it." without its tool leaves the tool to ask for (or to a negation: "don't hit it").
-        obj, *tool = _refs(c)
-        return Instruction(_action(c), (_as_arg(obj, "workpiece"), *tool), verb=_verb(c))
+        obj, *tool = refs_in(c)
+        return Instruction(action_of(c), (as_arg(obj, "workpiece"), *tool), verb=verb_of(c))
 
     def tool_used_to(self, c: list[Any]) -> Instruction:
-        tool, obj = _refs(c)  # "use the socket to turn it"
+        tool, obj = refs_in(c)  # "use the socket to turn it"
         verb = next(str(t) for t in c if isinstance(t, LarkToken) and t.type == "V_TOOL")
-        return Instruction(W.VERBS[verb][1], (_as_arg(obj, "workpiece"), Arg("tool", tool, role="with")), verb=verb)
+        return Instruction(W.VERBS[verb][1], (as_arg(obj, "workpiece"), Arg("tool", tool, role="with")), verb=verb)
 
     def tool_given(self, c: list[Any]) -> Instruction:
         # "give it a whack with the hammer", "give the bolt a turn with the wrench"
-        obj, *tool = _refs(c)
+        obj, *tool = refs_in(c)
         verb = next(str(t) for t in c if isinstance(t, LarkToken) and t.type == "V_TOOL")
-        return Instruction(W.VERBS[verb][1], (_as_arg(obj, "workpiece"), *tool), verb=verb)
+        return Instruction(W.VERBS[verb][1], (as_arg(obj, "workpiece"), *tool), verb=verb)
 
     def use(self, c: list[Any]) -> Arg:
-        (np,) = _refs(c)
+        (np,) = refs_in(c)
         return Arg("any", np)  # a placeholder verb: the type comes from what the phrase denotes
 
     def deliver(self, c: list[Any]) -> Instruction:
         meal = next(x for x in c if isinstance(x, Ref))
         swaps = next((x for x in c if isinstance(x, tuple)), ())
-        return Instruction("deliver", (Arg("meal", meal),), verb=_verb(c), swaps=swaps)
+        return Instruction("deliver", (Arg("meal", meal),), verb=verb_of(c), swaps=swaps)
 
     def _meal_arg(self, x: Any) -> Any:
         return Arg("meal", x) if isinstance(x, Ref) and x.head == "meal" else x
@@ -412,8 +293,6 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
         return Cancel(edit_terms=edits) if cancels else Halt(edit_terms=edits)
 
 
-# A drive without its distance goes a metre; the empty words say it was not said, so a refinement can add it.
-_METRE = Arg("distance", Ref("", head="metre"), symbol="1")
 
 
 def _as_part(x: Arg | Ref) -> Arg:
@@ -431,70 +310,10 @@ def _what(x: Frame | None) -> str:
     return "do that"
 
 
-# A failed parse that has a frame's verb but not what the frame needs: the question for the missing part.
-_HINTS = {
-    "V_GO": "Where should I go?", "V_MOVE": "Where should I go?", "V_APPROACH": "Where should I go?",
-    "V_PICK": "What should I pick up?", "V_GRASP": "What should I pick up?", "V_GIVE": "What should I pick up?",
-    "V_RETRIEVE": "Where should I take it from?", "V_TOOL": "What should I use?", "V_DELIVER": "Which meal?",
-    "V_PUT": "What should I put down, and where?", "V_USE": "What should I use?",
-}
-# Kinds that can stand after a verb in some frame: a failure at one of these is an incomplete frame, not
-# words out of place.
-_CONTINUES = ("DET", "TO", "FROM", "WITH", "UP", "DOWN", "ON", "AT", "ME", "MEAL", "NUMBER", "PRONOUN", "NAME",
-              "ADJ", "OTHER", "NOUN", "ONE", "NUM", "STEP", "DIRECTION")
-
-
-def _hint(tokens: list[Token]) -> str:
-    kinds = [t.kind for t in tokens if t.kind not in EDIT_KINDS]
-    if kinds and kinds[0] in _HINTS and all(k in _CONTINUES for k in kinds[1:]):
-        return _HINTS[kinds[0]]
-    said = " ".join(t.text for t in tokens)
-    return f"I don't understand \"{said}\"."
-
-
-# Parse trees by the kinds of the tokens: the tree of "go to the Alpha desk" is the tree of "go to the Beta desk"
-# with other words at its leaves, and Earley's parse is the slow part of understanding (milliseconds).
-_TREES: dict[tuple[str, ...], Tree | UnexpectedInput] = {}
-_TREES_KEPT = 4096
-
-
-def forget_parses() -> None:
-    """Drop the kept parse trees (to measure a parse of a sentence shape not seen before)."""
-    _TREES.clear()
-
-
-def _parse_tree(tokens: list[Token]) -> Tree:
-    kinds = tuple(t.kind for t in tokens)
-    found = _TREES.get(kinds)
-    if found is None:
-        try:
-            found = grammar().parse(tokens)
-        except UnexpectedInput as err:
-            found = err
-        if len(_TREES) >= _TREES_KEPT:
-            _TREES.pop(next(iter(_TREES)))
-        _TREES[kinds] = found
-    if isinstance(found, UnexpectedInput):
-        raise found
-    return _with_words(found, iter(tokens))
-
-
-def _with_words(tree: Tree, words: Iterator[Token]) -> Tree:
-    """A copy of the tree whose leaves, in order, are these tokens (every token is a leaf: none is filtered)."""
-    children: list[Any] = []
-    for c in tree.children:
-        if isinstance(c, Tree):
-            children.append(_with_words(c, words))
-        else:
-            t = next(words)
-            children.append(LarkToken(t.kind, t.text))
-    return Tree(tree.data, children, tree.meta if tree._meta is not None else None)
-
-
 def parse(text: str, tokens: list[Token], lexicon: Lexicon, repaired: str = "") -> Utterance | Problem:
     """Parse already-repaired tokens; a failure becomes a Problem with a specific reply."""
     try:
-        result = _ToSemantics().transform(_parse_tree(tokens))
+        result = _ToSemantics().transform(parse_tree(tokens))
     except UnexpectedInput as err:
-        return Problem(_hint(tokens), detail=str(err).strip().splitlines()[0])
+        return Problem(hint(tokens), detail=str(err).strip().splitlines()[0])
     return replace(result, text=text, words=tuple(t.text for t in tokens), repaired=repaired)
