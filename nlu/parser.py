@@ -1,78 +1,39 @@
-"""Parsing tagged words with lark into typed semantics, and turning failed parses into specific replies."""
+"""Parse trees of tagged words into typed semantics: one Utterance per grammar alternative (lark's
+create_ast example), or a Problem with a specific reply."""
 from __future__ import annotations
 
-import threading
-from importlib import resources
-from typing import Any, Iterator
+from dataclasses import dataclass, replace
+from typing import Any
 
-from lark import Lark, Token as LarkToken, Transformer, Tree
+from lark import Token as LarkToken, Transformer
 from lark.exceptions import UnexpectedInput
-from lark.lexer import Lexer
 
 from nlu import words as W
+from nlu.earley import EDIT_KINDS, build_in_background, forget_parses, grammar, hint, parse_tree
 from nlu.lexicon import Lexicon, Token
-from nlu.semantics import Arg, Instruction, Problem, Ref, Utterance
+from nlu.motion_frames import MotionFrames, action_of, as_arg, refs_in, verb_of
+from nlu.semantics import (
+    Arg, Cancel, Cannot, DefineMeal, EditScript, Forget, Fragment, Halt, Instruct, Instruction, Negate, Problem,
+    Question, Ref, Resume, Sequence, Social, Stop, SwapFoods, Teach, TeachEnd, Utterance,
+)
 
-EDIT_KINDS = ("EDIT", "WAIT", "WELL", "NO", "INSTEAD", "CANCEL")
-
-
-class _TaggedLexer(Lexer):
-    """Feeds lark the tokens the lexicon already tagged (lark's custom-lexer hook)."""
-
-    def __init__(self, lexer_conf: Any) -> None:
-        pass
-
-    def lex(self, data: Any, *_: Any) -> Iterator[LarkToken]:  # type: ignore[override]
-        for tok in data:
-            yield LarkToken(tok.kind, tok.text)
+__all__ = ["EDIT_KINDS", "build_in_background", "forget_parses", "grammar", "parse"]
 
 
-_GRAMMAR = resources.files("nlu").joinpath("grammar.lark").read_text()
-_built: list[Lark] = []
-_building = threading.Lock()
+# What a frame in an instruction's place makes: an action, a placeholder ("use the Beta desk"), or a frame that
+# is no action ("stop", "wait for me").
+Frame = Instruction | Arg | Stop | Social
 
 
-def grammar() -> Lark:
-    """The parser, built on first use. Earley: optional words and slots in either order ("move two steps left",
-    "move left two steps") need no lookahead tricks; utterances are a few words, so a parse costs a
-    millisecond or two. Building it analyses the grammar (about a tenth of a second), so the REPL has it
-    built in the background while the prompt first shows (`build_in_background`)."""
-    with _building:
-        if not _built:
-            _built.append(Lark(_GRAMMAR, parser="earley", lexer=_TaggedLexer, ambiguity="resolve"))
-    return _built[0]
+@dataclass(frozen=True)
+class _Rejected:
+    """"not the Beta desk" said after the body of an utterance."""
+
+    part: Arg
 
 
-def build_in_background() -> None:
-    """Build the parser in a thread now, so the first utterance does not wait for it."""
-    threading.Thread(target=grammar, name="grammar", daemon=True).start()
-
-
-def _verb(c: list[Any]) -> str:
-    return next(str(t) for t in c if isinstance(t, LarkToken) and t.type.startswith("V_"))
-
-
-def _action(c: list[Any]) -> str:
-    verb = _verb(c)
-    if verb in W.VERBS:
-        return W.VERBS[verb][1]
-    # a word of turning heard only in a compass world ("swing", "pivot": MOTION_WORDS) used on a thing
-    return W.VERBS["turn"][1]
-
-
-def _refs(c: list[Any]) -> list[Any]:
-    return [x for x in c if isinstance(x, (Ref, Arg))]
-
-
-def _as_arg(x: Ref | Arg, sem_type: str) -> Arg:
-    """A bare noun phrase becomes a direct-object slot; a prepositional phrase keeps its role and gets a type."""
-    if isinstance(x, Arg):
-        return Arg(sem_type, x.ref, x.role)
-    return Arg(sem_type, x)
-
-
-class _ToSemantics(Transformer):  # type: ignore[type-arg]
-    """Tree -> Utterance pieces: each frame gives its slots their semantic types."""
+class _ToSemantics(MotionFrames, Transformer):  # type: ignore[type-arg]
+    """Tree -> typed semantics: each frame gives its slots their semantic types; the whole is an Utterance."""
 
     # -- noun phrases ------------------------------------------------------------------------------
     def mod(self, c: list[LarkToken]) -> LarkToken:
@@ -123,75 +84,15 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
         word = next(str(t) for t in c if t.type in ("DIRECTION", "UP", "DOWN"))
         return Arg("direction", Ref(word), symbol=word)
 
-    # -- motion by distance, angle and compass -----------------------------------------------------
-    def angle(self, c: list[LarkToken]) -> Arg:
-        n = self.amount(c[:1])
-        return Arg("angle", Ref(f"{n} degrees"), symbol=str(n))
-
-    def distance(self, c: list[LarkToken]) -> Arg:
-        unit = str(c[-1])
-        n = 1 if c[0].type == "DET" else self.amount(c[:1])  # "a foot"
-        metres = n * W.UNITS[unit]
-        return Arg("distance", Ref(f"{n} {unit}", head=unit, mods=(str(n),)), symbol=f"{metres:g}")
-
-    def compass(self, c: list[LarkToken]) -> Arg:
-        word = next(str(t) for t in c if t.type == "COMPASS")
-        return Arg("heading", Ref(word), symbol=str(W.COMPASS[word]))
-
-    def sense(self, c: list[Any]) -> Arg:
-        word = str(c[0])
-        return Arg("sense", Ref("backwards" if W.SENSES[word] < 0 else "forward"), symbol=str(W.SENSES[word]))
-
-    def turn(self, c: list[Any]) -> Instruction:
-        side = next((x for x in c if isinstance(x, Arg) and x.sem_type == "direction"), None)
-        angle = next((x for x in c if isinstance(x, Arg) and x.sem_type == "angle"), None)
-        bare = next((t for t in c if isinstance(t, LarkToken) and t.type == "NUM"), None)
-        if bare is not None:  # "turn right ninety": degrees, said or not
-            angle = self.angle([bare])
-        if any(isinstance(t, LarkToken) and t.type == "AROUND" for t in c):
-            angle = Arg("angle", Ref("180 degrees"), symbol="180")
-        # "turn left" is a quarter turn; "turn 90 degrees" without a side turns right, as people mostly mean
-        side = side or Arg("direction", Ref(""), symbol="right")
-        angle = angle or Arg("angle", Ref(""), symbol="90")
-        return Instruction("turn", (side, angle), verb=_verb(c))
-
-    def drive(self, c: list[Any]) -> Instruction:
-        sense = next((x for x in c if isinstance(x, Arg) and x.sem_type == "sense"), None)
-        if sense is None:
-            word = next(str(t) for t in c if isinstance(t, LarkToken) and t.type in ("SENSE", "V_BACKUP"))
-            sign = -1 if W.SENSES.get(word, -1) < 0 else 1
-            sense = Arg("sense", Ref("backwards" if sign < 0 else "forward"), symbol=str(sign))
-        distance = next((x for x in c if isinstance(x, Arg) and x.sem_type == "distance"), None)
-        return Instruction("drive", (sense, distance or _METRE), verb=_verb(c))
-
-    def face(self, c: list[Any]) -> Instruction:
-        return Instruction("face", (self.compass([t for t in c if isinstance(t, LarkToken)]),), verb=_verb(c))
-
-    def heading(self, c: list[Any]) -> Instruction:
-        distance = next((x for x in c if isinstance(x, Arg) and x.sem_type == "distance"), None)
-        return Instruction("driveHeading", (self.compass([t for t in c if isinstance(t, LarkToken)]),
-                                            distance or _METRE), verb=_verb(c))
-
-    def through(self, c: list[Any]) -> Instruction:
-        (np,) = _refs(c)
-        return Instruction("goThrough", (Arg("location", np, role="through"),), verb=_verb(c))
-
-    def picture(self, c: list[Any]) -> Instruction:
-        return Instruction("takePicture", (), verb="take")
-
-    def amount_part(self, c: list[LarkToken]) -> Arg:
-        n = self.amount(c)
-        return Arg("distance", Ref(str(n)), symbol=str(n))
-
     # -- frames ------------------------------------------------------------------------------------
     def go(self, c: list[Any]) -> Instruction:
-        (np,) = _refs(c)
-        return Instruction("goTo", (Arg("location", np, role="to"),), verb=_verb(c))
+        (np,) = refs_in(c)
+        return Instruction("goTo", (Arg("location", np, role="to"),), verb=verb_of(c))
 
     def move(self, c: list[Any]) -> Instruction:
         direction = next(x for x in c if isinstance(x, Arg))
         steps = next((x for x in c if isinstance(x, int)), 1)
-        return Instruction("move", (direction, Arg("distance", Ref(str(steps)), symbol=str(steps))), verb=_verb(c))
+        return Instruction("move", (direction, Arg("distance", Ref(str(steps)), symbol=str(steps))), verb=verb_of(c))
 
     def move_said_without_verb(self, c: list[Any]) -> Instruction:
         # "One step up instead": a whole move without its verb, a correction of a move (verb "").
@@ -199,60 +100,56 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
         steps = next(x for x in c if isinstance(x, int))
         return Instruction("move", (direction, Arg("distance", Ref(str(steps)), symbol=str(steps))), verb="")
 
-    def amount(self, c: list[LarkToken]) -> int:
-        word = str(c[0])
-        return int(word) if word.isdigit() else W.NUMBERS[word]
-
-    def stop(self, c: list[Any]) -> str:
-        return "stop"
+    def stop(self, c: list[Any]) -> Stop:
+        return Stop()
 
     def approach(self, c: list[Any]) -> Instruction:
-        (np,) = _refs(c)
-        return Instruction("approach", (_as_arg(np, "location"),), verb=_verb(c))
+        (np,) = refs_in(c)
+        return Instruction("approach", (as_arg(np, "location"),), verb=verb_of(c))
 
     def retrieve(self, c: list[Any]) -> Instruction:
         # "Retrieve the block." alone leaves the place to ask for; "forget how to retrieve something" needs none.
-        obj, *place = _refs(c)
-        return Instruction("retrieveFrom", (_as_arg(obj, "object"), *place), verb=_verb(c))
+        obj, *place = refs_in(c)
+        return Instruction("retrieveFrom", (as_arg(obj, "object"), *place), verb=verb_of(c))
 
     def _take(self, c: list[Any]) -> Instruction:
-        refs = _refs(c)
-        obj = _as_arg(refs[0], "object")
+        refs = refs_in(c)
+        obj = as_arg(refs[0], "object")
         if len(refs) > 1:  # "pick up a box from the white table": retrieving from a place
-            return Instruction("retrieveFrom", (obj, refs[1]), verb=_verb(c))
-        return Instruction(_action(c), (obj,), verb=_verb(c))
+            return Instruction("retrieveFrom", (obj, refs[1]), verb=verb_of(c))
+        return Instruction(action_of(c), (obj,), verb=verb_of(c))
 
     pick = grasp = give = _take
 
     def put(self, c: list[Any]) -> Instruction:
         """'Put the block on the Beta desk'; 'put it down' leaves the place to where the robot is."""
-        obj, *place = _refs(c)
-        return Instruction("placeObject", (_as_arg(obj, "object"), *place), verb=_verb(c))
+        obj, *place = refs_in(c)
+        return Instruction("placeObject", (as_arg(obj, "object"), *place), verb=verb_of(c))
 
     def tool(self, c: list[Any]) -> Instruction:
         # "Hit it." without its tool leaves the tool to ask for (or to a negation: "don't hit it").
-        obj, *tool = _refs(c)
-        return Instruction(_action(c), (_as_arg(obj, "workpiece"), *tool), verb=_verb(c))
+        obj, *tool = refs_in(c)
+        return Instruction(action_of(c), (as_arg(obj, "workpiece"), *tool), verb=verb_of(c))
 
     def tool_used_to(self, c: list[Any]) -> Instruction:
-        tool, obj = _refs(c)  # "use the socket to turn it"
+        tool, obj = refs_in(c)  # "use the socket to turn it"
         verb = next(str(t) for t in c if isinstance(t, LarkToken) and t.type == "V_TOOL")
-        return Instruction(W.VERBS[verb][1], (_as_arg(obj, "workpiece"), Arg("tool", tool, role="with")), verb=verb)
+        return Instruction(W.VERBS[verb][1], (as_arg(obj, "workpiece"), Arg("tool", tool, role="with")), verb=verb)
 
     def tool_given(self, c: list[Any]) -> Instruction:
         # "give it a whack with the hammer", "give the bolt a turn with the wrench"
-        obj, *tool = _refs(c)
+        obj, *tool = refs_in(c)
         verb = next(str(t) for t in c if isinstance(t, LarkToken) and t.type == "V_TOOL")
-        return Instruction(W.VERBS[verb][1], (_as_arg(obj, "workpiece"), *tool), verb=verb)
+        return Instruction(W.VERBS[verb][1], (as_arg(obj, "workpiece"), *tool), verb=verb)
 
     def use(self, c: list[Any]) -> Arg:
-        (np,) = _refs(c)
+        (np,) = refs_in(c)
         return Arg("any", np)  # a placeholder verb: the type comes from what the phrase denotes
 
     def deliver(self, c: list[Any]) -> Instruction:
         meal = next(x for x in c if isinstance(x, Ref))
         swaps = next((x for x in c if isinstance(x, tuple)), ())
-        return Instruction("deliver", (Arg("meal", meal),), verb=_verb(c), swaps=swaps)
+        return Instruction("deliver", (Arg("meal", meal),), verb=verb_of(c), swaps=swaps)
 
     def _meal_arg(self, x: Any) -> Any:
         return Arg("meal", x) if isinstance(x, Ref) and x.head == "meal" else x
@@ -276,231 +173,147 @@ class _ToSemantics(Transformer):  # type: ignore[type-arg]
     def foods(self, c: list[LarkToken]) -> list[str]:
         return [str(t) for t in c if t.type == "FOOD"]
 
-    def define_meal(self, c: list[Any]) -> tuple[str, Any]:
+    def define_meal(self, c: list[Any]) -> DefineMeal:
         meal, foods = c[0], c[-1]
-        return ("define_meal", (meal.mods[0], tuple(foods)))
+        return DefineMeal(meal.mods[0], tuple(foods))
 
     # Teaching: the instructions inside stay unresolved here; the session decides what they mean. Only an
     # action on things can be taught, forgotten or edited: "stop", "wait for me" and the placeholder verbs
     # ("use the Beta desk", which takes its verb from what it corrects) get a reply saying so.
-    def teach(self, c: list[Any]) -> tuple[str, Any]:
-        return _teachable("teach", c[1], "I can't be taught how to {}; teach me an action on things, "
-                                         "like \"I will teach you how to retrieve the block.\"")
+    def teach(self, c: list[Any]) -> Teach | Cannot:
+        x = c[1]
+        return Teach(x) if isinstance(x, Instruction) else Cannot(
+            f"I can't be taught how to {_what(x)}; teach me an action on things, "
+            "like \"I will teach you how to retrieve the block.\"")
 
-    def teach_while_doing(self, c: list[Any]) -> tuple[str, Any]:
-        return _teachable("teach_while_doing", c[1], "I can't be shown how to {}; show me an action on things, "
-                                                     "like \"I will show you how to retrieve the block.\"")
+    def teach_while_doing(self, c: list[Any]) -> Teach | Cannot:
+        x = c[1]
+        return Teach(x, while_doing=True) if isinstance(x, Instruction) else Cannot(
+            f"I can't be shown how to {_what(x)}; show me an action on things, "
+            "like \"I will show you how to retrieve the block.\"")
 
-    def teach_end(self, c: list[Any]) -> tuple[str, Any]:
-        return _teachable("teach_end", c[1], "I can't learn how to {}.")
+    def teach_end(self, c: list[Any]) -> TeachEnd | Cannot:
+        x = c[1]
+        return TeachEnd(x) if isinstance(x, Instruction) else Cannot(f"I can't learn how to {_what(x)}.")
 
-    def forget(self, c: list[Any]) -> tuple[str, Any]:
-        return _teachable("forget", c[1], "I have no steps for how to {}, so there is nothing to forget.")
+    def forget(self, c: list[Any]) -> Forget | Cannot:
+        x = c[1]
+        return Forget(x) if isinstance(x, Instruction) else Cannot(
+            f"I have no steps for how to {_what(x)}, so there is nothing to forget.")
 
-    def edit_script(self, c: list[Any]) -> tuple[str, Any]:
+    def edit_script(self, c: list[Any]) -> EditScript | Cannot:
         parts = [x for x in c if not isinstance(x, LarkToken)]
         odd = next((x for x in parts if not isinstance(x, Instruction)), None)
         if odd is not None or len(parts) != 3:
-            return ("cannot", f"Each part of \"when you …, replace … with …\" must be an action on things, and "
+            return Cannot(f"Each part of \"when you …, replace … with …\" must be an action on things, and "
                               f"\"{_what(odd)}\" is not one; say, for instance, \"When you retrieve the block, "
                               "replace approach the Alpha desk with approach the Beta desk.\"")
-        return ("edit_script", tuple(parts))
+        script, old, new = parts
+        return EditScript(script, old, new)
 
-    def wait(self, c: list[Any]) -> tuple[str, str]:
-        return ("social", "OK, I'll wait.")
+    def wait(self, c: list[Any]) -> Social:
+        return Social("OK, I'll wait.")
 
-    def fragment(self, c: list[Any]) -> Arg | tuple[str, Any]:
+    def fragment(self, c: list[Any]) -> Fragment | SwapFoods:
         swaps = next((x for x in c if isinstance(x, tuple)), None)
         if swaps is not None:  # "chicken instead of peaches", "make it with soda instead of milk"
-            return ("swaps", (None, swaps))
-        x = self._meal_arg(c[0])
-        return x if isinstance(x, Arg) else Arg("any", x)
+            return SwapFoods(None, swaps)
+        return Fragment(_as_part(self._meal_arg(c[0])))
 
-    def meal_swaps(self, c: list[Any]) -> tuple[str, Any]:
+    def meal_swaps(self, c: list[Any]) -> SwapFoods:
         swaps = next(x for x in c if isinstance(x, tuple))
-        return ("swaps", (Arg("meal", c[0]), swaps))
+        return SwapFoods(Arg("meal", c[0]), swaps)
 
     def ack(self, c: list[Any]) -> None:
         return None  # "Great, now ...": nothing of the instruction
 
-    def sequence(self, c: list[Any]) -> tuple[str, Any]:
+    def sequence(self, c: list[Any]) -> Utterance:
         steps = [x for x in c if not isinstance(x, LarkToken)]
-        while len(steps) > 1 and steps[-1] == "stop":
+        while len(steps) > 1 and isinstance(steps[-1], Stop):
             steps.pop()  # "go to the door and stop": the stop is part of going there, not a cancel
         # "go to the lake and then the city": a part without its verb takes the verb of the part before
         steps = [_as_part(x) if isinstance(x, Ref) else x for x in steps]
         if len(steps) == 1:  # "... and stop" left one part: it is that part
             only = steps[0]
             if isinstance(only, Instruction):
-                return ("instruction", only)
-            if isinstance(only, (str, tuple)):
+                return Instruct(only)
+            if isinstance(only, (Stop, Social)):
                 return only  # "stop", or a frame that is not an action ("wait for me ... and then freeze")
-            return ("cannot", f"What should I do with {_what(only).removeprefix('use ')}?")
+            return Cannot(f"What should I do with {_what(only).removeprefix('use ')}?")
         odd = next((x for x in steps if not isinstance(x, (Instruction, Arg))), None)
         if odd is not None:
-            return ("cannot", f"I can do actions on things one after another, but not \"{_what(odd)}\" among them.")
-        return ("sequence", tuple(steps))
+            return Cannot(f"I can do actions on things one after another, but not \"{_what(odd)}\" among them.")
+        return Sequence(tuple(steps))
 
-    def negation(self, c: list[Any]) -> tuple[str, Any]:
-        return ("negation", c[-1])
+    def negation(self, c: list[Any]) -> Negate:
+        ins = c[-1]
+        return Negate(ins if isinstance(ins, Instruction) else None)
 
-    def contrast(self, c: list[Any]) -> tuple[str, Any]:
+    def contrast(self, c: list[Any]) -> Fragment:
         rejected, new = [self._meal_arg(x) for x in c if not isinstance(x, LarkToken)]
-        return ("contrast", (_as_part(new), _as_part(rejected)))
+        return Fragment(_as_part(new), rejected=_as_part(rejected))
 
-    def rejected(self, c: list[Any]) -> tuple[str, Any]:
-        return ("rejected", _as_part(self._meal_arg(c[-1])))
+    def rejected(self, c: list[Any]) -> _Rejected:
+        return _Rejected(_as_part(self._meal_arg(c[-1])))
 
-    def resume(self, c: list[Any]) -> dict[str, Any]:
+    def resume(self, c: list[Any]) -> Resume:
         edits = next((x for x in c if isinstance(x, list)), [])
-        return {"edits": edits, "kind": "resume"}
+        return Resume(edit_terms=tuple(map(str, edits)))
 
-    def praise(self, c: list[Any]) -> tuple[str, str]:
-        return ("social", "Thank you.")
+    def praise(self, c: list[Any]) -> Social:
+        return Social("Thank you.")
 
-    def thanks(self, c: list[Any]) -> tuple[str, str]:
-        return ("social", "You're welcome.")
+    def thanks(self, c: list[Any]) -> Social:
+        return Social("You're welcome.")
 
-    def where(self, c: list[Any]) -> tuple[str, str]:
-        return ("question", "where")
+    def where(self, c: list[Any]) -> Question:
+        return Question("where")
 
-    def what(self, c: list[Any]) -> tuple[str, str]:
-        return ("question", "what")
+    def what(self, c: list[Any]) -> Question:
+        return Question("what")
 
     # -- the whole utterance -----------------------------------------------------------------------
     def edits(self, c: list[LarkToken]) -> list[Any]:
         return list(c)
 
-    def start(self, c: list[Any]) -> dict[str, Any]:
-        out: dict[str, Any] = {"edits": [], "kind": "edits"}
-        for x in c:
-            if isinstance(x, list):
-                out["edits"] += x
-            elif isinstance(x, Instruction):
-                out.update(kind="instruction", instruction=x)
-            elif isinstance(x, Arg):
-                out.update(kind="fragment", fragment=x)
-            elif x == "stop":
-                out["kind"] = "stop"
-            elif isinstance(x, tuple) and x[0] == "rejected":
-                out["rejected"] = x[1]
-            elif isinstance(x, tuple) and x[0] == "contrast":
-                out.update(kind="fragment", fragment=x[1][0], rejected=x[1][1])
-            elif isinstance(x, tuple) and x[0] == "swaps":
-                out.update(kind="fragment", fragment=x[1][0], swaps=x[1][1])
-            elif isinstance(x, tuple) and x[0] == "sequence":
-                out.update(kind="sequence", steps=x[1])
-            elif isinstance(x, tuple) and x[0] == "instruction":
-                out.update(kind="instruction", instruction=x[1])
-            elif isinstance(x, tuple):
-                out.update(kind=x[0], reply=x[1])
-        return out
+    def start(self, c: list[Any]) -> Utterance:
+        edits = tuple(str(t) for x in c if isinstance(x, list) for t in x)
+        rejected = next((x.part for x in c if isinstance(x, _Rejected)), None)
+        body = next(x for x in c if x is not None and not isinstance(x, (list, _Rejected)))
+        said: Utterance = Instruct(body) if isinstance(body, Instruction) else \
+            Fragment(body) if isinstance(body, Arg) else body
+        if rejected is not None and isinstance(said, (Instruct, Sequence, Fragment)):
+            said = replace(said, rejected=rejected)
+        return replace(said, edit_terms=edits)
 
-    def only_edits(self, c: list[Any]) -> dict[str, Any]:
+    def only_edits(self, c: list[Any]) -> Cancel | Halt:
         # "Never mind." / "Scratch that." alone drop the goal; "No!" / "Wait." alone halt and ask.
+        edits = tuple(str(t) for t in c[0])
         cancels = any(t.type == "CANCEL" for t in c[0] if isinstance(t, LarkToken))
-        return {"edits": [str(t) for t in c[0]], "kind": "cancel" if cancels else "edits"}
+        return Cancel(edit_terms=edits) if cancels else Halt(edit_terms=edits)
 
 
-# A drive without its distance goes a metre; the empty words say it was not said, so a refinement can add it.
-_METRE = Arg("distance", Ref("", head="metre"), symbol="1")
 
 
-def _as_part(x: Any) -> Arg:
+def _as_part(x: Arg | Ref) -> Arg:
     return x if isinstance(x, Arg) else Arg("any", x)
 
 
-def _what(x: Any) -> str:
+def _what(x: Frame | None) -> str:
     """What a phrase that is not an action on things asks for, in a few words."""
-    if x == "stop":
+    if isinstance(x, Stop):
         return "stop"
     if isinstance(x, Arg):
         return f"use {x.ref.words}"  # the placeholder verbs "use" and "try"
-    if isinstance(x, tuple) and x and x[0] == "social":
+    if isinstance(x, Social):
         return "wait for me"  # the only other frame that can follow "how to"
     return "do that"
-
-
-def _teachable(kind: str, x: Any, refusal: str) -> tuple[str, Any]:
-    return (kind, x) if isinstance(x, Instruction) else ("cannot", refusal.format(_what(x)))
-
-
-# A failed parse that has a frame's verb but not what the frame needs: the question for the missing part.
-_HINTS = {
-    "V_GO": "Where should I go?", "V_MOVE": "Where should I go?", "V_APPROACH": "Where should I go?",
-    "V_PICK": "What should I pick up?", "V_GRASP": "What should I pick up?", "V_GIVE": "What should I pick up?",
-    "V_RETRIEVE": "Where should I take it from?", "V_TOOL": "What should I use?", "V_DELIVER": "Which meal?",
-    "V_PUT": "What should I put down, and where?", "V_USE": "What should I use?",
-}
-# Kinds that can stand after a verb in some frame: a failure at one of these is an incomplete frame, not
-# words out of place.
-_CONTINUES = ("DET", "TO", "FROM", "WITH", "UP", "DOWN", "ON", "AT", "ME", "MEAL", "NUMBER", "PRONOUN", "NAME",
-              "ADJ", "OTHER", "NOUN", "ONE", "NUM", "STEP", "DIRECTION")
-
-
-def _hint(tokens: list[Token]) -> str:
-    kinds = [t.kind for t in tokens if t.kind not in EDIT_KINDS]
-    if kinds and kinds[0] in _HINTS and all(k in _CONTINUES for k in kinds[1:]):
-        return _HINTS[kinds[0]]
-    said = " ".join(t.text for t in tokens)
-    return f"I don't understand \"{said}\"."
-
-
-# Parse trees by the kinds of the tokens: the tree of "go to the Alpha desk" is the tree of "go to the Beta desk"
-# with other words at its leaves, and Earley's parse is the slow part of understanding (milliseconds).
-_TREES: dict[tuple[str, ...], Tree | UnexpectedInput] = {}
-_TREES_KEPT = 4096
-
-
-def forget_parses() -> None:
-    """Drop the kept parse trees (to measure a parse of a sentence shape not seen before)."""
-    _TREES.clear()
-
-
-def _parse_tree(tokens: list[Token]) -> Tree:
-    kinds = tuple(t.kind for t in tokens)
-    found = _TREES.get(kinds)
-    if found is None:
-        try:
-            found = grammar().parse(tokens)
-        except UnexpectedInput as err:
-            found = err
-        if len(_TREES) >= _TREES_KEPT:
-            _TREES.pop(next(iter(_TREES)))
-        _TREES[kinds] = found
-    if isinstance(found, UnexpectedInput):
-        raise found
-    return _with_words(found, iter(tokens))
-
-
-def _with_words(tree: Tree, words: Iterator[Token]) -> Tree:
-    """A copy of the tree whose leaves, in order, are these tokens (every token is a leaf: none is filtered)."""
-    children: list[Any] = []
-    for c in tree.children:
-        if isinstance(c, Tree):
-            children.append(_with_words(c, words))
-        else:
-            t = next(words)
-            children.append(LarkToken(t.kind, t.text))
-    return Tree(tree.data, children, tree.meta if tree._meta is not None else None)
 
 
 def parse(text: str, tokens: list[Token], lexicon: Lexicon, repaired: str = "") -> Utterance | Problem:
     """Parse already-repaired tokens; a failure becomes a Problem with a specific reply."""
     try:
-        result = _ToSemantics().transform(_parse_tree(tokens))
+        result = _ToSemantics().transform(parse_tree(tokens))
     except UnexpectedInput as err:
-        return Problem(_hint(tokens), detail=str(err).strip().splitlines()[0])
-    return Utterance(
-        text=text,
-        words=tuple(t.text for t in tokens),
-        kind=result["kind"],
-        edit_terms=tuple(result["edits"]),
-        instruction=result.get("instruction"),
-        fragment=result.get("fragment"),
-        reply=result.get("reply", ""),
-        repaired=repaired,
-        steps=tuple(result.get("steps", ())),
-        rejected=result.get("rejected"),
-        swaps=tuple(result.get("swaps", ())),
-    )
+        return Problem(hint(tokens), detail=str(err).strip().splitlines()[0])
+    return replace(result, text=text, words=tuple(t.text for t in tokens), repaired=repaired)
