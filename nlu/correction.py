@@ -2,12 +2,12 @@
 from __future__ import annotations
 
 from nlu.semantics import Arg, Instruction, Utterance
-from nlu.words import MOTION_ACTIONS
+from sim2d.catalog import GRID_MOVE, MOTION_ACTIONS
 
 # Direction and distance always travel together in a move; they are not "shared structure" on their own.
 _NOT_STRUCTURE = ("direction", "distance", "angle", "heading", "sense")
 # Ways of getting somewhere are one structure: "Turn right ninety degrees." ... "No, face north."
-_MOTION = frozenset(MOTION_ACTIONS) | {"move", "goTo"}
+_MOTION = frozenset(MOTION_ACTIONS) | {GRID_MOVE, "goTo"}
 
 
 def shares_structure(old: Instruction, new: Instruction) -> bool:

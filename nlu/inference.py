@@ -8,10 +8,10 @@ from typing import Callable
 from nlu.lexicon import Entity, Lexicon
 from nlu.reference import Discourse
 from nlu.semantics import Instruction, Problem, Reading, Ref
+from sim2d.catalog import TOOL_USES, ToolUse
 
-# A tool use said as a gerund and as a verb ("hitting", "hit").
-_USES: dict[str, tuple[str, str]] = {"turnWith": ("turning", "turn"), "hitWith": ("hitting", "hit"), "tightenWith": ("tightening", "tighten"),
-         "loosenWith": ("loosening", "loosen")}
+# The tool uses by action, from the catalog: each is said as a verb and a gerund ("hit", "hitting").
+_USES: dict[str, ToolUse] = {u.action: u for u in TOOL_USES}
 
 
 def fit_for(action: str, lexicon: Lexicon) -> tuple[str, ...]:
@@ -33,10 +33,10 @@ def refuse_unfit_tool(ins: Instruction, lexicon: Lexicon) -> Instruction | Probl
     tool = _unfit_tool(ins, lexicon)
     if tool is None:
         return ins
-    uses = [_USES[a][1] for a in tool.affords if a in _USES]
+    uses = [_USES[a].verb for a in tool.affords if a in _USES]
     listed = ", ".join(uses[:-1]) + " or " + uses[-1] if len(uses) > 1 else uses[0]
     name = tool.label or tool.symbol
-    return Problem(f"{name[:1].upper()}{name[1:]} is not for {_USES[ins.action][0]}; I can {listed} with it.")
+    return Problem(f"{name[:1].upper()}{name[1:]} is not for {_USES[ins.action].gerund}; I can {listed} with it.")
 
 
 def switch_to_the_tools_use(ins: Instruction, lexicon: Lexicon, reading: Reading) -> Instruction:
@@ -47,12 +47,12 @@ def switch_to_the_tools_use(ins: Instruction, lexicon: Lexicon, reading: Reading
         return ins
     new = tool.affords[0]
     name = tool.label or tool.symbol
-    reading.notes.append(f"{name} is for {_USES[new][0]}, not {_USES[ins.action][0]}: {ins.action} → {new}")
+    reading.notes.append(f"{name} is for {_USES[new].gerund}, not {_USES[ins.action].gerund}: {ins.action} → {new}")
     worked = {a.symbol for a in ins.args if a.sem_type == "workpiece"}
     piece = next((e.label or e.symbol for e in lexicon.entities if e.symbol in worked), "it")
-    reading.remarks.append(f"{name[:1].upper()}{name[1:]} is not for {_USES[ins.action][0]}, so I will "
-                           f"{_USES[new][1]} {piece} with it.")
-    return replace(ins, action=new, verb=_USES[new][1])
+    reading.remarks.append(f"{name[:1].upper()}{name[1:]} is not for {_USES[ins.action].gerund}, so I will "
+                           f"{_USES[new].verb} {piece} with it.")
+    return replace(ins, action=new, verb=_USES[new].verb)
 
 
 def place_follows_object(ins: Instruction | Problem, changed: int, lexicon: Lexicon,

@@ -7,11 +7,11 @@ from __future__ import annotations
 
 from nlu.confirm import ASK_CORRECTION_BELOW
 from nlu.lexicon import Lexicon
-from nlu.parser import EDIT_KINDS
+from nlu.words import EDIT_KINDS, editing_kinds
 
 # Said first or last, these make a correction or a cancellation: editing and cancel terms, "not the Beta
 # desk ...", "don't ...", "I said ...".
-_AT_AN_END = frozenset({*EDIT_KINDS, "NOT", "DONT", "SAID"})
+_AT_AN_END = frozenset(editing_kinds("term", "instead", "cancel", "rejects"))
 _ANYWHERE = frozenset({"V_STOP", "INSTEAD"})
 _AROUND = frozenset({"FILLER", "COMMA", "SKIP"})  # "uh, hmm, actually ...", "could you please stop"
 

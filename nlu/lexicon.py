@@ -122,6 +122,21 @@ class Lexicon:
         self.entities = list(entities)
         self.motion = motion
         self.phrases: dict[tuple[str, ...], str] = {}
+        # The order is the precedence: a phrase keeps the first kind it is added with.
+        self._add_robots_words(motion)
+        self._add_world_words()
+        for word, kind in W.FALLBACK_WORDS.items():
+            self._add(word, kind)
+        self._index_names()
+        self.longest = max(len(p) for p in self.phrases)
+        self.words = frozenset(w for p in self.phrases for w in p)
+        # Misspellings are taken for the words of the world first, then for the robot's own words.
+        world = {w for e in self.entities for w in (e.kind, *e.synonyms, *e.names, *e.descriptors)}
+        self._spellable = sorted({w for w in self.words if w.isalpha() and len(w) >= 3} | set(NUMBER_WORDS))
+        self._world_words = world
+
+    def _add_robots_words(self, motion: bool) -> None:
+        """The robot's fixed English (nlu/words.py), the more specific roles first."""
         if motion:  # first, so "turn" is a turn before it is a tool use ("turn the bolt" still parses)
             for phrase, kind in W.MOTION_WORDS.items():
                 self._add(phrase, kind)
@@ -131,23 +146,24 @@ class Lexicon:
         self._add("wait for me", "WAIT_ME")
         for word in W.SEQUENCE_WORDS:
             self._add(word, "SEQ")
-        tables: tuple[tuple[str, tuple[str, ...]], ...] = (
-            ("CANCEL", W.CANCEL_TERMS), ("SAID", W.SAID_TERMS), ("RESUME", W.RESUME_WORDS))
-        for kind, terms in tables:
-            for term in terms:
-                self._add(term, kind)
+        self._add_each((("CANCEL", W.CANCEL_TERMS), ("SAID", W.SAID_TERMS), ("RESUME", W.RESUME_WORDS)))
         for term in W.EDITING_TERMS + W.EVERYDAY_EDITING_TERMS:
             self._add(term, W.OWN_TERMINAL.get(term, "EDIT"))
         self._add(W.INSTEAD, "INSTEAD")
-        tables = (("NOT", W.NOT_WORDS), ("BUT", W.BUT_WORDS), ("DONT", W.DONT_WORDS), ("FILLER", W.FILLERS),
-                  ("SKIP", W.SKIP_WORDS))
-        for kind, terms in tables:
-            for term in terms:
-                self._add(term, kind)
+        self._add_each((("NOT", W.NOT_WORDS), ("BUT", W.BUT_WORDS), ("DONT", W.DONT_WORDS), ("FILLER", W.FILLERS),
+                        ("SKIP", W.SKIP_WORDS)))
         for word, kind in W.FUNCTION_WORDS.items():
             self._add(word, kind)
         for word, (frame, _) in W.VERBS.items():
             self._add(word, frame)
+
+    def _add_each(self, tables: tuple[tuple[str, tuple[str, ...]], ...]) -> None:
+        for kind, terms in tables:
+            for term in terms:
+                self._add(term, kind)
+
+    def _add_world_words(self) -> None:
+        """The names, kinds, synonyms and descriptors of the world's things."""
         # Foods first: "fries" is a food before it is the name of the fries bin.
         for e in sorted(self.entities, key=lambda e: e.sem_type != "food"):
             if e.sem_type == "meal":
@@ -162,10 +178,10 @@ class Lexicon:
         for sem_type, noun in W.GENERAL_NOUNS.items():
             if any(e.sem_type == sem_type for e in self.entities):
                 self._add(noun, "NOUN")
-        for word, kind in W.FALLBACK_WORDS.items():
-            self._add(word, kind)
-        # The world's names of several words ("seven up", "energy drink", "peanut butter") are taken whole
-        # before anything else, so a word of one that is also the robot's own ("up", "seven") stays in it.
+
+    def _index_names(self) -> None:
+        """The world's names of several words ("seven up", "energy drink", "peanut butter") are taken whole
+        before anything else, so a word of one that is also the robot's own ("up", "seven") stays in it."""
         self.whole_names = {k: self.phrases[k] for k in (
             tuple(split_words(w)) for e in self.entities if e.sem_type != "meal"
             for w in (*e.names, e.kind, *e.synonyms)) if len(k) > 1 and self.phrases.get(k) in _WHOLE_KINDS}
@@ -173,12 +189,6 @@ class Lexicon:
         self._digit_names = {tuple(as_digits([w])[0][0] if w in NUMBER_WORDS else w for w in k): k
                              for k in self.whole_names}
         self._digit_names = {d: k for d, k in self._digit_names.items() if d != k}
-        self.longest = max(len(p) for p in self.phrases)
-        self.words = frozenset(w for p in self.phrases for w in p)
-        # Misspellings are taken for the words of the world first, then for the robot's own words.
-        world = {w for e in self.entities for w in (e.kind, *e.synonyms, *e.names, *e.descriptors)}
-        self._spellable = sorted({w for w in self.words if w.isalpha() and len(w) >= 3} | set(NUMBER_WORDS))
-        self._world_words = world
 
     def _add(self, phrase: str, kind: str) -> None:
         key = tuple(split_words(phrase))

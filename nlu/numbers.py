@@ -5,17 +5,14 @@ from functools import lru_cache
 
 from text_to_num import text2num
 
+from sim2d.catalog import NUMBER_WORDS, SCALES
+
 # "a hundred" is one hundred; text2num wants the "one".
-_MULTIPLIERS = ("hundred", "thousand", "million")
+_MULTIPLIERS = SCALES
 _LONGEST = 8  # words in the longest number phrase worth trying ("nine hundred and ninety nine thousand ...")
-
-
-# The words numbers are made of, so a misspelt one can be read ("fourty") and a right one is never taken for
-# another word ("five" is not "fine").
-NUMBER_WORDS = (
-    "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen fifteen sixteen "
-    "seventeen eighteen nineteen twenty thirty forty fifty sixty seventy eighty ninety hundred thousand million"
-).split()
+# NUMBER_WORDS, the catalog's words numbers are made of, are read here so that a misspelt one can be read
+# ("fourty") and a right one is never taken for another word ("five" is not "fine").
+__all__ = ["NUMBER_WORDS", "as_digits"]
 
 
 @lru_cache(maxsize=4096)

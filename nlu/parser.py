@@ -13,7 +13,7 @@ from nlu import words as W
 from nlu.lexicon import Lexicon, Token
 from nlu.semantics import Arg, Instruction, Problem, Ref, Utterance
 
-EDIT_KINDS = ("EDIT", "WAIT", "WELL", "NO", "INSTEAD", "CANCEL")
+EDIT_KINDS = W.EDIT_KINDS  # nlu/words.py holds the editing kinds
 
 
 class _TaggedLexer(Lexer):

@@ -2,10 +2,14 @@
 from __future__ import annotations
 
 from nlu.lexicon import SKIPPED_KINDS, Token
+from nlu.words import editing_kinds
 
 # Editing terms that can interrupt an utterance mid-way ("the green, ah, no, ah, red box").
-_INTERRUPTING = ("EDIT", "WAIT", "WELL", "NO", "CANCEL")
-_EDGE = _INTERRUPTING + ("INSTEAD",)
+_INTERRUPTING = editing_kinds("term", "cancel")
+# Where what "I said ..." names ends: the next editing or cancel term, or "instead".
+_EDGE = editing_kinds("term", "instead", "cancel")
+# Editing terms that may open an utterance before a sequence word ("actually, then grab it").
+_OPENING = editing_kinds("term", "instead")
 # Kinds that can stand for one another where a repair retraces: "meal four, no, one", "the red, no, the
 # other block", "left, no, up".
 _CLASS = {"ONE": "NUM", "ADJ": "NAME", "OTHER": "NAME", "UP": "DIRECTION", "DOWN": "DIRECTION"}
@@ -28,7 +32,7 @@ def repair(tokens: list[Token]) -> tuple[list[Token], str]:
         out.append(tok)
     # "Then, grab the block." / "And then go to the Alpha desk.": a sequence word opening the utterance
     # joins it to what was said before; the utterance on its own starts after it.
-    lead = next((i for i, t in enumerate(out) if t.kind not in ("EDIT", "WAIT", "WELL", "NO", "INSTEAD")), len(out))
+    lead = next((i for i, t in enumerate(out) if t.kind not in _OPENING), len(out))
     while lead < len(out) and out[lead].kind in ("THEN", "AND"):
         del out[lead]
     out, said = _said_but_meant(out)

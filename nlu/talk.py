@@ -9,7 +9,7 @@ from nlu.lexicon import SKIPPED_KINDS, Token, is_verb, known_english, split_word
 TASK_KINDS = frozenset({"NAME", "NOUN", "ADJ", "OTHER", "DIRECTION", "UP", "DOWN", "NUM", "ONE", "GENERIC", "STEP", "MEAL",
                         "FOOD", "PRONOUN", "SOMETHING"}) | frozenset(k for k, _ in W.VERBS.values())
 # Editing terms and the words that work like them: an utterance with one of these rejects something.
-EDIT_LIKE = frozenset({"EDIT", "WAIT", "WELL", "NO", "INSTEAD", "CANCEL", "NOT", "SAID", "DONT"})
+EDIT_LIKE = frozenset(W.EDITING_KINDS)
 # Words after which an unknown word fills the slot of a thing or place ("the flibber desk").
 _BEFORE_SLOT = frozenset({"DET", "ADJ", "NAME", "OTHER", "TO", "FROM", "WITH", "ON", "AT", "NOT", "AND", "IS", "OF",
                           "INSTEAD", "MEAL", "NUMBER"})

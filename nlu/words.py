@@ -1,4 +1,7 @@
 """The robot's fixed English: function words, editing terms, fillers and the verbs of each action frame."""
+from typing import Literal
+
+from sim2d.catalog import DIRECTIONS, HEADING_WORDS, SMALL_NUMBERS, TOOL_USES
 
 # Editing terms that flag a fresh-start correction (paper §3.3, pruned from Heeman and Allen), then the
 # everyday variants people use: past tense ("I meant"), "make that", "rather", "scratch that" ...
@@ -37,6 +40,25 @@ RESUME_WORDS = ("go on", "continue", "carry on", "keep going", "resume", "as you
 OWN_TERMINAL = {"wait": "WAIT", "well": "WELL", "no": "NO"}
 # "instead" works like an editing term but also appears inside substitutions ("fries instead of grapes").
 INSTEAD = "instead"
+
+# The terminals of the words that edit what was said, by what each does: the one table the parser, the
+# repair, the interrupt check and the talk check draw their sets from (`editing_kinds`).
+EditingRole = Literal["term", "instead", "cancel", "rejects"]
+EDITING_KINDS: dict[str, EditingRole] = {
+    "EDIT": "term", **{kind: "term" for kind in OWN_TERMINAL.values()},  # an editing term (§3.3)
+    "INSTEAD": "instead",  # works like one, also inside substitutions
+    "CANCEL": "cancel",  # drops the goal
+    "NOT": "rejects", "DONT": "rejects", "SAID": "rejects",  # name what is rejected: "not the Beta desk"
+}
+
+
+def editing_kinds(*roles: EditingRole) -> tuple[str, ...]:
+    """The terminals of editing words of these roles, in the table's order."""
+    return tuple(kind for kind, role in EDITING_KINDS.items() if role in roles)
+
+
+# Editing terms and the words that work like them, at an utterance's edge: "actually ...", "... instead".
+EDIT_KINDS = editing_kinds("term", "instead", "cancel")
 
 FILLERS = ("uh", "um", "uhm", "er", "ah", "erm", "hmm", "uhh", "umm", "mm", "eh", "oh", "ooh", "aha", "uh huh")
 
@@ -132,7 +154,8 @@ FUNCTION_WORDS = {
     "meal": "MEAL", "number": "NUMBER",
     "step": "STEP", "steps": "STEP", "unit": "STEP", "units": "STEP", "metre": "STEP", "metres": "STEP",
     "meter": "STEP", "meters": "STEP", "cell": "STEP", "cells": "STEP",
-    "left": "DIRECTION", "right": "DIRECTION",
+    # The grid's directions; "up" and "down" are their own terminals, as particles too ("pick up", "put it down").
+    **{w: "DIRECTION" for w in DIRECTIONS if w not in ("up", "down")},
     "done": "DONE", "thanks": "THANKS", "thank you": "THANKS",
     "good job": "GOOD", "great": "GOOD", "nice": "GOOD", "good": "GOOD",
     "is": "IS",
@@ -140,8 +163,8 @@ FUNCTION_WORDS = {
 }
 
 # Number words are read by text2num (nlu/numbers.py) into digits before tagging; these names are only
-# how the robot writes small numbers back in words ("meal number two").
-NUMBERS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10}
+# how the robot writes small numbers back in words ("meal number two"): the catalog's.
+NUMBERS = SMALL_NUMBERS
 # Digits are NUM whatever their size; these are listed so the speech grammar can say them.
 for _d in range(0, 101):
     FUNCTION_WORDS[str(_d)] = "NUM"
@@ -166,11 +189,9 @@ VERBS = {
     "put": ("V_PUT", "placeObject"), "place": ("V_PUT", "placeObject"), "set": ("V_PUT", "placeObject"),
     "drop": ("V_PUT", "placeObject"), "leave": ("V_PUT", "placeObject"), "lay": ("V_PUT", "placeObject"),
     "release": ("V_PUT", "placeObject"), "let go of": ("V_PUT", "placeObject"), "deposit": ("V_PUT", "placeObject"),
-    "turn": ("V_TOOL", "turnWith"), "hit": ("V_TOOL", "hitWith"), "tighten": ("V_TOOL", "tightenWith"),
-    "loosen": ("V_TOOL", "loosenWith"), "tap": ("V_TOOL", "hitWith"),
-    "whack": ("V_TOOL", "hitWith"), "bang": ("V_TOOL", "hitWith"), "knock": ("V_TOOL", "hitWith"),
-    "hammer in": ("V_TOOL", "hitWith"), "screw": ("V_TOOL", "turnWith"), "twist": ("V_TOOL", "turnWith"),
-    "unscrew": ("V_TOOL", "loosenWith"),
+    # Tool uses, from the catalog: each one's own verb, then the others ("whack", "hammer in").
+    **{u.verb: ("V_TOOL", u.action) for u in TOOL_USES},
+    **{v: ("V_TOOL", u.action) for u in TOOL_USES for v in u.other_verbs},
     "use": ("V_USE", "use"), "try": ("V_USE", "use"), "go with": ("V_USE", "use"),
     # Changing a meal's food: "swap the grapes for fries" (the old food first).
     "swap": ("V_SWAP", "deliver"), "switch": ("V_SWAP", "deliver"), "exchange": ("V_SWAP", "deliver"),
@@ -182,10 +203,7 @@ VERBS = {
 
 # Moving by distance and heading where the world is continuous (no grid): one table each, which the lexicon,
 # the grammar's terminals and the planner's steps all read.
-COMPASS = {  # word -> compass bearing in degrees, 0 = north (up in every picture), 90 = east
-    "north": 0, "north east": 45, "northeast": 45, "east": 90, "south east": 135, "southeast": 135,
-    "south": 180, "south west": 225, "southwest": 225, "west": 270, "north west": 315, "northwest": 315,
-}
+COMPASS = HEADING_WORDS  # word -> compass bearing in degrees, 0 = north (up in every picture), 90 = east
 UNITS = {  # word -> metres
     "foot": 0.3048, "feet": 0.3048, "ft": 0.3048, "yard": 0.9144, "yards": 0.9144, "inch": 0.0254,
     "inches": 0.0254, "metre": 1.0, "metres": 1.0, "meter": 1.0, "meters": 1.0, "m": 1.0,
@@ -206,8 +224,3 @@ MOTION_WORDS = {
     **{w: "COMPASS" for w in COMPASS}, **{w: "UNIT" for w in UNITS}, **{w: "SENSE" for w in SENSES},
     **{w: "DEG" for w in DEGREE_WORDS},
 }
-# What each continuous motion does, as primitives: the planner's steps for them (planner/tasking.py).
-MOTION_ACTIONS = ("turn", "drive", "face", "driveHeading", "goThrough", "takePicture")
-
-# Directions on the map: (dx, dy) per step.
-DIRECTIONS = {"up": (0, 1), "down": (0, -1), "left": (-1, 0), "right": (1, 0)}

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 from planner.actions import ActionSchema
+from sim2d.catalog import GRID_MOVE, MOTIONS, TOOL_USES, ToolUse
 
 # Keyed by primitive name; a world offers some of these and the session plans with those.
 PRIMITIVES: dict[str, ActionSchema] = {
@@ -44,16 +45,20 @@ VARIANTS: dict[str, tuple[ActionSchema, ...]] = {
     ),),
 }
 
-# Working on a thing with a tool in hand; what a tool did cannot be undone.
-for _verb, _past in (("turnWith", "turned"), ("hitWith", "hit"), ("tightenWith", "tightened"), ("loosenWith", "loosened")):
-    PRIMITIVES[_verb] = ActionSchema(
-        _verb,
-        params=(("w", "workpiece"), ("t", "tool"), ("p", "place")),
+
+def tool_schema(use: ToolUse) -> ActionSchema:
+    """Working on a thing with a tool in hand, within reach at its place; what a tool did cannot be undone."""
+    return ActionSchema(
+        use.action,
+        params=(("w", use.workpiece), ("t", use.tool), ("p", "place")),
         pre=("at robot ?p", "on ?w ?p", "holding robot ?t"),
-        add=(f"{_past} ?w ?t",),
+        add=(use.goal_fact,),
         reversible=False,
         call=("w", "t"),
     )
+
+
+PRIMITIVES.update({use.action: tool_schema(use) for use in TOOL_USES})
 
 # An instructed action means reaching a state (paper §3.2: the goal is a state, the plan comes
 # from the planner). Each template is bound with the instruction's arguments in order.
@@ -65,10 +70,7 @@ GOALS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "retrieveFrom": (("?o", "?p"), ("holding robot ?o",)),
     "placeObject": (("?o", "?p"), ("on ?o ?p", "handempty robot")),
     # The tool stays in hand afterwards, so which tool was used can be seen in the state.
-    "turnWith": (("?w", "?t"), ("turned ?w ?t", "holding robot ?t")),
-    "hitWith": (("?w", "?t"), ("hit ?w ?t", "holding robot ?t")),
-    "tightenWith": (("?w", "?t"), ("tightened ?w ?t", "holding robot ?t")),
-    "loosenWith": (("?w", "?t"), ("loosened ?w ?t", "holding robot ?t")),
+    **{use.action: (("?w", "?t"), (use.goal_fact, "holding robot ?t")) for use in TOOL_USES},
 }
 
 # Actions the robot knows only as scripts (paper §4.1.2): without one it does not know how, and their
@@ -82,18 +84,10 @@ GOAL_PHRASES: dict[str, str] = {
     "graspObject": "pick up {0}",
     "retrieveFrom": "retrieve {0} from {1}",
     "placeObject": "put {0} on {1}",
-    "move": "move {0} {1}",
-    "turnWith": "turn {0} with {1}",
-    "hitWith": "hit {0} with {1}",
-    "tightenWith": "tighten {0} with {1}",
-    "loosenWith": "loosen {0} with {1}",
+    GRID_MOVE: "move {0} {1}",
+    **{use.action: use.goal_phrase for use in TOOL_USES},
     "deliver": "deliver {0}",
-    "turn": "turn {0} {1}",
-    "drive": "move {0} {1}",
-    "face": "face {0}",
-    "driveHeading": "go {0} {1}",
-    "goThrough": "go through {0}",
-    "takePicture": "take a picture",
+    **{m.action: m.goal_phrase for m in MOTIONS},
 }
 
 

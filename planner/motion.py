@@ -11,11 +11,11 @@ from dataclasses import dataclass
 from typing import Callable
 
 from nlu.semantics import Instruction
-from nlu.words import DIRECTIONS
 from planner.goal_manager import Task
 from planner.strips import GroundAction
+from sim2d.catalog import DIRECTIONS, RELATIVE_MOTIONS
 
-_RELATIVE = ("turn", "drive", "driveHeading")
+_RELATIVE = RELATIVE_MOTIONS
 _CLOSE = 0.02  # metres: less than this still to drive is nothing to drive
 _SMALL_TURN = 1.0  # degrees
 

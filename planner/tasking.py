@@ -11,7 +11,7 @@ from types import MappingProxyType
 from typing import Literal, Mapping, Protocol
 
 from nlu.semantics import Instruction
-from nlu.words import DIRECTIONS, MOTION_ACTIONS
+from sim2d.catalog import DIRECTIONS, MOTION_ACTIONS
 from planner.domain import Domain
 from planner.goal_manager import Task
 from planner.library import GOALS

@@ -2,8 +2,8 @@
 from __future__ import annotations
 
 from nlu import Entity
-from nlu.words import NUMBERS
 from sim2d import WorldSpec
+from sim2d.catalog import TOOL_USES, small_number, tool_use_by_verb
 
 
 def entities(spec: WorldSpec) -> list[Entity]:
@@ -26,7 +26,7 @@ def entities(spec: WorldSpec) -> list[Entity]:
         # A label the world file gives ("seven up") is a name said whole, and how the robot says it too.
         own = getattr(o, "label", "")
         label = f"the {own}" if own else " ".join(["the", *said, o.kind])
-        affords = tuple(f"{use}With" for use in getattr(o, "affords", ()))
+        affords = tuple(_tool_action(use) for use in getattr(o, "affords", ()))
         out.append(Entity(
             o.name, o.kind, getattr(o, "type", "object"), (own.lower(),) if own else (), descriptors, label,
             affords=affords, synonyms=synonyms.get(o.kind, ()),
@@ -36,12 +36,17 @@ def entities(spec: WorldSpec) -> list[Entity]:
 
 def meal_entities(spec: WorldSpec) -> list[Entity]:
     """Meals are goal states named by number: "meal number two" is its foods on the plate."""
-    words = {n: w for w, n in NUMBERS.items()}
-    return [meal_entity(words.get(m.number, str(m.number)), m.foods) for m in getattr(spec, "meals", ())]
+    return [meal_entity(small_number(m.number), m.foods) for m in getattr(spec, "meals", ())]
 
 
 def meal_entity(number_word: str, foods: tuple[str, ...]) -> Entity:
     return Entity(f"meal_{number_word}", "meal", "meal", (number_word,), (), f"meal number {number_word}", foods)
+
+
+def _tool_action(verb: str) -> str:
+    """The action of a tool use as the world file names it in `affords` ("hit" -> "hitWith")."""
+    use = tool_use_by_verb(verb)
+    return use.action if use is not None else f"{verb}With"  # none of the catalog's: the world file says so
 
 
 def locations(facts: frozenset[tuple[str, ...]]) -> dict[str, str]:
@@ -60,5 +65,5 @@ def objects_by_type(spec: WorldSpec) -> dict[str, list[str]]:
 
 
 # Predicate -> arity of the facts sim2d reads off the physics (documented in transcripts/README.md).
-FACT_VOCABULARY = {"at": 2, "on": 2, "holding": 2, "handempty": 1, "arm-up": 1, "cell": 3, "turned": 2, "hit": 2, "tightened": 2, "loosened": 2, "facing": 2,
-                   "on-floor": 1, "near": 2}
+FACT_VOCABULARY = {"at": 2, "on": 2, "holding": 2, "handempty": 1, "arm-up": 1, "cell": 3,
+                   **{use.past: 2 for use in TOOL_USES}, "facing": 2, "on-floor": 1, "near": 2}

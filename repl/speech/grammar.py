@@ -26,9 +26,7 @@ from lark.load_grammar import GrammarBuilder
 from nlu.confirm import NO, YES
 from nlu.lexicon import Lexicon
 from nlu.words import GENERAL_NOUNS
-
-_ONES = "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen fifteen sixteen seventeen eighteen nineteen".split()
-_TENS = "_ _ twenty thirty forty fifty sixty seventy eighty ninety".split()
+from sim2d.catalog import TENS as _TENS, TOOL_USES, number_in_words as number_words  # 25 -> "twenty five"
 
 # The most times a repeated part (`mod*`, `edit+`) is listened for: "the big red block", "no, sorry".
 MAX_REPEAT = 2
@@ -48,7 +46,7 @@ COMMON_PHRASES = {
     "V_GO": {"go", "drive", "head", "navigate", "travel", "walk"},
     "V_GRASP": {"grab", "grasp", "take"},
     "V_GIVE": {"pass", "get", "hand", "give", "bring"},
-    "V_TOOL": {"turn", "hit", "tighten", "loosen", "tap"},
+    "V_TOOL": {v for use in TOOL_USES for v in (use.verb, *use.heard_verbs)},
     "V_USE": {"use", "try"},
     "V_DELIVER": {"deliver", "make", "serve"},
     "V_PUT": {"put", "place", "drop"},
@@ -107,16 +105,6 @@ ANSWER_WEIGHT = 0.1
 # Requests and politeness around an instruction ("could you ... please"): listened for before and after
 # it, weighted low so they do not take the instruction's own words.
 SKIP_WEIGHT = 0.05
-
-
-def number_words(n: int) -> str:
-    """25 -> 'twenty five' (0..100)."""
-    if n == 100:
-        return "one hundred"
-    if n < 20:
-        return _ONES[n]
-    tens, ones = divmod(n, 10)
-    return _TENS[tens] + ("" if ones == 0 else " " + _ONES[ones])
 
 
 def spoken(phrase: tuple[str, ...]) -> tuple[str, ...]:

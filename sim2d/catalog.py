@@ -1,0 +1,156 @@
+"""The robot's fixed vocabulary, one frozen table per concept, which language, planner, simulator and speech derive from.
+
+A leaf module: it imports nothing of the project, so nlu, planner, sim2d and repl may all read it. A new tool
+use, heading, grid step or motion is one row here; the lexicon's verbs, the planner's schemas and goal
+phrases, the primitives, the world file's checks and the speech grammar follow from it.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class ToolUse:
+    """Working on a thing with a tool in hand: "hit the bolt with the hammer" is hitWith(bolt, hammer)."""
+
+    action: str  # the primitive and the instruction's action: "hitWith"
+    verb: str  # "hit": said, listened for, and the world file's word for it in a tool's `affords`
+    gerund: str  # "hitting": "the screwdriver is not for hitting"
+    past: str  # "hit": the fact it leaves, (past, workpiece, tool)
+    other_verbs: tuple[str, ...] = ()  # other verbs for it, understood when typed: "whack", "hammer in"
+    heard_verbs: tuple[str, ...] = ()  # those of the other verbs common enough to be listened for too: "tap"
+    workpiece: str = "workpiece"  # the type of the thing worked on (a planner type and a sem type)
+    tool: str = "tool"  # the type of the thing worked with
+
+    def __post_init__(self) -> None:
+        if not set(self.heard_verbs) <= set(self.other_verbs):
+            raise ValueError(f"{self.action}: heard_verbs {self.heard_verbs} must be among its other_verbs")
+
+    @property
+    def verbs(self) -> tuple[str, ...]:
+        """Every verb that names it, its own first."""
+        return (self.verb, *self.other_verbs)
+
+    @property
+    def goal_fact(self) -> str:
+        """The fact template it makes true, over its workpiece ?w and its tool ?t."""
+        return f"{self.past} ?w ?t"
+
+    @property
+    def goal_phrase(self) -> str:
+        """How the robot says it is asked to do it: "hit {0} with {1}"."""
+        return f"{self.verb} {{0}} with {{1}}"
+
+
+# The tool uses, each one row; the world file names them by verb in a tool's `affords`.
+TOOL_USES: tuple[ToolUse, ...] = (
+    ToolUse("turnWith", "turn", "turning", "turned", other_verbs=("screw", "twist")),
+    ToolUse("hitWith", "hit", "hitting", "hit", other_verbs=("tap", "whack", "bang", "knock", "hammer in"),
+            heard_verbs=("tap",)),
+    ToolUse("tightenWith", "tighten", "tightening", "tightened"),
+    ToolUse("loosenWith", "loosen", "loosening", "loosened", other_verbs=("unscrew",)),
+)
+
+
+def tool_uses() -> tuple[ToolUse, ...]:
+    """The tool uses as the table holds them now (read at call time, so a table extended in a test is seen)."""
+    return TOOL_USES
+
+
+def tool_use(action: str) -> ToolUse | None:
+    """The tool use of this action ("hitWith"), or None when the action is none."""
+    return next((u for u in TOOL_USES if u.action == action), None)
+
+
+def tool_use_by_verb(verb: str) -> ToolUse | None:
+    """The tool use the world file's word names ("hit"), or None."""
+    return next((u for u in TOOL_USES if u.verb == verb), None)
+
+
+@dataclass(frozen=True)
+class Heading:
+    """A compass heading: its word as the facts spell it, its bearing, and other ways of saying it."""
+
+    word: str  # "northwest", as World.facts says which way the robot faces
+    bearing: int  # compass degrees, 0 = north (+y, up in every picture), 90 = east (+x)
+    spoken: tuple[str, ...] = ()  # other ways to say it: "north west"
+
+
+HEADINGS: tuple[Heading, ...] = (
+    Heading("north", 0), Heading("northeast", 45, ("north east",)), Heading("east", 90),
+    Heading("southeast", 135, ("south east",)), Heading("south", 180), Heading("southwest", 225, ("south west",)),
+    Heading("west", 270), Heading("northwest", 315, ("north west",)),
+)
+COMPASS_WORDS: tuple[str, ...] = tuple(h.word for h in HEADINGS)  # clockwise from north
+BEARINGS: dict[str, int] = {h.word: h.bearing for h in HEADINGS}
+# Every way of saying a heading -> its bearing, the spoken forms before the word ("north east", "northeast").
+HEADING_WORDS: dict[str, int] = {w: h.bearing for h in HEADINGS for w in (*h.spoken, h.word)}
+
+
+@dataclass(frozen=True)
+class GridStep:
+    """A direction on a grid map and the cell a step that way moves by."""
+
+    word: str  # "left"
+    dx: int
+    dy: int  # +y is up
+
+
+GRID_STEPS: tuple[GridStep, ...] = (GridStep("up", 0, 1), GridStep("down", 0, -1), GridStep("left", -1, 0),
+                                    GridStep("right", 1, 0))
+DIRECTIONS: dict[str, tuple[int, int]] = {s.word: (s.dx, s.dy) for s in GRID_STEPS}
+
+
+@dataclass(frozen=True)
+class Motion:
+    """A continuous motion (the world has no grid): the primitives it is carried out by are planner/motion.py's."""
+
+    action: str  # "driveHeading"
+    goal_phrase: str  # how the robot says it: "go {0} {1}"
+    relative: bool = False  # where it ends depends on where it starts, so undoing it matters (paper §5)
+
+
+MOTIONS: tuple[Motion, ...] = (
+    Motion("turn", "turn {0} {1}", relative=True),
+    Motion("drive", "move {0} {1}", relative=True),
+    Motion("face", "face {0}"),
+    Motion("driveHeading", "go {0} {1}", relative=True),
+    Motion("goThrough", "go through {0}"),
+    Motion("takePicture", "take a picture"),
+)
+MOTION_ACTIONS: tuple[str, ...] = tuple(m.action for m in MOTIONS)
+RELATIVE_MOTIONS: tuple[str, ...] = tuple(m.action for m in MOTIONS if m.relative)
+# A move by grid steps is relative too; it is planned as a goal cell, not as a motion's steps.
+GRID_MOVE = "move"
+
+
+# Number words: the words numbers are made of, read by text2num (nlu/numbers.py), said by the speech grammar
+# and written back in words for small numbers ("meal number two").
+ONES: tuple[str, ...] = tuple(
+    "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen fifteen sixteen "
+    "seventeen eighteen nineteen".split())
+TENS: dict[int, str] = dict(enumerate("twenty thirty forty fifty sixty seventy eighty ninety".split(), start=2))
+SCALES: tuple[str, ...] = ("hundred", "thousand", "million")
+NUMBER_WORDS: tuple[str, ...] = (*ONES, *TENS.values(), *SCALES)
+SMALL_NUMBER_LIMIT = 10  # numbers up to this are written back in words; larger ones in digits
+# word -> value of the small numbers, and the inversion: value -> word.
+SMALL_NUMBERS: dict[str, int] = {ONES[n]: n for n in range(1, SMALL_NUMBER_LIMIT + 1)}
+SMALL_NUMBER_WORDS: dict[int, str] = {n: w for w, n in SMALL_NUMBERS.items()}
+
+
+def small_number(value: int | str) -> str:
+    """How the robot writes a number back: a small one in words ("two"), any other as digits ("12")."""
+    text = str(value)
+    return SMALL_NUMBER_WORDS.get(int(text), text) if text.isdigit() else text
+
+
+def number_in_words(n: int) -> str:
+    """25 -> 'twenty five', for 0 <= n <= 100."""
+    if not 0 <= n <= 100:
+        raise ValueError(f"{n} is not a number from 0 to 100")
+    if n == 100:
+        return f"one {SCALES[0]}"
+    if n < len(ONES):
+        return ONES[n]
+    tens, ones = divmod(n, 10)
+    return TENS[tens] + ("" if ones == 0 else " " + ONES[ones])
