@@ -1,9 +1,7 @@
-"""The robot's fixed vocabulary, one frozen table per concept, which language, planner, simulator and speech derive from.
-
-A leaf module: it imports nothing of the project, so nlu, planner, sim2d and repl may all read it. A new tool
-use, heading, grid step or motion is one row here; the lexicon's verbs, the planner's schemas and goal
-phrases, the primitives, the world file's checks and the speech grammar follow from it.
-"""
+"""The robot's fixed vocabulary, one frozen table per concept, which every layer derives from."""
+# A leaf module: it imports nothing of the project, so nlu, planner, sim2d and repl may all read it. A new tool
+# use, heading, grid step or motion is one row here; the lexicon's verbs, the planner's schemas and goal
+# phrases, the fact vocabulary, the primitives, the world file's checks and the speech grammar follow from it.
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -50,11 +48,6 @@ TOOL_USES: tuple[ToolUse, ...] = (
     ToolUse("tightenWith", "tighten", "tightening", "tightened"),
     ToolUse("loosenWith", "loosen", "loosening", "loosened", other_verbs=("unscrew",)),
 )
-
-
-def tool_uses() -> tuple[ToolUse, ...]:
-    """The tool uses as the table holds them now (read at call time, so a table extended in a test is seen)."""
-    return TOOL_USES
 
 
 def tool_use(action: str) -> ToolUse | None:
