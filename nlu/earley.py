@@ -10,9 +10,10 @@ from lark import Lark, Token as LarkToken, Tree
 from lark.exceptions import UnexpectedInput
 from lark.lexer import Lexer
 
+from nlu import words as W
 from nlu.lexicon import Token
 
-EDIT_KINDS = ("EDIT", "WAIT", "WELL", "NO", "INSTEAD", "CANCEL")
+EDIT_KINDS = W.EDIT_KINDS  # nlu/words.py holds the editing kinds
 
 
 class _TaggedLexer(Lexer):

@@ -12,7 +12,7 @@ from types import MappingProxyType
 from typing import Literal, Mapping
 
 from nlu.semantics import Instruction
-from nlu.words import DIRECTIONS, MOTION_ACTIONS
+from sim2d.catalog import DIRECTIONS, MOTION_ACTIONS
 from planner.course import Planned, Planner, plan_course
 from planner.library import GOALS
 from planner.actions import bind
