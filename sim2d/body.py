@@ -13,10 +13,11 @@ from .physics import (
     ALL, CAT_ROBOT, MAX_TURN, OBSTACLES, OVERHEAD_FILTER, ROBOT_GEAR_FORCE, ROBOT_MASS, ROBOT_PIVOT_FORCE,
     ROBOT_RADIUS, SWEEP_MARGIN,
 )
+from .catalog import COMPASS_WORDS
 from .scene import Scene
 from .world_file import RobotSpec
 
-COMPASS = ("north", "northeast", "east", "southeast", "south", "southwest", "west", "northwest")
+COMPASS = COMPASS_WORDS  # clockwise from north, 45 degrees apart: the index maths below relies on it
 FACING_WITHIN = 5.0  # degrees: ("facing", "robot", "east") holds only this close to due east
 
 

@@ -172,8 +172,6 @@ y = 1.2
 """
 
 
-@pytest.mark.skip(reason="sim2d/primitives.py and sim2d/world_file.py do not derive from the catalog yet: their "
-                         "TOOL_USES tables are wired after the sim2d split is merged (issue 22)")
 def test_a_new_tool_use_is_carried_out(tmp_path):
     world = tmp_path / "sink.toml"
     world.write_text(_SINK_WORLD)
@@ -190,7 +188,7 @@ _ONLY_IN_CATALOG = {
     *(w for h in C.HEADINGS for w in (h.word, *h.spoken)),
     *C.ONES[2:], *C.TENS.values(), *C.SCALES,
 }
-_NOT_YET_WIRED = {"sim2d/primitives.py", "sim2d/world_file.py", "sim2d/world.py"}
+_NOT_YET_WIRED: set[str] = set()
 
 
 def _strings(path: Path) -> list[tuple[int, str]]:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+from ..catalog import BEARINGS as COMPASS_BEARINGS, DIRECTIONS as GRID_DIRECTIONS
 from ..physics import EDGE, ROBOT_RADIUS
 from ..rooms import Rooms
 from .base import Primitive, Status, number
@@ -16,7 +17,7 @@ class Move(Primitive):
 
     name = "move"
     arity = 2
-    DIRECTIONS = {"up": (0.0, 1.0), "down": (0.0, -1.0), "left": (-1.0, 0.0), "right": (1.0, 0.0)}
+    DIRECTIONS = {word: (float(dx), float(dy)) for word, (dx, dy) in GRID_DIRECTIONS.items()}
     ARRIVED = 0.05  # success: within this of the target point...
     STOPPED = 0.05  # ...and slower than this (m/s)
 
@@ -232,8 +233,7 @@ class Turn(Primitive):
         world.body.brake()
 
 
-BEARINGS = {"north": 0.0, "northeast": 45.0, "east": 90.0, "southeast": 135.0, "south": 180.0,
-            "southwest": 225.0, "west": 270.0, "northwest": 315.0}
+BEARINGS = {word: float(bearing) for word, bearing in COMPASS_BEARINGS.items()}
 
 
 class Face(Turn):

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+from ..catalog import TOOL_USES as CATALOG_TOOL_USES
 from ..rooms import Rooms
 from .arm import ArmMove
 from .base import gone, object_arg, the
@@ -51,7 +52,7 @@ def tool_use(name: str, past: str) -> type[UseTool]:
     return type(name[0].upper() + name[1:], (UseTool,), {"name": name, "PAST": past, "__doc__": UseTool.__doc__})
 
 
-TOOL_USES = {"turnWith": "turned", "hitWith": "hit", "tightenWith": "tightened", "loosenWith": "loosened"}
+TOOL_USES = {use.action: use.past for use in CATALOG_TOOL_USES}  # action -> the fact its past tense names
 
 
 TOOL_PRIMITIVES = tuple(tool_use(name, past) for name, past in TOOL_USES.items())

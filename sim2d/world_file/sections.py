@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from ..catalog import TOOL_USES as CATALOG_TOOL_USES
 from .spec import DOORWAY, ConveyorSpec, ObjectSpec, PlaceSpec, RobotSpec, WallSpec, ZoneSpec
 from .table import NUM, Lines, Table, as_written
 
@@ -15,7 +16,7 @@ _CONVEYOR = {"y", "x0", "x1", "start", "station", "speed", "width"}
 _PLACE = {"name", "label", "kind", "x", "y", "width", "depth", "zone", "solid", "carried"}
 _ZONE = {"x", "y", "radius"}
 _OBJECT = {"name", "kind", "type", "colour", "shape", "size", "size_word", "on", "x", "y", "affords", "label"}
-TOOL_USES = ("turn", "hit", "tighten", "loosen")  # the tool primitives, turnWith ... loosenWith
+TOOL_USES = tuple(use.verb for use in CATALOG_TOOL_USES)  # what a tool `affords`: the tool primitives' verbs
 _WALL = {"x0", "y0", "x1", "y1", "thickness"}
 # A doorway's centre lies on a wall's line, within DOOR_ON_LINE of it, and at least DOOR_CLEAR from
 # every wall's centre line: a robot 0.5 m across fits through (the gap is then at least 0.6 m wide).
