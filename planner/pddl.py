@@ -164,14 +164,35 @@ def _pddl_type(t: str | None) -> str:
     return "object" if t is None else _TYPE_NAMES.get(t, t)
 
 
+@dataclass(frozen=True)
+class _Declarations:
+    """What the domain and the problem both declare, read from the schemas, the facts and the types."""
+
+    domain_name: str
+    parent: dict[str, str | None]  # planner type -> the type containing it (None: PDDL's root `object`)
+    type_of: dict[str, str]  # name -> the smallest type it is in
+    arity: dict[str, int]  # predicate -> its number of arguments
+    constants: dict[str, str | None]  # names the domain declares -> their type
+    actions: tuple[tuple[str, ActionSchema], ...]  # each schema with its own PDDL action name
+
+
 def export(schemas: list[ActionSchema], objects: dict[str, list[str]], state: frozenset[Fact], goal: Goal, *,
            world: str = "world", description: str = "", strips: bool = False) -> PddlTask:
     """The domain of the schemas and the problem of reaching `goal` from `state`, over `objects` (the
     planner's types: place, object, tool, ...). `strips`: free variables of deletes listed out, no forall."""
-    name = Names()
     parent, type_of = type_tree(objects)
-    domain_name = "doinstead-" + re.sub(r"[^a-z0-9-]", "-", world.lower())
-    # Predicates and their arities, from the schemas and the facts.
+    declared = _Declarations("doinstead-" + re.sub(r"[^a-z0-9-]", "-", world.lower()), parent, type_of,
+                             _arities(schemas, state | goal.holds | goal.absent),
+                             _constants(schemas, objects, type_of, strips), _action_names(schemas))
+    # One renaming for both files, made in the order names are first written: the domain's, then the problem's.
+    name = Names()
+    domain = _domain(declared, objects, world, strips, name)
+    problem = _problem(declared, state, goal, description, name)
+    return PddlTask(domain, problem, name.back(), {n.lower(): s for n, s in declared.actions})
+
+
+def _arities(schemas: list[ActionSchema], facts: frozenset[Fact]) -> dict[str, int]:
+    """Predicates and their arities, from the schemas and the facts."""
     arity: dict[str, int] = {}
 
     def note(pred: str, n: int) -> None:
@@ -182,12 +203,17 @@ def export(schemas: list[ActionSchema], objects: dict[str, list[str]], state: fr
         for t in (*s.pre, *s.add, *s.delete):
             words = t.split()
             note(words[0], len(words) - 1)
-    for f in state | goal.holds | goal.absent:
+    for f in facts:
         note(f[0], len(f) - 1)
     for pred in arity:
         if not _NAME.match(pred):
             raise PddlError(f"the predicate {pred} is not a PDDL name")
-    # Constants: the names schemas write literally ('robot'), and with `strips` what free variables range over.
+    return arity
+
+
+def _constants(schemas: list[ActionSchema], objects: dict[str, list[str]], type_of: dict[str, str],
+               strips: bool) -> dict[str, str | None]:
+    """The names schemas write literally ('robot'), and with `strips` what free variables range over."""
     constants: dict[str, str | None] = {}
     for s in schemas:
         for t in (*s.pre, *s.add, *s.delete):
@@ -197,16 +223,24 @@ def export(schemas: list[ActionSchema], objects: dict[str, list[str]], state: fr
                         constants[x] = type_of.get(x)
                 elif not w.startswith("?"):
                     constants.setdefault(w, type_of.get(w))
-    # Action names: a primitive's variants (picking up from the floor) need names of their own.
-    action_names: dict[str, ActionSchema] = {}
-    pddl_action: list[tuple[str, ActionSchema]] = []
+    return constants
+
+
+def _action_names(schemas: list[ActionSchema]) -> tuple[tuple[str, ActionSchema], ...]:
+    """Each schema's PDDL name: a primitive's variants (picking up from the floor) need names of their own."""
+    taken: set[str] = set()
+    named = []
     for s in schemas:
         n, k = s.name, 2
-        while n.lower() in action_names:
+        while n.lower() in taken:
             n, k = f"{s.name}-{k}", k + 1
-        action_names[n.lower()] = s
-        pddl_action.append((n, s))
+        taken.add(n.lower())
+        named.append((n, s))
+    return tuple(named)
 
+
+def _domain(declared: _Declarations, objects: dict[str, list[str]], world: str, strips: bool, name: Names) -> str:
+    schemas = [s for _, s in declared.actions]
     requirements = [":strips", ":typing"]
     if not strips and any(":" in w for s in schemas for t in s.delete for w in t.split() if w.startswith("?")):
         requirements.append(":conditional-effects")  # PDDL files a forall in an effect under it
@@ -215,55 +249,68 @@ def export(schemas: list[ActionSchema], objects: dict[str, list[str]], state: fr
         "(planner/library.py).",
         "; A delete of 'every object of a type' (wherever the robot was) is "
         + ("listed out over the world's objects." if strips else "a forall."),
-        f"(define (domain {domain_name})",
+        f"(define (domain {declared.domain_name})",
         f"  (:requirements {' '.join(requirements)})",
+        "  (:types " + "\n           ".join(_type_lines(declared.parent)) + ")",
     ]
+    if declared.constants:
+        d.append("  (:constants " + _typed(declared.constants, name) + ")")
+    preds = " ".join("(" + " ".join([q, *(f"?a{i}" for i in range(n))]) + ")" for q, n in sorted(declared.arity.items()))
+    d.append(f"  (:predicates {preds})")
+    for n, s in declared.actions:
+        d += _action(n, s, objects, strips, name)
+    d.append(")")
+    return "\n".join(d) + "\n"
+
+
+def _type_lines(parent: dict[str, str | None]) -> list[str]:
+    """'place tool - thing', one line per parent type, PDDL's root first."""
     children: dict[str | None, list[str]] = {}
     for t, up in parent.items():
         children.setdefault(up, []).append(t)
-    type_lines = []
-    for up in [None, *parent]:
-        if children.get(up):
-            type_lines.append(" ".join(_pddl_type(c) for c in children[up]) + " - " + _pddl_type(up))
-    d.append("  (:types " + "\n           ".join(type_lines) + ")")
-    if constants:
-        d.append("  (:constants " + _typed(constants, name) + ")")
-    preds = " ".join("(" + " ".join([q, *(f"?a{i}" for i in range(n))]) + ")" for q, n in sorted(arity.items()))
-    d.append(f"  (:predicates {preds})")
-    for n, s in pddl_action:
-        params = " ".join(f"?{v} - {_pddl_type(t)}" for v, t in s.params)
-        pre = [" ".join(_template(t, name)) for t in s.pre]
-        eff = [" ".join(_template(t, name)) for t in s.add]
-        for t in s.delete:
-            atom = _template(t, name)
-            free = [w for w in atom[1:] if w.startswith("?") and ":" in w]
-            if not free:
-                eff.append(f"not ({' '.join(atom)})")
-            elif strips:
-                binding = {f"?{v}": f"?{v}" for v, _ in s.params}
-                for f in bind(t, binding, objects):
-                    eff.append("not " + _fact(f, name, {w: w for w in f if w.startswith("?")}))
-            else:
-                typed = " ".join(f"{w.split(':')[0]} - {_pddl_type(w.split(':', 1)[1])}" for w in dict.fromkeys(free))
-                plain = " ".join(w.split(":")[0] for w in atom)
-                eff.append(f"forall ({typed}) (not ({plain}))")
-        d.append(f"  (:action {n}")
-        d.append(f"    :parameters ({params})")
-        d.append(f"    :precondition (and {' '.join(f'({x})' for x in pre)})".replace("(and )", "(and)"))
-        d.append(f"    :effect (and {' '.join(f'({x})' for x in eff)}))".replace("(and )", "(and)"))
-    d.append(")")
+    return [" ".join(_pddl_type(c) for c in children[up]) + " - " + _pddl_type(up)
+            for up in [None, *parent] if children.get(up)]
 
-    # The problem: every typed name, and any other name the facts use (the robot, grid numbers).
-    declared: dict[str, str | None] = {x: t for x, t in type_of.items() if x not in constants}
+
+def _action(pddl_name: str, s: ActionSchema, objects: dict[str, list[str]], strips: bool, name: Names) -> list[str]:
+    params = " ".join(f"?{v} - {_pddl_type(t)}" for v, t in s.params)
+    pre = [" ".join(_template(t, name)) for t in s.pre]
+    eff = [" ".join(_template(t, name)) for t in s.add]
+    for t in s.delete:
+        eff += _delete(t, s, objects, strips, name)
+    return [f"  (:action {pddl_name}",
+            f"    :parameters ({params})",
+            f"    :precondition (and {' '.join(f'({x})' for x in pre)})".replace("(and )", "(and)"),
+            f"    :effect (and {' '.join(f'({x})' for x in eff)}))".replace("(and )", "(and)")]
+
+
+def _delete(t: str, s: ActionSchema, objects: dict[str, list[str]], strips: bool, name: Names) -> list[str]:
+    """A delete's effects: one, or with a free variable a forall (`strips`: one per object it ranges over)."""
+    atom = _template(t, name)
+    free = [w for w in atom[1:] if w.startswith("?") and ":" in w]
+    if not free:
+        return [f"not ({' '.join(atom)})"]
+    if strips:
+        binding = {f"?{v}": f"?{v}" for v, _ in s.params}
+        return ["not " + _fact(f, name, {w: w for w in f if w.startswith("?")}) for f in bind(t, binding, objects)]
+    typed = " ".join(f"{w.split(':')[0]} - {_pddl_type(w.split(':', 1)[1])}" for w in dict.fromkeys(free))
+    plain = " ".join(w.split(":")[0] for w in atom)
+    return [f"forall ({typed}) (not ({plain}))"]
+
+
+def _problem(declared: _Declarations, state: frozenset[Fact], goal: Goal, description: str, name: Names) -> str:
+    """The problem: every typed name, and any other name the facts use (the robot, grid numbers)."""
+    constants = declared.constants
+    objects: dict[str, str | None] = {x: t for x, t in declared.type_of.items() if x not in constants}
     for f in sorted(state | goal.holds | goal.absent):
         for w in f[1:]:
-            if w not in constants and w not in declared:
-                declared[w] = None
+            if w not in constants and w not in objects:
+                objects[w] = None
     p: list[str] = [f"; {description}" if description else "; The robot's task", "(define (problem doinstead-task)",
-                    f"  (:domain {domain_name})"]
+                    f"  (:domain {declared.domain_name})"]
     if goal.absent:
         p.append("  (:requirements :negative-preconditions)")
-    p.append("  (:objects " + _typed(declared, name) + ")")
+    p.append("  (:objects " + _typed(objects, name) + ")")
     p.append("  ; the facts observed now")
     p.append("  (:init " + "\n         ".join(_fact(f, name) for f in sorted(state)) + ")")
     if goal.order:
@@ -272,8 +319,7 @@ def export(schemas: list[ActionSchema], objects: dict[str, list[str]], state: fr
         p.append("  ; PDDL has no order of goals, so a planner may reach them in any order.")
     parts = [_fact(f, name) for f in sorted(goal.holds)] + [f"(not {_fact(f, name)})" for f in sorted(goal.absent)]
     p.append("  (:goal (and " + " ".join(parts) + ")))")
-    return PddlTask("\n".join(d) + "\n", "\n".join(p) + "\n", name.back(),
-                    {k: s for k, s in action_names.items()})
+    return "\n".join(p) + "\n"
 
 
 def _typed(names: dict[str, str | None], name: Names) -> str:

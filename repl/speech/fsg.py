@@ -177,9 +177,31 @@ def compile_jsgf(jsgf: str) -> Fsg:
     return _reduce(fsg)
 
 
+_Words = dict[int, set[tuple[str, float, int]]]
+_Nulls = dict[int, set[tuple[float, int]]]
+
+
+@dataclass(frozen=True)
+class _Graph:
+    """An FSG's transitions between the steps of its reduction: word moves, empty moves, start and final."""
+
+    words: _Words
+    nulls: _Nulls
+    start: int
+    final: int
+
+
 def _reduce(fsg: Fsg) -> Fsg:
     """The same weighted sentences in fewer states and transitions."""
-    # 1. A state whose only way on is one certain empty move is the state it moves to.
+    graph = _without_certain_empty_moves(fsg)
+    # States that go on the same way are one: merged from the end back (the grammar has no loops), before
+    # the empty paths are made single moves and again after.
+    graph = _merge(_with_empty_paths_as_moves(_merge(graph)))
+    return _renumbered(graph)
+
+
+def _without_certain_empty_moves(fsg: Fsg) -> _Graph:
+    """A state whose only way on is one certain empty move is the state it moves to."""
     alias: dict[int, int] = {}
     for a, ns in fsg.nulls.items():
         if len(ns) == 1 and a not in fsg.words and a not in (fsg.start, fsg.final):
@@ -198,11 +220,13 @@ def _reduce(fsg: Fsg) -> Fsg:
 
     words = {a: {(w, p, find(b)) for w, p, b in ts} for a, ts in fsg.words.items() if a not in alias}
     nulls = {a: {(p, find(b)) for p, b in ts} for a, ts in fsg.nulls.items() if a not in alias}
-    start, final = find(fsg.start), find(fsg.final)
-    # 2. States that go on the same way are one: merged from the end back (the grammar has no loops).
-    words, nulls, start, final = _merge(words, nulls, start, final)
-    # 3. Every empty path made one move (pocketsphinx follows one empty move at a time, its best path);
-    # moves to states from which no word and no end can be reached are dropped.
+    return _Graph(words, nulls, find(fsg.start), find(fsg.final))
+
+
+def _with_empty_paths_as_moves(graph: _Graph) -> _Graph:
+    """Every empty path made one move (pocketsphinx follows one empty move at a time, its best path); moves
+    to states from which no word and no end can be reached are dropped."""
+    nulls = graph.nulls
     closure: dict[int, dict[int, float]] = {}
 
     def reach(s: int) -> dict[int, float]:
@@ -219,11 +243,14 @@ def _reduce(fsg: Fsg) -> Fsg:
 
     for s in list(nulls):
         reach(s)
-    live = {s for s in words} | {final}
-    nulls = {s: {(p, t) for t, p in closure[s].items() if t in live and t != s} for s in nulls}
-    nulls = {s: ts for s, ts in nulls.items() if ts}
-    words, nulls, start, final = _merge(words, nulls, start, final)
-    # 4. Numbered afresh, keeping only what the start reaches.
+    live = {s for s in graph.words} | {graph.final}
+    moves = {s: {(p, t) for t, p in closure[s].items() if t in live and t != s} for s in nulls}
+    return _Graph(graph.words, {s: ts for s, ts in moves.items() if ts}, graph.start, graph.final)
+
+
+def _renumbered(graph: _Graph) -> Fsg:
+    """The FSG numbered afresh (start 0, final 1), keeping only what the start reaches."""
+    words, nulls, start, final = graph.words, graph.nulls, graph.start, graph.final
     seen, todo = {start}, [start]
     while todo:
         s = todo.pop()
@@ -242,9 +269,9 @@ def _reduce(fsg: Fsg) -> Fsg:
     return out
 
 
-def _merge(words: dict[int, set[tuple[str, float, int]]], nulls: dict[int, set[tuple[float, int]]],
-           start: int, final: int) -> tuple[dict[int, set[tuple[str, float, int]]], dict[int, set[tuple[float, int]]], int, int]:
+def _merge(graph: _Graph) -> _Graph:
     """Each state taken for the first state with the same transitions to the same (merged) states."""
+    words, nulls, start, final = graph.words, graph.nulls, graph.start, graph.final
     rep: dict[int, int] = {}
     seen: dict[object, int] = {}
     done: set[int] = set()
@@ -267,8 +294,8 @@ def _merge(words: dict[int, set[tuple[str, float, int]]], nulls: dict[int, set[t
             rep[s] = seen.setdefault(key, s)
 
     visit(start)
-    words2: dict[int, set[tuple[str, float, int]]] = {}
-    nulls2: dict[int, set[tuple[float, int]]] = {}
+    words2: _Words = {}
+    nulls2: _Nulls = {}
     for s, r in rep.items():
         if r != s:
             continue
@@ -278,4 +305,4 @@ def _merge(words: dict[int, set[tuple[str, float, int]]], nulls: dict[int, set[t
             ns = {(p, rep.get(b, b)) for p, b in nulls[s] if rep.get(b, b) != s}
             if ns:
                 nulls2[s] = ns
-    return words2, nulls2, rep.get(start, start), rep.get(final, final)
+    return _Graph(words2, nulls2, rep.get(start, start), rep.get(final, final))

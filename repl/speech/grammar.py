@@ -18,14 +18,14 @@ from dataclasses import dataclass, field
 from importlib import resources
 from typing import Callable
 
-from lark import Token as LarkToken, Tree
+from lark import Tree
 from lark.exceptions import GrammarError
-from lark.grammar import NonTerminal, Terminal
 from lark.load_grammar import GrammarBuilder
 
 from nlu.confirm import NO, YES
 from nlu.lexicon import Lexicon
 from nlu.words import GENERAL_NOUNS
+from repl.speech.jsgf_rules import CannotFollow, Tuning, jsgf_rules
 
 _ONES = "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen fifteen sixteen seventeen eighteen nineteen".split()
 _TENS = "_ _ twenty thirty forty fifty sixty seventy eighty ninety".split()
@@ -219,33 +219,45 @@ def build(lexicon: Lexicon, known: Callable[[str], bool] | None = None, grammar_
     key = vocabulary_key(lexicon, grid)
     if not words:
         return SpeechGrammar("", [], missing, key, structured=False)
-    word_loop = "( " + " | ".join(_token(w) for w in words) + " )+"
+    rules, fallback = _sentence_rules(lexicon, by_kind, grammar_text, grid)
+    structured = rules is not None and not loop
+    if structured:
+        body = _utterance(by_kind, answers, rules)
+    else:
+        body = [f"public <utterance> = ( {' | '.join(_token(w) for w in words)} )+;"]
+    jsgf = "\n".join(["#JSGF V1.0;", "", "grammar doinstead;", "", *body]) + "\n"
+    return SpeechGrammar(jsgf, words, missing, key, structured=structured, fallback=fallback)
+
+
+def _sentence_rules(lexicon: Lexicon, by_kind: dict[str, list[tuple[str, ...]]], grammar_text: str | None,
+                    grid: bool | None) -> tuple[dict[str, str] | None, str]:
+    """The lark grammar's rules as JSGF rules for this world, or None and why they could not be made."""
     things = _descriptions(lexicon, by_kind)
     text = grammar_text or resources.files("nlu").joinpath("grammar.lark").read_text()
     unheard = {r for r, need in NEEDS.items() if not need & features(lexicon, grid)}
-    fallback = ""
     try:
-        rules = _from_lark(text, by_kind, {"np": things} if things else {}, unheard)
-    except _CannotFollow as err:  # a grammar being edited, say: the word loop, and the person is told why
-        rules, fallback = None, str(err)
-    lines = ["#JSGF V1.0;", "", "grammar doinstead;", ""]
-    if rules is None or loop:
-        lines.append(f"public <utterance> = {word_loop};")
+        rules = jsgf_rules(_lark_rules(text), _terminal_bodies(by_kind), {"np": things} if things else {}, unheard,
+                           _tuning())
+    except CannotFollow as err:  # a grammar being edited, say: the word loop, and the person is told why
+        return None, str(err)
+    return rules, ""
+
+
+def _utterance(by_kind: dict[str, list[tuple[str, ...]]], answers: list[str], rules: dict[str, str]) -> list[str]:
+    """The JSGF lines of what is listened for: a sentence of the rules, a request around it, or an answer."""
+    lines = []
+    skip = _alts(by_kind.get("SKIP", []), "SKIP") if by_kind.get("SKIP") else ""
+    sentence = "[ <lead> ] <start> [ <lead> ]" if skip else "<start>"
+    if answers:
+        lines.append(f"public <utterance> = ( /1/ {sentence} | /{ANSWER_WEIGHT:g}/ <answer> );")
+        lines.append(f"<answer> = {' | '.join(' '.join(_token(w) for w in a.split()) for a in answers)};")
     else:
-        skip = _alts(by_kind.get("SKIP", []), "SKIP") if by_kind.get("SKIP") else ""
-        sentence = "[ <lead> ] <start> [ <lead> ]" if skip else "<start>"
-        if answers:
-            lines.append(f"public <utterance> = ( /1/ {sentence} | /{ANSWER_WEIGHT:g}/ <answer> );")
-            lines.append(f"<answer> = {' | '.join(' '.join(_token(w) for w in a.split()) for a in answers)};")
-        else:
-            lines.append(f"public <utterance> = {sentence};")
-        if skip:
-            # "could you ... please": heard around the sentence, never instead of its words
-            lines.append(f"<lead> = /1/ <NULL> | /{SKIP_WEIGHT:g}/ <T_SKIP>;")
-            lines.append(f"<T_SKIP> = {skip};")
-        lines += [f"<{name}> = {body};" for name, body in rules.items()]
-    return SpeechGrammar("\n".join(lines) + "\n", words, missing, key, structured=rules is not None and not loop,
-                         fallback=fallback)
+        lines.append(f"public <utterance> = {sentence};")
+    if skip:
+        # "could you ... please": heard around the sentence, never instead of its words
+        lines.append(f"<lead> = /1/ <NULL> | /{SKIP_WEIGHT:g}/ <T_SKIP>;")
+        lines.append(f"<T_SKIP> = {skip};")
+    return lines + [f"<{name}> = {body};" for name, body in rules.items()]
 
 
 def _descriptions(lexicon: Lexicon, by_kind: dict[str, list[tuple[str, ...]]]) -> str:
@@ -290,50 +302,8 @@ def _descriptions(lexicon: Lexicon, by_kind: dict[str, list[tuple[str, ...]]]) -
 NOT_A_LATER_STEP = ("use",)
 
 
-def _later_steps(bodies: dict[str, str | None]) -> None:
-    seq, instr = bodies.get("sequence"), bodies.get("instruction")
-    if not seq or not instr or not seq.startswith("<instruction> "):
-        return
-    alts = [a for a in instr.strip("( )").split(" | ") if a.strip("<>") not in NOT_A_LATER_STEP]
-    bodies["later_step"] = "( " + " | ".join(alts) + " )"
-    rest = seq[len("<instruction> "):]
-    rest = re.sub(r"\( <instruction> \| <part> \)|\( <part> \| <instruction> \)|<instruction>", "<later_step>", rest)
-    bodies["sequence"] = "<instruction> " + rest
-
-
-class _CannotFollow(Exception):
-    pass
-
-
-def _optional(node: object) -> bool:
-    return isinstance(node, Tree) and (node.data == "maybe" or (
-        node.data == "expr" and str(node.children[1]) == "?"))
-
-
-def _weight(alternative: object) -> float:
-    """An alternative's weight in ALTERNATIVE_WEIGHTS, by its alias or the one rule it is."""
-    node = alternative
-    if isinstance(node, Tree) and node.data == "alias":
-        name = node.children[1]
-        if str(name) in ALTERNATIVE_WEIGHTS:
-            return ALTERNATIVE_WEIGHTS[str(name)]
-        node = node.children[0]
-    while isinstance(node, Tree) and node.data in ("expansion", "value") and len(node.children) == 1:
-        node = node.children[0]
-    return ALTERNATIVE_WEIGHTS.get(node.name, 1.0) if isinstance(node, NonTerminal) else 1.0
-
-
 def _token(word: str) -> str:
     return word if re.fullmatch(r"[a-z0-9']+", word) else f'"{word}"'
-
-
-def _repeat(inner: str, least: int) -> str:
-    """inner at least `least` and at most MAX_REPEAT times: `a [ a [ a ] ]`, each time more weighing
-    REPEAT_WEIGHT against none ("i mean try the pliers" was heard as "i mean actually the pliers")."""
-    optional = ""
-    for _ in range(MAX_REPEAT - least):
-        optional = f"( /1/ <NULL> | /{REPEAT_WEIGHT:g}/ {inner}{' ' + optional if optional else ''} )"
-    return " ".join([inner] * least + ([optional] if optional else []))
 
 
 def _alts(phrases: list[tuple[str, ...]], kind: str = "") -> str:
@@ -345,134 +315,31 @@ def _alts(phrases: list[tuple[str, ...]], kind: str = "") -> str:
     return " | ".join(said)
 
 
-def _from_lark(text: str, by_kind: dict[str, list[tuple[str, ...]]], things: dict[str, str],
-               unheard: set[str] | frozenset[str] = frozenset()) -> dict[str, str]:
-    """Each lark rule as a JSGF rule body; a terminal becomes <T_KIND>, the phrases of that kind. Parts that
-    cannot be said (a terminal with no phrases) are pruned, and rules left with nothing are dropped.
-    `things` maps a noun-phrase rule to the world's descriptions, which replace its alternatives built
-    from modifiers and nouns (those naming NOUN, ONE or another rule); the rest (pronouns) stay. Rules in
-    `unheard` are pruned like parts that cannot be said."""
+def _tuning() -> Tuning:
+    """The tables above, as the rules' conversion takes them."""
+    return Tuning(MAX_REPEAT, REPEAT_WEIGHT, ALTERNATIVE_WEIGHTS, OPTIONAL_AFTER, NOT_A_LATER_STEP)
+
+
+def _lark_rules(text: str) -> dict[str, Tree]:
+    """The lark grammar's rules by name, as lark itself loads them."""
     try:
         builder = GrammarBuilder()
         builder.load_grammar(text, "<nlu>")
         grammar = builder.build()
     except GrammarError as err:  # what lark says of a grammar it cannot load: one being edited, say
-        raise _CannotFollow(str(err).strip().splitlines()[0] if str(err).strip() else "lark could not load it") from None
-    defs = {str(name): tree for name, _params, tree, _opts in grammar.rule_defs}
-    if "start" not in defs:
-        raise _CannotFollow("no start rule")
-    bodies: dict[str, str | None] = {}
-    visiting: set[str] = set()
-    current: list[str] = []  # the rules being converted, innermost last
+        raise CannotFollow(str(err).strip().splitlines()[0] if str(err).strip() else "lark could not load it") from None
+    return {str(name): tree for name, _params, tree, _opts in grammar.rule_defs}
 
-    def rule(name: str) -> str | None:
-        if name in bodies:
-            return None if bodies[name] is None else f"<{name}>"
-        if name in visiting:
-            return f"<{name}>"  # recursion: JSGF allows it (right-recursive only in pocketsphinx)
-        if name not in defs:
-            raise _CannotFollow(f"rule {name} not defined")
-        if name in unheard:
-            bodies[name] = None
-            return None
-        visiting.add(name)
-        current.append(name)
-        if name in things:
-            for kind in re.findall(r"<T_(\w+)>", things[name]):
-                terminal(kind)  # the descriptions name terminals ("the", "other") the rules may not reach
-            bodies[name] = _noun_phrase(defs[name], things[name])
-        else:
-            bodies[name] = conv(defs[name])
-        visiting.discard(name)
-        current.pop()
-        return None if bodies[name] is None else f"<{name}>"
 
-    def terminal(name: str) -> str | None:
-        key = f"T_{name}"
-        if key not in bodies:
-            phrases = by_kind.get(name, [])
-            if name == "NUM":  # the digits the lexicon has, said as number words
-                values = {n for n in range(101) if spoken((str(n),)) in phrases}
-                rest = [p for p in phrases if p not in {spoken((str(n),)) for n in values}]
-                body = " | ".join(x for x in (_numbers(values) if values else "", _alts(rest)) if x)
-                bodies[key] = body or None
-            else:
-                bodies[key] = _alts(phrases, name) if phrases else None
-        return None if bodies[key] is None else f"<{key}>"
+def _terminal_bodies(by_kind: dict[str, list[tuple[str, ...]]]) -> Callable[[str], str | None]:
+    """How each terminal kind is said: its phrases (NUM: the digits the lexicon has, as number words)."""
 
-    def conv(node: object) -> str | None:
-        if isinstance(node, NonTerminal):
-            return rule(node.name)
-        if isinstance(node, Terminal):
-            return terminal(node.name)
-        if not isinstance(node, Tree):
-            raise _CannotFollow(f"unexpected {node!r}")
-        if node.data == "value":
-            return conv(node.children[0])
-        if node.data == "alias":
-            return conv(node.children[0])
-        if node.data == "expansions":
-            weighed = [(_weight(c), a or "<NULL>") for c, a in ((c, conv(c)) for c in node.children) if a is not None]
-            if not weighed:
-                return None
-            if len(weighed) == 1:
-                return weighed[0][1]
-            if any(w != 1.0 for w, _ in weighed):
-                return "( " + " | ".join(f"/{w:g}/ {a}" for w, a in weighed) + " )"
-            return "( " + " | ".join(a for _, a in weighed) + " )"
-        if node.data == "expansion":
-            parts, passed = [], []
-            for c in node.children:
-                part = conv(c)
-                weight = next((OPTIONAL_AFTER[(current[-1], p)] for p in passed if (current[-1], p) in OPTIONAL_AFTER), None)
-                if weight is not None and part and part.startswith("[ ") and _optional(c):
-                    part = f"( /1/ <NULL> | /{weight:g}/ {part[2:-2]} )"
-                parts.append(part)
-                named = c.children[0] if isinstance(c, Tree) and c.data == "value" else c
-                if isinstance(named, NonTerminal):
-                    passed.append(named.name)
-            if any(p is None for p in parts):
-                return None
-            return " ".join(p for p in parts if p)  # "" when every part is optional and unsayable
-        if node.data == "maybe":
-            inner = conv(node.children[0])
-            return "" if inner is None else f"[ {inner} ]"
-        if node.data == "expr":
-            inner = conv(node.children[0])
-            op = node.children[1]
-            op = str(op) if isinstance(op, LarkToken) else op
-            if op == "?":
-                return "" if inner is None else f"[ {inner} ]"
-            # Repetition is bounded: pocketsphinx's search slows and strays on open Kleene loops.
-            if op == "*":
-                return "" if inner is None else _repeat(inner, 0)
-            if op == "+":
-                return None if inner is None else _repeat(inner, 1)
-            raise _CannotFollow(f"operator {op!r}")
-        raise _CannotFollow(f"lark construct {node.data!r}")
+    def body(name: str) -> str | None:
+        phrases = by_kind.get(name, [])
+        if name != "NUM":
+            return _alts(phrases, name) if phrases else None
+        values = {n for n in range(101) if spoken((str(n),)) in phrases}
+        rest = [p for p in phrases if p not in {spoken((str(n),)) for n in values}]
+        return " | ".join(x for x in (_numbers(values) if values else "", _alts(rest)) if x) or None
 
-    def _noun_phrase(tree: Tree, described: str) -> str:
-        kept = [described]
-        for alt in tree.children if tree.data == "expansions" else [tree]:
-            if alt.data == "alias":  # `-> described`: the name after the arrow is no part of what is said
-                alt = alt.children[0]
-            refs = list(alt.scan_values(lambda v: isinstance(v, (Terminal, NonTerminal))))
-            if any(isinstance(v, NonTerminal) or v.name in ("NOUN", "ONE") for v in refs):
-                continue
-            body = conv(alt)
-            if body:
-                kept.append(body)
-        return kept[0] if len(kept) == 1 else "( " + " | ".join(kept) + " )"
-
-    if rule("start") is None:
-        raise _CannotFollow("nothing can be said")
-    _later_steps(bodies)
-    # Only the rules the start reaches (a terminal met in a part that was then pruned is not), and an empty
-    # body ("" from an optional that cannot be said) is <NULL> in JSGF.
-    reached, todo = {"start"}, ["start"]
-    while todo:
-        for ref in re.findall(r"<(\w+)>", bodies.get(todo.pop()) or ""):
-            if ref not in reached and ref != "NULL":
-                reached.add(ref)
-                todo.append(ref)
-    return {name: (body or "<NULL>") for name, body in bodies.items() if body is not None and name in reached}
+    return body
