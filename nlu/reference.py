@@ -80,45 +80,78 @@ def resolve(
     allowed = FILLS.get(sem_type, (sem_type,))
     pool = [e for e in entities if e.sem_type in allowed and (not among or e.symbol in among) and e.symbol not in reject]
     if ref.pronoun == "it":
-        last = discourse.latest(sem_type)
-        if last is not None and last in pool:
-            return last
-        exact = [e for e in pool if e.sem_type == sem_type]
-        if len(exact) == 1:  # nothing said yet, but only one thing of the slot's own type: the bolt
-            return exact[0]
-        return Problem("What do you mean by 'it'?", candidates=tuple(e.symbol for e in pool))
+        return _it(sem_type, pool, discourse)
     want_head = ref.head
     if want_head is None and ref.pronoun == "one":
         last = discourse.latest(sem_type)
         want_head = head or (last.kind if last else None)
-    before: tuple[str, ...] = ()
-    if ref.other:
-        before = exclude or tuple(e.symbol for e in reversed(discourse.mentioned)
-                                  if e in pool and _matches(e, want_head, ref.mods))[:1]
-        pool = [e for e in pool if e.symbol not in before]
-    candidates = [e for e in pool if _matches(e, want_head, ref.mods)]
-    if not candidates and ref.other and ref.head is None:
-        # "the other one" when there is no other of its kind: another thing of the same type (another tool)
-        types = {e.sem_type for e in entities if e.symbol in before}
-        candidates = [e for e in pool if e.sem_type in types and _matches(e, None, ref.mods)]
-        want_head = None
+    fit = _fitting(ref, want_head, pool, entities, discourse, exclude)
+    candidates = fit.candidates
     if on is not None and where is not None:
         here = [e for e in candidates if where(e.symbol) == on]
         if not here and candidates:
-            return Problem(f"I don't see {_article(' '.join([*ref.mods, want_head or 'one']))} there.")
+            return Problem(f"I don't see {_article(' '.join([*ref.mods, fit.head or 'one']))} there.")
         candidates = here
     preferred = [e for e in candidates if e.symbol in prefer]
     if len(candidates) == 1 or (candidates and not ref.definite):
         return (preferred or candidates)[0]  # "a box": any box that fits will do
     if len(preferred) == 1:
         return preferred[0]
-    described = " ".join([*ref.mods, want_head or "one"])
     if not candidates:
-        elsewhere = [e for e in entities if e.sem_type not in allowed and _matches(e, want_head, ref.mods)]
-        if len(elsewhere) == 1 and sem_type != "any":
-            label = elsewhere[0].label or elsewhere[0].symbol
-            return Problem(f"{_cap(label)} is not {_article(TYPE_NOUNS.get(sem_type, sem_type))}.")
-        return Problem(f"I don't see {'another ' + described if ref.other else _article(described)}.")
+        return _none_fits(ref, fit.head, sem_type, entities)
+    return _which(candidates, fit.head)
+
+
+@dataclass(frozen=True)
+class _Fit:
+    """The entities an expression fits, and the kind noun it turned out to be about (None: any kind)."""
+
+    candidates: list[Entity]
+    head: str | None
+
+
+def _it(sem_type: str, pool: list[Entity], discourse: Discourse) -> Entity | Problem:
+    """'it': the thing of the slot's type talked about last."""
+    last = discourse.latest(sem_type)
+    if last is not None and last in pool:
+        return last
+    exact = [e for e in pool if e.sem_type == sem_type]
+    if len(exact) == 1:  # nothing said yet, but only one thing of the slot's own type: the bolt
+        return exact[0]
+    return Problem("What do you mean by 'it'?", candidates=tuple(e.symbol for e in pool))
+
+
+def _fitting(ref: Ref, want_head: str | None, pool: list[Entity], entities: list[Entity], discourse: Discourse,
+             exclude: tuple[str, ...]) -> _Fit:
+    """What in the pool fits the expression's head and modifiers; for "the other", without the one it is
+    not (`exclude`, or the last fitting thing talked about)."""
+    if not ref.other:
+        return _Fit([e for e in pool if _matches(e, want_head, ref.mods)], want_head)
+    before = exclude or tuple(e.symbol for e in reversed(discourse.mentioned)
+                              if e in pool and _matches(e, want_head, ref.mods))[:1]
+    pool = [e for e in pool if e.symbol not in before]
+    candidates = [e for e in pool if _matches(e, want_head, ref.mods)]
+    if not candidates and ref.head is None:
+        # "the other one" when there is no other of its kind: another thing of the same type (another tool)
+        types = {e.sem_type for e in entities if e.symbol in before}
+        return _Fit([e for e in pool if e.sem_type in types and _matches(e, None, ref.mods)], None)
+    return _Fit(candidates, want_head)
+
+
+def _none_fits(ref: Ref, want_head: str | None, sem_type: str, entities: list[Entity]) -> Problem:
+    """Nothing fits: said of the one thing of another type it names ("The red block is not a place."), or
+    that there is no such thing."""
+    allowed = FILLS.get(sem_type, (sem_type,))
+    elsewhere = [e for e in entities if e.sem_type not in allowed and _matches(e, want_head, ref.mods)]
+    if len(elsewhere) == 1 and sem_type != "any":
+        label = elsewhere[0].label or elsewhere[0].symbol
+        return Problem(f"{_cap(label)} is not {_article(TYPE_NOUNS.get(sem_type, sem_type))}.")
+    described = " ".join([*ref.mods, want_head or "one"])
+    return Problem(f"I don't see {'another ' + described if ref.other else _article(described)}.")
+
+
+def _which(candidates: list[Entity], want_head: str | None) -> Problem:
+    """Several fit a definite description: which one is meant, named by the kind they share."""
     kinds, types = {e.kind for e in candidates}, {e.sem_type for e in candidates}
     general = GENERAL_NOUNS.get(next(iter(types)), "one") if len(types) == 1 else "one"
     kind = want_head or (candidates[0].kind if len(kinds) == 1 else general)

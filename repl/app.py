@@ -8,7 +8,7 @@ import time
 from pathlib import Path
 from typing import Callable
 
-from prompt_toolkit import PromptSession, print_formatted_text
+from prompt_toolkit import PromptSession
 from prompt_toolkit.application import get_app_or_none
 from prompt_toolkit.auto_suggest import AutoSuggestFromHistory
 from prompt_toolkit.formatted_text import ANSI
@@ -20,116 +20,21 @@ from prompt_toolkit.styles import Style
 from rich.text import Text
 
 from nlu.parser import build_in_background
-from repl.commands import COMMANDS, Quit, dispatch
+from repl.commands import COMMANDS, Quit
 from repl.completion import LiveCompleter
 from repl.guard import report
+# The handling of one line, shared with piped input (repl/lines.py); imported from here by the REPL's users too.
+from repl.lines import (  # noqa: F401
+    EventPrinter, asks_for_help, default_color, emit, feed_speech, handle, run_plain, say_heard, say_heard_in)
 from repl.live_view import toolbar_text, view_of
 from repl.pace import WorldClock
 from repl.session import Session
-from repl.speech.feed import HEARD_PROMPT, Item, feed, heard_text, say_heard_text, say_typed, waiting_speech
-from repl.speech.speak import speaker_of
-from repl.view import event_text, to_ansi
+from repl.speech.feed import Item, feed, waiting_speech
 from repl.waiting import DEFAULT_LIMIT, Until, is_wait_command, not_reached, now, outcome, wait_for
 from repl.worker import Worker
 from sim2d.render import describe
 
 TICK = 1 / 30  # how often the ticker wakes; the physics itself always steps at Session.dt
-
-
-class EventPrinter:
-    """Prints the session's log as it grows, so replies and progress appear above the prompt."""
-
-    def __init__(self, session: Session, color: bool = True) -> None:
-        self.session = session
-        self.color = color
-        self.seen = len(session.log)
-
-    def flush(self) -> None:
-        log = self.session.log
-        speaker = speaker_of(self.session)  # --say
-        for e in log[self.seen :]:
-            shown = event_text(e)
-            if shown is not None:
-                emit(shown, self.color)
-            if speaker is not None and e.kind == "reply":
-                speaker.say(e.text)
-        self.seen = len(log)
-
-
-def emit(renderable: object, color: bool = True) -> None:
-    text = to_ansi(renderable, color=color)  # type: ignore[arg-type]
-    if color:
-        print_formatted_text(ANSI(text), end="")
-    else:
-        sys.stdout.write(text)
-        sys.stdout.flush()
-
-
-def handle(session: Session, line: str, printer: EventPrinter, realtime: bool = False) -> None:
-    """One typed line: a meta-command or something said to the robot. Raises Quit to leave.
-    What a command heard (`:hear FILE.wav`) is said next: at once, simulated time advancing by the gaps
-    between utterances, unless `realtime`, when the REPL's ticker says it as the wall clock passes."""
-    if line.strip().startswith(":"):
-        shown = dispatch(session, line)
-        if is_wait_command(line):
-            printer.flush()  # what happened while time passed comes before the wait's outcome
-        emit(shown, printer.color)
-    elif asks_for_help(line):
-        emit(help_pointer(session), printer.color)
-    else:
-        say_typed(session, line)
-    printer.flush()
-    if not realtime:
-        feed_speech(session, printer)
-
-
-def say_heard(session: Session, item: Item, printer: EventPrinter) -> None:
-    """An utterance heard is shown marked as speech and said like a typed line; a speech message is shown."""
-    if item.kind == "heard":
-        text = show_heard(session, item, printer)
-        say_heard_text(session, text, item.confidence)  # asked about first when heard unsurely
-    else:
-        emit(Text(item.text, style="problem"), printer.color)
-    printer.flush()
-
-
-def show_heard(session: Session, item: Item, printer: EventPrinter) -> str:
-    """The words taken of an utterance heard (its n-best re-ranked by what the session understands now),
-    shown marked as speech."""
-    text = heard_text(session, item)
-    emit(Text(HEARD_PROMPT, style="dim") + Text(text), printer.color)
-    return text
-
-
-async def say_heard_in(worker: Worker, item: Item, printer: EventPrinter) -> None:
-    """say_heard, with what is heard understood and planned in the worker's thread as a typed line is."""
-    if item.kind != "heard":
-        say_heard(worker.session, item, printer)
-        return
-    text = show_heard(worker.session, item, printer)
-    await worker.run(text, lambda: say_heard_text(worker.session, text, item.confidence))
-    printer.flush()
-
-
-def feed_speech(session: Session, printer: EventPrinter) -> int:
-    """Say everything heard and waiting, advancing simulated time by the gaps between utterances."""
-
-    def advance(seconds: float) -> None:
-        session.advance(seconds)
-        printer.flush()
-
-    return feed(session, lambda item: say_heard(session, item, printer), advance=advance)
-
-
-def asks_for_help(line: str) -> bool:
-    """`help` or `?` typed as an instruction: a person looking for the REPL's help, not talking to the robot."""
-    return line.strip().lower().rstrip("!.") in ("help", "?", "help?", "h")
-
-
-def help_pointer(session: Session) -> Text:
-    place = next((e.label for e in session.entities if e.sem_type == "location"), None)
-    example = f" Or tell the robot what to do, e.g. 'Go to {place}.'" if place else ""
-    return Text(f"Type :help for the meta-commands (:where, :plan, :view on ...).{example}", style="dim")
 
 
 def history_at(path: Path | None) -> History:
@@ -201,45 +106,21 @@ async def _tick(session: Session, printer: EventPrinter, worker: Worker | None =
             emit(report("the physics clock", err, session), printer.color)
 
 
-def default_color() -> bool:
-    """NO_COLOR (no-color.org) turns colour off, which also makes the output easy to match in tests."""
-    return "NO_COLOR" not in os.environ
-
-
 async def run_interactive(session: Session, history: Path | None, listen: bool = False, window: bool = False,
                           speed: float = 1.0, view: bool = False, color: bool | None = None) -> None:
     build_in_background()  # the parser is analysed while the prompt first shows
     color = default_color() if color is None else color
     printer = EventPrinter(session, color=color)
     worker = Worker(session)
-    shown = [describe(session.world)]
     live = view_of(session)
     live.interactive, live.on = True, view
-
-    def toolbar() -> ANSI:
-        app = get_app_or_none()
-        size = app.output.get_size() if app is not None else os.get_terminal_size()
-        if worker.busy:  # the worker thread has the world: show what it is doing, not a half-made state
-            return ANSI(toolbar_text(session, size.columns, size.rows, color, busy=worker.progress() or shown[0]))
-        shown[0] = describe(session.world)
-        return ANSI(toolbar_text(session, size.columns, size.rows, color))
 
     def redraw() -> None:
         app = get_app_or_none()
         if app is not None and live.due():
             app.invalidate()
 
-    prompt: PromptSession[str] = PromptSession(
-        history=history_at(history),
-        completer=LiveCompleter(session, COMMANDS),
-        complete_while_typing=False,
-        auto_suggest=AutoSuggestFromHistory(),
-        bottom_toolbar=toolbar,
-        # the toolbar draws its own reverse status line; without colour, prompt-toolkit's menus have none either
-        style=Style.from_dict({"bottom-toolbar": "noreverse"}),
-        color_depth=None if color and default_color() else ColorDepth.DEFAULT if color else ColorDepth.MONOCHROME,
-        refresh_interval=0.25,
-    )
+    prompt = _prompt(session, worker, history, color)
     emit(f"doinstead — world '{session.world_name}'. Type an instruction, or :help.", printer.color)
     if listen:
         emit(Text(start_listening(session)), printer.color)
@@ -257,32 +138,64 @@ async def run_interactive(session: Session, history: Path | None, listen: bool =
         ticker = asyncio.create_task(_tick(session, printer, worker, speed=speed, redraw=redraw, heard=heard))
         handler = asyncio.create_task(_handle_lines(session, printer, worker, lines, prompt, waiting))
         close_window = _window(session, printer, worker) if window else None
-        warned = False  # Ctrl-D while the robot moves asks once
         try:
-            while not handler.done():
-                try:
-                    line = await prompt.prompt_async("you> ")
-                except KeyboardInterrupt:
-                    if waiting:
-                        waiting[0].cancel()  # Ctrl-C during :wait stops waiting
-                    continue  # Ctrl-C clears the line
-                except EOFError:
-                    if handler.done() or warned or (session.idle() and not worker.busy):
-                        break  # (:quit ends the prompt this way too)
-                    warned = True
-                    doing = "planning" if worker.busy else session.running() or "between steps"
-                    emit(Text(f"The robot is still busy ({doing}). Press Ctrl-D again to leave, or say "
-                              "'stop' first.", style="problem"), printer.color)
-                    continue
-                warned = False
-                worker.typed(line)
-                lines.put_nowait(line)
+            await _read_typing(session, printer, worker, prompt, lines, waiting, handler)
         finally:
             ticker.cancel()
             handler.cancel()
             stop_listening(session)
             if close_window is not None:
                 close_window()
+
+
+def _prompt(session: Session, worker: Worker, history: Path | None, color: bool) -> PromptSession[str]:
+    """The prompt, with the live view as its bottom toolbar."""
+    shown = [describe(session.world)]  # the world as last drawn, shown again while the worker has it
+
+    def toolbar() -> ANSI:
+        app = get_app_or_none()
+        size = app.output.get_size() if app is not None else os.get_terminal_size()
+        if worker.busy:  # the worker thread has the world: show what it is doing, not a half-made state
+            return ANSI(toolbar_text(session, size.columns, size.rows, color, busy=worker.progress() or shown[0]))
+        shown[0] = describe(session.world)
+        return ANSI(toolbar_text(session, size.columns, size.rows, color))
+
+    return PromptSession(
+        history=history_at(history),
+        completer=LiveCompleter(session, COMMANDS),
+        complete_while_typing=False,
+        auto_suggest=AutoSuggestFromHistory(),
+        bottom_toolbar=toolbar,
+        # the toolbar draws its own reverse status line; without colour, prompt-toolkit's menus have none either
+        style=Style.from_dict({"bottom-toolbar": "noreverse"}),
+        color_depth=None if color and default_color() else ColorDepth.DEFAULT if color else ColorDepth.MONOCHROME,
+        refresh_interval=0.25,
+    )
+
+
+async def _read_typing(session: Session, printer: EventPrinter, worker: Worker, prompt: PromptSession[str],
+                       lines: asyncio.Queue[str | Item], waiting: list[asyncio.Task[None]],
+                       handler: asyncio.Task[None]) -> None:
+    """Read typed lines into `lines` until the person leaves (Ctrl-D, or `:quit`, which ends the handler)."""
+    warned = False  # Ctrl-D while the robot moves asks once
+    while not handler.done():
+        try:
+            line = await prompt.prompt_async("you> ")
+        except KeyboardInterrupt:
+            if waiting:
+                waiting[0].cancel()  # Ctrl-C during :wait stops waiting
+            continue  # Ctrl-C clears the line
+        except EOFError:
+            if handler.done() or warned or (session.idle() and not worker.busy):
+                break  # (:quit ends the prompt this way too)
+            warned = True
+            doing = "planning" if worker.busy else session.running() or "between steps"
+            emit(Text(f"The robot is still busy ({doing}). Press Ctrl-D again to leave, or say "
+                      "'stop' first.", style="problem"), printer.color)
+            continue
+        warned = False
+        worker.typed(line)
+        lines.put_nowait(line)
 
 
 def _window(session: Session, printer: EventPrinter, worker: Worker) -> Callable[[], None]:
@@ -361,32 +274,3 @@ def stop_listening(session: Session) -> None:
 
     if has_speech(session):
         speech_for(session).stop()
-
-
-def run_plain(session: Session, lines: list[str] | None = None, limit: float = 300.0) -> int:
-    """Non-terminal input: say each line in turn, run until the robot is idle, print everything, exit."""
-    printer = EventPrinter(session, color=False)
-    source = lines if lines is not None else sys.stdin
-    feed_speech(session, printer)  # a recording given with --wav comes first
-    for raw in source:
-        line = raw.rstrip("\n")
-        if not line.strip():
-            continue
-        sys.stdout.write(f"you> {line}\n")
-        try:
-            handle(session, line, printer)
-        except Quit:
-            return 0
-        except Exception as err:  # one failing line must not lose the lines after it
-            printer.flush()
-            sys.stdout.write(report(f"handling {line[:60]!r}", err, session) + "\n")
-    try:
-        idle = session.run_until_idle(limit)
-    except Exception as err:
-        sys.stdout.write(report("running to the end", err, session) + "\n")
-        idle = True
-    printer.flush()
-    if not idle:
-        sys.stdout.write(f"(still busy after {limit:.0f}s of simulated time)\n")
-        return 1
-    return 0

@@ -16,6 +16,7 @@ import re
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Callable
 
 from repl.speech import grammar as G
 from repl.speech.audio import read_wav
@@ -179,50 +180,80 @@ def measure(engine, recordings: list[Recording]) -> dict[str, Score]:  # type: i
         engine.update(session.lexicon, has_grid(session))
         reader = Reader(session, recs[0].utterances[0])
         for r in recs:
-            audio = read_wav(r.file)
-            heard: list[list[str]] = []
-            decoded: list[list[str]] = []
-            sure: list[float | None] = []
-            s = Score(files=1, audio=audio.seconds)
-            for seg in split(audio.samples, audio.rate):
-                t0 = time.perf_counter()
-                h = engine.decode(seg.samples)
-                s.decoding += time.perf_counter() - t0
-                decoded.append(h.words)
-                heard.append(reader.taken(h))
-                sure.append(h.confidence)
-                s.reranked += heard[-1] != h.words
-            said = [reference_words(u) for u in r.utterances]
-            ref = [w for u in said for w in u]
-            flat = [w for u in heard for w in u]
-            s.words, s.errors = len(ref), edit_distance(ref, flat)
-            if s.errors:
-                s.wrong.append((r.file.name, " ".join(ref), " ".join(flat)))
-            # sentence by sentence where the segmenter cut as many utterances as were said, else all wrong
-            pairs = list(zip(said, heard)) if len(heard) == len(said) else [(u, None) for u in said]
-            s.sentences = len(said)
-            s.right = sum(h == u for u, h in pairs)
-            if len(decoded) == len(said):
-                s.decoded_right = sum(h == u for u, h in zip(said, decoded))
-                s.decoded_as_other = sum(h != u and (m := reader.meaning(" ".join(h))) is not None
-                                         and m != reader.meaning(" ".join(u)) for u, h in zip(said, decoded) if h)
-            if r.set == "paper" and len(said) == 1:
-                s.paper, s.paper_right = 1, s.right
-            for (u, h), c in zip(pairs, sure if len(heard) == len(said) else [None] * len(said)):
-                if h is None or not h:
-                    continue
-                ask = reader.asked(" ".join(h), c)
-                s.asked += ask
-                s.asked_right += ask and h == u
-                if h != u:
-                    m = reader.meaning(" ".join(h))
-                    other = m is not None and m != reader.meaning(" ".join(u))
-                    s.as_other += other
-                    s.acted += other and not ask
+            s = _score(r, _decoded(engine, reader, r), reader)
             for key in (f"{r.set}\t{r.voice}", f"{r.set}\tall", "all\tall", f"voice\t{r.voice}",
                         f"group\t{r.group}"):
                 scores.setdefault(key, Score()).add(s)
     return scores
+
+
+@dataclass(frozen=True)
+class _Decoded:
+    """A recording's utterances as the segmenter cut them: what the session takes of each, what the decoder
+    made of it first, and how sure the decoder was."""
+
+    audio: float  # seconds of audio
+    decoding: float  # seconds spent decoding
+    heard: tuple[list[str], ...]
+    decoded: tuple[list[str], ...]
+    sure: tuple[float | None, ...]
+
+
+def _decoded(engine, reader: Reader, r: Recording) -> _Decoded:  # type: ignore[no-untyped-def]
+    audio = read_wav(r.file)
+    heard: list[list[str]] = []
+    decoded: list[list[str]] = []
+    sure: list[float | None] = []
+    decoding = 0.0
+    for seg in split(audio.samples, audio.rate):
+        t0 = time.perf_counter()
+        h = engine.decode(seg.samples)
+        decoding += time.perf_counter() - t0
+        decoded.append(h.words)
+        heard.append(reader.taken(h))
+        sure.append(h.confidence)
+    return _Decoded(audio.seconds, decoding, tuple(heard), tuple(decoded), tuple(sure))
+
+
+def _score(r: Recording, got: _Decoded, reader: Reader) -> Score:
+    """One recording's score: its words, and sentence by sentence where the segmenter cut as many
+    utterances as were said (else every sentence is wrong)."""
+    s = Score(files=1, audio=got.audio, decoding=got.decoding)
+    s.reranked = sum(h != d for h, d in zip(got.heard, got.decoded))
+    said = [reference_words(u) for u in r.utterances]
+    ref = [w for u in said for w in u]
+    flat = [w for u in got.heard for w in u]
+    s.words, s.errors = len(ref), edit_distance(ref, flat)
+    if s.errors:
+        s.wrong.append((r.file.name, " ".join(ref), " ".join(flat)))
+    cut_right = len(got.heard) == len(said)
+    pairs = list(zip(said, got.heard)) if cut_right else [(u, None) for u in said]
+    s.sentences = len(said)
+    s.right = sum(h == u for u, h in pairs)
+    if len(got.decoded) == len(said):
+        s.decoded_right = sum(h == u for u, h in zip(said, got.decoded))
+        s.decoded_as_other = sum(h != u and (m := reader.meaning(" ".join(h))) is not None
+                                 and m != reader.meaning(" ".join(u)) for u, h in zip(said, got.decoded) if h)
+    if r.set == "paper" and len(said) == 1:
+        s.paper, s.paper_right = 1, s.right
+    _score_asking(s, pairs, got.sure if cut_right else (None,) * len(said), reader)
+    return s
+
+
+def _score_asking(s: Score, pairs: list[tuple[list[str], list[str] | None]], sure: tuple[float | None, ...],
+                  reader: Reader) -> None:
+    """Which sentences the robot would ask about, and which heard wrong it would act on as another command."""
+    for (u, h), c in zip(pairs, sure):
+        if h is None or not h:
+            continue
+        ask = reader.asked(" ".join(h), c)
+        s.asked += ask
+        s.asked_right += ask and h == u
+        if h != u:
+            m = reader.meaning(" ".join(h))
+            other = m is not None and m != reader.meaning(" ".join(u))
+            s.as_other += other
+            s.acted += other and not ask
 
 
 def voice_table(scores: dict[str, Score], recordings: list[Recording]) -> list[str]:
@@ -247,25 +278,52 @@ def voice_table(scores: dict[str, Score], recordings: list[Recording]) -> list[s
 def main(audio: str = "tests/audio", vosk_model: str | None = None, open_vocabulary: bool = False,
          voices: list[str] | None = None, sets: list[str] | None = None) -> int:
     """`voices`, `sets`: only the recordings of these voices and sets (a subset, while tuning)."""
-    from repl.speech.engines import PocketsphinxEngine, VoskEngine, vosk_model_dir
-
     try:
         recordings = load_all(audio)
     except SpeechError as err:
         print(f"doinstead bench-speech: {err}")
         return 2
     recordings = [r for r in recordings if (not voices or r.voice in voices) and (not sets or r.set in sets)]
+    readable, seconds = _readable(recordings)
+    failed = len(readable) < len(recordings)
+    recordings = readable
+    print(f"{len(recordings)} recordings, {seconds:.0f} s, in {audio}")
+    for name, make in _engines(vosk_model, open_vocabulary):
+        try:
+            engine = make()
+            scores = measure(engine, recordings)
+        except SpeechError as err:
+            print(f"{name}: {err}")
+            failed = True
+            continue
+        print(f"\n{name}")
+        print("\n".join(_report(scores, recordings)))
+        measured = scores.get("all\tall", Score()).files
+        if measured < len(recordings):
+            print(f"  {len(recordings) - measured} of {len(recordings)} recordings not measured (see above)")
+            failed = True
+    return 1 if failed else 0
+
+
+def _readable(recordings: list[Recording]) -> tuple[list[Recording], float]:
+    """The recordings that can be read, and their seconds of audio; one listed but missing or damaged is
+    named (and the run fails)."""
     readable, seconds = [], 0.0
     for r in recordings:
         try:
             seconds += read_wav(r.file).seconds
             readable.append(r)
-        except SpeechError as err:  # a recording listed but missing or damaged: named, and the run fails
+        except SpeechError as err:
             print(f"  ({err} Skipped.)")
-    failed = len(readable) < len(recordings)
-    recordings = readable
-    print(f"{len(recordings)} recordings, {seconds:.0f} s, in {audio}")
-    engines: list[tuple[str, object]] = [("pocketsphinx, grammar", lambda: PocketsphinxEngine())]
+    return readable, seconds
+
+
+def _engines(vosk_model: str | None, open_vocabulary: bool) -> list[tuple[str, Callable[[], object]]]:
+    """The engines to measure, by name, each made when its turn comes; Vosk only with a model."""
+    # looked up here, when measuring: the tests put a fake engine in their place
+    from repl.speech.engines import PocketsphinxEngine, VoskEngine, vosk_model_dir
+
+    engines: list[tuple[str, Callable[[], object]]] = [("pocketsphinx, grammar", lambda: PocketsphinxEngine())]
     if open_vocabulary:
         engines.append(("pocketsphinx, open vocabulary", lambda: PocketsphinxEngine(open_vocabulary=True)))
     model = vosk_model_dir(vosk_model)
@@ -276,40 +334,32 @@ def main(audio: str = "tests/audio", vosk_model: str | None = None, open_vocabul
             engines.append(("vosk, open vocabulary", lambda: VoskEngine(model, open_vocabulary=True)))
     else:
         print("  (vosk: no model given — --vosk-model DIR or VOSK_MODEL_PATH — so not measured)")
-    for name, make in engines:
-        try:
-            engine = make()  # type: ignore[operator]
-            scores = measure(engine, recordings)
-        except SpeechError as err:
-            print(f"{name}: {err}")
-            failed = True
-            continue
-        print(f"\n{name}")
-        print(f"  {'set':<6} {'voice':<14} {'files':>5} {'words':>6} {'WER':>7} {'RTF':>6}")
-        for key in sorted((k for k in scores if not k.startswith(("voice\t", "group\t"))),
-                          key=lambda k: (k.startswith("all"), k)):
-            s = scores[key]
-            group, voice = key.split("\t")
-            print(f"  {group:<6} {voice:<14} {s.files:>5} {s.words:>6} {s.wer:>7.1%} {s.rtf:>6.3f}")
-        print("\n  per voice: the paper's scenario sentences right, all sentences right, word error rate, sentences")
-        print("  misheard as another command the robot would carry out (as other), of those the ones it would carry")
-        print("  out without asking (acted), sentences it would ask about first (asked), of those heard right (needless)")
-        print("\n".join(voice_table(scores, recordings)))
-        total = scores.get("all\tall", Score())
-        if total.sentences:
-            print(f"  the n-best re-ranked by what the robot understands (nlu/rerank.py): another sentence taken in "
-                  f"{total.reranked}; sentences right {total.decoded_right} -> {total.right}, misheard as another "
-                  f"valid command {total.decoded_as_other} -> {total.as_other}")
-            print(f"  misheard as another valid command: {total.as_other} of {total.sentences} sentences "
-                  f"({total.as_other / total.sentences:.1%}); acted on without asking: {total.acted} "
-                  f"({total.acted / total.sentences:.1%}); asked about: {total.asked}, {total.asked_right} of them heard right")
-        wrong = total.wrong
-        if wrong:
-            print("  misheard:")
-            for file, ref, heard in wrong:
-                print(f"    {file}: {ref!r} -> {heard!r}")
-        measured = total.files
-        if measured < len(recordings):
-            print(f"  {len(recordings) - measured} of {len(recordings)} recordings not measured (see above)")
-            failed = True
-    return 1 if failed else 0
+    return engines
+
+
+def _report(scores: dict[str, Score], recordings: list[Recording]) -> list[str]:
+    """An engine's figures: per set and voice, per voice, the n-best's effect, and what was misheard."""
+    lines = [f"  {'set':<6} {'voice':<14} {'files':>5} {'words':>6} {'WER':>7} {'RTF':>6}"]
+    for key in sorted((k for k in scores if not k.startswith(("voice\t", "group\t"))),
+                      key=lambda k: (k.startswith("all"), k)):
+        s = scores[key]
+        group, voice = key.split("\t")
+        lines.append(f"  {group:<6} {voice:<14} {s.files:>5} {s.words:>6} {s.wer:>7.1%} {s.rtf:>6.3f}")
+    lines += [
+        "\n  per voice: the paper's scenario sentences right, all sentences right, word error rate, sentences",
+        "  misheard as another command the robot would carry out (as other), of those the ones it would carry",
+        "  out without asking (acted), sentences it would ask about first (asked), of those heard right (needless)",
+        *voice_table(scores, recordings),
+    ]
+    total = scores.get("all\tall", Score())
+    if total.sentences:
+        lines.append(f"  the n-best re-ranked by what the robot understands (nlu/rerank.py): another sentence taken in "
+                     f"{total.reranked}; sentences right {total.decoded_right} -> {total.right}, misheard as another "
+                     f"valid command {total.decoded_as_other} -> {total.as_other}")
+        lines.append(f"  misheard as another valid command: {total.as_other} of {total.sentences} sentences "
+                     f"({total.as_other / total.sentences:.1%}); acted on without asking: {total.acted} "
+                     f"({total.acted / total.sentences:.1%}); asked about: {total.asked}, {total.asked_right} of them heard right")
+    if total.wrong:
+        lines.append("  misheard:")
+        lines += [f"    {file}: {ref!r} -> {heard!r}" for file, ref, heard in total.wrong]
+    return lines

@@ -15,6 +15,7 @@ from planner.fd import FDError
 
 if TYPE_CHECKING:
     from repl.config import Config
+    from repl.session import Session
 from sim2d import WorldError, list_worlds
 
 
@@ -41,7 +42,17 @@ def _parser() -> argparse.ArgumentParser:
                    help="start with the live view on (:view on|off switches it)")
     p.add_argument("--config", type=Path, default=None, metavar="FILE",
                    help="the config file (default: config.toml in the user's config directory, or $DOINSTEAD_CONFIG)")
-    sp = p.add_argument_group("speech")
+    _add_speech_options(p.add_argument_group("speech"))
+    p.add_argument("--store", type=Path, default=None,
+                   help="where taught scripts and meals are kept (default: in the user's data directory)")
+    sub = p.add_subparsers(dest="command")
+    _add_run_commands(sub)
+    _add_measuring_commands(sub)
+    _add_pddl_command(sub)
+    return p
+
+
+def _add_speech_options(sp: argparse._ArgumentGroup) -> None:
     sp.add_argument("--speech", action="store_true", help="listen on the default microphone as well as reading typing")
     sp.add_argument("--wav", metavar="FILE", help="say the utterances of a WAV recording, in order")
     sp.add_argument("--asr", choices=("pocketsphinx", "vosk"), default=None,
@@ -50,9 +61,10 @@ def _parser() -> argparse.ArgumentParser:
     sp.add_argument("--open-vocabulary", action="store_true",
                     help="let the engine hear any word, not only the robot's (much less accurate)")
     sp.add_argument("--say", action="store_true", help="speak the robot's replies with espeak-ng (when installed)")
-    p.add_argument("--store", type=Path, default=None,
-                   help="where taught scripts and meals are kept (default: in the user's data directory)")
-    sub = p.add_subparsers(dest="command")
+
+
+def _add_run_commands(sub: argparse._SubParsersAction) -> None:
+    """The commands that run the robot without the REPL: replay, worlds, fuzz, study."""
     r = sub.add_parser("replay", help="replay transcripts headless and report any that differ")
     r.add_argument("paths", nargs="+", help="transcript files or directories")
     r.add_argument("--update", action="store_true", help="rewrite the < and + lines from the run")
@@ -67,12 +79,16 @@ def _parser() -> argparse.ArgumentParser:
     st.add_argument("--verbose", "-v", action="store_true", help="show every question, not only disagreements")
     st.add_argument("--paraphrases", action="store_true",
                     help="the questions and the paper's scenarios in other words, and things that are not corrections")
+
+
+def _add_measuring_commands(sub: argparse._SubParsersAction) -> None:
+    """bench and bench-speech. Their options have dests of their own: a subcommand's default would
+    overwrite the global option of the same name given before it."""
     b = sub.add_parser("bench", help="measure physics, parsing, planning and replay speed")
     b.add_argument("--transcripts", default="transcripts", help="directory of transcripts to time (default: transcripts)")
     b.add_argument("--json", action="store_true", dest="bench_json", help="print the figures as JSON")
     bs = sub.add_parser("bench-speech", help="word error rate and real-time factor per speech engine on recordings")
     bs.add_argument("--audio", default="tests/audio", help="directory with recordings.tsv and its WAV files (default: tests/audio)")
-    # its own dest: a subcommand's default would overwrite the global --vosk-model given before it
     bs.add_argument("--vosk-model", metavar="DIR", dest="bench_vosk_model", default=None,
                     help="also measure Vosk with this model (or VOSK_MODEL_PATH)")
     bs.add_argument("--open-vocabulary", action="store_true", dest="bench_open_vocabulary",
@@ -81,6 +97,9 @@ def _parser() -> argparse.ArgumentParser:
                     help="only this voice's recordings (repeatable), e.g. --voice en-gb")
     bs.add_argument("--set", action="append", dest="bench_sets", metavar="SET",
                     help="only this set's recordings (repeatable): paper, more, tolerant")
+
+
+def _add_pddl_command(sub: argparse._SubParsersAction) -> None:
     pd = sub.add_parser("pddl", help="say an instruction to a fresh session and write its task as PDDL domain and problem files")
     pd.add_argument("instruction", help='what to say, e.g. "Deliver meal number three."')
     # its own dest: the global --world is for the REPL
@@ -92,7 +111,6 @@ def _parser() -> argparse.ArgumentParser:
                     help="solve the files with Fast Downward (the fd extra) and show its plan beside doinstead's")
     pd.add_argument("--search", default=None,
                     help="with --check: an FD alias or search (default: astar(lmcut()), optimal; or lama-first)")
-    return p
 
 
 def _speed(text: str) -> float:
@@ -126,6 +144,13 @@ def _main(argv: list[str] | None) -> int:
     if args.command is not None and args.world is not None:
         parser.error(f"--world is for the REPL; `{args.command}` does not use it"
                      + (" (a transcript names its world in `# world:`)" if args.command == "replay" else ""))
+    if args.command is not None:
+        return _run_command(args)
+    return _run_repl(args)
+
+
+def _run_command(args: argparse.Namespace) -> int:
+    """A subcommand other than pddl; each is imported only when asked for, to keep start-up quick."""
     if args.command == "replay":
         from repl.replay import replay_main
 
@@ -152,28 +177,18 @@ def _main(argv: list[str] | None) -> int:
         from repl.fuzz import main as fuzz_main
 
         return fuzz_main(args.n, args.seed)
-    if args.command == "worlds":
-        print("\n".join(list_worlds()))
-        return 0
-    from planner.store import Store
+    assert args.command == "worlds", args.command  # argparse allows no other
+    print("\n".join(list_worlds()))
+    return 0
+
+
+def _run_repl(args: argparse.Namespace) -> int:
+    """The REPL: interactive at a terminal, else line by line (piped input, or a --wav recording)."""
     from repl.app import run_interactive, run_plain
-    from repl.session import Session
 
     config = _configure(args)
-    store, warning = Store.open(args.store or Path(user_data_dir("doinstead")) / "store.json")
-    if warning:
-        print(f"doinstead: {warning}", file=sys.stderr)
-    try:
-        session = Session(world=args.world or "office", store=store, planner=args.planner)
-    except WorldError as err:
-        if not args.world_from_config:
-            print(f"doinstead: {err}", file=sys.stderr)
-            return 2
-        # the config file's world: a warning naming its line, and the REPL starts in the default world
-        print(f"doinstead: {config.where('world')}: {err}; using the office", file=sys.stderr)
-        session = Session(world="office", store=store, planner=args.planner)
-    except FDError as err:
-        print(f"doinstead: {err}", file=sys.stderr)
+    session = _open_session(args, config)
+    if session is None:
         return 2
     plain = args.plain or not (sys.stdin.isatty() and sys.stdout.isatty())
     if args.say:
@@ -196,6 +211,28 @@ def _main(argv: list[str] | None) -> int:
     asyncio.run(run_interactive(session, history, listen=args.speech, window=args.window, speed=args.speed or 1.0,
                                 view=bool(args.view), color=config.colours))
     return 0
+
+
+def _open_session(args: argparse.Namespace, config: "Config") -> "Session | None":
+    """The session on the store and the world asked for; None (said why) when it cannot start."""
+    from planner.store import Store
+    from repl.session import Session
+
+    store, warning = Store.open(args.store or Path(user_data_dir("doinstead")) / "store.json")
+    if warning:
+        print(f"doinstead: {warning}", file=sys.stderr)
+    try:
+        return Session(world=args.world or "office", store=store, planner=args.planner)
+    except WorldError as err:
+        if not args.world_from_config:
+            print(f"doinstead: {err}", file=sys.stderr)
+            return None
+        # the config file's world: a warning naming its line, and the REPL starts in the default world
+        print(f"doinstead: {config.where('world')}: {err}; using the office", file=sys.stderr)
+        return Session(world="office", store=store, planner=args.planner)
+    except FDError as err:
+        print(f"doinstead: {err}", file=sys.stderr)
+        return None
 
 
 def _configure(args: argparse.Namespace) -> "Config":
