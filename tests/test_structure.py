@@ -127,3 +127,30 @@ def test_no_layer_imports_one_above_it():
 def test_the_imports_script_passes():
     out = _run("imports")
     assert out.returncode == 0, out.stdout
+
+
+# --- pieces split apart still read one table each ---
+
+def test_the_speech_grammar_is_tuned_by_its_own_tables(monkeypatch):
+    """The lark rules are converted in repl/speech/jsgf_rules.py, but weighed by grammar.py's tables: a
+    weight changed there is heard in the grammar made."""
+    from nlu.lexicon import Lexicon
+    from repl.speech import grammar as G
+
+    lexicon = Lexicon([])
+    before = G.build(lexicon).jsgf
+    monkeypatch.setitem(G.ALTERNATIVE_WEIGHTS, "teaching", 0.123)
+    monkeypatch.setattr(G, "MAX_REPEAT", 3)
+    after = G.build(lexicon).jsgf
+    assert "/0.123/" not in before and "/0.123/" in after
+    repeat = f"<NULL> | /{G.REPEAT_WEIGHT:g}/"  # each time more a repeated part may be said
+    assert after.count(repeat) > before.count(repeat) > 0
+
+
+def test_names_imported_from_the_split_modules_are_where_they_were():
+    from planner.store import LOCK_TIMEOUT, MAX_BYTES, VERSION, Store, StoreError  # noqa: F401
+    from repl.app import EventPrinter, _tick, feed_speech, handle, run_plain, say_heard_in, start_listening  # noqa: F401
+    from repl.speech.engines import Heard, PocketsphinxEngine, VoskEngine, make_engine, shared_engine  # noqa: F401
+    from repl.speech.engines import vosk_model_dir  # noqa: F401
+
+    assert issubclass(StoreError, OSError) and LOCK_TIMEOUT > 0
