@@ -1,8 +1,9 @@
 """What the recogniser listens for, made from the same lexicon and lark grammar as the parser.
 
 The JSGF grammar for pocketsphinx follows nlu/grammar.lark rule by rule (repl/speech/jsgf_rules.py, weighed
-by the tables here): each lark rule becomes a JSGF rule, and each terminal (NAME, NOUN, V_GO, ...) becomes the alternatives of the lexicon's phrases of that
-kind, so "peanut butter" and "i mean" are heard as the phrases they are. Beside the sentences sits a
+by the tables here): each lark rule becomes a JSGF rule, and each terminal (NAME, NOUN, V_GO, ...) becomes
+the alternatives of the lexicon's phrases of that kind, so "peanut butter" and "i mean" are heard as the
+phrases they are. Beside the sentences sits a
 word loop over the whole vocabulary, weighted low, for what the frames do not cover (a false start in
 the middle: "pass me the green, ah, no, ah, red box"). Vosk gets the word list.
 
