@@ -11,12 +11,13 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 PACKAGES = ("repl", "sim2d", "nlu", "planner")
-# Which layer may not import which: the REPL sits on top of everything, and understanding (nlu) knows
-# neither the planner nor the REPL.
+# Which layer may not import which: the REPL sits on top of everything, understanding (nlu) knows neither
+# the planner nor the REPL, and the simulator knows no other layer (every layer may read sim2d/catalog.py,
+# the one table of each concept, which imports nothing).
 FORBIDDEN: dict[str, frozenset[str]] = {
     "nlu": frozenset({"repl", "planner"}),
     "planner": frozenset({"repl"}),
-    "sim2d": frozenset({"repl"}),
+    "sim2d": frozenset({"repl", "nlu", "planner"}),
 }
 
 

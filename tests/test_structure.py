@@ -97,24 +97,19 @@ def test_the_median_module_is_short():
     assert sizes.measure().median <= sizes.MAX_MEDIAN
 
 
-@pytest.mark.xfail(strict=False, reason="issue 22: main still has modules over 400 lines (other branches split them)")
 def test_no_module_is_over_400_lines():
     assert [(m.path, m.lines) for m in sizes.measure().long_modules] == []
 
 
-@pytest.mark.xfail(strict=False, reason="issue 22: main still has functions over 60 lines (other branches split them)")
 def test_no_function_is_over_60_lines():
     assert [(f.path, f.name, f.lines) for f in sizes.measure().long_functions] == []
 
 
-@pytest.mark.xfail(strict=False, reason="issue 22: main's sizes are still over the limits")
 def test_the_sizes_script_passes():
     out = _run("sizes")
     assert out.returncode == 0, out.stdout
 
 
-@pytest.mark.xfail(strict=False, reason="issue 22: sim2d's primitives, gripper, faults and navigation import World "
-                   "for its type, a circle (the sim2d branch breaks it)")
 def test_no_import_circle():
     assert imports.circles(imports.import_graph()) == []
 
@@ -123,7 +118,6 @@ def test_no_layer_imports_one_above_it():
     assert imports.layer_breaches(imports.import_graph()) == []
 
 
-@pytest.mark.xfail(strict=False, reason="issue 22: main still has an import circle in sim2d")
 def test_the_imports_script_passes():
     out = _run("imports")
     assert out.returncode == 0, out.stdout
