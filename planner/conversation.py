@@ -10,33 +10,34 @@ from nlu.lexicon import Lexicon
 from nlu.semantics import Instruction, Reading
 from nlu.talk import small_talk
 from nlu.understand import ASK_INSTEAD
+from planner import teaching
 from planner.dialogue import (
-    Ask, Cancel, CancelAll, Command, Conversation, Learn, LearnMeal, Note, Pause, Reply, Resume, Scene, Unhalt,
+    Ask, Cancel, CancelAll, Command, Conversation, Learn, LearnMeal, Note, Pause, Reply, Resume, Scene, Teaching,
+    Unhalt,
 )
 from planner.instructing import Planning, instruct
 from planner.phrasing import answer
-from planner.teaching import Taught, Teacher
+from planner.teaching import Known, Lesson, Taught
 
 
 @dataclass(frozen=True)
 class Means:
-    """What the policy acts with besides the values it reads: the planner (the goal manager's plans), the
-    lesson being taught, and the words of this world."""
+    """What the policy acts with besides the values it reads: the planner (the goal manager's plans) and the
+    words of this world."""
 
     planner: Planning
-    teacher: Teacher
     lexicon: Lexicon
 
 
 def decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> tuple[Command, ...]:
     """The commands that answer `reading`, read against `talk` in `scene`, in the order to carry them out."""
     out: list[Command] = [Ask(reading.problem if reading.problem and reading.problem.candidates else None)]
-    lesson, said = means.teacher.lesson, reading.utterance
+    lesson, said = talk.lesson, reading.utterance
     if lesson is not None and isinstance(said, U.Sequence):
         return (*out, Reply("Please teach me one step at a time."))
     if lesson is not None and not lesson.while_doing and isinstance(said, (U.Instruct, U.Fragment, U.SwapFoods)):
         # A step of a lesson: what it means is settled when teaching ends (§3.4), not against what runs now.
-        return (*out, Reply(means.teacher.take(reading.said, means.lexicon)))
+        return (*out, *_taught(lesson, *teaching.take(lesson, reading.said, _known(scene, means))))
     if reading.halt:  # the person rejected what is under way: stop moving and wait for the correction
         out.append(Pause(anyway=bool(talk.parts)))
     if reading.problem is not None:
@@ -62,7 +63,7 @@ def _small_talk(reading: Reading, scene: Scene) -> str:
 def _answer(said: U.Utterance, reading: Reading, scene: Scene, talk: Conversation,
             means: Means) -> tuple[Command, ...]:
     """What each kind of utterance asks for."""
-    teacher, scripts = means.teacher, scene.at.scripts
+    known = _known(scene, means)
     match said:
         case U.Stop():
             return (CancelAll(), Reply("OK."))
@@ -76,13 +77,13 @@ def _answer(said: U.Utterance, reading: Reading, scene: Scene, talk: Conversatio
             return (Reply(f"I don't know the food '{missing[0]}'."),) if missing else \
                 (LearnMeal(number, tuple(scene.foods[f] for f in foods)),)
         case U.Teach(instruction=ins, while_doing=while_doing):
-            return (Reply(teacher.start(ins, while_doing, dict(scene.where))),)
+            return _taught(talk.lesson, *teaching.start(talk.lesson, ins, while_doing, scene.where, known))
         case U.TeachEnd(instruction=ins):
-            return _keep(teacher.end(ins, means.lexicon, scripts))
+            return _taught(talk.lesson, *teaching.end(talk.lesson, ins, known))
         case U.Forget(instruction=ins):
-            return _keep(teacher.forget(ins, scripts))
+            return _keep(teaching.forget(ins, known))
         case U.EditScript(script=script, old=old, new=new):
-            return _keep(teacher.edit(script, old, new, means.lexicon, scripts, scene.where.get))
+            return _keep(teaching.edit(script, old, new, scene.where.get, known))
         case U.Cancel():
             return _cancel_last(scene, talk)
         case U.Resume():
@@ -107,22 +108,32 @@ def _act(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> tu
         acted = instruct(reading, said, scene, talk, means.planner)
         return acted.ok, acted.commands
 
-    teacher = means.teacher
-    if teacher.lesson is not None and reading.resolved is not None and not reading.steps:
+    lesson = talk.lesson
+    if lesson is not None and reading.resolved is not None and not reading.steps:
         # Teaching while doing: each step is carried out as it is taught; corrections (and any undo they
         # need) run for real, but the script is still pruned from what was said.
-        reply = teacher.take(reading.said, means.lexicon)
-        if reply != "OK.":
-            return (Reply(reply),)
+        taking, taught = teaching.take(lesson, reading.said, _known(scene, means))
+        if taught.reply != "OK.":
+            return (Reply(taught.reply),)
         ok, commands = act_on(reading.resolved)
-        if not ok:  # it says why, and the step is not kept
-            teacher.drop_last_step()
-        return commands
+        # when it cannot be carried out it says why, and the step is not kept
+        return (Teaching(taking), *commands) if ok else commands
     if reading.steps and reading.corrects is None:
         return instruct(reading, reading.steps, scene, talk, means.planner).commands
     if reading.resolved is not None:
         return act_on(reading.resolved)[1]
     return ()
+
+
+def _known(scene: Scene, means: Means) -> Known:
+    """What teaching reads, from the scene and the words."""
+    return Known(means.lexicon, scene.at.scripts, scene.at.primitives, scene.labels)
+
+
+def _taught(before: Lesson | None, lesson: Lesson | None, taught: Taught) -> tuple[Command, ...]:
+    """A lesson begun, taken a step further or ended: the lesson from now on (when it changed), then what
+    teaching learnt or says."""
+    return (*((Teaching(lesson),) if lesson != before else ()), *_keep(taught))
 
 
 def _keep(taught: Taught) -> tuple[Command, ...]:

@@ -1,9 +1,10 @@
-"""The conversation's values: the task parts asked for, what the policy reads of the world, and its commands."""
+"""The conversation's values: the task parts asked for, the lesson, what the policy reads of the world, and its
+commands."""
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from types import MappingProxyType
-from typing import Callable, Mapping
+from typing import Callable, Mapping, Protocol
 
 from nlu.reference import Discourse
 from nlu.semantics import Instruction, Problem
@@ -11,6 +12,7 @@ from nlu.understand import Context
 from planner.goal_manager import Task
 from planner.scripts import Script
 from planner.tasking import Planned, Situation
+from planner.teaching import Lesson
 
 
 @dataclass(frozen=True)
@@ -24,11 +26,13 @@ class Part:
 @dataclass(frozen=True)
 class Conversation:
     """Where the conversation stands: the parts a correction may reach, "never mind" drops and "don't ..."
-    cancels; the question waiting for its answer; whether the robot halted to hear what to do instead."""
+    cancels; the question waiting for its answer; whether the robot halted to hear what to do instead; the
+    lesson being taught."""
 
     parts: tuple[Part, ...] = ()
     question: Problem | None = None  # a "Which block do you mean ...?" just asked
     halted: bool = False
+    lesson: Lesson | None = None  # "I will teach you how to ..." until "That is how you ..."
 
     def context(self, pending: tuple[Task, ...], facts: frozenset[tuple[str, ...]], discourse: Discourse,
                 told: set[tuple[str, str]], where: Callable[[str], str | None]) -> Context:
@@ -58,6 +62,20 @@ class Spot:
     solid: bool = True
 
 
+class WorldChecks(Protocol):
+    """The only way the policy asks the world anything: of the steps planned, before it says "OK". Each
+    question changes nothing (the simulator's World answers them)."""
+
+    def check(self, action: str, args: tuple[str, ...], /) -> object:
+        """Raises ValueError, saying why, if the world would refuse to start `action(*args)`."""
+
+    def within_bounds(self, x: float, y: float, /) -> bool:
+        """Whether the robot would be on the map at (x, y)."""
+
+    def path_clear(self, a: tuple[float, float], b: tuple[float, float], radius: float, /) -> bool:
+        """Whether a circle of `radius` can slide from a to b without touching a wall."""
+
+
 @dataclass(frozen=True)
 class Scene:
     """What the conversation policy reads of the world, the robot and its tasks, taken once per utterance."""
@@ -67,14 +85,10 @@ class Scene:
     where: Mapping[str, str]  # object -> the place it is on now
     spots: tuple[Spot, ...]
     robot: tuple[float, float]  # where the robot stands (x, y)
+    world: WorldChecks  # what the world would say of steps planned
     pending: tuple[Task, ...] = ()  # the task under way, then those waiting
     paused: bool = False
     foods: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))  # kind of food -> symbol
-    # What the world would say of a primitive call (raises ValueError to refuse it), whether a point is on the
-    # map, and whether a straight path is clear: asked of the steps planned, before "OK".
-    check: Callable[[str, tuple[str, ...]], object] = lambda name, args: None
-    within_bounds: Callable[[float, float], bool] = lambda x, y: True
-    path_clear: Callable[[tuple[float, float], tuple[float, float], float], bool] = lambda a, b, r: True
 
     @property
     def current(self) -> Task | None:
@@ -177,6 +191,13 @@ class Learn:
 
 
 @dataclass(frozen=True)
+class Teaching:
+    """The lesson from now on (None: nothing is being taught)."""
+
+    lesson: Lesson | None
+
+
+@dataclass(frozen=True)
 class LearnMeal:
     """'Meal number four is soda, grapes and milk.': a new goal state named in words, saved."""
 
@@ -185,9 +206,9 @@ class LearnMeal:
 
 
 Command = (Reply | Emit | Note | Submit | Replace | Cancel | CancelAll | Pause | Resume | Unhalt | Ask | Record | Learn
-           | LearnMeal)
+           | LearnMeal | Teaching)
 
 
 def after(conversation: Conversation, keep: int, submitted: list[Part]) -> Conversation:
     """The conversation once a Record is applied."""
-    return Conversation(conversation.parts[:keep] + tuple(submitted), conversation.question, conversation.halted)
+    return replace(conversation, parts=conversation.parts[:keep] + tuple(submitted))

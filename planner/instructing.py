@@ -130,7 +130,7 @@ def _refused(steps: list[GroundAction] | None, scene: Scene) -> str | None:
     """Why the world would refuse one of the given steps ("'cone' is not a doorway ..."), or None."""
     for step in steps or []:
         try:
-            scene.check(step.name, step.call_args)
+            scene.world.check(step.name, step.call_args)
         except ValueError as err:
             return str(err).split(": ", 1)[-1]  # without the primitive's name: the description says it
     return None
@@ -139,12 +139,12 @@ def _refused(steps: list[GroundAction] | None, scene: Scene) -> str | None:
 def _off_the_map(steps: list[GroundAction] | None, scene: Scene) -> str | None:
     """Why steps made from where the robot is would take it off the map, or None: refused, not attempted."""
     grid = scene.at.grid
-    found = off_the_map(steps or [], scene.at.pose, grid or 1.0, scene.within_bounds)
+    found = off_the_map(steps or [], scene.at.pose, grid or 1.0, scene.world.within_bounds)
     if found is None:
         return None
     (x, y), (ux, uy) = found.start, found.along
     short = max(0.0, found.metres - 0.1)
-    if not scene.path_clear((x, y), (x + ux * short, y + uy * short), 0.2):
+    if not scene.world.path_clear((x, y), (x + ux * short, y + uy * short), 0.2):
         return None  # a wall comes first: it stops the robot there, and the robot says how far it got
     unit = "squares" if grid else "m"
     return f"that would take me off the map (I can go {found.far:.1f} {unit} that way)" if found.far >= 0.05 \

@@ -1,19 +1,21 @@
 """One-shot teaching (paper §3.4): steps are recorded as said, and corrections are resolved when teaching ends.
 
-The Teacher decides; it changes nothing outside its lesson. What is learnt or forgotten comes back as a
-`Taught`, which the session keeps (and saves)."""
+Teaching changes nothing: each function takes the lesson (a frozen value the conversation holds) and gives
+back the lesson after it with what it says; what is learnt or forgotten comes back as a `Taught`, which the
+session keeps (and saves)."""
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-from typing import Callable, Mapping
+from dataclasses import dataclass, field, replace
+from types import MappingProxyType
+from typing import Callable, Mapping, Sequence
 
 from nlu import Context, Instruction, Lexicon, Problem, understand
 from nlu.understand import resolve_instruction
 from nlu.semantics import Arg
 from planner.library import NEEDS_SCRIPT, PRIMITIVES
+from planner.phrasing import describe
 from planner.scripts import Call, ExpandError, Script, ScriptLoop, expand, generalise, replace_step
 
-Describe = Callable[..., str]  # how the robot says an instruction: (ins, generic=False) -> "retrieve something"
 Where = Callable[[str], "str | None"]  # the place a thing is on
 
 
@@ -26,16 +28,35 @@ class Taught:
     forget: str | None = None
 
 
-@dataclass
+@dataclass(frozen=True)
 class Lesson:
-    """A script being taught: its action, and what the person said for each step."""
+    """A script being taught: its action, and what the person said for each step, in order. A value: a step
+    taken (or taken back) makes a new lesson, so a lesson can be read, kept and compared like any other."""
 
     action: str
     phrase: str  # "retrieve something from the Alpha desk"
     while_doing: bool = False  # each step is carried out as it is taught
-    said: list[str] = field(default_factory=list)
+    said: tuple[str, ...] = ()  # each step as said; what they mean is settled when teaching ends
     # Where things were when teaching began: the lesson is about that world, even if doing it moved them.
-    where: dict[str, str] = field(default_factory=dict)
+    where: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))
+
+    def with_step(self, text: str) -> Lesson:
+        return replace(self, said=(*self.said, text))
+
+    def without_last_step(self) -> Lesson:
+        """The lesson as it was before its last step (one that could not be carried out, say)."""
+        return replace(self, said=self.said[:-1])
+
+
+@dataclass(frozen=True)
+class Known:
+    """What teaching reads besides the lesson: the words steps are understood with, the scripts known, the
+    primitives a script's steps may end in, and how the robot names things (to say an instruction back)."""
+
+    lexicon: Lexicon
+    scripts: Mapping[str, Script]
+    primitives: frozenset[str]
+    labels: Mapping[str, str]
 
 
 def resolve_known(ins: Instruction, lexicon: Lexicon, ctx: Context) -> tuple[str | None, ...]:
@@ -46,7 +67,7 @@ def resolve_known(ins: Instruction, lexicon: Lexicon, ctx: Context) -> tuple[str
     return tuple(a.symbol for a in got.args)
 
 
-def prune(said: list[str], lexicon: Lexicon, ctx: Context, lenient: bool = False) -> list[Instruction] | Problem:
+def prune(said: Sequence[str], lexicon: Lexicon, ctx: Context, lenient: bool = False) -> list[Instruction] | Problem:
     """Replay the steps in order: a correction replaces the step it corrects, with the same substitution
     rules as everywhere else; what remains is the script, without the wrong step or its cancellation.
     lenient: a step whose description fits several things is passed over (the end of teaching settles it)."""
@@ -72,104 +93,101 @@ def with_symbols(ins: Instruction, symbols: tuple[str | None, ...]) -> Instructi
     return Instruction(ins.action, args, ins.verb, ins.swaps)
 
 
-class Teacher:
-    """Teaching: start a lesson, take its steps, end it into a script; forget and edit scripts.
-    `describe` says an instruction back; `primitives` are what a script's steps may end in."""
+def start(lesson: Lesson | None, ins: Instruction, while_doing: bool, where: Mapping[str, str],
+          known: Known) -> tuple[Lesson | None, Taught]:
+    """'I will teach you how to ...': a lesson begins. `where`: the place each thing is on now; the lesson is
+    about that world."""
+    if lesson is not None:
+        return lesson, Taught(f"I am still learning how to {lesson.phrase}.")
+    phrase = describe(ins, known.labels, generic=True)
+    if ins.action not in NEEDS_SCRIPT:
+        # a primitive or a planned goal: a script of that name would hide what the robot was built with
+        return None, Taught(f"I know how to {phrase} already.")
+    return Lesson(ins.action, phrase, while_doing, where=MappingProxyType(dict(where))), Taught("OK.")
 
-    def __init__(self, describe: Describe, primitives: frozenset[str]) -> None:
-        self.describe = describe
-        self.primitives = primitives
-        self.lesson: Lesson | None = None
 
-    def start(self, ins: Instruction, while_doing: bool, where: dict[str, str]) -> str:
-        """`where`: the place each thing is on now; the lesson is about that world."""
-        if self.lesson is not None:
-            return f"I am still learning how to {self.lesson.phrase}."
-        if ins.action not in NEEDS_SCRIPT:
-            # a primitive or a planned goal: a script of that name would hide what the robot was built with
-            return f"I know how to {self.describe(ins, generic=True)} already."
-        self.lesson = Lesson(ins.action, self.describe(ins, generic=True), while_doing, where=where)
-        return "OK."
+def take(lesson: Lesson, text: str, known: Known) -> tuple[Lesson, Taught]:
+    """A step: kept as said; its meaning (and any correction in it) is settled when teaching ends.
+    It is tried now, with the steps before it, so a step that cannot mean anything is refused at once
+    (and the lesson stays as it was)."""
+    ctx = Context(where=lesson.where.get)
+    tried = prune([*lesson.said, text], known.lexicon, ctx, lenient=True)
+    if isinstance(tried, Problem):
+        return lesson, Taught(tried.reply.split(": ", 1)[-1])
+    return lesson.with_step(text), Taught("OK.")
 
-    def take(self, text: str, lexicon: Lexicon) -> str:
-        """A step: kept as said; its meaning (and any correction in it) is settled when teaching ends.
-        It is tried now, with the steps before it, so a step that cannot mean anything is refused at once."""
-        assert self.lesson is not None
-        ctx = Context(where=self.lesson.where.get)
-        tried = prune([*self.lesson.said, text], lexicon, ctx, lenient=True)
-        if isinstance(tried, Problem):
-            return tried.reply.split(": ", 1)[-1]
-        self.lesson.said.append(text)
-        return "OK."
 
-    def drop_last_step(self) -> None:
-        """The step just taken could not be carried out (teaching while doing): it is not part of the lesson."""
-        if self.lesson is not None and self.lesson.said:
-            self.lesson.said.pop()
+def end(lesson: Lesson | None, ins: Instruction, known: Known) -> tuple[Lesson | None, Taught]:
+    """'That is how you ...': the lesson ends (when it is the one named) and its steps become a script, or
+    the reason they cannot."""
+    if lesson is None:
+        return None, Taught("I was not learning anything; say "
+                            f"'I will teach you how to {describe(ins, known.labels, generic=True)}.'")
+    if ins.action != lesson.action:
+        return lesson, Taught(f"I was learning how to {lesson.phrase}, "
+                              f"not how to {describe(ins, known.labels, generic=True)}.")
+    return None, _script_of(lesson, ins, known)
 
-    def end(self, ins: Instruction, lexicon: Lexicon, scripts: Mapping[str, Script]) -> Taught:
-        lesson = self.lesson
-        if lesson is None:
-            return Taught(f"I was not learning anything; say 'I will teach you how to {self.describe(ins, generic=True)}.'")
-        if ins.action != lesson.action:
-            return Taught(f"I was learning how to {lesson.phrase}, not how to {self.describe(ins, generic=True)}.")
-        self.lesson = None
-        ctx = Context(where=lesson.where.get)
-        symbols = resolve_known(ins, lexicon, ctx)
-        ctx.salient = tuple(x for x in symbols if x)
-        steps = prune(lesson.said, lexicon, ctx)
-        if isinstance(steps, Problem):
-            return Taught(steps.reply)
-        if not steps:
-            return Taught(f"You did not show me any steps for how to {lesson.phrase}.")
-        calls = [Call(st.action, tuple(a.symbol or "" for a in st.args)) for st in steps]
-        script = generalise(Call(ins.action, tuple(x or "" for x in symbols)), calls)
-        if any(a == "" for c in script.steps for a in c.args):
-            return Taught(f"I cannot learn that: a step says \"something\", and \"{lesson.phrase}\" names nothing it could be.")
-        wrong = self._cannot_run(script, lesson.phrase, scripts)
-        if wrong:
-            return Taught(f"I cannot learn that: {wrong}.")
-        return Taught("OK.", learn=script)
 
-    def forget(self, ins: Instruction, scripts: Mapping[str, Script]) -> Taught:
-        phrase = self.describe(ins, generic=True)
-        if ins.action not in NEEDS_SCRIPT:
-            return Taught(f"I cannot forget how to {phrase}: I was built knowing it.")
-        if ins.action not in scripts:
-            return Taught(f"I don't know how to {phrase}.")
-        return Taught("OK.", forget=ins.action)
+def _script_of(lesson: Lesson, ins: Instruction, known: Known) -> Taught:
+    ctx = Context(where=lesson.where.get)
+    symbols = resolve_known(ins, known.lexicon, ctx)
+    ctx.salient = tuple(x for x in symbols if x)
+    steps = prune(lesson.said, known.lexicon, ctx)
+    if isinstance(steps, Problem):
+        return Taught(steps.reply)
+    if not steps:
+        return Taught(f"You did not show me any steps for how to {lesson.phrase}.")
+    calls = [Call(st.action, tuple(a.symbol or "" for a in st.args)) for st in steps]
+    script = generalise(Call(ins.action, tuple(x or "" for x in symbols)), calls)
+    if any(a == "" for c in script.steps for a in c.args):
+        return Taught(f"I cannot learn that: a step says \"something\", and \"{lesson.phrase}\" names nothing it could be.")
+    wrong = _cannot_run(script, lesson.phrase, known)
+    if wrong:
+        return Taught(f"I cannot learn that: {wrong}.")
+    return Taught("OK.", learn=script)
 
-    def edit(self, script_ins: Instruction, old: Instruction, new: Instruction, lexicon: Lexicon,
-             scripts: Mapping[str, Script], where: Where) -> Taught:
-        """'When you retrieve the block, replace approach the Alpha desk with approach the Beta desk.'"""
-        script = scripts.get(script_ins.action)
-        phrase = self.describe(script_ins, generic=True)
-        if script is None:
-            return Taught(f"I don't know how to {phrase}.")
-        ctx = Context(where=where)
-        old_args, new_args = resolve_known(old, lexicon, ctx), resolve_known(new, lexicon, ctx)
-        if None in old_args or None in new_args:
-            return Taught("I don't know which step you mean.")
-        changed = replace_step(script, Call(old.action, old_args), Call(new.action, new_args))  # type: ignore[arg-type]
-        if changed is None:
-            return Taught(f"When I {phrase}, I do not {self.describe(with_symbols(old, old_args))}.")
-        wrong = self._cannot_run(changed, phrase, scripts)
-        if wrong:
-            return Taught(f"I cannot do that: {wrong}.")
-        return Taught("OK.", learn=changed)
 
-    def _cannot_run(self, script: Script, phrase: str, scripts: Mapping[str, Script]) -> str | None:
-        """Why the script, once learnt, could not be carried out (it calls itself, directly or through another
-        script; a step lacks an argument), or None."""
-        try:
-            steps = expand(Call(script.name, script.params), {**scripts, script.name: script}, set(self.primitives))
-        except ScriptLoop:
-            return f"to {phrase} I would first have to {phrase}, without end"
-        except ExpandError as err:
-            return str(err)
-        for step in steps:  # "put the hammer down" leaves its place to the moment: a script must name it
-            schema = PRIMITIVES.get(step.call.name)
-            wanted = len(schema.call if schema.call is not None else schema.params) if schema else len(step.call.args)
-            if len(step.call.args) != wanted:
-                return f"the step {step.call} needs {wanted} things, not {len(step.call.args)}"
-        return None
+def forget(ins: Instruction, known: Known) -> Taught:
+    phrase = describe(ins, known.labels, generic=True)
+    if ins.action not in NEEDS_SCRIPT:
+        return Taught(f"I cannot forget how to {phrase}: I was built knowing it.")
+    if ins.action not in known.scripts:
+        return Taught(f"I don't know how to {phrase}.")
+    return Taught("OK.", forget=ins.action)
+
+
+def edit(script_ins: Instruction, old: Instruction, new: Instruction, where: Where, known: Known) -> Taught:
+    """'When you retrieve the block, replace approach the Alpha desk with approach the Beta desk.'"""
+    script = known.scripts.get(script_ins.action)
+    phrase = describe(script_ins, known.labels, generic=True)
+    if script is None:
+        return Taught(f"I don't know how to {phrase}.")
+    ctx = Context(where=where)
+    old_args, new_args = resolve_known(old, known.lexicon, ctx), resolve_known(new, known.lexicon, ctx)
+    if None in old_args or None in new_args:
+        return Taught("I don't know which step you mean.")
+    changed = replace_step(script, Call(old.action, old_args), Call(new.action, new_args))  # type: ignore[arg-type]
+    if changed is None:
+        return Taught(f"When I {phrase}, I do not {describe(with_symbols(old, old_args), known.labels)}.")
+    wrong = _cannot_run(changed, phrase, known)
+    if wrong:
+        return Taught(f"I cannot do that: {wrong}.")
+    return Taught("OK.", learn=changed)
+
+
+def _cannot_run(script: Script, phrase: str, known: Known) -> str | None:
+    """Why the script, once learnt, could not be carried out (it calls itself, directly or through another
+    script; a step lacks an argument), or None."""
+    try:
+        steps = expand(Call(script.name, script.params), {**known.scripts, script.name: script}, set(known.primitives))
+    except ScriptLoop:
+        return f"to {phrase} I would first have to {phrase}, without end"
+    except ExpandError as err:
+        return str(err)
+    for step in steps:  # "put the hammer down" leaves its place to the moment: a script must name it
+        schema = PRIMITIVES.get(step.call.name)
+        wanted = len(schema.call if schema.call is not None else schema.params) if schema else len(step.call.args)
+        if len(step.call.args) != wanted:
+            return f"the step {step.call} needs {wanted} things, not {len(step.call.args)}"
+    return None

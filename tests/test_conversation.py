@@ -19,7 +19,7 @@ from repl.session import Session
 def _decide(s: Session, text: str) -> tuple[Command, ...]:
     """What the policy would do about `text` said now, read as the session would read it; nothing done."""
     reading = understand(text, s.lexicon, s.context)
-    return decide(reading, s.scene(), s.talk, Means(s.goals, s.teacher, s.lexicon))
+    return decide(reading, s.scene(), s.talk, Means(s.goals, s.lexicon))
 
 
 def _started(world: str, *said: str, seconds: float = 1.0) -> Session:
@@ -123,7 +123,7 @@ def test_every_kind_of_utterance_gets_its_command() -> None:
         reading = understand(text, s.lexicon, s.context)
         assert reading.problem is None, (text, reading.problem)
         kinds.add(type(reading.utterance))
-        commands = decide(reading, s.scene(), s.talk, Means(s.goals, s.teacher, s.lexicon))
+        commands = decide(reading, s.scene(), s.talk, Means(s.goals, s.lexicon))
         assert any(isinstance(c, wanted) for c in commands), (text, commands)
         assert isinstance(commands[0], Ask)
         halting = isinstance(reading.utterance, (U.Social, U.Question, U.Halt))
@@ -133,7 +133,7 @@ def test_every_kind_of_utterance_gets_its_command() -> None:
     for text in ("Meal number four is soda, grapes and milk.", "Peaches instead of grapes."):
         reading = understand(text, s.lexicon, s.context)
         kinds.add(type(reading.utterance))
-        assert decide(reading, s.scene(), s.talk, Means(s.goals, s.teacher, s.lexicon))
+        assert decide(reading, s.scene(), s.talk, Means(s.goals, s.lexicon))
     assert kinds == set(typing.get_args(U.Utterance))
 
 

@@ -100,7 +100,7 @@ def test_only_actions_on_things_can_be_taught_forgotten_or_edited_and_the_script
     assert replies["Forget how to use the Beta desk."] == (
         "I have no steps for how to use the beta desk, so there is nothing to forget.")
     assert '"stop" is not one' in replies["When you retrieve the block, replace stop with approach the Beta desk."]
-    assert s.teacher.lesson is None
+    assert s.talk.lesson is None
     assert {name: [str(x) for x in sc.steps] for name, sc in s.scripts.items()} == before
     assert s.say("Retrieve the block from the Alpha desk.") == ["OK."]  # the built-in script still works
 
