@@ -16,6 +16,7 @@ from nlu.semantics import (
     Arg, Cancel, Cannot, DefineMeal, EditScript, Forget, Fragment, Halt, Instruct, Instruction, Negate, Problem,
     Question, Ref, Resume, Sequence, Social, Stop, SwapFoods, Teach, TeachEnd, Utterance,
 )
+from sim2d.catalog import small_number
 
 __all__ = ["EDIT_KINDS", "build_in_background", "forget_parses", "grammar", "parse"]
 
@@ -156,8 +157,7 @@ class _ToSemantics(MotionFrames, Transformer):  # type: ignore[type-arg]
 
     def meal(self, c: list[LarkToken]) -> Ref:
         number = str(c[-1])
-        word = number if not number.isdigit() else next((w for w, n in W.NUMBERS.items() if n == int(number)), number)
-        return Ref(" ".join(map(str, c)), head="meal", mods=(word,))
+        return Ref(" ".join(map(str, c)), head="meal", mods=(small_number(number),))
 
     def swap(self, c: list[Any]) -> tuple[tuple[str, str], ...]:
         new, old = [x for x in c if isinstance(x, list)]

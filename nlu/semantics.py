@@ -4,6 +4,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 from typing import Literal, assert_never
 
+from sim2d.catalog import GRID_MOVE, RELATIVE_MOTIONS
+
+
 @dataclass(frozen=True)
 class Ref:
     """A referring expression: "the Beta desk", "the red one", "it"."""
@@ -43,7 +46,7 @@ class Instruction:
     @property
     def relative(self) -> bool:
         """A relative move depends on where it starts, so undoing it matters (paper §5)."""
-        return self.action in ("move", "turn", "drive", "driveHeading")
+        return self.action in (GRID_MOVE, *RELATIVE_MOTIONS)
 
     def resolved(self) -> bool:
         return all(a.symbol is not None for a in self.args)

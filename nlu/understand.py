@@ -9,7 +9,7 @@ from nlu import words as W
 from nlu.context import Context
 from nlu.correction import inherit_heads, is_correction
 from nlu.grounding import resolve_instruction, substitute
-from nlu.inference import _USES, refuse_unfit_tool, switch_to_the_tools_use
+from nlu.inference import refuse_unfit_tool, switch_to_the_tools_use
 from nlu.lexicon import SKIPPED_KINDS, Entity, Lexicon, Token
 from nlu.parser import parse
 from nlu.reference import resolve
@@ -18,9 +18,10 @@ from nlu.semantics import (
     Arg, Cancel, Cannot, DefineMeal, EditScript, Forget, Fragment, Halt, Instruct, Instruction, Negate, Problem,
     Question, Reading, Resume, Sequence, Social, Stop, SwapFoods, TaskUtterance, Teach, TeachEnd,
 )
+from sim2d import catalog
 
 ASK_INSTEAD = "What should I do instead?"
-TOOL_USES = tuple(_USES)  # the actions that need a tool
+TOOL_USES = tuple(u.action for u in catalog.TOOL_USES)  # the actions that need a tool
 
 
 

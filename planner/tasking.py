@@ -12,7 +12,7 @@ from types import MappingProxyType
 from typing import Literal, Mapping
 
 from nlu.semantics import Instruction
-from sim2d.catalog import DIRECTIONS, MOTION_ACTIONS
+from sim2d.catalog import DIRECTIONS, GRID_STEPS, MOTION_ACTIONS
 from planner.course import Planned, Planner, plan_course
 from planner.library import GOALS
 from planner.actions import bind
@@ -171,10 +171,19 @@ def _cell_of(facts: frozenset[Fact] | None) -> tuple[int, int] | None:
     return (int(cell[2]), int(cell[3])) if cell else None
 
 
+def _step_word(dx: int, dy: int) -> str:
+    """The catalog's word for a grid step by (dx, dy)."""
+    return next(s.word for s in GRID_STEPS if (s.dx, s.dy) == (dx, dy))
+
+
+# Each axis's words, the step that way first and the step back second: x (right, left), then y (up, down).
+_AXES = ((_step_word(1, 0), _step_word(-1, 0)), (_step_word(0, 1), _step_word(0, -1)))
+
+
 def _axis_moves(x: float, y: float, tx: int, ty: int) -> list[GroundAction]:
-    """Moves along the axes from (x, y) to the cell (tx, ty); a fraction undoes a move cut short."""
+    """Moves along the axes from (x, y) to the cell (tx, ty), x first; a fraction undoes a move cut short."""
     out = []
-    for delta, positive, negative in ((tx - x, "right", "left"), (ty - y, "up", "down")):
+    for delta, (positive, negative) in zip((tx - x, ty - y), _AXES):
         if abs(delta) > 0.05:
             distance = f"{abs(delta):.2f}".rstrip("0").rstrip(".")
             out.append(GroundAction("move", (positive if delta > 0 else negative, distance)))

@@ -277,3 +277,12 @@ def test_the_editing_kinds_are_the_grammars():
     edit_rule = re.search(r"^\?edit: (.*)$", lark, re.M).group(1)
     assert set(edit_rule.split(" | ")) == set(W.EDIT_KINDS)  # what `edits` may be made of
     assert set(W.editing_kinds("term")) == {"EDIT", *W.OWN_TERMINAL.values()}
+
+
+def test_the_grid_words_planning_writes_and_the_relative_actions_are_the_catalogs():
+    from nlu.semantics import Instruction
+    from planner.tasking import _AXES
+
+    assert [[C.DIRECTIONS[w] for w in axis] for axis in _AXES] == [[(1, 0), (-1, 0)], [(0, 1), (0, -1)]]
+    actions = {*C.MOTION_ACTIONS, C.GRID_MOVE, "goTo", "deliver"}
+    assert {a for a in actions if Instruction(a, ()).relative} == {C.GRID_MOVE, *C.RELATIVE_MOTIONS}
