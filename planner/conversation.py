@@ -3,7 +3,7 @@ out. The REPL, piped input, replay and speech all drive the session, so they all
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import assert_never
+from typing import Mapping, assert_never
 
 from nlu import semantics as U
 from nlu.lexicon import Lexicon
@@ -16,7 +16,7 @@ from planner.dialogue import (
     Unhalt,
 )
 from planner.instructing import Planning, instruct
-from planner.phrasing import answer
+from planner.phrasing import answer, what_was_seen
 from planner.teaching import Known, Lesson, Taught
 
 
@@ -48,6 +48,14 @@ def decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> 
     if not isinstance(said, (U.Social, U.Question, U.Halt)):
         out.append(Unhalt())
     return (*out, *_answer(said, reading, scene, talk, means))
+
+
+def remark(kind: str, text: str, seen: tuple[str, ...] | None, labels: Mapping[str, str]) -> str | None:
+    """What the robot says of its own accord when the goal manager reports an event (`kind`, `text`): what a
+    picture just taken shows (`seen`: what the last picture holds, None when none was taken); else None."""
+    if kind == "finished" and text == "takePicture()" and seen is not None:
+        return what_was_seen(seen, labels)
+    return None
 
 
 def _small_talk(reading: Reading, scene: Scene) -> str:

@@ -5,8 +5,7 @@ back the lesson after it with what it says; what is learnt or forgotten comes ba
 session keeps (and saves)."""
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
-from types import MappingProxyType
+from dataclasses import dataclass, replace
 from typing import Callable, Mapping, Sequence
 
 from nlu import Context, Instruction, Lexicon, Problem, understand
@@ -37,8 +36,13 @@ class Lesson:
     phrase: str  # "retrieve something from the Alpha desk"
     while_doing: bool = False  # each step is carried out as it is taught
     said: tuple[str, ...] = ()  # each step as said; what they mean is settled when teaching ends
-    # Where things were when teaching began: the lesson is about that world, even if doing it moved them.
-    where: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))
+    # Where things were when teaching began, (thing, place) in order: the lesson is about that world, even if
+    # doing it moved them.
+    where: tuple[tuple[str, str], ...] = ()
+
+    def place(self, thing: str) -> str | None:
+        """The place `thing` was on when teaching began."""
+        return next((place for name, place in self.where if name == thing), None)
 
     def with_step(self, text: str) -> Lesson:
         return replace(self, said=(*self.said, text))
@@ -103,14 +107,14 @@ def start(lesson: Lesson | None, ins: Instruction, while_doing: bool, where: Map
     if ins.action not in NEEDS_SCRIPT:
         # a primitive or a planned goal: a script of that name would hide what the robot was built with
         return None, Taught(f"I know how to {phrase} already.")
-    return Lesson(ins.action, phrase, while_doing, where=MappingProxyType(dict(where))), Taught("OK.")
+    return Lesson(ins.action, phrase, while_doing, where=tuple(sorted(where.items()))), Taught("OK.")
 
 
 def take(lesson: Lesson, text: str, known: Known) -> tuple[Lesson, Taught]:
     """A step: kept as said; its meaning (and any correction in it) is settled when teaching ends.
     It is tried now, with the steps before it, so a step that cannot mean anything is refused at once
     (and the lesson stays as it was)."""
-    ctx = Context(where=lesson.where.get)
+    ctx = Context(where=lesson.place)
     tried = prune([*lesson.said, text], known.lexicon, ctx, lenient=True)
     if isinstance(tried, Problem):
         return lesson, Taught(tried.reply.split(": ", 1)[-1])
@@ -130,7 +134,7 @@ def end(lesson: Lesson | None, ins: Instruction, known: Known) -> tuple[Lesson |
 
 
 def _script_of(lesson: Lesson, ins: Instruction, known: Known) -> Taught:
-    ctx = Context(where=lesson.where.get)
+    ctx = Context(where=lesson.place)
     symbols = resolve_known(ins, known.lexicon, ctx)
     ctx.salient = tuple(x for x in symbols if x)
     steps = prune(lesson.said, known.lexicon, ctx)

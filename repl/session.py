@@ -9,14 +9,13 @@ from typing import assert_never
 
 from nlu import Context, Discourse, Entity, Lexicon, Reading, understand
 from planner import GoalManager
-from planner.conversation import Means, decide
+from planner.conversation import Means, decide, remark
 from planner.dialogue import (
     Ask, Cancel, CancelAll, Command, Conversation, Emit, Learn, LearnMeal, Note, Part, Pause, Record, Replace,
     Reply, Resume, Scene, Submit, Teaching, Unhalt, after,
 )
 from planner.domain import Domain
 from planner.library import schemas_for
-from planner.phrasing import what_was_seen
 from planner.scripts import Script
 from planner.solvers import solver_named
 from planner.store import Store
@@ -155,8 +154,10 @@ class Session:
     # -- understand, decide, apply ---------------------------------------------------------------
     def _emit(self, kind: str, text: str) -> None:
         self.log.append(Event(kind, text, self.world.time))
-        if kind == "finished" and text == "takePicture()" and self.world.pictures:
-            self._reply(what_was_seen(self.world.pictures[-1].seen, self.known.labels))
+        seen = self.world.pictures[-1].seen if self.world.pictures else None
+        said = remark(kind, text, seen, self.known.labels)
+        if said is not None:
+            self._reply(said)
 
     def _reply(self, text: str) -> None:
         self._emit("reply", text)

@@ -4,15 +4,22 @@ The session is used only to build the inputs (a world, its words, a task under w
 directly and nothing it returns is carried out, so these check the decisions, not their effects."""
 from __future__ import annotations
 
+import ast
+import copy
+import dataclasses
 import typing
+from pathlib import Path
 
 from nlu import semantics as U
 from nlu import understand
 from nlu.semantics import Instruction, Reading
+from planner import dialogue
 from planner.conversation import Means, decide
 from planner.dialogue import (
-    Ask, Cancel, CancelAll, Command, Learn, LearnMeal, Pause, Record, Replace, Reply, Resume, Submit, Unhalt,
+    Ask, Cancel, CancelAll, Command, Conversation, Learn, LearnMeal, Pause, Record, Replace, Reply, Resume, Submit,
+    Teaching, Unhalt,
 )
+from planner.teaching import Lesson
 from repl.session import Session
 
 
@@ -156,3 +163,101 @@ def test_decide_reads_frozen_values() -> None:
     for value in (s.scene(), s.talk, s.talk.parts[0]):
         assert dataclasses.is_dataclass(value) and type(value).__dataclass_params__.frozen  # type: ignore[attr-defined]
     assert isinstance(s.talk.parts[0].said, Instruction) and not isinstance(s.talk, Reading)
+
+
+# -- the policy is a function: the same inputs give the same commands and are left as they were ------------
+
+def _pure(s: Session, talk: Conversation, text: str) -> tuple[Command, ...]:
+    """decide on `text` twice, read against `talk` (not the session's own record): the commands are equal
+    each time, and the reading, the scene, the conversation and the world are as they were."""
+    ctx = talk.context(tuple(s.goals.pending()), s.facts(), s.discourse, s.told, s.scene().where.get)
+    reading = understand(text, s.lexicon, ctx)
+    scene, means = s.scene(), Means(s.goals, s.lexicon)
+    before = (copy.deepcopy(reading), s.scene(), copy.deepcopy(talk) if not talk.parts else talk)
+    world = (s.facts(), s.pose(), tuple(s.goals.pending()), dict(s.scripts))
+    first = decide(reading, scene, talk, means)
+    assert decide(reading, scene, talk, means) == first, text
+    assert (reading, scene, talk) == before, text
+    assert (s.facts(), s.pose(), tuple(s.goals.pending()), dict(s.scripts)) == world, text
+    return first
+
+
+def _lesson(commands: tuple[Command, ...]) -> Lesson | None:
+    (taught,) = [c for c in commands if isinstance(c, Teaching)]
+    return taught.lesson
+
+
+def test_a_lesson_is_taught_through_decide_alone():
+    s = Session("office")
+    talk = Conversation()
+    begun = _pure(s, talk, "I will teach you how to retrieve something from the Alpha desk.")
+    lesson = _lesson(begun)
+    assert begun[-1] == Reply("OK.") and lesson is not None and lesson.said == ()
+    for step in ("First, approach the Beta desk.", "Actually, use the Alpha desk.", "Then, grab the block."):
+        talk = dataclasses.replace(talk, lesson=lesson)
+        commands = _pure(s, talk, step)
+        lesson = _lesson(commands)
+        assert commands[-1] == Reply("OK.") and lesson is not None and lesson.said[-1] == step
+        assert talk.lesson is not None and len(talk.lesson.said) == len(lesson.said) - 1  # the one given is as it was
+    talk = dataclasses.replace(talk, lesson=lesson)
+    ended = _pure(s, talk, "That is how you retrieve the block from the Alpha desk.")
+    assert _lesson(ended) is None
+    (learnt,) = [c for c in ended if isinstance(c, Learn)]
+    assert learnt.script is not None and learnt.forget is None and learnt.reply == "OK."
+    assert learnt.script.render() == "retrieveFrom(?x, ?y):\n    approach(?y)\n    graspObject(?x)"
+    assert s.talk.lesson is None and not [e for e in s.log if e.kind == "learned"]  # nothing was carried out
+
+
+def test_a_step_that_means_nothing_leaves_the_lesson_as_it_was():
+    s = Session("office")
+    lesson = _lesson(_pure(s, Conversation(), "I will teach you how to retrieve something from the Alpha desk."))
+    commands = _pure(s, Conversation(lesson=lesson), "Actually, use the Alpha desk.")
+    assert not any(isinstance(c, Teaching) for c in commands) and commands[-1] != Reply("OK.")
+
+
+def test_a_correction_of_a_running_task_is_decided_the_same_twice():
+    s = _started("office", "Go to the Beta desk.")
+    commands = _pure(s, s.talk, "Actually, the Alpha desk.")
+    assert any(isinstance(c, Replace) for c in commands)
+    assert _pure(s, s.talk, "Never mind.")[-1] == Reply("OK.")
+
+
+# -- the session carries out commands and decides nothing ----------------------------------------------------
+
+_SESSION = Path(__file__).resolve().parents[1] / "repl" / "session.py"
+# What the session may take from nlu: understanding an utterance and the memory it is read against.
+_NLU_FOR_WIRING = {"understand", "Reading", "Context", "Discourse", "Lexicon", "Entity"}
+# The rooms where decisions are made: the session reaches them only through decide.
+_DECIDING = {"nlu.semantics", "planner.teaching", "planner.instructing", "planner.tasking", "planner.phrasing"}
+
+
+def _session_tree() -> ast.Module:
+    return ast.parse(_SESSION.read_text())
+
+
+def test_the_session_imports_understanding_and_the_policy_not_the_decisions():
+    imported = [n for n in ast.walk(_session_tree()) if isinstance(n, ast.ImportFrom)]
+    from_nlu = {a.name for n in imported if n.module == "nlu" for a in n.names}
+    assert from_nlu <= _NLU_FOR_WIRING, from_nlu - _NLU_FOR_WIRING
+    assert not {n.module for n in imported} & _DECIDING
+
+
+def test_the_session_decides_once_per_utterance_and_applies_every_command_in_one_match():
+    tree = _session_tree()
+    calls = [n for n in ast.walk(tree) if isinstance(n, ast.Call) and getattr(n.func, "id", None) == "decide"]
+    assert len(calls) == 1
+    methods = {f.name: f for f in ast.walk(tree) if isinstance(f, ast.FunctionDef)}
+    assert calls[0] in list(ast.walk(methods["_hear"]))
+    apply = methods["_apply"]
+    (loop,) = [n for n in apply.body if isinstance(n, ast.For)]
+    (match,) = loop.body
+    assert isinstance(match, ast.Match)
+    last = match.cases[-1]
+    assert isinstance(last.pattern, ast.MatchAs) and last.pattern.pattern is None
+    assert ast.unparse(last.body[0]) == "assert_never(command)"
+    named = {c.pattern.cls.id for c in match.cases[:-1] if isinstance(c.pattern, ast.MatchClass)}  # type: ignore[union-attr]
+    assert named == {t.__name__ for t in typing.get_args(dialogue.Command)}
+    # carrying a command out is no decision: no branch in understanding, deciding or applying (a Resume's
+    # reply is the one of its two the goal manager's answer picks, both given by the policy)
+    for name in ("_hear", "_apply"):
+        assert not [n for n in ast.walk(methods[name]) if isinstance(n, ast.If)], name
