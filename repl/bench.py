@@ -212,7 +212,7 @@ def run(transcripts: Path | None = None) -> list[tuple[str, str]]:
     plans = _rate(lambda: plan(frozenset(), goal, office.ground(frozenset(), goal)))  # not the goal manager's kept answer
     rows.append(("office plans per second (grounded per problem, breadth-first)", f"{plans:,.0f} ({1000 / plans:.2f} ms each)"))
     kitchen = Session("kitchen")
-    meal = goal_for(kitchen.situation(), understand("Deliver meal number three.", kitchen.lexicon).resolved)  # type: ignore[arg-type]
+    meal = goal_for(kitchen.scene().at, understand("Deliver meal number three.", kitchen.lexicon).resolved)  # type: ignore[arg-type]
     state = kitchen.facts()
     assert kitchen.goals.domain is not None and meal is not None
     start = time.perf_counter()
