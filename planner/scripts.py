@@ -8,7 +8,7 @@ from importlib import resources
 
 # The format is the grammar in planner/script.lark. It is line-based (every head and step is one line),
 # so it is read a line at a time with this expression, which accepts exactly the lines the grammar
-# does (tests/test_store_robustness.py checks the two agree): a store of 8 MB is read in a fraction of
+# does (tests/planner/test_store_robustness.py checks the two agree): a store of 8 MB is read in a fraction of
 # a second, where lark's parser took half a minute.
 _WS = r"[ \t]*"
 _NAME = r"[A-Za-z_][A-Za-z0-9_]*"

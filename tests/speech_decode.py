@@ -1,4 +1,4 @@
-"""The committed recordings that the word-error-rate test decodes (tests/test_speech.py), and a helper process
+"""The committed recordings that the word-error-rate test decodes (tests/speech/test_speech.py), and a helper process
 that decodes them while the rest of the suite runs.
 
 tests/conftest.py starts this file as a process when the run begins and the word-error-rate test is in it;

@@ -26,7 +26,7 @@ from repl.speech import feed as F
 from repl.speech import grammar as G
 from repl.speech.audio import read_wav
 
-AUDIO = Path(__file__).resolve().parent / "audio"
+AUDIO = Path(__file__).resolve().parents[1] / "audio"
 GiB = 1 << 30
 
 

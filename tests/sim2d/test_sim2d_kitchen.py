@@ -11,8 +11,8 @@ from world_text import line_of, ok, run, write
 from sim2d import DT, World, WorldError, load_world_spec
 from sim2d.render import ascii_map
 
-KITCHEN = (Path(__file__).resolve().parents[1] / "sim2d" / "worlds" / "kitchen.toml").read_text()
-OFFICE = (Path(__file__).resolve().parents[1] / "sim2d" / "worlds" / "office.toml").read_text()
+KITCHEN = (Path(__file__).resolve().parents[2] / "sim2d" / "worlds" / "kitchen.toml").read_text()
+OFFICE = (Path(__file__).resolve().parents[2] / "sim2d" / "worlds" / "office.toml").read_text()
 
 FOODS = ["peanut_butter", "orange_juice", "grapes", "fries", "soda", "chicken", "peaches", "cereal", "milk"]
 

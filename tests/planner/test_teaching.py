@@ -15,7 +15,7 @@ from repl.commands import dispatch
 from repl.session import Session
 from repl.view import to_ansi
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 LESSON = [
     "Forget how to retrieve something.",

@@ -21,7 +21,7 @@ from nlu.numbers import as_digits
 from repl.speech import grammar as G
 from sim2d import catalog as C
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 
 # Loads the catalog by its path before anything else of the project, so the row added here is in the table
 # every layer derives from when it is imported (as if it had been written in sim2d/catalog.py), then adds a

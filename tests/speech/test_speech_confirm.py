@@ -12,7 +12,7 @@ from repl.app import EventPrinter, handle
 from repl.session import Session
 from repl.speech.feed import preview, speech_for
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 AUDIO = ROOT / "tests" / "audio"
 VOICES = AUDIO / "voices"
 

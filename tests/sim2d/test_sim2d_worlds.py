@@ -11,7 +11,7 @@ from world_text import line_of, ok, run, write
 from sim2d import DT, World, WorldError, list_worlds, load_world_spec
 from sim2d.render import ascii_map, describe
 
-OFFICE = (Path(__file__).resolve().parents[1] / "sim2d" / "worlds" / "office.toml").read_text()
+OFFICE = (Path(__file__).resolve().parents[2] / "sim2d" / "worlds" / "office.toml").read_text()
 
 
 

@@ -27,7 +27,7 @@ from repl.speech.engines import PocketsphinxEngine, make_engine, shared_engine
 from repl.speech.feed import feed, has_grid
 from repl.speech.vad import Segmenter, split
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 AUDIO = ROOT / "tests" / "audio"
 RECORDINGS = load(AUDIO)
 VOICES = sorted({r.voice for r in RECORDINGS})

@@ -25,7 +25,7 @@ from repl.window import NO_PYGAME, open_window, start_window
 from sim2d.picture import FLOOR, ROBOT, ROBOT_EDGE, Viewport, colour_of, place_colour
 from sim2d.world import ROBOT_RADIUS
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 SCENARIO_1 = ROOT / "transcripts/office/scenario1_correction_mid_drive.transcript"
 SCENARIO_5 = ROOT / "transcripts/kitchen/scenario5_undo.transcript"
 

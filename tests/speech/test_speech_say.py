@@ -13,7 +13,7 @@ from repl.app import EventPrinter, handle
 from repl.session import Session
 from repl.speech import speak
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_replies_are_handed_to_espeak_in_order(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

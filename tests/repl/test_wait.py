@@ -18,7 +18,7 @@ from repl.replay import replay_file
 from repl.session import Session
 from repl.waiting import Wait, WaitError, WaitTooLong, parse_wait, wait_now
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 FAST_REPL = str(ROOT / "tests" / "fast_repl.py")
 
 

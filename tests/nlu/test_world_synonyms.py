@@ -11,7 +11,7 @@ from nlu import words as W
 from repl.world_language import entities
 from sim2d import WorldError, list_worlds, load_world_spec
 
-WORLDS = Path(__file__).resolve().parents[1] / "sim2d" / "worlds"
+WORLDS = Path(__file__).resolve().parents[2] / "sim2d" / "worlds"
 OFFICE = (WORLDS / "office.toml").read_text()
 BLOCKS = (WORLDS / "blocks.toml").read_text()
 KITCHEN = (WORLDS / "kitchen.toml").read_text()

@@ -17,7 +17,7 @@ from repl.speech import grammar as G
 from repl.transcript import TranscriptError, parse
 from sim2d import WorldError, load_world_spec
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 SHOP = ROOT / "transcripts" / "own_world" / "shop.toml"
 TRANSCRIPT = "# world: {world}\n> Pick up the seven up.\n~ until idle\n? (holding robot seven_up)\n"
 

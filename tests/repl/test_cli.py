@@ -7,7 +7,7 @@ import tempfile
 import sys
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def doinstead(*args: str, stdin: str = "") -> subprocess.CompletedProcess[str]:

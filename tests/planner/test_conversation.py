@@ -224,7 +224,7 @@ def test_a_correction_of_a_running_task_is_decided_the_same_twice():
 
 # -- the session carries out commands and decides nothing ----------------------------------------------------
 
-_SESSION = Path(__file__).resolve().parents[1] / "repl" / "session.py"
+_SESSION = Path(__file__).resolve().parents[2] / "repl" / "session.py"
 # What the session may take from nlu: understanding an utterance and the memory it is read against.
 _NLU_FOR_WIRING = {"understand", "Reading", "Context", "Discourse", "Lexicon", "Entity"}
 # The rooms where decisions are made: the session reaches them only through decide.

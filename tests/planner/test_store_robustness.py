@@ -4,7 +4,7 @@ aside or left alone with one message naming it; a wrong entry is left out by nam
 a primitive's name; a big store opens fast.
 
 Run as a script for the open-time benchmark (not a test: timings flake):
-    python tests/test_store_robustness.py [MEGABYTES]
+    python tests/planner/test_store_robustness.py [MEGABYTES]
 """
 from __future__ import annotations
 
@@ -47,7 +47,7 @@ def _permissions_enforced() -> bool:
         return False
 
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 needs_permissions = pytest.mark.skipif(not _permissions_enforced(), reason="permission bits are not enforced for root")
 
 
@@ -518,7 +518,7 @@ def test_a_temporary_file_with_an_impossible_pid_does_not_stop_start_up(tmp_path
     assert Store.open(tmp_path / "store.json")[1] is None and not odd.exists()
 
 
-# -- the benchmark: python tests/test_store_robustness.py [MEGABYTES] -------------------------------------
+# -- the benchmark: python tests/planner/test_store_robustness.py [MEGABYTES] -------------------------------------
 def _benchmark(megabytes: float) -> None:
     import tempfile
 

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 SIM2D = ROOT / "sim2d"
 LAYERS = sorted(p.name for p in ROOT.iterdir() if (p / "__init__.py").is_file() and p.name != "sim2d")
 

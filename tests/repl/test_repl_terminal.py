@@ -10,7 +10,7 @@ import pytest
 # The REPL as shipped, its ticker on a clock that runs 4x the wall clock (tests/fast_repl.py): the physics keeps
 # pace with that clock while the prompt waits, as it keeps pace with the wall clock for a person, so the drives
 # below take about 1.5 s instead of 6 s. Corrections are still typed while the robot drives.
-FAST_REPL = str(Path(__file__).resolve().parent / "fast_repl.py")
+FAST_REPL = str(Path(__file__).resolve().parents[1] / "fast_repl.py")
 SCALE = "4"
 
 
@@ -24,7 +24,7 @@ def repl(tmp_path):
         encoding="utf-8",
         dimensions=(40, 120),
         timeout=30,
-        cwd=str(Path(__file__).resolve().parents[1]),
+        cwd=str(Path(__file__).resolve().parents[2]),
     )
     child.expect("you>")
     yield child
@@ -93,7 +93,7 @@ def test_a_slow_plan_shows_progress_and_a_stop_typed_meanwhile_stops_it(tmp_path
         sys.executable, ["-m", "repl", "--world", str(world), "--planner", "fd", "--history", str(tmp_path / "h")],
         env={"TERM": "xterm", "PATH": "/usr/bin:/bin", "HOME": str(tmp_path), "NO_COLOR": "1", "PROMPT_TOOLKIT_NO_CPR": "1",
              "DOINSTEAD_CONFIG": str(tmp_path / "none.toml")},
-        encoding="utf-8", dimensions=(40, 160), timeout=60, cwd=str(Path(__file__).resolve().parents[1]),
+        encoding="utf-8", dimensions=(40, 160), timeout=60, cwd=str(Path(__file__).resolve().parents[2]),
     )
     try:
         child.expect("you>")
