@@ -19,6 +19,12 @@ FORBIDDEN: dict[str, frozenset[str]] = {
     "planner": frozenset({"repl"}),
     "sim2d": frozenset({"repl", "nlu", "planner"}),
 }
+# Of the simulator, understanding and planning read only its catalog (the vocabulary every layer shares),
+# so they stay usable, and testable, without pymunk and a world.
+ONLY: dict[str, dict[str, frozenset[str]]] = {
+    "nlu": {"sim2d": frozenset({"sim2d.catalog"})},
+    "planner": {"sim2d": frozenset({"sim2d.catalog"})},
+}
 
 
 @dataclass(frozen=True)
@@ -123,11 +129,12 @@ def circles(edges: list[Edge]) -> list[list[str]]:
 
 
 def layer_breaches(edges: list[Edge]) -> list[Edge]:
-    return [
-        edge
-        for edge in edges
-        if edge.target.split(".")[0] in FORBIDDEN.get(edge.source.split(".")[0], frozenset())
-    ]
+    def breaks(edge: Edge) -> bool:
+        source, target = edge.source.split(".")[0], edge.target.split(".")[0]
+        allowed = ONLY.get(source, {}).get(target)
+        return target in FORBIDDEN.get(source, frozenset()) or (allowed is not None and edge.target not in allowed)
+
+    return [edge for edge in edges if breaks(edge)]
 
 
 def report(edges: list[Edge]) -> tuple[str, bool]:

@@ -11,6 +11,7 @@ from functools import cache
 from pathlib import Path
 
 from planner.scripts import Script, ScriptError, parse_scripts
+from sim2d.catalog import MOTION_PRIMITIVES
 
 VERSION = 1
 MAX_BYTES = 64 * 1024 * 1024  # far beyond what teaching makes (8 MB is 60,000 scripts); bigger is not a store
@@ -189,12 +190,11 @@ def _named(chunk: str) -> str:
 
 @cache
 def _primitive_names() -> frozenset[str]:
-    """Every primitive the robot has: the simulator's and the planner's (sim2d does not import the
-    planner, so this is no cycle; it is imported here, not at the top, to keep the planner usable alone)."""
+    """Every primitive the robot has: the planner's, and the motions the simulator carries out as they are
+    (the catalog's; tests/structure/test_catalog.py checks they are the simulator's primitives)."""
     from planner.library import PRIMITIVES, VARIANTS
-    from sim2d.primitives import PRIMITIVES as SIMULATED
 
-    return frozenset(PRIMITIVES) | frozenset(VARIANTS) | frozenset(SIMULATED)
+    return frozenset(PRIMITIVES) | frozenset(VARIANTS) | frozenset(MOTION_PRIMITIVES)
 
 
 def _show(value: object) -> str:

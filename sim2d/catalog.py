@@ -101,13 +101,14 @@ class Motion:
     action: str  # "driveHeading"
     goal_phrase: str  # how the robot says it: "go {0} {1}"
     relative: bool = False  # where it ends depends on where it starts, so undoing it matters (paper §5)
+    primitive: bool = True  # the simulator carries it out as it is; False: planned into primitives (turn, drive)
 
 
 MOTIONS: tuple[Motion, ...] = (
     Motion("turn", "turn {0} {1}", relative=True),
     Motion("drive", "move {0} {1}", relative=True),
     Motion("face", "face {0}"),
-    Motion("driveHeading", "go {0} {1}", relative=True),
+    Motion("driveHeading", "go {0} {1}", relative=True, primitive=False),
     Motion("goThrough", "go through {0}"),
     Motion("takePicture", "take a picture"),
 )
@@ -115,6 +116,8 @@ MOTION_ACTIONS: tuple[str, ...] = tuple(m.action for m in MOTIONS)
 RELATIVE_MOTIONS: tuple[str, ...] = tuple(m.action for m in MOTIONS if m.relative)
 # A move by grid steps is relative too; it is planned as a goal cell, not as a motion's steps.
 GRID_MOVE = "move"
+# What the simulator carries out of the motions: a script step may name these (planner/store_contents.py).
+MOTION_PRIMITIVES: tuple[str, ...] = (*(m.action for m in MOTIONS if m.primitive), GRID_MOVE)
 
 
 # Number words: the words numbers are made of, read by text2num (nlu/numbers.py), said by the speech grammar

@@ -286,3 +286,12 @@ def test_the_grid_words_planning_writes_and_the_relative_actions_are_the_catalog
     assert [[C.DIRECTIONS[w] for w in axis] for axis in _AXES] == [[(1, 0), (-1, 0)], [(0, 1), (0, -1)]]
     actions = {*C.MOTION_ACTIONS, C.GRID_MOVE, "goTo", "deliver"}
     assert {a for a in actions if Instruction(a, ()).relative} == {C.GRID_MOVE, *C.RELATIVE_MOTIONS}
+
+
+def test_the_simulator_carries_out_exactly_the_primitives_the_planner_and_the_catalog_name():
+    # A script step is checked against these names when a store is read (planner/store_contents.py), without
+    # the simulator: they must be the simulator's primitives, no more and no fewer.
+    from planner.library import PRIMITIVES as PLANNED, VARIANTS
+    from sim2d.primitives import PRIMITIVES as SIMULATED
+
+    assert set(SIMULATED) == (set(PLANNED) | set(VARIANTS) | set(C.MOTION_PRIMITIVES))

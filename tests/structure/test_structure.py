@@ -82,13 +82,15 @@ def test_imports_finds_a_layer_importing_one_above_it(tmp_path):
     _tree(tmp_path, {
         "repl/__init__.py": "", "repl/session.py": "X = 1\n",
         "planner/__init__.py": "", "planner/store.py": "def f():\n    from repl.session import X\n",
-        "nlu/__init__.py": "", "nlu/words.py": "import planner.store\nimport sim2d\n",
-        "sim2d/__init__.py": "",
+        "nlu/__init__.py": "", "nlu/words.py": "import planner.store\nfrom sim2d.catalog import X\n",
+        "nlu/lexicon.py": "from sim2d.world import World\n",
+        "sim2d/__init__.py": "", "sim2d/catalog.py": "X = 1\n", "sim2d/world.py": "World = 1\n",
     })
     out = _run("imports", "--root", str(tmp_path))
     assert out.returncode == 1
     assert "planner.store:2 -> repl.session" in out.stdout and "nlu.words:1 -> planner.store" in out.stdout
-    assert "-> sim2d" not in out.stdout  # understanding may read the simulator's vocabulary
+    assert "nlu.lexicon:1 -> sim2d.world" in out.stdout  # understanding reads no world ...
+    assert "-> sim2d.catalog" not in out.stdout  # ... but may read the vocabulary every layer shares
 
 
 # --- the repository itself ---
