@@ -79,6 +79,8 @@ def _add_run_commands(sub: argparse._SubParsersAction) -> None:
     st.add_argument("--verbose", "-v", action="store_true", help="show every question, not only disagreements")
     st.add_argument("--paraphrases", action="store_true",
                     help="the questions and the paper's scenarios in other words, and things that are not corrections")
+    st.add_argument("--lessons", nargs="?", const="", default=None, metavar="FILE",
+                    help="lessons of verbs the robot has never heard, taught and then used (default: the committed set)")
 
 
 def _add_measuring_commands(sub: argparse._SubParsersAction) -> None:
@@ -156,6 +158,10 @@ def _run_command(args: argparse.Namespace) -> int:
 
         return replay_main(args.paths, update=args.update, frames=args.frames, gif=args.gif)
     if args.command == "study":
+        if args.lessons is not None:
+            from repl.lessons_study import main as lessons_main
+
+            return lessons_main(args.lessons or None, as_json=args.json, verbose=args.verbose)
         if args.paraphrases:
             from repl.paraphrases import main as paraphrases_main
 
