@@ -116,7 +116,8 @@ def resolve_instruction(
                 return replace(got, pending=(partial, i)) if got.candidates else got
             e = got
         found[i] = e
-        args[i] = replace(arg, symbol=e.symbol)
+        # a taught verb's thing is typed by what it is, so a correction finds its slot like any other's
+        args[i] = replace(arg, symbol=e.symbol, sem_type=e.sem_type if arg.sem_type == "any" else arg.sem_type)
         if arg.role == "from" and arg.sem_type == "location":
             place = e.symbol
     for i in sorted(found):

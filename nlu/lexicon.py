@@ -9,6 +9,7 @@ from rapidfuzz.distance import OSA
 
 from nlu import words as W
 from nlu.numbers import NUMBER_WORDS, as_digits
+from nlu.taught import TaughtVerb
 
 
 @dataclass(frozen=True)
@@ -117,14 +118,19 @@ def _ordinal_meals(words: list[str]) -> list[str]:
 class Lexicon:
     """Maps phrases to terminals; the world's entities supply names, kinds and descriptors."""
 
-    def __init__(self, entities: list[Entity], motion: bool = False) -> None:
-        """motion: the world is steered by compass, distance and angle ("turn left 45 degrees", "face north")."""
+    def __init__(self, entities: list[Entity], motion: bool = False, taught: tuple[TaughtVerb, ...] = ()) -> None:
+        """motion: the world is steered by compass, distance and angle ("turn left 45 degrees", "face north");
+        taught: the verbs taught so far (nlu/taught.py), which grow as the robot is taught."""
         self.entities = list(entities)
         self.motion = motion
         self.phrases: dict[tuple[str, ...], str] = {}
         # The order is the precedence: a phrase keeps the first kind it is added with.
         self._add_robots_words(motion)
         self._add_world_words()
+        # A taught verb never takes a word from the robot or the world; a phrase of several words ("set the
+        # table") is matched whole before its first word's own meaning.
+        self.taught = {v.phrase: v for v in taught
+                       if self.phrases.setdefault(tuple(split_words(v.phrase)), W.TAUGHT_KIND) == W.TAUGHT_KIND}
         for word, kind in W.FALLBACK_WORDS.items():
             self._add(word, kind)
         self._index_names()

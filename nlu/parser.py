@@ -36,6 +36,10 @@ class _Rejected:
 class _ToSemantics(MotionFrames, Transformer):  # type: ignore[type-arg]
     """Tree -> typed semantics: each frame gives its slots their semantic types; the whole is an Utterance."""
 
+    def __init__(self, taught_actions: dict[str, str] | None = None) -> None:
+        super().__init__()
+        self.taught_actions = taught_actions or {}  # a taught verb's words -> the action it names
+
     # -- noun phrases ------------------------------------------------------------------------------
     def mod(self, c: list[LarkToken]) -> LarkToken:
         return c[0]
@@ -142,6 +146,14 @@ class _ToSemantics(MotionFrames, Transformer):  # type: ignore[type-arg]
         obj, *tool = refs_in(c)
         verb = next(str(t) for t in c if isinstance(t, LarkToken) and t.type == "V_TOOL")
         return Instruction(W.VERBS[verb][1], (as_arg(obj, "workpiece"), *tool), verb=verb)
+
+    def taught(self, c: list[Any]) -> Instruction:
+        """A taught verb: its things are typed when they are grounded, by what each one is (or by its
+        preposition: "from", "to" and "on" name places)."""
+        verb = str(c[0])
+        args = tuple(Arg("any", x) if isinstance(x, Ref) else replace(x, sem_type="any") if x.role == "with" else x
+                     for x in refs_in(c))
+        return Instruction(self.taught_actions.get(verb, verb), args, verb=verb)
 
     def use(self, c: list[Any]) -> Arg:
         (np,) = refs_in(c)
@@ -313,7 +325,8 @@ def _what(x: Frame | None) -> str:
 def parse(text: str, tokens: list[Token], lexicon: Lexicon, repaired: str = "") -> Utterance | Problem:
     """Parse already-repaired tokens; a failure becomes a Problem with a specific reply."""
     try:
-        result = _ToSemantics().transform(parse_tree(tokens))
+        taught = {phrase: v.action for phrase, v in lexicon.taught.items()}
+        result = _ToSemantics(taught).transform(parse_tree(tokens))
     except UnexpectedInput as err:
         return Problem(hint(tokens), detail=str(err).strip().splitlines()[0])
     return replace(result, text=text, words=tuple(t.text for t in tokens), repaired=repaired)

@@ -176,15 +176,22 @@ class DefineMeal(Said):
 class Teach(Said):
     """"I will teach you how to ..." (one-shot teaching, §3.4); while_doing: "I will show you how to ..."."""
 
-    instruction: Instruction
+    instruction: Instruction | None  # None: named when it ends ("watch: ..." ... "that's how you tidy")
     while_doing: bool = False
+    steps: tuple[str, ...] = ()  # steps said in the same utterance ("to tidy the desk, first ..., then ...")
+    ends: bool = False  # the utterance is the whole lesson ("tidy means ...")
 
 
 @dataclass(frozen=True)
 class TeachEnd(Said):
-    """"That is how you ...": the lesson ends."""
+    """"That is how you ...": the lesson ends; None: ended without its name ("that's it", "done")."""
 
-    instruction: Instruction
+    instruction: Instruction | None
+
+
+@dataclass(frozen=True)
+class Again(Said):
+    """"Do it again.": what was last done, or taught, once more."""
 
 
 @dataclass(frozen=True)
@@ -212,7 +219,7 @@ class Cannot(Said):
 
 # What the parser makes of an utterance: one of these, each handled by one `match` ending in `assert_never`.
 Utterance = (Instruct | Sequence | Fragment | SwapFoods | Negate | Stop | Cancel | Halt | Resume | Social | Question
-             | DefineMeal | Teach | TeachEnd | Forget | EditScript | Cannot)
+             | DefineMeal | Teach | TeachEnd | Forget | EditScript | Cannot | Again)
 # The utterances that ask for something to be done (or corrected) in the world.
 TaskUtterance = Instruct | Sequence | Fragment | SwapFoods
 
@@ -252,6 +259,8 @@ def label(u: Utterance) -> str:
             return "edit_script"
         case Cannot():
             return "cannot"
+        case Again():
+            return "again"
         case _:
             assert_never(u)
 

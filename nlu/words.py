@@ -127,6 +127,9 @@ SEQUENCE_WORDS = ("first", "finally", "first of all", "to start", "lastly")
 TEACHING_PHRASES = {
     "i will teach you how to": "TEACH", "i'll teach you how to": "TEACH", "let me teach you how to": "TEACH",
     "i will show you how to": "SHOW", "i'll show you how to": "SHOW", "let me show you how to": "SHOW",
+    # More of people's openings of a lesson (nlu/lessons.py reads them, with the frames in LESSON_OPENINGS).
+    **{phrase: kind for kind, phrases in (("TEACH", ("i'll teach you to", "i will teach you to",
+                                                     "let me teach you to")),) for phrase in phrases},
     "that is how you": "TEACH_END", "that's how you": "TEACH_END", "this is how you": "TEACH_END",
     "forget how to": "FORGET",
     "when you": "WHEN_YOU",
@@ -224,3 +227,67 @@ MOTION_WORDS = {
     **{w: "COMPASS" for w in COMPASS}, **{w: "UNIT" for w in UNITS}, **{w: "SENSE" for w in SENSES},
     **{w: "DEG" for w in DEGREE_WORDS},
 }
+
+# A verb taught at run time is tagged with this terminal; the lexicon's table of them is made from the scripts
+# taught (nlu/taught.py), so the grammar, the speech grammar and the completion know one as soon as it is learnt.
+TAUGHT_KIND = "V_TAUGHT"
+
+# -- lessons in people's words (nlu/lessons.py) ------------------------------------------------------------
+# How a lesson opens, longest first where one phrase starts another: phrase -> how it teaches. "teach": the
+# steps follow, one an utterance or several in one, and an ending closes it; "show": the same, and each step
+# is carried out as it is taught; "define": the steps follow in the same utterance, which is the whole
+# lesson ("to tidy the desk, first ..., then ..."); "watch": the steps follow and the ending names the lesson.
+LESSON_OPENINGS = {
+    **{p: "teach" for p in (
+        "i will teach you how to", "i'll teach you how to", "let me teach you how to", "i'll teach you to",
+        "i will teach you to", "let me teach you to", "i'm going to teach you how to", "i am going to teach you how to",
+        "i'm gonna teach you how to", "i'm going to teach you to", "i want to teach you how to",
+        "i want to teach you to", "i'd like to teach you how to", "i would like to teach you how to",
+        "let me explain how to", "i'll explain how to", "learn how to", "you'll learn to", "you will learn how to",
+        "i will teach you", "i'll teach you", "let me teach you", "teach you how to", "time to learn how to",
+        "here's a new task", "new task", "new skill", "a new trick")},
+    **{p: "show" for p in (
+        "i will show you how to", "i'll show you how to", "let me show you how to", "let me show you to",
+        "i'm going to show you how to", "i am going to show you how to", "i'm gonna show you how to",
+        "let me demonstrate how to", "i'll demonstrate how to", "i will demonstrate how to", "watch me",
+        "watch how i", "let me show you how you", "i'll show you", "let me show you")},
+    **{p: "define" for p in (
+        "here's how you", "here is how you", "here's how to", "here is how to", "heres how you", "heres how to",
+        "this is how you", "this is how to", "the way to", "the way you", "how to", "in order to", "to")},
+    **{p: "watch" for p in ("watch", "watch this", "watch me do this", "watch carefully", "observe",
+                            "pay attention", "watch and learn")},
+}
+# "tidy means ...", "tidying the desk means ...": the lesson's name before, its steps after.
+LESSON_MEANS = ("means", "is when you", "is where you", "is done by", "consists of", "involves", "is to", "is like")
+# "when I say tidy, I mean ...": the name between, the steps after.
+LESSON_SAY = ("when i say", "if i say", "whenever i say", "when i tell you to", "if i tell you to",
+              "whenever i tell you to", "when i ask you to", "if i ask you to", "whenever i ask you to")
+LESSON_MEAN = ("i mean", "i want you to", "that means", "it means", "you should", "i mean you should",
+               "i mean that you")
+# How a lesson ends with its name: "that's how you tidy the desk".
+LESSON_ENDS = ("that's how you", "that is how you", "this is how you", "that's how to", "that is how to",
+               "and that's how you", "so that's how you", "now you know how to", "now you can", "that's the way to",
+               "and that is how you", "that's how i", "that's how we", "and that's how to", "now you know to")
+# How a lesson ends without its name (only while one is taught).
+LESSON_DONE = ("that's it", "that is it", "done", "i'm done", "i am done", "all done", "got it", "that's all",
+               "that is all", "finished", "the end", "end of lesson", "that's everything", "and that's it",
+               "that's how", "lesson over", "end lesson", "we're done", "we are done", "you got it",
+               "that's the lesson", "that's all there is to it", "and done", "and that's all", "that's it done",
+               "that's it for the lesson", "that's how it's done", "that is how it's done", "that's how it is done",
+               "that's how you do it", "that is how you do it", "that's how to do it", "and that's it done",
+               "understood", "do you understand", "got that", "end", "stop learning", "ok done", "done teaching",
+               "that's the whole thing", "that's it that's how you do it", "and we're done", "thats it")
+# Words a lesson's name is never made of: what names the lesson before it (a generic ending's "do it").
+LESSON_NOT_NAMES = ("do it", "do that", "do this", "it", "that", "this", "it's done", "do")
+# Words that mark where the steps begin after a lesson's name ("to tidy the desk, first ..."); a comma does too.
+LESSON_STEP_MARKS = ("first", "first of all", "first you", "you first", "start by", "by", "firstly", "step one",
+                     "you have to", "you need to", "you must", "you should", "just", "simply")
+# Step words that only order the steps ("first", "then", ...): a step may open with one.
+LESSON_STEP_WORDS = ("first", "firstly", "then", "next", "after that", "afterwards", "finally", "lastly", "and then",
+                     "and", "second", "secondly", "third", "thirdly", "last", "step one", "step two", "step three",
+                     "to start", "to begin", "first of all", "now", "after", "and finally", "once there")
+# "Do it again": what was last done, or taught, once more.
+AGAIN_PHRASES = ("do it again", "do that again", "do this again", "again", "same again", "do the same again",
+                 "repeat that", "repeat it", "do it one more time", "do that one more time", "one more time",
+                 "once more", "do it once more", "do that once more", "repeat", "do the same thing again",
+                 "do that thing again", "again please", "do it", "do that", "do the same")

@@ -33,9 +33,8 @@ def decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> 
     """The commands that answer `reading`, read against `talk` in `scene`, in the order to carry them out."""
     out: list[Command] = [Ask(reading.problem if reading.problem and reading.problem.candidates else None)]
     lesson, said = talk.lesson, reading.utterance
-    if lesson is not None and isinstance(said, U.Sequence):
-        return (*out, Reply("Please teach me one step at a time."))
-    if lesson is not None and not lesson.while_doing and isinstance(said, (U.Instruct, U.Fragment, U.SwapFoods)):
+    if lesson is not None and not lesson.while_doing and isinstance(said, (U.Instruct, U.Fragment, U.SwapFoods,
+                                                                           U.Sequence)):
         # A step of a lesson: what it means is settled when teaching ends (§3.4), not against what runs now.
         return (*out, *_taught(lesson, *teaching.take(lesson, reading.said, _known(scene, means))))
     if reading.halt:  # the person rejected what is under way: stop moving and wait for the correction
@@ -84,10 +83,12 @@ def _answer(said: U.Utterance, reading: Reading, scene: Scene, talk: Conversatio
             missing = [f for f in foods if f not in scene.foods]
             return (Reply(f"I don't know the food '{missing[0]}'."),) if missing else \
                 (LearnMeal(number, tuple(scene.foods[f] for f in foods)),)
-        case U.Teach(instruction=ins, while_doing=while_doing):
-            return _taught(talk.lesson, *teaching.start(talk.lesson, ins, while_doing, scene.where, known))
+        case U.Teach(instruction=ins, while_doing=while_doing, steps=steps, ends=ends):
+            return _taught(talk.lesson, *_lesson_at_once(talk.lesson, ins, while_doing, steps, ends, scene, known))
         case U.TeachEnd(instruction=ins):
             return _taught(talk.lesson, *teaching.end(talk.lesson, ins, known))
+        case U.Again():
+            return _again(scene, talk, means)
         case U.Forget(instruction=ins):
             return _keep(teaching.forget(ins, known))
         case U.EditScript(script=script, old=old, new=new):
@@ -117,13 +118,13 @@ def _act(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> tu
         return acted.ok, acted.commands
 
     lesson = talk.lesson
-    if lesson is not None and reading.resolved is not None and not reading.steps:
+    if lesson is not None and reading.resolved is not None and (not reading.steps or reading.corrects is None):
         # Teaching while doing: each step is carried out as it is taught; corrections (and any undo they
         # need) run for real, but the script is still pruned from what was said.
         taking, taught = teaching.take(lesson, reading.said, _known(scene, means))
         if taught.reply != "OK.":
             return (Reply(taught.reply),)
-        ok, commands = act_on(reading.resolved)
+        ok, commands = act_on(reading.resolved) if not reading.steps else _all_of(reading, scene, talk, means)
         # when it cannot be carried out it says why, and the step is not kept
         return (Teaching(taking), *commands) if ok else commands
     if reading.steps and reading.corrects is None:
@@ -131,6 +132,34 @@ def _act(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> tu
     if reading.resolved is not None:
         return act_on(reading.resolved)[1]
     return ()
+
+
+def _lesson_at_once(lesson: Lesson | None, ins: Instruction | None, while_doing: bool, steps: tuple[str, ...],
+                    ends: bool, scene: Scene, known: Known) -> tuple[Lesson | None, Taught]:
+    """A lesson opened, with the steps said in the same utterance taken, and ended if it says so ("to tidy
+    the desk, first ..., then ..."); the first reply that is not "OK." is the answer."""
+    got = teaching.start(lesson, ins, while_doing, scene.where, known)
+    if lesson is not None or got[0] is None:
+        return got
+    for step in steps:
+        got = teaching.take(got[0], step, known)
+        if got[1].reply != "OK.":
+            return got
+    return teaching.end(got[0], None, known) if ends else got
+
+
+def _again(scene: Scene, talk: Conversation, means: Means) -> tuple[Command, ...]:
+    """'Do it again': what the lesson just ended names, or the last task asked for (every part of it)."""
+    said = [talk.taught] if talk.taught is not None else [p.said for p in talk.parts]
+    if not said:
+        return (Reply("What should I do again? I have not done anything yet."),)
+    again = Reading(said="do it again", resolved=said[0], steps=said if len(said) > 1 else [])
+    return instruct(again, said, scene, talk, means.planner).commands
+
+
+def _all_of(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> tuple[bool, tuple[Command, ...]]:
+    acted = instruct(reading, reading.steps, scene, talk, means.planner)
+    return acted.ok, acted.commands
 
 
 def _known(scene: Scene, means: Means) -> Known:
@@ -141,7 +170,8 @@ def _known(scene: Scene, means: Means) -> Known:
 def _taught(before: Lesson | None, lesson: Lesson | None, taught: Taught) -> tuple[Command, ...]:
     """A lesson begun, taken a step further or ended: the lesson from now on (when it changed), then what
     teaching learnt or says."""
-    return (*((Teaching(lesson),) if lesson != before else ()), *_keep(taught))
+    changed = lesson != before or taught.call is not None
+    return (*((Teaching(lesson, taught.call),) if changed else ()), *_keep(taught))
 
 
 def _keep(taught: Taught) -> tuple[Command, ...]:

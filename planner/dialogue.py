@@ -33,6 +33,7 @@ class Conversation:
     question: Problem | None = None  # a "Which block do you mean ...?" just asked
     halted: bool = False
     lesson: Lesson | None = None  # "I will teach you how to ..." until "That is how you ..."
+    taught: Instruction | None = None  # what the lesson just ended names: what "do it again" does, until a task
 
     def context(self, pending: tuple[Task, ...], facts: frozenset[tuple[str, ...]], discourse: Discourse,
                 told: set[tuple[str, str]], where: Callable[[str], str | None]) -> Context:
@@ -42,7 +43,8 @@ class Conversation:
         return Context(discourse=discourse, last=said[-1] if said else None, recent=said if len(said) > 1 else (),
                        where=where, question=self.question, halted=self.halted,
                        under_way=next((i for i, p in enumerate(self.parts) if p.task in pending), None),
-                       held=tuple(f[2] for f in facts if f[:2] == ("holding", "robot")), told=told)
+                       held=tuple(f[2] for f in facts if f[:2] == ("holding", "robot")), told=told,
+                       teaching=self.lesson is not None)
 
     def live(self, pending: tuple[Task, ...]) -> tuple[Part, ...]:
         """The parts that are under way or waiting."""
@@ -192,9 +194,10 @@ class Learn:
 
 @dataclass(frozen=True)
 class Teaching:
-    """The lesson from now on (None: nothing is being taught)."""
+    """The lesson from now on (None: nothing is being taught); `taught`: what a lesson just ended names."""
 
     lesson: Lesson | None
+    taught: Instruction | None = None
 
 
 @dataclass(frozen=True)
@@ -211,4 +214,4 @@ Command = (Reply | Emit | Note | Submit | Replace | Cancel | CancelAll | Pause |
 
 def after(conversation: Conversation, keep: int, submitted: list[Part]) -> Conversation:
     """The conversation once a Record is applied."""
-    return replace(conversation, parts=conversation.parts[:keep] + tuple(submitted))
+    return replace(conversation, parts=conversation.parts[:keep] + tuple(submitted), taught=None)

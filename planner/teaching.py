@@ -11,7 +11,7 @@ from typing import Callable, Mapping, Sequence
 from nlu import Context, Instruction, Lexicon, Problem, understand
 from nlu.understand import resolve_instruction
 from nlu.semantics import Arg
-from planner.library import NEEDS_SCRIPT, PRIMITIVES
+from planner.library import GOAL_PHRASES, GOALS, NEEDS_SCRIPT, PRIMITIVES
 from planner.phrasing import describe
 from planner.scripts import Call, ExpandError, Script, ScriptLoop, expand, generalise, replace_step
 
@@ -25,6 +25,7 @@ class Taught:
     reply: str
     learn: Script | None = None
     forget: str | None = None
+    call: Instruction | None = None  # what the lesson ended names, grounded: what "do it again" does
 
 
 @dataclass(frozen=True)
@@ -39,6 +40,7 @@ class Lesson:
     # Where things were when teaching began, (thing, place) in order: the lesson is about that world, even if
     # doing it moved them.
     where: tuple[tuple[str, str], ...] = ()
+    named: Instruction | None = None  # what the opening named; None: the ending names it ("watch: ...")
 
     def place(self, thing: str) -> str | None:
         """The place `thing` was on when teaching began."""
@@ -87,6 +89,8 @@ def prune(said: Sequence[str], lexicon: Lexicon, ctx: Context, lenient: bool = F
             continue
         if reading.corrects is not None and steps:
             steps[-1] = reading.resolved
+        elif reading.steps:  # several steps in one utterance: "pick up the red block and put it on the desk"
+            steps.extend(reading.steps)
         else:
             steps.append(reading.resolved)
     return steps
@@ -97,17 +101,25 @@ def with_symbols(ins: Instruction, symbols: tuple[str | None, ...]) -> Instructi
     return Instruction(ins.action, args, ins.verb, ins.swaps)
 
 
-def start(lesson: Lesson | None, ins: Instruction, while_doing: bool, where: Mapping[str, str],
+def is_new(action: str) -> bool:
+    """An action the robot was not built with: a verb taught (or being taught) at run time."""
+    return action not in PRIMITIVES and action not in GOALS and action not in GOAL_PHRASES
+
+
+def start(lesson: Lesson | None, ins: Instruction | None, while_doing: bool, where: Mapping[str, str],
           known: Known) -> tuple[Lesson | None, Taught]:
     """'I will teach you how to ...': a lesson begins. `where`: the place each thing is on now; the lesson is
-    about that world."""
+    about that world. `ins` None: the ending will name it ("watch: ...")."""
     if lesson is not None:
         return lesson, Taught(f"I am still learning how to {lesson.phrase}.")
+    if ins is None:
+        return Lesson("", "do this", while_doing, where=tuple(sorted(where.items()))), Taught("OK.")
     phrase = describe(ins, known.labels, generic=True)
-    if ins.action not in NEEDS_SCRIPT:
+    # (a seam for refusing lessons named like the robot's own actions: they come here with is_new false)
+    if ins.action not in NEEDS_SCRIPT and not is_new(ins.action):
         # a primitive or a planned goal: a script of that name would hide what the robot was built with
         return None, Taught(f"I know how to {phrase} already.")
-    return Lesson(ins.action, phrase, while_doing, where=tuple(sorted(where.items()))), Taught("OK.")
+    return Lesson(ins.action, phrase, while_doing, where=tuple(sorted(where.items())), named=ins), Taught("OK.")
 
 
 def take(lesson: Lesson, text: str, known: Known) -> tuple[Lesson, Taught]:
@@ -121,16 +133,34 @@ def take(lesson: Lesson, text: str, known: Known) -> tuple[Lesson, Taught]:
     return lesson.with_step(text), Taught("OK.")
 
 
-def end(lesson: Lesson | None, ins: Instruction, known: Known) -> tuple[Lesson | None, Taught]:
-    """'That is how you ...': the lesson ends (when it is the one named) and its steps become a script, or
-    the reason they cannot."""
+def end(lesson: Lesson | None, ins: Instruction | None, known: Known) -> tuple[Lesson | None, Taught]:
+    """'That is how you ...' (or 'that's it', `ins` None): the lesson ends (when it is the one named) and its
+    steps become a script, or the reason they cannot."""
     if lesson is None:
-        return None, Taught("I was not learning anything; say "
-                            f"'I will teach you how to {describe(ins, known.labels, generic=True)}.'")
-    if ins.action != lesson.action:
+        what = describe(ins, known.labels, generic=True) if ins is not None else "do something"
+        return None, Taught(f"I was not learning anything; say 'I will teach you how to {what}.'")
+    named = _named(lesson, ins)
+    if named is None and ins is None:
+        return lesson, Taught("What is it called? Say \"That's how you ...\" with its name.")
+    if named is None:
+        assert ins is not None
         return lesson, Taught(f"I was learning how to {lesson.phrase}, "
                               f"not how to {describe(ins, known.labels, generic=True)}.")
-    return None, _script_of(lesson, ins, known)
+    return None, _script_of(lesson, named, known)
+
+
+def _named(lesson: Lesson, ins: Instruction | None) -> Instruction | None:
+    """What the lesson ended names: the ending's words if they name it with its things (Scenario 2: "the
+    block" for "something"), else the opening's; a new verb may be ended by its first word ("tidy" for
+    "tidy up")."""
+    start = lesson.named
+    if ins is None or start is None:
+        return ins or start
+    same = ins.action == start.action or (is_new(start.action) and is_new(ins.action) and
+                                          ins.verb.split()[:1] == start.verb.split()[:1])
+    if not same:
+        return None
+    return ins if ins.action == start.action and len(ins.args) == len(start.args) else start
 
 
 def _script_of(lesson: Lesson, ins: Instruction, known: Known) -> Taught:
@@ -142,14 +172,38 @@ def _script_of(lesson: Lesson, ins: Instruction, known: Known) -> Taught:
         return Taught(steps.reply)
     if not steps:
         return Taught(f"You did not show me any steps for how to {lesson.phrase}.")
-    calls = [Call(st.action, tuple(a.symbol or "" for a in st.args)) for st in steps]
+    calls = _with_moves([Call(st.action, tuple(a.symbol or "" for a in st.args)) for st in steps], lesson.place)
     script = generalise(Call(ins.action, tuple(x or "" for x in symbols)), calls)
     if any(a == "" for c in script.steps for a in c.args):
         return Taught(f"I cannot learn that: a step says \"something\", and \"{lesson.phrase}\" names nothing it could be.")
     wrong = _cannot_run(script, lesson.phrase, known)
     if wrong:
         return Taught(f"I cannot learn that: {wrong}.")
-    return Taught("OK.", learn=script)
+    return Taught("OK.", learn=script, call=with_symbols(ins, symbols))
+
+
+# Steps done where a thing is: the thing's argument, whose place the robot must be at (a tool use's workpiece).
+_AT_THING = {"graspObject": 0, **{name: 0 for name, schema in PRIMITIVES.items() if schema.call == ("w", "t")}}
+
+
+def _with_moves(calls: list[Call], place: Where) -> list[Call]:
+    """A step said as an instruction ("put it on the Alpha desk") is a goal the robot goes to reach; in a
+    script each step is a primitive, so the going comes first where the robot would be elsewhere."""
+    out: list[Call] = []
+    at: str | None = None
+    moved: dict[str, str] = {}
+    for call in calls:
+        there = call.args[1] if call.name == "placeObject" and len(call.args) > 1 else \
+            (moved.get(call.args[0]) or place(call.args[0])) if call.name in _AT_THING and call.args else None
+        if call.name in ("goTo", "approach") and call.args:
+            at = call.args[0]
+        elif there and there != at:
+            out.append(Call("goTo", (there,)))
+            at = there
+        if call.name == "placeObject" and len(call.args) > 1:
+            moved[call.args[0]] = call.args[1]
+        out.append(call)
+    return out
 
 
 def forget(ins: Instruction, known: Known) -> Taught:

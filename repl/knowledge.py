@@ -4,6 +4,7 @@ from __future__ import annotations
 from typing import Callable
 
 from nlu import Lexicon
+from nlu.taught import taught_verbs
 from planner.scripts import Script, builtin_scripts
 from planner.store import Store
 from repl.world_language import entities, meal_entities, meal_entity
@@ -29,7 +30,9 @@ class Knowledge:
 
     def _relex(self) -> None:
         """The lexicon and labels follow the entities, which teaching can extend."""
-        self.lexicon = Lexicon(self.entities, motion=self._compass)
+        # the verbs taught are words from now on: typed, spoken (the speech grammar follows the lexicon) and offered
+        taught = taught_verbs({name: len(s.params) for name, s in self.scripts.items()})
+        self.lexicon = Lexicon(self.entities, motion=self._compass, taught=taught)
         self.labels = {e.symbol: e.label for e in self.entities}
 
     def keep(self, script: Script | None, forget: str | None, reply: str) -> str:
@@ -38,6 +41,7 @@ class Knowledge:
             self._learn(script)
         if forget is not None:
             self._unlearn(forget)
+        self._relex()
         return self._saved(reply)
 
     def keep_meal(self, number: str, foods: tuple[str, ...]) -> str:

@@ -196,8 +196,8 @@ class Session:
                     self.talk = replace(self.talk, halted=False)
                 case Ask(question=question):
                     self.talk = replace(self.talk, question=question)
-                case Teaching(lesson=lesson):
-                    self.talk = replace(self.talk, lesson=lesson)
+                case Teaching(lesson=lesson, taught=taught):
+                    self.talk = replace(self.talk, lesson=lesson, taught=taught or self.talk.taught)
                 case Record(keep=keep):
                     self.talk = after(self.talk, keep, submitted)
                 case Learn(script=script, forget=forget, reply=reply):

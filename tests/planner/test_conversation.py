@@ -119,7 +119,7 @@ EVERY_KIND: list[tuple[str, type]] = [
     ("Where are you?", Reply), ("I will teach you how to retrieve the block.", Reply),
     ("That is how you retrieve the block.", Reply), ("Forget how to retrieve the block.", Learn),
     ("When you retrieve the block, replace approach the Alpha desk with approach the Beta desk.", Learn),
-    ("I will teach you how to stop.", Reply),
+    ("I will teach you how to stop.", Reply), ("Do it again.", Reply),
 ]
 
 

@@ -1,0 +1,213 @@
+"""Lessons in people's words: the frames that open, end or make a whole lesson (nlu/words.py's tables), and the
+name and things of a verb never heard before ("tidy the Beta desk" -> tidy(?x), "swap the blocks")."""
+from __future__ import annotations
+
+import re
+
+from nlu import words as W
+from nlu.context import Context
+from nlu.lexicon import SKIPPED_KINDS, Lexicon, Token, split_words
+from nlu.parser import parse
+from nlu.semantics import Again, Cannot, Instruct, Instruction, Teach, TeachEnd, Utterance
+from nlu.taught import action_name
+from sim2d.catalog import TOOL_USES
+
+# What may open an utterance before a lesson's frame: "OK, so, now I'll teach you ...".
+_LEAD = frozenset({"ok", "okay", "so", "alright", "now", "right", "and", "well", "um", "uh", ",", "hey", "robot",
+                   "great", "good", "next", "then", "oh", "cool", "also", "please", "hi", "hello", "listen", "lol"})
+# Where the things a verb acts on may start: the verb's name is what comes before.
+_ARG_START = frozenset({"DET", "NAME", "ADJ", "OTHER", "NOUN", "PRONOUN", "SOMETHING", "TO", "FROM", "WITH", "ON",
+                        "AT", "FOOD", "GENERIC", "ONE"})
+# Kinds a name's first word may be: a verb, known, taught or not.
+_VERB_LIKE = ("UNKNOWN",)
+# Built-in frames that name only part of what they need ("set the table" is no putting down: it names no place).
+_NEEDS = {"placeObject": 2, **{u.action: 2 for u in TOOL_USES}}
+_STEP_SPLIT = ("then", "and then", "next", "after that", "afterwards", "finally", "lastly", "and finally",
+               "second", "secondly", "third", "thirdly", "last", "step two", "step three", "after")
+
+
+def read_lesson(text: str, lexicon: Lexicon, ctx: Context) -> Utterance | None:
+    """The lesson frame `text` is said in, as a Teach, a TeachEnd or an Again; None when it is none."""
+    words = split_words(re.sub(r"[:;\u2014]| - ", ",", text))
+    while words and words[0] in _LEAD:
+        words = words[1:]
+    while words and words[-1] == ",":
+        words = words[:-1]
+    joined = " ".join(w for w in words if w != ",")
+    if not joined:
+        return None
+    if ctx.teaching and joined in W.LESSON_DONE:
+        return TeachEnd(None)
+    if joined in W.AGAIN_PHRASES and not ctx.teaching:
+        return Again()
+    n = _prefix(words, W.LESSON_ENDS)
+    if n and (ctx.teaching or " ".join(words[:n]) not in W.LESSON_OPENINGS):
+        ended = _ending(words[n:], lexicon, ctx)
+        if ctx.teaching or not isinstance(ended, TeachEnd) or ended.instruction is not None:
+            return ended
+    n = _prefix(words, tuple(W.LESSON_OPENINGS))
+    if n:
+        return _opening(W.LESSON_OPENINGS[" ".join(words[:n])], words[n:], lexicon, ctx)
+    n = _prefix(words, W.LESSON_SAY)
+    if n:
+        return _said_means(words[n:], lexicon, ctx)
+    return _means(words, lexicon, ctx)
+
+
+def _prefix(words: list[str], phrases: tuple[str, ...]) -> int:
+    """How many words the longest of `phrases` that opens `words` has (0: none does)."""
+    found = [len(p.split()) for p in phrases if words[: len(p.split())] == p.split()]
+    return max(found, default=0)
+
+
+def _ending(rest: list[str], lexicon: Lexicon, ctx: Context) -> Utterance:
+    name = [w for w in rest if w != ","]
+    if not name or " ".join(name) in W.LESSON_NOT_NAMES:
+        return TeachEnd(None)
+    got = phrase_reading(name, lexicon, ctx, "TEACH_END")
+    return got if isinstance(got, Cannot) else TeachEnd(got)
+
+
+def _opening(kind: str, rest: list[str], lexicon: Lexicon, ctx: Context) -> Utterance | None:
+    if kind == "watch":
+        steps, ended, name = _steps(rest)
+        ins = phrase_reading(name, lexicon, ctx, "TEACH_END") if name else None
+        return Teach(ins if isinstance(ins, Instruction) else None, while_doing=not steps, steps=steps, ends=ended)
+    cut = _steps_start(rest)
+    name, steps_words = rest[:cut], rest[cut:]
+    steps, ended, _ = _steps(steps_words)
+    if kind == "define" and not steps and (rest[:1] == ["to"] or not name):
+        return None
+    if not name:
+        return None
+    ins = phrase_reading(name, lexicon, ctx, "SHOW" if kind == "show" else "TEACH")
+    if ins is None:
+        return None
+    if isinstance(ins, Cannot):
+        return ins
+    return Teach(ins, while_doing=kind == "show" and not steps, steps=steps, ends=ended or (kind == "define" and bool(steps)))
+
+
+def _said_means(rest: list[str], lexicon: Lexicon, ctx: Context) -> Utterance | None:
+    """'when I say tidy, I mean ...'"""
+    cut = next((i for i in range(1, len(rest)) if rest[i] == "," or _prefix(rest[i:], W.LESSON_MEAN)), None)
+    if cut is None:
+        return None
+    after = rest[cut:]
+    after = after[1:] if after[0] == "," else after
+    after = after[_prefix(after, W.LESSON_MEAN):]
+    return _whole(rest[:cut], after, lexicon, ctx)
+
+
+def _means(words: list[str], lexicon: Lexicon, ctx: Context) -> Utterance | None:
+    """'tidy means ...', 'to tidy the desk means ...'"""
+    for i in range(1, len(words)):
+        n = _prefix(words[i:], W.LESSON_MEANS)
+        if n and words[i - 1] != ",":
+            name = words[1:i] if words[0] == "to" else words[:i]
+            return _whole(name, words[i + n:], lexicon, ctx)
+    return None
+
+
+def _whole(name: list[str], after: list[str], lexicon: Lexicon, ctx: Context) -> Utterance | None:
+    """A lesson in one utterance: its name, then its steps."""
+    steps, _, _ = _steps(after)
+    if not name or not steps:
+        return None
+    ins = phrase_reading([w for w in name if w != ","], lexicon, ctx, "TEACH")
+    if ins is None or isinstance(ins, Cannot):
+        return ins
+    return Teach(ins, steps=steps, ends=True)
+
+
+def _steps_start(rest: list[str]) -> int:
+    """Where the steps begin after a lesson's name: at a comma or a word that opens them ("first", "by")."""
+    for i in range(1, len(rest)):
+        if rest[i] == "," or _prefix(rest[i:], W.LESSON_STEP_MARKS):
+            return i
+    return len(rest)
+
+
+def _steps(words: list[str]) -> tuple[tuple[str, ...], bool, list[str]]:
+    """The steps said in one utterance, each as its own words (split at commas and at "then", "next", ...);
+    whether an ending closes them ("..., and that's it"), and the name an ending gives them."""
+    words = list(words)
+    while words and (words[0] == "," or _prefix(words, W.LESSON_STEP_MARKS)):
+        words = words[max(1, _prefix(words, W.LESSON_STEP_MARKS)):] if words[0] != "," else words[1:]
+    ended, name = False, []
+    for i in range(len(words)):
+        n = _prefix(words[i:], W.LESSON_ENDS)
+        if n and i > 0:
+            words, name, ended = words[:i], [w for w in words[i + n:] if w != ","], True
+            break
+        tail = " ".join(w for w in words[i:] if w != ",")
+        if i > 0 and tail in W.LESSON_DONE:
+            words, ended = words[:i], True
+            break
+    parts: list[list[str]] = [[]]
+    i = 0
+    while i < len(words):
+        n = _prefix(words[i:], _STEP_SPLIT) if i == 0 or words[i - 1] == "," or not parts[-1] else 0
+        if words[i] == ",":
+            parts.append([])
+            i += 1
+        elif n and parts[-1]:
+            parts.append([])
+            i += n
+        else:
+            parts[-1].append(words[i])
+            i += 1
+    steps = tuple(" ".join(p) for p in parts if p and " ".join(p) not in ("and", "then"))
+    return steps, ended, name
+
+
+def _content(name: list[str], lexicon: Lexicon) -> list[Token]:
+    return [t for t in lexicon.tag(" ".join(name)) if t.kind not in SKIPPED_KINDS + ("COMMA", "SEQ")]
+
+
+def phrase_reading(name: list[str], lexicon: Lexicon, ctx: Context, frame: str) -> Instruction | Cannot | None:
+    """What a lesson is called: an instruction the robot has words for ("retrieve something from the Alpha
+    desk"), or a verb it has never heard, its things after it ("tidy the Beta desk"); None: neither."""
+    tokens = _content(name, lexicon)
+    if not tokens or " ".join(t.text for t in tokens) in W.LESSON_NOT_NAMES:
+        return None
+    if not any(t.kind == "UNKNOWN" for t in tokens):
+        said = parse(" ".join(name), [Token(frame, frame.lower()), *tokens], lexicon)
+        if isinstance(said, Cannot):
+            return said
+        ins = getattr(said, "instruction", None)
+        if isinstance(ins, Instruction) and len(ins.args) >= _NEEDS.get(ins.action, 0):
+            return ins
+    return new_verb(tokens, lexicon, ctx)
+
+
+def new_verb(tokens: list[Token], lexicon: Lexicon, ctx: Context) -> Instruction | None:
+    """A verb never heard: the words up to the first of its things that this world has are its name; with
+    none, the whole phrase is ("swap the blocks", "set the table"). A built-in verb alone is no new name."""
+    if tokens[0].kind not in _VERB_LIKE and not tokens[0].kind.startswith("V_"):
+        return None
+    # a thing's phrase starts after the name, not inside another phrase ("set the | table" is no split)
+    starts = [i for i in range(1, len(tokens)) if tokens[i].kind in _ARG_START and tokens[i - 1].kind not in _ARG_START]
+    for k in (*starts, len(tokens)):
+        name = tokens[:k]
+        if all(t.kind.startswith("V_") or t.kind in ("UP", "DOWN") for t in name):
+            continue  # "set" alone is putting down; "pick up" picking up
+        args = _things(tokens[k:], lexicon, ctx)
+        if args is None:
+            continue
+        words = [(t.said or t.text).lower() if t.kind == "UNKNOWN" else t.text for t in name]
+        return Instruction(action_name(words), args, verb=" ".join(words))
+    return None
+
+
+def _things(rest: list[Token], lexicon: Lexicon, ctx: Context) -> tuple | None:  # type: ignore[type-arg]
+    """The things after a new verb's name, as its slots; None when they are not things of this world (the
+    words of its things are the world's own: the parse takes no unknown word). Where the things are now does
+    not matter: the lesson is about the world as it was when it began."""
+    if not rest:
+        return ()
+    said = parse("", [Token(W.TAUGHT_KIND, "?"), *rest], lexicon)
+    return said.instruction.args if isinstance(said, Instruct) else None
+
+
+__all__ = ["read_lesson", "phrase_reading", "new_verb", "Again"]

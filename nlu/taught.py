@@ -1,0 +1,40 @@
+"""The verbs taught at run time, as a table: a taught script's name and the words that say it, one from the other."""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from typing import Iterable, Mapping
+
+from nlu import words as W
+
+# The actions the robot's own words name: a script of one of these names is no new verb.
+_OWN_ACTIONS = frozenset(action for _, action in W.VERBS.values())
+
+
+@dataclass(frozen=True)
+class TaughtVerb:
+    """A verb (or phrase) taught: "tidy", "swap the blocks"; the script it names, and how many things it takes."""
+
+    phrase: str  # "swap the blocks"
+    action: str  # "swapTheBlocks"
+    arity: int
+
+
+def action_name(words: Iterable[str]) -> str:
+    """The script name of a phrase, in the script format's letters: "swap the blocks" -> "swapTheBlocks"."""
+    parts = [re.sub(r"[^a-z0-9]", "", w.lower()) for w in words]
+    parts = [p for p in parts if p]
+    name = parts[0] + "".join(p[:1].upper() + p[1:] for p in parts[1:]) if parts else "taught"
+    return name if re.match(r"[a-z_]", name) else f"taught_{name}"
+
+
+def phrase_of(action: str) -> str:
+    """The words of a script's name: "swapTheBlocks" -> "swap the blocks"."""
+    return " ".join(w.lower() for w in re.findall(r"[A-Za-z][a-z0-9]*|[0-9]+", action))
+
+
+def taught_verbs(arities: Mapping[str, int]) -> tuple[TaughtVerb, ...]:
+    """The verbs the scripts known name (script name -> number of parameters), but for the robot's own actions
+    ("retrieveFrom", "approach"), whose words it has already."""
+    return tuple(TaughtVerb(phrase_of(name), name, n) for name, n in sorted(arities.items())
+                 if name not in _OWN_ACTIONS and phrase_of(name))
