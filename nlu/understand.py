@@ -35,7 +35,7 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
         return reading
     frame = read_lesson(text, lexicon, ctx)
     if frame is not None:  # a lesson opened, ended or said whole, or "do it again": the policy acts on it
-        reading.utterance = replace(frame, text=text)
+        reading.utterance = replace(frame, text=text, words=tuple(t.text for t in lexicon.tag(text)))
         return reading
     tokens = lexicon.tag(text)
     if len(tokens) > MAX_WORDS:
