@@ -56,6 +56,13 @@ class Store:
         if disk.left_out:
             warning = (f"The store {path} has entries I cannot use, left out: {_listing(disk.left_out)}. I go on "
                        "with the rest; when I next save, the file as it is now is kept beside it.")
+        lessons = [f"The store {path} has a lesson I cannot use, {note}. I leave it out; the store keeps it as it is."
+                   for note in disk.lesson_notes[:_NOTES_SHOWN]]  # one line each: which lesson, why, the file
+        if len(disk.lesson_notes) > _NOTES_SHOWN:
+            lessons.append(f"The store {path} has {len(disk.lesson_notes) - _NOTES_SHOWN} more lessons I cannot use, "
+                           "left out and kept in the store as they are.")
+        if lessons:
+            warning = "\n".join([*([warning] if warning else []), *lessons])
         return store, warning
 
     def save(self) -> str | None:
@@ -73,14 +80,18 @@ class Store:
             if moved:  # spoilt since it was read, and moved aside: what was read then is the best there is
                 disk = self._base
             merged, scripts_changed = self._merged(disk)
+            # a lesson left out is written back as it was, unless one of its name was taught since
+            merged.kept = {name: text for name, text in disk.kept.items() if name not in merged.scripts}
+            merged.lesson_notes = [n for n in disk.lesson_notes if n.split("(", 1)[0] in merged.kept]
             if scripts_changed or disk.text is None or disk.script_notes:
-                merged.text = "\n\n".join(s.render() for s in merged.scripts.values())
+                merged.text = "\n\n".join([*(s.render() for s in merged.scripts.values()), *merged.kept.values()])
             else:
                 merged.text = disk.text  # as it was, comments and all
             payload = json.dumps({"version": VERSION, "scripts": merged.text,
                                   "meals": {k: list(v) for k, v in merged.meals.items()},
                                   "forgotten": sorted(merged.forgotten)}, indent=2)
-            if disk.left_out and not moved:  # what was left out would be lost: the file as it was is kept too
+            replaced = disk.kept.keys() - merged.kept.keys()  # a lesson left out, taught again since
+            if (disk.left_out or replaced) and not moved:  # what was left out would be lost: the file is kept too
                 note = f"The store {path} as it was is kept at {_keep_copy(path)}."
             _write(path, payload)
         self._adopt(merged)
@@ -119,7 +130,8 @@ class Store:
         self.forgotten.clear()
         self.forgotten.update(contents.forgotten)
         self._base = Contents(dict(contents.scripts), dict(contents.meals), set(contents.forgotten),
-                               contents.text, list(contents.script_notes), list(contents.other_notes))
+                               contents.text, list(contents.script_notes), list(contents.other_notes),
+                               dict(contents.kept), list(contents.lesson_notes))
 
 
 def _capital(text: str) -> str:

@@ -36,6 +36,10 @@ class Contents:
     text: str | None = None  # the scripts as written: an unchanged store is not parsed again on save
     script_notes: list[str] = field(default_factory=list)  # the entries left out, each named
     other_notes: list[str] = field(default_factory=list)
+    # Lessons that read well but cannot be applied (planner/lessons.py says why): left out of use, and written
+    # back as they are, so that a later version (or a world that has what they need) can read them.
+    kept: dict[str, str] = field(default_factory=dict)  # name -> the script's text
+    lesson_notes: list[str] = field(default_factory=list)  # "retrieveFrom(?x): why"
 
     @property
     def left_out(self) -> list[str]:
@@ -116,8 +120,10 @@ def _contents(data: object, base: Contents | None) -> Contents:
         out.other_notes.append(f"'scripts' (not text but {_show(text)})")
     elif base is not None and base.text is not None and text == base.text:  # unchanged since last read
         out.scripts, out.text, out.script_notes = dict(base.scripts), text, list(base.script_notes)
+        out.kept, out.lesson_notes = dict(base.kept), list(base.lesson_notes)
     else:
         out.scripts, out.script_notes = _read_scripts(text)
+        out.kept, out.lesson_notes = _set_aside_unusable(out.scripts)
         out.text = text
     meals = data.get("meals", {})
     if not isinstance(meals, dict):
@@ -164,6 +170,20 @@ def _read_scripts(text: str) -> tuple[dict[str, Script], list[str]]:
         del scripts[name]
         notes.append(f"script {name} (it is named like the primitive {name}, which it would hide)")
     return scripts, notes
+
+
+def _set_aside_unusable(scripts: dict[str, Script]) -> tuple[dict[str, str], list[str]]:
+    """The lessons that cannot be applied, taken out of `scripts`: their text (to be written back as it is) and
+    a note for each, naming it and saying why."""
+    from planner.lessons import unusable
+
+    kept: dict[str, str] = {}
+    notes: list[str] = []
+    for name, why in unusable(scripts).items():
+        script = scripts.pop(name)
+        kept[name] = script.render()
+        notes.append(f"{script.name}({', '.join(script.params)}): {why}")
+    return kept, notes
 
 
 def _chunks(text: str) -> Iterator[tuple[int, str]]:

@@ -11,6 +11,7 @@ from typing import Callable, Mapping, Sequence
 from nlu import Context, Instruction, Lexicon, Problem, understand
 from nlu.understand import resolve_instruction
 from nlu.semantics import Arg
+from planner.lessons import built_in_arity, builtins, head_words
 from planner.library import NEEDS_SCRIPT, PRIMITIVES
 from planner.phrasing import describe
 from planner.scripts import Call, ExpandError, Script, ScriptLoop, expand, generalise, replace_step
@@ -107,7 +108,26 @@ def start(lesson: Lesson | None, ins: Instruction, while_doing: bool, where: Map
     if ins.action not in NEEDS_SCRIPT:
         # a primitive or a planned goal: a script of that name would hide what the robot was built with
         return None, Taught(f"I know how to {phrase} already.")
+    wrong = _changes_built_in(ins)
+    if wrong is not None:
+        return None, Taught(wrong)
     return Lesson(ins.action, phrase, while_doing, where=tuple(sorted(where.items()))), Taught("OK.")
+
+
+def _changes_built_in(ins: Instruction) -> str | None:
+    """Why a lesson of this name would break what the robot was built with (its verb is a built-in action, or
+    a synonym of one, said with another number of things), or None. A lesson under a built-in's name replaces
+    that script as it is called everywhere, so it must take what the built-in takes."""
+    wanted = built_in_arity(ins.action)
+    if wanted is None or wanted == len(ins.args):
+        return None
+    built = builtins().get(ins.action)
+    what = head_words(built, builtins()) if built is not None else describe(ins, {}, generic=True)
+    verb = ins.verb or what.split()[0]
+    said = f"I was built knowing how to {what}" if verb == what.split()[0] else \
+        f"\"{verb}\" means {what}, which I was built knowing"
+    return f"I cannot learn that: {said}, and it takes {wanted} things, not {len(ins.args)}. " \
+        "Teach it with a word of its own."
 
 
 def take(lesson: Lesson, text: str, known: Known) -> tuple[Lesson, Taught]:
@@ -130,6 +150,9 @@ def end(lesson: Lesson | None, ins: Instruction, known: Known) -> tuple[Lesson |
     if ins.action != lesson.action:
         return lesson, Taught(f"I was learning how to {lesson.phrase}, "
                               f"not how to {describe(ins, known.labels, generic=True)}.")
+    wrong = _changes_built_in(ins)
+    if wrong is not None:  # "That is how you fetch the red block." for a lesson of retrieving from somewhere
+        return lesson, Taught(wrong)
     return None, _script_of(lesson, ins, known)
 
 

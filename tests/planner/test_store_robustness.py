@@ -304,7 +304,7 @@ def big_store(path: Path, megabytes: float) -> dict[str, Script]:
         name = f"lesson{i}"
         scripts[name] = Script(name, ("?x", "?y"), (Call("goTo", ("?y",)), Call("raiseArm", ()),
                                                      Call("driveUntilObstacle", ()), Call("graspObject", ("?x",)),
-                                                     Call("goTo", (f"place{i % 7}",)), Call("placeObject", ("?x",))))
+                                                     Call("goTo", (f"place{i % 7}",)), Call("placeObject", ("?x", f"place{i % 7}"))))
         size += len(scripts[name].render()) + 2
         i += 1
     Store(path, scripts=scripts, meals={f"meal{j}": ("soda", "milk") for j in range(500)}).save()
