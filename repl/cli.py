@@ -219,8 +219,8 @@ def _open_session(args: argparse.Namespace, config: "Config") -> "Session | None
     from repl.session import Session
 
     store, warning = Store.open(args.store or Path(user_data_dir("doinstead")) / "store.json")
-    if warning:
-        print(f"doinstead: {warning}", file=sys.stderr)
+    for line in warning.split("\n") if warning else ():  # one line a problem, each saying it is ours
+        print(f"doinstead: {line}", file=sys.stderr)
     try:
         return Session(world=args.world or "office", store=store, planner=args.planner)
     except WorldError as err:

@@ -3,11 +3,14 @@
 from __future__ import annotations
 
 import difflib
+import shutil
 import sys
+import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
+from planner.store import Store
 from repl.guard import report
 from repl.session import Session
 from repl.waiting import Wait, advance
@@ -56,8 +59,16 @@ def replay_file(
     except (OSError, UnicodeDecodeError) as e:
         raise TranscriptError(path, None, f"cannot read: {e}") from None
     transcript = parse(expected, path)
+    with tempfile.TemporaryDirectory(prefix="doinstead-replay-") as folder:
+        return _replay(transcript, expected, session_factory, update, watch, folder)
+
+
+def _replay(transcript: Transcript, expected: str, session_factory: Callable[..., Any], update: bool, watch: Any,
+            folder: str) -> ReplayResult:
+    path = transcript.path
+    store, said = _open_store(transcript, folder)
     try:
-        session = session_factory(world=transcript.world_source(), seed=transcript.seed)
+        session = session_factory(world=transcript.world_source(), seed=transcript.seed, **store)
     except WorldError as e:  # says what is wrong with the world; any other error is a bug, for the guard
         # A world file's own FILE:LINE comes after the header's, so both lines are there to open.
         raise TranscriptError(path, transcript.world_line, f"cannot open world {transcript.world!r}: {e}") from e
@@ -65,7 +76,7 @@ def replay_file(
     run = _Run(transcript, session, update, watch)
     if watch is not None:
         watch.begin(transcript, session)
-    out: list[Out] = [(ln.raw, ln.eol) for ln in transcript.prelude]
+    out: list[Out] = run.prelude(said)
     for step in transcript.steps:
         start = len(session.log)
         try:
@@ -82,6 +93,24 @@ def replay_file(
             f.write(actual)
         result.updated = True
     return result
+
+
+def _open_store(transcript: Transcript, folder: str) -> tuple[dict[str, Store], list[str]]:
+    """The transcript's `# store:`, copied into `folder` (the file itself is never written) and opened as
+    start-up opens one: what to give the session, and what the robot says at start-up, one line each (the
+    store named as the transcript names it)."""
+    source = transcript.store_source()
+    if source is None:
+        return {}, []
+    copy = Path(folder) / Path(source).name
+    try:
+        shutil.copyfile(source, copy)
+    except OSError as e:
+        raise TranscriptError(transcript.path, transcript.store_line,
+                              f"cannot open store {transcript.store!r}: {e.strerror or e}") from None
+    store, warning = Store.open(copy)
+    said = warning.replace(str(copy), str(transcript.store)).split("\n") if warning else []
+    return {"store": store}, said
 
 
 def unified_diff(expected: str, actual: str, path: str) -> str:
@@ -120,6 +149,24 @@ class _Run:
         self.s.step()
         if self.watch is not None:
             self.watch.tick(self.s)
+
+    def prelude(self, said: list[str]) -> list[Out]:
+        """The lines before the first step, with its `<` lines (what was said at start-up) checked as a step's."""
+        lines = self.t.startup
+        written = [ln for ln in lines if ln.text]
+        same = [norm_reply(ln.text) for ln in written] == [norm_reply(a) for a in said]
+        if lines and not same and not self.update:
+            self.fail(lines[0], f"start-up replies differ: expected {[ln.text for ln in written]}, got {said}")
+        block = [(reply_line(a), "\n") for a in said] or [("<", "\n")]
+        out: list[Out] = []
+        for ln in self.t.prelude:
+            if ln.kind != "reply" or same:
+                out.append((ln.raw, ln.eol))
+            elif ln is lines[0]:  # the whole actual block replaces the first start-up line
+                out += block
+        if not lines and said and self.update:
+            out += block
+        return out
 
     def fail(self, line: Line, message: str) -> None:
         self.messages.append(f"{self.t.path}:{line.number}: {message}")

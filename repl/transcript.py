@@ -13,13 +13,14 @@ from sim2d.faults import FaultError, parse_fault
 
 __all__ = ["DEFAULT_LIMIT", "MAX_WAIT", "norm_action"]  # kept here too: the format's names
 
-_HEADER = re.compile(r"#\s*(world|seed|limit)\s*:\s*(.*?)\s*$")
+_HEADER = re.compile(r"#\s*(world|seed|limit|store)\s*:\s*(.*?)\s*$")
 _IDENT = r"(?:[a-z_][a-z0-9_\-]*|-?\d+)"  # names, or the integers of a grid cell: (cell robot 0 -1)
 _FACT = re.compile(rf"(not\s+)?\(\s*({_IDENT}(?:\s+{_IDENT})*)\s*\)")
 _SEED = re.compile(r"\d{1,18}")  # fits a 64-bit integer
 _LIMIT = re.compile(r"(\d+(?:\.\d+)?)s")
 _WORLD = re.compile(r"[A-Za-z0-9_\-]+")  # a shipped world's name
 _WORLD_FILE = re.compile(r"[^\x00-\x1f#]*[^\x00-\x1f#/\\]\.toml")  # or a world file: "shop.toml", "../worlds/shop.toml"
+_STORE = re.compile(r"[^\x00-\x1f#]*[^\x00-\x1f#/\\]\.json")  # a store file beside the transcript: "old.json"
 _HEARD = re.compile(r"\(heard\s+(0(?:\.\d+)?|1(?:\.0+)?|\.\d+)\)\s*(.*)")
 
 STEP_KINDS = ("say", "wait", "until", "fault")
@@ -71,6 +72,9 @@ class Transcript:
     world_line: int
     seed: int = 0
     limit: float = DEFAULT_LIMIT
+    store: str | None = None  # `# store: FILE.json`: a copy of it is the robot's store
+    store_line: int = 0
+    startup: list[Line] = field(default_factory=list)  # `<` lines before the first step: said at start-up
 
     def render(self) -> str:
         return render((ln.raw, ln.eol) for ln in self.lines)
@@ -81,6 +85,10 @@ class Transcript:
         if not _WORLD_FILE.fullmatch(self.world):
             return self.world
         return str(Path(self.path).parent / self.world)  # an absolute path stays as it is
+
+    def store_source(self) -> str | None:
+        """The store file to start from (read from the transcript's own directory when relative), or None."""
+        return None if self.store is None else str(Path(self.path).parent / self.store)
 
 
 def norm_reply(text: str) -> str:
@@ -191,6 +199,7 @@ def parse(text: str, path: str = "<transcript>") -> Transcript:
     prelude: list[Line] = []
     steps: list[Step] = []
     headers: dict[str, Line] = {}
+    startup: list[Line] = []
     for ln in lines:
         if ln.kind == "header":
             key, value = ln.text.split(":", 1)
@@ -206,6 +215,9 @@ def parse(text: str, path: str = "<transcript>") -> Transcript:
             steps.append(Step(ln))
         elif steps:
             steps[-1].body.append(ln)
+        elif ln.kind == "reply" and "store" in headers:  # what the robot says at start-up of the store given
+            prelude.append(ln)
+            startup.append(ln)
         elif ln.kind in ("reply", "action"):
             raise TranscriptError(
                 path, ln.number, f"a `{ln.raw.strip()[0]}` line must follow a `>` or `~` step"
@@ -227,11 +239,15 @@ def parse(text: str, path: str = "<transcript>") -> Transcript:
         world_line=headers["world"].number,
         seed=int(header("seed")) if "seed" in headers else 0,
         limit=float(header("limit")[:-1]) if "limit" in headers else DEFAULT_LIMIT,
+        store=header("store") if "store" in headers else None,
+        store_line=headers["store"].number if "store" in headers else 0,
+        startup=startup,
     )
 
 
 def _check_header(path: str, number: int, key: str, value: str) -> None:
-    pattern, example = {"world": (_WORLD, "office"), "seed": (_SEED, "0"), "limit": (_LIMIT, "300s")}[key]
+    pattern, example = {"world": (_WORLD, "office"), "seed": (_SEED, "0"), "limit": (_LIMIT, "300s"),
+                        "store": (_STORE, "old_store.json")}[key]
     if not pattern.fullmatch(value) and not (key == "world" and _WORLD_FILE.fullmatch(value)):
         shown = value if len(value) <= 40 else value[:40] + "..."
         also = " or `# world: my_world.toml`" if key == "world" else ""
