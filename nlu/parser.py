@@ -13,8 +13,8 @@ from nlu.earley import EDIT_KINDS, build_in_background, forget_parses, grammar, 
 from nlu.lexicon import Lexicon, Token
 from nlu.motion_frames import MotionFrames, action_of, as_arg, refs_in, verb_of
 from nlu.semantics import (
-    Arg, Cancel, Cannot, DefineMeal, EditScript, Forget, Fragment, Halt, Instruct, Instruction, Negate, Problem,
-    Question, Ref, Resume, Sequence, Social, Stop, SwapFoods, Teach, TeachEnd, Utterance,
+    Arg, AskLessons, Cancel, Cannot, DefineMeal, EditScript, Forget, Fragment, Halt, Instruct, Instruction, Negate,
+    Problem, Question, Ref, Resume, Sequence, Social, Stop, SwapFoods, Teach, TeachEnd, Utterance,
 )
 from sim2d.catalog import small_number
 
@@ -200,6 +200,9 @@ class _ToSemantics(MotionFrames, Transformer):  # type: ignore[type-arg]
         x = c[1]
         return Forget(x) if isinstance(x, Instruction) else Cannot(
             f"I have no steps for how to {_what(x)}, so there is nothing to forget.")
+
+    def lessons(self, c: list[Any]) -> AskLessons:
+        return AskLessons()
 
     def edit_script(self, c: list[Any]) -> EditScript | Cannot:
         parts = [x for x in c if not isinstance(x, LarkToken)]

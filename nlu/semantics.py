@@ -195,6 +195,11 @@ class Forget(Said):
 
 
 @dataclass(frozen=True)
+class AskLessons(Said):
+    """"What have I taught you?" / "What do you know how to do?": the lessons, each with its steps."""
+
+
+@dataclass(frozen=True)
 class EditScript(Said):
     """"When you retrieve the block, replace approach the Alpha desk with approach the Beta desk" (§2.3)."""
 
@@ -212,7 +217,7 @@ class Cannot(Said):
 
 # What the parser makes of an utterance: one of these, each handled by one `match` ending in `assert_never`.
 Utterance = (Instruct | Sequence | Fragment | SwapFoods | Negate | Stop | Cancel | Halt | Resume | Social | Question
-             | DefineMeal | Teach | TeachEnd | Forget | EditScript | Cannot)
+             | DefineMeal | Teach | TeachEnd | Forget | EditScript | Cannot | AskLessons)
 # The utterances that ask for something to be done (or corrected) in the world.
 TaskUtterance = Instruct | Sequence | Fragment | SwapFoods
 
@@ -252,6 +257,8 @@ def label(u: Utterance) -> str:
             return "edit_script"
         case Cannot():
             return "cannot"
+        case AskLessons():
+            return "lessons"
         case _:
             assert_never(u)
 

@@ -15,8 +15,8 @@ from nlu.parser import parse
 from nlu.reference import resolve
 from nlu.repair import MAX_WORDS, repair
 from nlu.semantics import (
-    Arg, Cancel, Cannot, DefineMeal, EditScript, Forget, Fragment, Halt, Instruct, Instruction, Negate, Problem,
-    Question, Reading, Resume, Sequence, Social, Stop, SwapFoods, TaskUtterance, Teach, TeachEnd,
+    Arg, AskLessons, Cancel, Cannot, DefineMeal, EditScript, Forget, Fragment, Halt, Instruct, Instruction, Negate,
+    Problem, Question, Reading, Resume, Sequence, Social, Stop, SwapFoods, TaskUtterance, Teach, TeachEnd,
 )
 from sim2d import catalog
 
@@ -134,7 +134,7 @@ def _read(reading: Reading, tokens: list[Token], lexicon: Lexicon, ctx: Context)
         case SwapFoods(meal=Arg() as meal):
             _settle(reading, _meal_swapped(meal, parsed.swaps, lexicon, ctx, reading))
         case Stop() | Cancel() | Halt() | Resume() | Social() | Question() | DefineMeal() | Teach() | TeachEnd() \
-                | Forget() | EditScript() | Cannot():
+                | Forget() | EditScript() | Cannot() | AskLessons():
             pass  # nothing to resolve against the world here: the conversation policy acts on them
         case _:
             assert_never(parsed)

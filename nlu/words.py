@@ -129,6 +129,8 @@ TEACHING_PHRASES = {
     "i will show you how to": "SHOW", "i'll show you how to": "SHOW", "let me show you how to": "SHOW",
     "that is how you": "TEACH_END", "that's how you": "TEACH_END", "this is how you": "TEACH_END",
     "forget how to": "FORGET",
+    "what have i taught you": "LESSONS", "what did i teach you": "LESSONS", "what do you know how to do": "LESSONS",
+    "what have you learned": "LESSONS", "what have you learnt": "LESSONS",
     "when you": "WHEN_YOU",
     "replace": "REPLACE",
     "something": "SOMETHING",

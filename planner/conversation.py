@@ -10,9 +10,10 @@ from nlu.lexicon import Lexicon
 from nlu.semantics import Instruction, Reading
 from nlu.talk import small_talk
 from nlu.understand import ASK_INSTEAD
-from planner import teaching
+from nlu.confirm import answer_of
+from planner import lessons, teaching
 from planner.dialogue import (
-    Ask, Cancel, CancelAll, Command, Conversation, Learn, LearnMeal, Note, Pause, Reply, Resume, Scene, Teaching,
+    Ask, Cancel, CancelAll, Command, Confirm, Confirming, Conversation, Learn, LearnMeal, Note, Pause, Reply, Resume, Scene, Teaching,
     Unhalt,
 )
 from planner.instructing import Planning, instruct
@@ -32,6 +33,13 @@ class Means:
 def decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> tuple[Command, ...]:
     """The commands that answer `reading`, read against `talk` in `scene`, in the order to carry them out."""
     out: list[Command] = [Ask(reading.problem if reading.problem and reading.problem.candidates else None)]
+    if talk.confirming is not None:  # "Shall I replace it?": a yes or a no answers it, anything else drops it
+        out.append(Confirm(None))
+        answered = answer_of(reading.said)
+        if answered == "yes":
+            return (*out, *talk.confirming.then)
+        if answered == "no":
+            return (*out, Reply(talk.confirming.otherwise))
     lesson, said = talk.lesson, reading.utterance
     if lesson is not None and isinstance(said, U.Sequence):
         return (*out, Reply("Please teach me one step at a time."))
@@ -45,7 +53,7 @@ def decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> 
     if reading.talk:
         return (*out, Reply(_small_talk(reading, scene)))
     assert said is not None
-    if not isinstance(said, (U.Social, U.Question, U.Halt)):
+    if not isinstance(said, (U.Social, U.Question, U.Halt, U.AskLessons)):  # asking leaves a halt as it is
         out.append(Unhalt())
     return (*out, *_answer(said, reading, scene, talk, means))
 
@@ -81,11 +89,14 @@ def _answer(said: U.Utterance, reading: Reading, scene: Scene, talk: Conversatio
             doing = scene.current.description if scene.current else None
             return (Reply(answer(about, doing, scene.at.facts, scene.labels, scene.robot)),)
         case U.DefineMeal(number=number, foods=foods):
-            missing = [f for f in foods if f not in scene.foods]
-            return (Reply(f"I don't know the food '{missing[0]}'."),) if missing else \
-                (LearnMeal(number, tuple(scene.foods[f] for f in foods)),)
+            return _define_meal(number, foods, scene)
         case U.Teach(instruction=ins, while_doing=while_doing):
-            return _taught(talk.lesson, *teaching.start(talk.lesson, ins, while_doing, scene.where, known))
+            begun, taught = teaching.start(talk.lesson, ins, while_doing, scene.where, known)
+            if taught.confirm is not None:
+                return _ask_first(taught.reply, (Teaching(taught.confirm), Reply("OK.")), "OK, I keep what I know.")
+            return _taught(talk.lesson, begun, taught)
+        case U.AskLessons():
+            return (Reply(lessons.told(scene.at.scripts, scene.taught, scene.labels)),)
         case U.TeachEnd(instruction=ins):
             return _taught(talk.lesson, *teaching.end(talk.lesson, ins, known))
         case U.Forget(instruction=ins):
@@ -133,9 +144,27 @@ def _act(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> tu
     return ()
 
 
+def _define_meal(number: str, foods: tuple[str, ...], scene: Scene) -> tuple[Command, ...]:
+    """'Meal number four is soda, grapes and milk.': learnt, or asked about first when it replaces a meal."""
+    missing = [f for f in foods if f not in scene.foods]
+    if missing:
+        return (Reply(f"I don't know the food '{missing[0]}'."),)
+    learn = LearnMeal(number, tuple(scene.foods[f] for f in foods))
+    before = scene.at.meals.get(f"meal_{number}")  # a meal is known by its number word (repl/world_language.py)
+    if before is None or before == learn.foods:
+        return (learn,)
+    return _ask_first(f"I already know meal number {number}. Shall I replace it?", (learn,),
+                      f"OK, meal number {number} stays as it was.")
+
+
+def _ask_first(question: str, then: tuple[Command, ...], otherwise: str) -> tuple[Command, ...]:
+    """Ask before replacing what the robot knows; the answer (yes or no) does `then` or says `otherwise`."""
+    return (Confirm(Confirming(then, otherwise)), Reply(question))
+
+
 def _known(scene: Scene, means: Means) -> Known:
     """What teaching reads, from the scene and the words."""
-    return Known(means.lexicon, scene.at.scripts, scene.at.primitives, scene.labels)
+    return Known(means.lexicon, scene.at.scripts, scene.at.primitives, scene.labels, scene.taught)
 
 
 def _taught(before: Lesson | None, lesson: Lesson | None, taught: Taught) -> tuple[Command, ...]:

@@ -33,6 +33,7 @@ class Conversation:
     question: Problem | None = None  # a "Which block do you mean ...?" just asked
     halted: bool = False
     lesson: Lesson | None = None  # "I will teach you how to ..." until "That is how you ..."
+    confirming: Confirming | None = None  # "Shall I replace it?" asked, waiting for its yes or no
 
     def context(self, pending: tuple[Task, ...], facts: frozenset[tuple[str, ...]], discourse: Discourse,
                 told: set[tuple[str, str]], where: Callable[[str], str | None]) -> Context:
@@ -89,6 +90,7 @@ class Scene:
     pending: tuple[Task, ...] = ()  # the task under way, then those waiting
     paused: bool = False
     foods: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))  # kind of food -> symbol
+    taught: frozenset[str] = frozenset()  # the scripts the person taught, by name (the rest are built in)
 
     @property
     def current(self) -> Task | None:
@@ -198,6 +200,21 @@ class Teaching:
 
 
 @dataclass(frozen=True)
+class Confirming:
+    """A yes-or-no question asked before replacing what the robot knows: what a yes does, what a no says."""
+
+    then: tuple[Command, ...]
+    otherwise: str
+
+
+@dataclass(frozen=True)
+class Confirm:
+    """The yes-or-no question waiting for its answer from now on (None: none)."""
+
+    confirming: Confirming | None
+
+
+@dataclass(frozen=True)
 class LearnMeal:
     """'Meal number four is soda, grapes and milk.': a new goal state named in words, saved."""
 
@@ -206,7 +223,7 @@ class LearnMeal:
 
 
 Command = (Reply | Emit | Note | Submit | Replace | Cancel | CancelAll | Pause | Resume | Unhalt | Ask | Record | Learn
-           | LearnMeal | Teaching)
+           | LearnMeal | Teaching | Confirm)
 
 
 def after(conversation: Conversation, keep: int, submitted: list[Part]) -> Conversation:

@@ -12,13 +12,22 @@ from sim2d.catalog import MOTION_PRIMITIVES
 # How a parameter of each kind is said in a lesson's head, and in its steps after it.
 _HEAD_WORD = {"place": "somewhere"}
 _STEP_WORD = {"place": "there"}
-_AFTER_TO = {"there": "it"}  # "go to it", not "go to there"
+# said better: "go to it", not "go to there"; "pick it up", not "pick up it"
+_SAID_BETTER = {" to there": " to it", "approach there": "approach it", "pick up it": "pick it up"}
 
 
 @cache
 def builtins() -> Mapping[str, Script]:
     """The scripts the robot was built with (planner/scripts/builtin.txt), read once."""
     return builtin_scripts()
+
+
+def told(scripts: Mapping[str, Script], taught: frozenset[str], labels: Mapping[str, str]) -> str:
+    """'What have I taught you?': each lesson (`taught`: their names) with its steps, in words."""
+    lessons = [script for name, script in scripts.items() if name in taught]
+    if not lessons:
+        return "You have not taught me anything yet."
+    return " ".join(f"You taught me to {in_words(s, scripts, labels)}." for s in lessons)
 
 
 def built_in_arity(name: str) -> int | None:
@@ -132,6 +141,6 @@ def _phrase(action: str, said: list[str]) -> str:
         words = "".join(" " + c.lower() if c.isupper() else c for c in action).strip()
         return " ".join([words, *said]) if said else words
     text = template.format(*said)
-    for word, instead in _AFTER_TO.items():
-        text = text.replace(f" to {word}", f" to {instead}").replace(f"approach {word}", f"approach {instead}")
+    for said, better in _SAID_BETTER.items():
+        text = text.replace(said, better)
     return text

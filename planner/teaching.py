@@ -26,6 +26,7 @@ class Taught:
     reply: str
     learn: Script | None = None
     forget: str | None = None
+    confirm: Lesson | None = None  # a lesson that would replace one taught before: it begins on a yes
 
 
 @dataclass(frozen=True)
@@ -62,6 +63,7 @@ class Known:
     scripts: Mapping[str, Script]
     primitives: frozenset[str]
     labels: Mapping[str, str]
+    taught: frozenset[str] = frozenset()  # the names of the scripts the person taught (not built in)
 
 
 def resolve_known(ins: Instruction, lexicon: Lexicon, ctx: Context) -> tuple[str | None, ...]:
@@ -111,7 +113,10 @@ def start(lesson: Lesson | None, ins: Instruction, while_doing: bool, where: Map
     wrong = _changes_built_in(ins)
     if wrong is not None:
         return None, Taught(wrong)
-    return Lesson(ins.action, phrase, while_doing, where=tuple(sorted(where.items()))), Taught("OK.")
+    lesson = Lesson(ins.action, phrase, while_doing, where=tuple(sorted(where.items())))
+    if ins.action in known.taught:  # taught before: replaced only if the person says so
+        return None, Taught(f"I already know how to {phrase}. Shall I replace it?", confirm=lesson)
+    return lesson, Taught("OK.")
 
 
 def _changes_built_in(ins: Instruction) -> str | None:

@@ -8,6 +8,7 @@ from rich.text import Text
 from rich.tree import Tree
 
 from nlu.semantics import Arg, Fragment, Instruct, SwapFoods, Utterance, label
+from planner.lessons import in_words
 from planner.strips import fact_str
 from repl.session import Session
 from repl.view import plan_text, script_tree
@@ -108,7 +109,9 @@ def _words(session: Session, arg: str) -> str:
 def _scripts(session: Session, arg: str) -> str:
     if not session.scripts:
         return "I know no scripts."
+    taught = session.known.store.scripts  # the lessons, said in words too; the rest are built in
     return "\n".join(f"  {s.name}({', '.join(s.params)}) = {', '.join(map(str, s.steps))}"
+                     + (f"   (taught: {in_words(s, session.scripts, session.known.labels)})" if s.name in taught else "")
                      for s in session.scripts.values())
 
 

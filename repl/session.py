@@ -11,7 +11,7 @@ from nlu import Context, Discourse, Entity, Lexicon, Reading, understand
 from planner import GoalManager
 from planner.conversation import Means, decide, remark
 from planner.dialogue import (
-    Ask, Cancel, CancelAll, Command, Conversation, Emit, Learn, LearnMeal, Note, Part, Pause, Record, Replace,
+    Ask, Cancel, CancelAll, Command, Confirm, Conversation, Emit, Learn, LearnMeal, Note, Part, Pause, Record, Replace,
     Reply, Resume, Scene, Submit, Teaching, Unhalt, after,
 )
 from planner.domain import Domain
@@ -198,6 +198,8 @@ class Session:
                     self.talk = replace(self.talk, question=question)
                 case Teaching(lesson=lesson):
                     self.talk = replace(self.talk, lesson=lesson)
+                case Confirm(confirming=confirming):
+                    self.talk = replace(self.talk, confirming=confirming)
                 case Record(keep=keep):
                     self.talk = after(self.talk, keep, submitted)
                 case Learn(script=script, forget=forget, reply=reply):

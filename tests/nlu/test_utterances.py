@@ -7,7 +7,7 @@ import pytest
 
 from nlu import Context, understand
 from nlu.semantics import (
-    Cancel, Cannot, DefineMeal, EditScript, Forget, Fragment, Halt, Instruct, Instruction, Negate, Question,
+    AskLessons, Cancel, Cannot, DefineMeal, EditScript, Forget, Fragment, Halt, Instruct, Instruction, Negate, Question,
     Resume, Said, Sequence, Social, Stop, SwapFoods, Teach, TeachEnd, Utterance, label,
 )
 from repl.session import Session
@@ -36,6 +36,9 @@ SAID = [
     ("office", "When you retrieve the block, replace approach the Alpha desk with approach the Beta desk.",
      EditScript),
     ("office", "I will teach you how to stop.", Cannot),
+    ("office", "What have I taught you?", AskLessons),
+    ("office", "What did I teach you?", AskLessons),
+    ("office", "What do you know how to do?", AskLessons),
 ]
 
 
@@ -77,4 +80,5 @@ def test_a_stop_at_the_end_of_a_sequence_leaves_the_part_before() -> None:
 def test_every_kind_has_a_label_for_why() -> None:
     labels = {label(understand(text, _LEXICONS[world], Context()).utterance) for world, text, _ in SAID}
     assert labels == {"instruction", "sequence", "fragment", "negation", "stop", "cancel", "edits", "resume",
-                      "social", "question", "define_meal", "teach", "teach_end", "forget", "edit_script", "cannot"}
+                      "social", "question", "define_meal", "teach", "teach_end", "forget", "edit_script", "cannot",
+                      "lessons"}

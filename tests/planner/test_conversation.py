@@ -119,7 +119,7 @@ EVERY_KIND: list[tuple[str, type]] = [
     ("Where are you?", Reply), ("I will teach you how to retrieve the block.", Reply),
     ("That is how you retrieve the block.", Reply), ("Forget how to retrieve the block.", Learn),
     ("When you retrieve the block, replace approach the Alpha desk with approach the Beta desk.", Learn),
-    ("I will teach you how to stop.", Reply),
+    ("I will teach you how to stop.", Reply), ("What have I taught you?", Reply),
 ]
 
 
@@ -133,7 +133,7 @@ def test_every_kind_of_utterance_gets_its_command() -> None:
         commands = decide(reading, s.scene(), s.talk, Means(s.goals, s.lexicon))
         assert any(isinstance(c, wanted) for c in commands), (text, commands)
         assert isinstance(commands[0], Ask)
-        halting = isinstance(reading.utterance, (U.Social, U.Question, U.Halt))
+        halting = isinstance(reading.utterance, (U.Social, U.Question, U.Halt, U.AskLessons))
         assert (Unhalt() in commands) != halting, text
     # the kitchen's: a meal defined, and a meal changed without its verb
     s = _started("kitchen", "Deliver meal number one.")
