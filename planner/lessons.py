@@ -130,8 +130,13 @@ def in_words(script: Script, scripts: Mapping[str, Script], labels: Mapping[str,
 
 
 def head_words(script: Script, scripts: Mapping[str, Script]) -> str:
-    """What a lesson is called, its parameters said by kind: 'retrieve something from somewhere'."""
+    """What a lesson is called, its parameters said by kind: 'retrieve something from somewhere' (a parameter
+    no step uses is said as the built-in of that name has it)."""
     of = kinds(script, scripts)
+    built = builtins().get(script.name)
+    if built is not None and len(built.params) == len(script.params):
+        as_built = kinds(built, builtins())
+        of = {p: of.get(p) or as_built.get(q, "") for p, q in zip(script.params, built.params)}
     return _phrase(script.name, [_HEAD_WORD.get(of.get(p, ""), "something") for p in script.params])
 
 

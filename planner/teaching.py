@@ -149,15 +149,15 @@ def take(lesson: Lesson, text: str, known: Known) -> tuple[Lesson, Taught]:
 def end(lesson: Lesson | None, ins: Instruction, known: Known) -> tuple[Lesson | None, Taught]:
     """'That is how you ...': the lesson ends (when it is the one named) and its steps become a script, or
     the reason they cannot."""
+    wrong = _changes_built_in(ins)
+    if wrong is not None:  # "That is how you fetch the red block." for a lesson of retrieving from somewhere
+        return lesson, Taught(wrong)
     if lesson is None:
         return None, Taught("I was not learning anything; say "
                             f"'I will teach you how to {describe(ins, known.labels, generic=True)}.'")
     if ins.action != lesson.action:
         return lesson, Taught(f"I was learning how to {lesson.phrase}, "
                               f"not how to {describe(ins, known.labels, generic=True)}.")
-    wrong = _changes_built_in(ins)
-    if wrong is not None:  # "That is how you fetch the red block." for a lesson of retrieving from somewhere
-        return lesson, Taught(wrong)
     return None, _script_of(lesson, ins, known)
 
 
