@@ -202,6 +202,11 @@ class Forget(Said):
 
 
 @dataclass(frozen=True)
+class AskLessons(Said):
+    """"What have I taught you?" / "What do you know how to do?": the lessons, each with its steps."""
+
+
+@dataclass(frozen=True)
 class EditScript(Said):
     """"When you retrieve the block, replace approach the Alpha desk with approach the Beta desk" (§2.3)."""
 
@@ -219,7 +224,7 @@ class Cannot(Said):
 
 # What the parser makes of an utterance: one of these, each handled by one `match` ending in `assert_never`.
 Utterance = (Instruct | Sequence | Fragment | SwapFoods | Negate | Stop | Cancel | Halt | Resume | Social | Question
-             | DefineMeal | Teach | TeachEnd | Forget | EditScript | Cannot | Again)
+             | DefineMeal | Teach | TeachEnd | Forget | EditScript | Cannot | Again | AskLessons)
 # The utterances that ask for something to be done (or corrected) in the world.
 TaskUtterance = Instruct | Sequence | Fragment | SwapFoods
 
@@ -261,6 +266,8 @@ def label(u: Utterance) -> str:
             return "cannot"
         case Again():
             return "again"
+        case AskLessons():
+            return "lessons"
         case _:
             assert_never(u)
 

@@ -16,8 +16,8 @@ from nlu.parser import parse
 from nlu.reference import resolve
 from nlu.repair import MAX_WORDS, repair
 from nlu.semantics import (
-    Again, Arg, Cancel, Cannot, DefineMeal, EditScript, Forget, Fragment, Halt, Instruct, Instruction, Negate, Problem,
-    Question, Reading, Resume, Sequence, Social, Stop, SwapFoods, TaskUtterance, Teach, TeachEnd,
+    Again, Arg, AskLessons, Cancel, Cannot, DefineMeal, EditScript, Forget, Fragment, Halt, Instruct, Instruction,
+    Negate, Problem, Question, Reading, Resume, Sequence, Social, Stop, SwapFoods, TaskUtterance, Teach, TeachEnd,
 )
 from sim2d import catalog
 
@@ -139,7 +139,7 @@ def _read(reading: Reading, tokens: list[Token], lexicon: Lexicon, ctx: Context)
         case SwapFoods(meal=Arg() as meal):
             _settle(reading, _meal_swapped(meal, parsed.swaps, lexicon, ctx, reading))
         case Stop() | Cancel() | Halt() | Resume() | Social() | Question() | DefineMeal() | Teach() | TeachEnd() \
-                | Forget() | EditScript() | Cannot() | Again():
+                | Forget() | EditScript() | Cannot() | Again() | AskLessons():
             pass  # nothing to resolve against the world here: the conversation policy acts on them
         case _:
             assert_never(parsed)

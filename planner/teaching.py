@@ -11,6 +11,7 @@ from typing import Callable, Mapping, Sequence
 from nlu import Context, Instruction, Lexicon, Problem, understand
 from nlu.understand import resolve_instruction
 from nlu.semantics import Arg
+from planner.lessons import built_in_arity, builtins, head_words
 from planner.library import GOAL_PHRASES, GOALS, NEEDS_SCRIPT, PRIMITIVES
 from planner.phrasing import describe
 from planner.scripts import Call, ExpandError, Script, ScriptLoop, expand, generalise, replace_step
@@ -26,6 +27,7 @@ class Taught:
     learn: Script | None = None
     forget: str | None = None
     call: Instruction | None = None  # what the lesson ended names, grounded: what "do it again" does
+    confirm: Lesson | None = None  # a lesson that would replace one taught before: it begins on a yes
 
 
 @dataclass(frozen=True)
@@ -63,6 +65,7 @@ class Known:
     scripts: Mapping[str, Script]
     primitives: frozenset[str]
     labels: Mapping[str, str]
+    taught: frozenset[str] = frozenset()  # the names of the scripts the person taught (not built in)
 
 
 def resolve_known(ins: Instruction, lexicon: Lexicon, ctx: Context) -> tuple[str | None, ...]:
@@ -119,7 +122,29 @@ def start(lesson: Lesson | None, ins: Instruction | None, while_doing: bool, whe
     if ins.action not in NEEDS_SCRIPT and not is_new(ins.action):
         # a primitive or a planned goal: a script of that name would hide what the robot was built with
         return None, Taught(f"I know how to {phrase} already.")
-    return Lesson(ins.action, phrase, while_doing, where=tuple(sorted(where.items())), named=ins), Taught("OK.")
+    wrong = _changes_built_in(ins)
+    if wrong is not None:
+        return None, Taught(wrong)
+    lesson = Lesson(ins.action, phrase, while_doing, where=tuple(sorted(where.items())), named=ins)
+    if ins.action in known.taught:  # taught before: replaced only if the person says so
+        return None, Taught(f"I already know how to {phrase}. Shall I replace it?", confirm=lesson)
+    return lesson, Taught("OK.")
+
+
+def _changes_built_in(ins: Instruction) -> str | None:
+    """Why a lesson of this name would break what the robot was built with (its verb is a built-in action, or
+    a synonym of one, said with another number of things), or None. A lesson under a built-in's name replaces
+    that script as it is called everywhere, so it must take what the built-in takes."""
+    wanted = built_in_arity(ins.action)
+    if wanted is None or wanted == len(ins.args):
+        return None
+    built = builtins().get(ins.action)
+    what = head_words(built, builtins()) if built is not None else describe(ins, {}, generic=True)
+    verb = ins.verb or what.split()[0]
+    said = f"I was built knowing how to {what}" if verb == what.split()[0] else \
+        f"\"{verb}\" means {what}, which I was built knowing"
+    return f"I cannot learn that: {said}, and it takes {wanted} things, not {len(ins.args)}. " \
+        "Teach it with a word of its own."
 
 
 def take(lesson: Lesson, text: str, known: Known) -> tuple[Lesson, Taught]:
@@ -136,6 +161,9 @@ def take(lesson: Lesson, text: str, known: Known) -> tuple[Lesson, Taught]:
 def end(lesson: Lesson | None, ins: Instruction | None, known: Known) -> tuple[Lesson | None, Taught]:
     """'That is how you ...' (or 'that's it', `ins` None): the lesson ends (when it is the one named) and its
     steps become a script, or the reason they cannot."""
+    wrong = _changes_built_in(ins) if ins is not None else None
+    if wrong is not None:  # "That is how you fetch the red block." for a lesson of retrieving from somewhere
+        return lesson, Taught(wrong)
     if lesson is None:
         what = describe(ins, known.labels, generic=True) if ins is not None else "do something"
         return None, Taught(f"I was not learning anything; say 'I will teach you how to {what}.'")

@@ -7,7 +7,8 @@ import pytest
 
 from nlu import Context, understand
 from nlu.semantics import (
-    Again, Cancel, Cannot, DefineMeal, EditScript, Forget, Fragment, Halt, Instruct, Instruction, Negate, Question,
+    Again, AskLessons, Cancel, Cannot, DefineMeal, EditScript, Forget, Fragment, Halt, Instruct, Instruction, Negate,
+    Question,
     Resume, Said, Sequence, Social, Stop, SwapFoods, Teach, TeachEnd, Utterance, label,
 )
 from repl.session import Session
@@ -37,6 +38,9 @@ SAID = [
      EditScript),
     ("office", "I will teach you how to stop.", Cannot),
     ("office", "Do it again.", Again),
+    ("office", "What have I taught you?", AskLessons),
+    ("office", "What did I teach you?", AskLessons),
+    ("office", "What do you know how to do?", AskLessons),
 ]
 
 
@@ -79,4 +83,4 @@ def test_every_kind_has_a_label_for_why() -> None:
     labels = {label(understand(text, _LEXICONS[world], Context()).utterance) for world, text, _ in SAID}
     assert labels == {"instruction", "sequence", "fragment", "negation", "stop", "cancel", "edits", "resume",
                       "social", "question", "define_meal", "teach", "teach_end", "forget", "edit_script", "cannot",
-                      "again"}
+                      "again", "lessons"}
