@@ -22,6 +22,7 @@ class Context:
     under_way: int | None = None  # which of the parts is being carried out now (None: all done)
     held: tuple[str, ...] = ()  # what the robot holds: "drop the block" means that one
     told: set[tuple[str, str]] = field(default_factory=set)  # guesses at misspellings already announced
+    teaching: bool = False  # a lesson goes on: "scratch that last step" edits it (nlu/lesson_edits.py)
 
     @property
     def parts(self) -> tuple[Instruction, ...]:

@@ -203,6 +203,20 @@ class EditScript(Said):
     new: Instruction
 
 
+LessonEditKind = Literal["scratch", "skip", "again", "before"]
+
+
+@dataclass(frozen=True)
+class EditLesson(Said):
+    """Said while a lesson goes on: "scratch that last step" / "undo that" (scratch), "skip that" (skip),
+    "do that twice" (again, `times` in all), "no, before that, approach the Beta desk" (before: `rest`, the
+    correction of the step before the last)."""
+
+    kind: LessonEditKind
+    times: int = 2
+    rest: str = ""
+
+
 @dataclass(frozen=True)
 class Cannot(Said):
     """A frame that parses but asks what cannot be done ("teach me how to stop"): the reply says why."""
@@ -212,7 +226,7 @@ class Cannot(Said):
 
 # What the parser makes of an utterance: one of these, each handled by one `match` ending in `assert_never`.
 Utterance = (Instruct | Sequence | Fragment | SwapFoods | Negate | Stop | Cancel | Halt | Resume | Social | Question
-             | DefineMeal | Teach | TeachEnd | Forget | EditScript | Cannot)
+             | DefineMeal | Teach | TeachEnd | Forget | EditScript | EditLesson | Cannot)
 # The utterances that ask for something to be done (or corrected) in the world.
 TaskUtterance = Instruct | Sequence | Fragment | SwapFoods
 
@@ -250,6 +264,8 @@ def label(u: Utterance) -> str:
             return "forget"
         case EditScript():
             return "edit_script"
+        case EditLesson(kind=kind):
+            return f"edit_lesson_{kind}"
         case Cannot():
             return "cannot"
         case _:

@@ -10,12 +10,13 @@ from nlu.context import Context
 from nlu.correction import inherit_heads, is_correction
 from nlu.grounding import resolve_instruction, substitute
 from nlu.inference import refuse_unfit_tool, switch_to_the_tools_use
+from nlu.lesson_edits import lesson_edit
 from nlu.lexicon import SKIPPED_KINDS, Entity, Lexicon, Token
 from nlu.parser import parse
 from nlu.reference import resolve
 from nlu.repair import MAX_WORDS, repair
 from nlu.semantics import (
-    Arg, Cancel, Cannot, DefineMeal, EditScript, Forget, Fragment, Halt, Instruct, Instruction, Negate, Problem,
+    Arg, Cancel, Cannot, DefineMeal, EditLesson, EditScript, Forget, Fragment, Halt, Instruct, Instruction, Negate, Problem,
     Question, Reading, Resume, Sequence, Social, Stop, SwapFoods, TaskUtterance, Teach, TeachEnd,
 )
 from sim2d import catalog
@@ -31,6 +32,10 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
     reading = Reading(said=text)
     if not any(ch.isalnum() for ch in text):  # ",,,", "'", "...": marks, no words (any script's letters count)
         reading.problem = Problem("I did not catch any words there.")
+        return reading
+    edit = lesson_edit(text) if ctx.teaching else None
+    if edit is not None:  # "scratch that last step": the policy edits the lesson (and undoes what it did)
+        reading.utterance = edit
         return reading
     tokens = lexicon.tag(text)
     if len(tokens) > MAX_WORDS:
@@ -134,7 +139,7 @@ def _read(reading: Reading, tokens: list[Token], lexicon: Lexicon, ctx: Context)
         case SwapFoods(meal=Arg() as meal):
             _settle(reading, _meal_swapped(meal, parsed.swaps, lexicon, ctx, reading))
         case Stop() | Cancel() | Halt() | Resume() | Social() | Question() | DefineMeal() | Teach() | TeachEnd() \
-                | Forget() | EditScript() | Cannot():
+                | Forget() | EditScript() | EditLesson() | Cannot():
             pass  # nothing to resolve against the world here: the conversation policy acts on them
         case _:
             assert_never(parsed)

@@ -224,3 +224,39 @@ MOTION_WORDS = {
     **{w: "COMPASS" for w in COMPASS}, **{w: "UNIT" for w in UNITS}, **{w: "SENSE" for w in SENSES},
     **{w: "DEG" for w in DEGREE_WORDS},
 }
+
+# Edits of the lesson being taught, said alone (nlu/lesson_edits.py): the last step taken back (and undone
+# when it was shown), dropped, or done again; "no, before that ..." corrects the step before the last.
+LESSON_EDITS = {
+    "scratch": (
+        "scratch that last step", "scratch that step", "scratch the last step", "scratch that", "scratch it",
+        "undo that", "undo it", "undo that step", "undo the last step", "undo that last step", "undo",
+        "take that back", "take it back", "take that step back", "take back that step", "take back the last step",
+        "take the last step back", "forget that step", "forget the last step", "forget that last step",
+        "forget that", "never mind that step", "never mind the last step", "never mind that last step",
+        "strike that step", "strike the last step", "delete that step", "delete the last step",
+        "remove that step", "remove the last step", "cancel that step", "cancel the last step",
+        "that step was wrong", "the last step was wrong", "go back a step", "go back one step",
+    ),
+    "skip": (
+        "skip that", "skip that step", "skip the last step", "skip that last step", "skip it", "skip that one",
+        "leave that step out", "leave that out", "leave out that step", "leave out the last step",
+        "drop that step", "drop the last step", "we don't need that step", "you don't need that step",
+        "don't do that step", "no need for that step",
+    ),
+    "again": (
+        "again", "and again", "do that again", "do it again", "do that step again", "one more time",
+        "do that one more time", "do it one more time", "do that step one more time", "once more",
+        "do that once more", "do it once more", "repeat that", "repeat that step", "repeat it",
+        "repeat the last step", "same again", "the same again", "do the same again",
+    ),
+}
+# "No, before that, approach the Beta desk.": what follows corrects the step before the last.
+BEFORE_THAT = ("the step before that", "the one before that", "the step before the last one",
+               "the step before the last", "the step before last", "before that one", "before that",
+               "before the last step", "the step before")
+# Words between "before that" and the correction that carry nothing of it: "... should be ...".
+BEFORE_THAT_LINKS = ("should have been", "should be", "i meant", "i mean", "was meant to be", "was", "is",
+                     "make it", "make that")
+# "do that twice", "do it three times": how often the last step is done in all.
+TIMES_WORDS = {"twice": 2, "two times": 2, "thrice": 3}

@@ -12,10 +12,11 @@ from nlu.talk import small_talk
 from nlu.understand import ASK_INSTEAD
 from planner import teaching
 from planner.dialogue import (
-    Ask, Cancel, CancelAll, Command, Conversation, Learn, LearnMeal, Note, Pause, Reply, Resume, Scene, Teaching,
-    Unhalt,
+    Ask, Cancel, CancelAll, Command, Conversation, Learn, LearnMeal, Note, Pause, Reply, Resume, Scene, Shown,
+    Teaching, Unhalt,
 )
 from planner.instructing import Planning, instruct
+from planner.lesson_policy import edited
 from planner.phrasing import answer, what_was_seen
 from planner.teaching import Known, Lesson, Taught
 
@@ -90,6 +91,8 @@ def _answer(said: U.Utterance, reading: Reading, scene: Scene, talk: Conversatio
             return _taught(talk.lesson, *teaching.end(talk.lesson, ins, known))
         case U.Forget(instruction=ins):
             return _keep(teaching.forget(ins, known))
+        case U.EditLesson():
+            return edited(said, scene, talk, means.planner, known)
         case U.EditScript(script=script, old=old, new=new):
             return _keep(teaching.edit(script, old, new, scene.where.get, known))
         case U.Cancel():
@@ -124,8 +127,10 @@ def _act(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> tu
         if taught.reply != "OK.":
             return (Reply(taught.reply),)
         ok, commands = act_on(reading.resolved)
-        # when it cannot be carried out it says why, and the step is not kept
-        return (Teaching(taking), *commands) if ok else commands
+        # when it cannot be carried out it says why, and the step is not kept; a correction's task takes the
+        # place of the step it corrects among those shown
+        keep = len(talk.shown) - (1 if reading.corrects is not None and talk.shown else 0)
+        return (Teaching(taking), *commands, Shown(keep)) if ok else commands
     if reading.steps and reading.corrects is None:
         return instruct(reading, reading.steps, scene, talk, means.planner).commands
     if reading.resolved is not None:

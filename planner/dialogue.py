@@ -33,6 +33,7 @@ class Conversation:
     question: Problem | None = None  # a "Which block do you mean ...?" just asked
     halted: bool = False
     lesson: Lesson | None = None  # "I will teach you how to ..." until "That is how you ..."
+    shown: tuple[Part, ...] = ()  # a lesson shown while doing: each step kept, as the task it was done by
 
     def context(self, pending: tuple[Task, ...], facts: frozenset[tuple[str, ...]], discourse: Discourse,
                 told: set[tuple[str, str]], where: Callable[[str], str | None]) -> Context:
@@ -42,7 +43,8 @@ class Conversation:
         return Context(discourse=discourse, last=said[-1] if said else None, recent=said if len(said) > 1 else (),
                        where=where, question=self.question, halted=self.halted,
                        under_way=next((i for i, p in enumerate(self.parts) if p.task in pending), None),
-                       held=tuple(f[2] for f in facts if f[:2] == ("holding", "robot")), told=told)
+                       held=tuple(f[2] for f in facts if f[:2] == ("holding", "robot")), told=told,
+                       teaching=self.lesson is not None)
 
     def live(self, pending: tuple[Task, ...]) -> tuple[Part, ...]:
         """The parts that are under way or waiting."""
@@ -198,6 +200,24 @@ class Teaching:
 
 
 @dataclass(frozen=True)
+class Shown:
+    """Teaching while doing: the steps shown from now on are the first `keep`, then the tasks submitted (or
+    replaced) by this decision, in order; the last of them is the last task asked for (what a correction
+    reaches)."""
+
+    keep: int
+
+
+@dataclass(frozen=True)
+class Undo:
+    """A task that puts back what steps taken back did (`planned`'s goal, planned when it starts): done
+    before what comes after it, but no part of what was asked."""
+
+    planned: Planned
+    description: str
+
+
+@dataclass(frozen=True)
 class LearnMeal:
     """'Meal number four is soda, grapes and milk.': a new goal state named in words, saved."""
 
@@ -206,9 +226,21 @@ class LearnMeal:
 
 
 Command = (Reply | Emit | Note | Submit | Replace | Cancel | CancelAll | Pause | Resume | Unhalt | Ask | Record | Learn
-           | LearnMeal | Teaching)
+           | LearnMeal | Teaching | Shown | Undo)
 
 
 def after(conversation: Conversation, keep: int, submitted: list[Part]) -> Conversation:
     """The conversation once a Record is applied."""
     return replace(conversation, parts=conversation.parts[:keep] + tuple(submitted))
+
+
+def shown_after(conversation: Conversation, keep: int, submitted: list[Part]) -> Conversation:
+    """The conversation once a Shown is applied."""
+    shown = conversation.shown[:keep] + tuple(submitted)
+    return replace(conversation, shown=shown, parts=shown[-1:])
+
+
+def with_lesson(conversation: Conversation, lesson: Lesson | None) -> Conversation:
+    """The conversation once a Teaching is applied: the steps shown belong to the lesson they were shown for."""
+    same = lesson is not None and conversation.lesson is not None
+    return replace(conversation, lesson=lesson, shown=conversation.shown if same else ())

@@ -75,20 +75,41 @@ def prune(said: Sequence[str], lexicon: Lexicon, ctx: Context, lenient: bool = F
     """Replay the steps in order: a correction replaces the step it corrects, with the same substitution
     rules as everywhere else; what remains is the script, without the wrong step or its cancellation.
     lenient: a step whose description fits several things is passed over (the end of teaching settles it)."""
-    steps: list[Instruction] = []
-    for text in said:
-        ctx.last = steps[-1] if steps else None
+    steps = replay(said, lexicon, ctx, lenient)
+    return steps if isinstance(steps, Problem) else [st.ins for st in steps if st.settled and st.ins is not None]
+
+
+@dataclass(frozen=True)
+class Step:
+    """One step of a lesson replayed: what it means, and which of the things said make it up (the step, its
+    corrections and what was said after them that named no step). Not settled: its description fits several
+    things, and the end of teaching decides which (`ins` is then the instruction as said, waiting)."""
+
+    ins: Instruction | None
+    said: tuple[int, ...]
+    settled: bool = True
+
+
+def replay(said: Sequence[str], lexicon: Lexicon, ctx: Context, lenient: bool = False) -> list[Step] | Problem:
+    """`prune`'s steps, each with what was said for it, so a lesson edit can take a whole step back."""
+    steps: list[Step] = []
+    for i, text in enumerate(said):
+        ctx.last = steps[-1].ins if steps else None
         reading = understand(text, lexicon, ctx)
-        if reading.problem is not None and lenient and reading.problem.candidates:
-            continue
-        if reading.problem is not None:
-            return Problem(f"I could not learn the step '{text}': {reading.problem.reply}")
-        if reading.resolved is None:
-            continue
-        if reading.corrects is not None and steps:
-            steps[-1] = reading.resolved
+        problem = reading.problem
+        if problem is not None and not (lenient and problem.candidates):
+            return Problem(f"I could not learn the step '{text}': {problem.reply}")
+        flagged = reading.utterance is not None and getattr(reading.utterance, "flagged_correction", False)
+        if problem is not None and problem.pending is not None and not (flagged and steps):
+            steps.append(Step(problem.pending[0], (i,), settled=False))
+        elif problem is None and reading.resolved is not None and (reading.corrects is None or not steps):
+            steps.append(Step(reading.resolved, (i,)))
+        elif steps:  # a correction replaces the step; what names none stays with it
+            fixed = reading.resolved if problem is None and reading.resolved is not None else None
+            last = steps[-1]
+            steps[-1] = Step(fixed or last.ins, (*last.said, i), last.settled or fixed is not None)
         else:
-            steps.append(reading.resolved)
+            steps.append(Step(None, (i,)))
     return steps
 
 

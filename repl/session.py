@@ -12,7 +12,7 @@ from planner import GoalManager
 from planner.conversation import Means, decide, remark
 from planner.dialogue import (
     Ask, Cancel, CancelAll, Command, Conversation, Emit, Learn, LearnMeal, Note, Part, Pause, Record, Replace,
-    Reply, Resume, Scene, Submit, Teaching, Unhalt, after,
+    Reply, Resume, Scene, Shown, Submit, Teaching, Undo, Unhalt, after, shown_after, with_lesson,
 )
 from planner.domain import Domain
 from planner.library import schemas_for
@@ -197,7 +197,11 @@ class Session:
                 case Ask(question=question):
                     self.talk = replace(self.talk, question=question)
                 case Teaching(lesson=lesson):
-                    self.talk = replace(self.talk, lesson=lesson)
+                    self.talk = with_lesson(self.talk, lesson)
+                case Shown(keep=keep):
+                    self.talk = shown_after(self.talk, keep, submitted)
+                case Undo(planned=planned, description=description):
+                    self.goals.submit(planned, description)
                 case Record(keep=keep):
                     self.talk = after(self.talk, keep, submitted)
                 case Learn(script=script, forget=forget, reply=reply):

@@ -141,6 +141,12 @@ def test_every_kind_of_utterance_gets_its_command() -> None:
         reading = understand(text, s.lexicon, s.context)
         kinds.add(type(reading.utterance))
         assert decide(reading, s.scene(), s.talk, Means(s.goals, s.lexicon))
+    # in a lesson: an edit of it ("scratch that last step")
+    s = _started("office", "I will teach you how to retrieve something from the Alpha desk.")
+    s.say("Approach the Beta desk.")
+    reading = understand("Scratch that last step.", s.lexicon, s.context)
+    kinds.add(type(reading.utterance))
+    assert any(isinstance(c, Teaching) for c in decide(reading, s.scene(), s.talk, Means(s.goals, s.lexicon)))
     assert kinds == set(typing.get_args(U.Utterance))
 
 

@@ -1,0 +1,96 @@
+"""What the conversation does about an edit of the lesson being taught: the lesson edited (planner/
+lesson_edits.py) and, when it is shown while doing, what the steps taken back did put back in the world
+(paper §3.6's undo, by planner/undo.py) and the steps that come after done again."""
+from __future__ import annotations
+
+from typing import Mapping, assert_never
+
+from nlu.semantics import EditLesson, Reading
+from planner.course import Planned
+from planner.dialogue import Cancel, Command, Conversation, Emit, Part, Reply, Scene, Shown, Teaching, Undo
+from planner.instructing import Planning, instruct
+from planner.lesson_edits import Edited, edit_lesson
+from planner.phrasing import describe
+from planner.strips import Fact, Goal, fact_str
+from planner.teaching import Known
+from planner.undo import undo_goal
+
+
+def edited(said: EditLesson, scene: Scene, talk: Conversation, planner: Planning, known: Known) -> tuple[Command, ...]:
+    """'Scratch that last step.', 'Skip that.', 'Do that twice.', 'No, before that, ...' in a lesson."""
+    lesson = talk.lesson
+    if lesson is None:  # nlu hears lesson edits only while a lesson goes on
+        return (Reply("I am not learning anything now."),)
+    got = edit_lesson(lesson, said, known)
+    if isinstance(got, str):
+        return (Reply(got),)
+    if not lesson.while_doing or len(talk.shown) < len(got.undone):
+        return (Teaching(got.lesson), Reply(got.reply))
+    return _in_the_world(got, said, scene, talk, planner)
+
+
+def _in_the_world(got: Edited, said: EditLesson, scene: Scene, talk: Conversation,
+                  planner: Planning) -> tuple[Command, ...]:
+    """A lesson shown while doing: the steps taken back are stopped and what they did put back, then the
+    steps to do now are done; the lesson changes only if they can be."""
+    back = talk.shown[len(talk.shown) - len(got.undone):]
+    redo: tuple[Command, ...] = ()
+    if got.redo:
+        acted = instruct(Reading(said=said.text), list(got.redo), scene, talk, planner)
+        if not acted.ok:
+            return tuple(c for c in acted.commands if isinstance(c, Reply))
+        redo = tuple(c for c in acted.commands if not isinstance(c, (Reply, Emit)))
+    stop = tuple(Cancel(p.task) for p in reversed(back) if p.task in scene.pending)
+    goal, cannot = _undo_of(back, scene.at.facts)
+    put_back = _put_back(goal, scene.labels)
+    undo: tuple[Command, ...] = ()
+    if goal is not None and planner.plan(scene.at.facts, goal) is not None:
+        undo = (Undo(Planned.goal_only(goal), put_back),)
+    elif goal is not None:
+        cannot = (f"I cannot {put_back} from here", *cannot)
+    keep = len(talk.shown) - len(back)
+    reply = _said(got, said, put_back if undo else None, cannot, scene.labels)
+    return (Reply(reply), *stop, *undo, Teaching(got.lesson), *redo, Shown(keep))
+
+
+def _undo_of(back: tuple[Part, ...], now: frozenset[Fact]) -> tuple[Goal | None, tuple[str, ...]]:
+    """What putting back what the tasks `back` did asks for (None: nothing), from the state their first begun
+    one started in; and what cannot be undone."""
+    begun = [p.task for p in back if p.task.start_facts is not None]
+    if not begun or begun[0].start_facts is None:
+        return None, ()
+    executed = tuple(step for task in begun for step in task.standing().executed)
+    found = undo_goal(begun[0].start_facts, now, Goal(), executed)
+    cannot = tuple(f"I cannot undo {fact_str(f)}" for f in sorted(found.irreversible))
+    return (found.goal if found.needed else None), cannot
+
+
+def _put_back(goal: Goal | None, labels: Mapping[str, str]) -> str:
+    """'put the red block back on the Alpha desk': what the undo goal asks, in words."""
+    if goal is None:
+        return ""
+    name = lambda x: labels.get(x, "the " + x.replace("_", " "))  # noqa: E731
+    placed = {f[1] for f in goal.holds if f[0] == "on"} | {f[2] for f in goal.holds if f[0] == "holding"}
+    said = [f"put {name(f[1])} back on {name(f[2])}" for f in sorted(goal.holds) if f[0] == "on"]
+    said += [f"pick {name(f[2])} up again" for f in sorted(goal.holds) if f[0] == "holding"]
+    said += [f"make {fact_str(f)} hold again" for f in sorted(goal.holds) if f[0] not in ("on", "holding")]
+    said += [f"undo {fact_str(f)}" for f in sorted(goal.absent) if not placed & set(f[1:])]
+    return " and ".join(said)
+
+
+def _said(got: Edited, said: EditLesson, put_back: str | None, cannot: tuple[str, ...],
+          labels: Mapping[str, str]) -> str:
+    """What the robot says of the edit it makes in the world."""
+    steps = [describe(ins, labels) for ins in got.redo]
+    match said.kind:
+        case "scratch" | "skip":
+            undone = f"I'll {put_back}" if put_back else "it left nothing to put back"
+            text = f"OK, I {'skipped' if said.kind == 'skip' else 'took back'} that step: {undone}."
+        case "again":
+            text = got.reply
+        case "before":
+            first = f"I'll {put_back}, then {steps[0]}" if put_back else f"I'll {steps[0]}"
+            text = f"{got.reply.rstrip('.')}: {first}, then {steps[1]} again."
+        case _:
+            assert_never(said.kind)
+    return " ".join((text, *(f"{c}." for c in cannot)))
