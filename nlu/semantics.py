@@ -264,8 +264,8 @@ def label(u: Utterance) -> str:
             return "forget"
         case EditScript():
             return "edit_script"
-        case EditLesson(kind=kind):
-            return f"edit_lesson_{kind}"
+        case EditLesson():
+            return "edit_lesson"
         case Cannot():
             return "cannot"
         case _:

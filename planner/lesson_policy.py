@@ -7,7 +7,7 @@ from typing import Mapping, assert_never
 
 from nlu.semantics import EditLesson, Reading
 from planner.course import Planned
-from planner.dialogue import Cancel, Command, Conversation, Emit, Part, Reply, Scene, Shown, Teaching, Undo
+from planner.dialogue import Cancel, Command, Conversation, Emit, Part, Reply, Scene, Shown, Submit, Teaching, Undo
 from planner.instructing import Planning, instruct
 from planner.lesson_edits import Edited, edit_lesson
 from planner.phrasing import describe
@@ -39,6 +39,8 @@ def _in_the_world(got: Edited, said: EditLesson, scene: Scene, talk: Conversatio
         acted = instruct(Reading(said=said.text), list(got.redo), scene, talk, planner)
         if not acted.ok:
             return tuple(c for c in acted.commands if isinstance(c, Reply))
+        if not any(isinstance(c, Submit) for c in acted.commands):  # the same step, still under way
+            return (Reply("I am still doing that step; say \"again\" when it is done."),)
         redo = tuple(c for c in acted.commands if not isinstance(c, (Reply, Emit)))
     stop = tuple(Cancel(p.task) for p in reversed(back) if p.task in scene.pending)
     goal, cannot = _undo_of(back, scene.at.facts)

@@ -7,7 +7,7 @@ import pytest
 
 from nlu import Context, understand
 from nlu.semantics import (
-    Cancel, Cannot, DefineMeal, EditScript, Forget, Fragment, Halt, Instruct, Instruction, Negate, Question,
+    Cancel, Cannot, DefineMeal, EditLesson, EditScript, Forget, Fragment, Halt, Instruct, Instruction, Negate, Question,
     Resume, Said, Sequence, Social, Stop, SwapFoods, Teach, TeachEnd, Utterance, label,
 )
 from repl.session import Session
@@ -36,12 +36,13 @@ SAID = [
     ("office", "When you retrieve the block, replace approach the Alpha desk with approach the Beta desk.",
      EditScript),
     ("office", "I will teach you how to stop.", Cannot),
+    ("office", "Scratch that last step.", EditLesson),  # heard only while a lesson goes on
 ]
 
 
 @pytest.mark.parametrize("world,text,kind", SAID, ids=[t for _, t, _ in SAID])
 def test_each_sentence_is_parsed_as_its_kind(world: str, text: str, kind: type) -> None:
-    reading = understand(text, _LEXICONS[world], Context())
+    reading = understand(text, _LEXICONS[world], Context(teaching=kind is EditLesson))
     assert type(reading.utterance) is kind, reading.utterance
     assert reading.utterance.text == text and reading.utterance.words
 
@@ -75,6 +76,8 @@ def test_a_stop_at_the_end_of_a_sequence_leaves_the_part_before() -> None:
 
 
 def test_every_kind_has_a_label_for_why() -> None:
-    labels = {label(understand(text, _LEXICONS[world], Context()).utterance) for world, text, _ in SAID}
+    labels = {label(understand(text, _LEXICONS[world], Context(teaching=kind is EditLesson)).utterance)
+              for world, text, kind in SAID}
     assert labels == {"instruction", "sequence", "fragment", "negation", "stop", "cancel", "edits", "resume",
-                      "social", "question", "define_meal", "teach", "teach_end", "forget", "edit_script", "cannot"}
+                      "social", "question", "define_meal", "teach", "teach_end", "forget", "edit_script", "cannot",
+                      "edit_lesson"}
