@@ -11,13 +11,15 @@ from nlu.correction import inherit_heads, is_correction
 from nlu.grounding import resolve_instruction, substitute
 from nlu.inference import refuse_unfit_tool, switch_to_the_tools_use
 from nlu.lessons import read_lesson
+from nlu.lesson_edits import lesson_edit
 from nlu.lexicon import SKIPPED_KINDS, Entity, Lexicon, Token
 from nlu.parser import parse
 from nlu.reference import resolve
 from nlu.repair import MAX_WORDS, repair
 from nlu.semantics import (
-    Again, Arg, AskLessons, Cancel, Cannot, DefineMeal, EditScript, Forget, Fragment, Halt, Instruct, Instruction,
-    Negate, Problem, Question, Reading, Resume, Sequence, Social, Stop, SwapFoods, TaskUtterance, Teach, TeachEnd,
+    Again, Arg, AskLessons, Cancel, Cannot, DefineMeal, EditLesson, EditScript, Forget, Fragment, Halt, Instruct,
+    Instruction, Negate, Problem, Question, Reading, Resume, Sequence, Social, Stop, SwapFoods, TaskUtterance, Teach,
+    TeachEnd,
 )
 from sim2d import catalog
 
@@ -32,6 +34,10 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
     reading = Reading(said=text)
     if not any(ch.isalnum() for ch in text):  # ",,,", "'", "...": marks, no words (any script's letters count)
         reading.problem = Problem("I did not catch any words there.")
+        return reading
+    edit = lesson_edit(text) if ctx.teaching else None
+    if edit is not None:  # "scratch that last step": the policy edits the lesson (and undoes what it did)
+        reading.utterance = edit
         return reading
     frame = read_lesson(text, lexicon, ctx)
     if frame is not None:  # a lesson opened, ended or said whole, or "do it again": the policy acts on it
@@ -139,7 +145,7 @@ def _read(reading: Reading, tokens: list[Token], lexicon: Lexicon, ctx: Context)
         case SwapFoods(meal=Arg() as meal):
             _settle(reading, _meal_swapped(meal, parsed.swaps, lexicon, ctx, reading))
         case Stop() | Cancel() | Halt() | Resume() | Social() | Question() | DefineMeal() | Teach() | TeachEnd() \
-                | Forget() | EditScript() | Cannot() | Again() | AskLessons():
+                | Forget() | EditScript() | EditLesson() | Cannot() | Again() | AskLessons():
             pass  # nothing to resolve against the world here: the conversation policy acts on them
         case _:
             assert_never(parsed)

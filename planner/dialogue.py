@@ -35,6 +35,7 @@ class Conversation:
     lesson: Lesson | None = None  # "I will teach you how to ..." until "That is how you ..."
     taught: Instruction | None = None  # what the lesson just ended names: what "do it again" does, until a task
     confirming: Confirming | None = None  # "Shall I replace it?" asked, waiting for its yes or no
+    shown: tuple[Part, ...] = ()  # a lesson shown while doing: each step kept, as the task it was done by
 
     def context(self, pending: tuple[Task, ...], facts: frozenset[tuple[str, ...]], discourse: Discourse,
                 told: set[tuple[str, str]], where: Callable[[str], str | None]) -> Context:
@@ -218,6 +219,24 @@ class Confirm:
 
 
 @dataclass(frozen=True)
+class Shown:
+    """Teaching while doing: the steps shown from now on are the first `keep`, then the tasks submitted (or
+    replaced) by this decision, in order; the last of them is the last task asked for (what a correction
+    reaches)."""
+
+    keep: int
+
+
+@dataclass(frozen=True)
+class Undo:
+    """A task that puts back what steps taken back did (`planned`'s goal, planned when it starts): done
+    before what comes after it, but no part of what was asked."""
+
+    planned: Planned
+    description: str
+
+
+@dataclass(frozen=True)
 class LearnMeal:
     """'Meal number four is soda, grapes and milk.': a new goal state named in words, saved."""
 
@@ -226,9 +245,21 @@ class LearnMeal:
 
 
 Command = (Reply | Emit | Note | Submit | Replace | Cancel | CancelAll | Pause | Resume | Unhalt | Ask | Record | Learn
-           | LearnMeal | Teaching | Confirm)
+           | LearnMeal | Teaching | Confirm | Shown | Undo)
 
 
 def after(conversation: Conversation, keep: int, submitted: list[Part]) -> Conversation:
     """The conversation once a Record is applied."""
     return replace(conversation, parts=conversation.parts[:keep] + tuple(submitted), taught=None)
+
+
+def shown_after(conversation: Conversation, keep: int, submitted: list[Part]) -> Conversation:
+    """The conversation once a Shown is applied."""
+    shown = conversation.shown[:keep] + tuple(submitted)
+    return replace(conversation, shown=shown, parts=shown[-1:])
+
+
+def with_lesson(conversation: Conversation, lesson: Lesson | None) -> Conversation:
+    """The conversation once a Teaching is applied: the steps shown belong to the lesson they were shown for."""
+    same = lesson is not None and conversation.lesson is not None
+    return replace(conversation, lesson=lesson, shown=conversation.shown if same else ())

@@ -12,7 +12,7 @@ from planner import GoalManager
 from planner.conversation import Means, decide, remark
 from planner.dialogue import (
     Ask, Cancel, CancelAll, Command, Confirm, Conversation, Emit, Learn, LearnMeal, Note, Part, Pause, Record, Replace,
-    Reply, Resume, Scene, Submit, Teaching, Unhalt, after,
+    Reply, Resume, Scene, Shown, Submit, Teaching, Undo, Unhalt, after, shown_after, with_lesson,
 )
 from planner.domain import Domain
 from planner.library import schemas_for
@@ -197,9 +197,13 @@ class Session:
                 case Ask(question=question):
                     self.talk = replace(self.talk, question=question)
                 case Teaching(lesson=lesson, taught=taught):
-                    self.talk = replace(self.talk, lesson=lesson, taught=taught or self.talk.taught)
+                    self.talk = replace(with_lesson(self.talk, lesson), taught=taught or self.talk.taught)
                 case Confirm(confirming=confirming):
                     self.talk = replace(self.talk, confirming=confirming)
+                case Shown(keep=keep):
+                    self.talk = shown_after(self.talk, keep, submitted)
+                case Undo(planned=planned, description=description):
+                    self.goals.submit(planned, description)
                 case Record(keep=keep):
                     self.talk = after(self.talk, keep, submitted)
                 case Learn(script=script, forget=forget, reply=reply):

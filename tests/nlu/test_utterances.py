@@ -7,8 +7,8 @@ import pytest
 
 from nlu import Context, understand
 from nlu.semantics import (
-    Again, AskLessons, Cancel, Cannot, DefineMeal, EditScript, Forget, Fragment, Halt, Instruct, Instruction, Negate,
-    Question,
+    Again, AskLessons, Cancel, Cannot, DefineMeal, EditLesson, EditScript, Forget, Fragment, Halt, Instruct,
+    Instruction, Negate, Question,
     Resume, Said, Sequence, Social, Stop, SwapFoods, Teach, TeachEnd, Utterance, label,
 )
 from repl.session import Session
@@ -41,12 +41,13 @@ SAID = [
     ("office", "What have I taught you?", AskLessons),
     ("office", "What did I teach you?", AskLessons),
     ("office", "What do you know how to do?", AskLessons),
+    ("office", "Scratch that last step.", EditLesson),  # heard only while a lesson goes on
 ]
 
 
 @pytest.mark.parametrize("world,text,kind", SAID, ids=[t for _, t, _ in SAID])
 def test_each_sentence_is_parsed_as_its_kind(world: str, text: str, kind: type) -> None:
-    reading = understand(text, _LEXICONS[world], Context())
+    reading = understand(text, _LEXICONS[world], Context(teaching=kind is EditLesson))
     assert type(reading.utterance) is kind, reading.utterance
     assert reading.utterance.text == text and reading.utterance.words
 
@@ -80,7 +81,8 @@ def test_a_stop_at_the_end_of_a_sequence_leaves_the_part_before() -> None:
 
 
 def test_every_kind_has_a_label_for_why() -> None:
-    labels = {label(understand(text, _LEXICONS[world], Context()).utterance) for world, text, _ in SAID}
+    labels = {label(understand(text, _LEXICONS[world], Context(teaching=kind is EditLesson)).utterance)
+              for world, text, kind in SAID}
     assert labels == {"instruction", "sequence", "fragment", "negation", "stop", "cancel", "edits", "resume",
                       "social", "question", "define_meal", "teach", "teach_end", "forget", "edit_script", "cannot",
-                      "again", "lessons"}
+                      "again", "lessons", "edit_lesson"}
