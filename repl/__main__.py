@@ -1,6 +1,4 @@
 """`python -m repl` runs the doinstead command."""
-import sys
+from repl.cli import run
 
-from repl.cli import main
-
-sys.exit(main())
+run()

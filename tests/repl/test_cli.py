@@ -25,6 +25,15 @@ def test_piped_lines_run_until_the_robot_is_idle():
     assert "done: go to the Alpha desk" in out.stdout
 
 
+def test_leaving_after_a_question_or_a_drive_exits_0_without_a_word_on_stderr():
+    # Leaving used to crash in the interpreter's last garbage collection (exit 139, and a screen of
+    # 'extern "Python": function pymunk... called' lines) after a reply that left no task running.
+    for said in ("go to the right desk\n", "Go to the Beta desk.\n:quit\n", "what are you holding?\n"):
+        out = doinstead(stdin=said)
+        assert out.returncode == 0, (said, out.returncode, out.stderr[-300:])
+        assert "extern" not in out.stderr and "robot:" in out.stdout
+
+
 def test_a_malformed_world_file_is_an_error_with_its_line(tmp_path):
     bad = tmp_path / "bad.toml"
     bad.write_text('name = "x"\n[robot]\nx = 0\ny = "zero"\n')
