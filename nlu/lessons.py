@@ -3,12 +3,14 @@ name and things of a verb never heard before ("tidy the Beta desk" -> tidy(?x), 
 from __future__ import annotations
 
 import re
+from dataclasses import replace
 
 from nlu import words as W
 from nlu.context import Context
-from nlu.lexicon import SKIPPED_KINDS, Lexicon, Token, split_words
+from nlu.lexicon import SKIPPED_KINDS, Lexicon, Token
 from nlu.parser import parse
 from nlu.semantics import Again, Cannot, Instruct, Instruction, Teach, TeachEnd, Utterance
+from nlu.step_forms import base_name, lesson_words
 from nlu.taught import action_name
 from sim2d.catalog import TOOL_USES
 
@@ -28,9 +30,7 @@ _STEP_SPLIT = ("then", "and then", "next", "after that", "afterwards", "finally"
 
 def read_lesson(text: str, lexicon: Lexicon, ctx: Context) -> Utterance | None:
     """The lesson frame `text` is said in, as a Teach, a TeachEnd or an Again; None when it is none."""
-    words = split_words(re.sub(r"[:;\u2014]| - ", ",", text))
-    while words and words[0] in _LEAD:
-        words = words[1:]
+    words = _without_preamble(lesson_words(text))
     while words and words[-1] == ",":
         words = words[:-1]
     joined = " ".join(w for w in words if w != ",")
@@ -45,6 +45,10 @@ def read_lesson(text: str, lexicon: Lexicon, ctx: Context) -> Utterance | None:
         ended = _ending(words[n:], lexicon, ctx)
         if ctx.teaching or not isinstance(ended, TeachEnd) or ended.instruction is not None:
             return ended
+    if ctx.teaching:  # "put it on the bench, done", "go to the pond and that's how you circle the pond"
+        last = _step_then_end(words, lexicon, ctx)
+        if last is not None:
+            return last
     n = _prefix(words, tuple(W.LESSON_OPENINGS))
     if n:
         return _opening(W.LESSON_OPENINGS[" ".join(words[:n])], words[n:], lexicon, ctx)
@@ -54,6 +58,28 @@ def read_lesson(text: str, lexicon: Lexicon, ctx: Context) -> Utterance | None:
     return _means(words, lexicon, ctx)
 
 
+def _without_preamble(words: list[str]) -> list[str]:
+    """The words after what may open a line before a lesson's frame: "OK, so, now ...", "Can I teach you
+    something? ..." (a part up to a comma that is small talk before a lesson)."""
+    while True:
+        while words and words[0] in _LEAD:
+            words = words[1:]
+        cut = words.index(",") if "," in words else -1
+        if cut <= 0 or " ".join(words[:cut]) not in W.LESSON_PREAMBLES:
+            return words
+        words = words[cut + 1:]
+
+
+def _step_then_end(words: list[str], lexicon: Lexicon, ctx: Context) -> Utterance | None:
+    """The last steps and the ending in one line: a TeachEnd with those steps; None when no ending closes it."""
+    steps, ended, name = _steps(words)
+    steps = tuple(s for s in steps if s not in W.STEP_TAILS)
+    if not ended or not steps:
+        return None
+    said = _ending(name, lexicon, ctx)
+    return replace(said, steps=steps) if isinstance(said, TeachEnd) else said
+
+
 def _prefix(words: list[str], phrases: tuple[str, ...]) -> int:
     """How many words the longest of `phrases` that opens `words` has (0: none does)."""
     found = [len(p.split()) for p in phrases if words[: len(p.split())] == p.split()]
@@ -61,7 +87,7 @@ def _prefix(words: list[str], phrases: tuple[str, ...]) -> int:
 
 
 def _ending(rest: list[str], lexicon: Lexicon, ctx: Context) -> Utterance:
-    name = [w for w in rest if w != ","]
+    name = base_name([w for w in rest if w != ","])
     if not name or " ".join(name) in W.LESSON_NOT_NAMES:
         return TeachEnd(None)
     got = phrase_reading(name, lexicon, ctx, "TEACH_END")
@@ -74,7 +100,7 @@ def _opening(kind: str, rest: list[str], lexicon: Lexicon, ctx: Context) -> Utte
         ins = phrase_reading(name, lexicon, ctx, "TEACH_END") if name else None
         return Teach(ins if isinstance(ins, Instruction) else None, while_doing=not steps, steps=steps, ends=ended)
     cut = _steps_start(rest)
-    name, steps_words = rest[:cut], rest[cut:]
+    name, steps_words = base_name(rest[:cut]), rest[cut:]
     steps, ended, _ = _steps(steps_words)
     if kind == "define" and not steps and (rest[:1] == ["to"] or not name):
         return None
@@ -105,7 +131,7 @@ def _means(words: list[str], lexicon: Lexicon, ctx: Context) -> Utterance | None
         n = _prefix(words[i:], W.LESSON_MEANS)
         if n and words[i - 1] != ",":
             name = words[1:i] if words[0] == "to" else words[:i]
-            return _whole(name, words[i + n:], lexicon, ctx)
+            return _whole(base_name(name), words[i + n:], lexicon, ctx)
     return None
 
 
@@ -141,9 +167,12 @@ def _steps(words: list[str]) -> tuple[tuple[str, ...], bool, list[str]]:
             words, name, ended = words[:i], [w for w in words[i + n:] if w != ","], True
             break
         tail = " ".join(w for w in words[i:] if w != ",")
-        if i > 0 and tail in W.LESSON_DONE:
+        # a one-word ending only after a comma or "and": "go to the hallway end" is no ending
+        if i > 0 and tail in W.LESSON_DONE and (" " in tail or words[i - 1] in (",", "and")):
             words, ended = words[:i], True
             break
+    while words and words[-1] in (",", "and", "so"):
+        words = words[:-1]
     parts: list[list[str]] = [[]]
     i = 0
     while i < len(words):
@@ -184,7 +213,9 @@ def phrase_reading(name: list[str], lexicon: Lexicon, ctx: Context, frame: str) 
 def new_verb(tokens: list[Token], lexicon: Lexicon, ctx: Context) -> Instruction | None:
     """A verb never heard: the words up to the first of its things that this world has are its name; with
     none, the whole phrase is ("swap the blocks", "set the table"). A built-in verb alone is no new name."""
-    if tokens[0].kind not in _VERB_LIKE and not tokens[0].kind.startswith("V_"):
+    # a noun said as a verb takes a particle or its things after it: "dish up the grapes", "plate the fries"
+    noun_verb = tokens[0].kind == "NOUN" and len(tokens) > 1 and tokens[1].kind in ("UP", "DOWN", "DET", "FROM")
+    if tokens[0].kind not in _VERB_LIKE and not tokens[0].kind.startswith("V_") and not noun_verb:
         return None
     # a thing's phrase starts after the name, not inside another phrase ("set the | table" is no split)
     starts = [i for i in range(1, len(tokens)) if tokens[i].kind in _ARG_START and tokens[i - 1].kind not in _ARG_START]

@@ -187,6 +187,7 @@ class TeachEnd(Said):
     """"That is how you ...": the lesson ends; None: ended without its name ("that's it", "done")."""
 
     instruction: Instruction | None
+    steps: tuple[str, ...] = ()  # the last steps, said before the ending in the same line ("put it down, done")
 
 
 @dataclass(frozen=True)

@@ -12,6 +12,7 @@ from nlu.grounding import resolve_instruction, substitute
 from nlu.inference import refuse_unfit_tool, switch_to_the_tools_use
 from nlu.lessons import read_lesson
 from nlu.lesson_edits import lesson_edit
+from nlu.step_forms import plain_step
 from nlu.lexicon import SKIPPED_KINDS, Entity, Lexicon, Token
 from nlu.parser import parse
 from nlu.reference import resolve
@@ -43,7 +44,7 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
     if frame is not None:  # a lesson opened, ended or said whole, or "do it again": the policy acts on it
         reading.utterance = replace(frame, text=text, words=tuple(t.text for t in lexicon.tag(text)))
         return reading
-    tokens = lexicon.tag(text)
+    tokens = lexicon.tag(plain_step(text, lexicon, ctx))  # "you pick up the block", "step 2, ...", "..., thanks"
     if len(tokens) > MAX_WORDS:
         reading.problem = Problem(f"That is more than {MAX_WORDS} words; please say it in shorter parts.")
         return reading

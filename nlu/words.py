@@ -328,3 +328,72 @@ BEFORE_THAT_LINKS = ("should have been", "should be", "i meant", "i mean", "was 
                      "make it", "make that")
 # "do that twice", "do it three times": how often the last step is done in all.
 TIMES_WORDS = {"twice": 2, "two times": 2, "thrice": 3}
+
+# -- steps in people's words (nlu/step_forms.py) ----------------------------------------------------------
+# Casual spellings of a lesson's frame words, said as they are written out: "lemme show you", "gonna teach you".
+CASUAL_FORMS = {"lemme": "let me", "gonna": "going to", "wanna": "want to", "gotta": "got to", "imma": "i'm going to",
+                "ima": "i'm going to", "i'ma": "i'm going to", "u": "you", "ur": "your", "hafta": "have to"}
+# A step said with its doer first ("you pick up the block", "then we go to the lab"): the doer carries nothing.
+STEP_SUBJECTS = ("you", "we", "you'll", "we'll", "you will", "we will", "you then", "we then", "you just",
+                 "we just", "you can", "we can", "you need to", "we need to", "you have to", "we have to",
+                 "you must", "we must", "you want to", "we want to", "you got to", "you gotta", "you're going to",
+                 "we're going to", "you are going to", "we are going to", "you go and", "we go and", "you should",
+                 "we should", "the robot", "robot", "let's", "let us", "i", "i'll", "i will")
+# How a step is numbered before it is said: "step one, ...", "step 2: ...", "the first step is to ...".
+STEP_NUMBERING = ("step", "the first step is to", "the first step is", "first step", "next step", "the next step is to",
+                  "the next step is", "last step", "final step", "the last step is to", "the last step is",
+                  "the final step is to", "then the next step is to")
+# A step said as where a thing ends up ("the grapes go on the plate"): the thing is put there.
+STEP_PLACINGS = ("goes", "go", "belongs", "belong", "should go", "needs to go", "need to go", "has to go",
+                 "have to go", "must go", "gets put", "get put", "is put", "are put", "goes back", "go back",
+                 "should be", "needs to be", "has to be", "must be", "is placed", "are placed", "gets placed")
+# Words a place follows in such a step.
+STEP_PLACE_WORDS = ("on", "onto", "on top of", "in", "into", "to", "at")
+# A step said as where it ends or how it begins ("end at the door", "finish by putting it down"): the going there,
+# or the doing said after (an -ing form read as the verb).
+STEP_ENDS_AT = ("end at", "end up at", "finish at", "finish up at", "end by the", "end up by", "end at the",
+                "start at", "begin at", "stop off at", "and end at", "and finish at", "finally end at")
+STEP_BY = ("finish by", "start by", "begin by", "end by", "finish off by", "end up by", "and finish by",
+           "start off by", "then finish by", "and end by", "first by", "you start by", "you finish by")
+# Words after a step that carry nothing of it: thanks, an interjection, a check the person is followed. Said
+# after a comma (or a sentence's end); the first group also without one ("pick it up thanks").
+STEP_TAILS = ("thanks", "thank you", "thanks a lot", "thank you very much", "cheers", "ta", "bang", "boom", "pow",
+              "wham", "bam", "whack", "crash", "zoom", "vroom", "beep", "ding", "tada", "ta da", "voila", "yay",
+              "woo", "woohoo", "there you go", "there we go", "there", "like that", "like so", "just like that",
+              "easy", "easy peasy", "simple", "nice", "good", "great", "perfect", "cool", "okay", "ok", "alright",
+              "all right", "yeah", "yep", "yes", "see", "got it", "you see", "understand", "good job",
+              "well done", "nice one", "sweet", "awesome", "excellent", "lovely", "brilliant", "super", "fine",
+              "please", "ok then", "okay then", "right then", "and so on", "and stuff", "no problem", "done", "all done",
+              "and done", "that's it", "that's all", "finished")
+STEP_TAILS_BARE = ("thanks", "thank you", "thanks a lot", "cheers", "please", "bang", "boom", "pow", "voila")
+# Small talk before a lesson's opening in the same line ("Can I teach you something? Let me show you how to ...").
+LESSON_PREAMBLES = ("can i teach you something", "can i show you something", "want to learn something",
+                    "do you want to learn something", "i have something to teach you", "i've got something to teach you",
+                    "i want to show you something", "let me show you something", "are you ready", "ready",
+                    "listen up", "listen", "pay attention", "here we go", "new lesson", "lesson time",
+                    "time for a lesson", "ok here goes", "here goes", "right then", "so", "okay", "ok", "alright",
+                    "hey", "hi", "hello", "good morning", "robot", "so listen", "now then", "this is important",
+                    "something new", "here's something new", "i have a new task for you", "new task for you")
+# Words that make a verb a phrase of its own ("tidy up", "chill out", "check on"): a use may leave one out or add one.
+PARTICLES = ("up", "out", "on", "off", "down", "away", "around", "over", "in", "back")
+# "Go hiking", "do the tidying": a verb said as its -ing form after these is the verb.
+GERUND_FRAMES = ("go", "do the", "do some", "do", "go and do the", "go do the", "start", "start the", "do a bit of")
+# More of people's openings and endings of a lesson: a learner's English ("I teach you how to"), the casual
+# spellings written out ("lemme" is "let me"), an offer first ("can I show you how to").
+LESSON_OPENINGS.update({
+    **{p: "teach" for p in (
+        "i teach you how to", "i teach you to", "i teach you", "i going to teach you how to", "going to teach you how to",
+        "going to teach you to", "i'm going to teach you", "can i teach you how to", "i can teach you how to",
+        "let me tell you how to", "i'll tell you how to", "i will tell you how to", "i want teach you how to",
+        "i'll teach you how you", "want to learn how to", "do you want to learn how to", "you're going to learn how to",
+        "today you learn how to", "today you'll learn how to", "now you learn how to", "i'll train you to",
+        "let me train you to", "i will train you to", "i'll teach ya how to", "i'll teach ya to")},
+    **{p: "show" for p in (
+        "i show you how to", "i show you to", "going to show you how to", "i want to show you how to",
+        "i'd like to show you how to", "can i show you how to", "i can show you how to", "allow me to show you how to",
+        "let me show ya how to", "i'll show ya how to", "i going to show you how to")},
+})
+LESSON_DONE += ("finish", "and finish", "that's that", "and that's that", "there you have it", "there you go",
+                "that was it", "that's the end", "lesson done", "that's it for now", "i'm finished", "we're finished",
+                "finito", "that's the lot", "and that's all folks", "that's all folks", "the end of the lesson",
+                "end of the lesson", "lesson finished", "lesson complete", "all finished", "done now", "ok that's it")

@@ -97,8 +97,8 @@ def _answer(said: U.Utterance, reading: Reading, scene: Scene, talk: Conversatio
             return _taught(talk.lesson, begun, taught)
         case U.AskLessons():
             return (Reply(lessons.told(scene.at.scripts, scene.taught, scene.labels)),)
-        case U.TeachEnd(instruction=ins):
-            return _taught(talk.lesson, *teaching.end(talk.lesson, ins, known))
+        case U.TeachEnd(instruction=ins, steps=steps):
+            return _taught(talk.lesson, *_end_after(talk.lesson, ins, steps, known))
         case U.Again():
             return _again(scene, talk, means)
         case U.Forget(instruction=ins):
@@ -162,6 +162,17 @@ def _lesson_at_once(lesson: Lesson | None, ins: Instruction | None, while_doing:
         if got[1].reply != "OK.":
             return got
     return teaching.end(got[0], None, known) if ends else got
+
+
+def _end_after(lesson: Lesson | None, ins: Instruction | None, steps: tuple[str, ...],
+               known: Known) -> tuple[Lesson | None, Taught]:
+    """The last steps said with the ending ("put it on the bench, done") taken, then the lesson ended."""
+    for step in steps if lesson is not None else ():
+        taken = teaching.take(lesson, step, known)
+        if taken[1].reply != "OK.":
+            return taken
+        lesson = taken[0]
+    return teaching.end(lesson, ins, known)
 
 
 def _again(scene: Scene, talk: Conversation, means: Means) -> tuple[Command, ...]:

@@ -144,7 +144,8 @@ def _script_plan(at: Situation, req: Request, corrected: Corrected | None, notes
     if ins.action not in at.scripts:
         return None
     call = Call(ins.action, tuple(a.symbol or "" for a in ins.args))
-    steps = [_ground(at, e.call, planner) for e in expand(call, dict(at.scripts), set(at.primitives))]
+    calls = _to_where_things_are([e.call for e in expand(call, dict(at.scripts), set(at.primitives))], at.facts)
+    steps = [_ground(at, c, planner) for c in calls]
     if corrected is None or old is None or not corrected.fixed or old.action != ins.action:
         return steps
     changed = {a.symbol for a, b in zip(old.args, ins.args) if a.symbol != b.symbol}
@@ -155,6 +156,22 @@ def _script_plan(at: Situation, req: Request, corrected: Corrected | None, notes
     notes.append(f"changes step {k + 1} of {old.action}: {done[k]} → {steps[k]}")
     unchanged = [str(x) for x in steps[:k]] == [str(x) for x in corrected.plan[:k]]
     return steps[k:] if unchanged else steps
+
+
+def _to_where_things_are(calls: list[Call], facts: frozenset[Fact]) -> list[Call]:
+    """A script's going to a thing's place before it takes the thing goes where the thing is now: a lesson went to
+    where its own thing lay ("tidy the peaches" went to the peaches bin), and used with another thing, that thing
+    lies elsewhere."""
+    on = {f[1]: f[2] for f in facts if f[0] == "on" and len(f) == 3}
+    out = list(calls)
+    for i, c in enumerate(out):
+        if c.name == "placeObject" and len(c.args) == 2:
+            on[c.args[0]] = c.args[1]
+        before = out[i - 1] if i else None
+        if c.name == "graspObject" and c.args and before is not None and before.name == "goTo" \
+                and c.args[0] in on and on[c.args[0]] != before.args[0]:
+            out[i - 1] = Call("goTo", (on[c.args[0]],))
+    return out
 
 
 def _ground(at: Situation, call: Call, planner: Planner) -> GroundAction:

@@ -242,7 +242,17 @@ def _with_moves(calls: list[Call], place: Where) -> list[Call]:
     out: list[Call] = []
     at: str | None = None
     moved: dict[str, str] = {}
+    held: set[str] = set()
     for call in calls:
+        thing = call.args[0] if call.name == "placeObject" and call.args else None
+        source = (moved.get(thing) or place(thing)) if thing and thing not in held else None
+        if thing and source:  # "the cereal goes on the plate": put there, it is taken first from where it lies
+            if source != at:
+                out.append(Call("goTo", (source,)))
+                at = source
+            out.append(Call("graspObject", (thing,)))
+        # what a step other than going or putting down names may be in hand after it (a script's grasp, a tool)
+        held = held - {thing} if thing else held if call.name in ("goTo", "approach") else held | set(call.args)
         there = call.args[1] if call.name == "placeObject" and len(call.args) > 1 else \
             (moved.get(call.args[0]) or place(call.args[0])) if call.name in _AT_THING and call.args else None
         if call.name in ("goTo", "approach") and call.args:

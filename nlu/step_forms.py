@@ -1,0 +1,160 @@
+"""Steps in people's shapes read as the instructions they are: "you pick up the block", "step 2, ...", "the grapes
+go on the plate", "with the wrench you turn the bolt", "... , thanks"; and a taught verb used in another form than
+it was taught ("tidy up" for "tidy", "go hiking" for "hike"). The words are nlu/words.py's tables."""
+from __future__ import annotations
+
+import re
+
+from nlu import words as W
+from nlu.context import Context
+from nlu.lexicon import Lexicon, getAllLemmas, split_words
+
+_SENTENCE_END = re.compile(r"[.!?]+(?=\s|$)|[:;\u2014]| - ")
+_ORDER = tuple(sorted(W.LESSON_STEP_WORDS, key=len, reverse=True))
+_DETS = ("the", "a", "an", "this", "that", "these", "those", "my", "your")
+_NUMBER_WORDS = ("one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "1", "2", "3",
+                 "4", "5", "6", "7", "8", "9", "10", *W.ORDINALS)
+
+
+def prefix(words: list[str], phrases: tuple[str, ...]) -> int:
+    """How many words the longest of `phrases` that opens `words` has (0: none does)."""
+    return max((len(p.split()) for p in phrases if words[: len(p.split())] == p.split()), default=0)
+
+
+def lesson_words(text: str) -> list[str]:
+    """The words of a line, a sentence's end and a colon read as commas, casual spellings written out."""
+    words = split_words(_SENTENCE_END.sub(",", text))
+    return [x for w in words for x in W.CASUAL_FORMS.get(w, w).split()]
+
+
+def base_verb(word: str) -> str:
+    """The verb an -ing form is of ("scouting" -> "scout"); the word itself when it is none."""
+    if not word.endswith("ing") or len(word) < 5:
+        return word
+    lemmas = getAllLemmas(word).get("VERB", ())
+    return lemmas[0] if lemmas else word
+
+
+def base_name(words: list[str]) -> list[str]:
+    """A lesson's name said with an -ing form ("patrolling", "do the tidying", "checking the desks"): as a verb."""
+    n = prefix(words, W.GERUND_FRAMES)
+    if n and len(words) > n and words[n].endswith("ing") and base_verb(words[n]) != words[n]:
+        return [base_verb(words[n]), *words[n + 1:]]
+    return [base_verb(words[0]), *words[1:]] if words else words
+
+
+def _is_verb(words: list[str], lexicon: Lexicon) -> bool:
+    tokens = lexicon.tag(" ".join(words[:4])) if words else []
+    return bool(tokens) and tokens[0].kind.startswith("V_")
+
+
+def _without_tails(words: list[str]) -> list[str]:
+    """'..., thanks', '..., bang!', '... , okay?': what follows the step and carries nothing is left out."""
+    while True:
+        while words and words[-1] in (",", "and"):
+            words = words[:-1]
+        cut = max((i for i, w in enumerate(words) if w == ","), default=-1)
+        tail = " ".join(words[cut + 1:])
+        if cut > 0 and tail in W.STEP_TAILS:
+            words = words[:cut]
+            continue
+        n = next((len(t.split()) for t in W.STEP_TAILS_BARE if words[-len(t.split()):] == t.split()), 0)
+        if n and len(words) > n + 1:
+            words = words[:-n]
+            continue
+        return words
+
+
+def _without_numbering(words: list[str]) -> list[str]:
+    """'step one, ...', 'step 2: ...', 'the first step is to ...'."""
+    n = prefix(words, W.STEP_NUMBERING)
+    if n == 1 and words[0] == "step":
+        n = 2 if len(words) > 2 and words[1] in _NUMBER_WORDS else 0
+    if not n:
+        return words
+    words = words[n:]
+    while words and words[0] in (",", "is", "to"):
+        words = words[1:]
+    return words
+
+
+def _plain(rest: list[str], lexicon: Lexicon, ctx: Context) -> list[str]:
+    """The step after its order words, as an instruction."""
+    n = prefix(rest, W.STEP_BY)
+    if n and len(rest) > n:  # "finish by putting it on the desk"
+        return [base_verb(rest[n]), *rest[n + 1:]]
+    n = prefix(rest, W.STEP_ENDS_AT)
+    if n and len(rest) > n:  # "end at the door"
+        return ["go", "to", *rest[n:]]
+    if rest[:1] in (["with"], ["using"]):  # "with the wrench (,) you turn the bolt"
+        for j in range(2, len(rest)):
+            later = rest[j + 1:] if rest[j] == "," else rest[j:]
+            if rest[j] == "," or prefix(later, W.STEP_SUBJECTS) or _is_verb(later, lexicon):
+                return [*_plain(later, lexicon, ctx), "with", *rest[1:j]]
+        return rest
+    n = prefix(rest, W.STEP_SUBJECTS)
+    if n and _is_verb(rest[n:], lexicon):  # "you pick up the block", "we go to the lab"
+        return rest[n:]
+    return _placing(rest, ctx)
+
+
+def _placing(rest: list[str], ctx: Context) -> list[str]:
+    """'the grapes go on the plate' (and, in a lesson, 'the peaches on the plate'): the thing is put there."""
+    if rest[:1] and rest[0] not in _DETS:
+        return rest
+    for i in range(2, min(len(rest), 7)):
+        n = prefix(rest[i:], W.STEP_PLACINGS)
+        m = prefix(rest[i + n:], W.STEP_PLACE_WORDS)
+        if m and (n or not any(w in rest[:i] for w in (",", "and", "not"))):
+            where = rest[i + n + m:]
+            return ["put", *rest[:i], "on", *where] if where else rest
+    return rest
+
+
+def plain_step(text: str, lexicon: Lexicon, ctx: Context) -> str:
+    """`text` as an instruction, when it is a step said in one of people's other shapes; else `text` as it is."""
+    words = lesson_words(text)
+    if not words:
+        return text
+    words = _without_numbering(_without_tails(words))
+    lead: list[str] = []
+    while (n := prefix(words, _ORDER)) and len(words) > n:
+        lead, words = [*lead, *words[:n]], words[n:]
+        while words and words[0] == ",":
+            words = words[1:]
+    out = [*lead, *_plain(words, lexicon, ctx)] if words else lead
+    out = as_taught(out, lexicon)
+    if [w for w in out if w != ","] == [w for w in split_words(text) if w != ","]:
+        return text  # nothing read otherwise (a sentence's end read as a comma is no change)
+    return " ".join(out).replace(" ,", ",")
+
+
+def as_taught(words: list[str], lexicon: Lexicon) -> list[str]:
+    """A taught verb said in another form than it was taught: its -ing form ("go hiking"), with a particle it was
+    taught without ("tidy up the desk" for "tidy"), or without the one it was taught with ("chill" for "chill out")."""
+    phrases = [p.split() for p in lexicon.taught]
+    if not phrases or not words:
+        return words
+    s = next((i for i, w in enumerate(words) if w not in ("now", "then", "and", "please", "just", ",", "ok", "okay",
+                                                            "so", "next", "first", "finally")), len(words))
+    head, w = words[:s], words[s:]
+    n = prefix(w, W.GERUND_FRAMES)
+    if n and len(w) > n and w[n].endswith("ing") and any(p[0] == base_verb(w[n]) for p in phrases):
+        w = [base_verb(w[n]), *w[n + 1:]]
+    elif w and any(p[0] == base_verb(w[0]) for p in phrases):
+        w = [base_verb(w[0]), *w[1:]]
+    if not w or any(w[: len(p)] == p and (len(p) > 1 or not _particle(w[1:2])) for p in phrases):
+        return [*head, *w]
+    for p in phrases:
+        if p[0] != w[0] or (len(p) > 1 and (len(p) > 2 or p[1] not in W.PARTICLES)):
+            continue
+        if len(p) == 1 and _particle(w[1:2]):  # "tidy up the desk" for "tidy"
+            return [*head, *p, *w[2:]]
+        if len(p) == 2 and w[1:2] != p[1:]:  # "chill" for "chill out"
+            return [*head, *p, *w[1:]]
+    return [*head, *w]
+
+
+def _particle(words: list[str]) -> bool:
+    """A particle that introduces no thing ("up", "out", "away"; not "on the lake", "off the desk")."""
+    return bool(words) and words[0] in W.PARTICLES and W.FUNCTION_WORDS.get(words[0]) in ("UP", "DOWN", None)
