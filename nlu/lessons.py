@@ -10,7 +10,7 @@ from nlu.context import Context
 from nlu.lexicon import SKIPPED_KINDS, Lexicon, Token
 from nlu.parser import parse
 from nlu.semantics import Again, Cannot, Instruct, Instruction, Teach, TeachEnd, Utterance
-from nlu.step_forms import base_name, lesson_words
+from nlu.step_forms import base_name, echoes_the_tool_verb, lesson_words
 from nlu.taught import action_name
 from sim2d.catalog import TOOL_USES
 
@@ -73,7 +73,9 @@ def _without_preamble(words: list[str]) -> list[str]:
 def _step_then_end(words: list[str], lexicon: Lexicon, ctx: Context) -> Utterance | None:
     """The last steps and the ending in one line: a TeachEnd with those steps; None when no ending closes it."""
     steps, ended, name = _steps(words)
-    steps = tuple(s for s in steps if s not in W.STEP_TAILS)
+    # what carries nothing, said as if a step: "thanks", or "bang!" after hitting
+    steps = tuple(s for k, s in enumerate(steps) if s not in W.STEP_TAILS
+                  and not (k and echoes_the_tool_verb(steps[k - 1].split(), s, lexicon)))
     if not ended or not steps:
         return None
     said = _ending(name, lexicon, ctx)

@@ -7,13 +7,13 @@ import re
 
 from nlu import words as W
 from nlu.context import Context
-from nlu.lexicon import Lexicon, getAllLemmas, split_words
+from sim2d.catalog import ONES
+from nlu.lexicon import SKIPPED_KINDS, Lexicon, getAllLemmas, split_words
 
 _SENTENCE_END = re.compile(r"[.!?]+(?=\s|$)|[:;\u2014]| - ")
 _ORDER = tuple(sorted(W.LESSON_STEP_WORDS, key=len, reverse=True))
 _DETS = ("the", "a", "an", "this", "that", "these", "those", "my", "your")
-_NUMBER_WORDS = ("one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "1", "2", "3",
-                 "4", "5", "6", "7", "8", "9", "10", *W.ORDINALS)
+_NUMBER_WORDS = (*ONES[1:11], *(str(n) for n in range(1, 11)), *W.ORDINALS)  # "step two", "step 2", "step second"
 
 
 def prefix(words: list[str], phrases: tuple[str, ...]) -> int:
@@ -48,21 +48,36 @@ def _is_verb(words: list[str], lexicon: Lexicon) -> bool:
     return bool(tokens) and tokens[0].kind.startswith("V_")
 
 
-def _without_tails(words: list[str]) -> list[str]:
-    """'..., thanks', '..., bang!', '... , okay?': what follows the step and carries nothing is left out."""
+def _without_tails(words: list[str], lexicon: Lexicon) -> list[str]:
+    """'..., thanks', '..., bang!', '... , okay?': what follows the step and carries nothing is left out. Only
+    after an instruction ("Well, thank you." is thanks), and only what the lexicon would not skip by itself
+    (a skipped "please" stays, so :why still lists it)."""
+    if not any(t.kind.startswith("V_") for t in lexicon.tag(" ".join(w for w in words if w != ","))):
+        return words
     while True:
         while words and words[-1] in (",", "and"):
             words = words[:-1]
         cut = max((i for i, w in enumerate(words) if w == ","), default=-1)
         tail = " ".join(words[cut + 1:])
-        if cut > 0 and tail in W.STEP_TAILS:
+        if cut > 0 and (tail in W.STEP_TAILS or echoes_the_tool_verb(words[:cut], tail, lexicon)) \
+                and not _skipped_anyway(tail, lexicon):
             words = words[:cut]
             continue
         n = next((len(t.split()) for t in W.STEP_TAILS_BARE if words[-len(t.split()):] == t.split()), 0)
-        if n and len(words) > n + 1:
+        if n and len(words) > n + 1 and not _skipped_anyway(" ".join(words[-n:]), lexicon):
             words = words[:-n]
             continue
         return words
+
+
+def echoes_the_tool_verb(step: list[str], tail: str, lexicon: Lexicon) -> bool:
+    """'hit the bolt, bang!': a verb of the step's tool use said again alone, as the sound of it."""
+    said = lexicon.tag(tail)
+    return len(said) == 1 and said[0].kind == "V_TOOL" and any(t.kind == "V_TOOL" for t in lexicon.tag(" ".join(step)))
+
+
+def _skipped_anyway(tail: str, lexicon: Lexicon) -> bool:
+    return all(t.kind in SKIPPED_KINDS for t in lexicon.tag(tail))
 
 
 def _without_numbering(words: list[str]) -> list[str]:
@@ -116,7 +131,7 @@ def plain_step(text: str, lexicon: Lexicon, ctx: Context) -> str:
     words = lesson_words(text)
     if not words:
         return text
-    words = _without_numbering(_without_tails(words))
+    words = _without_numbering(_without_tails(words, lexicon))
     lead: list[str] = []
     while (n := prefix(words, _ORDER)) and len(words) > n:
         lead, words = [*lead, *words[:n]], words[n:]

@@ -357,15 +357,15 @@ STEP_BY = ("finish by", "start by", "begin by", "end by", "finish off by", "end 
            "start off by", "then finish by", "and end by", "first by", "you start by", "you finish by")
 # Words after a step that carry nothing of it: thanks, an interjection, a check the person is followed. Said
 # after a comma (or a sentence's end); the first group also without one ("pick it up thanks").
-STEP_TAILS = ("thanks", "thank you", "thanks a lot", "thank you very much", "cheers", "ta", "bang", "boom", "pow",
-              "wham", "bam", "whack", "crash", "zoom", "vroom", "beep", "ding", "tada", "ta da", "voila", "yay",
+STEP_TAILS = ("thanks", "thank you", "thanks a lot", "thank you very much", "cheers", "ta", "boom", "pow",
+              "wham", "bam", "crash", "zoom", "vroom", "beep", "ding", "tada", "ta da", "voila", "yay",
               "woo", "woohoo", "there you go", "there we go", "there", "like that", "like so", "just like that",
               "easy", "easy peasy", "simple", "nice", "good", "great", "perfect", "cool", "okay", "ok", "alright",
               "all right", "yeah", "yep", "yes", "see", "got it", "you see", "understand", "good job",
               "well done", "nice one", "sweet", "awesome", "excellent", "lovely", "brilliant", "super", "fine",
               "please", "ok then", "okay then", "right then", "and so on", "and stuff", "no problem", "done", "all done",
               "and done", "that's it", "that's all", "finished")
-STEP_TAILS_BARE = ("thanks", "thank you", "thanks a lot", "cheers", "please", "bang", "boom", "pow", "voila")
+STEP_TAILS_BARE = ("thanks", "thank you", "thanks a lot", "cheers", "please", "boom", "pow", "voila")
 # Small talk before a lesson's opening in the same line ("Can I teach you something? Let me show you how to ...").
 LESSON_PREAMBLES = ("can i teach you something", "can i show you something", "want to learn something",
                     "do you want to learn something", "i have something to teach you", "i've got something to teach you",
