@@ -16,7 +16,7 @@ from nlu.semantics import (
     Arg, AskLessons, Cancel, Cannot, DefineMeal, EditScript, Forget, Fragment, Halt, Instruct, Instruction, Negate,
     Problem, Question, Ref, Resume, Sequence, Social, Stop, SwapFoods, Teach, TeachEnd, Utterance,
 )
-from sim2d.catalog import small_number
+from sim2d.catalog import GRID_WORDS, small_number
 
 __all__ = ["EDIT_KINDS", "build_in_background", "forget_parses", "grammar", "parse"]
 
@@ -87,7 +87,7 @@ class _ToSemantics(MotionFrames, Transformer):  # type: ignore[type-arg]
 
     def dir(self, c: list[LarkToken]) -> Arg:
         word = next(str(t) for t in c if t.type in ("DIRECTION", "UP", "DOWN"))
-        return Arg("direction", Ref(word), symbol=word)
+        return Arg("direction", Ref(word), symbol=GRID_WORDS.get(word, word))  # "north" is a step up
 
     # -- frames ------------------------------------------------------------------------------------
     def go(self, c: list[Any]) -> Instruction:

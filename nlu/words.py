@@ -1,7 +1,7 @@
 """The robot's fixed English: function words, editing terms, fillers and the verbs of each action frame."""
 from typing import Literal
 
-from sim2d.catalog import DIRECTIONS, HEADING_WORDS, SMALL_NUMBERS, TOOL_USES
+from sim2d.catalog import GRID_WORDS, HEADING_WORDS, SMALL_NUMBERS, TOOL_USES
 
 # Editing terms that flag a fresh-start correction (paper §3.3, pruned from Heeman and Allen), then the
 # everyday variants people use: past tense ("I meant"), "make that", "rather", "scratch that" ...
@@ -159,8 +159,9 @@ FUNCTION_WORDS = {
     "meal": "MEAL", "number": "NUMBER",
     "step": "STEP", "steps": "STEP", "unit": "STEP", "units": "STEP", "metre": "STEP", "metres": "STEP",
     "meter": "STEP", "meters": "STEP", "cell": "STEP", "cells": "STEP",
-    # The grid's directions; "up" and "down" are their own terminals, as particles too ("pick up", "put it down").
-    **{w: "DIRECTION" for w in DIRECTIONS if w not in ("up", "down")},
+    # The grid's directions, and their compass words ("north" is up); "up" and "down" are their own terminals, as
+    # particles too ("pick up", "put it down").
+    **{w: "DIRECTION" for w in GRID_WORDS if w not in ("up", "down")},
     "done": "DONE", "thanks": "THANKS", "thank you": "THANKS",
     "good job": "GOOD", "great": "GOOD", "nice": "GOOD", "good": "GOOD",
     "is": "IS",

@@ -87,11 +87,15 @@ class GridStep:
     word: str  # "left"
     dx: int
     dy: int  # +y is up
+    compass: str  # the heading of a step this way on the map, as people say it: north is up, as in every picture
 
 
-GRID_STEPS: tuple[GridStep, ...] = (GridStep("up", 0, 1), GridStep("down", 0, -1), GridStep("left", -1, 0),
-                                    GridStep("right", 1, 0))
+GRID_STEPS: tuple[GridStep, ...] = (GridStep("up", 0, 1, "north"), GridStep("down", 0, -1, "south"),
+                                    GridStep("left", -1, 0, "west"), GridStep("right", 1, 0, "east"))
 DIRECTIONS: dict[str, tuple[int, int]] = {s.word: (s.dx, s.dy) for s in GRID_STEPS}
+# Every way of saying a grid step -> its word: "north" is "up". A world steered by compass reads these words as
+# headings first (nlu/lexicon.py adds its motion words before), so they are grid steps only where there is no compass.
+GRID_WORDS: dict[str, str] = {w: s.word for s in GRID_STEPS for w in (s.word, s.compass)}
 
 
 @dataclass(frozen=True)
