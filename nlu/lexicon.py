@@ -8,6 +8,7 @@ from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
 from nlu import words as W
+from nlu.aside_words import ASIDE, ASIDE_PHRASES
 from nlu.numbers import NUMBER_WORDS, as_digits
 from nlu.taught import TaughtVerb
 
@@ -43,8 +44,11 @@ _WORD = re.compile(r"\d+|[^\W\d_]+(?:'[^\W_]+)?|,")  # digits stand apart: "50cm
 # The kinds of token a name of the world's several words can be: taken whole before the robot's own words.
 _WHOLE_KINDS = ("NAME", "NOUN", "FOOD")
 
+# Kinds of a compass word: one is never taken for an English word typed ("easy", "mouth").
+_HEADING_KINDS = ("DIRECTION", "COMPASS")
+
 # Kinds of token that belong to no instruction: skipped before parsing (and shown by `:why`).
-SKIPPED_KINDS = ("SKIP", "FILLER")
+SKIPPED_KINDS = ("SKIP", "FILLER", ASIDE)
 
 
 def split_words(text: str) -> list[str]:
@@ -133,12 +137,16 @@ class Lexicon:
                        if self.phrases.setdefault(tuple(split_words(v.phrase)), W.TAUGHT_KIND) == W.TAUGHT_KIND}
         for word, kind in W.FALLBACK_WORDS.items():
             self._add(word, kind)
+        for phrase in ASIDE_PHRASES:  # after the world's words: a world with honey keeps its honey
+            self._add(phrase, ASIDE)
         self._index_names()
         self.longest = max(len(p) for p in self.phrases)
         self.words = frozenset(w for p in self.phrases for w in p)
         # Misspellings are taken for the words of the world first, then for the robot's own words.
         world = {w for e in self.entities for w in (e.kind, *e.synonyms, *e.names, *e.descriptors)}
-        self._spellable = sorted({w for w in self.words if w.isalpha() and len(w) >= 3} | set(NUMBER_WORDS))
+        # An aside's words are no guess for a misspelling ("mate" is not "make"), unless the robot's own too.
+        own = {w for p, k in self.phrases.items() if k != ASIDE for w in p}
+        self._spellable = sorted({w for w in own if w.isalpha() and len(w) >= 3} | set(NUMBER_WORDS))
         self._world_words = world
 
     def _add_robots_words(self, motion: bool) -> None:
@@ -206,6 +214,10 @@ class Lexicon:
         several are as close (a guess between two words is no guess)."""
         if word in self.words or word in W.TALK_WORDS or word in NUMBER_WORDS:
             return None
+        drawn = re.sub(r"(.)\1\1+", r"\1\1", word)  # a word drawn out ("wheee", "pleeease"): said longer
+        if drawn != word:
+            return next((w for w in (drawn, re.sub(r"(.)\1+", r"\1", drawn)) if w in self.words), None) \
+                or self.spelling(drawn)
         form = W.WORD_FORMS.get(word)
         if form in self.words:
             return form
@@ -221,6 +233,8 @@ class Lexicon:
             found = [f for f in found if _typo_of(word, f[0])]
         # People seldom mistype the first letter (unless they swap it with the next): "sick" is not "pick".
         found = [f for f in found if f[0][0] == word[0] or sorted(f[0]) == sorted(word)]
+        # The compass words are a letter from many everyday words: "easy" is no "east", "wet" no "west".
+        found = [f for f in found if self.phrases.get((f[0],)) not in _HEADING_KINDS or not known_english(word)]
         if not found:
             return None
         best = min(d for _, d, _ in found)

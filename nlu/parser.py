@@ -45,7 +45,9 @@ class _ToSemantics(MotionFrames, Transformer):  # type: ignore[type-arg]
         return c[0]
 
     def _ref(self, c: list[Any], head: str | None, pronoun: str | None = None) -> Ref:
-        mods = tuple(str(t) for t in c if isinstance(t, LarkToken) and t.type in ("NAME", "ADJ"))
+        # A food before the head names what the place holds ("the cereal bin"): a word of its name.
+        mods = tuple(str(t) for t in c if isinstance(t, LarkToken) and t.type in ("NAME", "ADJ")
+                     or isinstance(t, LarkToken) and t.type == "FOOD" and head is not None and t is not c[-1])
         det = next((str(t) for t in c if isinstance(t, LarkToken) and t.type == "DET"), None)
         other = [str(t) for t in c if isinstance(t, LarkToken) and t.type == "OTHER"]
         # "a box", "another box" and a bare "one" ("pick one up") are indefinite: any that fits will do.

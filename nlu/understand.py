@@ -5,6 +5,7 @@ from dataclasses import replace
 from typing import assert_never
 
 from nlu import talk
+from nlu.asides import mark_asides
 from nlu import words as W
 from nlu.context import Context
 from nlu.correction import inherit_heads, is_correction
@@ -43,7 +44,7 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
     if frame is not None:  # a lesson opened, ended or said whole, or "do it again": the policy acts on it
         reading.utterance = replace(frame, text=text, words=tuple(t.text for t in lexicon.tag(text)))
         return reading
-    tokens = lexicon.tag(text)
+    tokens = mark_asides(lexicon.tag(text))  # "Harold, ...", "... nice and gentle": no slot needs them
     if len(tokens) > MAX_WORDS:
         reading.problem = Problem(f"That is more than {MAX_WORDS} words; please say it in shorter parts.")
         return reading
@@ -77,7 +78,7 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
 def _note_guesses(reading: Reading, tokens: list[Token], ctx: Context) -> None:
     """'(I took 'dsek' as 'desk'.)', once per word and session; `:why` lists every guess."""
     for t in tokens:
-        if t.said and t.kind != "UNKNOWN":
+        if t.said and t.kind not in ("UNKNOWN", "ASIDE"):
             reading.guessed.append((t.said, t.text))
             if (t.said, t.text) not in ctx.told:
                 ctx.told.add((t.said, t.text))

@@ -1,0 +1,55 @@
+"""Words no slot of the instruction needs are skipped (and listed by :why), not asked about: vocatives,
+interjections, manner; an unknown word where a thing must be named is still asked about."""
+from __future__ import annotations
+
+import pytest
+
+from nlu import understand
+from repl.session import Session
+
+
+@pytest.fixture(scope="module")
+def kitchen():
+    return Session("kitchen").lexicon
+
+
+@pytest.mark.parametrize("text, skipped", [
+    ("OK sweetie, pick up the milk.", "sweetie"),
+    ("Be a dear and pick up the milk.", "be a dear and"),
+    ("Harold, pick up the milk.", "harold"),        # a name between commas, not in any table
+    ("Pick up the milk, Bartholomew.", "bartholomew"),
+    ("Oops-a-daisy, pick up the milk.", "oops a daisy"),
+    ("Wheeeeee, pick up the milk!", "whee"),           # drawn out, not taken for "where"
+    ("Pick up the milk nice and easy.", "easy"),    # not taken for "east"
+    ("Pick up the milk good and slow.", "slow"),
+    ("Pick up the milk gingerly.", "gingerly"),     # English knows it only as an adverb
+    ("Please, friend, you pick up the milk.", "you"),
+])
+def test_a_word_no_slot_needs_is_skipped(kitchen, text, skipped):
+    r = understand(text, kitchen)
+    assert r.problem is None, r.problem
+    assert str(r.resolved) == "graspObject(milk)" or r.resolved.action == "graspObject"
+    assert skipped in r.skipped
+
+
+@pytest.mark.parametrize("text, word", [
+    ("Pick up the sprocket.", "sprocket"),
+    ("Pick up the shiny milk.", "shiny"),
+    ("Put the milk on the sprocket, dear.", "sprocket"),
+])
+def test_an_unknown_word_where_a_thing_is_named_is_still_asked_about(kitchen, text, word):
+    r = understand(text, kitchen)
+    assert r.problem is not None and r.problem.reply == f"I don't know the word '{word}'."
+
+
+def test_a_name_alone_is_not_skipped_without_an_instruction(kitchen):
+    r = understand("Harold.", kitchen)
+    assert "harold" not in r.skipped
+
+
+def test_a_place_named_for_its_food_and_in_into_inside_as_on(kitchen):
+    for text in ("Put the cereal in the cereal bin.", "Drop the fries into the fries bin.",
+                 "Go to the peanut butter bin."):
+        r = understand(text, kitchen)
+        assert r.problem is None, text
+        assert r.resolved.args[-1].symbol.endswith("_bin"), text
