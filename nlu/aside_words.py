@@ -27,3 +27,7 @@ _POLITE = tuple(f"be {article} {v}{tail}" for v in ("dear", "love", "darling", "
                                                       "pal", "good robot", "good boy", "good girl", "star")
                 for article in ("a",) for tail in ("", " and")) + ("be an angel", "be an angel and")
 ASIDE_PHRASES: tuple[str, ...] = (*VOCATIVES, *INTERJECTIONS, *_POLITE)
+
+# Quantifiers people put before the things they name ("all the blocks", "both boxes"): the robot acts on one
+# thing at a time, so the phrase is read as naming one, and it asks which when several fit.
+QUANTIFIERS = ("all", "both", "every", "each", "all of", "both of", "each of")

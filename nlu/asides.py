@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from nlu.aside_words import ASIDE
+from nlu.aside_words import ASIDE, QUANTIFIERS
 from nlu.lexicon import SKIPPED_KINDS, Token, getAllLemmas
 
 _GONE = (*SKIPPED_KINDS, ASIDE, "COMMA")
@@ -27,7 +27,21 @@ def mark_asides(tokens: list[Token]) -> list[Token]:
     out = [_aside(t) if t.kind == "UNKNOWN" and _only_adverb(t.text) else t for t in out]
     _mark_manner(out)
     _mark_leading_you(out)
+    for i in [i for i, t in enumerate(out) if t.kind == "UNKNOWN" and _quantifies(out, i)]:
+        out[i] = _aside(out[i])
+        if out[i + 1].text == "of":  # "both of the boxes"
+            out[i + 1] = replace(out[i + 1], kind=ASIDE)
     return out
+
+
+_NP_START = frozenset({"DET", "ADJ", "NAME", "NOUN", "FOOD", "OTHER", "GENERIC", "NUM"})
+
+
+def _quantifies(tokens: list[Token], i: int) -> bool:
+    """'all the blocks', 'both of the boxes', 'every block': a quantifier before the things named."""
+    words = [tokens[i].text] + (["of"] if i + 1 < len(tokens) and tokens[i + 1].text == "of" else [])
+    after = tokens[i + len(words)] if i + len(words) < len(tokens) else None
+    return tokens[i].text in QUANTIFIERS and after is not None and after.kind in _NP_START
 
 
 def _aside(t: Token) -> Token:

@@ -53,3 +53,9 @@ def test_a_place_named_for_its_food_and_in_into_inside_as_on(kitchen):
         r = understand(text, kitchen)
         assert r.problem is None, text
         assert r.resolved.args[-1].symbol.endswith("_bin"), text
+
+
+@pytest.mark.parametrize("text", ["Put every block on the Alpha desk.", "Pick up each block."])
+def test_a_quantifier_asks_which_one_rather_than_sink_the_line(text):
+    r = understand(text, Session("office").lexicon)
+    assert r.problem is not None and r.problem.reply.startswith("Which block do you mean"), r.problem
