@@ -16,7 +16,7 @@ from nlu.semantics import (
     Arg, AskLessons, Cancel, Cannot, DefineMeal, EditScript, Forget, Fragment, Halt, Instruct, Instruction, Negate,
     Problem, Question, Ref, Resume, Sequence, Social, Stop, SwapFoods, Teach, TeachEnd, Utterance,
 )
-from sim2d.catalog import small_number
+from sim2d.catalog import GRID_WORDS, small_number
 
 __all__ = ["EDIT_KINDS", "build_in_background", "forget_parses", "grammar", "parse"]
 
@@ -45,7 +45,9 @@ class _ToSemantics(MotionFrames, Transformer):  # type: ignore[type-arg]
         return c[0]
 
     def _ref(self, c: list[Any], head: str | None, pronoun: str | None = None) -> Ref:
-        mods = tuple(str(t) for t in c if isinstance(t, LarkToken) and t.type in ("NAME", "ADJ"))
+        # A food before the head names what the place holds ("the cereal bin"): a word of its name.
+        mods = tuple(str(t) for t in c if isinstance(t, LarkToken) and t.type in ("NAME", "ADJ")
+                     or isinstance(t, LarkToken) and t.type == "FOOD" and head is not None and t is not c[-1])
         det = next((str(t) for t in c if isinstance(t, LarkToken) and t.type == "DET"), None)
         other = [str(t) for t in c if isinstance(t, LarkToken) and t.type == "OTHER"]
         # "a box", "another box" and a bare "one" ("pick one up") are indefinite: any that fits will do.
@@ -87,7 +89,7 @@ class _ToSemantics(MotionFrames, Transformer):  # type: ignore[type-arg]
 
     def dir(self, c: list[LarkToken]) -> Arg:
         word = next(str(t) for t in c if t.type in ("DIRECTION", "UP", "DOWN"))
-        return Arg("direction", Ref(word), symbol=word)
+        return Arg("direction", Ref(word), symbol=GRID_WORDS.get(word, word))  # "north" is a step up
 
     # -- frames ------------------------------------------------------------------------------------
     def go(self, c: list[Any]) -> Instruction:

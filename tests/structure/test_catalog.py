@@ -245,7 +245,9 @@ def test_headings_are_one_table():
 
 
 def test_grid_directions_are_one_table():
-    assert {w for w, kind in W.FUNCTION_WORDS.items() if kind in ("DIRECTION", "UP", "DOWN")} == set(C.DIRECTIONS)
+    # the grid's own words and, on a grid, the compass words for its steps (north is up), all from GRID_STEPS
+    assert {w for w, kind in W.FUNCTION_WORDS.items() if kind in ("DIRECTION", "UP", "DOWN")} == set(C.GRID_WORDS)
+    assert set(C.GRID_WORDS.values()) == set(C.DIRECTIONS)
     assert sum(abs(dx) + abs(dy) for dx, dy in C.DIRECTIONS.values()) == len(C.DIRECTIONS)  # one cell each
     assert {(dx, dy) for dx, dy in C.DIRECTIONS.values()} == {(0, 1), (0, -1), (-1, 0), (1, 0)}
 
