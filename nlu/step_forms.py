@@ -160,6 +160,9 @@ def as_taught(words: list[str], lexicon: Lexicon) -> list[str]:
         w = [base_verb(w[0]), *w[1:]]
     if not w or any(w[: len(p)] == p and (len(p) > 1 or not _particle(w[1:2])) for p in phrases):
         return [*head, *w]
+    light = _light_use(w, phrases)
+    if light is not None:
+        return [*head, *light]
     for p in phrases:
         if p[0] != w[0] or (len(p) > 1 and (len(p) > 2 or p[1] not in W.PARTICLES)):
             continue
@@ -168,6 +171,22 @@ def as_taught(words: list[str], lexicon: Lexicon) -> list[str]:
         if len(p) == 2 and w[1:2] != p[1:]:  # "chill" for "chill out"
             return [*head, *p, *w[1:]]
     return [*head, *w]
+
+
+def _light_use(words: list[str], phrases: list[list[str]]) -> list[str] | None:
+    """A lesson named with a light verb used with another article or none, or for someone: "do dogleg", "do the
+    dogleg" and "make me a fruit plate" for "do a dogleg", "make a fruit plate"; None when it is no such use."""
+    for p in phrases:
+        n = prefix(p, W.LIGHT_VERBS)
+        if not n or words[:n] != p[:n] or len(p) == n:
+            continue
+        rest = words[n:]
+        rest = rest[1:] if rest[:1] and rest[0] in W.LIGHT_FOR else rest
+        rest = rest[1:] if rest[:1] and rest[0] in W.LIGHT_ARTICLES else rest
+        core = p[n + 1:] if p[n] in W.LIGHT_ARTICLES else p[n:]
+        if core and rest[: len(core)] == core:
+            return [*p, *rest[len(core):]]
+    return None
 
 
 def _particle(words: list[str]) -> bool:

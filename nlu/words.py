@@ -331,9 +331,7 @@ BEFORE_THAT_LINKS = ("should have been", "should be", "i meant", "i mean", "was 
 TIMES_WORDS = {"twice": 2, "two times": 2, "thrice": 3}
 
 # -- steps in people's words (nlu/step_forms.py) ----------------------------------------------------------
-# Casual spellings of a lesson's frame words, said as they are written out: "lemme show you", "gonna teach you".
-CASUAL_FORMS = {"lemme": "let me", "gonna": "going to", "wanna": "want to", "gotta": "got to", "imma": "i'm going to",
-                "ima": "i'm going to", "i'ma": "i'm going to", "u": "you", "ur": "your", "hafta": "have to"}
+from nlu.casual_words import CASUAL_FORMS, LIGHT_ARTICLES, LIGHT_FOR, LIGHT_VERBS  # noqa: E402,F401
 # A step said with its doer first ("you pick up the block", "then we go to the lab"): the doer carries nothing.
 STEP_SUBJECTS = ("you", "we", "you'll", "we'll", "you will", "we will", "you then", "we then", "you just",
                  "we just", "you can", "we can", "you need to", "we need to", "you have to", "we have to",
@@ -388,11 +386,13 @@ LESSON_OPENINGS.update({
         "let me tell you how to", "i'll tell you how to", "i will tell you how to", "i want teach you how to",
         "i'll teach you how you", "want to learn how to", "do you want to learn how to", "you're going to learn how to",
         "today you learn how to", "today you'll learn how to", "now you learn how to", "i'll train you to",
-        "let me train you to", "i will train you to", "i'll teach ya how to", "i'll teach ya to")},
+        "let me train you to", "i will train you to", "i'll teach ya how to", "i'll teach ya to",
+        "got to learn to", "got to learn how to", "you got to learn to", "you got to learn how to",
+        "i'm going to teach you to", "i want to teach you how to", "i want to teach you to", "you need to learn how to", "you need to learn to")},
     **{p: "show" for p in (
         "i show you how to", "i show you to", "going to show you how to", "i want to show you how to",
         "i'd like to show you how to", "can i show you how to", "i can show you how to", "allow me to show you how to",
-        "let me show ya how to", "i'll show ya how to", "i going to show you how to")},
+        "let me show ya how to", "i'll show ya how to", "i going to show you how to", "i'm going to show you how to")},
 })
 LESSON_DONE += ("finish", "and finish", "that's that", "and that's that", "there you have it", "there you go",
                 "that was it", "that's the end", "lesson done", "that's it for now", "i'm finished", "we're finished",
