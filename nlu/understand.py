@@ -14,6 +14,7 @@ from nlu.inference import refuse_unfit_tool, switch_to_the_tools_use
 from nlu.lessons import read_lesson
 from nlu.lesson_edits import lesson_edit
 from nlu.step_forms import plain_step
+from nlu.plural import THEM, spread_them
 from nlu.lexicon import SKIPPED_KINDS, Entity, Lexicon, Token
 from nlu.parser import parse
 from nlu.reference import resolve
@@ -46,7 +47,10 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
         reading.utterance = replace(frame, text=text, words=tuple(t.text for t in lexicon.tag(text)))
         return reading
     # "you pick up the block", "step 2, ...", "..., thanks"; then "Harold, ...", "... nice and gentle": no slot needs them
-    tokens = mark_asides(lexicon.tag(plain_step(text, lexicon, ctx)))
+    tokens = spread_them(mark_asides(lexicon.tag(plain_step(text, lexicon, ctx))))
+    if any(t.text == THEM and t.kind == "UNKNOWN" for t in tokens):  # no things named before it in the line
+        reading.problem = Problem("Which things do you mean by 'them'? Name them in the same line.")
+        return reading
     if len(tokens) > MAX_WORDS:
         reading.problem = Problem(f"That is more than {MAX_WORDS} words; please say it in shorter parts.")
         return reading
