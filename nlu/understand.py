@@ -104,7 +104,8 @@ def _drop_unknown(reading: Reading, tokens: list[Token]) -> list[Token]:
         return tokens
     if not talk.names_task(tokens, talk.flags_correction(tokens)):
         if talk.sounds_like_talk(tokens):
-            reading.talk = True
+            reading.talk = True  # the words it does not know are kept, so the reply never says "OK." to them
+            reading.unknown = [tokens[i].said or tokens[i].text for i in unknown if tokens[i].text not in W.TALK_WORDS]
         else:  # "flibber jabber", "机器人去桌子": nothing it knows at all
             reading.problem = Problem(f"I don't know the word '{tokens[unknown[0]].said or tokens[unknown[0]].text}'.")
         return tokens

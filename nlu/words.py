@@ -111,7 +111,7 @@ SMALL_TALK = (
 TALK_WORDS = (
     "i", "i'm", "im", "me", "my", "mine", "you", "your", "you're", "it", "it's", "its", "is", "was", "were", "am",
     "are", "be", "been", "we", "we're", "they", "he", "she", "this", "that", "that's", "there", "there's",
-    "here", "oh", "ah", "yes", "yeah", "what", "how", "who", "why", "when", "did", "have", "has", "had", "do",
+    "here", "oh", "ah", "whatever", "yes", "yeah", "what", "how", "who", "why", "when", "did", "have", "has", "had", "do",
     "does", "a", "an", "the", "of", "in", "on", "at", "to", "for", "and", "or", "but", "so", "very", "really",
     "just", "ok", "okay", "well", "hi", "hello", "bye", "thanks", "sorry", "phone", "rang", "back", "sec",
     "second", "minute", "moment", "something", "someone", "somebody", "door", "coffee", "lunch", "weather",

@@ -68,6 +68,9 @@ def remark(kind: str, text: str, seen: tuple[str, ...] | None, labels: Mapping[s
 
 def _small_talk(reading: Reading, scene: Scene) -> str:
     reply = small_talk(reading.said)
+    if reply == "OK." and reading.unknown:
+        # "OK." is a promise: talk with a word the robot does not know ("please do a dogleg") is not agreed to
+        return f"I don't know the word '{reading.unknown[0]}'."
     if reading.question and reply == "OK.":
         # "Are you going to the Alpha desk?": what it can say is what it is doing
         doing = f" {answer('what', scene.current.description, scene.at.facts, scene.labels, scene.robot)}" \
