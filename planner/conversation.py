@@ -2,7 +2,7 @@
 out. The REPL, piped input, replay and speech all drive the session, so they all follow this one policy."""
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Mapping, assert_never
 
 from nlu import semantics as U
@@ -14,7 +14,7 @@ from nlu.confirm import answer_of
 from planner import lessons, teaching
 from planner.dialogue import (
     Ask, Cancel, CancelAll, Command, Confirm, Confirming, Conversation, Learn, LearnMeal, Note, Pause, Reply, Resume,
-    Scene, Shown, Teaching, Unhalt,
+    Rehear, Scene, Shown, Teaching, Unhalt,
 )
 from planner.instructing import Planning, instruct
 from planner.lesson_policy import edited
@@ -42,6 +42,14 @@ def decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> 
         if answered == "no":
             return (*out, Reply(talk.confirming.otherwise))
     lesson, said = talk.lesson, reading.utterance
+    if lesson is not None and isinstance(said, U.Instruct) and reading.resolved is not None \
+            and reading.resolved.action == lesson.action and teaching.is_new(lesson.action):
+        # The lesson used by its name before an ending was said ("... Migrate the blue block."): that was the whole
+        # lesson, as a person takes it; it is kept, then what was said is understood again and done.
+        ended, taught = teaching.end(lesson, None, _known(scene, means))
+        if ended is None and taught.learn is not None:
+            kept = replace(taught, reply=f"I take it that was how to {lesson.phrase}.")
+            return (*out, *_taught(lesson, ended, kept), Rehear(reading.said))
     if lesson is not None and not lesson.while_doing and isinstance(said, (U.Instruct, U.Fragment, U.SwapFoods,
                                                                            U.Sequence)):
         # A step of a lesson: what it means is settled when teaching ends (§3.4), not against what runs now.

@@ -204,6 +204,13 @@ class Teaching:
 
 
 @dataclass(frozen=True)
+class Rehear:
+    """Understand `text` again, now that what was learnt has changed the words (a lesson ended by its use)."""
+
+    text: str
+
+
+@dataclass(frozen=True)
 class Confirming:
     """A yes-or-no question asked before replacing what the robot knows: what a yes does, what a no says."""
 
@@ -245,7 +252,7 @@ class LearnMeal:
 
 
 Command = (Reply | Emit | Note | Submit | Replace | Cancel | CancelAll | Pause | Resume | Unhalt | Ask | Record | Learn
-           | LearnMeal | Teaching | Confirm | Shown | Undo)
+           | LearnMeal | Teaching | Confirm | Shown | Undo | Rehear)
 
 
 def after(conversation: Conversation, keep: int, submitted: list[Part]) -> Conversation:

@@ -126,6 +126,13 @@ def with_symbols(ins: Instruction, symbols: tuple[str | None, ...]) -> Instructi
     return Instruction(ins.action, args, ins.verb, ins.swaps)
 
 
+def new_verb(lesson: Lesson | None) -> tuple[str, int] | None:
+    """The verb a lesson teaches that the robot has never had, with how many things it takes; None for none."""
+    if lesson is None or lesson.named is None or not is_new(lesson.action):
+        return None
+    return lesson.action, len(lesson.named.args)
+
+
 def is_new(action: str) -> bool:
     """An action the robot was not built with: a verb taught (or being taught) at run time."""
     return action not in PRIMITIVES and action not in GOALS and action not in GOAL_PHRASES

@@ -5,6 +5,7 @@ from typing import Callable
 
 from nlu import Lexicon
 from nlu.taught import taught_verbs
+from planner.teaching import Lesson, new_verb
 from planner.scripts import Script, builtin_scripts
 from planner.store import Store
 from repl.world_language import entities, meal_entities, meal_entity
@@ -21,6 +22,7 @@ class Knowledge:
         self.store = store
         self._emit = emit
         self._compass = getattr(spec, "compass", False)
+        self._teaching: tuple[str, int] | None = None  # the verb being taught and its number of things
         self.entities = entities(spec) + meal_entities(spec)
         self.scripts = {k: v for k, v in builtin_scripts().items() if k not in store.forgotten}
         self.scripts.update(store.scripts)
@@ -31,9 +33,19 @@ class Knowledge:
     def _relex(self) -> None:
         """The lexicon and labels follow the entities, which teaching can extend."""
         # the verbs taught are words from now on: typed, spoken (the speech grammar follows the lexicon) and offered
-        taught = taught_verbs({name: len(s.params) for name, s in self.scripts.items()})
+        arities = {name: len(s.params) for name, s in self.scripts.items()}
+        if self._teaching is not None:  # used by its name before an ending is said, it ends its lesson
+            arities.setdefault(*self._teaching)
+        taught = taught_verbs(arities)
         self.lexicon = Lexicon(self.entities, motion=self._compass, taught=taught)
         self.labels = {e.symbol: e.label for e in self.entities}
+
+    def teaching(self, lesson: Lesson | None) -> None:
+        """The lesson going on (None: none): the new verb it teaches is a word while it lasts."""
+        verb = new_verb(lesson)
+        if verb != self._teaching:
+            self._teaching = verb
+            self._relex()
 
     def keep(self, script: Script | None, forget: str | None, reply: str) -> str:
         """A script learnt (or one forgotten), kept and saved; `reply` with what saving says."""

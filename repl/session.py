@@ -12,7 +12,7 @@ from planner import GoalManager
 from planner.conversation import Means, decide, remark
 from planner.dialogue import (
     Ask, Cancel, CancelAll, Command, Confirm, Conversation, Emit, Learn, LearnMeal, Note, Part, Pause, Record, Replace,
-    Reply, Resume, Scene, Shown, Submit, Teaching, Undo, Unhalt, after, shown_after, with_lesson,
+    Rehear, Reply, Resume, Scene, Shown, Submit, Teaching, Undo, Unhalt, after, shown_after, with_lesson,
 )
 from planner.domain import Domain
 from planner.library import schemas_for
@@ -165,6 +165,9 @@ class Session:
     def _hear(self, text: str) -> None:
         """Understand, decide, apply: the policy (planner/conversation.py) makes every decision."""
         self._emit("heard", text)
+        self._understand(text)
+
+    def _understand(self, text: str) -> None:
         reading = understand(text, self.lexicon, self.context)
         self.readings.append(reading)
         self._apply(decide(reading, self.scene(), self.talk, Means(self.goals, self.lexicon)), reading)
@@ -198,6 +201,9 @@ class Session:
                     self.talk = replace(self.talk, question=question)
                 case Teaching(lesson=lesson, taught=taught):
                     self.talk = replace(with_lesson(self.talk, lesson), taught=taught or self.talk.taught)
+                    self.known.teaching(lesson)
+                case Rehear(text=text):
+                    self._understand(text)
                 case Confirm(confirming=confirming):
                     self.talk = replace(self.talk, confirming=confirming)
                 case Shown(keep=keep):

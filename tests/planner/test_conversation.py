@@ -253,7 +253,9 @@ def test_the_session_decides_once_per_utterance_and_applies_every_command_in_one
     calls = [n for n in ast.walk(tree) if isinstance(n, ast.Call) and getattr(n.func, "id", None) == "decide"]
     assert len(calls) == 1
     methods = {f.name: f for f in ast.walk(tree) if isinstance(f, ast.FunctionDef)}
-    assert calls[0] in list(ast.walk(methods["_hear"]))
+    # heard once (_hear), understood and decided in _understand, which a Rehear (a lesson ended by its use) reuses
+    assert calls[0] in list(ast.walk(methods["_understand"]))
+    assert any(getattr(n.func, "attr", None) == "_understand" for n in ast.walk(methods["_hear"]) if isinstance(n, ast.Call))
     apply = methods["_apply"]
     (loop,) = [n for n in apply.body if isinstance(n, ast.For)]
     (match,) = loop.body
