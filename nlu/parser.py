@@ -8,7 +8,7 @@ from typing import Any
 from lark import Token as LarkToken, Transformer
 from lark.exceptions import UnexpectedInput
 
-from nlu import words as W
+from nlu import topics as T, words as W
 from nlu.earley import EDIT_KINDS, build_in_background, forget_parses, grammar, hint, parse_tree
 from nlu.lexicon import Lexicon, Token
 from nlu.motion_frames import MotionFrames, action_of, as_arg, refs_in, verb_of
@@ -284,10 +284,10 @@ class _ToSemantics(MotionFrames, Transformer):  # type: ignore[type-arg]
         return Social("You're welcome.")
 
     def where(self, c: list[Any]) -> Question:
-        return Question("where")
+        return Question(T.WhereAmI())
 
     def what(self, c: list[Any]) -> Question:
-        return Question("what")
+        return Question(T.Doing())
 
     # -- the whole utterance -----------------------------------------------------------------------
     def edits(self, c: list[LarkToken]) -> list[Any]:

@@ -4,6 +4,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 from typing import Literal, assert_never
 
+from nlu.topics import Topic
 from sim2d.catalog import GRID_MOVE, RELATIVE_MOTIONS
 
 
@@ -159,9 +160,9 @@ class Social(Said):
 
 @dataclass(frozen=True)
 class Question(Said):
-    """"Where are you?" / "What are you doing?"."""
+    """"Where are you?", "What are you holding?", "How many blocks are on the Alpha desk?": what it asks about."""
 
-    about: Literal["where", "what"]
+    topic: Topic
 
 
 @dataclass(frozen=True)

@@ -12,6 +12,7 @@ from nlu.correction import inherit_heads, is_correction
 from nlu.grounding import resolve_instruction, substitute
 from nlu.inference import refuse_unfit_tool, switch_to_the_tools_use
 from nlu.lessons import read_lesson
+from nlu.questions import read_question
 from nlu.lesson_edits import lesson_edit
 from nlu.step_forms import plain_step
 from nlu.plural import THEM, spread_them
@@ -21,14 +22,12 @@ from nlu.reference import resolve
 from nlu.repair import MAX_WORDS, repair
 from nlu.semantics import (
     Again, Arg, AskLessons, Cancel, Cannot, DefineMeal, EditLesson, EditScript, Forget, Fragment, Halt, Instruct,
-    Instruction, Negate, Problem, Question, Reading, Resume, Sequence, Social, Stop, SwapFoods, TaskUtterance, Teach,
-    TeachEnd,
+    Instruction, Negate, Problem, Question, Reading, Resume, Sequence, Social, Stop, SwapFoods, TaskUtterance, Teach, TeachEnd,
 )
 from sim2d import catalog
 
 ASK_INSTEAD = "What should I do instead?"
 TOOL_USES = tuple(u.action for u in catalog.TOOL_USES)  # the actions that need a tool
-
 
 
 def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Reading:
@@ -42,9 +41,10 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
     if edit is not None:  # "scratch that last step": the policy edits the lesson (and undoes what it did)
         reading.utterance = edit
         return reading
-    frame = read_lesson(text, lexicon, ctx)
-    if frame is not None:  # a lesson opened, ended or said whole, or "do it again": the policy acts on it
+    frame = read_lesson(text, lexicon, ctx) or read_question(text, lexicon, ctx)
+    if frame is not None:  # a lesson opened, ended or said whole, "do it again", a question: the policy acts on it
         reading.utterance = replace(frame, text=text, words=tuple(t.text for t in lexicon.tag(text)))
+        reading.question = isinstance(frame, Question)
         return reading
     # "you pick up the block", "step 2, ...", "..., thanks"; then "Harold, ...", "... nice and gentle": no slot needs them
     tokens = spread_them(mark_asides(lexicon.tag(plain_step(text, lexicon, ctx))))

@@ -16,6 +16,7 @@ from planner.dialogue import (
     Ask, Cancel, CancelAll, Command, Confirm, Confirming, Conversation, Learn, LearnMeal, Note, Pause, Reply, Resume,
     Rehear, Scene, Shown, Teaching, Unhalt,
 )
+from planner.answers import answer_question
 from planner.instructing import Planning, instruct
 from planner.lesson_policy import edited
 from planner.phrasing import answer, what_was_seen
@@ -96,9 +97,8 @@ def _answer(said: U.Utterance, reading: Reading, scene: Scene, talk: Conversatio
             return (CancelAll(), Reply("OK."))
         case U.Social(reply=reply) | U.Cannot(reply=reply):
             return (Reply(reply),)
-        case U.Question(about=about):
-            doing = scene.current.description if scene.current else None
-            return (Reply(answer(about, doing, scene.at.facts, scene.labels, scene.robot)),)
+        case U.Question(topic=topic):
+            return (Reply(answer_question(topic, scene, talk, means.lexicon.entities)),)
         case U.DefineMeal(number=number, foods=foods):
             return _define_meal(number, foods, scene)
         case U.Teach(instruction=ins, while_doing=while_doing, steps=steps, ends=ends):

@@ -6,6 +6,7 @@ import typing
 import pytest
 
 from nlu import Context, understand
+from nlu.topics import Doing
 from nlu.semantics import (
     Again, AskLessons, Cancel, Cannot, DefineMeal, EditLesson, EditScript, Forget, Fragment, Halt, Instruct,
     Instruction, Negate, Question,
@@ -72,7 +73,7 @@ def test_payloads_are_typed_values() -> None:
     assert contrast.part.ref.words == "the alpha desk" and contrast.rejected.ref.words == "the beta desk"
     assert understand("No, never mind.", office, Context()).utterance.edit_terms == ("no", "never mind")
     assert understand("What are you doing?", office, Context()).utterance == \
-        Question("what", text="What are you doing?", words=("what", "are", "you", "doing"))
+        Question(Doing(), text="What are you doing?", words=("what", "are", "you", "doing"))
 
 
 def test_a_stop_at_the_end_of_a_sequence_leaves_the_part_before() -> None:

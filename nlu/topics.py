@@ -1,0 +1,94 @@
+"""What a question asks about, as frozen values: nlu/questions.py reads them, planner/answers.py answers each
+from the world's facts and the conversation (one `match` over `Topic`)."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Holding:
+    """"What are you holding?" / "Are you holding the red block?" (`thing`: the one asked about, if any)."""
+
+    thing: str | None = None
+    yes_no: bool = False
+
+
+@dataclass(frozen=True)
+class WhereIs:
+    """"Where is the red block?" / "Where are the boxes?": the things the words fit."""
+
+    things: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class WhereAmI:
+    """"Where are you?"."""
+
+
+@dataclass(frozen=True)
+class OnPlace:
+    """"What's on the Alpha desk?" / "Is the plate empty?"."""
+
+    place: str
+
+
+@dataclass(frozen=True)
+class HowMany:
+    """"How many blocks are on the Alpha desk?" (`things`: those the noun fits; `place` None: anywhere);
+    yes_no: "Is there a box on the blue table?"."""
+
+    things: tuple[str, ...]
+    noun: str  # the noun as said, for the answer ("blocks")
+    place: str | None = None
+    yes_no: bool = False
+
+
+@dataclass(frozen=True)
+class IsOn:
+    """"Is the red block on the Alpha desk?" / "Are you at the Beta desk?" (`thing` "robot")."""
+
+    thing: str
+    place: str
+
+
+@dataclass(frozen=True)
+class Doing:
+    """"What are you doing?"."""
+
+
+@dataclass(frozen=True)
+class Next:
+    """"What will you do next?"."""
+
+
+@dataclass(frozen=True)
+class Asked:
+    """"What did I ask you to do?"."""
+
+
+@dataclass(frozen=True)
+class MealFoods:
+    """"What's in meal two?"."""
+
+    meal: str
+
+
+@dataclass(frozen=True)
+class Abilities:
+    """"What can you do?"."""
+
+
+@dataclass(frozen=True)
+class WhyStopped:
+    """"Why did you stop?"."""
+
+
+@dataclass(frozen=True)
+class NotSeen:
+    """A question about something the world does not have: the reply says so ("I don't see a green desk.")."""
+
+    reply: str
+
+
+Topic = (Holding | WhereIs | WhereAmI | OnPlace | HowMany | IsOn | Doing | Next | Asked | MealFoods | Abilities
+         | WhyStopped | NotSeen)
