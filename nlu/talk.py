@@ -7,7 +7,8 @@ from nlu.lexicon import SKIPPED_KINDS, Token, is_verb, known_english, split_word
 
 # Kinds of token that name something of the task: a thing, place, direction, number, meal, tool or action.
 TASK_KINDS = frozenset({"NAME", "NOUN", "ADJ", "OTHER", "DIRECTION", "UP", "DOWN", "NUM", "ONE", "GENERIC", "STEP", "MEAL",
-                        "FOOD", "PRONOUN", "SOMETHING"}) | frozenset(k for k, _ in W.VERBS.values())
+                        "FOOD", "PRONOUN", "SOMETHING"}) | frozenset(k for k, _ in W.VERBS.values()) \
+    | frozenset(W.MOTION_WORDS.values()) - {"DET", "THROUGH", "AROUND"}  # "turn to face north" is no talk
 # Editing terms and the words that work like them: an utterance with one of these rejects something.
 EDIT_LIKE = frozenset(W.EDITING_KINDS)
 # Words after which an unknown word fills the slot of a thing or place ("the flibber desk").
