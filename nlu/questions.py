@@ -1,178 +1,269 @@
-"""Questions about the world and the task, read from the way people ask them: one table of forms per topic, each
-form a pattern whose named groups are phrases grounded like any slot ("where is the red one?")."""
+"""Questions about the world and the task, read the way people ask them: chatty or terse, with the question in
+any clause ("I always lose track, so how many blocks are on it?"), in any word order ("milk on plate?", "you are
+where now?"). A question is found by its cue words (one table, `CUES`), and what it is about by the things and
+places it names, grounded like any slot."""
 from __future__ import annotations
 
 import re
-from typing import Callable
+from dataclasses import dataclass
 
 from nlu import topics as T
 from nlu.context import Context
-from nlu.lexicon import Lexicon
+from nlu.lexicon import Lexicon, Token
 from nlu.parser import parse
 from nlu.reference import resolve
 from nlu.semantics import Fragment, Problem, Question
 
-# Contractions and chat spellings, expanded before the forms are tried ("what's on it?", "wat r u doing").
-_SPELLINGS = {"what's": "what is", "whats": "what is", "where's": "where is", "wheres": "where is", "how's": "how is",
-              "what're": "what are", "who's": "who is", "you're": "you are", "youre": "you are", "r": "are",
-              "u": "you", "ya": "you", "wat": "what", "wot": "what", "whatcha": "what are you", "isn't": "is not",
-              "aren't": "are not", "arent": "are not", "didn't": "did not", "i've": "i have", "haven't": "have not",
-              "what've": "what have", "gonna": "going to", "ur": "your", "there's": "there is", "theres": "there is"}
-# Openings and closings that ask nothing themselves ("robot, can you tell me where the red block is?").
-_AROUND = re.compile(r"^(?:(?:hey|hi|ok|okay|so|um|uh|and|but|wait|excuse me|sorry|robot|please|quick question|"
-                     r"just wondering|tell me|can you tell me|could you tell me|would you tell me|do you know|"
-                     r"i wonder|i was wondering|any idea)[, ]+)*|(?:[, ]+(?:please|now|right now|at the moment|"
-                     r"currently|exactly|then|again|robot|buddy|mate|dear|love|thanks))+$")
-_HOLD = r"(?:holding|carrying|gripping|grasping|clutching|have in your (?:hand|hands|gripper|claw)|got in your (?:hand|gripper))"
-_HAND = r"(?:hand|hands|gripper|grip|claw|grabber)"
-_BE = r"(?:is|are)"
-_ON = r"(?:on|in|at|on top of|inside)"
+# Contractions and chat spellings, expanded before the cues are looked for ("what's on it?", "wat r u doin").
+_SPELLINGS = {"what's": "what is", "whats": "what is", "wuts": "what is", "wut": "what", "where's": "where is",
+              "wheres": "where is", "how's": "how is", "what're": "what are", "who's": "who is", "you're": "you are",
+              "youre": "you are", "r": "are", "u": "you", "ya": "you", "wat": "what", "wot": "what", "doin": "doing",
+              "whatcha": "what are you", "isn't": "is not", "aren't": "are not", "arent": "are not",
+              "didn't": "did not", "i've": "i have", "haven't": "have not", "what've": "what have", "ur": "your",
+              "where've": "where have", "there's": "there is", "theres": "there is", "rn": "now", "y/n": "yes or no",
+              "gonna": "going to", "watcha": "what are you", "whats's": "what is"}
 
-
-def _holding(m: re.Match[str], g: _Grounder) -> T.Topic:
-    thing = m.groupdict().get("thing")
-    if thing is None or thing in ("anything", "something", "any thing", "stuff"):
-        return T.Holding(yes_no=thing is not None)
-    found = g(thing, "object")
-    return found if isinstance(found, T.NotSeen) else T.Holding(found[0], yes_no=True)
-
-
-def _where(m: re.Match[str], g: _Grounder) -> T.Topic:
-    thing = m["thing"]
-    if thing in ("you", "you now", "you right now", "you at", "your position"):
-        return T.WhereAmI()
-    found = g(thing, "any")
-    return found if isinstance(found, T.NotSeen) else T.WhereIs(found)
-
-
-def _on_place(m: re.Match[str], g: _Grounder) -> T.Topic:
-    found = g(m["place"], "any")
-    if isinstance(found, T.NotSeen):
-        return found
-    return T.MealFoods(found[0]) if found[0] in g.meals else T.OnPlace(found[0])
-
-
-def _how_many(m: re.Match[str], g: _Grounder, yes_no: bool = False) -> T.Topic:
-    noun = m["kind"].strip()
-    place = m.groupdict().get("place")
-    at = g(place, "location") if place else None
-    if isinstance(at, T.NotSeen):
-        return at
-    things = g.all_things() if noun.split()[-1] in _ANY_THING else g(noun, "object")
-    if isinstance(things, T.NotSeen):
-        return things
-    return T.HowMany(things, noun, at[0] if at else None, yes_no)
-
-
-def _is_on(m: re.Match[str], g: _Grounder) -> T.Topic:
-    place = g(m["place"], "location")
-    if isinstance(place, T.NotSeen):
-        return place
-    thing = g(m["thing"], "object")
-    return thing if isinstance(thing, T.NotSeen) else T.IsOn(thing[0], place[0])
-
-
-def _robot_at(m: re.Match[str], g: _Grounder) -> T.Topic:
-    place = g(m["place"], "location")
-    return place if isinstance(place, T.NotSeen) else T.IsOn("robot", place[0])
-
-
-def _fixed(topic: T.Topic) -> Callable[[re.Match[str], _Grounder], T.Topic]:
-    return lambda m, g: topic
-
-
-_ANY_THING = ("things", "objects", "items", "stuff", "thing", "object", "item")
-
-
-# Each topic's forms, tried in order on the whole question (expanded, lower case, without its "?").
-FORMS: tuple[tuple[str, Callable[[re.Match[str], _Grounder], T.Topic]], ...] = (
-    (rf"what (?:are you|you are|is it you are|do you have|have you got|you have|you got|thing are you) {_HOLD}", _fixed(T.Holding())),
-    (rf"what (?:is|are|do you have|have you got|you have|you got|have you) (?:in|inside) your {_HAND}", _fixed(T.Holding())),
-    (r"what (?:do you have|have you got|you got|are you holding onto)", _fixed(T.Holding())),
-    (rf"(?:is|are) your {_HAND} (?:empty|free|full)", _fixed(T.Holding(yes_no=True))),
-    (rf"(?:are you|you are|are you still) {_HOLD} (?P<thing>.+?)", _holding),
-    (rf"(?:do you have|have you got|you have|you got|do you still have) (?P<thing>.+?)(?: in your {_HAND})?", _holding),
-    (rf"is (?P<thing>.+?) in your {_HAND}", _holding),
-    (r"what (?:are you|you are|are you currently|are you busy) (?:doing|up to|working on|busy with)", _fixed(T.Doing())),
-    (r"what is your (?:task|job|current task|plan|goal)|where are you (?:going|headed|heading|off to)|what is going on"
-     r"|are you (?:busy|done|finished|working|free|idle|ready|doing anything|still going)|how is it going", _fixed(T.Doing())),
-    (r"what (?:will you do|are you going to do|are you doing|do you do|comes|happens|is|will you do after (?:this|that)) next"
-     r"|what is (?:next|after (?:this|that)|left|waiting|queued|on your list)|what (?:else )?(?:do you have|have you got|is there) (?:left )?to do",
-     _fixed(T.Next())),
-    (r"what (?:did|have) i (?:ask|asked|tell|told|say|said|want|wanted)(?: you)?(?: to do)?(?: last| just now)?"
-     r"|what (?:was|is) (?:my|the) (?:last )?(?:instruction|command|request|order|task)", _fixed(T.Asked())),
-    (r"what (?:can|could|do|are) you (?:do|able to do|good at|understand)|what (?:can|should|could|do) i "
-     r"(?:say|ask|tell you|ask you to do|do with you)|how do i (?:use|talk to) you|what are your (?:skills|abilities|commands)"
-     r"|what (?:commands|words|things|orders) (?:do you|can you) (?:understand|know|do)|help(?: me)?", _fixed(T.Abilities())),
-    (r"why (?:did you|have you|are you|do you)(?: just)? (?:stop|stopped|stopping|wait|waiting|not moving|pause|paused|halt|halted)"
-     r"|why (?:are not|did not|do not|have not) you (?:move|moving|go|going|doing anything|finish|finished)|what (?:is wrong|happened)",
-     _fixed(T.WhyStopped())),
-    (r"where (?:are you|you are)(?: now| right now| at)?|what is your (?:position|location)|where do you stand", _fixed(T.WhereAmI())),
-    (r"how many (?P<kind>[a-z ]+?) (?:are|is) (?:there )?(?:on|in|at|on top of) (?P<place>.+?)", _how_many),
-    (r"how many (?P<kind>[a-z ]+?) (?:does|do|can) (?P<place>.+?) (?:have|hold|carry)", _how_many),
-    (r"how many (?P<kind>[a-z ]+?)(?: (?:are there|do you see|can you see|are left|do you know|exist|are there in all|"
-     r"are there altogether|have we got|do we have|are in the world|there are))?", _how_many),
-    (rf"(?:is|are) there (?:a|an|any) (?P<kind>[a-z ]+?) {_ON} (?P<place>.+?)", lambda m, g: _how_many(m, g, True)),
-    (rf"(?:is|are) there (?:anything|something|stuff) {_ON} (?P<place>.+?)", _on_place),
-    (rf"what(?: things| objects| stuff| else)? (?:is|are)(?: there)? (?:left )?{_ON} (?P<place>.+?)", _on_place),
-    (rf"what (?:do you see|can you see|lies|sits|is sitting|is lying|is left|have you put|did you put|goes|belongs) {_ON} (?P<place>.+?)", _on_place),
-    (rf"what {_ON} (?P<place>.+?)", _on_place),
-    (r"what (?:is|are|does) (?P<place>meal .+?)(?: made of| have| contain| consist of| include| again)?", _on_place),
-    (r"(?:is|are) (?P<place>.+?) (?:empty|clear|free|full)", _on_place),
-    (rf"(?:are you|you are) (?:at|near|by|in|next to) (?P<place>.+?)", _robot_at),
-    (rf"(?:is|are) (?P<thing>.+?) (?:still )?{_ON} (?P<place>.+?)", _is_on),
-    (rf"where (?:is|are|did you (?:put|leave|place|take)|have you (?:put|left|placed|taken)|can i find|do i find|would i find|"
-     rf"should i look for) (?P<thing>.+?)", _where),
-    (rf"where (?P<thing>.+?) (?:is|are|went|ended up|has gone|have gone)", _where),
+# The cues of each topic, first match wins; each a pattern searched in a clause (expanded, lower case).
+CUES: tuple[tuple[str, str], ...] = (
+    ("abilities", r"\b(?:capabilities|abilities|skills|what (?:sort|sorts|kind|kinds|type|types) of (?:things|stuff|jobs)"
+                  r"|what (?:can|could|would|do|are) you (?:do|able|good at|make)|what (?:can|could|should|may) i ask"
+                  r"|(?:things|stuff) (?:can|could) (?:you do|i ask)|what (?:can|could) i (?:say|tell you|get you to do)"
+                  r"|what you can do|how do i use you|list (?:your )?(?:commands|abilities|capabilities))\b"),
+    ("asked", r"\b(?:(?:what|which)\b.*\b(?:i|we) (?:ask|asked|asking|tell|told|say|said|gave|give|want|wanted|request)"
+              r"|(?:last|previous|latest|current) (?:command|instruction|order|request|thing i asked)"
+              r"|remind me what|what (?:was |were )?(?:you|i) (?:was |were )?(?:told|asked)|instruction received"
+              r"|what did you hear)\b"),
+    ("meal", r"\bmeal\b"),
+    ("holding", r"\b(?:holding|carrying|gripping|grasping|clutching|hold of|got hold|in (?:your|you) (?:hand|hands|gripper"
+                r"|grip|claw)|your (?:hand|hands|gripper|grip|claw)|hands? (?:empty|free|full))\b"),
+    ("how_many", r"\b(?:how many|how much|number of|count of|count the|total of)\b"),
+    ("where", r"\b(?:where|whereabouts|location|position)\b"),
+    ("why_stopped", r"\bwhy\b.*\b(?:stop|stopped|stopping|wait|waiting|pause|paused|halt|halted|not moving|not going"
+                    r"|stand still|standing still)\b|\bwhat (?:is wrong|happened|went wrong)\b"),
+    ("next", r"\bnext\b|\bafter (?:this|that)\b|\b(?:left|queued|waiting|still) to do\b|\bon your list\b"),
+    ("doing", r"\b(?:doing|up to|busy|working on|what is going on|your (?:task|job|plan))\b"),
+    ("on_place", r"\b(?:what|anything|something|contents|content|list|empty|bare|clear|stuff|objects|things|items)\b"),
+    ("is_on", r"\b(?:on|at|in|near|by)\b"),
 )
-_COMPILED = tuple((re.compile(form), read) for form, read in FORMS)
+_COMPILED = tuple((name, re.compile(cue)) for name, cue in CUES)
+_WH = re.compile(r"\b(?:what|where|which|how|whereabouts|why)\b")
+_ASKS = re.compile(r"^(?:is|are|do|does|did|have|has|was|were|am|any|anything)\b|\b(?:yes or no|right|correct|yet)$"
+                   r"|\b(?:tell me|remind me|confirm|wondering|know|contents|capabilities|abilities|location|position"
+                   r"|list|last (?:command|instruction|order|request))\b")
+# Verbs that name no request in a question ("your hand", "how many places", "what does it contain").
+_NOT_ACTS = frozenset({"hand", "hold", "place", "contain", "have", "carry", "grip", "grasp", "clutch", "got"})
+_OPENING = re.compile(r"^(?:(?:yo|hey|hi|so|ok|okay|um|uh|hmm|and|but|oh|well|robot|sorry|excuse me|please) )+")
+_EMPTY = re.compile(r"\b(?:empty|bare|clear|free)\b")
+# Kinds of token a phrase naming a thing or place is made of.
+_PHRASE_KINDS = frozenset({"DET", "ADJ", "NAME", "NOUN", "FOOD", "OTHER", "MEAL", "NUM", "NUMBER", "ONE", "GENERIC"})
+_ROBOT = re.compile(r"\b(?:you|yourself)\b")
+
+
+@dataclass(frozen=True)
+class _Clause:
+    words: str  # expanded, lower case
+    asked: bool  # it ended with "?"
 
 
 def expanded(text: str) -> str:
-    """The question as the forms read it: lower case, contractions expanded, without what asks nothing."""
-    words = re.findall(r"[a-z0-9']+", text.lower().replace("’", "'"))
-    plain = " ".join(_SPELLINGS.get(w, w) for w in words)
-    return _AROUND.sub("", plain).strip()
+    words = re.findall(r"[a-z0-9'/]+", text.lower().replace("’", "'"))
+    return " ".join(_SPELLINGS.get(w, w) for w in words)
+
+
+def _clauses(text: str) -> list[_Clause]:
+    """The clauses of `text`, the last first: the question mostly ends what a person says."""
+    parts = re.findall(r"[^.!?;,]+[.!?;,]*", text.lower())
+    out = sorted(reversed([_Clause(_OPENING.sub("", expanded(p)), "?" in p) for p in parts if expanded(p)]),
+                 key=lambda c: not c.asked)
+    return out + [_Clause(_OPENING.sub("", expanded(text)), "?" in text)] if len(out) > 1 else out
 
 
 def read_question(text: str, lexicon: Lexicon, ctx: Context) -> Question | None:
-    """The question `text` asks about the world or the task, or None when it asks none the forms know."""
-    said = expanded(text)
-    for form, read in _COMPILED:
-        m = form.fullmatch(said)
-        if m is not None:
-            return Question(read(m, _Grounder(lexicon, ctx)))
+    """The question `text` asks about the world or the task, or None when it asks none (a request, "can you
+    put the red block on the desk?", is no question)."""
+    ground = _Grounder(lexicon, ctx)
+    fallback: T.Topic | None = None
+    for clause in _clauses(text):
+        topic = _topic(clause, ground)
+        if isinstance(topic, T.NotSeen):
+            fallback = fallback or topic
+        elif topic is not None:
+            return Question(topic)
+    return Question(fallback) if fallback is not None else None
+
+
+def _topic(clause: _Clause, ground: _Grounder) -> T.Topic | None:
+    said = clause.words
+    tokens = ground.lexicon.tag(said)
+    acts = any(t.kind.startswith("V_") and t.text not in _NOT_ACTS for t in tokens)  # a request names what to do
+    asks = clause.asked or bool(_WH.search(said)) or bool(_ASKS.search(said))
+    if not asks or (acts and not _WH.search(said)):
+        return None  # "could you put the cup on the shelf?", "can you deliver meal two?": requests
+    mentions = ground.mentions(tokens)
+    for name, cue in _COMPILED:
+        if not cue.search(said):
+            continue
+        topic = _READERS[name](said, mentions, ground)
+        if topic is not None:
+            return topic
     return None
 
 
+@dataclass(frozen=True)
+class _Mentions:
+    things: tuple[tuple[str, ...], ...]  # each phrase naming things (several when it fits several), in order
+    places: tuple[tuple[str, ...], ...]
+    meals: tuple[str, ...]
+    missing: T.NotSeen | None  # a phrase that names nothing in the world
+    at: tuple[tuple[str, ...], ...] = ()  # the places named after "on", "at" or "in"
+
+
+def _abilities(said: str, m: _Mentions, g: _Grounder) -> T.Topic | None:
+    return T.Abilities()
+
+
+def _asked(said: str, m: _Mentions, g: _Grounder) -> T.Topic | None:
+    return T.Asked()
+
+
+def _meal(said: str, m: _Mentions, g: _Grounder) -> T.Topic | None:
+    return T.MealFoods(m.meals[0]) if m.meals else m.missing
+
+
+def _holding(said: str, m: _Mentions, g: _Grounder) -> T.Topic | None:
+    yes_no = bool(_ASKS.search(said)) and not re.search(r"\bwhat\b", said)
+    if m.things:
+        return T.Holding(m.things[0][0], yes_no=True)
+    return T.Holding(yes_no=yes_no, empty=bool(_EMPTY.search(said)))
+
+
+def _how_many(said: str, m: _Mentions, g: _Grounder) -> T.Topic | None:
+    after = re.search(r"\b(?:how many|how much|number of|count of|count the|total of)((?: [a-z]+){1,3})", said)
+    nouns = after.group(1).split() if after else []
+    noun, things = next(((w, g.of_noun(w)) for w in nouns if g.of_noun(w) is not None), (None, None))
+    if noun is None or things is None:
+        return m.missing or T.NotSeen("How many of what? Name a kind of thing, like the blocks.")
+    place = m.at[0][0] if m.at else None
+    return T.HowMany(things, noun, place)
+
+
+def _where(said: str, m: _Mentions, g: _Grounder) -> T.Topic | None:
+    if m.things:
+        return T.WhereIs(m.things[0])
+    if m.places and not _ROBOT.search(said):
+        return T.WhereIs(m.places[0])
+    if _ROBOT.search(said) or re.search(r"\b(?:position|location)\b", said):
+        return T.WhereAmI()
+    return m.missing  # "where can I find it?" with nothing named: another clause may name it
+
+
+def _doing(said: str, m: _Mentions, g: _Grounder) -> T.Topic | None:
+    return T.Doing()
+
+
+def _on_place(said: str, m: _Mentions, g: _Grounder) -> T.Topic | None:
+    if m.things or not m.places:
+        return m.missing if not m.things and not m.places else None
+    empty = bool(_EMPTY.search(said))
+    any_at = bool(re.search(r"\b(?:anything|something|any)\b", said))
+    return T.OnPlace(m.places[0][0], asks="empty" if empty else "any" if any_at else "what")
+
+
+def _is_on(said: str, m: _Mentions, g: _Grounder) -> T.Topic | None:
+    if not m.places:
+        return m.missing
+    if m.things:
+        return T.IsOn(m.things[0][0], m.places[0][0])
+    return T.IsOn("robot", m.places[0][0]) if _ROBOT.search(said) else None
+
+
+_READERS = {"why_stopped": lambda said, m, g: T.WhyStopped(), "next": lambda said, m, g: T.Next(),
+            "abilities": _abilities, "asked": _asked, "meal": _meal, "holding": _holding, "how_many": _how_many,
+            "where": _where, "doing": _doing, "on_place": _on_place, "is_on": _is_on}
+
+
 class _Grounder:
-    """A phrase of a question to the things it names, as a slot of an instruction is grounded."""
+    """Phrases of a question to the things they name, as a slot of an instruction is grounded."""
 
     def __init__(self, lexicon: Lexicon, ctx: Context) -> None:
         self.lexicon, self.ctx = lexicon, ctx
-        self.meals = frozenset(e.symbol for e in lexicon.entities if e.sem_type == "meal")
-        self.kinds = frozenset(k for e in lexicon.entities for k in (e.kind, *e.synonyms))
+        self.kinds = {k: e.kind for e in lexicon.entities for k in (e.kind, *e.synonyms)}
 
-    def __call__(self, phrase: str, sem_type: str) -> tuple[str, ...] | T.NotSeen:
-        words = " ".join(self._singular(w) for w in re.sub(r"^(?:the|a|an|any|your|my|our|that|this|these|those) (?=.)",
-                                                            "the ", phrase).split())
-        tokens = self.lexicon.tag(words)
-        parsed = parse(words, tokens, self.lexicon)
-        unknown = [t.text for t in tokens if t.kind == "UNKNOWN"]
-        if unknown or not isinstance(parsed, Fragment):
-            return T.NotSeen(f"I don't know the word '{unknown[0]}'." if unknown else f"I don't know what '{phrase}' is.")
-        found = resolve(parsed.part.ref, sem_type, self.lexicon.entities, self.ctx.discourse)
+    def mentions(self, tokens: list[Token]) -> _Mentions:
+        things: list[tuple[str, ...]] = []
+        places: list[tuple[str, ...]] = []
+        at: list[tuple[str, ...]] = []
+        meals: list[str] = []
+        missing: T.NotSeen | None = None
+        named: list[tuple[str, ...]] = []
+        for span, after_on in _spans(tokens):
+            # "The socket, where can I find it?": "it" is what the question named before it
+            found = named[-1] if named and [t.text for t in span] == ["it"] else self._ground(span)
+            if found is None or isinstance(found, T.NotSeen):
+                missing = missing or found
+                continue
+            named.append(found)
+            types = {e.sem_type for e in self.lexicon.entities if e.symbol in found}
+            (meals.extend(found) if types == {"meal"} else places.append(found) if types == {"location"}
+             else things.append(found))
+            at += [found] if types == {"location"} and after_on else []
+        return _Mentions(tuple(things), tuple(places), tuple(meals), missing, tuple(at))
+
+    def _ground(self, span: list[Token]) -> tuple[str, ...] | T.NotSeen | None:
+        """What the longest start of `span` that reads as a phrase names ("meal 3" of "meal 3 container")."""
+        if [t.text for t in span] == ["it"]:
+            latest = self.ctx.discourse.latest("any")
+            return (latest.symbol,) if latest is not None else None
+        unknown = [t.text for t in span if t.kind == "UNKNOWN"]
+        if unknown:  # "where is the green desk?"
+            return T.NotSeen(f"I don't know the word '{unknown[0]}'.")
+        if span[0].kind != "DET":  # "milk on plate?": a bare name is a phrase too
+            span = [Token("DET", "the"), *span]
+        for end in range(len(span), 1, -1):
+            words = " ".join(t.text for t in span[:end])
+            parsed = parse(words, span[:end], self.lexicon)
+            if isinstance(parsed, Fragment):
+                break
+        else:
+            return None
+        found = resolve(parsed.part.ref, "any", self.lexicon.entities, self.ctx.discourse)
         if isinstance(found, Problem):
             return tuple(found.candidates) if found.candidates else T.NotSeen(found.reply)
         return (found.symbol,)
 
-    def _singular(self, word: str) -> str:
-        """A kind's plural as its kind ("blocks", "boxes", "batteries"), so a question about many is grounded."""
-        for singular in (word[:-1], word[:-2], word[:-3] + "y"):
-            if word.endswith("s") and singular in self.kinds:
-                return singular
-        return word
+    def of_noun(self, noun: str) -> tuple[str, ...] | None:
+        """What a noun counts: a kind's things ("blocks", "bins"), or every thing, food, tool or place."""
+        wanted = _GENERIC.get(noun)
+        if wanted is not None:
+            return tuple(e.symbol for e in self.lexicon.entities if e.sem_type in wanted)
+        kind = next((self.kinds[s] for s in (noun, noun[:-1], noun[:-2], noun[:-3] + "y") if s in self.kinds), None)
+        return tuple(e.symbol for e in self.lexicon.entities if e.kind == kind) if kind else None
 
-    def all_things(self) -> tuple[str, ...]:
-        """Every thing that can be picked up or lies somewhere: what "things" counts."""
-        return tuple(e.symbol for e in self.lexicon.entities if e.sem_type not in ("location", "meal"))
+
+_GENERIC = {**{w: ("object", "tool", "food", "workpiece") for w in ("things", "thing", "objects", "object", "items",
+                                                                       "item", "stuff")},
+            **{w: ("food",) for w in ("food", "foods", "foodstuffs")}, **{w: ("tool",) for w in ("tools", "tool")},
+            **{w: ("location",) for w in ("places", "place", "locations", "spots", "destinations")}}
+
+
+def _spans(tokens: list[Token]) -> list[tuple[list[Token], bool]]:
+    """The runs of tokens that can name a thing or place ("the alpha table", "meal 3", "it"), each with whether
+    it follows "on", "at" or "in" (a place asked about)."""
+    spans: list[tuple[list[Token], bool]] = []
+    current: list[Token] | None = None
+    before = ""
+    for t in tokens:
+        if t.kind in _PHRASE_KINDS or (t.kind == "UNKNOWN" and current and current[-1].kind in ("DET", "ADJ", "NAME")):
+            if current is None:
+                current = []
+                spans.append((current, before in _ON_WORDS))
+            current.append(t)
+        else:
+            current = None
+            if t.kind == "PRONOUN" and t.text == "it":
+                spans.append(([t], before in _ON_WORDS))
+        before = t.text
+    return [(s, on) for s, on in spans if any(t.kind not in ("DET", "NUMBER", "GENERIC", "ONE") for t in s)]
+
+
+_ON_WORDS = frozenset({"on", "at", "in", "inside", "near", "by", "of"})

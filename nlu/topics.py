@@ -7,10 +7,12 @@ from dataclasses import dataclass
 
 @dataclass(frozen=True)
 class Holding:
-    """"What are you holding?" / "Are you holding the red block?" (`thing`: the one asked about, if any)."""
+    """"What are you holding?" / "Are you holding the red block?" (`thing`: the one asked about, if any) / "Is
+    your hand empty?" (`empty`: yes means nothing is held)."""
 
     thing: str | None = None
     yes_no: bool = False
+    empty: bool = False
 
 
 @dataclass(frozen=True)
@@ -27,9 +29,10 @@ class WhereAmI:
 
 @dataclass(frozen=True)
 class OnPlace:
-    """"What's on the Alpha desk?" / "Is the plate empty?"."""
+    """"What's on the Alpha desk?" / "Is the plate empty?" (`asks` "empty") / "Anything on the farm?" ("any")."""
 
     place: str
+    asks: str = "what"
 
 
 @dataclass(frozen=True)

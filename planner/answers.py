@@ -16,6 +16,10 @@ def answer_question(topic: T.Topic, scene: Scene, talk: Conversation, entities: 
     facts, name = scene.at.facts, _namer(scene.labels)
     held = [f[2] for f in facts if f[:2] == ("holding", "robot")]
     match topic:
+        case T.Holding(thing=None, yes_no=True, empty=empty):
+            if held:
+                return f"{'No' if empty else 'Yes'}, I am holding {name(held[0])}."
+            return f"{'Yes' if empty else 'No'}, my hand is empty."
         case T.Holding(thing=None):
             return f"I am holding {name(held[0])}." if held else "Nothing; my hand is empty."
         case T.Holding(thing=thing):
@@ -26,9 +30,12 @@ def answer_question(topic: T.Topic, scene: Scene, talk: Conversation, entities: 
             return " ".join(_where(t, scene) for t in things)
         case T.WhereAmI() | T.Doing():
             return _doing(topic, scene, talk)
-        case T.OnPlace(place=place):
+        case T.OnPlace(place=place, asks=asks):
             there = _on(place, facts)
-            return f"On {name(place)}: {_listed(there, name)}." if there else f"Nothing is on {name(place)}."
+            yes, no = ("No", "Yes") if asks == "empty" else ("Yes", "No")
+            lead = "" if asks == "what" else f"{yes if there else no}: " if there else f"{no}, "
+            return f"{lead}On {name(place)}: {_listed(there, name)}." if there else \
+                f"{lead}{'n' if lead else 'N'}othing is on {name(place)}."
         case T.HowMany():
             return _how_many(topic, scene)
         case T.IsOn(thing="robot", place=place):
@@ -105,6 +112,9 @@ def _doing(topic: T.WhereAmI | T.Doing, scene: Scene, talk: Conversation) -> str
         return f"{said[:-1]}, but I am waiting for you: {_why_stopped(scene, talk)}"
     if about == "what" and scene.current is None and talk.lesson is not None:
         return f"I am learning how to {talk.lesson.phrase}."
+    held = [f[2] for f in scene.at.facts if f[:2] == ("holding", "robot")]
+    if about == "what" and scene.current is None and held:
+        return f"Nothing right now; I am holding {scene.labels.get(held[0], held[0])}."
     return said
 
 

@@ -23,7 +23,7 @@ def _ask(world: str, setup: list[str], question: str) -> str:
     (["Put the red block on the Beta desk."], "where's the red block now?", "on the Beta desk", "Alpha"),
     (["Put the red block on the Beta desk."], "can you tell me where the red block is", "on the Beta desk", ""),
     (["Put the red block on the Beta desk."], "whats on the beta desk", "blue block and the red block", ""),
-    (["Put the red block on the Beta desk."], "Is the Alpha desk empty?", "Nothing is on the Alpha desk", ""),
+    (["Put the red block on the Beta desk."], "Is the Alpha desk empty?", "Yes, nothing is on the Alpha desk", ""),
     (["Put the red block on the Beta desk."], "how many blocks are on the Beta desk?", "Two blocks", ""),
     ([], "How many blocks are there altogether?", "two blocks", ""),
     ([], "is the red block on the beta desk?", "No. The red block is on the Alpha desk", ""),
