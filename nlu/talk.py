@@ -88,4 +88,4 @@ def small_talk(text: str) -> str:
     for phrases, reply in W.SMALL_TALK:
         if any(f" {p} " in said for p in phrases):
             return reply
-    return "OK."
+    return W.TALK_ACK

@@ -5,6 +5,7 @@ from dataclasses import replace
 from typing import assert_never
 
 from nlu import talk
+from nlu.answering import answer, by_order, picks_by_order
 from nlu.asides import mark_asides
 from nlu import words as W
 from nlu.context import Context
@@ -40,6 +41,10 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
     edit = lesson_edit(text) if ctx.teaching else None
     if edit is not None:  # "scratch that last step": the policy edits the lesson (and undoes what it did)
         reading.utterance = edit
+        return reading
+    text = by_order(text, ctx.question, lexicon) or text  # "the second": of the things just offered, by its name
+    if picks_by_order(text):
+        reading.problem = Problem("I did not offer a choice: which one do you mean? Say its name.")
         return reading
     frame = read_lesson(text, lexicon, ctx) or read_question(text, lexicon, ctx)
     if frame is not None:  # a lesson opened, ended or said whole, "do it again", a question: the policy acts on it
@@ -363,22 +368,6 @@ def _swap_meal(ctx: Context, meal: Arg | None, swaps: tuple[tuple[str, str], ...
         if old is not None:
             reading.corrects, reading.part = old, i
     return got
-
-
-def answer(question: Problem, part: Arg, lexicon: Lexicon, ctx: Context) -> Instruction | Problem:
-    """The answer to "Which block do you mean: ...?" picks among the things the question named."""
-    assert question.pending is not None
-    ins, i = question.pending
-    slot = ins.args[i]
-    found = resolve(part.ref, slot.sem_type, lexicon.entities, ctx.discourse, head=slot.ref.head,
-                    among=question.candidates)
-    if isinstance(found, Problem):
-        # Not one of those named: the person may have changed their mind ("Actually, the arch one").
-        found = resolve(part.ref, slot.sem_type, lexicon.entities, ctx.discourse, head=slot.ref.head)
-    if isinstance(found, Problem):
-        return replace(found, pending=question.pending, corrects=question.corrects,
-                       candidates=found.candidates or question.candidates)
-    return resolve_instruction(ins, lexicon, ctx, {}, keep={i: found.symbol})
 
 
 def _refuse_unfit_tool(reading: Reading, lexicon: Lexicon) -> None:

@@ -9,6 +9,7 @@ from nlu import semantics as U
 from nlu.lexicon import Lexicon
 from nlu.semantics import Instruction, Reading
 from nlu.talk import small_talk
+from nlu.words import TALK_ACK
 from nlu.understand import ASK_INSTEAD
 from nlu.confirm import answer_of
 from planner import lessons, teaching
@@ -77,10 +78,10 @@ def remark(kind: str, text: str, seen: tuple[str, ...] | None, labels: Mapping[s
 
 def _small_talk(reading: Reading, scene: Scene) -> str:
     reply = small_talk(reading.said)
-    if reply == "OK." and reading.unknown:
+    if reply == TALK_ACK and reading.unknown:
         # "OK." is a promise: talk with a word the robot does not know ("please do a dogleg") is not agreed to
         return f"I don't know the word '{reading.unknown[0]}'."
-    if reading.question and reply == "OK.":
+    if reading.question and reply == TALK_ACK:
         # "Are you going to the Alpha desk?": what it can say is what it is doing
         doing = f" {answer('what', scene.current.description, scene.at.facts, scene.labels, scene.robot)}" \
             if scene.current else ""

@@ -216,7 +216,7 @@ def test_a_guess_is_said_once_and_a_word_that_fills_no_slot_is_skipped():
 
 @pytest.mark.parametrize("text, reply", [
     ("Sorry, my phone rang.", "No problem."), ("Hello!", "Hello."), ("Thanks a lot.", "You're welcome."),
-    ("How are you?", "I'm fine, thank you."), ("Okay.", "OK."),
+    ("How are you?", "I'm fine, thank you."), ("Okay.", "Mm-hm."),
 ])
 def test_small_talk_gets_a_short_reply_and_the_task_goes_on(text, reply):
     s, replies = said("office", "Go to the Beta desk.", text)

@@ -61,3 +61,21 @@ def test_asking_while_a_task_runs_answers_and_the_task_goes_on():
     s.run_until_idle(120)
     assert ("on", "red_block", "beta_desk") in s.facts()
     assert "I finished what you asked" in " ".join(s.say("why did you stop?"))
+
+
+@pytest.mark.parametrize("said, held", [("the second", "blue_block"), ("the first one", "red_block"),
+                                        ("no, the last one please", "blue_block"), ("number two", "blue_block")])
+def test_an_order_answers_which_one_from_the_list_just_offered(said, held):
+    s = Session("office")
+    assert s.say("Pick up the block.") == ["Which block do you mean: the red block or the blue block?"]
+    assert s.say(said) == ["OK."]
+    s.run_until_idle(120)
+    assert ("holding", "robot", held) in s.facts()
+
+
+def test_an_order_with_no_choice_offered_and_talk_are_never_ok():
+    s = Session("office")
+    assert s.say("the second one") == ["I did not offer a choice: which one do you mean? Say its name."]
+    assert s.say("hmm, I see") == ["Mm-hm."]
+    assert s.say("okay") == ["Mm-hm."]
+    assert s.idle()
