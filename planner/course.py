@@ -8,6 +8,7 @@ from typing import Protocol
 from planner.domain import Domain
 from planner.strips import Fact, Goal, GroundAction
 from planner.undo import Corrected, undo_for
+from planner.script_course import fit
 
 
 class Planner(Protocol):
@@ -55,8 +56,8 @@ def plan_course(state: frozenset[Fact], goal: Goal, given: tuple[GroundAction, .
 def _own(state: frozenset[Fact], goal: Goal, given: tuple[GroundAction, ...] | None,
          planner: Planner) -> tuple[GroundAction, ...] | None:
     """The task's own steps from `state`: the given ones, or the planner's; None when there are none."""
-    if given is not None:
-        return given
+    if given is not None:  # a script's steps, with what makes each possible from here
+        return fit(state, given, planner)
     found = planner.plan(state, goal)
     return tuple(found) if found is not None else None
 

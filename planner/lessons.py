@@ -5,6 +5,7 @@ from __future__ import annotations
 from functools import cache
 from typing import Mapping
 
+from planner.script_ties import tie_words
 from planner.library import GOAL_PHRASES, GOALS, PRIMITIVES, VARIANTS
 from planner.scripts import Call, Script, builtin_scripts
 from sim2d.catalog import MOTION_PRIMITIVES
@@ -124,7 +125,7 @@ def in_words(script: Script, scripts: Mapping[str, Script], labels: Mapping[str,
     """A lesson said back: 'retrieve something from somewhere: approach it, pick it up'."""
     of = kinds(script, scripts)
     head = head_words(script, scripts)
-    steps = [_phrase(s.name, [_STEP_WORD.get(of.get(a, ""), "it") if a in script.params else labels.get(a, a)
+    steps = [_phrase(s.name, [_STEP_WORD.get(of.get(a, ""), "it") if a in script.params else labels.get(a, tie_words(a) or a)
                               for a in s.args]) for s in script.steps]
     return f"{head}: {', '.join(steps)}"
 

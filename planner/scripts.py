@@ -44,7 +44,30 @@ class Call:
         return f"{self.name}({','.join(self.args)})"
 
     def bind(self, binding: dict[str, str]) -> Call:
-        return Call(self.name, tuple(binding.get(a, a) for a in self.args))
+        return Call(self.name, tuple(_bound(a, binding) for a in self.args))
+
+
+# A step's place may be tied to a parameter's thing: ?x_place is where the thing ?x lies when the script is used,
+# ?x_home where it belongs (its place in the world file): "put it back in the soda bin", used with the fries,
+# puts them in the fries bin. Bound, it is "fries.home", which the planner reads off the world it plans in.
+TIES = ("place", "home")
+
+
+def tie(var: str, kind: str) -> str:
+    return f"{var}_{kind}"
+
+
+def tied(arg: str) -> tuple[str, str] | None:
+    """The parameter and the kind of place a tied variable names ("?x_home" -> ("?x", "home")), or None."""
+    base, _, kind = arg.rpartition("_")
+    return (base, kind) if arg.startswith("?") and kind in TIES and base else None
+
+
+def _bound(arg: str, binding: dict[str, str]) -> str:
+    if arg in binding:
+        return binding[arg]
+    ref = tied(arg)
+    return f"{binding[ref[0]]}.{ref[1]}" if ref is not None and ref[0] in binding else arg
 
 
 @dataclass(frozen=True)
@@ -116,7 +139,7 @@ def _parse_scripts(text: str, file: str, first_line: int) -> dict[str, Script]:
             wrong = ScriptError(f"step {call} comes before any script head", file, line)
         else:
             for v in variables:
-                if v not in head.args:
+                if v not in head.args and (tied(v) or ("", ""))[0] not in head.args:
                     wrong = ScriptError(f"{v} is not a parameter of {head.name}", file, line)
                     break
             steps.append(call)

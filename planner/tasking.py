@@ -18,6 +18,7 @@ from planner.library import GOALS
 from planner.actions import bind
 from planner.motion import motion_plan
 from planner.scripts import Call, Script, expand
+from planner.script_course import untie
 from planner.strips import Fact, Goal, GroundAction
 from planner.task import Task
 from planner.undo import Corrected
@@ -36,6 +37,7 @@ class Situation:
     scripts: Mapping[str, Script] = field(default_factory=lambda: MappingProxyType({}))
     meals: Mapping[str, tuple[str, ...]] = field(default_factory=lambda: MappingProxyType({}))  # meal -> foods
     plate: str | None = None
+    homes: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))  # thing -> where it belongs
 
 
 @dataclass(frozen=True)
@@ -144,7 +146,8 @@ def _script_plan(at: Situation, req: Request, corrected: Corrected | None, notes
     if ins.action not in at.scripts:
         return None
     call = Call(ins.action, tuple(a.symbol or "" for a in ins.args))
-    calls = _to_where_things_are([e.call for e in expand(call, dict(at.scripts), set(at.primitives))], at.facts)
+    calls = untie([e.call for e in expand(call, dict(at.scripts), set(at.primitives))], at.facts, at.homes)
+    calls = _to_where_things_are(calls, at.facts)
     steps = [_ground(at, c, planner) for c in calls]
     if corrected is None or old is None or not corrected.fixed or old.action != ins.action:
         return steps

@@ -5,7 +5,7 @@ back the lesson after it with what it says; what is learnt or forgotten comes ba
 session keeps (and saves)."""
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from typing import Callable, Mapping, Sequence
 
 from nlu import Context, Instruction, Lexicon, Problem, understand
@@ -15,6 +15,7 @@ from planner.lessons import built_in_arity, builtins, head_words
 from planner.library import GOAL_PHRASES, GOALS, NEEDS_SCRIPT, PRIMITIVES
 from planner.phrasing import describe
 from planner.scripts import Call, ExpandError, Script, ScriptLoop, expand, generalise, replace_step
+from planner.script_ties import tie_places
 
 Where = Callable[[str], "str | None"]  # the place a thing is on
 
@@ -66,6 +67,7 @@ class Known:
     primitives: frozenset[str]
     labels: Mapping[str, str]
     taught: frozenset[str] = frozenset()  # the names of the scripts the person taught (not built in)
+    homes: Mapping[str, str] = field(default_factory=dict)  # thing -> the place it belongs (the world file's)
 
 
 def resolve_known(ins: Instruction, lexicon: Lexicon, ctx: Context) -> tuple[str | None, ...]:
@@ -230,7 +232,8 @@ def _script_of(lesson: Lesson, ins: Instruction, known: Known) -> Taught:
     if not steps:
         return Taught(f"You did not show me any steps for how to {lesson.phrase}.")
     calls = _with_moves([Call(st.action, tuple(a.symbol or "" for a in st.args)) for st in steps], lesson.place)
-    script = generalise(Call(ins.action, tuple(x or "" for x in symbols)), calls)
+    script = tie_places(generalise(Call(ins.action, tuple(x or "" for x in symbols)), calls),
+                        tuple(x or "" for x in symbols), lesson.place, known.homes)
     if any(a == "" for c in script.steps for a in c.args):
         return Taught(f"I cannot learn that: a step says \"something\", and \"{lesson.phrase}\" names nothing it could be.")
     wrong = _cannot_run(script, lesson.phrase, known)
@@ -267,6 +270,8 @@ def _with_moves(calls: list[Call], place: Where) -> list[Call]:
         elif there and there != at:
             out.append(Call("goTo", (there,)))
             at = there
+        if call.name == "placeObject" and len(call.args) == 1 and at:  # "put it down": where the robot is
+            call = Call(call.name, (call.args[0], at))
         if call.name == "placeObject" and len(call.args) > 1:
             moved[call.args[0]] = call.args[1]
         out.append(call)

@@ -66,7 +66,8 @@ def situation_of(world: World, known: Knowledge) -> Situation:
     plate = next((p.name for p in world.spec.places if p.kind == "plate"), None)
     meals = {e.symbol: tuple(e.parts) for e in known.entities if e.parts}
     return Situation(facts_of(world), pose_of(world), frozenset(world.primitives()), world.spec.grid,
-                     MappingProxyType(dict(known.scripts)), MappingProxyType(meals), plate)
+                     MappingProxyType(dict(known.scripts)), MappingProxyType(meals), plate,
+                     MappingProxyType({o.name: o.on for o in world.spec.objects if o.on}))
 
 
 def scene_of(world: World, known: Knowledge, pending: tuple[Task, ...], paused: bool) -> Scene:

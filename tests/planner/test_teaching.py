@@ -83,7 +83,9 @@ def test_edit_by_speech_replaces_a_step_or_says_there_is_none():
     ]
     s.say("Retrieve the block from the Alpha desk.")
     finish(s)
-    assert s.holds(("at", "robot", "beta_desk"))  # the edited step ran
+    assert ("started", "goTo(beta_desk)") in [(e.kind, e.text) for e in s.log]  # the edited step ran
+    # and the block, which is not at the Beta desk, was then taken from where it lies (means-ends, issue 23)
+    assert s.holds(("holding", "robot", "red_block"))
 
 
 def test_only_actions_on_things_can_be_taught_forgotten_or_edited_and_the_scripts_stay():
