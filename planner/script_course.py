@@ -7,6 +7,7 @@ from __future__ import annotations
 from typing import Mapping, Protocol
 
 from planner.domain import Domain
+from planner.library import PRIMITIVES
 from planner.scripts import Call, ExpandError
 from planner.strips import Fact, Goal, GroundAction
 
@@ -42,7 +43,9 @@ def fit(state: frozenset[Fact], given: tuple[GroundAction, ...], planner: Planne
     no model of runs as it is."""
     out: list[GroundAction] = []
     for step in given:
-        if not step.pre <= state:
+        # grounded as said, without its model: no way of doing it fitted the world it was planned in
+        unfitted = not step.pre and bool(PRIMITIVES[step.name].pre) if step.name in PRIMITIVES else False
+        if unfitted or not step.pre <= state:
             options = _options(state, step, planner)
             fitting = [a for a in options if a.pre <= state]
             means, step = ([], fitting[0]) if fitting else _means(state, options, planner)
