@@ -8,6 +8,7 @@ from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
 from nlu import words as W
+from nlu.arm_words import ARM_KIND, ARM_MOVES
 from nlu.aside_words import ASIDE, ASIDE_PHRASES
 from nlu.numbers import NUMBER_WORDS, as_digits
 from nlu.taught import TaughtVerb
@@ -170,6 +171,8 @@ class Lexicon:
             self._add(word, kind)
         for word, (frame, _) in W.VERBS.items():
             self._add(word, frame)
+        for phrase in ARM_MOVES:
+            self._add(phrase, ARM_KIND)
 
     def _add_each(self, tables: tuple[tuple[str, tuple[str, ...]], ...]) -> None:
         for kind, terms in tables:

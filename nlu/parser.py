@@ -9,6 +9,7 @@ from lark import Token as LarkToken, Transformer
 from lark.exceptions import UnexpectedInput
 
 from nlu import words as W
+from nlu.arm_words import ARM_MOVES
 from nlu.earley import EDIT_KINDS, build_in_background, forget_parses, grammar, hint, parse_tree
 from nlu.lexicon import Lexicon, Token
 from nlu.motion_frames import MotionFrames, action_of, as_arg, refs_in, verb_of
@@ -156,6 +157,9 @@ class _ToSemantics(MotionFrames, Transformer):  # type: ignore[type-arg]
         args = tuple(Arg("any", x) if isinstance(x, Ref) else replace(x, sem_type="any") if x.role == "with" else x
                      for x in refs_in(c))
         return Instruction(self.taught_actions.get(verb, verb), args, verb=verb)
+
+    def arm(self, c: list[Any]) -> Instruction:
+        return Instruction(ARM_MOVES[str(c[0])], (), verb=str(c[0]))  # "raise arm": nlu/arm_words.py
 
     def use(self, c: list[Any]) -> Arg:
         (np,) = refs_in(c)

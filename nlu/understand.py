@@ -13,7 +13,7 @@ from nlu.grounding import resolve_instruction, substitute
 from nlu.inference import refuse_unfit_tool, switch_to_the_tools_use
 from nlu.lessons import read_lesson
 from nlu.lesson_edits import lesson_edit
-from nlu.step_forms import plain_step
+from nlu.step_words import step_tokens, them_as_it
 from nlu.plural import THEM, spread_them
 from nlu.lexicon import SKIPPED_KINDS, Entity, Lexicon, Token
 from nlu.parser import parse
@@ -47,7 +47,7 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
         reading.utterance = replace(frame, text=text, words=tuple(t.text for t in lexicon.tag(text)))
         return reading
     # "you pick up the block", "step 2, ...", "..., thanks"; then "Harold, ...", "... nice and gentle": no slot needs them
-    tokens = spread_them(mark_asides(lexicon.tag(plain_step(text, lexicon, ctx))))
+    tokens = them_as_it(spread_them(mark_asides(step_tokens(text, lexicon, ctx))), ctx)
     if any(t.text == THEM and t.kind == "UNKNOWN" for t in tokens):  # no things named before it in the line
         reading.problem = Problem("Which things do you mean by 'them'? Name them in the same line.")
         return reading

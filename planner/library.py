@@ -69,8 +69,14 @@ GOALS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "graspObject": (("?o",), ("holding robot ?o",)),
     "retrieveFrom": (("?o", "?p"), ("holding robot ?o",)),
     "placeObject": (("?o", "?p"), ("on ?o ?p", "handempty robot")),
+    "raiseArm": ((), ("arm-up robot",)),
     # The tool stays in hand afterwards, so which tool was used can be seen in the state.
     **{use.action: (("?w", "?t"), (use.goal_fact, "holding robot ?t")) for use in TOOL_USES},
+}
+
+# Instructed actions whose goal is facts that must NOT hold: lowering the arm is the arm no longer up.
+GOALS_ABSENT: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
+    "lowerArm": ((), ("arm-up robot",)),
 }
 
 # Actions the robot knows only as scripts (paper §4.1.2): without one it does not know how, and their
@@ -87,6 +93,8 @@ GOAL_PHRASES: dict[str, str] = {
     GRID_MOVE: "move {0} {1}",
     **{use.action: use.goal_phrase for use in TOOL_USES},
     "deliver": "deliver {0}",
+    "raiseArm": "raise the arm",
+    "lowerArm": "lower the arm",
     **{m.action: m.goal_phrase for m in MOTIONS},
 }
 

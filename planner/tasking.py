@@ -14,7 +14,7 @@ from typing import Literal, Mapping
 from nlu.semantics import Instruction
 from sim2d.catalog import DIRECTIONS, GRID_STEPS, MOTION_ACTIONS
 from planner.course import Planned, Planner, plan_course
-from planner.library import GOALS
+from planner.library import GOALS, GOALS_ABSENT
 from planner.actions import bind
 from planner.motion import motion_plan
 from planner.scripts import Call, Script, expand
@@ -86,6 +86,9 @@ def goal_for(at: Situation, ins: Instruction, corrected: Corrected | None = None
         return Goal(frozenset({("cell", "robot", str(x), str(y))}))
     if ins.action == "deliver":
         return _meal_goal(at, ins)
+    if ins.action in GOALS_ABSENT:  # "lower your arm": what must no longer hold
+        _, absent = GOALS_ABSENT[ins.action]
+        return Goal(absent=frozenset(f for t in absent for f in bind(t, {})))
     if ins.action not in GOALS:
         return None
     params, templates = GOALS[ins.action]
