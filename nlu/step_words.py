@@ -110,7 +110,7 @@ def _manner(words: list[str], dropped: list[str]) -> list[str]:
     i = 0
     while i < len(words):
         n = prefix(words[i:], _MANNER)
-        if n and i > 0 and (i + n == len(words) or words[i + n] in _JOINS):
+        if n and i > 0 and (i + n == len(words) or words[i + n] in _JOINS or words[i - 1] == ","):
             dropped.append(" ".join(words[i:i + n]))
             i += n
             continue
@@ -132,7 +132,9 @@ def _on_the_way(words: list[str], dropped: list[str]) -> list[str]:
     out: list[str] = []
     i = 0
     while i < len(words):
-        n = prefix(words[i:], _ON_THE_WAY)
+        n = 0
+        while (more := prefix(words[i + n:], _ON_THE_WAY)):  # "all the way over to"
+            n += more
         if n and i > 0 and prefix(words[i + n:], _PREPOSITIONS) and words[i - 1] != "back":
             dropped.append(" ".join(words[i:i + n]))
             i += n
@@ -240,13 +242,15 @@ def _unknown_verb_as_put(tokens: list[Token]) -> list[Token]:
     """'pop it on the desk', 'chuck the box in the bin': an unknown verb before a thing and a place it goes
     on or in is 'put', and the robot says so ("I took 'pop' as 'put'")."""
     out = list(tokens)
-    for s in _clause_starts(tokens):
+    for s in _clause_starts(tokens) if tokens else ():
         if out[s].kind != "UNKNOWN" or s + 2 >= len(out):
             continue
         j = s + 1
         while j < len(out) and out[j].kind in (*_NP_KINDS, "DOWN", "UP", "SKIP"):
             j += 1
-        np_said = any(out[k].kind in _NP_KINDS for k in range(s + 1, j))
+        while j < len(out) and out[j].text == "them":  # read as the things or the thing named (nlu/plural.py)
+            j += 1
+        np_said = any(out[k].kind in _NP_KINDS or out[k].text == "them" for k in range(s + 1, j))
         if np_said and j + 1 < len(out) and out[j].kind in ("ON", "TO") and out[j].text != "to" \
                 and out[j + 1].kind in _NP_KINDS:
             out[s] = Token("V_PUT", "put", out[s].said or out[s].text)
@@ -272,7 +276,7 @@ def _verbs_shared(tokens: list[Token]) -> list[Token]:
     """'put the red block on the shelf and the blue block on the table': a part with a thing and a place but no
     verb takes the verb of the part before it."""
     out = list(tokens)
-    starts = _clause_starts(out)
+    starts = _clause_starts(out) if out else []
     for n in range(1, len(starts)):
         s = starts[n]
         j = s
@@ -282,7 +286,9 @@ def _verbs_shared(tokens: list[Token]) -> list[Token]:
             continue
         verb = [t for t in out[starts[n - 1]:s] if t.kind.startswith("V_")][:1]
         if verb and verb[0].kind in ("V_PUT", "V_GIVE", "V_MOVE", "V_GRASP"):
-            out = out[:s] + verb + out[s:]
+            # after a bare comma the part is a step of its own: "..., the green box on the white table"
+            joined = [Token("THEN", "then")] if out[s - 1].kind == "COMMA" else []
+            out = out[:s - len(joined)] + joined + verb + out[s:]
             starts = [*starts[:n + 1], *(k + 1 for k in starts[n + 1:])]
     return out
 
@@ -314,4 +320,4 @@ def them_as_it(tokens: list[Token], ctx: Context) -> list[Token]:
     named = any(t.kind in ("NOUN", "FOOD") for t in tokens[:k])
     if not named and ctx.discourse.latest("object") is None:
         return tokens
-    return [Token("PRONOUN", "it", "them") if t.text == "them" and t.kind == "UNKNOWN" else t for t in tokens]
+    return [Token("PRONOUN", "it") if t.text == "them" and t.kind == "UNKNOWN" else t for t in tokens]

@@ -162,3 +162,28 @@ LESSONS: tuple[Lesson, ...] = (
     Lesson("building", "child", ("go to the potted plant and then the office chair", "after that you go to the filing cabinet"),
            ("goTo(plant)", "goTo(office_chair)", "goTo(filing_cabinet)"), holds=(f("at", "robot", "filing_cabinet"),)),
 )
+
+# Other wordings, written after the code (so not blind): the same phenomena said otherwise.
+MORE_COMMANDS: tuple[Command, ...] = (
+    Command("office", "child", "hoist your arm up in the air", holds=(ARM,)),
+    Command("office", "nurse", "get your arm down", absent=(ARM,), before=("raise the arm",), ready=(ARM,)),
+    Command("office", "grandparent", "Kindly bring the red block to the Beta desk and then lift your arm.",
+            holds=(f("on", "red_block", "beta_desk"), ARM)),
+    Command("blocks", "teenager", "plonk the star block onto the white table",
+            holds=(f("on", "orange_star_block", "white_table"),)),
+    Command("blocks", "engineer", "put the red box on the blue table, the green box on the white table",
+            holds=(f("on", "red_box", "blue_table"), f("on", "green_box", "white_table"))),
+    Command("kitchen", "teenager", "grab the grapes, stick them on the plate, then raise your arm",
+            holds=(f("on", "grapes", "plate"), ARM)),
+    Command("kitchen", "non-native", "Pick up the soda and put her down on the plate, thank you",
+            holds=(f("on", "soda", "plate"),)),
+    Command("tools", "engineer", "take the wrench and give the bolt a quick tighten with it",
+            holds=(f("tightened", "bolt", "wrench"),)),
+    Command("tools", "teenager", "with the mallet, you hit the bolt, good and hard", holds=(f("hit", "bolt", "mallet"),)),
+    Command("tools", "child", "pick up the hammer, whack the bolt with it, then put it back on the workbench",
+            holds=(f("hit", "bolt", "hammer"), f("on", "hammer", "bench"))),
+    Command("map", "nurse", "go to the farm, the bridge, and then the city", holds=(f("at", "robot", "city"),)),
+    Command("building", "grandparent", "head all the way over to the front door", holds=(f("at", "robot", "front_door"),)),
+    Command("building", "non-native", "go to the exit sign and after that you go to the blue sofa",
+            holds=(f("at", "robot", "sofa"),)),
+)

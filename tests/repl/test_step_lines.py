@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from repl.session import Session
-from tests.repl.step_lines import COMMANDS, LESSONS, Command, Lesson
+from tests.repl.step_lines import COMMANDS, LESSONS, MORE_COMMANDS, Command, Lesson
 
 LIMIT = 240.0  # simulated seconds a line may take
 
@@ -44,7 +44,7 @@ def lesson_outcome(case: Lesson) -> tuple[bool, str]:
     return ok, f"{said} steps={steps} facts={sorted(' '.join(x) for x in facts)}"
 
 
-@pytest.mark.parametrize("case", COMMANDS, ids=lambda c: f"{c.world}-{c.persona}-{c.line}")
+@pytest.mark.parametrize("case", COMMANDS + MORE_COMMANDS, ids=lambda c: f"{c.world}-{c.persona}-{c.line}")
 def test_a_command_leaves_what_a_listener_expects(case: Command):
     ok, seen = command_outcome(case)
     assert ok, seen
@@ -54,3 +54,14 @@ def test_a_command_leaves_what_a_listener_expects(case: Command):
 def test_a_lesson_learns_the_steps_a_listener_heard(case: Lesson):
     ok, seen = lesson_outcome(case)
     assert ok, seen
+
+
+def test_a_line_the_robot_reads_as_put_says_so_and_why_lists_the_filler():
+    s = Session("office")
+    assert s.say("Pop the blue block all the way over on the Alpha desk.") == ["OK.", "(I took 'pop' as 'put'.)"]
+    assert "all the way over" in s.readings[-1].skipped
+
+
+def test_them_with_nothing_named_before_still_asks():
+    s = Session("kitchen")
+    assert s.say("Put them on the plate.") == ["Which things do you mean by 'them'? Name them in the same line."]
