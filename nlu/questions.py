@@ -13,6 +13,7 @@ from nlu.lexicon import Lexicon, Token
 from nlu.parser import parse
 from nlu.reference import resolve
 from nlu.semantics import Fragment, Problem, Question
+from nlu.talk import unknown_verb
 
 # Contractions and chat spellings, expanded before the cues are looked for ("what's on it?", "wat r u doin").
 _SPELLINGS = {"what's": "what is", "whats": "what is", "wuts": "what is", "wut": "what", "where's": "where is",
@@ -97,8 +98,8 @@ def _topic(clause: _Clause, ground: _Grounder) -> T.Topic | None:
     tokens = ground.lexicon.tag(said)
     acts = any(t.kind.startswith("V_") and t.text not in _NOT_ACTS for t in tokens)  # a request names what to do
     asks = clause.asked or bool(_WH.search(said)) or bool(_ASKS.search(said))
-    if not asks or (acts and not _WH.search(said)):
-        return None  # "could you put the cup on the shelf?", "can you deliver meal two?": requests
+    if not asks or ((acts or unknown_verb(tokens)) and not _WH.search(said)):
+        return None  # "could you put the cup on the shelf?", "pop it on the desk, would you?": requests
     mentions = ground.mentions(tokens)
     for name, cue in _COMPILED:
         if not cue.search(said):
