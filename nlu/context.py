@@ -23,6 +23,7 @@ class Context:
     held: tuple[str, ...] = ()  # what the robot holds: "drop the block" means that one
     told: set[tuple[str, str]] = field(default_factory=set)  # guesses at misspellings already announced
     teaching: bool = False  # a lesson goes on: "that's it" and "done" end it, "scratch that last step" edits it
+    lesson_words: tuple[str, ...] = ()  # the words of the lesson's name: "that's the paper round" ends it
 
     @property
     def parts(self) -> tuple[Instruction, ...]:

@@ -5,8 +5,10 @@ from __future__ import annotations
 import re
 from dataclasses import replace
 
+from nlu import frame_words as F
 from nlu import words as W
 from nlu.context import Context
+from nlu.lesson_frames import aside_tail, as_typed, comma_parts, ending_parts, is_done, is_tail, lesson_aside, opening_after_lead
 from nlu.lexicon import SKIPPED_KINDS, Lexicon, Token
 from nlu.parser import parse
 from nlu.semantics import Again, Cannot, Instruct, Instruction, Teach, TeachEnd, Utterance
@@ -30,7 +32,11 @@ _STEP_SPLIT = ("then", "and then", "next", "after that", "afterwards", "finally"
 
 def read_lesson(text: str, lexicon: Lexicon, ctx: Context) -> Utterance | None:
     """The lesson frame `text` is said in, as a Teach, a TeachEnd or an Again; None when it is none."""
+    if ctx.teaching and lesson_aside(lesson_words(text)):
+        return Teach(None)  # "Are you ready?": said to the learner, no step; the lesson going on answers it
     words = _without_preamble(lesson_words(text))
+    if not ctx.teaching and _OPENING_KINDS.get(" ".join(words[:_prefix(words, _OPENINGS)]), "watch") == "watch":
+        words = opening_after_lead(words, _OPENINGS)  # "Quick, here's how you ...", "Watch closely, this is how we ..."
     while words and words[-1] == ",":
         words = words[:-1]
     joined = " ".join(w for w in words if w != ",")
@@ -40,8 +46,8 @@ def read_lesson(text: str, lexicon: Lexicon, ctx: Context) -> Utterance | None:
         return TeachEnd(None)
     if joined in W.AGAIN_PHRASES and not ctx.teaching:
         return Again()
-    n = _prefix(words, W.LESSON_ENDS)
-    if n and (ctx.teaching or " ".join(words[:n]) not in W.LESSON_OPENINGS):
+    n = _prefix(words, _ENDS)
+    if n and (ctx.teaching or " ".join(words[:n]) not in _OPENING_KINDS):
         ended = _ending(words[n:], lexicon, ctx)
         if ctx.teaching or not isinstance(ended, TeachEnd) or ended.instruction is not None:
             return ended
@@ -49,13 +55,37 @@ def read_lesson(text: str, lexicon: Lexicon, ctx: Context) -> Utterance | None:
         last = _step_then_end(words, lexicon, ctx)
         if last is not None:
             return last
-    n = _prefix(words, tuple(W.LESSON_OPENINGS))
+    if ctx.teaching:
+        ended = _loose_ending(words, lexicon, ctx)
+        if ended is not None:
+            return ended
+    n = _prefix(words, _OPENINGS)
     if n:
-        return _opening(W.LESSON_OPENINGS[" ".join(words[:n])], words[n:], lexicon, ctx)
+        return _opening(_OPENING_KINDS[" ".join(words[:n])], words[n:], lexicon, ctx)
     n = _prefix(words, W.LESSON_SAY)
     if n:
         return _said_means(words[n:], lexicon, ctx)
     return _means(words, lexicon, ctx)
+
+
+_OPENING_KINDS = {**F.MORE_OPENINGS, **W.LESSON_OPENINGS}
+_OPENINGS = tuple(_OPENING_KINDS)
+_ENDS = (*W.LESSON_ENDS, *F.MORE_ENDS)
+
+
+def _loose_ending(words: list[str], lexicon: Lexicon, ctx: Context) -> Utterance | None:
+    """An ending in people's words, after any last steps: "That's it, thanks!", "ok that's basically it",
+    "Then go to the farm! That's a visit!"; an aside to the learner ("Are you ready?") is no step (a Teach
+    without a name, which the lesson going on answers). None: neither."""
+    if lesson_aside(words):
+        return Teach(None)
+    got = ending_parts(words, ctx.lesson_words)
+    if got is None:
+        return None
+    before, named, _ = got
+    said = _ending(named[_prefix(named, _ENDS):], lexicon, ctx) if named else TeachEnd(None)
+    steps = _steps(before)[0] if before else ()
+    return replace(said, steps=steps) if isinstance(said, TeachEnd) else said
 
 
 def _without_preamble(words: list[str]) -> list[str]:
@@ -89,10 +119,16 @@ def _prefix(words: list[str], phrases: tuple[str, ...]) -> int:
 
 
 def _ending(rest: list[str], lexicon: Lexicon, ctx: Context) -> Utterance:
+    parts = comma_parts(rest)
+    if len(parts) > 1 and all(is_tail(p) or is_done(p) for p in parts[1:]):
+        rest = parts[0]  # "that's how we fix the car, got it?": what follows the name is no part of it
     name = base_name([w for w in rest if w != ","])
     if not name or " ".join(name) in W.LESSON_NOT_NAMES:
         return TeachEnd(None)
     got = phrase_reading(name, lexicon, ctx, "TEACH_END")
+    own = set(ctx.lesson_words)
+    if ctx.teaching and not isinstance(got, Instruction) and own and all(w in own for w in name):
+        return TeachEnd(None)  # the lesson's own words, said loosely: "that's how we do the paper round"
     return got if isinstance(got, Cannot) else TeachEnd(got)
 
 
@@ -102,7 +138,9 @@ def _opening(kind: str, rest: list[str], lexicon: Lexicon, ctx: Context) -> Utte
         ins = phrase_reading(name, lexicon, ctx, "TEACH_END") if name else None
         return Teach(ins if isinstance(ins, Instruction) else None, while_doing=not steps, steps=steps, ends=ended)
     cut = _steps_start(rest)
-    name, steps_words = base_name(rest[:cut]), rest[cut:]
+    name = base_name(rest[:cut])
+    # "..., if you would", "..., sweetheart, it's ever so easy": a part after the name that is no step
+    steps_words = [w for p in comma_parts(rest[cut:]) if not aside_tail(p, lexicon) for w in (*p, ",")]
     steps, ended, _ = _steps(steps_words)
     if kind == "define" and not steps and (rest[:1] == ["to"] or not name):
         return None
@@ -151,9 +189,14 @@ def _whole(name: list[str], after: list[str], lexicon: Lexicon, ctx: Context) ->
 def _steps_start(rest: list[str]) -> int:
     """Where the steps begin after a lesson's name: at a comma or a word that opens them ("first", "by")."""
     for i in range(1, len(rest)):
-        if rest[i] == "," or _prefix(rest[i:], W.LESSON_STEP_MARKS):
+        # "by" opens steps said as -ing forms ("by going to the desk"); "stop by the shop" is a name
+        if rest[i] == "," or _prefix(rest[i:], W.LESSON_STEP_MARKS) and (rest[i] != "by" or _ing(rest[i + 1:])):
             return i
     return len(rest)
+
+
+def _ing(words: list[str]) -> bool:
+    return bool(words) and words[0].endswith("ing")
 
 
 def _steps(words: list[str]) -> tuple[tuple[str, ...], bool, list[str]]:
@@ -164,7 +207,7 @@ def _steps(words: list[str]) -> tuple[tuple[str, ...], bool, list[str]]:
         words = words[max(1, _prefix(words, W.LESSON_STEP_MARKS)):] if words[0] != "," else words[1:]
     ended, name = False, []
     for i in range(len(words)):
-        n = _prefix(words[i:], W.LESSON_ENDS)
+        n = _prefix(words[i:], _ENDS)
         if n and i > 0:
             words, name, ended = words[:i], [w for w in words[i + n:] if w != ","], True
             break
@@ -193,7 +236,14 @@ def _steps(words: list[str]) -> tuple[tuple[str, ...], bool, list[str]]:
 
 
 def _content(name: list[str], lexicon: Lexicon) -> list[Token]:
-    return [t for t in lexicon.tag(" ".join(name)) if t.kind not in SKIPPED_KINDS + ("COMMA", "SEQ")]
+    return [t for t in as_typed(lexicon.tag(" ".join(name))) if t.kind not in SKIPPED_KINDS + ("COMMA", "SEQ")]
+
+
+def _name_words(name: list[str], lexicon: Lexicon) -> list[Token]:
+    """A new name's words as typed, a skipped word inside it kept ("fix the robot car"), none at its ends."""
+    tokens = [t for t in as_typed(lexicon.tag(" ".join(name))) if t.kind not in ("COMMA", "SEQ")]
+    kept = [i for i, t in enumerate(tokens) if t.kind not in SKIPPED_KINDS]
+    return tokens[kept[0]: kept[-1] + 1] if kept else []
 
 
 def phrase_reading(name: list[str], lexicon: Lexicon, ctx: Context, frame: str) -> Instruction | Cannot | None:
@@ -205,19 +255,20 @@ def phrase_reading(name: list[str], lexicon: Lexicon, ctx: Context, frame: str) 
     if not any(t.kind == "UNKNOWN" for t in tokens):
         said = parse(" ".join(name), [Token(frame, frame.lower()), *tokens], lexicon)
         if isinstance(said, Cannot):
-            return said
+            # a built-in word with more after it is a phrase of its own: "stop by the shop", not "stop"
+            return (new_verb(_name_words(name, lexicon), lexicon, ctx) if len(tokens) > 1 else None) or said
         ins = getattr(said, "instruction", None)
         if isinstance(ins, Instruction) and len(ins.args) >= _NEEDS.get(ins.action, 0):
             return ins
-    return new_verb(tokens, lexicon, ctx)
+    return new_verb(_name_words(name, lexicon), lexicon, ctx)
 
 
 def new_verb(tokens: list[Token], lexicon: Lexicon, ctx: Context) -> Instruction | None:
     """A verb never heard: the words up to the first of its things that this world has are its name; with
     none, the whole phrase is ("swap the blocks", "set the table"). A built-in verb alone is no new name."""
     # a noun said as a verb takes a particle or its things after it: "dish up the grapes", "plate the fries"
-    noun_verb = tokens[0].kind == "NOUN" and len(tokens) > 1 and tokens[1].kind in ("UP", "DOWN", "DET", "FROM")
-    if tokens[0].kind not in _VERB_LIKE and not tokens[0].kind.startswith("V_") and not noun_verb:
+    noun_verb = bool(tokens) and tokens[0].kind == "NOUN" and len(tokens) > 1 and tokens[1].kind in ("UP", "DOWN", "DET", "FROM")
+    if not tokens or tokens[0].kind not in _VERB_LIKE and not tokens[0].kind.startswith("V_") and not noun_verb:
         return None
     # a thing's phrase starts after the name, not inside another phrase ("set the | table" is no split)
     starts = [i for i in range(1, len(tokens)) if tokens[i].kind in _ARG_START and tokens[i - 1].kind not in _ARG_START]
@@ -225,7 +276,7 @@ def new_verb(tokens: list[Token], lexicon: Lexicon, ctx: Context) -> Instruction
         name = tokens[:k]
         if all(t.kind.startswith("V_") or t.kind in ("UP", "DOWN") for t in name):
             continue  # "set" alone is putting down; "pick up" picking up
-        args = _things(tokens[k:], lexicon, ctx)
+        args = _things([t for t in tokens[k:] if t.kind not in SKIPPED_KINDS], lexicon, ctx)
         if args is None:
             continue
         words = [(t.said or t.text).lower() if t.kind == "UNKNOWN" else t.text for t in name]

@@ -48,6 +48,11 @@ class Lesson:
         """The place `thing` was on when teaching began."""
         return next((place for name, place in self.where if name == thing), None)
 
+    def words(self) -> tuple[str, ...]:
+        """The words the lesson is called by: an ending that says only them names it ("the paper round")."""
+        named = self.named.verb.split() + [w for a in self.named.args for w in a.ref.words.split()] if self.named else []
+        return tuple(dict.fromkeys([*self.phrase.lower().split(), *named]))
+
     def with_step(self, text: str) -> Lesson:
         return replace(self, said=(*self.said, text))
 

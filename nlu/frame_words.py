@@ -1,0 +1,87 @@
+"""The table of words said around a lesson's frame: asides, praise and filler at its ending, loose namings."""
+from __future__ import annotations
+
+from nlu.aside_words import VOCATIVES
+
+# How "that's" is written: without its apostrophe, or in full.
+ENDING_SPELLINGS = {"thats": "that's", "thts": "that's", "tht's": "that's", "heres": "here's", "theres": "there's",
+                    "its": "it's", "whats": "what's"}
+ENDING_PHRASINGS = {"that is": "that's", "it is": "it's", "there is": "there's", "here is": "here's"}
+# Words that fill an ending and change nothing: "that's basically it", "that's pretty much all".
+ENDING_FILLERS = ("basically", "really", "pretty", "much", "just", "kind", "sort", "of", "actually", "literally",
+                  "um", "uh", "erm", "like", "all in all", "honestly")
+# Words that may open a part of an ending: "and that's it", "ok that's all", "so, this is how to ...".
+ENDING_LEADS = ("and", "so", "ok", "okay", "well", "oh", "right", "now", "alright", "yes", "yeah", "yep", "then",
+                "great", "cool", "voila", "lol")
+# Said with an ending, or after it: praise, thanks, a check the person was followed.
+ENDING_TAILS = ("well done", "good job", "good work", "nice work", "thanks", "thank you", "thank you very much",
+                "thanks a lot", "thanks so much", "got it", "get it", "you get it", "understand", "understood",
+                "ok", "okay", "see", "you see", "easy", "easy peasy", "simple", "simple as that", "good boy",
+                "good girl", "good robot", "clever robot", "clever", "great", "perfect", "brilliant",
+                "lovely", "wonderful", "excellent", "awesome", "sweet", "yay", "cheers", "ta", "and that's that",
+                "any questions", "questions", "alright", "right", "all right", "yes", "yeah", "cool",
+                "no more", "nothing else", "that's the lesson", "clear", "is that clear", "ok then", "you did it",
+                "did you get that", "did you get it", "can you remember that", "remember that", "remember it",
+                "got that", "you got that", "have you got it", "you've got it", "makes sense", "make sense")
+VOCATIVE_PARTS = VOCATIVES
+# More endings that do not name the lesson.
+MORE_DONE = ("is all", "that's all", "it's all", "that's it", "this is it", "that's everything",
+             "finish", "finished", "done", "that's it for that", "that's all there is", "that's it then",
+             "that's all then", "that's it really", "end of", "and that is all", "that will do", "that'll do",
+             "that's enough", "all good", "there you are", "there we are", "there we go", "there you go",
+             "there it is", "simple as that", "and that's that", "it's done", "now it's done", "is done",
+             "that's it for today", "that's it i think", "i think that's it", "i think that's all", "complete",
+             "that's all you need", "that's all you do", "that's all you need to do", "lesson's over",
+             "that's that done", "that's how it goes", "it's that easy", "that's how simple it is",
+             "it's as easy as that", "and there you go", "and there you have it", "all done now", "done done",
+             "finished now", "that's the end of it", "that's all for this one", "that's all for that one")
+# Frames that point at what was just shown; the lesson's own words after them name it loosely.
+LOOSE_ENDS = ("that's", "this is", "that was", "this was", "there's", "here's", "there you have",
+              "and that's", "so that's", "now that's", "so this is", "now you've got", "you've got",
+              "now you know", "now you can", "you can now", "now you've done", "you've done", "that's how to",
+              "this is how to", "so this is how to", "that's how we", "this is how we", "that's how you",
+              "that's how i", "that's what i call", "that's what we call", "that's what it means to",
+              "that's what i mean by", "that's how")
+ENDING_ARTICLES = ("a", "an", "the", "your", "my", "our", "some", "it", "all", "done", "ready", "is", "now", "how",
+                   "to", "we", "you", "i")
+# How many words an aside before an opening may have ("Quick,", "Watch closely,", "Right then, listen,").
+LEAD_ASIDE_WORDS = 4
+# Asides after an opening's name: "..., if you would", "..., it's ever so easy", "..., like my dad used to".
+OPENING_ASIDES = ("if you would", "if you could", "if you don't mind", "if you do not mind", "if you please",
+                  "if you like", "please", "it's", "it is", "this is", "like", "just like", "as", "the way",
+                  "okay", "ok", "alright", "right", "because", "'cause", "cause", "so", "since", "which", "who",
+                  "that", "you'll", "you will", "you'll see", "you see", "i", "we", "my", "our", "it", "for",
+                  "while", "when", "with me", "thanks", "thank you", "ready", "are you ready", "yeah", "sweetheart",
+                  "would you", "could you", "will you", "can you", "won't you", "in case", "promise", "trust me",
+                  "honestly", "really", "now", "then", "okay")
+# Said inside a lesson to the learner, not a step: answered briefly.
+LESSON_ASIDES = ("are you ready", "ready", "you ready", "listen carefully", "listen", "listen up", "listen closely",
+                 "pay attention", "pay attention now", "attention", "watch closely", "watch carefully", "watch this",
+                 "watch", "look", "look here", "look carefully", "now watch", "watch me", "see", "observe",
+                 "concentrate", "focus", "here we go", "ok here we go", "are you watching", "are you listening",
+                 "you watching", "you listening", "are you with me", "you with me", "still with me",
+                 "are you following", "follow me", "keep up", "stay with me", "this is important", "important",
+                 "careful now", "careful", "carefully now", "this part is important", "now this is important",
+                 "this bit is tricky", "this is the tricky bit", "this is the tricky part", "tricky bit", "next bit",
+                 "hmm", "let me think", "let's see", "where was i",
+                 "are you getting this",
+                 "got that so far", "so far so good", "with me so far", "don't forget", "remember this",
+                 "remember", "pay close attention", "eyes on me", "look at this", "check this out", "ready now")
+# More openings, with the kind of lesson each opens (nlu/words.py's LESSON_OPENINGS has the rest).
+MORE_OPENINGS = {
+    **{p: "define" for p in ("this is how we", "here's how we", "here is how we", "this is how i", "here's how i",
+                             "heres how we", "so this is how you", "so here's how you", "this is the way to",
+                             "this is the way you", "here's the way to")},
+    **{p: "teach" for p in ("now i teach you to", "i'll teach you how", "let me teach you how", "i teach you",
+                            "i will learn you how to", "i learn you how to", "i learn you to", "i'm teaching you to",
+                            "i'm teaching you how to", "i'm going to teach you", "we're going to learn how to",
+                            "we are going to learn how to", "we're going to learn to", "let's learn how to",
+                            "let's learn to", "time to learn to", "you're going to learn to")},
+    **{p: "show" for p in ("let me show you how", "i'll show you how", "i'm going to show you", "i'm showing you how to",
+                           "i will show you", "let's see if you can learn to", "i'll show ya", "lemme show you")},
+}
+# More endings that name the lesson, after which its name follows ("this is how we tidy up").
+MORE_ENDS = ("this is how we", "this is how to", "this is how i", "that's how we", "and this is how we",
+             "so this is how to", "so this is how we", "so this is how you", "that's the way we", "that's the way you",
+             "that's how one", "so now you know how to", "and now you know how to", "now you know how we",
+             "you now know how to", "this is how one")

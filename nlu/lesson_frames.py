@@ -1,0 +1,122 @@
+"""What people say around a lesson's frame: asides before and after an opening ("Quick, here's how you ...",
+"... , if you would"), endings with praise, thanks and filler ("That's it, thanks!", "ok that's basically it"),
+an ending that names the lesson loosely ("That's the paper round, dear."), and an aside said inside a lesson
+("Are you ready?"), which is no step. The words are nlu/frame_words.py's tables."""
+from __future__ import annotations
+
+from dataclasses import replace
+
+from nlu import frame_words as F
+from nlu import words as W
+from nlu.lexicon import Lexicon, Token, known_english
+from nlu.step_forms import prefix
+
+
+def comma_parts(words: list[str]) -> list[list[str]]:
+    """The parts of a line between commas (a sentence's end is one), empty ones left out."""
+    parts: list[list[str]] = [[]]
+    for w in words:
+        if w == ",":
+            parts.append([])
+        else:
+            parts[-1].append(w)
+    return [p for p in parts if p]
+
+
+def plain_part(part: list[str]) -> list[str]:
+    """A part of an ending as the tables write it: lead words and fillers left out, "thats" and "that is" as
+    "that's" ("and that is basically it" -> "that's it")."""
+    words = [F.ENDING_SPELLINGS.get(w, w) for w in part]
+    text = " " + " ".join(words) + " "
+    for said, meant in F.ENDING_PHRASINGS.items():
+        text = text.replace(f" {said} ", f" {meant} ")
+    words = [w for w in text.split() if w not in F.ENDING_FILLERS]
+    while words and words[0] in F.ENDING_LEADS:
+        words = words[1:]
+    return words
+
+
+def is_tail(part: list[str]) -> bool:
+    """Praise, thanks, a check the person is followed or a name they call the robot: no step and no ending."""
+    said = " ".join(plain_part(part))
+    return not said or said in F.ENDING_TAILS or said in W.STEP_TAILS or said in F.VOCATIVE_PARTS
+
+
+def is_done(part: list[str]) -> bool:
+    """An ending that does not name the lesson: "that's it", "is all", "there you go"."""
+    said = " ".join(plain_part(part))
+    return said in W.LESSON_DONE or said in F.MORE_DONE
+
+
+def names_loosely(part: list[str], lesson_words: tuple[str, ...]) -> bool:
+    """'That's the paper round', 'This is set up', 'that's a snack': the lesson's own words after a pointing
+    frame, with no word that is not the lesson's (only while a lesson is taught, whose words they are)."""
+    words = plain_part(part)
+    n = prefix(words, F.LOOSE_ENDS)
+    if not n or not lesson_words:
+        return False
+    rest = [w for w in words[n:] if w not in F.ENDING_ARTICLES]
+    own = set(lesson_words) - set(F.ENDING_ARTICLES)
+    return bool(rest) and all(w in own for w in rest) and bool(set(rest) - set(W.LIGHT_VERBS))
+
+
+def ending_parts(words: list[str], lesson_words: tuple[str, ...]) -> tuple[list[str], list[str], bool] | None:
+    """A line that ends the lesson: (the steps said before the ending, the words of an ending that names the
+    lesson, whether an ending without a name closes it); None when the line has no ending at its end. The
+    ending is the last parts of the line, each an ending, a loose name or praise, thanks and the like."""
+    parts = comma_parts(words)
+    k = len(parts)
+    named: list[str] = []
+    ended = False
+    while k > 0:
+        part = parts[k - 1]
+        if is_done(part) or names_loosely(part, lesson_words):
+            ended = True
+        elif prefix(plain_part(part), (*W.LESSON_ENDS, *F.MORE_ENDS)) and not named:
+            named, ended = plain_part(part), True
+        elif not is_tail(part):
+            break
+        k -= 1
+    if not ended:
+        return None
+    steps = [w for p in parts[:k] for w in (*p, ",")][:-1]
+    return steps, named, True
+
+
+def opening_after_lead(words: list[str], openings: tuple[str, ...]) -> list[str]:
+    """'Quick, here's how you ...', 'Watch closely, this is how we ...': a short part before the comma that an
+    opening follows is an aside; the words from the opening on. `words` as they are when none is found."""
+    cut = words.index(",") if "," in words else -1
+    if 0 < cut <= F.LEAD_ASIDE_WORDS:
+        rest = words[cut + 1:]
+        n = prefix(rest, openings)
+        if n >= 2 or (n and rest[0] != "to"):
+            return rest
+    return words
+
+
+def aside_tail(part: list[str], lexicon: Lexicon) -> bool:
+    """'..., if you would', '..., sweetheart, it's ever so easy', '..., like my old dad used to': a part after
+    an opening's name that is no step (it opens with no verb the robot knows nor any order word)."""
+    said = " ".join(part)
+    if prefix(part, W.LESSON_STEP_MARKS) or prefix(part, W.LESSON_STEP_WORDS) or said in W.LESSON_DONE:
+        return False
+    if prefix(part, F.OPENING_ASIDES) or is_tail(part):
+        return True
+    first = lexicon.tag(said)[:1]
+    return not first or not first[0].kind.startswith("V_")
+
+
+def lesson_aside(words: list[str]) -> bool:
+    """'Are you ready?', 'Listen carefully.', 'Pay attention now.': said inside a lesson, no step."""
+    parts = comma_parts(words)
+    return bool(parts) and all(" ".join(plain_part(p)) in F.LESSON_ASIDES or is_tail(p) for p in parts) \
+        and any(" ".join(plain_part(p)) in F.LESSON_ASIDES for p in parts)
+
+
+def as_typed(tokens: list[Token]) -> list[Token]:
+    """A lesson's name as it was typed: a word English knows is no misspelling of another ("greet" is not
+    "great", "pack" not "pick", "the shapes" not "the shaped"), so it stays a word of the new name."""
+    return [replace(t, kind="UNKNOWN", text=t.said, said=t.said)
+            if t.said and t.kind != "UNKNOWN" and " " not in t.said and not t.text.isdigit() and known_english(t.said)
+            else t for t in tokens]
