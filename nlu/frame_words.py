@@ -85,3 +85,6 @@ MORE_ENDS = ("this is how we", "this is how to", "this is how i", "that's how we
              "so this is how to", "so this is how we", "so this is how you", "that's the way we", "that's the way you",
              "that's how one", "so now you know how to", "and now you know how to", "now you know how we",
              "you now know how to", "this is how one")
+# Endings that also acknowledge what the robot said: with no lesson going on they are no ending.
+ACKNOWLEDGEMENTS = ("got it", "understood", "got that", "you got it", "do you understand", "ok done", "end",
+                    "i'm done", "i am done", "we're done", "we are done", "done now", "stop learning")

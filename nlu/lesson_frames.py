@@ -44,8 +44,11 @@ def is_tail(part: list[str]) -> bool:
 
 def is_done(part: list[str]) -> bool:
     """An ending that does not name the lesson: "that's it", "is all", "there you go"."""
-    said = " ".join(plain_part(part))
-    return said in W.LESSON_DONE or said in F.MORE_DONE
+    done = (*W.LESSON_DONE, *F.MORE_DONE)
+    raw = " ".join(F.ENDING_SPELLINGS.get(w, w) for w in part)
+    if raw in done:
+        return True
+    return raw not in F.ENDING_TAILS and raw not in W.STEP_TAILS and " ".join(plain_part(part)) in done
 
 
 def names_loosely(part: list[str], lesson_words: tuple[str, ...]) -> bool:
@@ -81,6 +84,14 @@ def ending_parts(words: list[str], lesson_words: tuple[str, ...]) -> tuple[list[
         return None
     steps = [w for p in parts[:k] for w in (*p, ",")][:-1]
     return steps, named, True
+
+
+def ending_alone(words: list[str]) -> bool:
+    """A whole line that only ends a lesson without naming it ("That's it, thanks!", "Is all."), not a word
+    that acknowledges ("Got it.", "Understood.")."""
+    got = ending_parts(words, ())
+    return got is not None and not got[0] and not got[1] and \
+        any(is_done(p) and " ".join(plain_part(p)) not in F.ACKNOWLEDGEMENTS for p in comma_parts(words))
 
 
 def opening_after_lead(words: list[str], openings: tuple[str, ...]) -> list[str]:

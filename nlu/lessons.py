@@ -8,7 +8,7 @@ from dataclasses import replace
 from nlu import frame_words as F
 from nlu import words as W
 from nlu.context import Context
-from nlu.lesson_frames import aside_tail, as_typed, comma_parts, ending_parts, is_done, is_tail, lesson_aside, opening_after_lead
+from nlu.lesson_frames import aside_tail, as_typed, comma_parts, ending_alone, ending_parts, is_done, is_tail, lesson_aside, opening_after_lead
 from nlu.lexicon import SKIPPED_KINDS, Lexicon, Token
 from nlu.parser import parse
 from nlu.semantics import Again, Cannot, Instruct, Instruction, Teach, TeachEnd, Utterance
@@ -46,6 +46,8 @@ def read_lesson(text: str, lexicon: Lexicon, ctx: Context) -> Utterance | None:
         return TeachEnd(None)
     if joined in W.AGAIN_PHRASES and not ctx.teaching:
         return Again()
+    if not ctx.teaching and ending_alone(lesson_words(text)):
+        return TeachEnd(None)  # "That's it, thanks!" with no lesson going on: told so, never a silent "OK."
     n = _prefix(words, _ENDS)
     if n and (ctx.teaching or " ".join(words[:n]) not in _OPENING_KINDS):
         ended = _ending(words[n:], lexicon, ctx)

@@ -17,7 +17,7 @@ from planner.dialogue import (
     Rehear, Scene, Shown, Teaching, Unhalt,
 )
 from planner.instructing import Planning, instruct
-from planner.lesson_policy import edited
+from planner.lesson_policy import edited, shown_with_the_end
 from planner.phrasing import answer, what_was_seen
 from planner.teaching import Known, Lesson, Taught
 
@@ -109,7 +109,8 @@ def _answer(said: U.Utterance, reading: Reading, scene: Scene, talk: Conversatio
         case U.AskLessons():
             return (Reply(lessons.told(scene.at.scripts, scene.taught, scene.labels)),)
         case U.TeachEnd(instruction=ins, steps=steps):
-            return _taught(talk.lesson, *_end_after(talk.lesson, ins, steps, known))
+            ended = _taught(talk.lesson, *_end_after(talk.lesson, ins, steps, known))
+            return (*shown_with_the_end(talk.lesson, steps, scene, talk, means.planner, known), *ended)
         case U.Again():
             return _again(scene, talk, means)
         case U.Forget(instruction=ins):

@@ -12,7 +12,9 @@ from planner.instructing import Planning, instruct
 from planner.lesson_edits import Edited, edit_lesson
 from planner.phrasing import describe
 from planner.strips import Fact, Goal, fact_str
-from planner.teaching import Known
+from nlu.context import Context
+from nlu.semantics import Problem
+from planner.teaching import Known, Lesson, replay
 from planner.undo import undo_goal
 
 
@@ -96,3 +98,19 @@ def _said(got: Edited, said: EditLesson, put_back: str | None, cannot: tuple[str
         case _:
             assert_never(said.kind)
     return " ".join((text, *(f"{c}." for c in cannot)))
+
+
+def shown_with_the_end(lesson: Lesson | None, steps: tuple[str, ...], scene: Scene, talk: Conversation,
+                       planner: Planning, known: Known) -> tuple[Command, ...]:
+    """'Put the cup on the shelf. Done.' in a lesson shown while doing: the last steps, said with the ending,
+    are carried out like every step before them (the ending then keeps them in the script)."""
+    if lesson is None or not lesson.while_doing or not steps:
+        return ()
+    got = replay((*lesson.said, *steps), known.lexicon, Context(where=lesson.place), lenient=True)
+    if isinstance(got, Problem):
+        return ()
+    now = [st.ins for st in got if st.ins is not None and st.settled and min(st.said) >= len(lesson.said)]
+    if not now:
+        return ()
+    acted = instruct(Reading(said=", ".join(steps)), now, scene, talk, planner)
+    return tuple(c for c in acted.commands if not isinstance(c, (Reply, Emit))) if acted.ok else ()

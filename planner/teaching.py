@@ -147,6 +147,8 @@ def start(lesson: Lesson | None, ins: Instruction | None, while_doing: bool, whe
           known: Known) -> tuple[Lesson | None, Taught]:
     """'I will teach you how to ...': a lesson begins. `where`: the place each thing is on now; the lesson is
     about that world. `ins` None: the ending will name it ("watch: ...")."""
+    if lesson is not None and ins is None:  # "Are you ready?", "Watch closely.": said to the learner
+        return lesson, Taught(f"I'm listening: show me the next step of how to {lesson.phrase}.")
     if lesson is not None:
         return lesson, Taught(f"I am still learning how to {lesson.phrase}.")
     if ins is None:
