@@ -11,7 +11,7 @@ from nlu.context import Context
 from nlu.lesson_frames import aside_tail, as_typed, comma_parts, ending_alone, ending_parts, is_done, is_tail, lesson_aside, opening_after_lead
 from nlu.lexicon import SKIPPED_KINDS, Lexicon, Token
 from nlu.parser import parse
-from nlu.semantics import Again, Cannot, Instruct, Instruction, Teach, TeachEnd, Utterance
+from nlu.semantics import Again, Cannot, Social, Instruct, Instruction, Teach, TeachEnd, Utterance
 from nlu.step_forms import base_name, echoes_the_tool_verb, lesson_words
 from nlu.taught import action_name
 from sim2d.catalog import TOOL_USES
@@ -47,7 +47,7 @@ def read_lesson(text: str, lexicon: Lexicon, ctx: Context) -> Utterance | None:
     if joined in W.AGAIN_PHRASES and not ctx.teaching:
         return Again()
     if not ctx.teaching and ending_alone(lesson_words(text)):
-        return TeachEnd(None)  # "That's it, thanks!" with no lesson going on: told so, never a silent "OK."
+        return Social(NOT_LEARNING)  # "That's it, thanks!" with no lesson going on: told so, never a silent "OK."
     n = _prefix(words, _ENDS)
     if n and (ctx.teaching or " ".join(words[:n]) not in _OPENING_KINDS):
         ended = _ending(words[n:], lexicon, ctx)
@@ -70,6 +70,7 @@ def read_lesson(text: str, lexicon: Lexicon, ctx: Context) -> Utterance | None:
     return _means(words, lexicon, ctx)
 
 
+NOT_LEARNING = "I was not learning anything; say 'I will teach you how to do something.'"
 _OPENING_KINDS = {**F.MORE_OPENINGS, **W.LESSON_OPENINGS}
 _OPENINGS = tuple(_OPENING_KINDS)
 _ENDS = (*W.LESSON_ENDS, *F.MORE_ENDS)
