@@ -9,7 +9,7 @@ ENDING_SPELLINGS = {"thats": "that's", "thts": "that's", "tht's": "that's", "her
 ENDING_PHRASINGS = {"that is": "that's", "it is": "it's", "there is": "there's", "here is": "here's"}
 # Words that fill an ending and change nothing: "that's basically it", "that's pretty much all".
 ENDING_FILLERS = ("basically", "really", "pretty", "much", "just", "kind", "sort", "of", "actually", "literally",
-                  "um", "uh", "erm", "like", "all in all", "honestly")
+                  "um", "uh", "erm", "like", "all in all", "honestly", "lol", "haha", "hehe", "xd", "innit")
 # Words that may open a part of an ending: "and that's it", "ok that's all", "so, this is how to ...".
 ENDING_LEADS = ("and", "so", "ok", "okay", "well", "oh", "right", "now", "alright", "yes", "yeah", "yep", "then",
                 "great", "cool", "voila", "lol")
@@ -25,7 +25,7 @@ ENDING_TAILS = ("well done", "good job", "good work", "nice work", "thanks", "th
                 "got that", "you got that", "have you got it", "you've got it", "makes sense", "make sense")
 VOCATIVE_PARTS = VOCATIVES
 # More endings that do not name the lesson.
-MORE_DONE = ("is all", "that's all", "it's all", "that's it", "this is it", "that's everything",
+MORE_DONE = ("is all", "is finish", "is finished", "is ready", "is end", "finish now", "is over", "it's finish", "that's all", "it's all", "that's it", "this is it", "that's everything",
              "finish", "finished", "done", "that's it for that", "that's all there is", "that's it then",
              "that's all then", "that's it really", "end of", "and that is all", "that will do", "that'll do",
              "that's enough", "all good", "there you are", "there we are", "there we go", "there you go",

@@ -9,7 +9,7 @@ from dataclasses import replace
 from nlu import frame_words as F
 from nlu import words as W
 from nlu.lexicon import Lexicon, Token, known_english
-from nlu.step_forms import prefix
+from nlu.step_forms import base_verb, prefix
 
 
 def comma_parts(words: list[str]) -> list[list[str]]:
@@ -58,7 +58,7 @@ def names_loosely(part: list[str], lesson_words: tuple[str, ...]) -> bool:
     n = prefix(words, F.LOOSE_ENDS)
     if not n or not lesson_words:
         return False
-    rest = [w for w in words[n:] if w not in F.ENDING_ARTICLES]
+    rest = [base_verb(w) for w in words[n:] if w not in F.ENDING_ARTICLES]  # "that's looking in on the lab"
     own = set(lesson_words) - set(F.ENDING_ARTICLES)
     return bool(rest) and all(w in own for w in rest) and bool(set(rest) - set(W.LIGHT_VERBS))
 

@@ -9,7 +9,7 @@ from nlu import frame_words as F
 from nlu import words as W
 from nlu.context import Context
 from nlu.lesson_frames import aside_tail, as_typed, comma_parts, ending_alone, ending_parts, is_done, is_tail, lesson_aside, opening_after_lead
-from nlu.lexicon import SKIPPED_KINDS, Lexicon, Token
+from nlu.lexicon import SKIPPED_KINDS, Lexicon, Token, getAllLemmas
 from nlu.parser import parse
 from nlu.semantics import Again, Cannot, Social, Instruct, Instruction, Teach, TeachEnd, Utterance
 from nlu.step_forms import base_name, echoes_the_tool_verb, lesson_words
@@ -271,7 +271,10 @@ def new_verb(tokens: list[Token], lexicon: Lexicon, ctx: Context) -> Instruction
     none, the whole phrase is ("swap the blocks", "set the table"). A built-in verb alone is no new name."""
     # a noun said as a verb takes a particle or its things after it: "dish up the grapes", "plate the fries"
     noun_verb = bool(tokens) and tokens[0].kind == "NOUN" and len(tokens) > 1 and tokens[1].kind in ("UP", "DOWN", "DET", "FROM")
-    if not tokens or tokens[0].kind not in _VERB_LIKE and not tokens[0].kind.startswith("V_") and not noun_verb:
+    # a word of the robot's own that English has as a verb opens a phrase too: "go on an adventure"
+    verb_word = bool(tokens) and "VERB" in getAllLemmas(tokens[0].text.split()[0])
+    if not tokens or tokens[0].kind not in _VERB_LIKE and not tokens[0].kind.startswith("V_") and not noun_verb \
+            and not verb_word:
         return None
     # a thing's phrase starts after the name, not inside another phrase ("set the | table" is no split)
     starts = [i for i in range(1, len(tokens)) if tokens[i].kind in _ARG_START and tokens[i - 1].kind not in _ARG_START]
@@ -282,7 +285,7 @@ def new_verb(tokens: list[Token], lexicon: Lexicon, ctx: Context) -> Instruction
         args = _things([t for t in tokens[k:] if t.kind not in SKIPPED_KINDS], lexicon, ctx)
         if args is None:
             continue
-        words = [(t.said or t.text).lower() if t.kind == "UNKNOWN" else t.text for t in name]
+        words = [w for t in name for w in ((t.said or t.text).lower() if t.kind == "UNKNOWN" else t.text).split()]
         return Instruction(action_name(words), args, verb=" ".join(words))
     return None
 
