@@ -49,6 +49,11 @@ class Lesson:
         """The place `thing` was on when teaching began."""
         return next((place for name, place in self.where if name == thing), None)
 
+    def words(self) -> tuple[str, ...]:
+        """The words the lesson is called by: an ending that says only them names it ("the paper round")."""
+        named = self.named.verb.split() + [w for a in self.named.args for w in a.ref.words.split()] if self.named else []
+        return tuple(dict.fromkeys([*self.phrase.lower().split(), *named]))
+
     def with_step(self, text: str) -> Lesson:
         return replace(self, said=(*self.said, text))
 
@@ -144,6 +149,8 @@ def start(lesson: Lesson | None, ins: Instruction | None, while_doing: bool, whe
           known: Known) -> tuple[Lesson | None, Taught]:
     """'I will teach you how to ...': a lesson begins. `where`: the place each thing is on now; the lesson is
     about that world. `ins` None: the ending will name it ("watch: ...")."""
+    if lesson is not None and ins is None:  # "Are you ready?", "Watch closely.": said to the learner
+        return lesson, Taught(f"I'm listening: show me the next step of how to {lesson.phrase}.")
     if lesson is not None:
         return lesson, Taught(f"I am still learning how to {lesson.phrase}.")
     if ins is None:
