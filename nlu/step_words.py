@@ -48,7 +48,8 @@ def step_text(text: str, lexicon: Lexicon, ctx: Context) -> tuple[str, list[str]
         return said, []
     dropped: list[str] = []
     out = _manner(_pronouns(_arm(words), lexicon), dropped)
-    out = _sounds_first(_later_as_then(_hold_dropped(_on_the_way(out, dropped), dropped)), dropped)
+    out = _sounds_first(_later_as_then(_hold_dropped(_on_the_way(out, dropped, frozenset(lexicon.taught)), dropped)),
+                        dropped)
     out = _subjects_dropped(_give_a_hit(out, dropped), lexicon, dropped)
     if out == [w for w in split_words(said)]:
         return said, []
@@ -127,15 +128,17 @@ def _manner(words: list[str], dropped: list[str]) -> list[str]:
     return out
 
 
-def _on_the_way(words: list[str], dropped: list[str]) -> list[str]:
-    """'go all the way to the door', 'pop it over on the desk', 'put it back down on the bench'."""
+def _on_the_way(words: list[str], dropped: list[str], taught: frozenset[str] = frozenset()) -> list[str]:
+    """'go all the way to the door', 'pop it over on the desk', 'put it back down on the bench'; but a verb taught
+    with such a word keeps it ("pop over to the chair")."""
     out: list[str] = []
     i = 0
     while i < len(words):
         n = 0
         while (more := prefix(words[i + n:], _ON_THE_WAY)):  # "all the way over to"
             n += more
-        if n and i > 0 and prefix(words[i + n:], _PREPOSITIONS) and words[i - 1] != "back":
+        named = any(" ".join(words[j:i + n]) in taught for j in range(max(0, i - 3), i))
+        if n and i > 0 and prefix(words[i + n:], _PREPOSITIONS) and words[i - 1] != "back" and not named:
             dropped.append(" ".join(words[i:i + n]))
             i += n
             continue
