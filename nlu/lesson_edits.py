@@ -1,9 +1,12 @@
 """Edits of the lesson being taught, heard only while a lesson goes on: "scratch that last step", "skip that",
-"do that twice", "no, before that, approach the Beta desk" (words.py's LESSON_EDITS)."""
+"do that twice", "no, before that, approach the Beta desk" (words.py's LESSON_EDITS), said in people's own ways
+("ugh, nope, revert that", "forget that one") and followed in the same line by the step meant instead ("undo that!
+put the cup on the tray") or by an aside; "the bridge first, then the forest" puts the last steps in order."""
 from __future__ import annotations
 
 import re
 
+from nlu import lesson_edit_words as E
 from nlu import words as W
 from nlu.lexicon import split_words
 from nlu.semantics import EditLesson
@@ -11,6 +14,7 @@ from nlu.semantics import EditLesson
 # Words around an edit that carry nothing of it: editing terms, fillers, requests ("oops, undo that please").
 _AROUND = frozenset({*(t for t in W.EDITING_TERMS if " " not in t), *W.FILLERS, "please", "ok", "okay", "robot",
                      "just", "oh", "nope", "hmm", "actually", "now", "then", "and", "sorry", "oops", "whoops"})
+_LEAD_WORDS = _AROUND | {w for w in E.LEAD_INS if " " not in w}  # "nope undo that lol"
 _KINDS = {" ".join(split_words(p)): kind for kind, phrases in W.LESSON_EDITS.items() for p in phrases}
 _NUMBERS = {**W.TIMES_WORDS, **{f"{w} times": n for w, n in W.NUMBERS.items()}}
 _TIMES = re.compile(r"^(?:(?:do|repeat) (?:that|it|that step|the last step) )?(?P<n>.+)$")
@@ -28,14 +32,80 @@ def lesson_edit(text: str) -> EditLesson | None:
     rest = _after_before_that(text)
     if rest:
         return EditLesson(text=text, words=tuple(words), kind="before", rest=rest)
+    return _in_clauses(text)
+
+
+def _kind_of(words: list[str]) -> str | None:
+    """'revert that', 'forget that one', 'take it back', "don't do that": the edit a clause says, or None."""
+    said = " ".join(words)
+    if said in _KINDS:
+        return _KINDS[said]
+    for kind, phrases in E.WHOLE.items():
+        if said in phrases:
+            return kind
+    for kind, verbs in E.TAKE_BACK_VERBS.items():
+        for verb in verbs:
+            if said == verb or (said.startswith(verb + " ") and said[len(verb) + 1:] in E.TAKE_BACK_POINTERS):
+                return kind
+    for verb, kind in E.SPLIT_VERBS.items():  # "take that one back"
+        first, last = verb.split(" ")
+        if words[:1] == [first] and words[-1:] == [last] and " ".join(words[1:-1]) in E.TAKE_BACK_POINTERS:
+            return kind
     return None
 
 
-def _trimmed(words: list[str]) -> list[str]:
+_CLAUSE = re.compile(r"[^.!?;,]+[.!?;,]*")
+
+
+def _in_clauses(text: str) -> EditLesson | None:
+    """An edit said among other clauses: lead-ins before it ("oh dear, silly me, forget that one"), and after it
+    the step meant instead or an aside (`rest`: the text after the edit, as typed; the policy tells which)."""
+    clauses = [(m.group(), m.start(), m.end()) for m in _CLAUSE.finditer(text)]
+    for clause, start, end in clauses:
+        words = _trimmed([w for w in split_words(clause) if w != ","], _LEAD_WORDS)
+        said = " ".join(words)
+        if not words or said in E.LEAD_INS:
+            continue
+        if any(said == p or said.startswith(p + " ") for p in W.BEFORE_THAT):  # "hang on, before that, ..."
+            rest = _after_before_that(text[start:])
+            return EditLesson(text=text, words=tuple(split_words(text)), kind="before", rest=rest) if rest else None
+        kind = _kind_of(words) or _kind_of(_trimmed([w for w in split_words(clause) if w != ","]) or [""])
+        if kind is None:
+            return _reordered(text)
+        rest = text[end:].strip()
+        return EditLesson(text=text, words=tuple(split_words(text)), kind=kind, rest=rest)  # type: ignore[arg-type]
+    return None
+
+
+def _reordered(text: str) -> EditLesson | None:
+    """'Actually, the river first, then the park.' / 'the other way round': the last steps in another order
+    (`rest`: the things in their new order, as typed, one a line; '' for the other way round)."""
+    words = _trimmed([w for w in split_words(text) if w != ","])
+    said = " ".join(w for w in words if w not in E.LEAD_INS)
+    if said in E.OTHER_WAY or any(said.endswith(" " + w) and said.split(" ")[0] in ("no", "sorry", "wait")
+                                  for w in E.OTHER_WAY):
+        return EditLesson(text=text, words=tuple(words), kind="reorder", rest="")
+    lowered = re.sub(r"\s+", " ", text.replace(",", " , ")).strip()
+    firsts = "|".join(re.escape(f) for f in sorted(E.FIRST, key=len, reverse=True))
+    thens = "|".join(re.escape(t) for t in sorted(E.THEN, key=len, reverse=True))
+    found = re.search(rf"^(?P<pre>.*?)\b(?P<a>[^,]+?) (?:{firsts}) ?,? (?:{thens}) (?P<b>.+?)[.!?]*$", lowered, re.I)
+    if found is None:
+        return None
+    pre = [w for w in split_words(found.group("pre")) if w != ","]
+    if not pre or (_trimmed(pre) and " ".join(_trimmed(pre)) not in E.LEAD_INS):
+        return None  # an editing term says it is a correction: "go to the lake first, then the farm" is a step
+    parts = [found.group("a"), *re.split(rf" ,? ?(?:{thens}) ", found.group("b"), flags=re.I)]
+    parts = [p.strip(" ,") for p in parts if p.strip(" ,")]
+    if len(parts) < 2:
+        return None
+    return EditLesson(text=text, words=tuple(words), kind="reorder", rest="\n".join(parts))
+
+
+def _trimmed(words: list[str], around: frozenset[str] = _AROUND) -> list[str]:
     """Without the words around the edit, at either end."""
-    while words and words[0] in _AROUND:
+    while words and words[0] in around:
         words = words[1:]
-    while words and words[-1] in _AROUND - {"then", "and"}:
+    while words and words[-1] in around - {"then", "and"}:
         words = words[:-1]
     return words
 

@@ -216,14 +216,15 @@ class EditScript(Said):
     new: Instruction
 
 
-LessonEditKind = Literal["scratch", "skip", "again", "before"]
+LessonEditKind = Literal["scratch", "skip", "again", "before", "reorder"]
 
 
 @dataclass(frozen=True)
 class EditLesson(Said):
     """Said while a lesson goes on: "scratch that last step" / "undo that" (scratch), "skip that" (skip),
     "do that twice" (again, `times` in all), "no, before that, approach the Beta desk" (before: `rest`, the
-    correction of the step before the last)."""
+    correction of the step before the last), "the river first, then the park" (reorder: `rest`, the things in
+    their new order, one a line). After scratch or skip, `rest` is what followed in the line: a step or an aside."""
 
     kind: LessonEditKind
     times: int = 2

@@ -40,6 +40,8 @@ def edit_lesson(lesson: Lesson, said: EditLesson, known: Known) -> Edited | str:
             return again(lesson, steps, said.times, known)
         case "before":
             return before(lesson, steps, said.rest, known)
+        case "reorder":
+            return reorder(lesson, steps, said.rest, known)
         case _:
             assert_never(said.kind)
 
@@ -82,7 +84,7 @@ def before(lesson: Lesson, steps: Steps, rest: str, known: Known) -> Edited | st
     """'No, before that, approach the Beta desk.': the step before the last is corrected by `rest` (a whole
     step, or the part of it that changes), and the last step comes after it again."""
     if len(steps) < 2:
-        return "There is no step before that one; say the step again instead."
+        return _inserted(lesson, steps, rest, known)
     (earlier, first), (last, second) = steps[-2], steps[-1]
     assert earlier is not None and last is not None
     # As a correction of that step, said right after it; else (a step of another kind) in its place.
@@ -96,3 +98,64 @@ def before(lesson: Lesson, steps: Steps, rest: str, known: Known) -> Edited | st
             return Edited(tried, f"OK, the step before that is now '{describe(now, known.labels)}'.",
                           (last, earlier), (now, last))
     return f"I could not make '{rest.rstrip('.')}' the step before that."
+
+
+def _inserted(lesson: Lesson, steps: Steps, rest: str, known: Known) -> Edited | str:
+    """'No, before that, go to the door.' after the first step: a whole step, done before it."""
+    (last, said_for), = steps
+    assert last is not None
+    tried = _without(lesson, (), (rest,), said_for[0])
+    found = _steps(tried, tried.said, known)
+    if not isinstance(found, list) or len(found) != 2 or found[1][0] != last or found[0][0] is None:
+        return "There is no step before that one; say the step again instead."
+    now = found[0][0]
+    assert now is not None
+    return Edited(tried, f"OK, before that I will {describe(now, known.labels)}.", (last,), (now, last))
+
+
+def reorder(lesson: Lesson, steps: Steps, rest: str, known: Known) -> Edited | str:
+    """'Actually, the river first, then the park.' / 'The other way round.': the last steps, each named by
+    what changes in it, said again in the order given; what was said for them is left out."""
+    named = [r for r in rest.split("\n") if r] or None
+    count = len(named) if named else 2
+    if len(steps) < count:
+        return "There are not that many steps to put in another order."
+    last = steps[-count:]
+    order = list(reversed(last)) if named is None else _by_names(lesson, last, named, known)
+    if order is None:
+        return f"I could not tell which steps you mean by {' and '.join(repr(n) for n in named or ())}."
+    dropped = tuple(i for _, said_for in last for i in said_for)
+    texts = tuple(describe(ins, known.labels) + "." for ins, _ in order if ins is not None)
+    tried = _without(lesson, dropped, texts)
+    found = _steps(tried, tried.said, known)
+    if not isinstance(found, list) or [_key(ins) for ins, _ in found[-count:]] != [_key(ins) for ins, _ in order]:
+        return "I could not put those steps in that order."
+    said = ", then ".join(describe(ins, known.labels) for ins, _ in order if ins is not None)
+    return Edited(tried, f"OK, I will {said}.", tuple(ins for ins, _ in reversed(last) if ins is not None),
+                  tuple(ins for ins, _ in order if ins is not None))
+
+
+def _by_names(lesson: Lesson, last: Steps, named: list[str], known: Known) -> Steps | None:
+    """The steps of `last` in the order `named` names them ('the river' names the step going to the river: said
+    as its correction, it gives that step again), or None when a name fits no step or two names one step."""
+    order: Steps = []
+    for name in named:
+        fits = [step for step in last if step not in order and _names(lesson, step, name, known)]
+        if not fits:
+            return None
+        order.append(fits[0])
+    return order if len(order) == len(last) else None
+
+
+def _names(lesson: Lesson, step: tuple[Instruction | None, tuple[int, ...]], name: str, known: Known) -> bool:
+    ins = step[0]
+    if ins is None:
+        return False
+    text = describe(ins, known.labels) + "."
+    found = _steps(lesson, (text, f"actually, {name}"), known)
+    return isinstance(found, list) and len(found) == 1 and _key(found[0][0]) == _key(ins)
+
+
+def _key(ins: Instruction | None) -> tuple[str, tuple[str | None, ...]] | None:
+    """A step as what it does (its action and the things it names), whatever words named them."""
+    return None if ins is None else (ins.action, tuple(a.symbol for a in ins.args))

@@ -3,11 +3,17 @@ lesson_edits.py) and, when it is shown while doing, what the steps taken back di
 (paper §3.6's undo, by planner/undo.py) and the steps that come after done again."""
 from __future__ import annotations
 
-from typing import Mapping, assert_never
+from typing import Callable, Mapping, assert_never
 
+import re
+
+from nlu import Context, understand
+from nlu import semantics as U
 from nlu.semantics import EditLesson, Reading
 from planner.course import Planned
-from planner.dialogue import Cancel, Command, Conversation, Emit, Part, Reply, Scene, Shown, Submit, Teaching, Undo
+from planner.dialogue import (
+    Cancel, Command, Conversation, Emit, Part, Rehear, Reply, Scene, Shown, Submit, Teaching, Undo,
+)
 from planner.instructing import Planning, instruct
 from planner.lesson_edits import Edited, edit_lesson
 from planner.phrasing import describe
@@ -24,9 +30,25 @@ def edited(said: EditLesson, scene: Scene, talk: Conversation, planner: Planning
     got = edit_lesson(lesson, said, known)
     if isinstance(got, str):
         return (Reply(got),)
+    then = _step_after(said, known, lesson.place) if said.kind in ("scratch", "skip") else None
+    meant = (Rehear(then),) if then else ()  # "Undo that! Put the cup on the tray.": the step meant instead
     if not lesson.while_doing or len(talk.shown) < len(got.undone):
-        return (Teaching(got.lesson), Reply(got.reply))
-    return _in_the_world(got, said, scene, talk, planner)
+        return (Teaching(got.lesson), Reply(got.reply), *meant)
+    return (*_in_the_world(got, said, scene, talk, planner), *meant)
+
+
+def _step_after(said: EditLesson, known: Known, where: Callable[[str], str | None]) -> str | None:
+    """What followed the edit in its line when it is a step ("..., put the blue block on the Alpha desk"); an
+    aside ("the box can stay where it was", "no milk tonight") is none. The step may follow an aside."""
+    starts = [0, *(m.end() for m in re.finditer(r"[.!?;,]+\s*", said.rest))]
+    for start in starts:
+        text = said.rest[start:].strip()
+        if not text:
+            return None
+        reading = understand(text, known.lexicon, Context(where=where, teaching=True))
+        if reading.problem is None and not reading.talk and isinstance(reading.utterance, (U.Instruct, U.Sequence)):
+            return text
+    return None
 
 
 def _in_the_world(got: Edited, said: EditLesson, scene: Scene, talk: Conversation,
@@ -93,6 +115,8 @@ def _said(got: Edited, said: EditLesson, put_back: str | None, cannot: tuple[str
         case "before":
             first = f"I'll {put_back}, then {steps[0]}" if put_back else f"I'll {steps[0]}"
             text = f"{got.reply.rstrip('.')}: {first}, then {steps[1]} again."
+        case "reorder":
+            text = f"{got.reply.rstrip('.')}" + (f", once I {put_back}." if put_back else ".")
         case _:
             assert_never(said.kind)
     return " ".join((text, *(f"{c}." for c in cannot)))

@@ -84,9 +84,11 @@ def test_before_that_corrects_the_step_before_the_last_by_a_part_or_a_whole_step
     assert [str(x) for x in got.redo] == ["approach(beta_desk)", "graspObject(blue_block)"]
     other = _edit("No, before that, grab the red block.", _lesson(*_SAID), known)  # another kind of step
     assert _steps(other.lesson, known) == ["graspObject(red_block)", "graspObject(blue_block)"]
-    one = lesson_edit("Before that, approach the Beta desk.")
-    assert one is not None and edit_lesson(_lesson(_SAID[0]), one, known) == \
-        "There is no step before that one; say the step again instead."
+    # After the first step there is none before it to correct: the step said is put before it (issue 23: "no,
+    # before that, go to the door")
+    one = _edit("Before that, grab the red block.", _lesson(_SAID[0]), known)
+    assert _steps(one.lesson, known) == ["graspObject(red_block)", "approach(beta_desk)"]
+    assert [str(x) for x in one.redo] == ["graspObject(red_block)", "approach(beta_desk)"]
 
 
 def test_a_lesson_shown_while_doing_undoes_the_step_taken_back_and_never_stays_halted():

@@ -1,0 +1,77 @@
+"""Corrections inside a lesson (issue 23, item 3): 37 lessons in six worlds and six personas
+(tests/repl/lessons_corrected.toml, written before the code), each checked by its use afterwards in a state where
+only the corrected lesson changes the facts checked; and the world put back when a lesson is shown while doing."""
+from __future__ import annotations
+
+import tomllib
+from pathlib import Path
+
+import pytest
+
+from repl.lessons_study import Lesson, try_lesson
+from repl.session import Session
+
+_RAW = tomllib.loads((Path(__file__).parent / "lessons_corrected.toml").read_text())["lesson"]
+# Their clean twins fail too, for reasons outside the corrections: a taught tool use is replayed without taking
+# the tool ("not holding the wrench"), a taught turn cannot be replayed ("I cannot twirl: ('left', '90')").
+_REPLAY_BUGS = {r["id"] for r in _RAW if r["world"] == "tools"} | {"building-grandparent-two-times",
+                                                                     "building-nurse-before-that-turn"}
+
+
+def _lesson(raw: dict, key: str) -> Lesson:
+    facts = lambda k: tuple(tuple(f.split()) for f in raw.get(k, []))  # noqa: E731
+    return Lesson(raw["id"], raw["world"], raw["persona"], raw["frame"], True, tuple(raw[key]),
+                  tuple(raw.get("setup", [])), tuple(raw["use"]), facts("expect"), facts("expect_not"))
+
+
+def _marked(raw: dict) -> object:
+    bug = pytest.mark.xfail(strict=True, reason="a taught tool use or turn is not replayed (outside corrections)")
+    return pytest.param(raw, id=raw["id"], marks=[bug] if raw["id"] in _REPLAY_BUGS else [])
+
+
+@pytest.mark.parametrize("raw", [_marked(r) for r in _RAW])
+def test_a_corrected_lesson_is_used_as_corrected(raw):
+    got = try_lesson(_lesson(raw, "teach"))
+    assert got.learnt, (got.missing, got.replies)
+
+
+@pytest.mark.parametrize("raw", [_marked(r) for r in _RAW])
+def test_its_clean_twin_is_learnt_too(raw):  # so a miss above is the correction's, not the lesson's
+    got = try_lesson(_lesson(raw, "clean"))
+    assert got.learnt, (got.missing, got.replies)
+
+
+def _shown(world: str, *lines: str) -> tuple[Session, list[list[str]]]:
+    s = Session(world)
+    replies = []
+    for line in lines:
+        replies.append(s.say(line))
+        s.run_until_idle(120)
+    return s, replies
+
+
+def test_a_step_taken_back_with_the_step_meant_instead_is_undone_in_the_world_and_named():
+    s, replies = _shown("blocks", "Let me show you how to prep.", "Put the purple long block on the white table.",
+                        "Put the blue box on the white table.", "Argh, revert that! Put the green box on the white table.")
+    assert replies[-1] == ["OK, I took back that step: I'll put the blue box back on the blue table.",
+                          "OK, after I put the blue box back on the blue table."]
+    assert {("on", "blue_box", "blue_table"), ("on", "green_box", "white_table")} <= s.facts()
+    assert s.say("That's how you prep.") == ["OK."]
+    assert [str(c) for c in s.scripts["prep"].steps if c.name == "placeObject"] == \
+        ["placeObject(purple_long_block,white_table)", "placeObject(green_box,white_table)"]
+
+
+def test_an_aside_after_an_edit_is_no_step_and_scratch_that_never_says_it_was_doing_nothing():
+    s, replies = _shown("kitchen", "I will teach you how to nosh.", "Put the fries on the plate.",
+                        "Scratch that.", "Put the soda on the plate.", "Oh, undo that, we are out of soda.")
+    assert replies[2] == ["OK, I took back the step 'put the fries on the plate'."]
+    assert replies[4] == ["OK, I took back the step 'put the soda on the plate'."]
+    assert s.talk.lesson is not None and s.talk.lesson.said == ()
+
+
+def test_steps_put_in_another_order_are_said_back():
+    s, replies = _shown("map", "I will teach you how to tour.", "Go to the farm, then the lake.",
+                        "No, the lake first, then the farm.")
+    assert replies[-1] == ["OK, I will go to the lake, then go to the farm."]
+    assert s.say("That's how you tour.") == ["OK."]
+    assert [str(c) for c in s.scripts["tour"].steps] == ["goTo(lake)", "goTo(farm)"]
