@@ -48,3 +48,10 @@ def _trimmed(words: list[str]) -> list[str]:
     while words and words[-1] in _AROUND:
         words = words[:-1]
     return words
+
+
+def sentences(text: str) -> list[str]:
+    """The sentences of a line ("Put the juice on the plate. Oh sorry, no, the milk."), each heard in turn
+    when the line as a whole is not understood in a lesson: a step, then its correction."""
+    found = [m.group().strip() for m in re.finditer(r"[^.!?]+[.!?]*", text)]
+    return [x for x in found if any(ch.isalnum() for ch in x)]

@@ -11,7 +11,7 @@ from nlu.semantics import Instruction, Reading
 from nlu.talk import small_talk
 from nlu.understand import ASK_INSTEAD
 from nlu.confirm import answer_of
-from nlu.lesson_lines import meant
+from nlu.lesson_lines import meant, sentences
 from planner import lessons, teaching
 from planner.dialogue import (
     Ask, Cancel, CancelAll, Command, Confirm, Confirming, Conversation, Learn, LearnMeal, Note, Pause, Reply, Resume,
@@ -46,6 +46,9 @@ def decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> 
     plain = meant(reading.said, means.lexicon) if lesson and reading.problem and not reading.problem.candidates else None
     if plain:  # "Not the fries, I make mistake. The cereal.": the correction it means, understood as said plainly
         return (*out, Rehear(plain))
+    each = sentences(reading.said) if lesson and reading.problem and not reading.problem.candidates else []
+    if len(each) > 1:  # "Put the juice on the plate. Oh sorry, no, the milk.": a step, then its correction
+        return (*out, *(Rehear(x) for x in each))
     if lesson is not None and isinstance(said, U.Instruct) and reading.resolved is not None \
             and reading.resolved.action == lesson.action and teaching.is_new(lesson.action):
         # The lesson used by its name before an ending was said ("... Migrate the blue block."): that was the whole

@@ -75,3 +75,11 @@ def test_steps_put_in_another_order_are_said_back():
     assert replies[-1] == ["OK, I will go to the lake, then go to the farm."]
     assert s.say("That's how you tour.") == ["OK."]
     assert [str(c) for c in s.scripts["tour"].steps] == ["goTo(lake)", "goTo(farm)"]
+
+
+def test_a_step_and_its_correction_in_one_line_replace_the_thing_by_its_kind():
+    s, replies = _shown("kitchen", "I will teach you how to nosh.",
+                        "First put the orange juice on the plate. Oh sorry, no, the milk.", "That's it.",
+                        "Put the milk in the milk bin.", "Nosh.")
+    assert replies[1] == ["OK.", "OK."] and ("on", "milk", "plate") in s.facts()
+    assert [str(c) for c in s.scripts["nosh"].steps if c.name == "placeObject"] == ["placeObject(milk,plate)"]
