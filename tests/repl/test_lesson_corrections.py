@@ -12,10 +12,12 @@ from repl.lessons_study import Lesson, try_lesson
 from repl.session import Session
 
 _RAW = tomllib.loads((Path(__file__).parent / "lessons_corrected.toml").read_text())["lesson"]
-# Their clean twins fail too, for reasons outside the corrections: a taught tool use is replayed without taking
-# the tool ("not holding the wrench"), a taught turn cannot be replayed ("I cannot twirl: ('left', '90')").
-_REPLAY_BUGS = {r["id"] for r in _RAW if r["world"] == "tools"} | {"building-grandparent-two-times",
-                                                                     "building-nurse-before-that-turn"}
+# Their clean twins fail too, for a reason outside the corrections: a taught turn cannot be replayed ("I cannot
+# twirl: ('left', '90')").
+_REPLAY_BUGS = {"building-grandparent-two-times", "building-nurse-before-that-turn"}
+# A correction of the verb loses the tool the step was said with ("I meant turn it, not loosen it." -> "What should
+# I use?").
+_VERB_CORRECTED = {"tools-engineer-wrong-verb", "tools-grandparent-not-the-mallet", "tools-non-native-not-loosen-tighten"}
 
 
 def _lesson(raw: dict, key: str) -> Lesson:
@@ -24,9 +26,12 @@ def _lesson(raw: dict, key: str) -> Lesson:
                   tuple(raw.get("setup", [])), tuple(raw["use"]), facts("expect"), facts("expect_not"))
 
 
-def _marked(raw: dict) -> object:
-    bug = pytest.mark.xfail(strict=True, reason="a taught tool use or turn is not replayed (outside corrections)")
-    return pytest.param(raw, id=raw["id"], marks=[bug] if raw["id"] in _REPLAY_BUGS else [])
+def _marked(raw: dict, corrected: bool = True) -> object:
+    if raw["id"] in _REPLAY_BUGS:
+        return pytest.param(raw, id=raw["id"], marks=[pytest.mark.xfail(strict=True, reason="a taught turn is not replayed")])
+    if corrected and raw["id"] in _VERB_CORRECTED:
+        return pytest.param(raw, id=raw["id"], marks=[pytest.mark.xfail(strict=True, reason="a verb correction loses the tool")])
+    return pytest.param(raw, id=raw["id"])
 
 
 @pytest.mark.parametrize("raw", [_marked(r) for r in _RAW])
@@ -35,7 +40,7 @@ def test_a_corrected_lesson_is_used_as_corrected(raw):
     assert got.learnt, (got.missing, got.replies)
 
 
-@pytest.mark.parametrize("raw", [_marked(r) for r in _RAW])
+@pytest.mark.parametrize("raw", [_marked(r, corrected=False) for r in _RAW])
 def test_its_clean_twin_is_learnt_too(raw):  # so a miss above is the correction's, not the lesson's
     got = try_lesson(_lesson(raw, "clean"))
     assert got.learnt, (got.missing, got.replies)
