@@ -56,7 +56,7 @@ NEGATIVES = [
     ("Oops, I spilled my coffee.", "No problem."),
     ("Thanks!", "You're welcome."),
     ("Hello there.", "Hello."),
-    ("Okay.", "OK."),
+    ("Okay.", "Mm-hm."),
     ("Great, thanks.", None),
     ("How are you?", "I'm fine, thank you."),
     ("I'm back.", "Welcome back."),
