@@ -11,14 +11,15 @@ from nlu.grounding import resolve_instruction
 from nlu.lexicon import Lexicon
 from nlu.reference import resolve
 from nlu.semantics import Arg, Instruction, Problem
+from sim2d.catalog import SMALL_NUMBERS
 
 # Words that pick by order from a list just offered: the index (from 0; -1 is the last).
 _ORDER = {**{w: n - 1 for w, n in W.ORDINALS.items()}, "last": -1, "latter": -1, "former": 0, "final": -1,
           "1st": 0, "2nd": 1, "3rd": 2, "4th": 3}
 _BY_ORDER = re.compile(rf"^(?:(?:no|yes|ok|okay|um|uh|oh|i mean|i meant|sorry)[, ]+)*(?:the |that )?(?:very )?"
-                       rf"(?:number |option )?({'|'.join(map(re.escape, _ORDER))}|one|two|three|four|1|2|3|4)"
+                       rf"(?:number |option )?({'|'.join(map(re.escape, [*_ORDER, *SMALL_NUMBERS]))}|[1-9])"
                        rf"(?: one| block| thing| option| of (?:them|those))?(?:[, ]+please)?[.!]*$")
-_NUMBERS = {"one": 0, "two": 1, "three": 2, "four": 3, "1": 0, "2": 1, "3": 2, "4": 3}
+_NUMBERS = {**{w: n - 1 for w, n in SMALL_NUMBERS.items()}, **{str(n): n - 1 for n in range(1, 10)}}
 
 
 def by_order(text: str, question: Problem | None, lexicon: Lexicon) -> str | None:

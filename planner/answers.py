@@ -8,7 +8,7 @@ from nlu import topics as T
 from nlu.lexicon import Entity
 from planner.dialogue import Conversation, Scene
 from planner.phrasing import answer as doing_or_where, describe
-from sim2d.catalog import TOOL_USES
+from sim2d.catalog import TOOL_USES, small_number
 
 def answer_question(topic: T.Topic, scene: Scene, talk: Conversation, entities: Sequence[Entity] = ()) -> str:
     """The answer to a question about `topic`, read off `scene` and `talk` (and the world's things, as nlu
@@ -128,14 +128,12 @@ def _how_many(topic: T.HowMany, scene: Scene) -> str:
     noun = topic.noun if count != 1 else topic.noun.rstrip("s") if topic.noun.endswith("s") else topic.noun
     if not count:
         return f"There are no {topic.noun}{where}."
-    verb, number = "is" if count == 1 else "are", _NUMBERS.get(count, str(count))
+    verb, number = "is" if count == 1 else "are", small_number(count)
     if not where:
         return f"There {verb} {number} {noun}: {_listed(things, name)}."
     return f"{_cap(number)} {noun} {verb}{where}: {_listed(things, name)}."
 
 
-_NUMBERS = {1: "one", 2: "two", 3: "three", 4: "four", 5: "five", 6: "six", 7: "seven", 8: "eight", 9: "nine",
-            10: "ten"}
 
 
 def _abilities(scene: Scene, entities: Sequence[Entity]) -> str:
