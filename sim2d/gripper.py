@@ -60,9 +60,10 @@ class Gripper:
 
     @property
     def holding(self) -> str | None:
-        """The object in the hand: bound by the grip and within HOLD_TOLERANCE of the hand point."""
+        """The object in the hand: bound by the grip and within HOLD_TOLERANCE of the hand point, and not
+        being put down by a stopped arm (it may pass near the hand on its way, and is not held again)."""
         name = self.bound
-        if name is None or name not in self.objects.bodies:
+        if name is None or name not in self.objects.bodies or self.returning:
             return None
         return name if self.gap(name) <= HOLD_TOLERANCE else None
 
@@ -82,8 +83,17 @@ class Gripper:
         self.rest = (body.position.x, body.position.y)
 
     def stop(self) -> None:
-        """The arm is stopped part way: it puts what it carries down where it would rest (self.rest)."""
-        if self.bound is not None and self.rest is not None and self.holding is None:
+        """The arm is stopped part way, and what the facts say now is made so: an object still at the hand
+        (held) is taken back into it and is held from now on; one that has left the hand is put down where
+        it would rest (self.rest). Leaving the pin part way would keep the object gripped while the facts,
+        once it drifted off the hand, said it lay at the rest point: both held and put down."""
+        name = self.bound
+        if name is None or self.rest is None:
+            return
+        if self.holding == name:
+            self.carry(self.hand_local(name))
+            self.rest = None
+        else:
             self.returning = True
 
     def update(self) -> None:
