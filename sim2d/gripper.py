@@ -93,6 +93,11 @@ class Gripper:
         if self.holding == name:
             self.carry(self.hand_local(name))
             self.rest = None
+            # and it stops moving on the arm: the physics moves a body before its joints act, so the speed
+            # the arm gave it would carry it one step further out, off the hand for that step
+            body = self.objects.bodies[name]
+            body.velocity = self.robot.velocity_at_world_point(body.position)
+            body.angular_velocity = self.robot.angular_velocity
         else:
             self.returning = True
 
