@@ -8,7 +8,7 @@ from typing import Callable
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from thorough import examples
+from thorough import THOROUGH, examples
 
 from repl.session import Session
 
@@ -96,3 +96,43 @@ def test_correction_at_every_step_boundary(name):
 def test_correction_at_instants_inside_actions(name, fraction):
     case = CASES[name]
     _check(case, instant=fraction * case.horizon)
+
+
+# -- Scenario 5 corrected while the chicken is being put on the plate ---------------------------------------
+# 0.2 s into placeObject(chicken,plate) the chicken had not left the hand; the halt left the arm part way
+# with the chicken still gripped, it drifted off the hand, and the robot said it had slipped onto the plate
+# while still holding it, then could not grasp anything else: meal one was never served.
+FOUND_BY_HYPOTHESIS = 0.513671875 * 60.0
+
+
+def _meal_one_served_without_a_word(at: float) -> None:
+    """What a person notices: the plate holds exactly meal one, meal three is back in its bins, and after
+    agreeing (and saying what it will undo) the robot says nothing more: nothing slipped, nothing failed."""
+    s = Session("kitchen")
+    s.say("Deliver meal number three.")
+    s.advance(at)
+    answer = s.say("Deliver meal number one instead.")
+    assert answer[0] == "OK."
+    told = sum(e.kind == "reply" for e in s.log)
+    finish(s)
+    on_plate = {f[1] for f in s.facts() if f[0] == "on" and f[2] == "plate"}
+    assert on_plate == {"peaches", "cereal", "milk"}, f"at {at:.4f} s the plate holds {sorted(on_plate)}"
+    meal_one_only(s)
+    later = [e.text for e in s.log if e.kind == "reply"][told:]
+    assert later == [], f"at {at:.4f} s the robot went on to say {later}"
+
+
+def test_scenario5_corrected_as_the_chicken_is_being_put_down() -> None:
+    _meal_one_served_without_a_word(FOUND_BY_HYPOTHESIS)
+
+
+def test_scenario5_corrected_at_each_instant_of_putting_the_chicken_down() -> None:
+    s = Session("kitchen")
+    s.say("Deliver meal number three.")
+    finish(s)
+    started = {e.text: e.time for e in s.log if e.kind == "started"}["placeObject(chicken,plate)"]
+    ended = {e.text: e.time for e in s.log if e.kind == "finished"}["placeObject(chicken,plate)"]
+    steps = round((ended - started) / s.dt)
+    every = 1 if THOROUGH else 2  # every physics step in the thorough run; every other one (31) by default
+    for k in range(0, steps + 1, every):
+        _meal_one_served_without_a_word(started + k * s.dt)
