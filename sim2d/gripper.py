@@ -3,7 +3,8 @@
 Nothing here sets a body's position. Grasping pins the object where it lies and then moves the pin, over
 the grasp's duration, to the hand; placing moves it from the hand to the spot and lets go. The joint drags
 the body, so a fault (a slip, an object moved away) shows in where the body is, and `holding` is read off
-that: the grip binds the object *and* the object is at the hand."""
+that: the grip binds the object *and* the object is at the hand. A halt leaves one of two states, as the
+facts said at the halt: still at the hand, held; off it, put down where it was going and let go."""
 
 from __future__ import annotations
 

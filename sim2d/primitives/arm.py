@@ -150,7 +150,7 @@ class GraspObject(ArmMove):
     def terminate(self, world: Rooms, status: str) -> None:
         world.body.brake()
         if status != "succeeded" and world.gripper.bound == self.args[0]:
-            world.gripper.stop()  # stopped half way: the arm puts it back where it lay
+            world.gripper.stop()  # stopped half way: kept if at the hand yet, else put back where it lay
 
 
 class PlaceObject(ArmMove):
@@ -215,4 +215,4 @@ class PlaceObject(ArmMove):
     def terminate(self, world: Rooms, status: str) -> None:
         world.body.brake()
         if status != "succeeded" and self.started is not None and world.gripper.bound == self.args[0]:
-            world.gripper.stop()  # stopped half way: the arm goes on to set it down on the spot
+            world.gripper.stop()  # stopped half way: kept if still at the hand, else set down on the spot
