@@ -3,7 +3,8 @@
 Nothing here sets a body's position. Grasping pins the object where it lies and then moves the pin, over
 the grasp's duration, to the hand; placing moves it from the hand to the spot and lets go. The joint drags
 the body, so a fault (a slip, an object moved away) shows in where the body is, and `holding` is read off
-that: the grip binds the object *and* the object is at the hand."""
+that: the grip binds the object *and* the object is at the hand. A halt leaves one of two states, as the
+facts said at the halt: still at the hand, held; off it, put down where it was going and let go."""
 
 from __future__ import annotations
 
@@ -60,9 +61,10 @@ class Gripper:
 
     @property
     def holding(self) -> str | None:
-        """The object in the hand: bound by the grip and within HOLD_TOLERANCE of the hand point."""
+        """The object in the hand: bound by the grip and within HOLD_TOLERANCE of the hand point, and not
+        being put down by a stopped arm (it may pass near the hand on its way, and is not held again)."""
         name = self.bound
-        if name is None or name not in self.objects.bodies:
+        if name is None or name not in self.objects.bodies or self.returning:
             return None
         return name if self.gap(name) <= HOLD_TOLERANCE else None
 
@@ -82,8 +84,22 @@ class Gripper:
         self.rest = (body.position.x, body.position.y)
 
     def stop(self) -> None:
-        """The arm is stopped part way: it puts what it carries down where it would rest (self.rest)."""
-        if self.bound is not None and self.rest is not None and self.holding is None:
+        """The arm is stopped part way, and what the facts say now is made so: an object still at the hand
+        (held) is taken back into it and is held from now on; one that has left the hand is put down where
+        it would rest (self.rest). Leaving the pin part way would keep the object gripped while the facts,
+        once it drifted off the hand, said it lay at the rest point: both held and put down."""
+        name = self.bound
+        if name is None or self.rest is None:
+            return
+        if self.holding == name:
+            self.carry(self.hand_local(name))
+            self.rest = None
+            # and it stops moving on the arm: the physics moves a body before its joints act, so the speed
+            # the arm gave it would carry it one step further out, off the hand for that step
+            body = self.objects.bodies[name]
+            body.velocity = self.robot.velocity_at_world_point(body.position)
+            body.angular_velocity = self.robot.angular_velocity
+        else:
             self.returning = True
 
     def update(self) -> None:
