@@ -126,7 +126,9 @@ def _fitting(ref: Ref, want_head: str | None, pool: list[Entity], entities: list
     """What in the pool fits the expression's head and modifiers; for "the other", without the one it is
     not (`exclude`, or the last fitting thing talked about)."""
     if not ref.other:
-        return _Fit([e for e in pool if _matches(e, want_head, ref.mods)], want_head)
+        # "the kitchen" is the room whose kind the word is, not the kitchen table and the kitchen doorway it names
+        whole = [e for e in pool if want_head is None and len(ref.mods) == 1 and ref.mods[0] in (e.kind, *e.synonyms)]
+        return _Fit(whole or [e for e in pool if _matches(e, want_head, ref.mods)], want_head)
     before = exclude or tuple(e.symbol for e in reversed(discourse.mentioned)
                               if e in pool and _matches(e, want_head, ref.mods))[:1]
     pool = [e for e in pool if e.symbol not in before]

@@ -13,7 +13,7 @@ from planner.strips import Fact, Goal, GroundAction, fact_str
 
 # Facts of the robot's own motion: a running step changes them, and where the robot stands is checked by
 # each step that needs it, so they are not watched.
-UNWATCHED = {"at", "facing", "cell"}
+UNWATCHED = {"at", "in", "facing", "cell"}
 
 Name = Callable[[str], str]  # symbol -> "the red block"
 Locate = Callable[[str], "str | None"]  # symbol -> "on the Beta desk", "at x 1.2, y 3.0"; None: not there

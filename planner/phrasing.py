@@ -42,8 +42,13 @@ def answer(about: Literal["where", "what"], doing: str | None, facts: frozenset[
     if about == "what":
         return f"I am going to {doing}." if doing else "Nothing."
     at = [labels.get(f[2], f[2]) for f in facts if f[:2] == ("at", "robot")]
+    room = [labels.get(f[2], f[2]) for f in facts if f[:2] == ("in", "robot")]
+    if at and room and room[0] not in at:
+        return f"I am at {at[0]}, in {room[0]}."
     if at:
         return f"I am at {at[0]}."
+    if room:
+        return f"I am in {room[0]}."
     x, y = robot
     return f"I am at ({x:.1f}, {y:.1f})."
 

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 from planner.strips import Fact, Goal, GroundAction
 
 # The robot's own pose is incidental to what a goal means: never undone.
-_POSE = ("at", "cell", "arm-up", "handempty", "facing", "near")
+_POSE = ("at", "in", "cell", "arm-up", "handempty", "facing", "near")
 
 
 def _incidental(f: Fact) -> bool:

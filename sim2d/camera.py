@@ -39,7 +39,9 @@ class Camera:
         and VIEW_ANGLE / 2 of the heading, and not hidden behind a wall. A place is seen at its centre."""
         rx, ry = self.body.position
         heading = self.body.angle
-        points = [(p.name, p.x, p.y) for p in (self.conveyor.place_now(q.name) for q in self.scene.spec.places)]
+        # a room is where the robot is, not a thing in view
+        points = [(p.name, p.x, p.y) for p in (self.conveyor.place_now(q.name) for q in self.scene.spec.places)
+                  if p.area is None]
         points += [(n, b.position.x, b.position.y) for n, b in self.objects.bodies.items()]
         seen: list[tuple[float, str]] = []
         for name, x, y in points:

@@ -43,7 +43,7 @@ class Observation:
         - on-floor: an object not held is over no place; near: such an object within FLOOR_REACH.
         An object the arm is still carrying to or from the hand counts as where it is, not held: that is
         what a halt leaves (the arm opens), so a correction is planned from the state it will find.
-        - at: the robot's centre is in the place's zone;
+        - at: the robot's centre is in the place's zone; in: it is in the place's area (a room);
         - arm-up: the arm is all the way up;
         - turned/hit/tightened/loosened: the workpiece records the job done with that tool;
         - facing (compass worlds): the heading is within FACING_WITHIN of a compass point."""
@@ -60,6 +60,8 @@ class Observation:
         for p in (*self.fixed_places, *carried):
             if math.hypot(rx - p.zone.x, ry - p.zone.y) <= p.zone.radius:
                 facts.add(("at", "robot", p.name))
+            if p.around(rx, ry):
+                facts.add(("in", "robot", p.name))
         self._add_resting(facts, held, carried, (rx, ry))
         facts |= {job for job, done in self.work.items() if done >= 1.0}
         if self.spec.compass:

@@ -13,7 +13,8 @@ TOP_KEYS = {"name", "description", "grid", "compass", "bounds", "robot", "convey
 _BOUNDS = {"x0", "y0", "x1", "y1"}
 _ROBOT = {"x", "y", "heading", "overhead"}
 _CONVEYOR = {"y", "x0", "x1", "start", "station", "speed", "width"}
-_PLACE = {"name", "label", "kind", "x", "y", "width", "depth", "zone", "solid", "carried"}
+_PLACE = {"name", "label", "kind", "x", "y", "width", "depth", "zone", "solid", "carried", "area"}
+_AREA = ("x0", "y0", "x1", "y1")
 _ZONE = {"x", "y", "radius"}
 _OBJECT = {"name", "kind", "type", "colour", "shape", "size", "size_word", "on", "x", "y", "affords", "label"}
 TOOL_USES = tuple(use.verb for use in CATALOG_TOOL_USES)  # what a tool `affords`: the tool primitives' verbs
@@ -120,9 +121,23 @@ def read_places(raws: list[Any], seen: dict[str, str], conveyor: ConveyorSpec | 
             width, depth = t.non_negative("width", 0.0), t.non_negative("depth", 0.0)
         x, y = _place_position(t, conveyor if carried else None)
         place = PlaceSpec(name=pname, label=t.get("label", str), kind=kind, x=x, y=y,
-                          width=width, depth=depth, zone=zone, solid=solid, carried=carried)
+                          width=width, depth=depth, zone=zone, solid=solid, carried=carried, area=_area(t, pname, zone, file, lines))
         places.append((place, t, zt))
     return places
+
+
+def _area(t: Table, pname: str, zone: ZoneSpec, file: str, lines: Lines) -> tuple[float, float, float, float] | None:
+    """A room's area, { x0, y0, x1, y1 } from its lower left corner to its upper right; None when not given."""
+    if "area" not in t.data:
+        return None
+    at = Table(t.get("area", dict), f"place {pname!r} area", file, lines, lines.key("area", t.line))
+    at.only(set(_AREA))
+    x0, y0, x1, y1 = (at.get(k, NUM) for k in _AREA)
+    if not (x0 < x1 and y0 < y1):
+        at.fail(f"{at.what}: (x0, y0) must be the lower left corner and (x1, y1) the upper right", "x1")
+    if not (x0 <= zone.x <= x1 and y0 <= zone.y <= y1):
+        t.fail(f"{t.what}: its zone centre lies outside its area (going to the room must get the robot into it)", "zone")
+    return (x0, y0, x1, y1)
 
 
 def _check_carried(t: Table, solid: bool, conveyor: ConveyorSpec | None, places: list[PlaceSpec]) -> None:

@@ -35,6 +35,11 @@ class PlaceSpec:
     zone: ZoneSpec
     solid: bool = True  # False: a spot on a map with no physical box; the robot drives over it
     carried: bool = False  # carried by the conveyor: x, y and zone are where it starts
+    area: tuple[float, float, float, float] | None = None  # a room: the box (x0, y0, x1, y1) the robot is *in*
+
+    def around(self, x: float, y: float) -> bool:
+        """True if (x, y) lies in the place's area (a room's floor); False for a place that has none."""
+        return self.area is not None and self.area[0] <= x <= self.area[2] and self.area[1] <= y <= self.area[3]
 
     def contains(self, x: float, y: float) -> bool:
         """True if (x, y) lies inside the footprint box."""

@@ -80,7 +80,7 @@ def test_anything_but_a_yes_or_no_drops_the_question_and_is_taken_as_said():
     s.say("I will teach you how to retrieve something from the Beta desk.")
     assert s.say("Go to the Beta desk.") == ["OK."]  # an instruction, carried out; no lesson begins
     assert s.talk.confirming is None and s.talk.lesson is None
-    assert s.say("Yes.") == ["OK."] and s.talk.lesson is None  # nothing is waiting for it now
+    assert s.say("Yes.") == ["Mm-hm."] and s.talk.lesson is None  # nothing is waiting for it now
 
 
 def test_the_policy_asks_before_replacing_and_the_answer_carries_it_out():

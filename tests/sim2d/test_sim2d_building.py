@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import pytest
 from world_text import line_of, ok, run, write
@@ -17,7 +18,7 @@ DOORWAYS = {"kitchen_doorway": (-6.0, 1.0), "office_doorway": (4.0, 1.0), "lab_d
 LANDMARKS = {"hallway_end": "hallway end", "front_door": "front door", "exit_sign": "exit sign", "cone": "orange cone",
              "kitchen": "kitchen", "kitchen_table": "kitchen table", "plant": "potted plant", "office": "office",
              "office_chair": "office chair", "lab": "lab", "filing_cabinet": "filing cabinet", "lounge": "lounge",
-             "sofa": "blue sofa"}
+             "sofa": "blue sofa", "hallway": "hallway"}
 COMPASS = {"north": 0, "northeast": 45, "east": 90, "southeast": 135, "south": 180, "southwest": 225, "west": 270,
            "northwest": 315}
 
@@ -60,7 +61,7 @@ def test_building_loads_with_walls_doorways_and_landmarks() -> None:
     world = World(spec)
     assert (spec.robot.x, spec.robot.y) == (-8.0, 0.0) and abs(spec.robot.y) < 1  # in the hallway
     assert world.heading_degrees() == pytest.approx(90.0)  # heading 0 = +x = east
-    assert world.facts() == {("handempty", "robot"), ("facing", "robot", "east")}
+    assert world.facts() == {("handempty", "robot"), ("facing", "robot", "east"), ("in", "robot", "hallway")}
     for name in ("drive", "turn", "face", "goThrough", "takePicture"):
         assert name in world.primitives() and PRIMITIVES[name].name == name
 
@@ -344,3 +345,16 @@ def test_a_doorway_must_be_a_gap_in_a_wall(tmp_path) -> None:
             load_world_spec(write(tmp_path, text))
         assert message in str(e.value) and e.value.line == line_of(text, key), str(e.value)
         assert str(e.value).startswith(str(tmp_path))
+
+
+def test_an_area_that_misses_its_zone_or_is_upside_down_is_named_with_its_line() -> None:
+    from sim2d.world_file import parse_world
+    text = (Path(__file__).parents[2] / "sim2d" / "worlds" / "building.toml").read_text()
+    bad = text.replace("area = { x0 = -10.0, y0 = 1.0, x1 = 0.0, y1 = 7.0 }", "area = { x0 = 0.0, y0 = 1.0, x1 = -10.0, y1 = 7.0 }")
+    with pytest.raises(WorldError) as err:
+        parse_world(bad, "building.toml")
+    assert "lower left corner" in str(err.value) and "building.toml:" in str(err.value)
+    far = text.replace("area = { x0 = -10.0, y0 = 1.0, x1 = 0.0, y1 = 7.0 }", "area = { x0 = 1.0, y0 = 1.0, x1 = 2.0, y1 = 7.0 }")
+    with pytest.raises(WorldError) as err:
+        parse_world(far, "building.toml")
+    assert "outside its area" in str(err.value)
