@@ -88,3 +88,11 @@ MORE_ENDS = ("this is how we", "this is how to", "this is how i", "that's how we
 # Endings that also acknowledge what the robot said: with no lesson going on they are no ending.
 ACKNOWLEDGEMENTS = ("got it", "understood", "got that", "you got it", "do you understand", "ok done", "end",
                     "i'm done", "i am done", "we're done", "we are done", "done now", "stop learning")
+# Said where a lesson's steps would be, pointing at those to come: "When I say X, I mean this:", "To X, do this:".
+STEPS_TO_COME = ("this", "like this", "like so", "the following", "as follows", "the following steps", "these steps",
+                 "do this", "you do this", "do the following", "do it like this", "you do it like this", "it like this",
+                 "what i do", "what i'm doing", "what i am doing", "what i show you", "watch", "watch me", "watch this",
+                 "here's how", "here goes", "this way", "it this way", "the way i show you", "i'll show you",
+                 "let me show you", "i will show you", "listen", "listen carefully", "something like this",
+                 "several things", "a few things", "a few steps", "some steps", "two things", "three things",
+                 "two steps", "three steps", "this here", "these things", "the steps i tell you")

@@ -131,3 +131,17 @@ def as_typed(tokens: list[Token]) -> list[Token]:
     return [replace(t, kind="UNKNOWN", text=t.said, said=t.said)
             if t.said and t.kind != "UNKNOWN" and " " not in t.said and not t.text.isdigit() and known_english(t.said)
             else t for t in tokens]
+
+
+def steps_to_come(steps: tuple[str, ...]) -> bool:
+    """'this', 'like this', 'the following': said where the steps would be, it points at those the next lines say."""
+    return bool(steps) and all(" ".join(plain_part(s.split())) in F.STEPS_TO_COME or s in F.STEPS_TO_COME
+                               for s in steps)
+
+
+def without_pointer(name: list[str]) -> list[str]:
+    """A lesson's name without what points at the steps to come after it ("sort a block like this")."""
+    for n in (3, 2):
+        if len(name) > n and " ".join(name[-n:]) in F.STEPS_TO_COME and name[-n] in ("like", "as", "this", "the"):
+            return name[:-n]
+    return name

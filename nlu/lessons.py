@@ -8,7 +8,10 @@ from dataclasses import replace
 from nlu import frame_words as F
 from nlu import words as W
 from nlu.context import Context
-from nlu.lesson_frames import aside_tail, as_typed, comma_parts, ending_alone, ending_parts, is_done, is_tail, lesson_aside, opening_after_lead
+from nlu.lesson_frames import (
+    aside_tail, as_typed, comma_parts, ending_alone, ending_parts, is_done, is_tail, lesson_aside, opening_after_lead,
+    steps_to_come, without_pointer,
+)
 from nlu.lexicon import SKIPPED_KINDS, Lexicon, Token, getAllLemmas
 from nlu.parser import parse
 from nlu.semantics import Again, Cannot, Social, Instruct, Instruction, Teach, TeachEnd, Utterance
@@ -141,11 +144,13 @@ def _opening(kind: str, rest: list[str], lexicon: Lexicon, ctx: Context) -> Utte
         ins = phrase_reading(name, lexicon, ctx, "TEACH_END") if name else None
         return Teach(ins if isinstance(ins, Instruction) else None, while_doing=not steps, steps=steps, ends=ended)
     cut = _steps_start(rest)
-    name = base_name(rest[:cut])
+    name = base_name(without_pointer(rest[:cut]))
     # "..., if you would", "..., sweetheart, it's ever so easy": a part after the name that is no step
     steps_words = [w for p in comma_parts(rest[cut:]) if not aside_tail(p, lexicon) for w in (*p, ",")]
     steps, ended, _ = _steps(steps_words)
-    if kind == "define" and not steps and (rest[:1] == ["to"] or not name):
+    pointed = steps_to_come(steps)  # "To tidy up, do this:": the steps come next
+    steps = () if pointed else steps
+    if kind == "define" and not steps and not pointed and (rest[:1] == ["to"] or not name):
         return None
     if not name:
         return None
@@ -154,7 +159,8 @@ def _opening(kind: str, rest: list[str], lexicon: Lexicon, ctx: Context) -> Utte
         return None
     if isinstance(ins, Cannot):
         return ins
-    return Teach(ins, while_doing=kind == "show" and not steps, steps=steps, ends=ended or (kind == "define" and bool(steps)))
+    return Teach(ins, while_doing=kind == "show" and not steps, steps=steps, ends=ended,
+                 whole=kind == "define" and bool(steps) and not ended)
 
 
 def _said_means(rest: list[str], lexicon: Lexicon, ctx: Context) -> Utterance | None:
@@ -180,13 +186,15 @@ def _means(words: list[str], lexicon: Lexicon, ctx: Context) -> Utterance | None
 
 def _whole(name: list[str], after: list[str], lexicon: Lexicon, ctx: Context) -> Utterance | None:
     """A lesson in one utterance: its name, then its steps."""
-    steps, _, _ = _steps(after)
+    steps, ended, _ = _steps(after)
     if not name or not steps:
         return None
     ins = phrase_reading([w for w in name if w != ","], lexicon, ctx, "TEACH")
     if ins is None or isinstance(ins, Cannot):
         return ins
-    return Teach(ins, steps=steps, ends=True)
+    if steps_to_come(steps):  # "When I say bring home a block, I mean this:": a lesson opened, its steps to come
+        return Teach(ins)
+    return Teach(ins, steps=steps, ends=ended, whole=not ended)
 
 
 def _steps_start(rest: list[str]) -> int:

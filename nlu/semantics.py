@@ -180,7 +180,8 @@ class Teach(Said):
     instruction: Instruction | None  # None: named when it ends ("watch: ..." ... "that's how you tidy")
     while_doing: bool = False
     steps: tuple[str, ...] = ()  # steps said in the same utterance ("to tidy the desk, first ..., then ...")
-    ends: bool = False  # the utterance is the whole lesson ("tidy means ...")
+    ends: bool = False  # the utterance ends the lesson ("tidy means ..., and that's it")
+    whole: bool = False  # said in one line ("tidy means ..."): learnt at once, and more steps may follow it
 
 
 @dataclass(frozen=True)

@@ -13,6 +13,7 @@ from nlu.correction import inherit_heads, is_correction
 from nlu.grounding import resolve_instruction, substitute
 from nlu.inference import refuse_unfit_tool, switch_to_the_tools_use
 from nlu.lessons import read_lesson
+from nlu.use_frames import taught_use
 from nlu.questions import read_question
 from nlu.lesson_edits import lesson_edit
 from nlu.step_words import step_tokens, them_as_it
@@ -46,6 +47,7 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
     if picks_by_order(text):
         reading.problem = Problem("I did not offer a choice: which one do you mean? Say its name.")
         return reading
+    text = taught_use(text, lexicon)  # "Now you try: tidy the desk.", "Would you mind tidying ...?"
     frame = read_lesson(text, lexicon, ctx) or read_question(text, lexicon, ctx)
     if frame is not None:  # a lesson opened, ended or said whole, "do it again", a question: the policy acts on it
         reading.utterance = replace(frame, text=text, words=tuple(t.text for t in lexicon.tag(text)))

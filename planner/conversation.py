@@ -13,13 +13,15 @@ from nlu.words import TALK_ACK
 from nlu.understand import ASK_INSTEAD
 from nlu.confirm import answer_of
 from nlu.lesson_lines import meant, sentences
+from nlu.lessons import NOT_LEARNING
 from planner import lessons, teaching
 from planner.dialogue import (
-    Ask, Cancel, CancelAll, Command, Confirm, Confirming, Conversation, Learn, LearnMeal, Note, Pause, Reply, Resume,
-    Rehear, Scene, Shown, Teaching, Unhalt,
+    Ask, Cancel, CancelAll, Command, Confirm, Confirming, Conversation, Ended, Learn, LearnMeal, Note, Pause, Reply,
+    Resume, Rehear, Scene, Shown, Teaching, Unhalt,
 )
 from planner.answers import answer_question
 from planner.instructing import Planning, instruct
+from planner.lesson_open import kept_open, open_line
 from planner.lesson_policy import edited, shown_with_the_end
 from planner.phrasing import answer, what_was_seen
 from planner.teaching import Known, Lesson, Taught
@@ -44,6 +46,9 @@ def decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> 
             return (*out, *talk.confirming.then)
         if answered == "no":
             return (*out, Reply(talk.confirming.otherwise))
+    opened = open_line(reading, talk, _known(scene, means))
+    if opened is not None:  # a lesson said in one line, and a line that is no part of it: closed first
+        return (*out, *opened)
     lesson, said = talk.lesson, reading.utterance
     plain = meant(reading.said, means.lexicon) if lesson and reading.problem and not reading.problem.candidates else None
     if plain:  # "Not the fries, I make mistake. The cereal.": the correction it means, understood as said plainly
@@ -58,7 +63,7 @@ def decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> 
         ended, taught = teaching.end(lesson, None, _known(scene, means))
         if ended is None and taught.learn is not None:
             kept = replace(taught, reply=f"I take it that was how to {lesson.phrase}.")
-            return (*out, *_taught(lesson, ended, kept), Rehear(reading.said))
+            return (*out, *_taught(lesson, ended, kept), Rehear(reading.said), Ended(lesson.phrase))
     if lesson is not None and not lesson.while_doing and isinstance(said, (U.Instruct, U.Fragment, U.SwapFoods,
                                                                            U.Sequence)):
         # A step of a lesson: what it means is settled when teaching ends (§3.4), not against what runs now.
@@ -104,21 +109,25 @@ def _answer(said: U.Utterance, reading: Reading, scene: Scene, talk: Conversatio
         case U.Stop():
             return (CancelAll(), Reply("OK."))
         case U.Social(reply=reply) | U.Cannot(reply=reply):
-            return (Reply(reply),)
+            return (Reply(_learnt_already(talk) if reply == NOT_LEARNING and talk.ended else reply),)
         case U.Question(topic=topic):
             return (Reply(answer_question(topic, scene, talk, means.lexicon.entities)),)
         case U.DefineMeal(number=number, foods=foods):
             return _define_meal(number, foods, scene)
-        case U.Teach(instruction=ins, while_doing=while_doing, steps=steps, ends=ends):
-            begun, taught = _lesson_at_once(talk.lesson, ins, while_doing, steps, ends, scene, known)
+        case U.Teach(instruction=ins, while_doing=while_doing, steps=steps, ends=ends, whole=whole):
+            begun, taught = _lesson_at_once(talk.lesson, ins, while_doing, steps, (ends, whole), scene, known)
             if taught.confirm is not None:
                 return _ask_first(taught.reply, (Teaching(taught.confirm), Reply("OK.")), "OK, I keep what I know.")
             return _taught(talk.lesson, begun, taught)
         case U.AskLessons():
             return (Reply(lessons.told(scene.at.scripts, scene.taught, scene.labels)),)
         case U.TeachEnd(instruction=ins, steps=steps):
+            if talk.lesson is None and talk.ended is not None and not steps:  # "That's all, thank you!" said again
+                return (Reply(_learnt_already(talk)),)
             ended = _taught(talk.lesson, *_end_after(talk.lesson, ins, steps, known))
-            return (*shown_with_the_end(talk.lesson, steps, scene, talk, means.planner, known), *ended)
+            learnt = talk.lesson is not None and any(isinstance(c, Learn) and c.script for c in ended)
+            return (*shown_with_the_end(talk.lesson, steps, scene, talk, means.planner, known), *ended,
+                    *((Ended(talk.lesson.phrase),) if learnt and talk.lesson else ()))
         case U.Again():
             return _again(scene, talk, means)
         case U.Forget(instruction=ins):
@@ -171,9 +180,10 @@ def _act(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> tu
 
 
 def _lesson_at_once(lesson: Lesson | None, ins: Instruction | None, while_doing: bool, steps: tuple[str, ...],
-                    ends: bool, scene: Scene, known: Known) -> tuple[Lesson | None, Taught]:
-    """A lesson opened, with the steps said in the same utterance taken, and ended if it says so ("to tidy
-    the desk, first ..., then ..."); the first reply that is not "OK." is the answer."""
+                    ends: tuple[bool, bool], scene: Scene, known: Known) -> tuple[Lesson | None, Taught]:
+    """A lesson opened, with the steps said in the same utterance taken, and ended if it says so ("..., and
+    that's it"); said in one line ("to tidy the desk, first ..., then ...", `ends[1]`), it is learnt at once and
+    stays open for more steps (planner/lesson_open.py). The first reply that is not "OK." is the answer."""
     got = teaching.start(lesson, ins, while_doing, scene.where, known)
     if lesson is not None or got[0] is None:
         return got
@@ -181,7 +191,15 @@ def _lesson_at_once(lesson: Lesson | None, ins: Instruction | None, while_doing:
         got = teaching.take(got[0], step, known)
         if got[1].reply != "OK.":
             return got
-    return teaching.end(got[0], None, known) if ends else got
+    if not any(ends):
+        return got
+    ended = teaching.end(got[0], None, known)
+    return (kept_open(got[0], ended[1]) if ends[1] and not ends[0] else ended[0]), ended[1]
+
+
+def _learnt_already(talk: Conversation) -> str:
+    """An ending said once the lesson has ended: what it taught is known (never "I was not learning anything")."""
+    return f"I know how to {talk.ended} now."
 
 
 def _end_after(lesson: Lesson | None, ins: Instruction | None, steps: tuple[str, ...],

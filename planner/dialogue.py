@@ -36,6 +36,7 @@ class Conversation:
     taught: Instruction | None = None  # what the lesson just ended names: what "do it again" does, until a task
     confirming: Confirming | None = None  # "Shall I replace it?" asked, waiting for its yes or no
     shown: tuple[Part, ...] = ()  # a lesson shown while doing: each step kept, as the task it was done by
+    ended: str | None = None  # the lesson that just ended, by its phrase: an ending said again is told so
 
     def context(self, pending: tuple[Task, ...], facts: frozenset[tuple[str, ...]], discourse: Discourse,
                 told: set[tuple[str, str]], where: Callable[[str], str | None]) -> Context:
@@ -211,6 +212,13 @@ class Rehear:
 
 
 @dataclass(frozen=True)
+class Ended:
+    """A lesson just ended (`phrase`: what it teaches): an ending said after it is answered that it is learnt."""
+
+    phrase: str
+
+
+@dataclass(frozen=True)
 class Confirming:
     """A yes-or-no question asked before replacing what the robot knows: what a yes does, what a no says."""
 
@@ -252,12 +260,12 @@ class LearnMeal:
 
 
 Command = (Reply | Emit | Note | Submit | Replace | Cancel | CancelAll | Pause | Resume | Unhalt | Ask | Record | Learn
-           | LearnMeal | Teaching | Confirm | Shown | Undo | Rehear)
+           | LearnMeal | Teaching | Confirm | Shown | Undo | Rehear | Ended)
 
 
 def after(conversation: Conversation, keep: int, submitted: list[Part]) -> Conversation:
     """The conversation once a Record is applied."""
-    return replace(conversation, parts=conversation.parts[:keep] + tuple(submitted), taught=None)
+    return replace(conversation, parts=conversation.parts[:keep] + tuple(submitted), taught=None, ended=None)
 
 
 def shown_after(conversation: Conversation, keep: int, submitted: list[Part]) -> Conversation:

@@ -44,6 +44,8 @@ class Lesson:
     # doing it moved them.
     where: tuple[tuple[str, str], ...] = ()
     named: Instruction | None = None  # what the opening named; None: the ending names it ("watch: ...")
+    # Said in one line ("tidy means ..."), learnt at once with this many steps; more may follow ("then ...").
+    kept: int | None = None
 
     def place(self, thing: str) -> str | None:
         """The place `thing` was on when teaching began."""

@@ -11,8 +11,8 @@ from nlu import Context, Discourse, Entity, Lexicon, Reading, understand
 from planner import GoalManager
 from planner.conversation import Means, decide, remark
 from planner.dialogue import (
-    Ask, Cancel, CancelAll, Command, Confirm, Conversation, Emit, Learn, LearnMeal, Note, Part, Pause, Record, Replace,
-    Rehear, Reply, Resume, Scene, Shown, Submit, Teaching, Undo, Unhalt, after, shown_after, with_lesson,
+    Ask, Cancel, CancelAll, Command, Confirm, Conversation, Emit, Ended, Learn, LearnMeal, Note, Part, Pause, Record,
+    Replace, Rehear, Reply, Resume, Scene, Shown, Submit, Teaching, Undo, Unhalt, after, shown_after, with_lesson,
 )
 from planner.domain import Domain
 from planner.library import schemas_for
@@ -204,6 +204,8 @@ class Session:
                     self.known.teaching(lesson)
                 case Rehear(text=text):
                     self._understand(text)
+                case Ended(phrase=phrase):
+                    self.talk = replace(self.talk, ended=phrase)
                 case Confirm(confirming=confirming):
                     self.talk = replace(self.talk, confirming=confirming)
                 case Shown(keep=keep):

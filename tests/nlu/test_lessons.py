@@ -37,9 +37,9 @@ def test_the_papers_lesson_still_names_the_built_in():
     ("Tidy means go to the Beta desk and pick up the blue block.", 1),
     ("When I say tidy, I mean go to the Beta desk, then go to the Alpha desk.", 2),
 ])
-def test_a_lesson_in_one_line_has_its_steps_and_ends(office, line, steps):
+def test_a_lesson_in_one_line_has_its_steps_and_is_whole(office, line, steps):
     said = understand(line, office, Context()).utterance
-    assert isinstance(said, Teach) and said.ends and len(said.steps) == steps
+    assert isinstance(said, Teach) and said.whole and not said.ends and len(said.steps) == steps
     assert said.instruction.action == "tidy"
 
 
