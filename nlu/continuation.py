@@ -18,7 +18,7 @@ CORRECTION_CUES = ("no", "nope", "nah", "not", "actually", "sorry", "oops", "who
                    "swap", "switch", "change", "remove", "replace", "drop that", "take that back", "redo", "er", "erm")
 # What may open such a line before its word and change nothing: "Ok, then ...", "Oh, and the milk".
 _LEADS = ("ok", "okay", "oh", "um", "uh", "umm", "so", "well", "right", "alright", "hmm", "yeah", "yes", "good",
-          "great", "and", ",")
+          "great", ",")
 
 
 def continues(text: str) -> bool:
