@@ -141,8 +141,11 @@ def _ending(rest: list[str], lexicon: Lexicon, ctx: Context) -> Utterance:
 def _opening(kind: str, rest: list[str], lexicon: Lexicon, ctx: Context) -> Utterance | None:
     if kind == "watch":
         steps, ended, name = _steps(rest)
+        steps = tuple(s for s in steps if s not in F.OPENING_ASIDES)  # "Watch, please: ..."
         ins = phrase_reading(name, lexicon, ctx, "TEACH_END") if name else None
-        return Teach(ins if isinstance(ins, Instruction) else None, while_doing=not steps, steps=steps, ends=ended)
+        # "Watch: this is how you tidy up." names the lesson to come: an ending with no steps before it ends none
+        return Teach(ins if isinstance(ins, Instruction) else None, while_doing=not steps, steps=steps,
+                     ends=ended and bool(steps))
     cut = _steps_start(rest)
     name = base_name(without_pointer(rest[:cut]))
     # "..., if you would", "..., sweetheart, it's ever so easy": a part after the name that is no step

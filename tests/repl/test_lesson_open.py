@@ -124,3 +124,15 @@ def test_a_taught_verb_with_things_is_asked_for_in_frames_with_its_things(use):
 ])
 def test_a_line_goes_on_with_a_lesson_when_a_word_orders_a_step_or_corrects_one(line, goes_on):
     assert continues(line) is goes_on
+
+
+@pytest.mark.parametrize("opening", ["Watch, please: this is how you set the Beta desk.",
+                                     "Watch: this is how you set the Beta desk"])
+def test_watch_then_a_name_opens_a_lesson_of_a_longer_phrase_than_a_built_in_verb(opening):
+    s = Session("office")
+    replies = _say(s, opening, "Put the red block on the Beta desk.", "That's how you set the Beta desk.")
+    assert all(r == ["OK."] for r in replies), replies
+    assert _say(s, "Put the red block on the Alpha desk.") == [["OK."]]  # the built-in "put" takes two things still
+    assert ("on", "red_block", "alpha_desk") in s.facts()
+    assert _say(s, "Could you set the Beta desk, please?") == [["OK."]]
+    assert ("on", "red_block", "beta_desk") in s.facts()
