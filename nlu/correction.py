@@ -37,6 +37,17 @@ def slots_to_try(old: Instruction, part: Arg) -> list[int]:
     return [i for i in order if old.args[i].sem_type not in _NOT_STRUCTURE]
 
 
+def tool_kept(old: Instruction | None, new: Instruction) -> Instruction | None:
+    """'I meant turn it, not loosen it' after 'loosen the bolt with the screwdriver': a correction of the verb
+    that names no tool keeps the one the corrected step was said with; None when there is none to keep."""
+    tool = next((a for a in (old.args if old is not None else ()) if a.sem_type == "tool" and a.symbol), None)
+    if old is None or tool is None or any(a.sem_type == "tool" for a in new.args):
+        return None
+    if not new.args:  # "Not loosen. Tighten.": the verb alone, said of the same thing with the same tool
+        return Instruction(new.action, old.args, new.verb, new.swaps)
+    return Instruction(new.action, (*new.args, tool), new.verb, new.swaps)
+
+
 def inherit_heads(old: Instruction, new: Instruction) -> dict[int, str]:
     """'one' in a corrected instruction stands for the head noun of the same-typed slot it corrects."""
     heads: dict[int, str] = {}

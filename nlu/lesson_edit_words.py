@@ -11,7 +11,9 @@ TAKE_BACK_VERBS = {
 TAKE_BACK_POINTERS = ("that", "it", "this", "that one", "this one", "the last one", "that last one", "the last",
                       "that step", "this step", "the last step", "that last step", "that last bit", "that bit",
                       "the last bit", "the last thing", "that last thing", "that last", "the previous step",
-                      "the previous one", "what you just did", "what i just said", "that move", "the last move")
+                      "the previous one", "what you just did", "what i just said", "that move", "the last move",
+                      "that last part", "the last part", "that part", "this part", "that last piece", "that piece",
+                      "what i said", "what i just told you", "the last thing i said", "that last instruction")
 # "take it back", "take that one back": the pointer said between the two words.
 SPLIT_VERBS = {"take back": "scratch", "leave out": "skip"}
 # Said as a whole: "don't do that", "that was wrong", "wrong step".
@@ -29,7 +31,14 @@ LEAD_INS = ("oh dear", "dear me", "oh dear me", "silly me", "my mistake", "my ba
             "i make mistake", "i make a mistake", "i am wrong", "i'm wrong", "i was wrong", "wrong", "wrong one",
             "excuse me", "pardon", "sorry sorry", "argh", "meh", "bruh", "omg", "oh god", "goodness", "oh goodness",
             "wrong verb", "wrong word", "wrong place", "wrong thing", "my english", "sorry my english", "negative",
-            "correction", "scratch", "nope nope", "i mean", "i meant", "not this one", "not that one", "please")
+            "correction", "scratch", "nope nope", "i mean", "i meant", "not this one", "not that one", "please",
+            "let me correct myself", "correct myself", "let me correct that", "i misspoke", "i mis-spoke",
+            "let me rephrase", "let me rephrase that", "slip of the tongue", "i said it wrong", "i said that wrong",
+            "wait a second", "wait a minute", "wait a sec", "hold up", "one second", "one moment", "ah no",
+            "oh no", "hmm no", "no sorry", "sorry no", "ah sorry", "oh sorry")
+# Who the person speaks to, said around an edit ("undo that last part, class"): no part of it.
+VOCATIVES = ("class", "kids", "children", "everyone", "everybody", "folks", "guys", "dear", "honey", "sweetie",
+             "sweetheart", "love", "buddy", "pal", "mate", "friend", "robot", "little one", "my friend", "son")
 # "the bridge first, then the forest": the steps just said, in another order.
 FIRST = ("first", "comes first", "goes first", "is first", "come first", "go first", "first of all")
 THEN = ("then", "and then", "after that", "and after that", "next", "and next", "second", "and")

@@ -13,7 +13,8 @@ from nlu.semantics import EditLesson
 
 # Words around an edit that carry nothing of it: editing terms, fillers, requests ("oops, undo that please").
 _AROUND = frozenset({*(t for t in W.EDITING_TERMS if " " not in t), *W.FILLERS, "please", "ok", "okay", "robot",
-                     "just", "oh", "nope", "hmm", "actually", "now", "then", "and", "sorry", "oops", "whoops"})
+                     "just", "oh", "nope", "hmm", "actually", "now", "then", "and", "sorry", "oops", "whoops",
+                     *(w for w in E.VOCATIVES if " " not in w)})
 _LEAD_WORDS = _AROUND | {w for w in E.LEAD_INS if " " not in w}  # "nope undo that lol"
 _KINDS = {" ".join(split_words(p)): kind for kind, phrases in W.LESSON_EDITS.items() for p in phrases}
 _NUMBERS = {**W.TIMES_WORDS, **{f"{w} times": n for w, n in W.NUMBERS.items()}}
@@ -54,7 +55,7 @@ def _kind_of(words: list[str]) -> str | None:
     return None
 
 
-_CLAUSE = re.compile(r"[^.!?;,]+[.!?;,]*")
+_CLAUSE = re.compile(r"[^.!?;,:]+[.!?;,:]*")
 
 
 def _in_clauses(text: str) -> EditLesson | None:

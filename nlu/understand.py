@@ -9,7 +9,7 @@ from nlu.answering import answer, by_order, picks_by_order
 from nlu.asides import mark_asides
 from nlu import words as W
 from nlu.context import Context
-from nlu.correction import inherit_heads, is_correction
+from nlu.correction import inherit_heads, is_correction, tool_kept
 from nlu.grounding import resolve_instruction, substitute
 from nlu.inference import refuse_unfit_tool, switch_to_the_tools_use
 from nlu.lessons import read_lesson
@@ -183,6 +183,8 @@ def _instruction(reading: Reading, parsed: Instruct, lexicon: Lexicon, ctx: Cont
         reading.corrects, reading.part = ctx.parts[part], part
         heads = inherit_heads(ctx.parts[part], ins)
     exclude = _rejected_symbols(parsed, lexicon, ctx)
+    if _needs_tool(ins) and parsed.flagged_correction:  # "no, loosen it": with the tool the step was said with
+        ins = tool_kept(ctx.parts[part] if part is not None else ctx.last, ins) or ins
     if _needs_tool(ins):
         reading.problem = Problem("What should I use?")
         return

@@ -12,7 +12,7 @@ from nlu.talk import small_talk
 from nlu.words import TALK_ACK
 from nlu.understand import ASK_INSTEAD
 from nlu.confirm import answer_of
-from nlu.lesson_lines import meant, sentences
+from nlu.lesson_lines import meant, sentences, staying
 from planner import lessons, teaching
 from planner.dialogue import (
     Ask, Cancel, CancelAll, Command, Confirm, Confirming, Conversation, Learn, LearnMeal, Note, Pause, Reply, Resume,
@@ -20,7 +20,7 @@ from planner.dialogue import (
 )
 from planner.answers import answer_question
 from planner.instructing import Planning, instruct
-from planner.lesson_policy import edited, shown_with_the_end
+from planner.lesson_policy import edited, shown_with_the_end, taken_back_done_again
 from planner.phrasing import answer, what_was_seen
 from planner.teaching import Known, Lesson, Taught
 
@@ -45,7 +45,8 @@ def decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> 
         if answered == "no":
             return (*out, Reply(talk.confirming.otherwise))
     lesson, said = talk.lesson, reading.utterance
-    plain = meant(reading.said, means.lexicon) if lesson and reading.problem and not reading.problem.candidates else None
+    plain = meant(reading.said, means.lexicon) or staying(reading.said) \
+        if lesson and reading.problem and not reading.problem.candidates else None
     if plain:  # "Not the fries, I make mistake. The cereal.": the correction it means, understood as said plainly
         return (*out, Rehear(plain))
     each = sentences(reading.said) if lesson and reading.problem and not reading.problem.candidates else []
@@ -158,6 +159,9 @@ def _act(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> tu
         taking, taught = teaching.take(lesson, reading.said, _known(scene, means))
         if taught.reply != "OK.":
             return (Reply(taught.reply),)
+        anew = taken_back_done_again(lesson, taking, reading.said, scene, talk, means.planner, _known(scene, means))
+        if anew is not None:  # "We'll use the grapes instead." just after a step was taken back: that step anew
+            return anew
         ok, commands = act_on(reading.resolved) if not reading.steps else _all_of(reading, scene, talk, means)
         # when it cannot be carried out it says why, and the step is not kept; a correction's task takes the
         # place of the step it corrects among those shown

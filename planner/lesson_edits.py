@@ -58,7 +58,7 @@ def _without(lesson: Lesson, dropped: tuple[int, ...], added: tuple[str, ...] = 
     """The lesson without the things said at `dropped`, and with `added` said at `at` (else at its end)."""
     kept = [text for i, text in enumerate(lesson.said) if i not in dropped]
     where = len(kept) if at is None else at - sum(1 for i in dropped if i < at)
-    return replace(lesson, said=(*kept[:where], *added, *kept[where:]))
+    return replace(lesson, said=(*kept[:where], *added, *kept[where:]), taken_back=())
 
 
 def take_back(lesson: Lesson, steps: Steps, known: Known, skip: bool) -> Edited:
@@ -66,7 +66,8 @@ def take_back(lesson: Lesson, steps: Steps, known: Known, skip: bool) -> Edited:
     last, said_for = steps[-1]
     assert last is not None
     done = "skipped" if skip else "took back"
-    return Edited(_without(lesson, said_for), f"OK, I {done} the step '{describe(last, known.labels)}'.", (last,))
+    kept = replace(_without(lesson, said_for), taken_back=tuple(lesson.said[i] for i in said_for))
+    return Edited(kept, f"OK, I {done} the step '{describe(last, known.labels)}'.", (last,))
 
 
 def again(lesson: Lesson, steps: Steps, times: int, known: Known) -> Edited:

@@ -3,12 +3,14 @@ lesson_edits.py) and, when it is shown while doing, what the steps taken back di
 (paper §3.6's undo, by planner/undo.py) and the steps that come after done again."""
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Callable, Mapping, assert_never
 
 import re
 
 from nlu import Context, understand
 from nlu import semantics as U
+from nlu.lesson_lines import staying
 from nlu.semantics import EditLesson, Reading
 from planner.course import Planned
 from planner.dialogue import (
@@ -42,9 +44,10 @@ def edited(said: EditLesson, scene: Scene, talk: Conversation, planner: Planning
 def _step_after(said: EditLesson, known: Known, where: Callable[[str], str | None]) -> str | None:
     """What followed the edit in its line when it is a step ("..., put the blue block on the Alpha desk"); an
     aside ("the box can stay where it was", "no milk tonight") is none. The step may follow an aside."""
-    starts = [0, *(m.end() for m in re.finditer(r"[.!?;,]+\s*", said.rest))]
+    rest = staying(said.rest) or said.rest  # "don't put it down. keep holding it and wait at the Beta desk."
+    starts = [0, *(m.end() for m in re.finditer(r"[.!?;,]+\s*", rest))]
     for start in starts:
-        text = said.rest[start:].strip()
+        text = rest[start:].strip()
         if not text:
             return None
         reading = understand(text, known.lexicon, Context(where=where, teaching=True))
@@ -122,6 +125,21 @@ def _said(got: Edited, said: EditLesson, put_back: str | None, cannot: tuple[str
         case _:
             assert_never(said.kind)
     return " ".join((text, *(f"{c}." for c in cannot)))
+
+
+def taken_back_done_again(before: Lesson, after: Lesson, said: str, scene: Scene, talk: Conversation,
+                          planner: Planning, known: Known) -> tuple[Command, ...] | None:
+    """A lesson shown while doing, a correction said right after a step was taken back ("We'll use the grapes
+    instead."): it corrects the step taken back, so that step, corrected, is done as a new one (the step before
+    it stays as it is, in the world too); None when `after` took the line as anything else."""
+    if not before.taken_back or after.said[:len(before.said)] != before.said \
+            or len(after.said) != len(before.said) + len(before.taken_back) + 1:
+        return None
+    got = replay(after.said, known.lexicon, Context(where=after.place), lenient=True)
+    if isinstance(got, Problem) or not got or got[-1].ins is None:
+        return None
+    acted = instruct(Reading(said=said), [got[-1].ins], scene, replace(talk, parts=()), planner)
+    return (Teaching(after), *acted.commands, Shown(len(talk.shown))) if acted.ok else acted.commands
 
 
 def shown_with_the_end(lesson: Lesson | None, steps: tuple[str, ...], scene: Scene, talk: Conversation,

@@ -44,6 +44,9 @@ class Lesson:
     # doing it moved them.
     where: tuple[tuple[str, str], ...] = ()
     named: Instruction | None = None  # what the opening named; None: the ending names it ("watch: ...")
+    # What was said for the step just taken back: a correction said next is of that step ("Undo that last part."
+    # ... "We'll use the grapes instead.": the step taken back, with the grapes).
+    taken_back: tuple[str, ...] = ()
 
     def place(self, thing: str) -> str | None:
         """The place `thing` was on when teaching began."""
@@ -55,7 +58,7 @@ class Lesson:
         return tuple(dict.fromkeys([*self.phrase.lower().split(), *named]))
 
     def with_step(self, text: str) -> Lesson:
-        return replace(self, said=(*self.said, text))
+        return replace(self, said=(*self.said, text), taken_back=())
 
     def without_last_step(self) -> Lesson:
         """The lesson as it was before its last step (one that could not be carried out, say)."""
@@ -190,10 +193,28 @@ def take(lesson: Lesson, text: str, known: Known) -> tuple[Lesson, Taught]:
     It is tried now, with the steps before it, so a step that cannot mean anything is refused at once
     (and the lesson stays as it was)."""
     ctx = Context(where=lesson.place)
+    again = _of_the_step_taken_back(lesson, text, known)
+    if again is not None:
+        return replace(lesson, said=again, taken_back=()), Taught("OK.")
     tried = prune([*lesson.said, text], known.lexicon, ctx, lenient=True)
     if isinstance(tried, Problem):
         return lesson, Taught(tried.reply.split(": ", 1)[-1])
     return lesson.with_step(text), Taught("OK.")
+
+
+def _of_the_step_taken_back(lesson: Lesson, text: str, known: Known) -> tuple[str, ...] | None:
+    """What the lesson says when `text`, said right after a step was taken back, corrects that step rather
+    than the one before it ("We'll use the grapes instead."), or None when it is a step of its own."""
+    if not lesson.taken_back:
+        return None
+    alone = replay([*lesson.said, text], known.lexicon, Context(where=lesson.place), lenient=True)
+    if isinstance(alone, list) and alone and alone[-1].said == (len(lesson.said),):
+        return None  # a step of its own: "Put the grapes on the plate."
+    said = (*lesson.said, *lesson.taken_back, text)
+    steps = replay(said, known.lexicon, Context(where=lesson.place), lenient=True)
+    if isinstance(steps, Problem) or not steps or len(steps[-1].said) < 2 or steps[-1].said[-1] != len(said) - 1:
+        return None
+    return said
 
 
 def end(lesson: Lesson | None, ins: Instruction | None, known: Known) -> tuple[Lesson | None, Taught]:

@@ -1,4 +1,4 @@
-"""Corrections inside a lesson (issue 23, item 3): 37 lessons in six worlds and six personas
+"""Corrections inside a lesson (issue 23, item 3): 47 lessons in six worlds and seven personas
 (tests/repl/lessons_corrected.toml, written before the code), each checked by its use afterwards in a state where
 only the corrected lesson changes the facts checked; and the world put back when a lesson is shown while doing."""
 from __future__ import annotations
@@ -15,9 +15,9 @@ _RAW = tomllib.loads((Path(__file__).parent / "lessons_corrected.toml").read_tex
 # Their clean twins fail too, for a reason outside the corrections: a taught turn cannot be replayed ("I cannot
 # twirl: ('left', '90')").
 _REPLAY_BUGS = {"building-grandparent-two-times", "building-nurse-before-that-turn"}
-# A correction of the verb loses the tool the step was said with ("I meant turn it, not loosen it." -> "What should
-# I use?").
-_VERB_CORRECTED = {"tools-engineer-wrong-verb", "tools-grandparent-not-the-mallet", "tools-non-native-not-loosen-tighten"}
+# Shown while doing, the wrong step cannot be undone (a hit stays a hit), so the fact its check rules out holds
+# from the lesson itself, whatever was learnt: the lesson's check cannot tell (its script is checked below).
+_UNDOABLE = {"tools-grandparent-not-the-mallet"}
 
 
 def _lesson(raw: dict, key: str) -> Lesson:
@@ -29,8 +29,8 @@ def _lesson(raw: dict, key: str) -> Lesson:
 def _marked(raw: dict, corrected: bool = True) -> object:
     if raw["id"] in _REPLAY_BUGS:
         return pytest.param(raw, id=raw["id"], marks=[pytest.mark.xfail(strict=True, reason="a taught turn is not replayed")])
-    if corrected and raw["id"] in _VERB_CORRECTED:
-        return pytest.param(raw, id=raw["id"], marks=[pytest.mark.xfail(strict=True, reason="a verb correction loses the tool")])
+    if corrected and raw["id"] in _UNDOABLE:
+        return pytest.param(raw, id=raw["id"], marks=[pytest.mark.xfail(strict=True, reason="a hit cannot be undone")])
     return pytest.param(raw, id=raw["id"])
 
 
@@ -88,3 +88,53 @@ def test_a_step_and_its_correction_in_one_line_replace_the_thing_by_its_kind():
                         "Put the milk in the milk bin.", "Nosh.")
     assert replies[1] == ["OK.", "OK."] and ("on", "milk", "plate") in s.facts()
     assert [str(c) for c in s.scripts["nosh"].steps if c.name == "placeObject"] == ["placeObject(milk,plate)"]
+
+
+def test_a_correction_just_after_a_take_back_is_of_the_step_taken_back_in_the_world_too():
+    s, replies = _shown("office", "Let me show you how to stack up.", "Put the red block on the Beta desk.",
+                        "Put the blue block on the Beta desk.",
+                        "Oops, take back that last part, everyone. The Beta desk is too full, so it goes back.",
+                        "We will use the Alpha desk instead.")
+    assert replies[3] == ["OK, I took back that step: I'll put the blue block back on the Beta desk."] or \
+        replies[3][0].startswith("OK, I took back that step")
+    assert {("on", "red_block", "beta_desk"), ("on", "blue_block", "alpha_desk")} <= s.facts()
+    assert s.say("That's how you stack up.") == ["OK."]
+    assert [str(c) for c in s.scripts["stackUp"].steps if c.name == "placeObject"] == \
+        ["placeObject(red_block,beta_desk)", "placeObject(blue_block,alpha_desk)"]
+
+
+def test_a_new_step_after_a_take_back_is_a_step_of_its_own():
+    s, _ = _shown("kitchen", "I will teach you how to nibble.", "Put the cereal on the plate.",
+                  "Put the fries on the plate.", "Undo that last part.", "Put the grapes on the plate.", "That's it.")
+    assert [str(c) for c in s.scripts["nibble"].steps if c.name == "placeObject"] == \
+        ["placeObject(cereal,plate)", "placeObject(grapes,plate)"]
+
+
+def test_a_verb_corrected_keeps_the_tool_of_the_step_shown_while_doing():
+    s, replies = _shown("tools", "Let me show you how to snug the bolt.", "Loosen the bolt with the wrench.",
+                        "Hmm, no, I meant tighten it, not loosen it.")
+    assert replies[-1][0] == "OK." and ("tightened", "bolt", "wrench") in s.facts()
+    assert s.say("That's how you snug the bolt.") == ["OK."]
+    assert [c.name for c in s.scripts["snug"].steps if c.name.endswith("With")] == ["tightenWith"]
+
+
+def test_a_part_taken_back_by_its_word_and_a_restated_thing_correct_only_that_part():
+    s, _ = _shown("map", "I will teach you how to hop.", "Move down one square.", "Move left two squares.",
+                  "no wait, forget that last left, make it right.", "That's it.")
+    assert [str(c) for c in s.scripts["hop"].steps] == ["move(down,1)", "move(right,2)"]
+    s, _ = _shown("blocks", "I will teach you how to perch.", "Pick up the red box.",
+                  "Nah, wait, the blue one, the blue box.", "That's it.")
+    assert [str(c) for c in s.scripts["perch"].steps if c.name == "graspObject"] == ["graspObject(blue_box)"]
+
+
+def test_staying_somewhere_is_going_there_and_what_keeps_things_as_they_are_is_no_step():
+    s, _ = _shown("office", "I will teach you how to guard the red block.", "Pick up the red block.",
+                  "Hold on to it and stand by the Beta desk.", "That is how you guard the red block.")
+    assert [str(c) for c in s.scripts["guard"].steps][-1] == "goTo(beta_desk)"
+
+
+def test_a_thing_corrected_in_a_step_that_cannot_be_undone_is_still_learnt_as_corrected():
+    s, replies = _shown("tools", "Let me show you how to finish the bolt.", "Hit the bolt with the mallet.",
+                        "Oh dear, not the mallet, I meant the hammer.", "That's how you finish the bolt.")
+    assert any("cannot undo (hit bolt mallet)" in r for r in replies[2])
+    assert [str(c) for c in s.scripts["finish"].steps if c.name == "hitWith"] == ["hitWith(?x,hammer)"]
