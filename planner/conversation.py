@@ -12,7 +12,7 @@ from nlu.talk import small_talk
 from nlu.words import TALK_ACK
 from nlu.understand import ASK_INSTEAD
 from nlu.confirm import answer_of
-from nlu.lesson_lines import meant, sentences
+from nlu.lesson_lines import meant, sentences, staying
 from nlu.lessons import NOT_LEARNING
 from planner import lessons, teaching
 from planner.dialogue import (
@@ -22,7 +22,7 @@ from planner.dialogue import (
 from planner.answers import answer_question
 from planner.instructing import Planning, instruct
 from planner.lesson_open import kept_open, open_line
-from planner.lesson_policy import edited, shown_with_the_end
+from planner.lesson_policy import edited, shown_with_the_end, taken_back_done_again
 from planner.phrasing import answer, what_was_seen
 from planner.teaching import Known, Lesson, Taught
 
@@ -50,7 +50,8 @@ def decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> 
     if opened is not None:  # a lesson said in one line, and a line that is no part of it: closed first
         return (*out, *opened)
     lesson, said = talk.lesson, reading.utterance
-    plain = meant(reading.said, means.lexicon) if lesson and reading.problem and not reading.problem.candidates else None
+    plain = meant(reading.said, means.lexicon) or staying(reading.said) \
+        if lesson and reading.problem and not reading.problem.candidates else None
     if plain:  # "Not the fries, I make mistake. The cereal.": the correction it means, understood as said plainly
         return (*out, Rehear(plain))
     each = sentences(reading.said) if lesson and reading.problem and not reading.problem.candidates else []
@@ -167,6 +168,9 @@ def _act(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> tu
         taking, taught = teaching.take(lesson, reading.said, _known(scene, means))
         if taught.reply != "OK.":
             return (Reply(taught.reply),)
+        anew = taken_back_done_again(lesson, taking, reading.said, scene, talk, means.planner, _known(scene, means))
+        if anew is not None:  # "We'll use the grapes instead." just after a step was taken back: that step anew
+            return anew
         ok, commands = act_on(reading.resolved) if not reading.steps else _all_of(reading, scene, talk, means)
         # when it cannot be carried out it says why, and the step is not kept; a correction's task takes the
         # place of the step it corrects among those shown
