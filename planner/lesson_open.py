@@ -25,6 +25,8 @@ def goes_on(reading: Reading) -> bool:
     """Whether a line belongs to the lesson said in one line just before: an ending, an edit, an aside, a
     correction, or a step opened by a word that orders it ("then ...", "and the milk", "after that ...")."""
     said = reading.utterance
+    if isinstance(said, U.EditLesson) and said.kind == "again" and not continues(reading.said):
+        return False  # "Do it again." after "X means ...": nothing was shown to repeat, so it is X again
     if isinstance(said, (U.TeachEnd, U.EditLesson, U.Cancel, U.Halt, U.Negate, U.Fragment)):
         return True
     if isinstance(said, U.Teach) and said.instruction is None:  # "Are you ready?"
