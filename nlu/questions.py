@@ -22,29 +22,38 @@ _SPELLINGS = {"what's": "what is", "whats": "what is", "wuts": "what is", "wut":
               "whatcha": "what are you", "isn't": "is not", "aren't": "are not", "arent": "are not",
               "didn't": "did not", "i've": "i have", "haven't": "have not", "what've": "what have", "ur": "your",
               "where've": "where have", "there's": "there is", "theres": "there is", "rn": "now", "y/n": "yes or no",
-              "gonna": "going to", "watcha": "what are you", "whats's": "what is"}
+              "gonna": "going to", "watcha": "what are you", "whats's": "what is", "wyd": "what are you doing",
+              "thingy": "thing", "thingie": "thing", "holdin": "holding", "carryin": "carrying", "goin": "going"}
+# Verbs that ask for an answer as a request does ("Report current location.", "Confirm for me: ..."): left out.
+_ASKING = re.compile(r"^(?:please )?(?:confirm|report|state|tell me|tell|list|check|say)(?: for me| to me| me)?\b[: ]*")
 
 # The cues of each topic, first match wins; each a pattern searched in a clause (expanded, lower case).
 CUES: tuple[tuple[str, str], ...] = (
-    ("abilities", r"\b(?:capabilities|abilities|skills|what (?:sort|sorts|kind|kinds|type|types) of (?:things|stuff|jobs)"
-                  r"|what (?:can|could|would|do|are) you (?:do|able|good at|make)|what (?:can|could|should|may) i ask"
-                  r"|(?:things|stuff) (?:can|could) (?:you do|i ask)|what (?:can|could) i (?:say|tell you|get you to do)"
-                  r"|what you can do|how do i use you|list (?:your )?(?:commands|abilities|capabilities))\b"),
-    ("asked", r"\b(?:(?:what|which)\b.*\b(?:i|we) (?:ask|asked|asking|tell|told|say|said|gave|give|want|wanted|request)"
+    ("abilities", r"\b(?:capabilities|abilities|skills|what (?:sort|sorts|kind|kinds|type|types) of (?:things|stuff|jobs"
+                  r"|commands|words|orders)|what (?:can|could|would|do|are) you (?:\w+ )?(?:do|able|good at|make|understand)"
+                  r"|what (?:can|could|should|may) i ask|(?:things|stuff) (?:can|could) (?:you do|i ask)"
+                  r"|what (?:can|could) i (?:say|tell you|get you to do)|what (?:things )?you (?:can|are able to) (?:do|make)"
+                  r"|you are able to do|how do i use you|list (?:your )?(?:commands|abilities|capabilities))\b"),
+    ("reachable", r"\b(?:where|which (?:places|tables|desks|spots|rooms)|what (?:places|tables|desks|spots|rooms)) (?:\w+ )?"
+                  r"(?:can|could) (?:you|i send you)(?: \w+)? (?:go|drive|get|reach)\b|\bwhere (?:\w+ )?can you go\b"
+                  r"|\b(?:places|tables|desks|rooms) (?:can )?you (?:can )?(?:go|reach)\b"),
+    ("asked", r"\b(?:(?:what|which)\b.*\b(?:i|we) (?:just )?(?:ask|asked|asking|tell|told|say|said|gave|give|want|wanted|request)"
+              r"|what did (?:\w+ )?ask you|(?:order|command|instruction|request) i (?:just )?gave"
               r"|(?:last|previous|latest|current) (?:command|instruction|order|request|thing i asked)"
               r"|remind me what|what (?:was |were )?(?:you|i) (?:was |were )?(?:told|asked)|instruction received"
               r"|what did you hear)\b"),
     ("meal", r"\bmeal\b"),
-    ("holding", r"\b(?:holding|carrying|gripping|grasping|clutching|hold of|got hold|in (?:your|you) (?:hand|hands|gripper"
-                r"|grip|claw)|your (?:hand|hands|gripper|grip|claw)|hands? (?:empty|free|full))\b"),
-    ("how_many", r"\b(?:how many|how much|number of|count of|count the|total of)\b"),
+    ("how_many", r"\b(?:how many|how much|number of|count of|count the|total of|[a-z]+ count)\b"),
     ("where", r"\b(?:where|whereabouts|location|position)\b"),
+    ("holding", r"\b(?:holding|carrying|gripping|grasping|clutching|hold of|got hold|in (?:your|you) (?:hand|hands|gripper"
+                r"|grip|claw)|your (?:hand|hands|gripper|grip|claw)|(?:hand|hands|gripper|grip|claw|grabber) (?:is |are )?"
+                r"(?:empty|free|full)|you (?:hold|have|carry|got)\b|in the (?:hand|gripper))\b"),
     ("why_stopped", r"\bwhy\b.*\b(?:stop|stopped|stopping|wait|waiting|pause|paused|halt|halted|not moving|not going"
                     r"|stand still|standing still)\b|\bwhat (?:is wrong|happened|went wrong)\b"),
     ("next", r"\bnext\b|\bafter (?:this|that)\b|\b(?:left|queued|waiting|still) to do\b|\bon your list\b"),
     ("doing", r"\b(?:doing|up to|busy|working on|what is going on|your (?:task|job|plan))\b"),
     ("on_place", r"\b(?:what|anything|something|contents|content|list|empty|bare|clear|stuff|objects|things|items)\b"),
-    ("is_on", r"\b(?:on|at|in|near|by)\b"),
+    ("is_on", r"\b(?:on|at|in|near|by|reached|arrived|got to|made it to)\b"),
 )
 _COMPILED = tuple((name, re.compile(cue)) for name, cue in CUES)
 _WH = re.compile(r"\b(?:what|where|which|how|whereabouts|why)\b")
@@ -52,8 +61,10 @@ _ASKS = re.compile(r"^(?:is|are|do|does|did|have|has|was|were|am|any|anything)\b
                    r"|\b(?:tell me|remind me|confirm|wondering|know|contents|capabilities|abilities|location|position"
                    r"|list|last (?:command|instruction|order|request))\b")
 # Verbs that name no request in a question ("your hand", "how many places", "what does it contain").
-_NOT_ACTS = frozenset({"hand", "hold", "place", "contain", "have", "carry", "grip", "grasp", "clutch", "got"})
+_NOT_ACTS = frozenset({"hand", "hold", "place", "contain", "have", "carry", "grip", "grasp", "clutch", "got", "position",
+                       "count", "report", "list"})
 _OPENING = re.compile(r"^(?:(?:yo|hey|hi|so|ok|okay|um|uh|hmm|and|but|oh|well|robot|sorry|excuse me|please) )+")
+_TERSE = re.compile(r"\b(?:contents|capabilities|abilities|location|position|count)\b")  # "current position"
 _EMPTY = re.compile(r"\b(?:empty|bare|clear|free)\b")
 # Kinds of token a phrase naming a thing or place is made of.
 _PHRASE_KINDS = frozenset({"DET", "ADJ", "NAME", "NOUN", "FOOD", "OTHER", "MEAL", "NUM", "NUMBER", "ONE", "GENERIC"})
@@ -64,6 +75,7 @@ _ROBOT = re.compile(r"\b(?:you|yourself)\b")
 class _Clause:
     words: str  # expanded, lower case
     asked: bool  # it ended with "?"
+    at: int = 0  # its place in what was said: "it" in it may be what a clause before it named
 
 
 def expanded(text: str) -> str:
@@ -73,10 +85,13 @@ def expanded(text: str) -> str:
 
 def _clauses(text: str) -> list[_Clause]:
     """The clauses of `text`, the last first: the question mostly ends what a person says."""
-    parts = re.findall(r"[^.!?;,]+[.!?;,]*", text.lower())
-    out = sorted(reversed([_Clause(_OPENING.sub("", expanded(p)), "?" in p) for p in parts if expanded(p)]),
+    parts = re.findall(r"[^.!?;,:]+[.!?;,:]*", text.lower())
+    plain = [_ASKING.sub("", _OPENING.sub("", expanded(p))) for p in parts]
+    asking = [bool(_ASKING.match(_OPENING.sub("", expanded(p)))) for p in parts]  # "List the things on the bench."
+    out = sorted(reversed([_Clause(w, "?" in p or a, k) for k, (p, w, a) in enumerate(zip(parts, plain, asking)) if w]),
                  key=lambda c: not c.asked)
-    return out + [_Clause(_OPENING.sub("", expanded(text)), "?" in text)] if len(out) > 1 else out
+    whole = _ASKING.sub("", _OPENING.sub("", expanded(text)))
+    return out + [_Clause(whole, "?" in text, 0)] if len(out) > 1 else out
 
 
 def read_question(text: str, lexicon: Lexicon, ctx: Context) -> Question | None:
@@ -84,7 +99,11 @@ def read_question(text: str, lexicon: Lexicon, ctx: Context) -> Question | None:
     put the red block on the desk?", is no question)."""
     ground = _Grounder(lexicon, ctx)
     fallback: T.Topic | None = None
-    for clause in _clauses(text):
+    clauses = _clauses(text)
+    said = sorted(clauses[:-1] if len(clauses) > 1 else clauses, key=lambda c: c.at)
+    for clause in clauses:
+        ground.before = next((m for c in reversed(said) if c.at < clause.at  # "And the mallet, where is it?"
+                              for m in [ground.named(c)] if m), None)
         topic = _topic(clause, ground)
         if isinstance(topic, T.NotSeen):
             fallback = fallback or topic
@@ -98,7 +117,7 @@ def _topic(clause: _Clause, ground: _Grounder) -> T.Topic | None:
     tokens = ground.lexicon.tag(said)
     acts = any(t.kind.startswith("V_") and t.text not in _NOT_ACTS for t in tokens)  # a request names what to do
     asks = clause.asked or bool(_WH.search(said)) or bool(_ASKS.search(said))
-    if not asks or ((acts or unknown_verb(tokens)) and not _WH.search(said)):
+    if not asks or ((acts or unknown_verb(tokens)) and not _WH.search(said) and not _TERSE.search(said)):
         return None  # "could you put the cup on the shelf?", "pop it on the desk, would you?": requests
     mentions = ground.mentions(tokens)
     for name, cue in _COMPILED:
@@ -128,7 +147,8 @@ def _asked(said: str, m: _Mentions, g: _Grounder) -> T.Topic | None:
 
 
 def _meal(said: str, m: _Mentions, g: _Grounder) -> T.Topic | None:
-    return T.MealFoods(m.meals[0]) if m.meals else m.missing
+    food = m.things[0][0] if m.things and len(m.things[0]) == 1 else None  # "does meal two include grapes?"
+    return T.MealFoods(m.meals[0], food) if m.meals else m.missing
 
 
 def _holding(said: str, m: _Mentions, g: _Grounder) -> T.Topic | None:
@@ -140,7 +160,8 @@ def _holding(said: str, m: _Mentions, g: _Grounder) -> T.Topic | None:
 
 def _how_many(said: str, m: _Mentions, g: _Grounder) -> T.Topic | None:
     after = re.search(r"\b(?:how many|how much|number of|count of|count the|total of)((?: [a-z]+){1,3})", said)
-    nouns = after.group(1).split() if after else []
+    before = re.search(r"\b([a-z]+) count\b", said)  # "item count on the plate?"
+    nouns = after.group(1).split() if after else [before.group(1)] if before else []
     noun, things = next(((w, g.of_noun(w)) for w in nouns if g.of_noun(w) is not None), (None, None))
     if noun is None or things is None:
         return m.missing or T.NotSeen("How many of what? Name a kind of thing, like the blocks.")
@@ -163,11 +184,13 @@ def _doing(said: str, m: _Mentions, g: _Grounder) -> T.Topic | None:
 
 
 def _on_place(said: str, m: _Mentions, g: _Grounder) -> T.Topic | None:
-    if m.things or not m.places:
+    kinds = [t for t in m.things if len(t) > 1]  # "what tools are on the bench?": the kind said
+    if (m.things and not kinds) or not m.places:
         return m.missing if not m.things and not m.places else None
     empty = bool(_EMPTY.search(said))
     any_at = bool(re.search(r"\b(?:anything|something|any)\b", said))
-    return T.OnPlace(m.places[0][0], asks="empty" if empty else "any" if any_at else "what")
+    place = (m.at or m.places)[0][0]
+    return T.OnPlace(place, asks="empty" if empty else "any" if any_at else "what", only=kinds[0] if kinds else ())
 
 
 def _is_on(said: str, m: _Mentions, g: _Grounder) -> T.Topic | None:
@@ -179,6 +202,7 @@ def _is_on(said: str, m: _Mentions, g: _Grounder) -> T.Topic | None:
 
 
 _READERS = {"why_stopped": lambda said, m, g: T.WhyStopped(), "next": lambda said, m, g: T.Next(),
+            "reachable": lambda said, m, g: T.Reachable(g.places((m.things or [()])[0])),
             "abilities": _abilities, "asked": _asked, "meal": _meal, "holding": _holding, "how_many": _how_many,
             "where": _where, "doing": _doing, "on_place": _on_place, "is_on": _is_on}
 
@@ -188,7 +212,13 @@ class _Grounder:
 
     def __init__(self, lexicon: Lexicon, ctx: Context) -> None:
         self.lexicon, self.ctx = lexicon, ctx
+        self.before: tuple[str, ...] | None = None  # what a clause before the one read named
         self.kinds = {k: e.kind for e in lexicon.entities for k in (e.kind, *e.synonyms)}
+
+    def named(self, clause: _Clause) -> tuple[str, ...] | None:
+        """The last thing or place a clause names, if any."""
+        m = self.mentions(self.lexicon.tag(clause.words))
+        return (m.things or m.places or [None])[-1]
 
     def mentions(self, tokens: list[Token]) -> _Mentions:
         things: list[tuple[str, ...]] = []
@@ -199,7 +229,8 @@ class _Grounder:
         named: list[tuple[str, ...]] = []
         for span, after_on in _spans(tokens):
             # "The socket, where can I find it?": "it" is what the question named before it
-            found = named[-1] if named and [t.text for t in span] == ["it"] else self._ground(span)
+            it = [t.text for t in span] == ["it"]
+            found = (named[-1] if named else self.before or self._ground(span)) if it else self._ground(span)
             if found is None or isinstance(found, T.NotSeen):
                 missing = missing or found
                 continue
@@ -231,6 +262,10 @@ class _Grounder:
         if isinstance(found, Problem):
             return tuple(found.candidates) if found.candidates else T.NotSeen(found.reply)
         return (found.symbol,)
+
+    def places(self, some: tuple[str, ...] = ()) -> tuple[str, ...]:
+        """The places the robot can go to: those a phrase named ("which tables"), or all."""
+        return some or tuple(e.symbol for e in self.lexicon.entities if e.sem_type == "location")
 
     def of_noun(self, noun: str) -> tuple[str, ...] | None:
         """What a noun counts: a kind's things ("blocks", "bins"), or every thing, food, tool or place."""

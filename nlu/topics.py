@@ -33,6 +33,7 @@ class OnPlace:
 
     place: str
     asks: str = "what"
+    only: tuple[str, ...] = ()  # "what tools are on the bench?": only these count
 
 
 @dataclass(frozen=True)
@@ -71,9 +72,17 @@ class Asked:
 
 @dataclass(frozen=True)
 class MealFoods:
-    """"What's in meal two?"."""
+    """"What's in meal two?" / "Does meal two include grapes?" (`food`)."""
 
     meal: str
+    food: str | None = None
+
+
+@dataclass(frozen=True)
+class Reachable:
+    """"Where can you go?" / "Which tables can you go to?"."""
+
+    places: tuple[str, ...]
 
 
 @dataclass(frozen=True)
@@ -94,4 +103,4 @@ class NotSeen:
 
 
 Topic = (Holding | WhereIs | WhereAmI | OnPlace | HowMany | IsOn | Doing | Next | Asked | MealFoods | Abilities
-         | WhyStopped | NotSeen)
+         | Reachable | WhyStopped | NotSeen)

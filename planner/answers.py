@@ -30,8 +30,8 @@ def answer_question(topic: T.Topic, scene: Scene, talk: Conversation, entities: 
             return " ".join(_where(t, scene) for t in things)
         case T.WhereAmI() | T.Doing():
             return _doing(topic, scene, talk)
-        case T.OnPlace(place=place, asks=asks):
-            there = _on(place, facts)
+        case T.OnPlace(place=place, asks=asks, only=only):
+            there = [t for t in _on(place, facts) if not only or t in only]
             yes, no = ("No", "Yes") if asks == "empty" else ("Yes", "No")
             lead = "" if asks == "what" else f"{yes if there else no}: " if there else f"{no}, "
             return f"{lead}On {name(place)}: {_listed(there, name)}." if there else \
@@ -52,9 +52,15 @@ def answer_question(topic: T.Topic, scene: Scene, talk: Conversation, entities: 
         case T.Asked():
             said = [describe(p.said, scene.labels) for p in talk.parts]
             return f"You asked me to {_listed(said, str, 'then')}." if said else "You have not asked me to do anything yet."
+        case T.MealFoods(meal=meal, food=str() as food):
+            foods = scene.at.meals.get(meal, ())
+            return f"Yes, {name(meal)} has {name(food)}." if food in foods else \
+                f"No: {name(meal)} is {_listed(foods, name)}." if foods else f"I don't know what is in {name(meal)}."
         case T.MealFoods(meal=meal):
             foods = scene.at.meals.get(meal, ())
             return f"{_cap(name(meal))} is {_listed(foods, name)}." if foods else f"I don't know what is in {name(meal)}."
+        case T.Reachable(places=places):
+            return f"I can go to {_listed(places, name)}."
         case T.Abilities():
             return _abilities(scene, entities)
         case T.WhyStopped():
