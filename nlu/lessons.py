@@ -26,6 +26,9 @@ _ARG_START = frozenset({"DET", "NAME", "ADJ", "OTHER", "NOUN", "PRONOUN", "SOMET
 _VERB_LIKE = ("UNKNOWN",)
 # Built-in frames that name only part of what they need ("set the table" is no putting down: it names no place).
 _NEEDS = {"placeObject": 2, **{u.action: 2 for u in TOOL_USES}}
+# Built-in verbs of meals, not things: said of things ("swap the soda for the milk", "serve the milk"), they
+# name a new action on them, as a taught verb beats the built-in reading when it is used (nlu/parser.py).
+_ON_MEALS = ("V_SWAP", "V_DELIVER")
 _STEP_SPLIT = ("then", "and then", "next", "after that", "afterwards", "finally", "lastly", "and finally",
                "second", "secondly", "third", "thirdly", "last", "step two", "step three", "after")
 
@@ -278,9 +281,12 @@ def new_verb(tokens: list[Token], lexicon: Lexicon, ctx: Context) -> Instruction
         return None
     # a thing's phrase starts after the name, not inside another phrase ("set the | table" is no split)
     starts = [i for i in range(1, len(tokens)) if tokens[i].kind in _ARG_START and tokens[i - 1].kind not in _ARG_START]
+    if len(tokens) > 2 and tokens[1].kind == "FROM" and tokens[2].kind in _ARG_START:
+        starts = sorted({*starts, 2})  # a particle that is no place's: "drop off the red block at the desk"
     for k in (*starts, len(tokens)):
         name = tokens[:k]
-        if all(t.kind.startswith("V_") or t.kind in ("UP", "DOWN") for t in name):
+        if all(t.kind.startswith("V_") or t.kind in ("UP", "DOWN") for t in name) and not (
+                len(name) == 1 and name[0].kind in _ON_MEALS and k < len(tokens)):
             continue  # "set" alone is putting down; "pick up" picking up
         args = _things([t for t in tokens[k:] if t.kind not in SKIPPED_KINDS], lexicon, ctx)
         if args is None:

@@ -136,6 +136,8 @@ class Lexicon:
         # table") is matched whole before its first word's own meaning.
         self.taught = {v.phrase: v for v in taught
                        if self.phrases.setdefault(tuple(split_words(v.phrase)), W.TAUGHT_KIND) == W.TAUGHT_KIND}
+        # A taught verb whose word is a built-in one ("swap", "serve"): said of things, it is the taught verb.
+        self.shadowed = {v.phrase: v for v in taught if v.phrase not in self.taught and v.arity}
         for word, kind in W.FALLBACK_WORDS.items():
             self._add(word, kind)
         for phrase in ASIDE_PHRASES:  # after the world's words: a world with honey keeps its honey

@@ -88,6 +88,9 @@ class _ToSemantics(MotionFrames, Transformer):  # type: ignore[type-arg]
     def on_pp(self, c: list[Any]) -> Arg:
         return Arg("location", c[1], role="on")
 
+    def joined(self, c: list[Any]) -> Arg:
+        return Arg("any", c[1], role=str(c[0]).lower())  # a taught verb's other thing: "and the green box"
+
     def dir(self, c: list[LarkToken]) -> Arg:
         word = next(str(t) for t in c if t.type in ("DIRECTION", "UP", "DOWN"))
         return Arg("direction", Ref(word), symbol=GRID_WORDS.get(word, word))  # "north" is a step up
@@ -331,10 +334,29 @@ def _what(x: Frame | None) -> str:
     return "do that"
 
 
-def parse(text: str, tokens: list[Token], lexicon: Lexicon, repaired: str = "") -> Utterance | Problem:
-    """Parse already-repaired tokens; a failure becomes a Problem with a specific reply."""
+def parse(text: str, tokens: list[Token], lexicon: Lexicon, repaired: str = "", meal: bool = False
+          ) -> Utterance | Problem:
+    """Parse already-repaired tokens; a failure becomes a Problem with a specific reply. A verb taught under a
+    built-in's word ("swap the soda for the milk") is read as taught first, unless a meal is said or served."""
+    taught = _as_taught(tokens, lexicon) if not meal and not any(t.kind == "MEAL" for t in tokens) else None
+    if taught is not None:
+        said = _parse(text, taught, lexicon, repaired)
+        if isinstance(said, Instruct) and said.instruction.action in {v.action for v in lexicon.shadowed.values()}:
+            return said
+    return _parse(text, tokens, lexicon, repaired)
+
+
+def _as_taught(tokens: list[Token], lexicon: Lexicon) -> list[Token] | None:
+    """`tokens` with a built-in verb that is also a taught one's word as the taught verb; None: none is."""
+    k = next((i for i, t in enumerate(tokens) if t.kind.startswith("V_")), None)
+    if k is None or tokens[k].text not in lexicon.shadowed:
+        return None
+    return [*tokens[:k], Token(W.TAUGHT_KIND, tokens[k].text, tokens[k].said), *tokens[k + 1:]]
+
+
+def _parse(text: str, tokens: list[Token], lexicon: Lexicon, repaired: str = "") -> Utterance | Problem:
     try:
-        taught = {phrase: v.action for phrase, v in lexicon.taught.items()}
+        taught = {phrase: v.action for phrase, v in (*lexicon.taught.items(), *lexicon.shadowed.items())}
         result = _ToSemantics(taught).transform(parse_tree(tokens))
     except UnexpectedInput as err:
         return Problem(hint(tokens), detail=str(err).strip().splitlines()[0])

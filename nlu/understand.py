@@ -128,7 +128,8 @@ def _read(reading: Reading, tokens: list[Token], lexicon: Lexicon, ctx: Context)
     if reading.talk or not repaired:
         reading.talk = True
         return
-    parsed = parse(reading.said, repaired, lexicon, note)
+    serving = ctx.last is not None and ctx.last.action == "deliver" and ctx.under_way is not None
+    parsed = parse(reading.said, repaired, lexicon, note, meal=serving)  # "swap ...": the meal's, while served
     if isinstance(parsed, Problem):
         if not talk.names_task(tokens) and not talk.flags_correction(tokens):
             reading.talk = True  # "Hello there." is not a failed instruction

@@ -18,6 +18,7 @@ from planner.library import GOALS, GOALS_ABSENT
 from planner.actions import bind
 from planner.motion import motion_plan
 from planner.scripts import Call, Script, expand
+from planner.script_binding import kind_in, with_more_things
 from planner.script_course import untie
 from planner.strips import Fact, Goal, GroundAction
 from planner.task import Task
@@ -149,7 +150,11 @@ def _script_plan(at: Situation, req: Request, corrected: Corrected | None, notes
     if ins.action not in at.scripts:
         return None
     call = Call(ins.action, tuple(a.symbol or "" for a in ins.args))
-    calls = untie([e.call for e in expand(call, dict(at.scripts), set(at.primitives))], at.facts, at.homes)
+    scripts = dict(at.scripts)
+    if len(call.args) > len(scripts[ins.action].params) and planner.domain is not None:
+        # "do a handoff with the blue block": what the name did not have stands for a constant of its kind
+        scripts[ins.action] = with_more_things(scripts[ins.action], call.args, kind_in(planner.domain.objects))
+    calls = untie([e.call for e in expand(call, scripts, set(at.primitives))], at.facts, at.homes)
     calls = _to_where_things_are(calls, at.facts)
     steps = [_ground(at, c, planner) for c in calls]
     if corrected is None or old is None or not corrected.fixed or old.action != ins.action:

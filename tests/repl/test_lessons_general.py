@@ -15,17 +15,8 @@ LESSONS = load(Path(__file__).with_name("lessons_general.toml"))
 # Not yet (2026-12-21): each with what is missing. strict: a lesson that starts to pass says so, and leaves this list.
 _PHRASE = "the taught phrase's arguments are not all read as parameters (nlu/lessons.py new_verb)"
 NOT_YET = {
-    "office-ferry-thing-and-place": _PHRASE + ": 'to the Beta desk' is a third, unbound one",
-    "office-transport-non-native": _PHRASE + ": 'to Beta desk' is a third, unbound one",
-    "office-drop-off-while-holding": _PHRASE + ": 'at the Beta desk'",
-    "blocks-swap-two-things-and": _PHRASE + ": two things joined by 'and'",
-    "blocks-swap-two-things-with": _PHRASE + ": two things joined by 'with'",
-    "kitchen-serve-thing": "a built-in verb ('serve') with a thing is learnt as a fixed phrase",
-    "kitchen-swap-x-for-y": _PHRASE + ": 'X for Y'; and the built-in meal swap answers",
-    "kitchen-plate-up-two-things": _PHRASE + ": two things joined by 'and'",
     "kitchen-dish-out-while-holding": "'dish out': 'out' is not known (words: worktree stepwords/frames)",
     "tools-knock-with-it": "'knock' is a built-in word for hitting: the lesson ends at its first step",
-    "tools-swap-x-for-y": _PHRASE + ": 'X for Y'",
     "map-lap-direction": _PHRASE + ": a direction ('to the east')",
     "map-zigzag-count": _PHRASE + ": a count ('two squares')",
     "map-step-out-count-and-direction": _PHRASE + ": a count and a direction; 'out' is not known",

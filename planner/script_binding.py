@@ -1,0 +1,38 @@
+"""A taught script used with more things than its name had: each thing said at use that the name did not have
+stands for the first constant of its kind in the steps ("do a handoff with the blue block", taught with the red
+block: the block it picks up; "check the bolt with the socket": the tool it uses)."""
+from __future__ import annotations
+
+from typing import Callable
+
+from planner.scripts import Call, ExpandError, Script
+
+# The kinds a thing may be, the most particular first: a tool is an object too.
+KINDS = ("tool", "place", "object")
+
+Kind = Callable[[str], "str | None"]
+
+
+def kind_in(objects: tuple[tuple[str, tuple[str, ...]], ...]) -> Kind:
+    """The kind of a name among a domain's typed objects (('tool', ('hammer', ...)), ...), by KINDS' order."""
+    pools = dict(objects)
+    return lambda name: next((k for k in KINDS if name in pools.get(k, ())), None)
+
+
+def with_more_things(script: Script, args: tuple[str, ...], kind: Kind) -> Script:
+    """`script` taking `args`: each argument past its parameters becomes a parameter in place of the first
+    constant of the steps of the same kind not taken by one before it. Raises ExpandError naming the thing
+    when no constant of its kind is there: the person hears it before "OK.", not as a failure later."""
+    steps = list(script.steps)
+    params = list(script.params)
+    for n, thing in enumerate(args[len(script.params):]):
+        wanted = kind(thing)
+        found = next((a for s in steps for a in s.args if not a.startswith("?") and "." not in a
+                      and wanted is not None and kind(a) == wanted and a != thing), None)
+        if found is None:
+            what = f"a {wanted}" if wanted else "anything"
+            raise ExpandError(f"none of its steps uses {what} the {thing.replace('_', ' ')} could stand for")
+        var = f"?more{n}"
+        params.append(var)
+        steps = [Call(s.name, tuple(var if a == found else a for a in s.args)) for s in steps]
+    return Script(script.name, tuple(params), tuple(steps))
