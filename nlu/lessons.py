@@ -27,7 +27,8 @@ _VERB_LIKE = ("UNKNOWN",)
 # Built-in frames that name only part of what they need ("set the table" is no putting down: it names no place).
 _NEEDS = {"placeObject": 2, **{u.action: 2 for u in TOOL_USES}}
 # Built-in verbs of meals, not things: said of things ("swap the soda for the milk", "serve the milk"), they
-# name a new action on them, as a taught verb beats the built-in reading when it is used (nlu/parser.py).
+# name a new action on them, as a taught verb beats the built-in reading when it is used (nlu/parser.py). A bare
+# noun after one is its name's ("change table for the blue block").
 _ON_MEALS = ("V_SWAP", "V_DELIVER")
 _STEP_SPLIT = ("then", "and then", "next", "after that", "afterwards", "finally", "lastly", "and finally",
                "second", "secondly", "third", "thirdly", "last", "step two", "step three", "after")
@@ -286,7 +287,7 @@ def new_verb(tokens: list[Token], lexicon: Lexicon, ctx: Context) -> Instruction
     for k in (*starts, len(tokens)):
         name = tokens[:k]
         if all(t.kind.startswith("V_") or t.kind in ("UP", "DOWN") for t in name) and not (
-                len(name) == 1 and name[0].kind in _ON_MEALS and k < len(tokens)):
+                len(name) == 1 and name[0].kind in _ON_MEALS and k < len(tokens) and tokens[k].kind != "NOUN"):
             continue  # "set" alone is putting down; "pick up" picking up
         args = _things([t for t in tokens[k:] if t.kind not in SKIPPED_KINDS], lexicon, ctx)
         if args is None:
