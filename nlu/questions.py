@@ -25,7 +25,7 @@ _SPELLINGS = {"what's": "what is", "whats": "what is", "wuts": "what is", "wut":
               "gonna": "going to", "watcha": "what are you", "whats's": "what is", "wyd": "what are you doing",
               "thingy": "thing", "thingie": "thing", "holdin": "holding", "carryin": "carrying", "goin": "going"}
 # Verbs that ask for an answer as a request does ("Report current location.", "Confirm for me: ..."): left out.
-_ASKING = re.compile(r"^(?:please )?(?:confirm|report|state|tell me|tell|list|check|say)(?: for me| to me| me)?\b[: ]*")
+_ASKING = re.compile(r"^(?:please )?(?:confirm|report|state|tell me|tell|list)(?: for me| to me| me)?\b[: ]*")
 
 # The cues of each topic, first match wins; each a pattern searched in a clause (expanded, lower case).
 CUES: tuple[tuple[str, str], ...] = (
@@ -116,6 +116,8 @@ def _topic(clause: _Clause, ground: _Grounder) -> T.Topic | None:
     said = clause.words
     tokens = ground.lexicon.tag(said)
     acts = any(t.kind.startswith("V_") and t.text not in _NOT_ACTS for t in tokens)  # a request names what to do
+    if tokens and tokens[0].kind == "V_TAUGHT":
+        return None  # a verb taught: "check on the tools"
     asks = clause.asked or bool(_WH.search(said)) or bool(_ASKS.search(said))
     if not asks or ((acts or unknown_verb(tokens)) and not _WH.search(said) and not _TERSE.search(said)):
         return None  # "could you put the cup on the shelf?", "pop it on the desk, would you?": requests
