@@ -6,6 +6,7 @@ from __future__ import annotations
 import re
 
 from nlu import words as W
+from nlu.casual_words import CHAT_TO, CHAT_TO_BEFORE
 from nlu.context import Context
 from sim2d.catalog import ONES
 from nlu.lexicon import SKIPPED_KINDS, Lexicon, getAllLemmas, split_words
@@ -24,7 +25,17 @@ def prefix(words: list[str], phrases: tuple[str, ...]) -> int:
 def lesson_words(text: str) -> list[str]:
     """The words of a line, a sentence's end and a colon read as commas, casual spellings written out."""
     words = split_words(_SENTENCE_END.sub(",", text))
-    return [x for w in words for x in W.CASUAL_FORMS.get(w, w).split()]
+    return [x for i, w in enumerate(words) for x in _spelt_out(w, words[i + 1] if i + 1 < len(words) else "")]
+
+
+def _spelt_out(word: str, after: str) -> list[str]:
+    """A casual or chat spelling written out; "2" is "to" before an article ("go 2 the lab"), "ur" is "you're"
+    before an -ing form ("so ur looking down the hall")."""
+    if word in CHAT_TO and after in CHAT_TO_BEFORE:
+        return ["to"]
+    if word == "ur" and after.endswith("ing"):
+        return ["you're"]
+    return W.CASUAL_FORMS.get(word, word).split()
 
 
 def base_verb(word: str) -> str:

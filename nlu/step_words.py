@@ -11,12 +11,14 @@ from nlu.aside_words import ASIDE
 from nlu.context import Context
 from nlu.lexicon import Lexicon, Token, split_words
 from nlu.step_forms import lesson_words, plain_step, prefix
+from nlu.telegraphic import telegraphic
 from sim2d.catalog import TOOL_USES
 
 # "him"/"her" said of a thing (in many languages every noun has a gender): "it".
 _THING_PRONOUNS = ("him", "her", "he", "she")
 # Words between a verb and its place that say only how or how far: "go all the way to", "pop it over on".
-_ON_THE_WAY = ("all the way", "back out", "back over", "back", "out", "over", "right back", "straight", "way")
+_ON_THE_WAY = ("all the way", "back out", "back over", "back", "out", "over", "right back", "straight", "way",
+               "on over", "on back", "right on over")
 _PREPOSITIONS = ("to", "on", "onto", "in", "into", "at", "down", "up", "inside", "over to", "on to", "in to")
 # What follows a step and tells only how it is done or why: "so I can see it", "good and hard".
 _PURPOSE = ("so that", "so")
@@ -226,7 +228,7 @@ def _verb_at(words: list[str], lexicon: Lexicon) -> bool:
 def step_tokens(text: str, lexicon: Lexicon, ctx: Context) -> list[Token]:
     """The tagged words of a step or command, its parts joined and its verbs and places filled in as meant."""
     said, dropped = step_text(text, lexicon, ctx)
-    tokens = _commas_as_joins(_unknown_verb_as_put(lexicon.tag(said)))
+    tokens = _commas_as_joins(_unknown_verb_as_put(telegraphic(lexicon.tag(said), lexicon, ctx)))
     # what was left out is kept as asides: skipped before parsing, and listed by `:why`
     return [*_there_as_the_place(_verbs_shared(tokens)), *(Token(ASIDE, d) for d in dropped)]
 

@@ -17,6 +17,7 @@ class ToolUse:
     past: str  # "hit": the fact it leaves, (past, workpiece, tool)
     other_verbs: tuple[str, ...] = ()  # other verbs for it, understood when typed: "whack", "hammer in"
     heard_verbs: tuple[str, ...] = ()  # those of the other verbs common enough to be listened for too: "tap"
+    results: tuple[str, ...] = ()  # what it leaves the thing, said with "make": "make it tight" is tighten it
     workpiece: str = "workpiece"  # the type of the thing worked on (a planner type and a sem type)
     tool: str = "tool"  # the type of the thing worked with
 
@@ -43,10 +44,10 @@ class ToolUse:
 # The tool uses, each one row; the world file names them by verb in a tool's `affords`.
 TOOL_USES: tuple[ToolUse, ...] = (
     ToolUse("turnWith", "turn", "turning", "turned", other_verbs=("screw", "twist")),
-    ToolUse("hitWith", "hit", "hitting", "hit", other_verbs=("tap", "whack", "bang", "knock", "hammer in"),
+    ToolUse("hitWith", "hit", "hitting", "hit", other_verbs=("tap", "whack", "bang", "knock", "hammer in", "smack", "bonk"),
             heard_verbs=("tap",)),
-    ToolUse("tightenWith", "tighten", "tightening", "tightened"),
-    ToolUse("loosenWith", "loosen", "loosening", "loosened", other_verbs=("unscrew",)),
+    ToolUse("tightenWith", "tighten", "tightening", "tightened", results=("tight", "tighter", "snug", "secure")),
+    ToolUse("loosenWith", "loosen", "loosening", "loosened", other_verbs=("unscrew",), results=("loose", "looser")),
 )
 
 
