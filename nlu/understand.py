@@ -15,6 +15,7 @@ from nlu.inference import refuse_unfit_tool, switch_to_the_tools_use
 from nlu.lessons import read_lesson
 from nlu.questions import read_question
 from nlu.lesson_edits import lesson_edit
+from nlu.skipping import may_read_without, read_without
 from nlu.step_words import step_tokens, them_as_it
 from nlu.plural import THEM, spread_them
 from nlu.lexicon import SKIPPED_KINDS, Entity, Lexicon, Token
@@ -63,9 +64,11 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
     reading.question = talk.is_question(tokens)
     reading.skipped = [t.text for t in tokens if t.kind in SKIPPED_KINDS]
     _note_guesses(reading, tokens, ctx)
-    tokens = _drop_unknown(reading, tokens)
+    kept = _drop_unknown(reading, tokens)
     if reading.problem is None:
-        _read(reading, tokens, lexicon, ctx)
+        _read(reading, kept, lexicon, ctx)
+    if may_read_without(reading, tokens):  # "use the milk this time": read without what fills no slot
+        read_without(reading, tokens, lambda trial, words: _read(trial, words, lexicon, ctx))
     if reading.problem is None and reading.resolved is not None and reading.part is not None \
             and reading.part < len(ctx.parts) - 1 and not reading.steps:
         later = reread_after(ctx.parts, reading.part, reading.resolved, lexicon, ctx)

@@ -15,6 +15,7 @@ EVERYDAY_EDITING_TERMS = (
     "hang on", "hold on", "whoops", "err no", "no sorry", "sorry no", "no actually", "actually no", "not quite",
     "i misspoke", "nah", "wait a second", "wait a minute", "wait a moment", "wait a sec", "hold on a second",
     "hang on a second", "hold on a sec", "one second", "just a second", "just a moment", "hold it",
+    "let me correct myself", "let me correct that",
 )
 # Editing terms that, said alone, drop the goal instead of asking what to do instead.
 CANCEL_TERMS = (

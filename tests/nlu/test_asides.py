@@ -34,7 +34,7 @@ def test_a_word_no_slot_needs_is_skipped(kitchen, text, skipped):
 
 @pytest.mark.parametrize("text, word", [
     ("Pick up the sprocket.", "sprocket"),
-    ("Pick up the shiny milk.", "shiny"),
+    ("Put the milk in the shiny bin.", "shiny"),  # left out, it leaves several bins (the one milk: tests/nlu/test_skipping.py)
     ("Put the milk on the sprocket, dear.", "sprocket"),
 ])
 def test_an_unknown_word_where_a_thing_is_named_is_still_asked_about(kitchen, text, word):
