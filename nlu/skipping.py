@@ -4,18 +4,21 @@ whole and every slot grounded to one thing; the robot then says what it skipped,
 that would change which thing is meant ("the sweet block" when two blocks fit) is still named as unknown."""
 from __future__ import annotations
 
-from dataclasses import fields
+from dataclasses import fields, replace
 from typing import Callable
 
 from nlu import talk
-from nlu.lexicon import Token
-from nlu.semantics import Reading
+from nlu import words as W
+from nlu.context import Context
+from nlu.lexicon import Lexicon, Token, typed_words
+from nlu.semantics import Reading, TeachEnd, Utterance
 
 # Words that go with an unknown word they stand before ("this time", "a few", "at night", "in the corner"):
 # left out with it when the line reads without them only so.
-_MODIFIERS = ("DET", "ADJ", "OTHER", "NUM")
+_MODIFIERS = ("DET", "ADJ", "OTHER", "NUM", "ONE", "SKIP", "FILLER")
 _PREPOSITIONS = ("ON", "AT", "FOR", "WITH", "TO", "FROM", "OF")
 Read = Callable[[Reading, list[Token]], None]
+ReadFrame = Callable[[str, Lexicon, Context], Utterance | None]
 
 
 def may_read_without(reading: Reading, tokens: list[Token]) -> bool:
@@ -74,15 +77,28 @@ def _ways_to_leave_out(tokens: list[Token]) -> list[tuple[int, frozenset[int]]]:
             out.add(i)
             j = i
             if reach >= 1:
-                while j > 0 and tokens[j - 1].kind in _MODIFIERS and j - 1 not in unknown:
+                while j > 0 and (tokens[j - 1].kind in _MODIFIERS or j - 1 in unknown):
                     j -= 1
                     out.add(j)
             if reach >= 2 and j > 0 and tokens[j - 1].kind in _PREPOSITIONS:
                 out.add(j - 1)
+        if reach >= 2:
+            out |= _left_hanging(tokens, out)
         way = frozenset(out)
         if all(way != w for _, w in ways) and len(way) < len(tokens):
             ways.append((reach, way))
     return ways
+
+
+def _left_hanging(tokens: list[Token], out: set[int]) -> set[int]:
+    """The words that, once the others are left out, would stand before nothing: "at" in "at once, quick as a flash"."""
+    hanging: set[int] = set()
+    for i in range(len(tokens) - 1, -1, -1):
+        later = [t for k, t in enumerate(tokens[i + 1:], i + 1) if k not in out and k not in hanging
+                 and t.kind not in ("SKIP", "FILLER")]
+        if i not in out and tokens[i].kind in (*_PREPOSITIONS, "DET") and (not later or later[0].kind == "COMMA"):
+            hanging.add(i)
+    return hanging
 
 
 def _chunks(tokens: list[Token], left_out: frozenset[int]) -> list[str]:
@@ -100,3 +116,27 @@ def _chunks(tokens: list[Token], left_out: frozenset[int]) -> list[str]:
 def _listed(words: list[str]) -> str:
     quoted = [f"'{w}'" for w in words]
     return quoted[0] if len(quoted) == 1 else ", ".join(quoted[:-1]) + f" and {quoted[-1]}"
+
+
+def ending_without(text: str, lexicon: Lexicon, ctx: Context, read_frame: ReadFrame) -> tuple[Utterance, list[str]] | None:
+    """'ez thats it', "That's his lunch": a lesson's ending said with words the robot does not know, read without
+    them; only an ending (a lesson's name is its own unknown words: "I'll teach you to tidy" is read as it is)."""
+    if not ctx.teaching:
+        return None
+    words = typed_words(text)
+    unknown = [w for w in words if w != "," and _unknown(w, lexicon)]
+    if not unknown or len(unknown) == len(words):
+        return None
+    frame = read_frame(" ".join(w for w in words if w not in unknown), lexicon, ctx)
+    return (frame, unknown) if isinstance(frame, TeachEnd) else None
+
+
+def _unknown(word: str, lexicon: Lexicon) -> bool:
+    tags = lexicon.tag(word)
+    return len(tags) == 1 and tags[0].kind == "UNKNOWN" and word.lower() not in W.TALK_WORDS
+
+
+def ending_steps_known(frame: TeachEnd, lexicon: Lexicon) -> tuple[TeachEnd, list[str]]:
+    """'ez, thats it': a "step" said before the ending that is only words the robot does not know is no step."""
+    empty = [s for s in frame.steps if typed_words(s) and all(_unknown(w, lexicon) for w in typed_words(s) if w != ",")]
+    return (replace(frame, steps=tuple(s for s in frame.steps if s not in empty)), empty) if empty else (frame, [])

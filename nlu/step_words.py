@@ -14,6 +14,8 @@ from nlu.step_forms import lesson_words, plain_step, prefix
 from nlu.telegraphic import telegraphic
 from sim2d.catalog import TOOL_USES
 
+# Words that only make a height higher: "really high", "super high".
+_INTENSIFIERS = ("really", "very", "super", "real", "way")
 # "him"/"her" said of a thing (in many languages every noun has a gender): "it".
 _THING_PRONOUNS = ("him", "her", "he", "she")
 # Words between a verb and its place that say only how or how far: "go all the way to", "pop it over on".
@@ -64,6 +66,8 @@ def _arm(words: list[str]) -> list[str]:
     i = 0
     while i < len(words):
         move, n = _arm_at(words, i)
+        if not move:
+            move, n = _held_up_at(words, i)
         if move:
             out += move.split()
             i += n
@@ -94,6 +98,21 @@ def _arm_at(words: list[str], i: int) -> tuple[str, int]:
     if up == down or (verb is None and not said):
         return "", 0
     return ("raise arm" if up else "lower arm"), j + extent - i
+
+
+def _held_up_at(words: list[str], i: int) -> tuple[str, int]:
+    """'hold it up really high with your arm', 'lift it up in the air': the arm raised with the thing in hand (a
+    height or the arm must be said: "lift it up" alone is picking it up)."""
+    if words[i] not in (*ARM_VERBS_UP, "hold") or words[i + 1:i + 3] not in (["it", "up"], ["them", "up"]):
+        return "", 0
+    j = i + 3
+    while j < len(words) and words[j] in _INTENSIFIERS:
+        j += 1
+    extent = prefix(words[j:], ARM_EXTENTS)
+    j += extent
+    arm = words[j:j + 1] == ["with"] and (n := prefix(words[j + 2:], ARM_NOUNS)) and words[j + 1] in ARM_DETERMINERS
+    j += 2 + n if arm else 0
+    return ("raise arm", j - i) if extent or arm else ("", 0)
 
 
 def _pronouns(words: list[str], lexicon: Lexicon) -> list[str]:
@@ -228,7 +247,7 @@ def _verb_at(words: list[str], lexicon: Lexicon) -> bool:
 def step_tokens(text: str, lexicon: Lexicon, ctx: Context) -> list[Token]:
     """The tagged words of a step or command, its parts joined and its verbs and places filled in as meant."""
     said, dropped = step_text(text, lexicon, ctx)
-    tokens = _commas_as_joins(_unknown_verb_as_put(telegraphic(lexicon.tag(said), lexicon, ctx)))
+    tokens = _commas_as_joins(_unknown_verb_as_put(telegraphic(lexicon.tag(said), lexicon)))
     # what was left out is kept as asides: skipped before parsing, and listed by `:why`
     return [*_there_as_the_place(_verbs_shared(tokens)), *(Token(ASIDE, d) for d in dropped)]
 

@@ -1,11 +1,10 @@
 """Lines said in telegraphic form read as the instructions they stand for: a thing and a place without a verb is put
 there ("orange juice on the plate"), several things put on one place are each put ("chicken and fries on the plate"),
 the thing left out of a put is the one named or held ("place on the Beta desk"), a food without its article ("put
-chicken on the plate"), "go grab", "drop it off", "make it tight with the wrench", "up one more", and in a lesson
-places said alone are gone to ("Office doorway, then office.")."""
+chicken on the plate"), "go grab", "drop it off", "make it tight with the wrench", "up one more", and places said
+one after another are gone to ("Office doorway, then office.")."""
 from __future__ import annotations
 
-from nlu.context import Context
 from nlu.lexicon import Lexicon, Token
 from sim2d.catalog import TOOL_USES
 
@@ -20,17 +19,17 @@ _ERRANDS = ("V_GRASP", "V_PICK", "V_GIVE", "V_PUT", "V_TOOL", "V_RETRIEVE", "V_U
 _PUTS = ("V_PUT", "V_GRASP", "V_GIVE", "V_MOVE")
 # What a tool use leaves the thing, said with "make": "make it tight" is tighten it (the catalog's table).
 _RESULTS = {w: u.verb for u in TOOL_USES for w in u.results}
+_SO = ("nice", "and", "good", "really", "very", "real", "super", "nice and")  # "make it nice and tight"
 _THE, _IT, _PUT, _THEN = Token("DET", "the"), Token("PRONOUN", "it"), Token("V_PUT", "put"), Token("THEN", "then")
 
 
-def telegraphic(tokens: list[Token], lexicon: Lexicon, ctx: Context) -> list[Token]:
+def telegraphic(tokens: list[Token], lexicon: Lexicon) -> list[Token]:
     """The tagged words with what telegraphic speech leaves out filled in; as they are when nothing is."""
     if not tokens:
         return tokens
     out = _bare_foods(tokens)
     out = _one_more(_made_so(_drop_off(_go_and_do(out))))
-    if ctx.teaching:
-        out = _places_gone_to(out, lexicon)
+    out = _places_gone_to(out, lexicon)
     out = _object_left_out(_verbless_puts(out))
     return _set_down_once(_each_put(out))
 
@@ -102,9 +101,13 @@ def _made_so(tokens: list[Token]) -> list[Token]:
         j = i + 1
         while j < len(tokens) and (tokens[j].kind in _NP or tokens[j].kind == "PRONOUN"):
             j += 1
-        if j > i + 1 and j < len(tokens) and tokens[j].text in _RESULTS:
-            verb = Token("V_TOOL", _RESULTS[tokens[j].text], f"make ... {tokens[j].text}")
-            return [*tokens[:i], verb, *tokens[i + 1:j], *tokens[j + 1:]]
+        k = j
+        while k < len(tokens) and tokens[k].text in _SO:
+            k += 1
+        said = tokens[k].said or tokens[k].text if k < len(tokens) else ""
+        if j > i + 1 and said in _RESULTS:
+            verb = Token("V_TOOL", _RESULTS[said], f"make ... {said}")
+            return [*tokens[:i], verb, *tokens[i + 1:j], *tokens[k + 1:]]
     return tokens
 
 
@@ -184,11 +187,12 @@ def _split_on_and(np: list[Token]) -> list[list[Token]]:
 
 
 def _places_gone_to(tokens: list[Token], lexicon: Lexicon) -> list[Token]:
-    """In a lesson, 'Office doorway, then office.': places said alone, each a step of going there."""
+    """'Office doorway, then office.': places said alone one after another, a route, each a step of going there (one
+    place alone is a correction's part: "the lab")."""
     if any(t.kind.startswith("V_") or t.kind.startswith("EDIT") or t.kind in ("NO", "WAIT") for t in tokens):
         return tokens
     spans = _clauses(tokens)
-    if not all(all(t.kind in _NP for t in tokens[s:e]) and _names_a_place(tokens[s:e], lexicon) for s, e in spans):
+    if len(spans) < 2 or not all(all(t.kind in _NP for t in tokens[s:e]) and _names_a_place(tokens[s:e], lexicon) for s, e in spans):
         return tokens
     out = list(tokens)
     for s, _ in reversed(spans):

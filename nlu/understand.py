@@ -15,7 +15,7 @@ from nlu.inference import refuse_unfit_tool, switch_to_the_tools_use
 from nlu.lessons import read_lesson
 from nlu.questions import read_question
 from nlu.lesson_edits import lesson_edit
-from nlu.skipping import may_read_without, read_without
+from nlu.skipping import ending_steps_known, ending_without, may_read_without, read_without
 from nlu.step_words import step_tokens, them_as_it
 from nlu.plural import THEM, spread_them
 from nlu.lexicon import SKIPPED_KINDS, Entity, Lexicon, Token
@@ -48,6 +48,11 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
         reading.problem = Problem("I did not offer a choice: which one do you mean? Say its name.")
         return reading
     frame = read_lesson(text, lexicon, ctx) or read_question(text, lexicon, ctx)
+    ending = ending_without(text, lexicon, ctx, read_lesson) if frame is None else None
+    if ending is not None:  # "That's his lunch": the lesson's end, with words that fill no slot
+        frame, reading.skipped = ending[0], ending[1]
+    if isinstance(frame, TeachEnd) and frame.steps:  # "ez thats it": no step said before the end
+        frame, reading.skipped = ending_steps_known(frame, lexicon)
     if frame is not None:  # a lesson opened, ended or said whole, "do it again", a question: the policy acts on it
         reading.utterance = replace(frame, text=text, words=tuple(t.text for t in lexicon.tag(text)))
         reading.question = isinstance(frame, Question)
