@@ -30,7 +30,7 @@ _MANNER = ("good and hard", "nice and hard", "really hard", "real hard", "hard",
 # Said of a thing to be worked on with a tool: "give the bolt a good hit".
 _HOW_MUCH = ("good", "quick", "little", "hard", "proper", "big", "nice", "firm", "gentle", "solid", "few", "couple")
 _TOOL_VERBS = tuple(v for use in TOOL_USES for v in use.verbs if " " not in v)
-_SOUNDS = (*_TOOL_VERBS, "boom", "pow", "bam", "wham", "bonk", "clang", "crash", "yay", "woo", "there")
+_SOUNDS = (*_TOOL_VERBS, "boom", "pow", "bam", "wham", "clang", "crash", "yay", "woo", "there")
 # Keeping hold of what is held is nothing to do: "hold it there", "keep holding it".
 _HOLD = (("hold", "it", "there"), ("hold", "it"), ("keep", "holding", "it"), ("keep", "hold", "of", "it"),
          ("hold", "on", "to", "it"), ("keep", "it", "there"), ("hold", "them", "there"), ("hold", "them"))
