@@ -16,6 +16,7 @@ from nlu.lessons import read_lesson
 from nlu.use_frames import taught_use
 from nlu.questions import read_question
 from nlu.lesson_edits import lesson_edit
+from nlu.skipping import ending_steps_known, ending_without, may_read_without, read_without
 from nlu.step_words import step_tokens, them_as_it
 from nlu.plural import THEM, spread_them
 from nlu.lexicon import SKIPPED_KINDS, Entity, Lexicon, Token
@@ -49,6 +50,11 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
         return reading
     text = taught_use(text, lexicon)  # "Now you try: tidy the desk.", "Would you mind tidying ...?"
     frame = read_lesson(text, lexicon, ctx) or read_question(text, lexicon, ctx)
+    ending = ending_without(text, lexicon, ctx, read_lesson) if frame is None else None
+    if ending is not None:  # "That's his lunch": the lesson's end, with words that fill no slot
+        frame, reading.skipped = ending[0], ending[1]
+    if isinstance(frame, TeachEnd) and frame.steps:  # "ez thats it": no step said before the end
+        frame, reading.skipped = ending_steps_known(frame, lexicon)
     if frame is not None:  # a lesson opened, ended or said whole, "do it again", a question: the policy acts on it
         reading.utterance = replace(frame, text=text, words=tuple(t.text for t in lexicon.tag(text)))
         reading.question = isinstance(frame, Question)
@@ -65,9 +71,11 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
     reading.question = talk.is_question(tokens)
     reading.skipped = [t.text for t in tokens if t.kind in SKIPPED_KINDS]
     _note_guesses(reading, tokens, ctx)
-    tokens = _drop_unknown(reading, tokens)
+    kept = _drop_unknown(reading, tokens)
     if reading.problem is None:
-        _read(reading, tokens, lexicon, ctx)
+        _read(reading, kept, lexicon, ctx)
+    if may_read_without(reading, tokens):  # "use the milk this time": read without what fills no slot
+        read_without(reading, tokens, lambda trial, words: _read(trial, words, lexicon, ctx))
     if reading.problem is None and reading.resolved is not None and reading.part is not None \
             and reading.part < len(ctx.parts) - 1 and not reading.steps:
         later = reread_after(ctx.parts, reading.part, reading.resolved, lexicon, ctx)
