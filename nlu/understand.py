@@ -7,6 +7,7 @@ from typing import assert_never
 from nlu import talk
 from nlu.answering import answer, by_order, picks_by_order
 from nlu.asides import mark_asides
+from nlu.correction_forms import said_plainly
 from nlu import words as W
 from nlu.context import Context
 from nlu.correction import inherit_heads, is_correction, tool_kept
@@ -44,6 +45,7 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
         reading.utterance = edit
         return reading
     text = by_order(text, ctx.question, lexicon) or text  # "the second": of the things just offered, by its name
+    text = said_plainly(text, frozenset(w for e in lexicon.entities for w in (e.kind, *e.synonyms, *e.label.split()))) or text
     if picks_by_order(text):
         reading.problem = Problem("I did not offer a choice: which one do you mean? Say its name.")
         return reading
