@@ -5,19 +5,15 @@ from dataclasses import replace
 from typing import assert_never
 
 from nlu import talk
-from nlu.answering import answer, by_order, picks_by_order
+from nlu.answering import answer
 from nlu.asides import mark_asides
-from nlu.correction_forms import said_plainly
+from nlu.whole_lines import whole_line
 from nlu import words as W
 from nlu.context import Context
 from nlu.correction import inherit_heads, is_correction, tool_kept
 from nlu.grounding import resolve_instruction, substitute
 from nlu.inference import refuse_unfit_tool, switch_to_the_tools_use
-from nlu.lessons import read_lesson
-from nlu.use_frames import taught_use
-from nlu.questions import read_question
-from nlu.lesson_edits import lesson_edit
-from nlu.skipping import ending_steps_known, ending_without, may_read_without, read_without
+from nlu.skipping import may_read_without, read_without
 from nlu.step_words import step_tokens, them_as_it
 from nlu.plural import THEM, spread_them
 from nlu.lexicon import SKIPPED_KINDS, Entity, Lexicon, Token
@@ -41,26 +37,10 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
     if not any(ch.isalnum() for ch in text):  # ",,,", "'", "...": marks, no words (any script's letters count)
         reading.problem = Problem("I did not catch any words there.")
         return reading
-    edit = lesson_edit(text) if ctx.teaching else None
-    if edit is not None:  # "scratch that last step": the policy edits the lesson (and undoes what it did)
-        reading.utterance = edit
+    said = whole_line(text, lexicon, ctx, reading)
+    if said is None:  # a lesson's frame or edit, a question, an order picking from nothing: read whole
         return reading
-    text = by_order(text, ctx.question, lexicon) or text  # "the second": of the things just offered, by its name
-    text = said_plainly(text, frozenset(w for e in lexicon.entities for w in (e.kind, *e.synonyms, *e.label.split()))) or text
-    if picks_by_order(text):
-        reading.problem = Problem("I did not offer a choice: which one do you mean? Say its name.")
-        return reading
-    text = taught_use(text, lexicon)  # "Now you try: tidy the desk.", "Would you mind tidying ...?"
-    frame = read_lesson(text, lexicon, ctx) or read_question(text, lexicon, ctx)
-    ending = ending_without(text, lexicon, ctx, read_lesson) if frame is None else None
-    if ending is not None:  # "That's his lunch": the lesson's end, with words that fill no slot
-        frame, reading.skipped = ending[0], ending[1]
-    if isinstance(frame, TeachEnd) and frame.steps:  # "ez thats it": no step said before the end
-        frame, reading.skipped = ending_steps_known(frame, lexicon)
-    if frame is not None:  # a lesson opened, ended or said whole, "do it again", a question: the policy acts on it
-        reading.utterance = replace(frame, text=text, words=tuple(t.text for t in lexicon.tag(text)))
-        reading.question = isinstance(frame, Question)
-        return reading
+    text = said
     # "you pick up the block", "step 2, ...", "..., thanks"; then "Harold, ...", "... nice and gentle": no slot needs them
     tokens = them_as_it(spread_them(mark_asides(step_tokens(text, lexicon, ctx))), ctx)
     if any(t.text == THEM and t.kind == "UNKNOWN" for t in tokens):  # no things named before it in the line

@@ -1,0 +1,42 @@
+"""The readings of a whole line, before its words are parsed: a lesson's frame, ending or edit, a question about
+the world, a taught verb asked for in a frame of its own, and the forms said again plainly (an order picking from
+a list, a correction in the past tense)."""
+from __future__ import annotations
+
+from dataclasses import replace
+
+from nlu.answering import by_order, picks_by_order
+from nlu.context import Context
+from nlu.correction_forms import said_plainly
+from nlu.lesson_edits import lesson_edit
+from nlu.lessons import read_lesson
+from nlu.lexicon import Lexicon
+from nlu.questions import read_question
+from nlu.semantics import Problem, Question, Reading, TeachEnd
+from nlu.skipping import ending_steps_known, ending_without
+from nlu.use_frames import taught_use
+
+
+def whole_line(text: str, lexicon: Lexicon, ctx: Context, reading: Reading) -> str | None:
+    """The line to parse, said plainly; None when the line is read whole here (`reading` then holds it)."""
+    edit = lesson_edit(text) if ctx.teaching else None
+    if edit is not None:  # "scratch that last step": the policy edits the lesson (and undoes what it did)
+        reading.utterance = edit
+        return None
+    text = by_order(text, ctx.question, lexicon) or text  # "the second": of the things just offered, by its name
+    text = said_plainly(text, frozenset(w for e in lexicon.entities for w in (e.kind, *e.synonyms, *e.label.split()))) or text
+    if picks_by_order(text):
+        reading.problem = Problem("I did not offer a choice: which one do you mean? Say its name.")
+        return None
+    text = taught_use(text, lexicon)  # "Now you try: tidy the desk.", "Would you mind tidying ...?"
+    frame = read_lesson(text, lexicon, ctx) or read_question(text, lexicon, ctx)
+    ending = ending_without(text, lexicon, ctx, read_lesson) if frame is None else None
+    if ending is not None:  # "That's his lunch": the lesson's end, with words that fill no slot
+        frame, reading.skipped = ending[0], ending[1]
+    if isinstance(frame, TeachEnd) and frame.steps:  # "ez thats it": no step said before the end
+        frame, reading.skipped = ending_steps_known(frame, lexicon)
+    if frame is not None:  # a lesson opened, ended or said whole, "do it again", a question: the policy acts on it
+        reading.utterance = replace(frame, text=text, words=tuple(t.text for t in lexicon.tag(text)))
+        reading.question = isinstance(frame, Question)
+        return None
+    return text
