@@ -12,6 +12,7 @@ from nlu.lesson_frames import (
     aside_tail, as_typed, comma_parts, ending_alone, ending_parts, is_done, is_tail, lesson_aside, opening_after_lead,
     steps_to_come, without_pointer,
 )
+from nlu.lesson_names import POINTING, more_than_built_in, without_article
 from nlu.lexicon import SKIPPED_KINDS, Lexicon, Token, getAllLemmas
 from nlu.parser import parse
 from nlu.semantics import Again, Cannot, Social, Instruct, Instruction, Teach, TeachEnd, Utterance
@@ -147,6 +148,9 @@ def _opening(kind: str, rest: list[str], lexicon: Lexicon, ctx: Context) -> Utte
         steps, ended, name = _steps(rest)
         steps = tuple(s for s in steps if s not in F.OPENING_ASIDES)  # "Watch, please: ..."
         ins = phrase_reading(name, lexicon, ctx, "TEACH_END") if name else None
+        pointed = _pointed_name(steps[:1], lexicon, ctx) if ins is None else None
+        if pointed is not None:  # "watch!! this is a bunny hop": the lesson to come, named
+            return Teach(pointed, while_doing=len(steps) == 1, steps=steps[1:], ends=ended and len(steps) > 1)
         # "Watch: this is how you tidy up." names the lesson to come: an ending with no steps before it ends none
         return Teach(ins if isinstance(ins, Instruction) else None, while_doing=not steps, steps=steps,
                      ends=ended and bool(steps))
@@ -168,6 +172,18 @@ def _opening(kind: str, rest: list[str], lexicon: Lexicon, ctx: Context) -> Utte
         return ins
     return Teach(ins, while_doing=kind == "show" and not steps, steps=steps, ends=ended,
                  whole=kind == "define" and bool(steps) and not ended)
+
+
+def _pointed_name(steps: tuple[str, ...], lexicon: Lexicon, ctx: Context) -> Instruction | None:
+    """'this is a bunny hop', 'here's the switcheroo': a step that only points at a name never heard, which is
+    the name of the lesson to come; None when the step is no such pointing."""
+    words = [F.ENDING_SPELLINGS.get(w, w) for w in steps[0].split()] if steps else []
+    n = _prefix(words, POINTING)
+    name = words[n:]
+    if not n or not name or not any(t.kind == "UNKNOWN" for t in lexicon.tag(" ".join(name))):
+        return None
+    ins = phrase_reading(name, lexicon, ctx, "TEACH")
+    return ins if isinstance(ins, Instruction) else None
 
 
 def _said_means(rest: list[str], lexicon: Lexicon, ctx: Context) -> Utterance | None:
@@ -277,7 +293,9 @@ def phrase_reading(name: list[str], lexicon: Lexicon, ctx: Context, frame: str) 
             return (new_verb(_name_words(name, lexicon), lexicon, ctx) if len(tokens) > 1 else None) or said
         ins = getattr(said, "instruction", None)
         if isinstance(ins, Instruction) and len(ins.args) >= _NEEDS.get(ins.action, 0):
-            return ins
+            # "pass me the screwdriver", "make the meal four" (no such meal here): a phrase of its own
+            own = more_than_built_in(tokens, ins, lexicon) and new_verb(_name_words(name, lexicon), lexicon, ctx)
+            return own or ins
     return new_verb(_name_words(name, lexicon), lexicon, ctx)
 
 
@@ -288,6 +306,9 @@ def new_verb(tokens: list[Token], lexicon: Lexicon, ctx: Context) -> Instruction
     noun_verb = bool(tokens) and tokens[0].kind == "NOUN" and len(tokens) > 1 and tokens[1].kind in ("UP", "DOWN", "DET", "FROM")
     # a word of the robot's own that English has as a verb opens a phrase too: "go on an adventure"
     verb_word = bool(tokens) and "VERB" in getAllLemmas(tokens[0].text.split()[0])
+    bare = without_article(tokens)  # "a sweet treat", "the bunny hop": a thing's name, said without its article
+    if bare is not None and not verb_word:
+        return new_verb(bare, lexicon, ctx)
     if not tokens or tokens[0].kind not in _VERB_LIKE and not tokens[0].kind.startswith("V_") and not noun_verb \
             and not verb_word:
         return None

@@ -21,7 +21,7 @@ from planner.dialogue import (
 )
 from planner.answers import answer_question
 from planner.instructing import Planning, instruct
-from planner.lesson_open import kept_open, open_line
+from planner.lesson_open import kept_open, not_understood, open_line
 from planner.lesson_policy import edited, shown_with_the_end, taken_back_done_again
 from planner.phrasing import answer, what_was_seen
 from planner.teaching import Known, Lesson, Taught
@@ -191,10 +191,15 @@ def _lesson_at_once(lesson: Lesson | None, ins: Instruction | None, while_doing:
     got = teaching.start(lesson, ins, while_doing, scene.where, known)
     if lesson is not None or got[0] is None:
         return got
-    for step in steps:
-        got = teaching.take(got[0], step, known)
-        if got[1].reply != "OK.":
-            return got
+    missed: list[tuple[str, str]] = []
+    for step in steps:  # a step not understood is named; the lesson is open all the same, for it to be said again
+        taken = teaching.take(got[0], step, known)
+        if taken[1].reply == "OK.":
+            got = taken
+        else:
+            missed.append((step, taken[1].reply))
+    if missed:
+        return got[0], Taught(not_understood(got[0], missed))
     if not any(ends):
         return got
     ended = teaching.end(got[0], None, known)

@@ -57,3 +57,12 @@ def closed(lesson: Lesson, known: Known) -> tuple[Command, ...]:
     if ended is None and taught.learn is not None:
         return (Teaching(None, taught.call), Learn(taught.learn, None, f"I take it that was how to {lesson.phrase}."))
     return (Teaching(None), Reply(f"{taught.reply} I keep how to {lesson.phrase} as it was first said."))
+
+
+def not_understood(lesson: Lesson | None, missed: list[tuple[str, str]]) -> str:
+    """The reply to a line that opened a lesson but had steps the robot could not read: the lesson is open, and
+    each step missed is named with why ("I'll learn how to make a sweet treat, but I did not understand 'just like
+    I used to': I don't know the word 'used'.")."""
+    what = lesson.phrase if lesson is not None and lesson.phrase else "do this"
+    said = "; ".join(f"'{step}' ({why.rstrip('.')})" for step, why in missed)
+    return f"I'll learn how to {what}, but I did not understand {said}. Say it again, or go on."
