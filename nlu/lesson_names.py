@@ -3,6 +3,7 @@
 "deliver a letter to the farm"), which are a phrase of their own rather than the built-in."""
 from __future__ import annotations
 
+from nlu import words as W
 from nlu.lexicon import Lexicon, Token
 from nlu.reference import resolve
 from nlu.semantics import Arg, Instruction, Problem
@@ -40,3 +41,10 @@ def _nothing_here(arg: Arg, lexicon: Lexicon) -> bool:
         return False  # a direction, a distance, "something", "it": no thing to look for
     got = resolve(arg.ref, arg.sem_type, lexicon.entities)
     return isinstance(got, Problem) and not got.candidates
+
+
+
+def as_digits(words: list[str]) -> list[str]:
+    """Number words as the digits a taught name keeps them in ("meal four" -> "meal 4"), so a name said again
+    in words is the same name."""
+    return [str(W.NUMBERS[w]) if w in W.NUMBERS else w for w in words]

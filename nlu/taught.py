@@ -30,7 +30,7 @@ def action_name(words: Iterable[str]) -> str:
 
 def phrase_of(action: str) -> str:
     """The words of a script's name: "swapTheBlocks" -> "swap the blocks"."""
-    return " ".join(w.lower() for w in re.findall(r"[A-Za-z][a-z0-9]*|[0-9]+", action))
+    return " ".join(w.lower() for w in re.findall(r"[A-Za-z][a-z]*|[0-9]+", action))
 
 
 def taught_verbs(arities: Mapping[str, int]) -> tuple[TaughtVerb, ...]:

@@ -4,6 +4,7 @@ with another one or none ("night check pls" for "do the night check", "do a quic
 from __future__ import annotations
 
 from nlu import words as W
+from nlu.lesson_names import as_digits
 from nlu.lexicon import Lexicon
 from nlu.step_forms import as_taught, base_verb, lesson_words, prefix
 
@@ -77,6 +78,7 @@ def light_use(words: list[str], phrases: list[list[str]]) -> list[str] | None:
 
 def _core(words: list[str]) -> list[str]:
     """The words after a light verb, "me" and an article: "make me a fruit plate" -> "fruit plate"."""
+    words = as_digits(words)  # "meal four" for "make the meal 4"
     n = prefix(words, (*W.LIGHT_VERBS, "get"))
     rest = words[n:]
     rest = rest[1:] if n and rest[:1] and rest[0] in W.LIGHT_FOR else rest
