@@ -31,3 +31,37 @@ ASIDE_PHRASES: tuple[str, ...] = (*VOCATIVES, *INTERJECTIONS, *_POLITE)
 # Quantifiers people put before the things they name ("all the blocks", "both boxes"): the robot acts on one
 # thing at a time, so the phrase is read as naming one, and it asks which when several fit.
 QUANTIFIERS = ("all", "both", "every", "each", "all of", "both of", "each of")
+
+# Clauses said around a step that add none: a reason, a purpose, a memory, a remark ("..., because the patient is
+# waiting", "... so Grandma can see it", "..., that's where my grandson sits", "He won't eat anything else!").
+# Subordinators that open such a clause wherever they stand after the step, typed together or not.
+REASON_LEADS = ("because", "cause", "'cause", "cuz", "coz", "cos", "bc", "since", "so that", "just like", "just as",
+                "the way", "same as", "like", "as", "so", "when", "whenever", "while", "for when")
+# Of those, the ones that open an aside only with a subject after them ("so Grandma can see it", "like I used to",
+# "as you can see", "when the plate comes by"): "so then ...", "as well", "like this" are no asides.
+NEED_SUBJECT = frozenset({"like", "as", "so", "when", "whenever", "while", "since", "for when", "where", "the way"})
+# Leads that open an aside only after a comma or as a sentence of its own ("..., where the post comes in").
+REMARK_LEADS = ("that's where", "that's why", "that's because", "that's what", "that's when", "that's who",
+                "thats where", "thats why", "thats because", "that is where", "that is why", "which", "who",
+                "whose", "where", "it's", "its", "it is", "it was", "there's", "theres", "there is", "there are",
+                "there was", "you know", "you see", "i think", "i guess", "i used to", "we used to", "i always",
+                "i love", "i like", "i hope", "i remember")
+# Of those, leads after which a thing named may be what the person corrects ("it's the blue one"): a clause that
+# names a thing of the world is then no aside.
+MAY_NAME = frozenset({"it's", "its", "it is", "it was", "there's", "theres", "there is", "there are", "there was",
+                      "i think", "i guess", "i like", "i love"})
+# Who may be said to do something in an aside: a pronoun, a possessive before a person ("my grandson"), anyone.
+SUBJECTS = frozenset({"i", "you", "u", "ya", "we", "he", "she", "they", "it", "everyone", "everybody", "someone",
+                      "somebody", "people", "nobody", "anyone", "ur", "you're", "youre", "ure", "he's", "she's",
+                      "they're", "theyre", "we're", "i'm", "im", "it's", "i've", "we've", "they've", "there's",
+                      "my", "your", "his", "her", "our", "their", "the", "a", "an", "this", "that", "these", "those"})
+# Subjects that open a sentence said about someone, not to the robot: "He won't eat anything else!".
+TELLING_SUBJECTS = frozenset({"he", "she", "they", "we", "he's", "she's", "they're", "theyre", "we're", "hes",
+                              "shes", "my", "your", "his", "her", "our", "their", "everyone", "everybody"})
+# Words that say a clause corrects or takes back rather than remarks: such a clause is never left out.
+CORRECTING = frozenset({"no", "not", "nope", "nah", "actually", "instead", "meant", "rather", "wait", "sorry",
+                        "oops", "whoops", "correction", "don't", "dont", "undo", "scratch", "skip", "again", "twice"})
+# What may open an aside before its lead, left out with it: "..., and they loved it", "Oh, they loved that."
+OPENERS = frozenset({"and", "oh", "ah", "aw", "aww", "well", "yeah", "yep", "ya"})
+# The reply to a line of a lesson that is only such a remark: no step is taken.
+LISTENING = "I'm listening: what comes next?"

@@ -320,6 +320,7 @@ class Reading:
     steps: list[Instruction] = field(default_factory=list)  # a sequence, each part resolved
     negated: Instruction | None = None  # "don't hit it": what not to do
     skipped: list[str] = field(default_factory=list)  # words that carried no meaning of the instruction
+    asides: list[str] = field(default_factory=list)  # of those, clauses that added no step ("because it's late")
     unknown: list[str] = field(default_factory=list)  # of those, words the robot does not know
     guessed: list[tuple[str, str]] = field(default_factory=list)  # misspellings taken as words: (typed, taken)
     halt: bool = False  # a correction not understood: halt and ask rather than go on with what was rejected

@@ -6,6 +6,7 @@ from typing import assert_never
 
 from nlu import talk
 from nlu.answering import answer
+from nlu.aside_reading import read_around_asides
 from nlu.asides import mark_asides
 from nlu.whole_lines import whole_line
 from nlu import words as W
@@ -31,8 +32,14 @@ TOOL_USES = tuple(u.action for u in catalog.TOOL_USES)  # the actions that need 
 
 
 def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Reading:
-    """Read one utterance; the Reading keeps every stage for `:why`."""
+    """Read one utterance; the Reading keeps every stage for `:why`. A clause that adds no step ("..., because
+    the patient is waiting") is left out when the line reads whole without it."""
     ctx = ctx or Context()
+    return read_around_asides(text, lexicon, ctx, lambda plain: _understand(plain, lexicon, ctx)) \
+        or _understand(text, lexicon, ctx)
+
+
+def _understand(text: str, lexicon: Lexicon, ctx: Context) -> Reading:
     reading = Reading(said=text)
     if not any(ch.isalnum() for ch in text):  # ",,,", "'", "...": marks, no words (any script's letters count)
         reading.problem = Problem("I did not catch any words there.")

@@ -11,6 +11,7 @@ from nlu.semantics import Instruction, Reading
 from nlu.talk import small_talk
 from nlu.words import TALK_ACK
 from nlu.understand import ASK_INSTEAD
+from nlu.aside_reading import skipped_remark
 from nlu.confirm import answer_of
 from nlu.lesson_lines import meant, sentences, staying
 from nlu.lessons import NOT_LEARNING
@@ -37,7 +38,13 @@ class Means:
 
 
 def decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> tuple[Command, ...]:
-    """The commands that answer `reading`, read against `talk` in `scene`, in the order to carry them out."""
+    """The commands that answer `reading`, read against `talk` in `scene`, in the order to carry them out;
+    last, what it skipped of the line ("(I skipped 'because the patient is waiting'.)")."""
+    skipped = skipped_remark(reading)
+    return (*_decide(reading, scene, talk, means), *((Reply(skipped),) if skipped else ()))
+
+
+def _decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> tuple[Command, ...]:
     out: list[Command] = [Ask(reading.problem if reading.problem and reading.problem.candidates else None)]
     if talk.confirming is not None:  # "Shall I replace it?": a yes or a no answers it, anything else drops it
         out.append(Confirm(None))
