@@ -5,12 +5,12 @@ from __future__ import annotations
 from typing import Callable
 
 from nlu.aside_clauses import cut_asides
-from nlu.aside_words import LISTENING
 from nlu.context import Context
 from nlu.lexicon import Lexicon
-from nlu.semantics import Halt, Reading, Social
+from nlu.semantics import Fragment, Halt, Instruct, Reading, Sequence, SwapFoods, Teach
 
 Read = Callable[[str], Reading]
+STEP_KINDS = (Instruct, Fragment, Sequence, SwapFoods)  # what a lesson takes as a step
 
 
 def read_around_asides(text: str, lexicon: Lexicon, ctx: Context, read: Read) -> Reading | None:
@@ -22,16 +22,17 @@ def read_around_asides(text: str, lexicon: Lexicon, ctx: Context, read: Read) ->
     if not cut.plain:  # "Oh, they loved that.": in a lesson, heard and no step; elsewhere, talk as ever
         if not ctx.teaching:
             return None
-        return Reading(said=text, utterance=Social(text=text, words=tuple(cut.asides), reply=LISTENING),
+        # said to the learner, as "Are you ready?" is: the lesson answers "I'm listening: show me the next step ..."
+        return Reading(said=text, utterance=Teach(None, text=text, words=tuple(cut.asides)),
                        skipped=list(cut.asides), notes=[f"an aside, no step: {listed(list(cut.asides))}"])
     told = set(ctx.told)  # the guesses announced: a reading that does not stand must not use them up
     trial = read(cut.plain)
     after_trial = set(ctx.told)
     _set(ctx.told, told)
-    if trial.problem is not None or trial.talk or isinstance(trial.utterance, Halt):  # "Sorry, ...": no step left
-        return None
+    if trial.talk or isinstance(trial.utterance, Halt) or trial.problem is not None and not _a_step(trial, ctx):
+        return None  # "Sorry, where are you?": no step left
     as_said = read(text)  # read as it was said too: when that comes to the same, it stands, and so its replies
-    if as_said.problem is None and not as_said.talk and _same(as_said, trial):
+    if as_said.problem is None and not as_said.talk and (trial.problem is not None or _same(as_said, trial)):
         as_said.notes.append(f"the same without the aside {listed(list(cut.asides))}")
         return as_said
     _set(ctx.told, after_trial)
@@ -46,6 +47,12 @@ def listed(words: list[str]) -> str:
     """'a', 'a' and 'b', 'a', 'b' and 'c'."""
     quoted = [f"'{w}'" for w in words]
     return quoted[0] if len(quoted) == 1 else ", ".join(quoted[:-1]) + f" and {quoted[-1]}"
+
+
+def _a_step(trial: Reading, ctx: Context) -> bool:
+    """A step of a lesson, read alone ("Then the grapes"): what it means is settled with the steps before it."""
+    return ctx.teaching and isinstance(trial.utterance, STEP_KINDS) and trial.problem is not None \
+        and not trial.problem.candidates and not trial.problem.pending
 
 
 def _set(told: set[tuple[str, str]], to: set[tuple[str, str]]) -> None:

@@ -63,5 +63,3 @@ CORRECTING = frozenset({"no", "not", "nope", "nah", "actually", "instead", "mean
                         "oops", "whoops", "correction", "don't", "dont", "undo", "scratch", "skip", "again", "twice"})
 # What may open an aside before its lead, left out with it: "..., and they loved it", "Oh, they loved that."
 OPENERS = frozenset({"and", "oh", "ah", "aw", "aww", "well", "yeah", "yep", "ya"})
-# The reply to a line of a lesson that is only such a remark: no step is taken.
-LISTENING = "I'm listening: what comes next?"

@@ -6,7 +6,6 @@ from __future__ import annotations
 from dataclasses import replace
 
 from nlu import semantics as U
-from nlu.aside_words import LISTENING
 from nlu.continuation import continues
 from nlu.semantics import Reading
 from planner import teaching
@@ -29,8 +28,6 @@ def goes_on(reading: Reading) -> bool:
     if isinstance(said, U.EditLesson) and said.kind == "again" and not continues(reading.said):
         return False  # "Do it again." after "X means ...": nothing was shown to repeat, so it is X again
     if isinstance(said, (U.TeachEnd, U.EditLesson, U.Cancel, U.Halt, U.Negate, U.Fragment)):
-        return True
-    if isinstance(said, U.Social) and said.reply == LISTENING:  # "Oh, they loved that.": a remark, no step
         return True
     if isinstance(said, U.Teach) and said.instruction is None:  # "Are you ready?"
         return True
