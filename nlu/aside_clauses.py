@@ -11,7 +11,7 @@ from nlu import aside_words as A
 from nlu.context import Context
 from nlu.lesson_edits import lesson_edit
 from nlu.lessons import read_lesson
-from nlu.lexicon import Lexicon
+from nlu.lexicon import Lexicon, Token
 
 _WORD = re.compile(r"'?[^\W_]+(?:'[^\W_]+)*")
 _SENTENCE = re.compile(r"[^.!?;]+[.!?;]*")
@@ -177,6 +177,14 @@ def _adds_no_step(words: list[Word], lexicon: Lexicon, names_allowed: bool) -> b
     if any(w.text in A.CORRECTING for w in words):
         return False
     tokens = lexicon.tag(" ".join(w.text for w in words))
-    if any(t.kind.startswith("V_") and not t.said for t in tokens):
+    if any(t.kind.startswith("V_") and not t.said and not _named(tokens, i) for i, t in enumerate(tokens)):
         return False
     return names_allowed or not any(t.kind in _THING_KINDS and not t.said for t in tokens)
+
+
+def _named(tokens: list[Token], i: int) -> bool:
+    """A verb of the robot's said as a noun, after a determiner ("she was a wonderful cook")."""
+    k = i - 1
+    while k >= 0 and tokens[k].kind in ("UNKNOWN", "ADJ", "GOOD"):
+        k -= 1
+    return k >= 0 and tokens[k].kind == "DET" and tokens[k].text in ("a", "an", "the", "my", "your")

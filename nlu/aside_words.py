@@ -60,6 +60,6 @@ TELLING_SUBJECTS = frozenset({"he", "she", "they", "we", "he's", "she's", "they'
                               "shes", "my", "your", "his", "her", "our", "their", "everyone", "everybody"})
 # Words that say a clause corrects or takes back rather than remarks: such a clause is never left out.
 CORRECTING = frozenset({"no", "not", "nope", "nah", "actually", "instead", "meant", "rather", "wait", "sorry",
-                        "oops", "whoops", "correction", "don't", "dont", "undo", "scratch", "skip", "again", "twice"})
+                        "oops", "whoops", "correction", "don't", "dont", "undo", "scratch", "skip", "twice"})
 # What may open an aside before its lead, left out with it: "..., and they loved it", "Oh, they loved that."
 OPENERS = frozenset({"and", "oh", "ah", "aw", "aww", "well", "yeah", "yep", "ya"})

@@ -229,8 +229,10 @@ def _subjects_dropped(words: list[str], lexicon: Lexicon, dropped: list[str]) ->
     out: list[str] = []
     i = 0
     while i < len(words):
-        n = prefix(words[i:], _SUBJECTS)
-        if n and (not out or out[-1] in _JOINS) and i + n < len(words) and _verb_at(words[i + n:], lexicon):
+        lead = 1 if words[i] in ("there", "here") else 0  # "and there you go to the table" ("there you go": none)
+        n = prefix(words[i + lead:], _SUBJECTS)
+        n = n + lead if n else 0
+        if n and (not out or out[-1] in _JOINS) and i + n + lead < len(words) and _verb_at(words[i + n:], lexicon):
             dropped.append(" ".join(words[i:i + n]))
             i += n
             continue
