@@ -24,6 +24,8 @@ class Context:
     told: set[tuple[str, str]] = field(default_factory=set)  # guesses at misspellings already announced
     teaching: bool = False  # a lesson goes on: "that's it" and "done" end it, "scratch that last step" edits it
     lesson_words: tuple[str, ...] = ()  # the words of the lesson's name: "that's the paper round" ends it
+    # a lesson's steps are read in order: "Then the milk." and "East 3." are one step more, not a correction
+    lesson_steps: bool = False
 
     @property
     def parts(self) -> tuple[Instruction, ...]:

@@ -30,3 +30,14 @@ def continues(text: str) -> bool:
     while words and words[0] in _LEADS:
         words = words[1:]
     return bool(prefix(words, CONTINUATIONS) or prefix(words, CORRECTION_CUES))
+
+
+def orders_next(text: str) -> bool:
+    """Whether `text` orders one step more after those said ("Then the milk.", "And then two squares west.",
+    "Next, the peaches."), and takes none back: in a lesson such a line is a step of its own, even when it says
+    only what changes from the step before (that step again, with this in its slot)."""
+    words = lesson_words(text.lower())
+    while words and words[0] in _LEADS:
+        words = words[1:]
+    n = prefix(words, CONTINUATIONS)
+    return bool(n) and not prefix(words[n:], CORRECTION_CUES)

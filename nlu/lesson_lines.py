@@ -32,6 +32,8 @@ def meant(text: str, lexicon: Lexicon) -> str | None:
     for clause in _CLAUSE.findall(text):
         words = _trimmed(split_words(clause))
         said = " ".join(words)
+        if said in _PART_BACK and kept:
+            return None  # "Then the milk. Actually, skip that.": a step, then its take-back, heard in turn
         if any(said == n or said.startswith(n + " ") for n in (*_NEGATED, *_PART_BACK)):
             left_out = negated = True
             continue

@@ -84,6 +84,8 @@ def _false_start(tokens: list[Token]) -> tuple[list[Token], str]:
         retrace = next((k for k in range(len(before) - 1, -1, -1) if _class(before[k].kind) == first), None)
         if retrace is None:
             continue  # nothing to retrace to: not a false start ("go to the desk, no" is handled elsewhere)
+        if retrace > 0 and before[retrace - 1].kind == "NOT":
+            retrace -= 1  # "not the box, I meant the green block": the 'not' went with the box, not the block
         fixed = tokens[:start] + before[:retrace] + after + tokens[end:]
         dropped = " ".join(t.text for t in before[retrace:] + tokens[i:j])
         return fixed, f"false start removed: '{dropped}'"

@@ -249,7 +249,9 @@ def step_tokens(text: str, lexicon: Lexicon, ctx: Context) -> list[Token]:
     said, dropped = step_text(text, lexicon, ctx)
     tokens = _commas_as_joins(_unknown_verb_as_put(telegraphic(lexicon.tag(said), lexicon)))
     # what was left out is kept as asides: skipped before parsing, and listed by `:why`
-    return [*_there_as_the_place(_verbs_shared(tokens)), *(Token(ASIDE, d) for d in dropped)]
+    last = ctx.discourse.latest("location")  # "... and place it there as well": the place said last before
+    before = lexicon.tag(last.label.removeprefix("the ")) if last is not None and last.label else []
+    return [*_there_as_the_place(_verbs_shared(tokens), before), *(Token(ASIDE, d) for d in dropped)]
 
 
 def _clause_starts(tokens: list[Token]) -> list[int]:
@@ -317,10 +319,11 @@ def _verbs_shared(tokens: list[Token]) -> list[Token]:
     return out
 
 
-def _there_as_the_place(tokens: list[Token]) -> list[Token]:
-    """'go to the desk and put it down there': 'there' is the place the line named last."""
+def _there_as_the_place(tokens: list[Token], before: list[Token]) -> list[Token]:
+    """'go to the desk and put it down there': 'there' is the place the line named last, or when it names none,
+    the place named last before it (`before`: its words)."""
     out: list[Token] = []
-    place: list[Token] = []
+    place: list[Token] = [Token("DET", "the"), *before] if before else []
     for i, t in enumerate(tokens):
         if t.text == "there" and t.kind == "UNKNOWN" and place and any(x.kind == "V_PUT" for x in out):
             out += [Token("ON", "on"), *place]

@@ -38,3 +38,16 @@ def taught_verbs(arities: Mapping[str, int]) -> tuple[TaughtVerb, ...]:
     ("retrieveFrom", "approach"), whose words it has already."""
     return tuple(TaughtVerb(phrase_of(name), name, n) for name, n in sorted(arities.items())
                  if name not in _OWN_ACTIONS and phrase_of(name))
+
+
+def said_in_part(unknown: Iterable[str], taught: Iterable[str]) -> str | None:
+    """What to say when a word skipped as unknown is one of a taught verb's phrase ("go wave hello to the Alpha desk",
+    taught "wave hello to someone"): the line meant that verb, said otherwise, so doing the rest would be doing
+    something else ("OK." is a promise); None when no skipped word opens one."""
+    skipped = [w.lower() for w in unknown]
+    for phrase in taught:
+        # a word skipped as unknown is known nowhere else: here it can only be the taught phrase's
+        word = next((w for w in phrase.split(" ") if w in skipped), None)
+        if word is not None:
+            return f"I don't know '{word}' said that way; I was taught how to {phrase}: say it as you taught me."
+    return None

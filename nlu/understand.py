@@ -10,6 +10,8 @@ from nlu.asides import mark_asides
 from nlu.whole_lines import whole_line
 from nlu import words as W
 from nlu.context import Context
+from nlu.continuation import orders_next
+from nlu.taught import said_in_part
 from nlu.correction import inherit_heads, is_correction, tool_kept
 from nlu.grounding import resolve_instruction, substitute
 from nlu.inference import refuse_unfit_tool, switch_to_the_tools_use
@@ -58,6 +60,11 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
         _read(reading, kept, lexicon, ctx)
     if may_read_without(reading, tokens):  # "use the milk this time": read without what fills no slot
         read_without(reading, tokens, lambda trial, words: _read(trial, words, lexicon, ctx))
+    taught_in_part = said_in_part([w for w in reading.unknown if w.lower() not in ctx.lesson_words], lexicon.taught)
+    if taught_in_part is not None and (reading.resolved is not None or reading.steps):  # "go wave hello to the desk": not done as "go to the desk"
+        reading.problem, reading.resolved, reading.steps, reading.remarks = Problem(taught_in_part), None, [], []
+    if ctx.lesson_steps and reading.corrects is not None and not flagged and orders_next(text):
+        reading.corrects, reading.part = None, None  # "Then the milk.": the step before again, with the milk
     if reading.problem is None and reading.resolved is not None and reading.part is not None \
             and reading.part < len(ctx.parts) - 1 and not reading.steps:
         later = reread_after(ctx.parts, reading.part, reading.resolved, lexicon, ctx)
@@ -206,7 +213,7 @@ def _corrected_part(parsed: Instruct, ins: Instruction, ctx: Context) -> int | N
     for i in ctx.search_order():
         if is_correction(parsed, ctx.parts[i]):
             return i
-        if ins.verb == "" and ctx.parts[i].action == ins.action:
+        if ins.verb == "" and ctx.parts[i].action == ins.action and (parsed.flagged_correction or not ctx.lesson_steps):
             return i  # "two steps left" after a move: a move said without its verb corrects the move
         if _refines(ctx.parts[i], ins):
             return i  # "go east" ... "go east five feet": the same, with a value it left out

@@ -249,7 +249,8 @@ def _ask_first(question: str, then: tuple[Command, ...], otherwise: str) -> tupl
 
 def _known(scene: Scene, means: Means) -> Known:
     """What teaching reads, from the scene and the words."""
-    return Known(means.lexicon, scene.at.scripts, scene.at.primitives, scene.labels, scene.taught, scene.at.homes)
+    return Known(means.lexicon, scene.at.scripts, scene.at.primitives, scene.labels, scene.taught, scene.at.homes,
+                 scene.at.doorways)
 
 
 def _taught(before: Lesson | None, lesson: Lesson | None, taught: Taught) -> tuple[Command, ...]:

@@ -47,7 +47,8 @@ class Conversation:
                        where=where, question=self.question, halted=self.halted,
                        under_way=next((i for i, p in enumerate(self.parts) if p.task in pending), None),
                        held=tuple(f[2] for f in facts if f[:2] == ("holding", "robot")), told=told,
-                       teaching=self.lesson is not None, lesson_words=self.lesson.words() if self.lesson else ())
+                       teaching=self.lesson is not None, lesson_words=self.lesson.words() if self.lesson else (),
+                       lesson_steps=self.lesson is not None)
 
     def live(self, pending: tuple[Task, ...]) -> tuple[Part, ...]:
         """The parts that are under way or waiting."""

@@ -19,15 +19,22 @@ class Planner(Protocol):
     def plan(self, state: frozenset[Fact], goal: Goal) -> list[GroundAction] | None: ...
 
 
-def untie(calls: list[Call], facts: frozenset[Fact], homes: Mapping[str, str]) -> list[Call]:
-    """Each tied place ("fries.home", "fries.place") as the place it is in this world: where the thing belongs,
-    or where it lies when the script begins (where it belongs while it is in hand)."""
+def untie(calls: list[Call], facts: frozenset[Fact], homes: Mapping[str, str],
+          doorways: Mapping[str, str] | None = None) -> list[Call]:
+    """Each tied place ("fries.home", "fries.place", "lounge.doorway") as the place it is in this world: where the
+    thing belongs, or where it lies when the script begins (where it belongs while it is in hand), or the doorway
+    of the room it is or stands in."""
     on = {f[1]: f[2] for f in facts if f[0] == "on" and len(f) == 3}
 
     def place(arg: str) -> str:
         thing, dot, kind = arg.rpartition(".")
         if not dot or not thing:
             return arg
+        if kind == "doorway":
+            found = (doorways or {}).get(thing)
+            if found is None:
+                raise ExpandError(f"I do not know which doorway the {thing.replace('_', ' ')} is through")
+            return found
         found = (homes.get(thing) or on.get(thing)) if kind == "home" else (on.get(thing) or homes.get(thing))
         if found is None:
             raise ExpandError(f"I do not know where the {thing.replace('_', ' ')} belongs")

@@ -50,7 +50,8 @@ class Call:
 # A step's place may be tied to a parameter's thing: ?x_place is where the thing ?x lies when the script is used,
 # ?x_home where it belongs (its place in the world file): "put it back in the soda bin", used with the fries,
 # puts them in the fries bin. Bound, it is "fries.home", which the planner reads off the world it plans in.
-TIES = ("place", "home")
+# ?x_doorway is the doorway of the room ?x is (or stands in): "check on the kitchen" went through the kitchen's.
+TIES = ("place", "home", "doorway")
 
 
 def tie(var: str, kind: str) -> str:

@@ -15,7 +15,7 @@ from planner.lessons import built_in_arity, builtins, head_words
 from planner.library import GOAL_PHRASES, GOALS, NEEDS_SCRIPT, PRIMITIVES
 from planner.phrasing import describe
 from planner.scripts import Call, ExpandError, Script, ScriptLoop, expand, generalise, replace_step
-from planner.script_ties import tie_places
+from planner.script_ties import of_its_kind, tie_places
 
 Where = Callable[[str], "str | None"]  # the place a thing is on
 
@@ -78,6 +78,7 @@ class Known:
     labels: Mapping[str, str]
     taught: frozenset[str] = frozenset()  # the names of the scripts the person taught (not built in)
     homes: Mapping[str, str] = field(default_factory=dict)  # thing -> the place it belongs (the world file's)
+    doorways: Mapping[str, str] = field(default_factory=dict)  # place -> the doorway of the room it is or is in
 
 
 def resolve_known(ins: Instruction, lexicon: Lexicon, ctx: Context) -> tuple[str | None, ...]:
@@ -110,6 +111,7 @@ class Step:
 def replay(said: Sequence[str], lexicon: Lexicon, ctx: Context, lenient: bool = False) -> list[Step] | Problem:
     """`prune`'s steps, each with what was said for it, so a lesson edit can take a whole step back."""
     steps: list[Step] = []
+    ctx.lesson_steps = True
     for i, text in enumerate(said):
         ctx.last = steps[-1].ins if steps else None
         reading = understand(text, lexicon, ctx)
@@ -128,9 +130,24 @@ def replay(said: Sequence[str], lexicon: Lexicon, ctx: Context, lenient: bool = 
             fixed = reading.resolved if problem is None and reading.resolved is not None else None
             last = steps[-1]
             steps[-1] = Step(fixed or last.ins, (*last.said, i), last.settled or fixed is not None)
+            if fixed is not None and last.ins is not None:
+                _same_thing_changed(steps, last.ins, fixed)
         else:
             steps.append(Step(None, (i,)))
     return steps
+
+
+def _same_thing_changed(steps: list[Step], old: Instruction, new: Instruction) -> None:
+    """'You take the spanner and tighten the bolt with him.' ... 'No, the socket.': a thing a correction
+    replaces in the last step is replaced in the steps said with it in the same line too ("him" was it)."""
+    changed = {a.symbol: b for a, b in zip(old.args, new.args)
+               if old.action == new.action and a.symbol and b.symbol and a.symbol != b.symbol}
+    line = steps[-1].said[0]
+    for k in range(len(steps) - 1):
+        ins = steps[k].ins
+        if ins is not None and steps[k].said == (line,) and any(a.symbol in changed for a in ins.args):
+            args = tuple(replace(changed[a.symbol], role=a.role) if a.symbol in changed else a for a in ins.args)
+            steps[k] = Step(replace(ins, args=args), steps[k].said, steps[k].settled)
 
 
 def with_symbols(ins: Instruction, symbols: tuple[str | None, ...]) -> Instruction:
@@ -249,7 +266,10 @@ def _named(lesson: Lesson, ins: Instruction | None) -> Instruction | None:
                                           ins.verb.split()[:1] == start.verb.split()[:1])
     if not same:
         return None
-    return ins if ins.action == start.action and len(ins.args) == len(start.args) else start
+    if ins.action != start.action or len(ins.args) != len(start.args):
+        return start
+    # "That's how you check it.": a thing the ending says only by a pronoun is the one the opening named
+    return replace(ins, args=tuple(b if a.ref.pronoun and not a.symbol else a for a, b in zip(ins.args, start.args)))
 
 
 def _script_of(lesson: Lesson, ins: Instruction, known: Known) -> Taught:
@@ -262,8 +282,9 @@ def _script_of(lesson: Lesson, ins: Instruction, known: Known) -> Taught:
     if not steps:
         return Taught(f"You did not show me any steps for how to {lesson.phrase}.")
     calls = _with_moves([Call(st.action, tuple(a.symbol or "" for a in st.args)) for st in steps], lesson.place)
+    symbols = of_its_kind(ins.args, symbols, calls, known.lexicon.entities)
     script = tie_places(generalise(Call(ins.action, tuple(x or "" for x in symbols)), calls),
-                        tuple(x or "" for x in symbols), lesson.place, known.homes)
+                        tuple(x or "" for x in symbols), lesson.place, known.homes, known.doorways)
     if any(a == "" for c in script.steps for a in c.args):
         return Taught(f"I cannot learn that: a step says \"something\", and \"{lesson.phrase}\" names nothing it could be.")
     wrong = _cannot_run(script, lesson.phrase, known)

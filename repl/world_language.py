@@ -67,3 +67,23 @@ def objects_by_type(spec: WorldSpec) -> dict[str, list[str]]:
 # Predicate -> arity of the facts sim2d reads off the physics (documented in transcripts/README.md).
 FACT_VOCABULARY = {"at": 2, "on": 2, "holding": 2, "handempty": 1, "arm-up": 1, "cell": 3,
                    **{use.past: 2 for use in TOOL_USES}, "facing": 2, "on-floor": 1, "near": 2}
+
+
+def doorways(spec: WorldSpec) -> dict[str, str]:
+    """Each room with one doorway in its walls, and each place standing in it, to that doorway: "the kitchen
+    doorway" is the way into the kitchen and to the kitchen table (a hallway with several has none)."""
+    ways = [p for p in spec.places if p.kind == "doorway"]
+    out: dict[str, str] = {}
+    for room in (p for p in spec.places if p.area is not None):
+        x0, y0, x1, y1 = room.area
+        walls = [d for d in ways if x0 - _WALL <= d.x <= x1 + _WALL and y0 - _WALL <= d.y <= y1 + _WALL]
+        if len(walls) != 1:
+            continue
+        out[room.name] = walls[0].name
+        for place in spec.places:
+            if place.area is None and place.kind != "doorway" and room.around(place.x, place.y):
+                out[place.name] = walls[0].name
+    return out
+
+
+_WALL = 0.05  # metres: a doorway stands in a room's wall, on the edge of its area
