@@ -41,3 +41,20 @@ def orders_next(text: str) -> bool:
         words = words[1:]
     n = prefix(words, CONTINUATIONS)
     return bool(n) and not prefix(words[n:], CORRECTION_CUES)
+
+
+# A step of going back where the robot came from, said without the place: "head back", "then come back again".
+_BACK = ("go back", "head back", "come back", "walk back", "drive back", "roll back", "go back there",
+         "head back there", "come back here", "go back again", "head back again", "come back again", "return",
+         "come on back", "head on back", "go on back")
+
+
+def goes_back(text: str) -> bool:
+    """Whether `text` is a step of going back where the robot was before the step just said, naming no place
+    ("Then head back.", "and you come back again")."""
+    words = lesson_words(text.lower())
+    while words and words[0] in _LEADS:
+        words = words[1:]
+    words = words[prefix(words, CONTINUATIONS):]
+    words = [w for w in words if w not in (",", "you", "we", "just", "please", "now")]
+    return " ".join(words) in _BACK

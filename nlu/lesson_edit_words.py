@@ -21,7 +21,7 @@ WHOLE = {
     "scratch": ("don't do that", "don't do that one", "do not do that", "do not do that one", "don't do this",
                 "that was wrong", "that one was wrong", "that's wrong", "that is wrong", "wrong step", "not that step",
                 "that was a mistake", "that was not right", "that wasn't right", "i got that wrong",
-                "i got that one wrong", "undo undo", "go back", "back up a step"),
+                "i got that one wrong", "undo undo", "back up a step"),
     "skip": ("we don't need that", "we do not need that", "no need for that", "don't need that", "not needed"),
 }
 # Clauses around an edit that carry nothing of it: "oh dear", "silly me", "my mistake", "lol".

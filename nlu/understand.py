@@ -60,7 +60,8 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
         _read(reading, kept, lexicon, ctx)
     if may_read_without(reading, tokens):  # "use the milk this time": read without what fills no slot
         read_without(reading, tokens, lambda trial, words: _read(trial, words, lexicon, ctx))
-    taught_in_part = said_in_part([w for w in reading.unknown if w.lower() not in ctx.lesson_words], lexicon.taught)
+    # in a lesson, a taught phrase's word may say the lesson's own name ("hide by the cabinet instead")
+    taught_in_part = None if ctx.lesson_steps else said_in_part(reading.unknown, lexicon.taught)
     if taught_in_part is not None and (reading.resolved is not None or reading.steps):  # "go wave hello to the desk": not done as "go to the desk"
         reading.problem, reading.resolved, reading.steps, reading.remarks = Problem(taught_in_part), None, [], []
     if ctx.lesson_steps and reading.corrects is not None and not flagged and orders_next(text):

@@ -21,6 +21,7 @@ from planner.dialogue import (
 )
 from planner.answers import answer_question
 from planner.instructing import Planning, instruct
+from planner.going_back import back_to
 from planner.lesson_open import kept_open, open_line
 from planner.lesson_policy import edited, shown_with_the_end, taken_back_done_again
 from planner.phrasing import answer, what_was_seen
@@ -50,6 +51,9 @@ def decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> 
     if opened is not None:  # a lesson said in one line, and a line that is no part of it: closed first
         return (*out, *opened)
     lesson, said = talk.lesson, reading.utterance
+    back = back_to(lesson, reading.said, means.lexicon) if lesson is not None else None
+    if back:  # "Then head back.": to where the robot was before the step just said, said plainly
+        return (*out, Rehear(back))
     plain = meant(reading.said, means.lexicon) or staying(reading.said) \
         if lesson and reading.problem and not reading.problem.candidates else None
     if plain:  # "Not the fries, I make mistake. The cereal.": the correction it means, understood as said plainly
@@ -210,7 +214,7 @@ def _end_after(lesson: Lesson | None, ins: Instruction | None, steps: tuple[str,
                known: Known) -> tuple[Lesson | None, Taught]:
     """The last steps said with the ending ("put it on the bench, done") taken, then the lesson ended."""
     for step in steps if lesson is not None else ():
-        taken = teaching.take(lesson, step, known)
+        taken = teaching.take(lesson, back_to(lesson, step, known.lexicon) or step, known)
         if taken[1].reply != "OK.":
             return taken
         lesson = taken[0]
@@ -250,7 +254,7 @@ def _ask_first(question: str, then: tuple[Command, ...], otherwise: str) -> tupl
 def _known(scene: Scene, means: Means) -> Known:
     """What teaching reads, from the scene and the words."""
     return Known(means.lexicon, scene.at.scripts, scene.at.primitives, scene.labels, scene.taught, scene.at.homes,
-                 scene.at.doorways)
+                 scene.at.relations)
 
 
 def _taught(before: Lesson | None, lesson: Lesson | None, taught: Taught) -> tuple[Command, ...]:

@@ -20,27 +20,47 @@ class Planner(Protocol):
 
 
 def untie(calls: list[Call], facts: frozenset[Fact], homes: Mapping[str, str],
-          doorways: Mapping[str, str] | None = None) -> list[Call]:
-    """Each tied place ("fries.home", "fries.place", "lounge.doorway") as the place it is in this world: where the
-    thing belongs, or where it lies when the script begins (where it belongs while it is in hand), or the doorway
-    of the room it is or stands in."""
+          relations: Mapping[str, Mapping[str, str]] | None = None) -> list[Call]:
+    """Each tied place ("fries.home", "fries.place", "lounge.doorway", "beta_desk.other") as the place it is in
+    this world: where the thing belongs, or where it lies when the script begins (where it belongs while it is in
+    hand), or how the world relates a place to it (its room's doorway, the other place of its kind)."""
     on = {f[1]: f[2] for f in facts if f[0] == "on" and len(f) == 3}
+    others: set[str] = set()
 
     def place(arg: str) -> str:
         thing, dot, kind = arg.rpartition(".")
         if not dot or not thing:
             return arg
-        if kind == "doorway":
-            found = (doorways or {}).get(thing)
+        if kind in (relations or {}):
+            found = (relations or {})[kind].get(thing)
             if found is None:
-                raise ExpandError(f"I do not know which doorway the {thing.replace('_', ' ')} is through")
+                raise ExpandError(f"I do not know the {kind} of the {thing.replace('_', ' ')}")
+            if kind == "other":
+                others.add(found)
             return found
         found = (homes.get(thing) or on.get(thing)) if kind == "home" else (on.get(thing) or homes.get(thing))
         if found is None:
             raise ExpandError(f"I do not know where the {thing.replace('_', ' ')} belongs")
         return found
 
-    return [Call(c.name, tuple(place(a) for a in c.args)) for c in calls]
+    return _taken_from_there([Call(c.name, tuple(place(a) for a in c.args)) for c in calls], others, on)
+
+
+def _taken_from_there(calls: list[Call], places: set[str], on: Mapping[str, str]) -> list[Call]:
+    """A thing the lesson took from the other place ("grab the red block off the Alpha desk", the other desk then)
+    is, when that place is another now, the one thing lying there: the lesson's thing where it lies there still."""
+    swaps: dict[str, str] = {}
+    at: str | None = None
+    for c in calls:
+        if c.name in ("goTo", "approach") and c.args:
+            at = c.args[0]
+        source = c.args[1] if c.name == "retrieveFrom" and len(c.args) > 1 else at if c.name == "graspObject" else None
+        thing = c.args[0] if c.args and source in places else None
+        if thing and thing not in swaps and on.get(thing) != source:
+            there = [t for t, p in on.items() if p == source]
+            if len(there) == 1:
+                swaps[thing] = there[0]
+    return [Call(c.name, tuple(swaps.get(a, a) for a in c.args)) for c in calls] if swaps else calls
 
 
 def fit(state: frozenset[Fact], given: tuple[GroundAction, ...], planner: Planner

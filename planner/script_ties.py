@@ -10,31 +10,54 @@ from planner.scripts import Call, Script, tie, tied
 
 
 def tie_places(script: Script, values: tuple[str, ...], place: Callable[[str], str | None],
-               homes: Mapping[str, str], doorways: Mapping[str, str] | None = None) -> Script:
+               homes: Mapping[str, str], relations: Mapping[str, Mapping[str, str]] | None = None) -> Script:
     """`script` with each constant place that was a parameter's thing's own replaced by that tie: where the
     thing lay when teaching began (?x_place: "swap the red box and the green box" puts each where the other
-    lay), else where it belongs (?x_home: "put it back in the soda bin"), else the doorway of the room it is or
-    stands in (?x_doorway: "check on the kitchen" through the kitchen doorway). `values`: what each parameter was
-    in the lesson. A place the phrase names is a parameter already, and stays one."""
+    lay), else where it belongs (?x_home: "put it back in the soda bin"), else how the world relates a place to it
+    (`relations`: ?x_doorway, the doorway of the room it is or stands in, "check on the kitchen" through the
+    kitchen doorway; ?x_other, the other place of its kind, "prep the Beta desk" from the Alpha desk). `values`:
+    what each parameter was in the lesson. A place the phrase names is a parameter already, and stays one."""
     ties: dict[str, str] = {}
     for var, thing in zip(script.params, values):
-        ways = (("doorway", (doorways or {}).get(thing)), ("home", homes.get(thing)), ("place", place(thing)))
+        ways = (*((kind, table.get(thing)) for kind, table in (relations or {}).items()),
+                ("home", homes.get(thing)), ("place", place(thing)))
         for kind, own in ways:  # the later wins: a lesson's place first
-            if own and own not in values:
+            if own and own not in values and (kind != "other" or own in _brought_from(script.steps, var)):
                 ties[own] = tie(var, kind)
     if not ties:
         return script
     steps = script.steps
-    # going to where a thing lies right before taking it is going to wherever it lies then (planner/tasking.py)
-    kept = {i for i, s in enumerate(steps[:-1]) if s.name in ("goTo", "approach") and steps[i + 1].name == "graspObject"}
+    # going to where a thing lies right before taking it is going to wherever it lies then (planner/tasking.py);
+    # but going to the other place is going there: what is taken is what lies there then (planner/script_course.py)
+    kept = {i for i, s in enumerate(steps[:-1]) if s.name in ("goTo", "approach") and steps[i + 1].name == "graspObject"
+            and not any((tied(ties.get(a, "")) or ("", ""))[1] == "other" for a in s.args)}
     return Script(script.name, script.params, tuple(
         s if i in kept else Call(s.name, tuple(ties.get(a, a) for a in s.args)) for i, s in enumerate(steps)))
 
 
+def _brought_from(steps: tuple[Call, ...], var: str) -> set[str]:
+    """The places a thing was taken from to be put on the parameter `var`: only a place things are brought from
+    is "the other desk" of the one they are brought to ("go to the Beta desk" after checking the Alpha desk is
+    the Beta desk, whichever desk is checked)."""
+    taken: dict[str, str] = {}
+    at: str | None = None
+    out: set[str] = set()
+    for s in steps:
+        if s.name in ("goTo", "approach") and s.args:
+            at = s.args[0]
+        elif s.name == "retrieveFrom" and len(s.args) > 1:
+            taken[s.args[0]] = s.args[1]
+        elif s.name == "graspObject" and s.args and at:
+            taken[s.args[0]] = at
+        elif s.name == "placeObject" and len(s.args) > 1 and s.args[1] == var and s.args[0] in taken:
+            out.add(taken[s.args[0]])
+    return out
+
+
 def tie_words(arg: str) -> str | None:
-    """A tied place said back: "its home", "its place"; None for any other argument."""
+    """A tied place said back: "its home", "its place", "the other one"; None for any other argument."""
     found = tied(arg)
-    return None if found is None else f"its {found[1]}"
+    return None if found is None else "the other one" if found[1] == "other" else f"its {found[1]}"
 
 
 def of_its_kind(args: Sequence[Arg], symbols: tuple[str | None, ...], calls: Sequence[Call],

@@ -50,8 +50,9 @@ class Call:
 # A step's place may be tied to a parameter's thing: ?x_place is where the thing ?x lies when the script is used,
 # ?x_home where it belongs (its place in the world file): "put it back in the soda bin", used with the fries,
 # puts them in the fries bin. Bound, it is "fries.home", which the planner reads off the world it plans in.
-# ?x_doorway is the doorway of the room ?x is (or stands in): "check on the kitchen" went through the kitchen's.
-TIES = ("place", "home", "doorway")
+# ?x_doorway is the doorway of the room ?x is (or stands in): "check on the kitchen" went through the kitchen's;
+# ?x_other the other place of ?x's kind, where the kind has two ("prep the Beta desk" took from the Alpha desk).
+TIES = ("place", "home", "doorway", "other")
 
 
 def tie(var: str, kind: str) -> str:

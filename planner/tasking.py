@@ -39,7 +39,8 @@ class Situation:
     meals: Mapping[str, tuple[str, ...]] = field(default_factory=lambda: MappingProxyType({}))  # meal -> foods
     plate: str | None = None
     homes: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))  # thing -> where it belongs
-    doorways: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))  # place -> its room's doorway
+    # how a place relates to a thing (repl/world_language.py): "doorway" -> {thing: its room's doorway}, "other"
+    relations: Mapping[str, Mapping[str, str]] = field(default_factory=lambda: MappingProxyType({}))
 
 
 @dataclass(frozen=True)
@@ -155,7 +156,7 @@ def _script_plan(at: Situation, req: Request, corrected: Corrected | None, notes
     if len(call.args) > len(scripts[ins.action].params) and planner.domain is not None:
         # "do a handoff with the blue block": what the name did not have stands for a constant of its kind
         scripts[ins.action] = with_more_things(scripts[ins.action], call.args, kind_in(planner.domain.objects))
-    calls = untie([e.call for e in expand(call, scripts, set(at.primitives))], at.facts, at.homes, at.doorways)
+    calls = untie([e.call for e in expand(call, scripts, set(at.primitives))], at.facts, at.homes, at.relations)
     calls = _to_where_things_are(calls, at.facts)
     steps = [_ground(at, c, planner) for c in calls]
     if corrected is None or old is None or not corrected.fixed or old.action != ins.action:

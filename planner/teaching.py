@@ -78,7 +78,7 @@ class Known:
     labels: Mapping[str, str]
     taught: frozenset[str] = frozenset()  # the names of the scripts the person taught (not built in)
     homes: Mapping[str, str] = field(default_factory=dict)  # thing -> the place it belongs (the world file's)
-    doorways: Mapping[str, str] = field(default_factory=dict)  # place -> the doorway of the room it is or is in
+    relations: Mapping[str, Mapping[str, str]] = field(default_factory=dict)  # a place's relations to a thing
 
 
 def resolve_known(ins: Instruction, lexicon: Lexicon, ctx: Context) -> tuple[str | None, ...]:
@@ -284,7 +284,7 @@ def _script_of(lesson: Lesson, ins: Instruction, known: Known) -> Taught:
     calls = _with_moves([Call(st.action, tuple(a.symbol or "" for a in st.args)) for st in steps], lesson.place)
     symbols = of_its_kind(ins.args, symbols, calls, known.lexicon.entities)
     script = tie_places(generalise(Call(ins.action, tuple(x or "" for x in symbols)), calls),
-                        tuple(x or "" for x in symbols), lesson.place, known.homes, known.doorways)
+                        tuple(x or "" for x in symbols), lesson.place, known.homes, known.relations)
     if any(a == "" for c in script.steps for a in c.args):
         return Taught(f"I cannot learn that: a step says \"something\", and \"{lesson.phrase}\" names nothing it could be.")
     wrong = _cannot_run(script, lesson.phrase, known)

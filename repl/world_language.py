@@ -1,6 +1,8 @@
 """How the world's places and objects appear to language and to the planner."""
 from __future__ import annotations
 
+from types import MappingProxyType
+
 from nlu import Entity
 from sim2d import WorldSpec
 from sim2d.catalog import TOOL_USES, small_number, tool_use_by_verb
@@ -87,3 +89,16 @@ def doorways(spec: WorldSpec) -> dict[str, str]:
 
 
 _WALL = 0.05  # metres: a doorway stands in a room's wall, on the edge of its area
+
+
+def others(spec: WorldSpec) -> dict[str, str]:
+    """Each place of a kind the world has two of, to the other: "the other desk"."""
+    kinds: dict[str, list[str]] = {}
+    for p in spec.places:
+        kinds.setdefault(p.kind, []).append(p.name)
+    return {a: b for pair in kinds.values() if len(pair) == 2 for a, b in (pair, pair[::-1])}
+
+
+def relations(spec: WorldSpec) -> MappingProxyType:
+    """How the world's places relate to a thing, one table per relation (a taught script's ties read them)."""
+    return MappingProxyType({"doorway": MappingProxyType(doorways(spec)), "other": MappingProxyType(others(spec))})

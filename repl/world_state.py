@@ -12,7 +12,7 @@ from planner.goal_manager import Task
 from planner.strips import Fact
 from planner.tasking import Situation
 from repl.knowledge import Knowledge
-from repl.world_language import doorways, locations
+from repl.world_language import locations, relations
 from sim2d import World
 
 START_JITTER = (0.05, 2.0)  # metres and degrees: how far a seed may move the robot's start
@@ -68,7 +68,7 @@ def situation_of(world: World, known: Knowledge) -> Situation:
     return Situation(facts_of(world), pose_of(world), frozenset(world.primitives()), world.spec.grid,
                      MappingProxyType(dict(known.scripts)), MappingProxyType(meals), plate,
                      MappingProxyType({o.name: o.on for o in world.spec.objects if o.on}),
-                     MappingProxyType(doorways(world.spec)))
+                     relations(world.spec))
 
 
 def scene_of(world: World, known: Knowledge, pending: tuple[Task, ...], paused: bool) -> Scene:
