@@ -18,7 +18,7 @@ def kept_open(lesson: Lesson | None, taught: Taught) -> Lesson | None:
     learnt (its reply says why) or there was none."""
     if lesson is None or taught.learn is None:
         return None
-    return replace(lesson, kept=len(lesson.said))
+    return replace(lesson, kept=len(lesson.said), learnt=lesson.said)
 
 
 def goes_on(reading: Reading) -> bool:
@@ -41,7 +41,7 @@ def open_line(reading: Reading, talk: Conversation, known: Known) -> tuple[Comma
     if lesson is None or lesson.kept is None:
         return None
     said = reading.utterance
-    if isinstance(said, U.TeachEnd) and not said.steps and said.instruction is None and len(lesson.said) == lesson.kept:
+    if isinstance(said, U.TeachEnd) and not said.steps and said.instruction is None and lesson.said == lesson.learnt:
         # "Done." after "X means ...": nothing more was said, and it was learnt already
         return (Teaching(None), Reply(f"I know how to {lesson.phrase} now."), Ended(lesson.phrase))
     if goes_on(reading):
@@ -51,7 +51,7 @@ def open_line(reading: Reading, talk: Conversation, known: Known) -> tuple[Comma
 
 def closed(lesson: Lesson, known: Known) -> tuple[Command, ...]:
     """The lesson ended by a line that is no part of it: kept as it is; said so when steps came after its line."""
-    if len(lesson.said) == lesson.kept:
+    if lesson.said == lesson.learnt:
         return (Teaching(None),)  # learnt as it was said, and "OK." said then
     ended, taught = teaching.end(lesson, None, known)
     if ended is None and taught.learn is not None:

@@ -46,6 +46,7 @@ class Lesson:
     named: Instruction | None = None  # what the opening named; None: the ending names it ("watch: ...")
     # Said in one line ("tidy means ..."), learnt at once with this many steps; more may follow ("then ...").
     kept: int | None = None
+    learnt: tuple[str, ...] = ()  # and the steps it was learnt with then: an edit since changes them, not their number
     # What was said for the step just taken back: a correction said next is of that step ("Undo that last part."
     # ... "We'll use the grapes instead.": the step taken back, with the grapes).
     taken_back: tuple[str, ...] = ()
