@@ -134,7 +134,7 @@ def _things_at(place: str | None, lexicon: Lexicon, ctx: Context) -> tuple[str, 
 
 def _check_swaps(ins: Instruction, found: dict[int, Entity], lexicon: Lexicon) -> Instruction | Problem:
     """'with fries instead of grapes': both must be foods, and the meal must have the one replaced."""
-    if not ins.swaps:
+    if not ins.swaps or ins.action != "deliver":  # a taught verb's swaps are things already (nlu/use_changes.py)
         return ins
     meal = next((e for e in found.values() if e.sem_type == "meal"), None)
     foods = {e.kind: e for e in lexicon.entities if e.sem_type == "food"}

@@ -24,7 +24,7 @@ _LEAD = frozenset({"ok", "okay", "so", "alright", "now", "right", "and", "well",
                    "great", "good", "next", "then", "oh", "cool", "also", "please", "hi", "hello", "listen", "lol"})
 # Where the things a verb acts on may start: the verb's name is what comes before.
 _ARG_START = frozenset({"DET", "NAME", "ADJ", "OTHER", "NOUN", "PRONOUN", "SOMETHING", "TO", "FROM", "WITH", "ON",
-                        "AT", "FOOD", "GENERIC", "ONE"})
+                        "AT", "FOOD", "GENERIC", "ONE", "NUM", "DIRECTION"})
 # Kinds a name's first word may be: a verb, known, taught or not.
 _VERB_LIKE = ("UNKNOWN",)
 # Built-in frames that name only part of what they need ("set the table" is no putting down: it names no place).

@@ -14,6 +14,7 @@ from nlu.correction import inherit_heads, is_correction, tool_kept
 from nlu.grounding import resolve_instruction, substitute
 from nlu.inference import refuse_unfit_tool, switch_to_the_tools_use
 from nlu.skipping import may_read_without, read_without
+from nlu.use_changes import changed_part, with_use_changes
 from nlu.step_words import step_tokens, them_as_it
 from nlu.plural import THEM, spread_them
 from nlu.lexicon import SKIPPED_KINDS, Entity, Lexicon, Token
@@ -54,10 +55,11 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
     reading.skipped = [t.text for t in tokens if t.kind in SKIPPED_KINDS]
     _note_guesses(reading, tokens, ctx)
     kept = _drop_unknown(reading, tokens)
+    read = with_use_changes(lambda trial, words: _read(trial, words, lexicon, ctx), lexicon, ctx)  # "..., but use X"
     if reading.problem is None:
-        _read(reading, kept, lexicon, ctx)
+        read(reading, kept)
     if may_read_without(reading, tokens):  # "use the milk this time": read without what fills no slot
-        read_without(reading, tokens, lambda trial, words: _read(trial, words, lexicon, ctx))
+        read_without(reading, tokens, read)
     if reading.problem is None and reading.resolved is not None and reading.part is not None \
             and reading.part < len(ctx.parts) - 1 and not reading.steps:
         later = reread_after(ctx.parts, reading.part, reading.resolved, lexicon, ctx)
@@ -310,6 +312,8 @@ def _fragment(reading: Reading, parsed: Fragment, lexicon: Lexicon, ctx: Context
         swap = ((frag.ref.head, parsed.rejected.ref.head),)
         _settle(reading, _swap_meal(ctx, None, swap, lexicon, reading))
         return
+    if changed_part(reading, parsed, lexicon, ctx, before=True):  # "pliers instead of wrench": a taught task's thing
+        return
     rejected = _rejected_symbols(parsed, lexicon, ctx)
     first: Problem | None = None
     same: tuple[int, Instruction] | None = None
@@ -330,6 +334,8 @@ def _fragment(reading: Reading, parsed: Fragment, lexicon: Lexicon, ctx: Context
     if same is not None:  # no other part it could change: it changes nothing, and is a correction all the same
         reading.corrects, reading.part = ctx.parts[same[0]], same[0]
         reading.resolved = same[1]
+        return
+    if changed_part(reading, parsed, lexicon, ctx, before=False):  # "use the milk": what no slot of it takes
         return
     reading.problem = first or Problem(f"I don't see how {frag.ref.words} fits what you asked.")
 

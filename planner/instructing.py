@@ -45,7 +45,8 @@ def instruct(reading: Reading, said: list[Instruction], scene: Scene, talk: Conv
         return Acted(True, (*notes, Reply("I'm already doing that.")))
     out: list[Command] = [*notes]
     # queued: done after what is under way
-    out.append(Reply(f"OK, after I {pending[-1].description}.") if corrected is None and pending else Reply("OK."))
+    out.append(Reply(f"OK, after I {pending[-1].description}.") if corrected is None and pending else
+               Reply(f"OK, I will {planned[0][2]}.") if len(planned) == 1 and _said_back(planned[0][0]) else Reply("OK."))
     if len(planned) > 1:
         out.append(Emit("sequence", " → ".join(f"{i + 1}. {p[2]}" for i, p in enumerate(planned))))
     out += [Reply(remark) for remark in reading.remarks]
@@ -57,6 +58,12 @@ def instruct(reading: Reading, said: list[Instruction], scene: Scene, talk: Conv
                    else Submit(found, description, ins0))
     out.append(Record(part if corrected is not None and part is not None else 0))
     return Acted(True, tuple(out))
+
+
+def _said_back(ins: Instruction) -> bool:
+    """A taught verb used with other things than its steps' ("but use the milk"): said back, so the person hears
+    which things it will use."""
+    return bool(ins.swaps) and ins.action != "deliver"
 
 
 def _plan_parts(reading: Reading, said: list[Instruction], scene: Scene, corrected: Task | None,

@@ -16,8 +16,10 @@ def describe(ins: Instruction, labels: Mapping[str, str], generic: bool = False)
         else labels.get(a.symbol or "", a.symbol or a.ref.words)
         for a in ins.args
     ]
-    if ins.action not in GOAL_PHRASES and ins.verb:  # a verb taught: its words, then its things
-        return " ".join([ins.verb, *(f"{a.role} {w}" if a.role else w for a, w in zip(ins.args, said))])
+    if ins.action not in GOAL_PHRASES and ins.verb:  # a verb taught: its words, then its things, then what it swaps
+        return " ".join([ins.verb, *(f"{a.role} {w}" if a.role else w for a, w in zip(ins.args, said)),
+                         *(("and " if k else "with ") + labels.get(n, n) + (f" instead of {labels.get(o, o)}" if o else "")
+                           for k, (n, o) in enumerate(ins.swaps))])
     template = GOAL_PHRASES.get(ins.action, ins.action)
     if template.count("{") > len(said):
         template = template.split(" from ")[0]  # "retrieve something" without its place

@@ -26,13 +26,56 @@ def with_more_things(script: Script, args: tuple[str, ...], kind: Kind) -> Scrip
     steps = list(script.steps)
     params = list(script.params)
     for n, thing in enumerate(args[len(script.params):]):
-        wanted = kind(thing)
-        found = next((a for s in steps for a in s.args if not a.startswith("?") and "." not in a
-                      and wanted is not None and kind(a) == wanted and a != thing), None)
-        if found is None:
-            what = f"a {wanted}" if wanted else "anything"
-            raise ExpandError(f"none of its steps uses {what} the {thing.replace('_', ' ')} could stand for")
+        found = _stood_for(steps, thing, kind)
         var = f"?more{n}"
         params.append(var)
         steps = [Call(s.name, tuple(var if a == found else a for a in s.args)) for s in steps]
     return Script(script.name, tuple(params), tuple(steps))
+
+
+def with_unused_bound(script: Script, args: tuple[str, ...], kind: Kind) -> Script:
+    """`script` whose parameters its steps never use (the lesson's name said "a block", its steps the red block)
+    standing for the first constant of their thing's kind: "show off the blue block" shows the blue block. A
+    parameter with no constant of its kind to stand for stays as it is."""
+    steps = list(script.steps)
+    for param, thing in zip(script.params, args):
+        if any(param in s.args for s in steps) or any(thing in s.args for s in steps):
+            continue
+        try:
+            found = _stood_for(steps, thing, kind)
+        except ExpandError:
+            continue
+        steps = [Call(s.name, tuple(param if a == found else a for a in s.args)) for s in steps]
+    return Script(script.name, script.params, tuple(steps))
+
+
+def with_swaps(script: Script, swaps: tuple[tuple[str, str], ...], kind: Kind) -> Script:
+    """`script` with the things said at its use in place of those its steps use: "pliers instead of wrench"
+    (new, old), or "use the milk" (new, ""): the first constant of the milk's kind. Raises ExpandError naming
+    the thing its steps do not use."""
+    steps = list(script.steps)
+    for new, old in swaps:
+        if old and not any(old in s.args for s in steps):
+            raise ExpandError(f"none of its steps uses the {old.replace('_', ' ')}")
+        found = old or _stood_for(steps, new, kind)
+        steps = [Call(s.name, tuple(new if a == found else a for a in s.args)) for s in steps]
+    return Script(script.name, script.params, tuple(steps))
+
+
+def replaced(script: Script, swaps: tuple[tuple[str, str], ...], kind: Kind) -> tuple[str, ...]:
+    """The things of the script's steps that `swaps` replace: what a correction of it changes (paper §4.1.3)."""
+    try:
+        return tuple(old or _stood_for(list(script.steps), new, kind) for new, old in swaps)
+    except ExpandError:
+        return ()
+
+
+def _stood_for(steps: list[Call], thing: str, kind: Kind) -> str:
+    """The first constant of the steps of `thing`'s kind, other than it; ExpandError when there is none."""
+    wanted = kind(thing)
+    found = next((a for s in steps for a in s.args if not a.startswith("?") and "." not in a
+                  and wanted is not None and kind(a) == wanted and a != thing), None)
+    if found is None:
+        what = f"a {wanted}" if wanted else "anything"
+        raise ExpandError(f"none of its steps uses {what} the {thing.replace('_', ' ')} could stand for")
+    return found

@@ -14,11 +14,11 @@ from typing import Literal, Mapping
 from nlu.semantics import Instruction
 from sim2d.catalog import DIRECTIONS, GRID_STEPS, MOTION_ACTIONS
 from planner.course import Planned, Planner, plan_course
-from planner.library import GOALS, GOALS_ABSENT
+from planner.library import GOAL_PHRASES, GOALS, GOALS_ABSENT
 from planner.actions import bind
 from planner.motion import motion_plan
 from planner.scripts import Call, Script, expand
-from planner.script_binding import kind_in, with_more_things
+from planner.script_binding import kind_in, replaced, with_more_things, with_swaps, with_unused_bound
 from planner.script_course import untie
 from planner.strips import Fact, Goal, GroundAction
 from planner.task import Task
@@ -151,19 +151,28 @@ def _script_plan(at: Situation, req: Request, corrected: Corrected | None, notes
         return None
     call = Call(ins.action, tuple(a.symbol or "" for a in ins.args))
     scripts = dict(at.scripts)
+    if planner.domain is not None and ins.action not in GOALS and ins.action not in GOAL_PHRASES:
+        # a verb taught: "show off the blue block", taught as "show off a block" with the red block
+        scripts[ins.action] = with_unused_bound(scripts[ins.action], call.args, kind_in(planner.domain.objects))
     if len(call.args) > len(scripts[ins.action].params) and planner.domain is not None:
         # "do a handoff with the blue block": what the name did not have stands for a constant of its kind
         scripts[ins.action] = with_more_things(scripts[ins.action], call.args, kind_in(planner.domain.objects))
+    if ins.swaps and planner.domain is not None:  # "pliers instead of wrench", "but use the milk this time"
+        kind = kind_in(planner.domain.objects)
+        swapped = replaced(scripts[ins.action], tuple(s for s in ins.swaps if s not in (old.swaps if old else ())), kind)
+        scripts[ins.action] = with_swaps(scripts[ins.action], ins.swaps, kind)
+    else:
+        swapped = ()
     calls = untie([e.call for e in expand(call, scripts, set(at.primitives))], at.facts, at.homes)
     calls = _to_where_things_are(calls, at.facts)
     steps = [_ground(at, c, planner) for c in calls]
     if corrected is None or old is None or not corrected.fixed or old.action != ins.action:
         return steps
-    changed = {a.symbol for a, b in zip(old.args, ins.args) if a.symbol != b.symbol}
+    changed = {a.symbol for a, b in zip(old.args, ins.args) if a.symbol != b.symbol} | set(swapped)
     done = corrected.plan[: corrected.index + 1]
     k = next((i for i in range(len(done) - 1, -1, -1) if changed & set(done[i].call_args)), None)
-    if k is None:
-        return steps
+    if k is None or k >= len(steps) or done[k].name != steps[k].name:
+        return steps  # the plan had steps the script has not (a tool taken first): planned whole again
     notes.append(f"changes step {k + 1} of {old.action}: {done[k]} → {steps[k]}")
     unchanged = [str(x) for x in steps[:k]] == [str(x) for x in corrected.plan[:k]]
     return steps[k:] if unchanged else steps

@@ -13,13 +13,13 @@ from repl.session import Session
 LESSONS = load(Path(__file__).with_name("lessons_general.toml"))
 
 # Not yet (2026-12-21): each with what is missing. strict: a lesson that starts to pass says so, and leaves this list.
-_PHRASE = "the taught phrase's arguments are not all read as parameters (nlu/lessons.py new_verb)"
+# (The map's lessons with a direction or a count in their names left it: those are parameters, nlu/lessons.py.)
 NOT_YET = {
     "kitchen-dish-out-while-holding": "'dish out': 'out' is not known (words: worktree stepwords/frames)",
     "tools-knock-with-it": "'knock' is a built-in word for hitting: the lesson ends at its first step",
-    "map-lap-direction": _PHRASE + ": a direction ('to the east')",
-    "map-zigzag-count": _PHRASE + ": a count ('two squares')",
-    "map-step-out-count-and-direction": _PHRASE + ": a count and a direction; 'out' is not known",
+    # a count and a direction are its parameters now (the use goes four squares west), but "I teach you how to"
+    # does not carry the steps out as they are taught, and the expected cell counts on the two squares south
+    "map-step-out-count-and-direction": "the lesson's steps are not done while taught ('I teach you how to')",
 }
 
 

@@ -1,0 +1,142 @@
+"""What a taught verb is used with, said beside its use (paper §4.1.3): "Seat the bolt. Pliers instead of wrench,
+hammer instead of mallet.", "Now serve a drink, but use the milk this time.", and said next, of a taught task not
+started or under way ("Use the pliers instead of the screwdriver."). Each change is a swap (new, old) on the
+taught instruction: the thing the steps used ("old") is replaced by the new one; old "" when it was not said, and
+the new thing stands for the steps' first thing of its kind (planner/script_binding.py)."""
+from __future__ import annotations
+
+from dataclasses import fields, replace
+from typing import Callable
+
+from nlu.context import Context
+from nlu.lexicon import Entity, Lexicon, Token
+from nlu.parser import parse
+from nlu.reference import resolve
+from nlu.grounding import resolve_instruction
+from nlu.semantics import Arg, Fragment, Instruct, Instruction, Reading
+
+Read = Callable[[Reading, list[Token]], None]
+Swap = tuple[str, str]
+
+# Where the changes said with a use may begin: "but ...", "use ...", "with ...", or a thing "instead of" another.
+_OPENERS = ("BUT", "V_USE", "WITH")
+# What joins one change to the next ("pliers instead of wrench, hammer instead of mallet").
+_JOINS = ("COMMA", "AND", "SEQ", "BUT", "THEN")
+
+
+def taught_actions(lexicon: Lexicon) -> frozenset[str]:
+    """The actions of the verbs taught at run time (a built-in word taught for things too: "serve")."""
+    return frozenset(v.action for v in (*lexicon.taught.values(), *lexicon.shadowed.values()))
+
+
+def with_use_changes(read: Read, lexicon: Lexicon, ctx: Context) -> Read:
+    """`read`, and when the line cannot be read so, read as a taught verb's use followed by its changes."""
+    def read_changed(reading: Reading, tokens: list[Token]) -> None:
+        read(reading, tokens)
+        if reading.problem is None or reading.problem.pending or reading.talk or not lexicon.taught \
+                or _as_things(reading, lexicon, ctx):
+            return
+        arity = {v.action: v.arity for v in (*lexicon.taught.values(), *lexicon.shadowed.values())}
+        for k in range(1, len(tokens)):
+            tail = tokens[k:]
+            if tail[0].kind not in _OPENERS and tokens[k - 1].kind not in ("COMMA", "SEQ") \
+                    and not any(t.kind == "INSTEAD" for t in tail):
+                continue
+            head = Reading(said=reading.said, skipped=list(reading.skipped), remarks=list(reading.remarks))
+            read(head, tokens[:k])
+            ins = head.resolved
+            # the use whole, with all its things: "seat" alone is not "seat the bolt"
+            if head.problem is not None or ins is None or ins.action not in arity or head.steps \
+                    or head.corrects is not None or len(ins.args) < arity[ins.action]:
+                continue
+            swaps = _changes(tail, lexicon, ctx)
+            if swaps is None:
+                continue
+            head.resolved = replace(ins, swaps=(*ins.swaps, *swaps))
+            head.notes.append(f"used with {_shown(swaps)}")
+            for f in fields(Reading):
+                setattr(reading, f.name, getattr(head, f.name))
+            return
+    return read_changed
+
+
+def _as_things(reading: Reading, lexicon: Lexicon, ctx: Context) -> bool:
+    """A taught verb's thing that its preposition made a place, read as the thing it names ("show off the blue
+    block": "off" is the verb's, no place's). Whether it could be."""
+    said = reading.utterance
+    if not isinstance(said, Instruct) or said.instruction.action not in taught_actions(lexicon) \
+            or reading.corrects is not None or not any(a.sem_type == "location" for a in said.instruction.args):
+        return False
+    ins = said.instruction
+    loose = replace(ins, args=tuple(replace(a, sem_type="any") if a.sem_type == "location" else a for a in ins.args))
+    got = resolve_instruction(loose, lexicon, ctx, {})
+    if not isinstance(got, Instruction):
+        return False
+    reading.problem, reading.resolved = None, got
+    reading.notes.append("a taught verb's thing, read as what it names")
+    return True
+
+
+def changed_part(reading: Reading, parsed: Fragment, lexicon: Lexicon, ctx: Context, before: bool) -> bool:
+    """A part said next ("Pliers instead of the wrench.", "use the milk") that changes a taught task not
+    started or under way: the latest such part, with the swap. `before`: only when what it rejects is no
+    thing the part names (then it is no slot's), else when no slot took it. Whether it was."""
+    taught = taught_actions(lexicon)
+    new = _thing(parsed.part, lexicon, ctx)
+    old = _thing(parsed.rejected, lexicon, ctx) if parsed.rejected is not None else None
+    if new is None or (parsed.rejected is not None and old is None) or (before and old is None):
+        return False
+    for i in ctx.search_order():
+        part = ctx.parts[i]
+        if part.action not in taught or (before and old in {a.symbol for a in part.args}):
+            continue
+        reading.corrects, reading.part = part, i
+        swaps = tuple(s for s in part.swaps if s[1] != (old or "") or not old) + ((new, old or ""),)
+        reading.resolved = replace(part, swaps=swaps)
+        reading.notes.append(f"changes {part.action}: {_shown(((new, old or ''),))}")
+        return True
+    return False
+
+
+def _changes(tail: list[Token], lexicon: Lexicon, ctx: Context) -> tuple[Swap, ...] | None:
+    """The swaps the words after a use say, each part parsed as a fragment; None when a part is none."""
+    parts: list[list[Token]] = [[]]
+    for t in tail:
+        if t.kind in _JOINS:
+            parts.append([])
+        else:
+            parts[-1].append(t)
+    swaps: list[Swap] = []
+    for words in (p for p in parts if p):
+        parsed = parse(" ".join(t.text for t in words), _without_its_step(words), lexicon)
+        if not isinstance(parsed, Fragment):
+            return None
+        new = _thing(parsed.part, lexicon, ctx)
+        old = _thing(parsed.rejected, lexicon, ctx) if parsed.rejected is not None else ""
+        if new is None or old is None:
+            return None
+        swaps.append((new, old))
+    return tuple(swaps) or None
+
+
+def _without_its_step(words: list[Token]) -> list[Token]:
+    """'use the hammer for the whack': the step it is for is not said to the planner (the thing's kind finds it)."""
+    for i, t in enumerate(words):
+        if t.kind == "FOR" and i and all(w.kind in ("DET", "V_TOOL", "NOUN") for w in words[i + 1:]):
+            return words[:i]
+    return words
+
+
+def _thing(arg: Arg | None, lexicon: Lexicon, ctx: Context) -> str | None:
+    """The one thing of the world an argument names, or None."""
+    if arg is None or arg.sem_type not in ("any", "tool", "object", "location"):
+        return None
+    got = resolve(arg.ref, "any", lexicon.entities, ctx.discourse)
+    return got.symbol if isinstance(got, Entity) else None
+
+
+def _shown(swaps: tuple[Swap, ...]) -> str:
+    return ", ".join(f"{new} instead of {old}" if old else new for new, old in swaps)
+
+
+__all__ = ["changed_part", "taught_actions", "with_use_changes"]
