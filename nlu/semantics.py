@@ -194,7 +194,10 @@ class TeachEnd(Said):
 
 @dataclass(frozen=True)
 class Again(Said):
-    """"Do it again.": what was last done, or taught, once more."""
+    """"Do it again.": what was last done, or taught, once more; `swaps`: "..., but with the blue block" (new, old;
+    old "" when not said), things of the world (nlu/use_changes.py)."""
+
+    swaps: tuple[tuple[str, str], ...] = ()
 
 
 @dataclass(frozen=True)

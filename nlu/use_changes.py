@@ -8,12 +8,13 @@ from __future__ import annotations
 from dataclasses import fields, replace
 from typing import Callable
 
+from nlu import words as W
 from nlu.context import Context
 from nlu.lexicon import Entity, Lexicon, Token
 from nlu.parser import parse
 from nlu.reference import resolve
 from nlu.grounding import resolve_instruction
-from nlu.semantics import Arg, Fragment, Instruct, Instruction, Reading
+from nlu.semantics import Again, Arg, Fragment, Instruct, Instruction, Reading
 
 Read = Callable[[Reading, list[Token]], None]
 Swap = tuple[str, str]
@@ -22,6 +23,28 @@ Swap = tuple[str, str]
 _OPENERS = ("BUT", "V_USE", "WITH")
 # What joins one change to the next ("pliers instead of wrench, hammer instead of mallet").
 _JOINS = ("COMMA", "AND", "SEQ", "BUT", "THEN")
+
+
+# What asks for the last task again, before its changes ("do it again, but with the blue block").
+_AGAIN = tuple(sorted({*W.AGAIN_PHRASES, "same as before", "the same as before", "like before", "same as last time",
+                       "do the same as before", "do it like before"}, key=lambda p: -len(p.split())))
+
+
+def again_changed(text: str, lexicon: Lexicon, ctx: Context) -> Again | None:
+    """'Do it again, but with the blue block.', 'same as before but to the Alpha desk': the last task again, with
+    these things in place of its own; None when the line is no such thing."""
+    if ctx.teaching:
+        return None
+    tokens = lexicon.tag(text)
+    words = [t.text for t in tokens]
+    n = next((len(p.split()) for p in _AGAIN if words[:len(p.split())] == p.split()), 0)
+    rest = [t for t in tokens[n:] if t.kind not in ("AGAIN",)]
+    while rest and rest[0].kind in _JOINS:
+        rest = rest[1:]
+    if not n or not rest:
+        return None
+    swaps = _changes(rest, lexicon, ctx)
+    return Again(swaps=swaps) if swaps else None
 
 
 def taught_actions(lexicon: Lexicon) -> frozenset[str]:
@@ -139,4 +162,4 @@ def _shown(swaps: tuple[Swap, ...]) -> str:
     return ", ".join(f"{new} instead of {old}" if old else new for new, old in swaps)
 
 
-__all__ = ["changed_part", "taught_actions", "with_use_changes"]
+__all__ = ["again_changed", "changed_part", "taught_actions", "with_use_changes"]

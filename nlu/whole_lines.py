@@ -15,6 +15,7 @@ from nlu.questions import read_question
 from nlu.semantics import Problem, Question, Reading, TeachEnd
 from nlu.skipping import ending_steps_known, ending_without
 from nlu.use_frames import taught_use
+from nlu.use_changes import again_changed
 
 
 def whole_line(text: str, lexicon: Lexicon, ctx: Context, reading: Reading) -> str | None:
@@ -29,7 +30,7 @@ def whole_line(text: str, lexicon: Lexicon, ctx: Context, reading: Reading) -> s
         reading.problem = Problem("I did not offer a choice: which one do you mean? Say its name.")
         return None
     text = taught_use(text, lexicon)  # "Now you try: tidy the desk.", "Would you mind tidying ...?"
-    frame = read_lesson(text, lexicon, ctx) or read_question(text, lexicon, ctx)
+    frame = read_lesson(text, lexicon, ctx) or read_question(text, lexicon, ctx) or again_changed(text, lexicon, ctx)
     ending = ending_without(text, lexicon, ctx, read_lesson) if frame is None else None
     if ending is not None:  # "That's his lunch": the lesson's end, with words that fill no slot
         frame, reading.skipped = ending[0], ending[1]

@@ -24,6 +24,7 @@ from planner.instructing import Planning, instruct
 from planner.lesson_open import kept_open, open_line
 from planner.lesson_policy import edited, shown_with_the_end, taken_back_done_again
 from planner.phrasing import answer, what_was_seen
+from planner.script_binding import again_with
 from planner.teaching import Known, Lesson, Taught
 
 
@@ -129,8 +130,8 @@ def _answer(said: U.Utterance, reading: Reading, scene: Scene, talk: Conversatio
             learnt = talk.lesson is not None and any(isinstance(c, Learn) and c.script for c in ended)
             return (*shown_with_the_end(talk.lesson, steps, scene, talk, means.planner, known), *ended,
                     *((Ended(talk.lesson.phrase),) if learnt and talk.lesson else ()))
-        case U.Again():
-            return _again(scene, talk, means)
+        case U.Again(swaps=swaps):
+            return _again(scene, talk, means, swaps)
         case U.Forget(instruction=ins):
             return _keep(teaching.forget(ins, known))
         case U.EditLesson():
@@ -217,11 +218,17 @@ def _end_after(lesson: Lesson | None, ins: Instruction | None, steps: tuple[str,
     return teaching.end(lesson, ins, known)
 
 
-def _again(scene: Scene, talk: Conversation, means: Means) -> tuple[Command, ...]:
-    """'Do it again': what the lesson just ended names, or the last task asked for (every part of it)."""
+def _again(scene: Scene, talk: Conversation, means: Means, swaps: tuple[tuple[str, str], ...] = ()) -> tuple[Command, ...]:
+    """'Do it again': what the lesson just ended names, or the last task asked for (every part of it); "..., but
+    with the blue block": with that thing in place of its own (planner/script_binding.py)."""
     said = [talk.taught] if talk.taught is not None else [p.said for p in talk.parts]
     if not said:
         return (Reply("What should I do again? I have not done anything yet."),)
+    if swaps:
+        changed = again_with(said, swaps, means.planner.domain, teaching.is_new)
+        if isinstance(changed, str):
+            return (Reply(changed),)
+        said = changed
     again = Reading(said="do it again", resolved=said[0], steps=said if len(said) > 1 else [])
     return instruct(again, said, scene, talk, means.planner).commands
 

@@ -5,6 +5,10 @@ from __future__ import annotations
 
 from typing import Callable
 
+from dataclasses import replace
+
+from nlu.semantics import Instruction
+from planner.domain import Domain
 from planner.scripts import Call, ExpandError, Script
 
 # The kinds a thing may be, the most particular first: a tool is an object too.
@@ -79,3 +83,24 @@ def _stood_for(steps: list[Call], thing: str, kind: Kind) -> str:
         what = f"a {wanted}" if wanted else "anything"
         raise ExpandError(f"none of its steps uses {what} the {thing.replace('_', ' ')} could stand for")
     return found
+
+
+def again_with(said: list[Instruction], swaps: tuple[tuple[str, str], ...], domain: Domain | None,
+               taught: Callable[[str], bool]) -> list[Instruction] | str:
+    """The last task again with other things ("do it again, but with the blue block", "same as before but to the
+    Alpha desk"): a thing said in place of one of its own things (the one named, or the one of its kind) takes its
+    slot; what takes no slot goes to a taught verb's steps as a swap; otherwise, what to say."""
+    if len(said) != 1:
+        return "Which part should I do again with that? Say it whole."
+    kind = kind_in(domain.objects) if domain is not None else (lambda name: None)
+    ins, left = said[0], []
+    for new, old in swaps:
+        slot = next((i for i, a in enumerate(ins.args) if a.symbol and (a.symbol == old or not old and
+                     kind(a.symbol) is not None and kind(a.symbol) == kind(new))), None)
+        if slot is None:
+            left.append((new, old))
+        else:
+            ins = ins.with_arg(slot, replace(ins.args[slot], symbol=new))
+    if left and not taught(ins.action):
+        return f"I don't see how the {left[0][0].replace('_', ' ')} fits what I did."
+    return [replace(ins, swaps=(*ins.swaps, *left))]

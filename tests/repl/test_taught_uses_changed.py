@@ -86,3 +86,24 @@ def test_a_thing_the_name_said_after_a_particle_is_the_thing_at_use():
     assert replies[-1] == "OK."
     facts = session.facts()
     assert ("holding", "robot", "red_box") in facts and ("arm-up", "robot") in facts
+
+
+def test_again_but_with_another_thing_does_the_taught_task_with_it():
+    session, replies = _talk("office", "I'll teach you how to do the round.", "Pick up the red block.",
+                             "Put it on the Beta desk.", "That's it.", "Do the round.",
+                             "Do it again, but with the blue block.")
+    assert replies[-1] == "OK, I will do the round with the blue block."
+    assert ("on", "blue_block", "beta_desk") in session.facts()
+
+
+def test_same_as_before_but_to_another_place_takes_the_place_slot():
+    session, replies = _talk("office", "Here's how you ferry the red block to the Beta desk.", "Pick up the red block.",
+                             "Put it on the Beta desk.", "That's it.", "Ferry the red block to the Beta desk.",
+                             "Same as before, but to the Alpha desk.")
+    assert replies[-1] == "OK."
+    assert ("on", "red_block", "alpha_desk") in session.facts()
+
+
+def test_again_with_a_thing_that_fits_no_built_in_task_is_refused():
+    _, replies = _talk("office", "Go to the Beta desk.", "Do it again, but with the red block.")
+    assert replies[-1] == "I don't see how the red block fits what I did."
