@@ -39,16 +39,17 @@ def with_more_things(script: Script, args: tuple[str, ...], kind: Kind) -> Scrip
 
 def with_unused_bound(script: Script, args: tuple[str, ...], kind: Kind) -> Script:
     """`script` whose parameters its steps never use (the lesson's name said "a block", its steps the red block)
-    standing for the first constant of their thing's kind: "show off the blue block" shows the blue block. A
-    parameter with no constant of its kind to stand for stays as it is."""
+    standing for the one constant of their thing's kind: "show off the blue block" shows the blue block. A
+    parameter with none of its kind to stand for, or several (which one is not said), stays as it is."""
     steps = list(script.steps)
     for param, thing in zip(script.params, args):
         if any(param in s.args for s in steps) or any(thing in s.args for s in steps):
             continue
-        try:
-            found = _stood_for(steps, thing, kind)
-        except ExpandError:
+        wanted = kind(thing)
+        found = {a for s in steps for a in s.args if wanted is not None and not a.startswith("?") and kind(a) == wanted}
+        if len(found) != 1:
             continue
+        (found,) = found
         steps = [Call(s.name, tuple(param if a == found else a for a in s.args)) for s in steps]
     return Script(script.name, script.params, tuple(steps))
 
