@@ -17,6 +17,8 @@ from nlu.correction import inherit_heads, is_correction, tool_kept
 from nlu.grounding import resolve_instruction, substitute
 from nlu.inference import refuse_unfit_tool, switch_to_the_tools_use
 from nlu.skipping import may_read_without, read_without
+from nlu.unknown_words import drop_unknown, note_guesses
+from nlu.use_changes import changed_part, with_use_changes
 from nlu.step_words import step_tokens, them_as_it
 from nlu.plural import THEM, spread_them
 from nlu.lexicon import SKIPPED_KINDS, Entity, Lexicon, Token
@@ -61,12 +63,13 @@ def _understand(text: str, lexicon: Lexicon, ctx: Context) -> Reading:
     flagged = talk.flags_correction(tokens) or ctx.halted
     reading.question = talk.is_question(tokens)
     reading.skipped = [t.text for t in tokens if t.kind in SKIPPED_KINDS]
-    _note_guesses(reading, tokens, ctx)
-    kept = _drop_unknown(reading, tokens)
+    note_guesses(reading, tokens, ctx)
+    kept = drop_unknown(reading, tokens)
+    read = with_use_changes(lambda trial, words: _read(trial, words, lexicon, ctx), lexicon, ctx)  # "..., but use X"
     if reading.problem is None:
-        _read(reading, kept, lexicon, ctx)
+        read(reading, kept)
     if may_read_without(reading, tokens):  # "use the milk this time": read without what fills no slot
-        read_without(reading, tokens, lambda trial, words: _read(trial, words, lexicon, ctx))
+        read_without(reading, tokens, read)
     # in a lesson, a taught phrase's word may say the lesson's own name ("hide by the cabinet instead")
     taught_in_part = None if ctx.lesson_steps else said_in_part(reading.unknown, lexicon.taught)
     if taught_in_part is not None and (reading.resolved is not None or reading.steps):  # "go wave hello to the desk": not done as "go to the desk"
@@ -91,43 +94,6 @@ def _understand(text: str, lexicon: Lexicon, ctx: Context) -> Reading:
     elif reading.problem is not None and reading.problem.pending and flagged and ctx.parts:
         reading.halt = True  # "No, the block." -> "Which block do you mean ...?": halted while it asks
     return reading
-
-
-def _note_guesses(reading: Reading, tokens: list[Token], ctx: Context) -> None:
-    """'(I took 'dsek' as 'desk'.)', once per word and session; `:why` lists every guess."""
-    for t in tokens:
-        if t.said and t.kind not in ("UNKNOWN", "ASIDE"):
-            reading.guessed.append((t.said, t.text))
-            if (t.said, t.text) not in ctx.told:
-                ctx.told.add((t.said, t.text))
-                reading.remarks.append(f"(I took '{t.said}' as '{t.text}'.)")
-
-
-def _drop_unknown(reading: Reading, tokens: list[Token]) -> list[Token]:
-    """Unknown words: the action the robot does not know, a word in a slot it cannot fill, or a word that
-    fills no slot ("the Beta desk pronto"), which is skipped and listed by `:why`. Talk that names nothing of
-    the task gets a short reply."""
-    unknown = [i for i, t in enumerate(tokens) if t.kind == "UNKNOWN"]
-    if not unknown:
-        return tokens
-    verb = talk.unknown_verb(tokens)
-    if verb is not None:
-        reading.problem = Problem(f"I don't know how to {verb.text}.")
-        return tokens
-    if not talk.names_task(tokens, talk.flags_correction(tokens)):
-        if talk.sounds_like_talk(tokens):
-            reading.talk = True  # the words it does not know are kept, so the reply never says "OK." to them
-            reading.unknown = [tokens[i].said or tokens[i].text for i in unknown if tokens[i].text not in W.TALK_WORDS]
-        else:  # "flibber jabber", "机器人去桌子": nothing it knows at all
-            reading.problem = Problem(f"I don't know the word '{tokens[unknown[0]].said or tokens[unknown[0]].text}'.")
-        return tokens
-    slot = next((i for i in unknown if talk.in_slot(tokens, i)), None)
-    if slot is not None:
-        reading.problem = Problem(f"I don't know the word '{tokens[slot].said or tokens[slot].text}'.")
-        return tokens
-    reading.skipped += [tokens[i].text for i in unknown]
-    reading.unknown = [tokens[i].said or tokens[i].text for i in unknown]
-    return [t for t in tokens if t.kind != "UNKNOWN"]
 
 
 def _read(reading: Reading, tokens: list[Token], lexicon: Lexicon, ctx: Context) -> None:
@@ -325,6 +291,8 @@ def _fragment(reading: Reading, parsed: Fragment, lexicon: Lexicon, ctx: Context
         swap = ((frag.ref.head, parsed.rejected.ref.head),)
         _settle(reading, _swap_meal(ctx, None, swap, lexicon, reading))
         return
+    if changed_part(reading, parsed, lexicon, ctx, before=True):  # "pliers instead of wrench": a taught task's thing
+        return
     rejected = _rejected_symbols(parsed, lexicon, ctx)
     first: Problem | None = None
     same: tuple[int, Instruction] | None = None
@@ -345,6 +313,8 @@ def _fragment(reading: Reading, parsed: Fragment, lexicon: Lexicon, ctx: Context
     if same is not None:  # no other part it could change: it changes nothing, and is a correction all the same
         reading.corrects, reading.part = ctx.parts[same[0]], same[0]
         reading.resolved = same[1]
+        return
+    if changed_part(reading, parsed, lexicon, ctx, before=False):  # "use the milk": what no slot of it takes
         return
     reading.problem = first or Problem(f"I don't see how {frag.ref.words} fits what you asked.")
 

@@ -5,6 +5,10 @@ from __future__ import annotations
 
 from typing import Callable
 
+from dataclasses import replace
+
+from nlu.semantics import Instruction
+from planner.domain import Domain
 from planner.scripts import Call, ExpandError, Script
 
 # The kinds a thing may be, the most particular first: a tool is an object too.
@@ -26,13 +30,78 @@ def with_more_things(script: Script, args: tuple[str, ...], kind: Kind) -> Scrip
     steps = list(script.steps)
     params = list(script.params)
     for n, thing in enumerate(args[len(script.params):]):
-        wanted = kind(thing)
-        found = next((a for s in steps for a in s.args if not a.startswith("?") and "." not in a
-                      and wanted is not None and kind(a) == wanted and a != thing), None)
-        if found is None:
-            what = f"a {wanted}" if wanted else "anything"
-            raise ExpandError(f"none of its steps uses {what} the {thing.replace('_', ' ')} could stand for")
+        found = _stood_for(steps, thing, kind)
         var = f"?more{n}"
         params.append(var)
         steps = [Call(s.name, tuple(var if a == found else a for a in s.args)) for s in steps]
     return Script(script.name, tuple(params), tuple(steps))
+
+
+def with_unused_bound(script: Script, args: tuple[str, ...], kind: Kind) -> Script:
+    """`script` whose parameters its steps never use (the lesson's name said "a block", its steps the red block)
+    standing for the one constant of their thing's kind: "show off the blue block" shows the blue block. A
+    parameter with none of its kind to stand for, or several (which one is not said), stays as it is."""
+    steps = list(script.steps)
+    for param, thing in zip(script.params, args):
+        if any(param in s.args for s in steps) or any(thing in s.args for s in steps):
+            continue
+        wanted = kind(thing)
+        found = {a for s in steps for a in s.args if wanted is not None and not a.startswith("?") and kind(a) == wanted}
+        if len(found) != 1:
+            continue
+        (found,) = found
+        steps = [Call(s.name, tuple(param if a == found else a for a in s.args)) for s in steps]
+    return Script(script.name, script.params, tuple(steps))
+
+
+def with_swaps(script: Script, swaps: tuple[tuple[str, str], ...], kind: Kind) -> Script:
+    """`script` with the things said at its use in place of those its steps use: "pliers instead of wrench"
+    (new, old), or "use the milk" (new, ""): the first constant of the milk's kind. Raises ExpandError naming
+    the thing its steps do not use."""
+    steps = list(script.steps)
+    for new, old in swaps:
+        if old and not any(old in s.args for s in steps):
+            raise ExpandError(f"none of its steps uses the {old.replace('_', ' ')}")
+        found = old or _stood_for(steps, new, kind)
+        steps = [Call(s.name, tuple(new if a == found else a for a in s.args)) for s in steps]
+    return Script(script.name, script.params, tuple(steps))
+
+
+def replaced(script: Script, swaps: tuple[tuple[str, str], ...], kind: Kind) -> tuple[str, ...]:
+    """The things of the script's steps that `swaps` replace: what a correction of it changes (paper §4.1.3)."""
+    try:
+        return tuple(old or _stood_for(list(script.steps), new, kind) for new, old in swaps)
+    except ExpandError:
+        return ()
+
+
+def _stood_for(steps: list[Call], thing: str, kind: Kind) -> str:
+    """The first constant of the steps of `thing`'s kind, other than it; ExpandError when there is none."""
+    wanted = kind(thing)
+    found = next((a for s in steps for a in s.args if not a.startswith("?") and "." not in a
+                  and wanted is not None and kind(a) == wanted and a != thing), None)
+    if found is None:
+        what = f"a {wanted}" if wanted else "anything"
+        raise ExpandError(f"none of its steps uses {what} the {thing.replace('_', ' ')} could stand for")
+    return found
+
+
+def again_with(said: list[Instruction], swaps: tuple[tuple[str, str], ...], domain: Domain | None,
+               taught: Callable[[str], bool]) -> list[Instruction] | str:
+    """The last task again with other things ("do it again, but with the blue block", "same as before but to the
+    Alpha desk"): a thing said in place of one of its own things (the one named, or the one of its kind) takes its
+    slot; what takes no slot goes to a taught verb's steps as a swap; otherwise, what to say."""
+    if len(said) != 1:
+        return "Which part should I do again with that? Say it whole."
+    kind = kind_in(domain.objects) if domain is not None else (lambda name: None)
+    ins, left = said[0], []
+    for new, old in swaps:
+        slot = next((i for i, a in enumerate(ins.args) if a.symbol and (a.symbol == old or not old and
+                     kind(a.symbol) is not None and kind(a.symbol) == kind(new))), None)
+        if slot is None:
+            left.append((new, old))
+        else:
+            ins = ins.with_arg(slot, replace(ins.args[slot], symbol=new))
+    if left and not taught(ins.action):
+        return f"I don't see how the {left[0][0].replace('_', ' ')} fits what I did."
+    return [replace(ins, swaps=(*ins.swaps, *left))]
