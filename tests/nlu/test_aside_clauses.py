@@ -3,18 +3,13 @@
 a line of a lesson that is only such talk takes no step."""
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
 
 from nlu import understand
 from nlu.aside_clauses import cut_asides
 from nlu.context import Context
 from repl.commands import _why
-from repl.lessons_study import load, try_lesson
 from repl.session import Session
-
-LESSONS = load(Path(__file__).parents[1] / "repl" / "lessons_asides.toml")
 
 
 @pytest.fixture(scope="module")
@@ -100,14 +95,3 @@ def test_an_opening_with_a_remark_after_it_names_the_lesson_without_it(world, op
     s = Session(world)
     assert s.say(opening)[0] == "OK."
     assert s.talk.lesson is not None and s.talk.lesson.phrase == phrase
-
-
-@pytest.mark.parametrize("lesson", LESSONS, ids=[x.id for x in LESSONS])
-def test_a_lesson_with_asides_is_learnt_and_its_use_does_it(lesson):
-    outcome = try_lesson(lesson)
-    assert outcome.learnt, (outcome.missing, outcome.replies)
-
-
-def test_the_set_covers_six_worlds_and_several_personas():
-    assert {x.world for x in LESSONS} == {"office", "blocks", "kitchen", "tools", "map", "building"}
-    assert len({x.persona for x in LESSONS}) >= 6

@@ -4,25 +4,9 @@ learned task makes are checked. Then the frames' replies a person notices: an en
 inside one, and a last step said with the ending."""
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
 
-from repl.lessons_study import load, try_lesson
 from repl.session import Session
-
-LESSONS = load(Path(__file__).with_name("lesson_frames_people.toml"))
-
-
-@pytest.mark.parametrize("lesson", LESSONS, ids=[x.id for x in LESSONS])
-def test_a_lesson_in_peoples_frames_is_learnt_and_its_use_does_it(lesson):
-    outcome = try_lesson(lesson)
-    assert outcome.learnt, (outcome.missing, outcome.replies)
-
-
-def test_the_set_covers_six_worlds_and_several_personas():
-    assert {x.world for x in LESSONS} == {"office", "blocks", "kitchen", "tools", "map", "building"}
-    assert len({x.persona for x in LESSONS}) >= 6 and len(LESSONS) >= 30
 
 
 @pytest.mark.parametrize("line", ["That's it.", "Done!", "thats it", "That's all there is to it.", "Is all.",

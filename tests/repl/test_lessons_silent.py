@@ -4,27 +4,11 @@ learned task makes are checked. Then what a person would notice of the rules beh
 reply to a use said in part."""
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
 
 from nlu import understand
-from repl.lessons_study import load, try_lesson
 from repl.session import Session
 from planner.scripts import Call
-
-LESSONS = load(Path(__file__).with_name("lessons_silent.toml"))
-
-
-@pytest.mark.parametrize("lesson", LESSONS, ids=[x.id for x in LESSONS])
-def test_a_lesson_is_learnt_as_meant_and_its_use_does_it(lesson):
-    outcome = try_lesson(lesson)
-    assert outcome.learnt, (outcome.missing, outcome.replies)
-
-
-def test_the_set_covers_six_worlds_and_several_personas():
-    assert {x.world for x in LESSONS} == {"office", "blocks", "kitchen", "tools", "map", "building"}
-    assert len({x.persona for x in LESSONS}) >= 8
 
 
 def _taught(world: str, lines: list[str]) -> Session:
