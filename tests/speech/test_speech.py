@@ -641,6 +641,7 @@ def test_in_the_terminal_heard_lines_are_marked_and_typing_goes_on(tmp_path: Pat
                          cwd=str(ROOT), env=env, encoding="utf-8", timeout=30, dimensions=(40, 160))
     repl.expect("you>")
     repl.expect(r"you \(heard\)> go to the beta desk")
+    repl.expect(r"OK\.")  # the goal is taken (on a loaded machine, a plan asked for before it would show none)
     repl.sendline(":plan")  # typed while the recording's second utterance is still to come
     repl.expect(r"goTo\(beta_desk\)")
     repl.expect(r"you \(heard\)> actually go to the alpha desk", timeout=15)
