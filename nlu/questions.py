@@ -115,12 +115,14 @@ def read_question(text: str, lexicon: Lexicon, ctx: Context) -> Question | None:
 def _topic(clause: _Clause, ground: _Grounder) -> T.Topic | None:
     said = clause.words
     tokens = ground.lexicon.tag(said)
-    acts = any(t.kind.startswith("V_") and t.text not in _NOT_ACTS for t in tokens)  # a request names what to do
-    if tokens and tokens[0].kind == "V_TAUGHT":
-        return None  # a verb taught: "check on the tools"
-    asks = clause.asked or bool(_WH.search(said)) or bool(_ASKS.search(said))
-    if not asks or ((acts or unknown_verb(tokens)) and not _WH.search(said) and not _TERSE.search(said)):
-        return None  # "could you put the cup on the shelf?", "pop it on the desk, would you?": requests
+    # a request names what to do before it asks anything: "put the milk where the plate is", "could you put ...?"
+    act = next((i for i, t in enumerate(tokens) if t.kind.startswith("V_") and t.text not in _NOT_ACTS), None)
+    wh = next((i for i, t in enumerate(tokens) if _WH.fullmatch(t.text)), None)
+    if (act is not None and (wh is None or act < wh)) or said.startswith("what if"):
+        return None
+    asks = clause.asked or wh is not None or bool(_ASKS.search(said))
+    if not asks or (unknown_verb(tokens) and wh is None and not _TERSE.search(said)):
+        return None  # "pop it on the desk, would you?": a request
     mentions = ground.mentions(tokens)
     for name, cue in _COMPILED:
         if not cue.search(said):

@@ -79,3 +79,12 @@ def test_an_order_with_no_choice_offered_and_talk_are_never_ok():
     assert s.say("hmm, I see") == ["Mm-hm."]
     assert s.say("okay") == ["Mm-hm."]
     assert s.idle()
+
+
+@pytest.mark.parametrize("world, said", [("kitchen", "Put the milk where the plate is."),
+                                         ("office", "go where the blue block is"),
+                                         ("office", "What if you put the red block on the Beta desk?")])
+def test_a_request_with_a_question_word_in_it_is_never_answered_as_a_question(world, said):
+    s = Session(world)
+    s.say(said)
+    assert type(s.readings[-1].utterance).__name__ != "Question"
