@@ -77,8 +77,9 @@ def _add_run_commands(sub: argparse._SubParsersAction) -> None:
     st = sub.add_parser("study", help="run the paper's user study through the session and compare")
     st.add_argument("--json", action="store_true", help="print the results as JSON")
     st.add_argument("--verbose", "-v", action="store_true", help="show every question, not only disagreements")
-    st.add_argument("--paraphrases", action="store_true",
-                    help="the questions and the paper's scenarios in other words, and things that are not corrections")
+    st.add_argument("--paraphrases", nargs="?", const="", default=None, metavar="FILE",
+                    help="the questions and the paper's scenarios in other words, and things that are not corrections "
+                         "(default: the committed set; FILE: another set in the same format)")
     st.add_argument("--lessons", nargs="?", const="", default=None, metavar="FILE",
                     help="lessons of verbs the robot has never heard, taught and then used (default: the committed set)")
 
@@ -176,10 +177,10 @@ def _run_command(args: argparse.Namespace) -> int:
             from repl.lessons_study import main as lessons_main
 
             return lessons_main(args.lessons or None, as_json=args.json, verbose=args.verbose)
-        if args.paraphrases:
+        if args.paraphrases is not None:
             from repl.paraphrases import main as paraphrases_main
 
-            return paraphrases_main(as_json=args.json, verbose=args.verbose)
+            return paraphrases_main(args.paraphrases or None, as_json=args.json, verbose=args.verbose)
         from repl.study import main as study_main
 
         return study_main(as_json=args.json, verbose=args.verbose)

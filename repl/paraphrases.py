@@ -4,10 +4,12 @@ from __future__ import annotations
 
 import json
 import re
+import sys
 import tomllib
 from collections import Counter
 from dataclasses import dataclass
 from importlib import resources
+from pathlib import Path
 from typing import Any, Union
 
 from rich.table import Table
@@ -22,7 +24,8 @@ from sim2d import list_worlds
 CATEGORIES = ("request", "editing term", "contrast", "synonym", "number", "fragment", "no editing term", "typo",
               "sequence")
 UNTIL_LIMIT = 60.0  # simulated seconds an "until ..." delay may wait before the next utterance is said anyway
-_KEYS = {"source", "world", "category", "say", "delays", "answer", "facts", "actions", "started", "finished"}
+_KEYS = {"source", "world", "category", "say", "delays", "answer", "facts", "actions", "started", "finished",
+         "persona", "says", "never_says"}
 _FACT = re.compile(r"^(not\s+)?\(\s*([a-z][a-z0-9_-]*)((?:\s+[a-z0-9_-]+)*)\s*\)$")
 _UNTIL = re.compile(r"^until\s+(idle|doing|done)(?:\s+(\S.*))?$")
 _SOURCE = re.compile(r"^(blocks|tools|moves|scenario) ([0-9]+)$")
@@ -44,12 +47,15 @@ class Item:
     actions: tuple[str, ...] | None  # every action started, in order
     started: tuple[str, ...]  # actions that must be among those started, in order
     finished: tuple[str, ...] | None  # every action that finished, in order
+    persona: str | None = None  # who says it (a set written blind in personas is tallied by them)
+    says: tuple[str, ...] = ()  # each must be in some reply (case aside): an answer to a question, a named refusal
+    never_says: tuple[str, ...] = ()  # none may be in any reply: "OK." where nothing is taken
 
     @property
     def group(self) -> str:
         """The study task (as `doinstead study` names it) or the scenario the item rephrases."""
         if self.source is None:
-            return "negatives"
+            return "negatives" if self.table == "negative" else self.world
         m = _SOURCE.match(self.source)
         assert m is not None
         if m[1] == "scenario":
@@ -96,7 +102,7 @@ def _item(table: str, number: int, d: dict[str, Any]) -> Item:
     extra = set(d) - _KEYS
     if extra:
         raise ValueError(f"{where}: unknown key(s) {sorted(extra)}")
-    if table == "item":
+    if table == "item" and "source" in d:
         source = d.get("source")
         m = _SOURCE.match(source) if isinstance(source, str) else None
         if m is None or (m[1] == "scenario" and not 1 <= int(m[2]) <= 5):
@@ -107,6 +113,8 @@ def _item(table: str, number: int, d: dict[str, Any]) -> Item:
             raise ValueError(f"{where}: category must be one of {CATEGORIES}")
     elif "source" in d:
         raise ValueError(f"{where}: a negative rephrases nothing: no source")
+    elif table == "item" and not d.get("facts") and not d.get("says") and not d.get("answer"):
+        raise ValueError(f"{where}: an item without a source checks facts, says or answer")
     if not isinstance(d.get("category"), str) or not d["category"]:
         raise ValueError(f"{where}: no category")
     if d.get("world") not in list_worlds():
@@ -128,15 +136,22 @@ def _item(table: str, number: int, d: dict[str, Any]) -> Item:
     except ValueError as err:
         raise ValueError(f"{where}: {err}") from None
     lists = {}
+    for key in ("says", "never_says"):
+        v = d.get(key, [])
+        if not isinstance(v, list) or not all(isinstance(a, str) and a for a in v):
+            raise ValueError(f"{where}: {key} is a list of words a reply must (or must not) contain")
+    if d.get("persona") is not None and not isinstance(d["persona"], str):
+        raise ValueError(f"{where}: persona is a string")
     for key in ("actions", "started", "finished"):
         v = d.get(key)
         if v is not None and (not isinstance(v, list) or not all(isinstance(a, str) for a in v)):
             raise ValueError(f"{where}: {key} is a list of actions such as 'goTo(alpha_desk)'")
         lists[key] = None if v is None else tuple(v)
-    if answer is None and not facts and lists["actions"] is None and lists["finished"] is None:
-        raise ValueError(f"{where}: nothing to check: give answer, facts, actions or finished")
+    if answer is None and not facts and lists["actions"] is None and lists["finished"] is None and not d.get("says"):
+        raise ValueError(f"{where}: nothing to check: give answer, facts, actions, finished or says")
     return Item(table, number, d.get("source"), d["world"], d["category"], tuple(say), delays, answer, facts,
-                lists["actions"], lists["started"] or (), lists["finished"])
+                lists["actions"], lists["started"] or (), lists["finished"], d.get("persona"),
+                tuple(d.get("says", [])), tuple(d.get("never_says", [])))
 
 
 def _subsequence(wanted: tuple[str, ...], seen: list[str]) -> bool:
@@ -145,7 +160,7 @@ def _subsequence(wanted: tuple[str, ...], seen: list[str]) -> bool:
 
 
 def load(text: str | None = None) -> tuple[list[Item], list[Item]]:
-    """The paraphrase items and the negatives of repl/paraphrases.toml (or of `text`)."""
+    """The paraphrase items and the negatives of repl/paraphrases.toml (or of `text`, another set's file)."""
     if text is None:
         text = resources.files("repl").joinpath("paraphrases.toml").read_text()
     data = tomllib.loads(text)
@@ -201,6 +216,13 @@ def check(item: Item) -> dict[str, Any]:
     finished = [e.text for e in s.log if e.kind == "finished"]
     if item.finished is not None and [norm_action(a) for a in finished] != [norm_action(a) for a in item.finished]:
         problems.append(f"finished {' → '.join(finished) or 'nothing'}")
+    said = [x for rs in replies for x in rs]
+    for words in item.says:
+        if not any(words.lower() in x.lower() for x in said):
+            problems.append(f"never said {words!r}")
+    for words in item.never_says:
+        if any(words in x for x in said):
+            problems.append(f"said {words!r}")
     if not s.idle():
         problems.append(f"still busy after {study.LIMIT:g}s")
     return _row(item, decision, problems, missed, replies, started)
@@ -210,7 +232,7 @@ def _row(item: Item, decision: str, problems: list[str], missed: list[str], repl
          started: list[str]) -> dict[str, Any]:
     return {
         "table": item.table, "number": item.number, "source": item.source, "group": item.group,
-        "world": item.world, "category": item.category, "say": list(item.say),
+        "world": item.world, "category": item.category, "persona": item.persona or "—", "say": list(item.say),
         "expected": {"answer": item.answer, "facts": [_fact_text(n, f) for n, f in item.facts],
                      "actions": None if item.actions is None else list(item.actions),
                      "started": list(item.started), "finished": None if item.finished is None else list(item.finished)},
@@ -237,12 +259,13 @@ def _pattern(reply: str) -> str:
     return re.sub(r"^(I don't know how to) \S+?\.$", r"\1 ….", reply)
 
 
-def run() -> dict[str, Any]:
-    items, negatives = load()
+def run(text: str | None = None) -> dict[str, Any]:
+    items, negatives = load(text)
     rows = [check(it) for it in items]
     neg_rows = [check(it) for it in negatives]
     categories = _tally(rows, "category")
     ordered = {c: categories[c] for c in CATEGORIES if c in categories}
+    ordered.update({c: v for c, v in sorted(categories.items()) if c not in ordered})
     groups = _tally(rows, "group")
     for name, g in groups.items():
         g["paper_humans"] = study.PAPER.get(name)
@@ -262,6 +285,7 @@ def run() -> dict[str, Any]:
         "categories": ordered,
         "groups": groups,
         "negative_categories": _tally(neg_rows, "category"),
+        "personas": _tally(rows + neg_rows, "persona"),
         "paraphrases": {"agree": agree, "items": len(rows), "agreement": agree / len(rows) if rows else 1.0},
         "negatives_summary": {"pass": neg_pass, "items": len(neg_rows),
                               "agreement": neg_pass / len(neg_rows) if neg_rows else 1.0},
@@ -272,8 +296,18 @@ def run() -> dict[str, Any]:
     }
 
 
-def main(as_json: bool = False, verbose: bool = False) -> int:
-    result = run()
+def main(path: str | None = None, as_json: bool = False, verbose: bool = False) -> int:
+    if path is not None:
+        try:
+            text = Path(path).read_text(encoding="utf-8")
+        except OSError as err:
+            print(f"doinstead study: cannot read {path}: {err.strerror or err}", file=sys.stderr)
+            return 2
+    try:
+        result = run(None if path is None else text)
+    except (ValueError, tomllib.TOMLDecodeError) as err:
+        print(f"doinstead study: {path or 'paraphrases.toml'}: {err}", file=sys.stderr)
+        return 2
     if as_json:
         print(json.dumps(result, indent=2, ensure_ascii=False))
     else:
@@ -286,6 +320,10 @@ def main(as_json: bool = False, verbose: bool = False) -> int:
         for name, g in result["groups"].items():
             paper = f"{g['paper_humans']:.2f}" if g["paper_humans"] is not None else "—"
             table.add_row(name, str(g["items"]), f"{g['agreement']:.2f}", paper)
+        if len(result["personas"]) > 1:
+            table.add_section()
+            for name, c in result["personas"].items():
+                table.add_row(f"persona: {name}", str(c["items"]), f"{c['agreement']:.2f}", "—")
         table.add_section()
         p, n, o = result["paraphrases"], result["negatives_summary"], result["overall"]
         table.add_row("paraphrases", str(p["items"]), f"{p['agreement']:.2f} ({p['agree']}/{p['items']})",

@@ -103,3 +103,17 @@ def test_cli_accepts_paraphrases():
     out = subprocess.run([sys.executable, "-m", "repl", "study", "--help"], capture_output=True, text=True, check=True)
     assert "--paraphrases" in out.stdout
     assert callable(paraphrases.main)
+
+
+def test_a_set_of_another_file_checks_what_the_robot_says_and_tallies_personas(tmp_path):
+    """A set written blind in personas: an item passes only when its replies hold what it expects."""
+    f = tmp_path / "set.toml"
+    f.write_text('[[item]]\nworld = "office"\ncategory = "question"\npersona = "nurse"\n'
+                 'say = ["go to the beta desk"]\nsays = ["no such words in any reply"]\n\n'
+                 '[[item]]\nworld = "office"\ncategory = "command"\npersona = "engineer"\n'
+                 'say = ["go to the beta desk"]\nfacts = ["(at robot beta_desk)"]\nnever_says = ["Sorry"]\n')
+    result = paraphrases.run(f.read_text())
+    assert [r["agrees"] for r in result["items"]] == [False, True]
+    assert result["items"][0]["problems"] == ["never said 'no such words in any reply'"]
+    assert result["personas"]["nurse"]["agree"] == 0 and result["personas"]["engineer"]["agree"] == 1
+    assert paraphrases.main(str(tmp_path / "missing.toml")) == 2
