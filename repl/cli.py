@@ -70,7 +70,7 @@ def _add_run_commands(sub: argparse._SubParsersAction) -> None:
     r.add_argument("--update", action="store_true", help="rewrite the < and + lines from the run")
     r.add_argument("--frames", metavar="DIR", default=None, help="write a PNG of the world after each step into DIR")
     r.add_argument("--gif", metavar="FILE", default=None, help="write an animated GIF of the run, captioned with what was said")
-    sub.add_parser("worlds", help="list the shipped worlds")
+    sub.add_parser("worlds", help="list the shipped worlds, each with its description and size")
     fz = sub.add_parser("fuzz", help="hostile and random input at random instants in every world, invariants checked")
     fz.add_argument("--n", type=int, default=1000, help="how many cases (default: 1000)")
     fz.add_argument("--seed", type=int, default=0, help="the random seed (default: 0)")
@@ -199,8 +199,22 @@ def _run_command(args: argparse.Namespace) -> int:
 
         return fuzz_main(args.n, args.seed)
     assert args.command == "worlds", args.command  # argparse allows no other
-    print("\n".join(list_worlds()))
+    print(worlds_table())
     return 0
+
+
+def worlds_table() -> str:
+    """Each shipped world: its name (what --world takes), its one-line description and its size."""
+    from sim2d import load_world_spec
+
+    rows = []
+    for name in list_worlds():
+        spec = load_world_spec(name)
+        counts = [(len(spec.places), "place"), (len(spec.objects), "thing"), (len(spec.meals), "meal")]
+        size = ", ".join(f"{n} {word}{'' if n == 1 else 's'}" for n, word in counts if n or word != "meal")
+        rows.append((name, spec.description.strip().rstrip("."), size))
+    width = max(len(r[0]) for r in rows)
+    return "\n".join(f"{n:<{width}}  {d} ({z})" for n, d, z in rows)
 
 
 def _run_repl(args: argparse.Namespace) -> int:

@@ -1,6 +1,7 @@
 """Meta-commands (':help', ':facts', ...) from one registry, so ':help' cannot drift from dispatch."""
 from __future__ import annotations
 
+import difflib
 from dataclasses import dataclass
 from typing import Callable
 
@@ -46,6 +47,9 @@ def dispatch(session: Session, line: str) -> object:
     name, _, rest = line[1:].strip().partition(" ")
     cmd = COMMANDS.get(name.lower())
     if cmd is None:
+        near = difflib.get_close_matches(name.lower(), COMMANDS, n=1, cutoff=0.6)
+        if near:
+            return f"Unknown command ':{name}'. Did you mean :{near[0]}? Type :help for the list."
         return f"Unknown command ':{name}'. Type :help for the list."
     return cmd.run(session, rest.strip())
 

@@ -10,12 +10,13 @@ DEFAULT_LIMIT = 120.0  # simulated seconds an `until` may wait before it fails
 MAX_WAIT = 3600.0  # simulated seconds a timed wait (or a transcript's `# limit:`) may ask for
 
 ACTION = re.compile(r"[A-Za-z_]\w*\s*\([^()#]*\)")
-_SECONDS = re.compile(r"(\d+(?:\.\d+)?|\.\d+)s")
-_UNTIL = re.compile(r"until\s+(?:(idle)|(doing|done)\s+(.*))")
+# "2s", and as people type it: "2", "2 s", "2 seconds" (issue 29: `:wait 2` was refused)
+_SECONDS = re.compile(r"(\d+(?:\.\d+)?|\.\d+)\s*(?:s|secs?|seconds?)?", re.IGNORECASE)
+_UNTIL = re.compile(r"(?:until\s+)?(idle)|until\s+(doing|done)\s+(.*)")
 
 
 class WaitError(ValueError):
-    """Words that are no wait ("2", "until forever"), or a wait too long; str() says which."""
+    """Words that are no wait ("soon", "until forever"), or a wait too long; str() says which."""
 
 
 class WaitTooLong(WaitError):

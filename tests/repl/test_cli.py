@@ -70,3 +70,12 @@ def test_a_reader_that_stops_reading_ends_the_run_quietly(tmp_path):
     proc.stdout.close()  # the reader leaves
     assert proc.wait(timeout=60) == 141
     assert "Traceback" not in proc.stderr.read()
+
+
+def test_worlds_lists_each_world_with_what_it_is_and_its_size():
+    out = doinstead("worlds")
+    assert out.returncode == 0 and out.stderr == ""
+    rows = {line.split()[0]: line for line in out.stdout.splitlines()}
+    assert set(rows) == {"blocks", "building", "kitchen", "map", "office", "tools"}
+    assert "Alpha" in rows["office"] and "(2 places, 2 things)" in rows["office"]
+    assert "3 meals" in rows["kitchen"] and "1 place," in rows["tools"]

@@ -232,3 +232,15 @@ def test_world_names_on_the_command_line_ignore_case() -> None:
     run = _run(["--plain", "--world", "KITCHEN"], ":world\n")
     assert "world kitchen:" in run.stdout and run.returncode == 0
     assert "no world named 'Nowhere'" in _run(["--plain", "--world", "Nowhere"], "").stderr
+
+
+@pytest.mark.parametrize("typed, meant", [(":hlep", ":help"), (":fcats", ":facts"), (":wrold", ":world"),
+                                          (":Plan_", ":plan")])
+def test_a_mistyped_meta_command_is_answered_with_the_one_meant(typed: str, meant: str) -> None:
+    s = Session("office")
+    reply = dispatch(s, typed)
+    assert f"Did you mean {meant}?" in str(reply) and s.idle()
+
+
+def test_a_meta_command_like_none_gets_no_guess() -> None:
+    assert "Did you mean" not in str(dispatch(Session("office"), ":xyzzyq"))

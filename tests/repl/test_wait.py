@@ -39,7 +39,10 @@ def test_the_wait_forms_of_a_transcript_are_the_forms_of_the_command() -> None:
     assert parse_wait("until idle") == Wait(until="idle")
     assert parse_wait("until done goTo( alpha_desk )") == Wait(until="done", action="goTo( alpha_desk )")
     assert parse_wait("until doing raiseArm()") == Wait(until="doing", action="raiseArm()")
-    for bad in ("2", "2 s", "until forever", "until done goTo", "until done", "soon"):
+    # as people type them: a bare number is seconds, "idle" is until idle
+    assert parse_wait("2") == parse_wait("2 s") == parse_wait("2 seconds") == Wait(seconds=2.0)
+    assert parse_wait("idle") == Wait(until="idle")
+    for bad in ("2 minutes", "-2", "until forever", "until done goTo", "until done", "soon"):
         with pytest.raises(WaitError):
             parse_wait(bad)
     with pytest.raises(WaitTooLong):
@@ -99,7 +102,7 @@ def test_a_wait_and_a_transcript_step_leave_the_robot_in_the_same_place(tmp_path
 
 @pytest.mark.parametrize("arg, reply", [
     ("", "Say :wait 2s, :wait until idle, or :wait until done (or doing) ACTION(ARGS)."),
-    ("2", "Not a wait: '2'. Say :wait 2s"),
+    ("soon", "Not a wait: 'soon'. Say :wait 2s"),
     ("until forever", "Not a wait: 'until forever'."),
     ("until done goTo", "Not a wait: 'until done goTo'."),
     ("5000s", "A wait of 5000s is longer than 3600s; wait in parts, or use :wait until idle."),
@@ -166,8 +169,8 @@ def test_in_the_repl_ctrl_c_stops_a_wait_and_the_session_goes_on(repl) -> None: 
     time.sleep(0.5)  # the prompt has gone: Ctrl-C now stops the wait, not a line being typed
     repl.sendcontrol("c")
     repl.expect(r"Stopped waiting until idle: Ctrl-C after [0-9.]+s \(now: running goTo\(beta_desk\)\)\.")
-    repl.sendline(":wait 2")
-    repl.expect("Not a wait: '2'.")
+    repl.sendline(":wait soon")
+    repl.expect("Not a wait: 'soon'.")
     repl.sendline(":wait until idle")
     repl.expect(r"Idle after")
     repl.sendline(":quit")
