@@ -40,6 +40,8 @@ def _parser() -> argparse.ArgumentParser:
                    help="run the world N times as fast as the wall clock (0.5: half as fast; default 1)")
     p.add_argument("--view", action=argparse.BooleanOptionalAction, default=None,
                    help="start with the live view on (:view on|off switches it)")
+    p.add_argument("--quiet", "-q", action="store_true",
+                   help="the robot's replies only, without the trace lines (goal, plan, started, done; :trace on|off)")
     p.add_argument("--config", type=Path, default=None, metavar="FILE",
                    help="the config file (default: config.toml in the user's config directory, or $DOINSTEAD_CONFIG)")
     _add_speech_options(p.add_argument_group("speech"))
@@ -226,6 +228,7 @@ def _run_repl(args: argparse.Namespace) -> int:
     if session is None:
         return 2
     plain = args.plain or not (sys.stdin.isatty() and sys.stdout.isatty())
+    session.show_trace = not args.quiet and config.trace is not False
     if args.say:
         from repl.speech.speak import start_saying
 

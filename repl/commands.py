@@ -89,6 +89,15 @@ def _where(session: Session, arg: str) -> str:
     return describe(session.world) + "\n" + ascii_map(session.world)
 
 
+@command("trace", "show or hide the trace lines (goal, plan, started, done) beside the replies (:trace on|off)")
+def _trace(session: Session, arg: str) -> str:
+    word = arg.strip().lower()
+    if word not in ("", "on", "off"):
+        return f"Say :trace on or :trace off, not {arg.strip()!r}."
+    session.show_trace = (not session.show_trace) if not word else word == "on"
+    return "Trace lines on." if session.show_trace else "Trace lines off: the robot's replies only (:trace on shows them)."
+
+
 @command("view", "show or hide the live view: the world from above, the plan beside it (:view on|off)")
 def _view(session: Session, arg: str) -> str:
     from repl.live_view import set_view

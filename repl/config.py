@@ -9,6 +9,7 @@ read, or a key that is wrong, is a warning naming file:line, and the REPL starts
     vosk_model = "~/models/vosk-model-small-en-us-0.15"
     history = "~/.doinstead_history"   # or false: keep no history
     view = true                # start with the live view on
+    trace = false              # replies only: no goal/plan/started/done lines (as --quiet; :trace on|off)
 """
 from __future__ import annotations
 
@@ -38,6 +39,7 @@ class Config:
     vosk_model: str | None = None
     history: Path | bool | None = None  # a file, False for none, None for the default file
     view: bool | None = None
+    trace: bool | None = None  # False: replies only (--quiet)
     path: Path | None = None  # the file read, if any
     warnings: list[str] = field(default_factory=list)  # "file:line: what is wrong"
     lines: dict[str, int] = field(default_factory=dict)  # key -> the line it is set on
@@ -128,8 +130,13 @@ def _set(config: Config, key: str, value: object, styles: frozenset[str]) -> Non
         if not isinstance(value, bool):
             raise ValueError("view must be true or false")
         config.view = value
+    elif key == "trace":
+        if not isinstance(value, bool):
+            raise ValueError("trace must be true or false (false: the robot's replies only)")
+        config.trace = value
     else:
-        raise ValueError(f"unknown key {key!r} (known: world, speed, colours, speech_engine, vosk_model, history, view)")
+        raise ValueError(f"unknown key {key!r} (known: world, speed, colours, speech_engine, vosk_model, history, view, "
+                         "trace)")
 
 
 def _string(key: str, value: object) -> str:

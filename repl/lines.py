@@ -30,7 +30,7 @@ class EventPrinter:
         log = self.session.log
         speaker = speaker_of(self.session)  # --say
         for e in log[self.seen :]:
-            shown = event_text(e)
+            shown = event_text(e) if e.kind == "reply" or self.session.show_trace else None
             if shown is not None:
                 emit(shown, self.color)
             if speaker is not None and e.kind == "reply":

@@ -60,6 +60,9 @@ class Session:
         self.discourse = Discourse()
         self.told: set[tuple[str, str]] = set()
         self.talk = Conversation()
+        # What the REPL shows besides the robot's replies: the trace lines (goal, plan, started, done, ...).
+        # --quiet, `trace = false` in the config and `:trace off` hide them; the log keeps them all the same.
+        self.show_trace = True
 
     @property
     def lexicon(self) -> Lexicon:

@@ -244,3 +244,28 @@ def test_a_mistyped_meta_command_is_answered_with_the_one_meant(typed: str, mean
 
 def test_a_meta_command_like_none_gets_no_guess() -> None:
     assert "Did you mean" not in str(dispatch(Session("office"), ":xyzzyq"))
+
+
+def test_quiet_shows_the_robots_replies_only_and_trace_on_brings_the_lines_back(tmp_path: Path) -> None:
+    said = "Go to the Beta desk.\nActually, go to the Alpha desk.\n:wait until idle\n:trace on\nGo to the Beta desk.\n"
+    out = _run(["--quiet", "--store", str(tmp_path / "s.json")], said)
+    assert out.returncode == 0, out.stderr
+    before, _, after = out.stdout.partition(":trace on")
+    assert before.count("robot: OK.") == 2 and "started" not in before and "halted" not in before
+    assert "started goTo(beta_desk)" in after and "done: go to the Beta desk" in after
+    # the config key does the same, and a flag-less run shows the trace as before
+    config = tmp_path / "config.toml"
+    config.write_text("trace = false\n")
+    quiet = _run(["--config", str(config), "--store", str(tmp_path / "s.json")], "Go to the Beta desk.\n")
+    assert quiet.returncode == 0 and "robot: OK." in quiet.stdout and "started" not in quiet.stdout
+    loud = _run(["--store", str(tmp_path / "s.json")], "Go to the Beta desk.\n")
+    assert "started goTo(beta_desk)" in loud.stdout
+
+
+def test_a_wrong_trace_setting_is_named_and_the_session_goes_on(tmp_path: Path) -> None:
+    config = tmp_path / "config.toml"
+    config.write_text('trace = "sometimes"\n')
+    out = _run(["--config", str(config), "--store", str(tmp_path / "s.json")], ":trace maybe\nGo to the Beta desk.\n")
+    assert out.returncode == 0
+    assert "config.toml:1: trace must be true or false" in out.stderr
+    assert "Say :trace on or :trace off, not 'maybe'." in out.stdout and "started goTo(beta_desk)" in out.stdout
