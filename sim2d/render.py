@@ -11,15 +11,15 @@ from .world_file import DOORWAY, PlaceSpec, WorldSpec
 
 
 def describe(world: World) -> str:
-    """One line, e.g. `robot (3.0, 3.0) 45°, at beta_desk; goTo(beta_desk) running`."""
-    x, y, h = world.robot_pose
+    """One line, e.g. `robot (3.0, 3.0) bearing 45° northeast, at beta_desk; goTo(beta_desk) running`."""
+    x, y, _ = world.robot_pose
     facts = world.facts()
     at = sorted(f[2] for f in facts if f[:2] == ("at", "robot"))
     held = sorted(f[2] for f in facts if f[:2] == ("holding", "robot"))
-    where = f"robot ({x:.1f}, {y:.1f}) {h:.0f}°, "
-    if world.spec.compass:  # people steer by the compass here: say the bearing the way they do
-        facing = world.facing()
-        where = f"robot ({x:.1f}, {y:.1f}) bearing {world.heading_degrees():.0f}°{' ' + facing if facing else ''}, "
+    # One way to say a heading in every world (issue 29: the office said "90°" for up, the building "bearing 0°
+    # north"): the compass bearing, north up as in every picture, and its word when it is near one.
+    facing = world.facing()
+    where = f"robot ({x:.1f}, {y:.1f}) bearing {world.heading_degrees():.0f}°{' ' + facing if facing else ''}, "
     parts = [where + (f"at {', '.join(at)}" if at else "at no place")]
     if held:
         parts.append(f"holding {', '.join(held)}")

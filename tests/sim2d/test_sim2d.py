@@ -170,7 +170,7 @@ def test_robot_cannot_drive_through_a_desk(tmp_path: Path) -> None:
 
 def test_render_describes_and_draws() -> None:
     world = World.from_name("office")
-    assert describe(world) == "robot (0.0, 0.0) 90°, at no place"
+    assert describe(world) == "robot (0.0, 0.0) bearing 0° north, at no place"
     world.start("goTo", ("beta_desk",))
     run(world)
     assert describe(world).startswith("robot (3.0, 3.2)")
