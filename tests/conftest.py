@@ -40,6 +40,10 @@ def pytest_collection_finish(session: pytest.Session) -> None:
 
     if session.config.option.collectonly or not any(item.nodeid.endswith(speech_decode.TEST) for item in session.items):
         return
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        # Under pytest-xdist every worker collects every test, so each would start its own decoder; and the
+        # workers already keep the cores busy. The word-error-rate test's worker decodes as the test runs.
+        return
     session.config.stash[speech_decode.BACKGROUND] = speech_decode.Background()
 
 
