@@ -7,8 +7,9 @@ from typing import Callable, Iterable, Mapping, Sequence, assert_never
 from nlu import topics as T
 from nlu.lexicon import Entity
 from planner.dialogue import Conversation, Scene
+from planner.help_examples import abilities, examples
 from planner.phrasing import answer as doing_or_where, describe
-from sim2d.catalog import TOOL_USES, small_number
+from sim2d.catalog import small_number
 
 def answer_question(topic: T.Topic, scene: Scene, talk: Conversation, entities: Sequence[Entity] = ()) -> str:
     """The answer to a question about `topic`, read off `scene` and `talk` (and the world's things, as nlu
@@ -143,21 +144,8 @@ def _how_many(topic: T.HowMany, scene: Scene) -> str:
 
 
 def _abilities(scene: Scene, entities: Sequence[Entity]) -> str:
-    """What this world lets the robot do, each with an example drawn from the world."""
-    name = _namer(scene.labels)
-    of = {t: sorted(e.symbol for e in entities if e.sem_type == t) for t in ("location", "object", "food", "tool", "meal")}
-    things = of["object"] + of["food"] + of["tool"]
-    said = [f"go to a place ({name(of['location'][0])})"] if of["location"] else []
-    said += [f"pick things up and put them down ({name(things[0])})"] if things else []
-    uses = sorted({a for e in entities for a in e.affords})
-    verbs = [u.verb for u in TOOL_USES if u.action in uses]
-    said += [f"{_listed(verbs, str, 'or')} things with a tool ({name(of['tool'][0])})"] if verbs and of["tool"] else []
-    said += [f"serve a meal ({name(of['meal'][0])})"] if of["meal"] else []
-    said += ["move by squares (\"move up two squares\")"] if scene.at.grid else []
-    said += ["turn and drive by distances and headings"] if any(f[:2] == ("facing", "robot") for f in scene.at.facts) else []
-    tail = " I know what you taught me too (\"what have I taught you?\")." if scene.taught else ""
-    return f"I can {_listed(said or ['listen'], str)}; correct me any time (\"actually, ...\") and teach me new " \
-        f"tasks (\"let me show you how to ...\").{tail} Type :help for more."
+    """What this world lets the robot do, each with a sentence drawn from the world (planner/help_examples.py)."""
+    return abilities(examples(scene, entities))
 
 
 def _why_stopped(scene: Scene, talk: Conversation) -> str:

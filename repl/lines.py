@@ -8,6 +8,7 @@ from prompt_toolkit import print_formatted_text
 from prompt_toolkit.formatted_text import ANSI
 from rich.text import Text
 
+from planner.help_examples import examples, pointer
 from repl.commands import Quit, dispatch
 from repl.guard import report
 from repl.session import Session
@@ -109,9 +110,8 @@ def asks_for_help(line: str) -> bool:
 
 
 def help_pointer(session: Session) -> Text:
-    place = next((e.label for e in session.entities if e.sem_type == "location"), None)
-    example = f" Or tell the robot what to do, e.g. 'Go to {place}.'" if place else ""
-    return Text(f"Type :help for the meta-commands (:where, :plan, :view on ...).{example}", style="dim")
+    """Typed "help": where the help is, and sentences to say made from the world loaded."""
+    return Text(pointer(examples(session.scene(), session.entities)), style="dim")
 
 
 def default_color() -> bool:

@@ -212,7 +212,7 @@ def test_help_typed_as_an_instruction_points_to_the_help_command(capsys: pytest.
     run_plain(s, ["help", "?", "Help!"])
     out = capsys.readouterr().out
     assert out.count("Type :help for the meta-commands") == 3
-    assert "Go to the Alpha desk" in out and not s.readings  # nothing was said to the robot
+    assert "'Go to the Beta desk.'" in out and not s.readings  # nothing was said to the robot
 
 
 def test_piped_output_is_not_wrapped() -> None:
