@@ -1,4 +1,4 @@
-"""The `doinstead` command: the REPL by default, `replay` for transcripts, `worlds` to list worlds."""
+"""The `doinstead` command: the REPL by default, `replay` for transcripts, `worlds` to list worlds, `help` for the guide."""
 from __future__ import annotations
 
 import argparse
@@ -73,6 +73,8 @@ def _add_run_commands(sub: argparse._SubParsersAction) -> None:
     r.add_argument("--frames", metavar="DIR", default=None, help="write a PNG of the world after each step into DIR")
     r.add_argument("--gif", metavar="FILE", default=None, help="write an animated GIF of the run, captioned with what was said")
     sub.add_parser("worlds", help="list the shipped worlds, each with its description and size")
+    h = sub.add_parser("help", help="the guide: every topic of the reference (doinstead help TOPIC; :help TOPIC in the REPL)")
+    h.add_argument("topic", nargs="?", default=None, help="a topic; none: the list")
     fz = sub.add_parser("fuzz", help="hostile and random input at random instants in every world, invariants checked")
     fz.add_argument("--n", type=int, default=1000, help="how many cases (default: 1000)")
     fz.add_argument("--seed", type=int, default=0, help="the random seed (default: 0)")
@@ -196,6 +198,10 @@ def _run_command(args: argparse.Namespace) -> int:
         return bench_speech_main(args.audio, vosk_model=args.bench_vosk_model or args.vosk_model,
                                  open_vocabulary=args.bench_open_vocabulary or args.open_vocabulary,
                                  voices=args.bench_voices, sets=args.bench_sets)
+    if args.command == "help":
+        from repl.guide import main as guide_main
+
+        return guide_main(args.topic)
     if args.command == "fuzz":
         from repl.fuzz import main as fuzz_main
 

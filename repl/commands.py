@@ -54,11 +54,17 @@ def dispatch(session: Session, line: str) -> object:
     return cmd.run(session, rest.strip())
 
 
-@command("help", "list the meta-commands")
-def _help(session: Session, arg: str) -> str:
+@command("help", "list the meta-commands; ':help TOPIC' shows a topic of the guide")
+def _help(session: Session, arg: str) -> object:
+    from repl import guide
+
+    if arg:
+        name = arg.strip().lower()
+        return guide.markdown(name) if name in guide.topics() else guide.unknown(arg.strip())
     lines = ["Type an instruction for the robot, e.g. 'Go to the Beta desk.' Meta-commands:"]
     lines += [f"  :{c.name:<8} {c.help}" for c in COMMANDS.values()]
     lines.append("  Ctrl-C clears the line, Ctrl-D leaves.")
+    lines.append(f"Topics of the guide (:help TOPIC): {', '.join(guide.topics())}.")
     return "\n".join(lines)
 
 
