@@ -31,10 +31,13 @@ def _title(name: str) -> str:
 
 
 def near(name: str) -> list[str]:
-    """The topics a mistyped name may have meant, closest first."""
+    """The topics a mistyped name may have meant, closest first: the one, when one is clearly closest."""
     said = name.strip().lower().lstrip(":")
-    starts = [t for t in topics() if t.startswith(said[:4])] if len(said) >= 3 else []
-    return list(dict.fromkeys(difflib.get_close_matches(said, list(topics()), n=3, cutoff=0.6) + starts))[:3]
+    close = difflib.get_close_matches(said, list(topics()), n=3, cutoff=0.6)
+    if close and difflib.SequenceMatcher(None, said, close[0]).ratio() >= 0.85:
+        return close[:1]
+    starts = [t for t in topics() if len(said) >= 3 and t.startswith(said[:3])]
+    return list(dict.fromkeys(close + starts))[:3]
 
 
 def text(name: str) -> str:
