@@ -49,7 +49,7 @@ class Item:
     finished: tuple[str, ...] | None  # every action that finished, in order
     persona: str | None = None  # who says it (a set written blind in personas is tallied by them)
     says: tuple[str, ...] = ()  # each must be in some reply (case aside): an answer to a question, a named refusal
-    never_says: tuple[str, ...] = ()  # none may be in any reply: "OK." where nothing is taken
+    never_says: tuple[str, ...] = ()  # none may be in a reply to the last utterance: "OK." where nothing is taken
 
     @property
     def group(self) -> str:
@@ -197,8 +197,14 @@ def _fact_text(negated: bool, fact: tuple[str, ...]) -> str:
 def check(item: Item) -> dict[str, Any]:
     """Run one item in a fresh world and compare the world afterwards with what it expects."""
     missed: list[str] = []
+    last = [0]  # where the log stood when the last utterance was said: never_says is about what it got
+
+    def wait(s: Session, i: int) -> None:
+        _delay(s, item.delays[i - 1], missed)
+        last[0] = len(s.log)
+
     try:
-        s, replies = study.converse(item.world, item.say, lambda s, i: _delay(s, item.delays[i - 1], missed))
+        s, replies = study.converse(item.world, item.say, wait)
     except Exception as err:  # a bug in the robot is this item's failure, not the end of the whole run
         return _row(item, "crash", [f"crashed: {type(err).__name__}: {err}".rstrip(": ")], missed, [], [])
     problems: list[str] = []
@@ -216,13 +222,15 @@ def check(item: Item) -> dict[str, Any]:
     finished = [e.text for e in s.log if e.kind == "finished"]
     if item.finished is not None and [norm_action(a) for a in finished] != [norm_action(a) for a in item.finished]:
         problems.append(f"finished {' → '.join(finished) or 'nothing'}")
-    said = [x for rs in replies for x in rs]
+    # what it said at any time, a picture's report as it is taken too; and what it said to the last utterance
+    said = [e.text for e in s.log if e.kind == "reply"]
+    said_last = [e.text for e in s.log[last[0]:] if e.kind == "reply"]
     for words in item.says:
         if not any(words.lower() in x.lower() for x in said):
             problems.append(f"never said {words!r}")
     for words in item.never_says:
-        if any(words in x for x in said):
-            problems.append(f"said {words!r}")
+        if any(words in x for x in said_last):
+            problems.append(f"said {words!r} to {item.say[-1]!r}")
     if not s.idle():
         problems.append(f"still busy after {study.LIMIT:g}s")
     return _row(item, decision, problems, missed, replies, started)
