@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import re
 
-from lemminflect import getLemma
 
 # Negative commands in other words: what follows is what not to do.
 _NOT_TO = re.compile(r"^(?:(?:no|oh|wait|actually|sorry)[, ]+)*(?:there is |there's |theres )?(?:no need to|you (?:do not|don't|dont) "
@@ -24,7 +23,11 @@ _THING_FROM = re.compile(r"^(?P<lead>(?:(?:no|sorry|actually|wait|i mean|i meant
 
 def _base(verb: str) -> str:
     """A verb's plain form: "going" is "go"."""
-    return getLemma(verb, upos="VERB")[0] if verb.endswith("ing") and len(verb) > 4 else verb
+    if not (verb.endswith("ing") and len(verb) > 4):
+        return verb
+    from lemminflect import getLemma  # its tables take 0.15 s to load: not before a gerund needs them
+
+    return getLemma(verb, upos="VERB")[0]
 
 
 def said_plainly(text: str, known: frozenset[str]) -> str | None:
