@@ -92,6 +92,9 @@ async def _tick(session: Session, printer: EventPrinter, worker: Worker | None =
             for item in waiting_speech(session):  # heard meanwhile: said once the plan is made, but a
                 worker.heard(item.text, item.confidence)  # stop or a sure correction stops it now
             continue
+        if worker is not None and (ended := worker.ended()):
+            printer.flush()  # the plan's lines first, then the end of the wait for them
+            emit(Text(ended, style="dim"), printer.color)
         try:
             began = time.monotonic()
             while owed >= session.dt and time.monotonic() - began < STEP_BUDGET:

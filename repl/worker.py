@@ -27,6 +27,7 @@ class Worker:
         self.line: str | None = None  # what is being said (understood and planned) now
         self.since = 0.0
         self._said = False
+        self._ended: float | None = None  # how long an announced plan took, until said
 
     @property
     def busy(self) -> bool:
@@ -47,6 +48,12 @@ class Worker:
             return None
         self._said = True
         return "planning … (a correction or “stop” stops it)"
+
+    def ended(self) -> str | None:
+        """Once, after a plan that was announced: the line that closes the announcement, so the "planning …"
+        above the prompt is not left standing as if it still went on."""
+        took, self._ended = self._ended, None
+        return None if took is None else f"planning done after {took:.1f} s"
 
     def typed(self, line: str) -> bool:
         """A line typed while busy: a correction, a stop or `:quit` stops the planning. Returns whether it did."""
@@ -74,4 +81,6 @@ class Worker:
         try:
             await asyncio.to_thread(saying)
         finally:
+            if self._said:
+                self._ended = time.monotonic() - self.since
             self.line = None

@@ -3,6 +3,8 @@ stopping it changes nothing the person would notice but the reply."""
 from __future__ import annotations
 
 import asyncio
+import re
+import threading
 import time
 
 import pytest
@@ -201,3 +203,26 @@ def test_a_stop_heard_always_stops_the_planning_and_a_correction_only_when_heard
         assert heard_interrupts(correction, 0.9, lexicon) and heard_interrupts(correction, None, lexicon)
         assert not heard_interrupts(correction, 0.2, lexicon), correction
     assert not heard_interrupts("go to the alpha desk", 0.95, lexicon)  # a new instruction waits its turn
+
+
+def test_a_long_plan_announced_above_the_prompt_is_closed_once_it_ends() -> None:
+    """The "planning …" line above the prompt must not stand as if it still went on: its end is said, once."""
+    worker = Worker(Session("office"))
+    release = threading.Event()
+
+    async def run() -> tuple[str | None, str | None]:
+        said = asyncio.create_task(worker.run("Go to the Beta desk.", lambda: release.wait(30)))
+        while not worker.busy:
+            await asyncio.sleep(0)
+        worker.since -= 1.0  # as if it had planned for a second: longer than SAY_AFTER, so announced
+        announced = worker.announce()
+        release.set()
+        await said
+        return announced, worker.ended()
+
+    announced, ended = asyncio.run(run())
+    assert announced == "planning … (a correction or “stop” stops it)"
+    assert ended is not None and re.fullmatch(r"planning done after [0-9]+\.[0-9] s", ended)
+    assert worker.ended() is None  # said once
+    asyncio.run(worker.run("Go to the Alpha desk.", lambda: None))  # quick: never announced, so nothing to close
+    assert worker.ended() is None
