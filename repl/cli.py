@@ -126,17 +126,10 @@ def _speed(text: str) -> float:
 
 
 def run() -> None:
-    """The `doinstead` command: main, then leave at once with its exit code. pymunk frees its bodies in the
-    interpreter's last garbage collection, after its callbacks are gone, and that crashed every exit (139, with
-    a screen of cffi warnings); what must last (the store, the history) is written as it changes, and output
-    is flushed here, so nothing is lost by not waiting for that collection."""
-    code = main()
-    for stream in (sys.stdout, sys.stderr):
-        try:
-            stream.flush()
-        except (OSError, ValueError):  # a reader gone, or a stream closed: nothing more can reach it
-            pass
-    os._exit(code)
+    """The `doinstead` command: main, and its exit code. pymunk's spaces are emptied at exit while its
+    callbacks still work (sim2d/space_lifetime.py), so the interpreter's last garbage collection, which
+    crashed every exit with 139 and a screen of cffi warnings, frees them cleanly."""
+    sys.exit(main())
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -6,6 +6,7 @@ import math
 
 import pymunk
 
+from .space_lifetime import new_space
 from .physics import ALL, CAT_DESK, CAT_OBJECT, CAT_WALL, EDGE, OBSTACLES
 from .world_file import WorldSpec
 
@@ -17,7 +18,7 @@ class Scene:
         self.spec = spec
         self.blocks: list[tuple[pymunk.Shape, str]] = []  # obstacles put in the way (a fault), with their names
         self.obstacle_names: dict[pymunk.Shape, str] = {}  # static shape -> how a failure names it
-        self.space = pymunk.Space()
+        self.space = new_space()  # emptied at exit, before pymunk's callbacks go
         self.space.gravity = (0, 0)
         self.space.damping = 0.8  # keeps 80% of velocity per second, so loose bodies settle
         self.space.iterations = 10

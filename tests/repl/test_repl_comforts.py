@@ -156,13 +156,13 @@ def test_ctrl_d_while_the_robot_moves_asks_once(term: Terminal) -> None:
     term.wait_for(r"The robot is still busy \(goTo\(beta_desk\)\)\. Press Ctrl-D again to leave")
     assert term.child.isalive()
     term.child.sendcontrol("d")
-    term.child.wait()
+    assert term.child.wait() == 0  # leaving is behaviour too: exit 0
     assert not term.child.isalive()
 
 
 def test_ctrl_d_when_the_robot_is_idle_leaves_at_once(term: Terminal) -> None:
     term.child.sendcontrol("d")
-    term.child.wait()
+    assert term.child.wait() == 0  # leaving is behaviour too: exit 0
     assert not term.child.isalive()
 
 
@@ -209,7 +209,7 @@ def test_completion_offers_what_fits_where_the_cursor_is() -> None:
 
 def test_help_typed_as_an_instruction_points_to_the_help_command(capsys: pytest.CaptureFixture[str]) -> None:
     s = Session("office")
-    run_plain(s, ["help", "?", "Help!"])
+    assert run_plain(s, ["help", "?", "Help!"]) == 0
     out = capsys.readouterr().out
     assert out.count("Type :help for the meta-commands") == 3
     assert "Go to the Alpha desk" in out and not s.readings  # nothing was said to the robot

@@ -41,6 +41,8 @@ def test_typed_instruction_is_acknowledged_and_the_robot_arrives(repl, tmp_path)
     repl.expect(r"\(at robot beta_desk\)")
     repl.sendline(":quit")
     repl.expect(pexpect.EOF)
+    repl.close()  # leaving is behaviour too: exit 0, no signal
+    assert (repl.exitstatus, repl.signalstatus) == (0, None)
     assert "Go to the Beta desk." in (tmp_path / "history").read_text()
 
 
@@ -67,6 +69,8 @@ def test_bad_input_and_ctrl_c_keep_the_session(repl):
     repl.expect("you>")  # Ctrl-D at the next prompt, as a person would press it
     repl.sendcontrol("d")
     repl.expect(pexpect.EOF)
+    repl.close()  # leaving is behaviour too: exit 0, no signal
+    assert (repl.exitstatus, repl.signalstatus) == (0, None)
 
 
 def _office_with_a_gamma_desk(desks: int) -> str:

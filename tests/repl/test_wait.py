@@ -172,3 +172,5 @@ def test_in_the_repl_ctrl_c_stops_a_wait_and_the_session_goes_on(repl) -> None: 
     repl.expect(r"Idle after")
     repl.sendline(":quit")
     repl.expect(pexpect.EOF)
+    repl.close()  # leaving is behaviour too: exit 0, no signal
+    assert (repl.exitstatus, repl.signalstatus) == (0, None)

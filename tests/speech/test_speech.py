@@ -651,6 +651,8 @@ def test_in_the_terminal_heard_lines_are_marked_and_typing_goes_on(tmp_path: Pat
     repl.expect(r"halted goTo\(beta_desk\)")
     repl.sendline(":quit")
     repl.expect(pexpect.EOF)
+    repl.close()  # leaving is behaviour too: exit 0, no signal
+    assert (repl.exitstatus, repl.signalstatus) == (0, None)
 
 
 def test_bench_speech_prints_word_error_rate_and_real_time_factor(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
