@@ -36,6 +36,8 @@ def instruct(reading: Reading, said: list[Instruction], scene: Scene, talk: Conv
     order; a correction replaces the part it reaches. Replies "OK." when taken, or says why not."""
     part = reading.part if reading.part is not None and reading.part < len(talk.parts) else None
     corrected = talk.parts[part].task if part is not None and reading.corrects is not None else None
+    if corrected is None:
+        corrected = halted_task(scene, talk)
     notes: list[Command] = [Note(f"corrects {reading.corrects}")] if reading.corrects is not None else []
     planned, failed = _plan_parts(reading, said, scene, corrected, planner, notes)
     if failed is not None:
@@ -58,6 +60,13 @@ def instruct(reading: Reading, said: list[Instruction], scene: Scene, talk: Conv
                    else Submit(found, description, ins0))
     out.append(Record(part if corrected is not None and part is not None else 0))
     return Acted(True, tuple(out))
+
+
+def halted_task(scene: Scene, talk: Conversation) -> Task | None:
+    """The task the robot halted to ask "What should I do instead?" about, when it still waits: whatever is
+    said next is the answer and takes its place. Queued behind it instead, it would wait for a "go on" that the
+    person, having answered, never thinks to say: the robot would stand still without a word."""
+    return scene.current if talk.halted and scene.paused and scene.current is not None else None
 
 
 def _said_back(ins: Instruction) -> bool:
