@@ -23,7 +23,7 @@ FORBIDDEN: dict[str, frozenset[str]] = {
 # so they stay usable, and testable, without pymunk and a world.
 ONLY: dict[str, dict[str, frozenset[str]]] = {
     "nlu": {"sim2d": frozenset({"sim2d.catalog"})},
-    "planner": {"sim2d": frozenset({"sim2d.catalog"})},
+    "planner": {"sim2d": frozenset({"sim2d.catalog", "sim2d.files"})},  # files: the one bounded reader
 }
 
 

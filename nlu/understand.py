@@ -25,6 +25,7 @@ from nlu.lexicon import SKIPPED_KINDS, Entity, Lexicon, Token
 from nlu.parser import parse
 from nlu.reference import resolve
 from nlu.repair import MAX_WORDS, repair
+from nlu.too_long import MAX_CHARS, too_long
 from nlu.semantics import (
     Again, Arg, AskLessons, Cancel, Cannot, DefineMeal, EditLesson, EditScript, Forget, Fragment, Halt, Instruct,
     Instruction, Negate, Problem, Question, Reading, Resume, Sequence, Social, Stop, SwapFoods, TaskUtterance, Teach, TeachEnd,
@@ -39,6 +40,8 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
     """Read one utterance; the Reading keeps every stage for `:why`. A clause that adds no step ("..., because
     the patient is waiting") is left out when the line reads whole without it."""
     ctx = ctx or Context()
+    if (reply := too_long(text)) is not None:  # counted, not read: a megabyte pasted is answered at once
+        return Reading(said=text[:MAX_CHARS], problem=Problem(reply))
     return read_around_asides(text, lexicon, ctx, lambda plain: _understand(plain, lexicon, ctx)) \
         or _understand(text, lexicon, ctx)
 

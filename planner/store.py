@@ -145,6 +145,9 @@ def _listing(notes: list[str]) -> str:
 
 # -- writing ---------------------------------------------------------------------------------------
 def _write(path: Path, payload: str) -> None:
+    # A store that is a symlink (kept in a dotfiles folder, say) is written through: the file it names is
+    # replaced, never the link, which a rename onto the link's own path would swap for a regular file.
+    path = Path(os.path.realpath(path))
     # the writer's pid is in the name, so a later open can tell an abandoned file from one being written
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.{os.getpid()}.", suffix=".tmp", dir=path.parent)
     try:

@@ -12,6 +12,7 @@ from pathlib import Path
 
 from planner.scripts import Script, ScriptError, parse_scripts
 from sim2d.catalog import MOTION_PRIMITIVES
+from sim2d.files import Refused, TooBig, read_bytes
 
 VERSION = 1
 MAX_BYTES = 64 * 1024 * 1024  # far beyond what teaching makes (8 MB is 60,000 scripts); bigger is not a store
@@ -66,41 +67,23 @@ def _read(path: Path, base: Contents | None) -> Contents:
     """The store at path: empty if there is none. Raises Unusable for a file that is not a store it can
     read, StoreError for what is not a file or cannot be reached."""
     try:
-        # O_NONBLOCK: a named pipe put there opens at once (and is refused below), it does not wait for a writer
-        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | os.O_CLOEXEC)
+        raw = read_bytes(path, MAX_BYTES)  # non-blocking and bounded: a named pipe put there is refused at once
     except FileNotFoundError:
         return Contents()
+    except TooBig as err:
+        raise Unusable(f"it {err}") from None
+    except Refused as err:
+        raise StoreError(f"the store {path} {err}") from None
     except OSError as err:
         try:
             regular = stat.S_ISREG(os.stat(path).st_mode)
         except OSError:  # the folder cannot be searched, or a part of the path is not a folder
             raise StoreError(f"the store {path} cannot be opened ({err.strerror})") from None
-        if regular:  # a file it may not read, in a folder it may change
+        if regular:  # a file it may not read (or that fails as read, EIO), in a folder it may change
             raise Unusable(err.strerror) from None
         raise StoreError(f"the store {path} cannot be opened ({err.strerror})") from None
     try:
-        st = os.fstat(fd)
-        if not stat.S_ISREG(st.st_mode):
-            raise StoreError(f"the store {path} is {_kind(st.st_mode)}, not a file")
-        if st.st_size > MAX_BYTES:
-            raise Unusable(f"it is {st.st_size / 2**20:.0f} MB, and a store is at most {MAX_BYTES // 2**20} MB")
-        chunks: list[bytes] = []
-        size = 0
-        while True:
-            try:
-                chunk = os.read(fd, 1 << 20)
-            except OSError as err:  # EIO, say
-                raise Unusable(err.strerror) from None
-            if not chunk:
-                break
-            chunks.append(chunk)
-            size += len(chunk)
-            if size > MAX_BYTES:  # it grew while being read
-                raise Unusable(f"it is over {MAX_BYTES // 2**20} MB, and a store is at most that")
-    finally:
-        os.close(fd)
-    try:
-        data = json.loads(b"".join(chunks).decode("utf-8"))
+        data = json.loads(raw.decode("utf-8"))
     except UnicodeDecodeError:
         raise Unusable("it is not text") from None
     except RecursionError:
@@ -228,18 +211,6 @@ def _show(value: object) -> str:
 
 def _short(text: str) -> str:
     return text if len(text) <= 40 else text[:37] + "..."
-
-
-def _kind(mode: int) -> str:
-    if stat.S_ISDIR(mode):
-        return "a directory"
-    if stat.S_ISFIFO(mode):
-        return "a named pipe"
-    if stat.S_ISCHR(mode) or stat.S_ISBLK(mode):
-        return "a device"
-    if stat.S_ISSOCK(mode):
-        return "a socket"
-    return "not a regular file"
 
 
 def aside_name(path: Path) -> Path:

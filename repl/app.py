@@ -12,7 +12,6 @@ from prompt_toolkit import PromptSession
 from prompt_toolkit.application import get_app_or_none
 from prompt_toolkit.auto_suggest import AutoSuggestFromHistory
 from prompt_toolkit.formatted_text import ANSI
-from prompt_toolkit.history import FileHistory, History, InMemoryHistory
 from prompt_toolkit.output import ColorDepth
 from prompt_toolkit.patch_stdout import patch_stdout
 from prompt_toolkit.styles import Style
@@ -23,6 +22,7 @@ from nlu.parser import build_in_background
 from repl.commands import COMMANDS, Quit
 from repl.completion import LiveCompleter
 from repl.guard import report
+from repl.history_file import history_at
 # The handling of one line, shared with piped input (repl/lines.py); imported from here by the REPL's users too.
 from repl.lines import (  # noqa: F401
     EventPrinter, asks_for_help, default_color, emit, feed_speech, handle, run_plain, say_heard, say_heard_in)
@@ -35,18 +35,6 @@ from repl.worker import Worker
 from sim2d.render import describe
 
 TICK = 1 / 30  # how often the ticker wakes; the physics itself always steps at Session.dt
-
-
-def history_at(path: Path | None) -> History:
-    if path is None:
-        return InMemoryHistory()
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.touch()
-        return FileHistory(str(path))
-    except OSError as err:
-        print(f"doinstead: history not kept ({err})", file=sys.stderr)
-        return InMemoryHistory()
 
 
 STEP_BUDGET = TICK / 2  # wall seconds a tick may spend stepping: a fast --speed beyond the machine keeps the prompt quick

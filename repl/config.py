@@ -23,9 +23,11 @@ from rich.errors import StyleSyntaxError
 from rich.style import Style
 
 from repl.pace import parse_speed
+from sim2d.files import loads_toml, read_text, shown, why_unread
 
 ENV = "DOINSTEAD_CONFIG"
 ENGINES = ("pocketsphinx", "vosk")
+MAX_BYTES = 1 << 20  # a config file is a few lines; a megabyte is no config file
 
 
 @dataclass
@@ -60,15 +62,15 @@ def load_config(path: Path | None = None, styles: frozenset[str] = frozenset()) 
     path = path or config_path()
     config = Config()
     try:
-        text = path.read_text(encoding="utf-8")
+        text = read_text(path, MAX_BYTES)  # bounded and non-blocking: /dev/zero or a named pipe is refused at once
     except FileNotFoundError:
         return config
     except (OSError, UnicodeDecodeError) as err:
-        config.warnings.append(f"{path}: cannot be read ({err}); using the defaults")
+        config.warnings.append(f"{shown(path)}: {why_unread(path, err)}; using the defaults")
         return config
     config.path = path
     try:
-        data = tomllib.loads(text)
+        data = loads_toml(text)  # nesting bounded: 3,000 brackets deep is a syntax error, not a RecursionError
     except tomllib.TOMLDecodeError as err:
         line = re.search(r"at line (\d+)", str(err))
         where = f"{path}:{line.group(1)}" if line else str(path)

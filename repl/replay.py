@@ -15,6 +15,7 @@ from repl.guard import report
 from repl.session import Session
 from repl.waiting import Wait, advance
 from sim2d import WorldError
+from sim2d.files import read_text, shown, why_unread
 from repl.transcript import (
     Line,
     Step,
@@ -43,6 +44,9 @@ class ReplayResult:
     updated: bool = False  # update=True rewrote the file
 
 
+MAX_TRANSCRIPT_BYTES = 8 << 20  # the longest shipped transcript is a few KB
+
+
 def replay_file(
     path: str | Path, session_factory: Callable[..., Any] = Session, update: bool = False, watch: Any = None
 ) -> ReplayResult:
@@ -51,13 +55,13 @@ def replay_file(
     looks, so the result is the same with or without it."""
     path = str(path)
     try:
-        # newline="" keeps \r\n so a passing run can reproduce the file byte for byte.
-        with open(path, encoding="utf-8", newline="") as f:
-            expected = f.read()
+        # bytes decoded as they are keep \r\n, so a passing run can reproduce the file byte for byte; bounded
+        # and non-blocking, so a named pipe or /dev/zero given as a transcript is refused at once
+        expected = read_text(path, MAX_TRANSCRIPT_BYTES)
     except FileNotFoundError:
         raise TranscriptError(path, None, "no such file") from None
     except (OSError, UnicodeDecodeError) as e:
-        raise TranscriptError(path, None, f"cannot read: {e}") from None
+        raise TranscriptError(path, None, why_unread(path, e)) from None
     transcript = parse(expected, path)
     with tempfile.TemporaryDirectory(prefix="doinstead-replay-") as folder:
         return _replay(transcript, expected, session_factory, update, watch, folder)
@@ -71,7 +75,7 @@ def _replay(transcript: Transcript, expected: str, session_factory: Callable[...
         session = session_factory(world=transcript.world_source(), seed=transcript.seed, **store)
     except WorldError as e:  # says what is wrong with the world; any other error is a bug, for the guard
         # A world file's own FILE:LINE comes after the header's, so both lines are there to open.
-        raise TranscriptError(path, transcript.world_line, f"cannot open world {transcript.world!r}: {e}") from e
+        raise TranscriptError(path, transcript.world_line, f"cannot open world {shown(transcript.world)!r}: {e}") from e
     _check_vocabulary(transcript, session)
     run = _Run(transcript, session, update, watch)
     if watch is not None:

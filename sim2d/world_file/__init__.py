@@ -10,6 +10,7 @@ from importlib.resources.abc import Traversable
 from pathlib import Path
 from typing import Any
 
+from ..files import loads_toml, read_text, shown, why_unread
 from .bodies import Bodies
 from .checks import BOUNDS_MARGIN, check_possible
 from .names import check_object_labels, read_meals, read_synonyms
@@ -21,7 +22,7 @@ from .shapes import ROBOT_RADIUS
 from .spec import (
     DOORWAY, ConveyorSpec, MealSpec, ObjectSpec, PlaceSpec, RobotSpec, WallSpec, WorldSpec, ZoneSpec,
 )
-from .table import LIMIT, Lines, Table, WorldError
+from .table import LIMIT, Lines, Table, WorldError, at_most
 
 __all__ = [
     "BOUNDS_MARGIN", "DOORWAY", "DOOR_CLEAR", "DOOR_ON_LINE", "LIMIT", "OBJECT_TYPES", "ROBOT_RADIUS", "SIZE_WORDS",
@@ -30,6 +31,7 @@ __all__ = [
 ]
 
 _WORLDS_DIR = "worlds"
+MAX_WORLD_BYTES = 1 << 20  # the shipped worlds are under 20 KB; a world file is at most a megabyte
 
 
 def _shipped() -> Traversable:
@@ -45,17 +47,16 @@ def load_world_spec(name_or_path: str | os.PathLike[str]) -> WorldSpec:
     """Load a shipped world by bare name ("office") or any world file by path."""
     s = os.fspath(name_or_path)
     if isinstance(name_or_path, os.PathLike) or os.sep in s or "/" in s or s.endswith(".toml"):
-        path = Path(s)
-        if not path.is_file():
-            raise WorldError("no such file", file=s)
-        try:
-            text = path.read_text(encoding="utf-8")
+        try:  # bounded and non-blocking: a named pipe, a device or a directory is refused at once, with a word
+            text = read_text(s, MAX_WORLD_BYTES)
+        except FileNotFoundError:
+            raise WorldError("no such file", file=shown(s)) from None
         except (OSError, UnicodeDecodeError) as e:  # unreadable, or not text: said, not a traceback
-            raise WorldError(f"cannot read: {e}", file=s) from None
+            raise WorldError(why_unread(s, e), file=shown(s)) from None
         return parse_world(text, s)
+    if s.lower() not in list_worlds():  # looked up among the names, never as a path: 5,000 characters is no name
+        raise WorldError(f"no world named {shown(s)!r} (known: {', '.join(list_worlds())})")
     res = _shipped().joinpath(f"{s.lower()}.toml")  # "Office" is the office: a shipped name ignores case
-    if not res.is_file():
-        raise WorldError(f"no world named {s!r} (known: {', '.join(list_worlds())})")
     return parse_world(res.read_text(encoding="utf-8"), str(res))
 
 
@@ -63,7 +64,7 @@ def load_world_spec(name_or_path: str | os.PathLike[str]) -> WorldSpec:
 
 def _toml(text: str, file: str) -> dict[str, Any]:
     try:
-        return tomllib.loads(text)
+        return loads_toml(text)  # nesting bounded: tomllib recurses a level at a time
     except tomllib.TOMLDecodeError as e:
         msg = str(e)
         m = re.search(r"line (\d+)", msg)
@@ -84,17 +85,17 @@ def parse_world(text: str, file: str = "<world>") -> WorldSpec:
     compass = top.get("compass", bool, default=False, desc="true or false")
     robot, rt = read_robot(top, file, lines)
     conveyor, ct = read_conveyor(top.get("conveyor", dict, default=None), file, lines)
-    walls, wall_tables = read_walls(top.get("wall", list, default=[], desc="an array of [[wall]] tables"), file, lines)
+    walls, wall_tables = read_walls(at_most(top, "wall", top.get("wall", list, default=[], desc="an array of [[wall]] tables")), file, lines)
     bounds, bt = read_bounds(top.get("bounds", dict, default=None), file, lines)
     seen: dict[str, str] = {}  # one namespace for places, objects and meals
-    place_rows = read_places(top.get("place", list, default=[], desc="an array of [[place]] tables"), seen,
+    place_rows = read_places(at_most(top, "place", top.get("place", list, default=[], desc="an array of [[place]] tables")), seen,
                              conveyor, walls, file, lines)
     places = [p for p, _, _ in place_rows]
-    object_rows = read_objects(top.get("object", list, default=[], desc="an array of [[object]] tables"), seen,
+    object_rows = read_objects(at_most(top, "object", top.get("object", list, default=[], desc="an array of [[object]] tables")), seen,
                                places, file, lines)
     objects = [o for o, _ in object_rows]
     check_object_labels(places, objects, [t for _, t in object_rows])
-    meals = read_meals(top.get("meal", list, default=[], desc="an array of [[meal]] tables"), seen, file, lines)
+    meals = read_meals(at_most(top, "meal", top.get("meal", list, default=[], desc="an array of [[meal]] tables")), seen, file, lines)
     synonyms = read_synonyms(top.get("synonyms", dict, default=None), places, objects, file, lines)
     bodies = Bodies(robot, rt, place_rows, object_rows, list(zip(walls, wall_tables)),
                     (conveyor, ct) if conveyor is not None and ct is not None else None)

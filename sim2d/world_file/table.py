@@ -8,6 +8,8 @@ from typing import Any, NoReturn
 
 # Every number in a file is finite, and all but a heading lie within LIMIT of 0 (metres, for lengths).
 LIMIT = 1e4
+SMALLEST = 1e-3  # ... and none but 0 is nearer to it than this (a millimetre: a block 1e-300 across has no mass)
+MOST = 500  # places, objects, walls or meals in one world: a world of 10^6 objects is refused, not built for ever
 
 
 class WorldError(Exception):
@@ -115,8 +117,10 @@ class Table:
             # TOML allows inf and nan, and integers too large for a float; none describes a place
             if isinstance(number, float) and not math.isfinite(number):
                 self.fail(f"{self.what}: {key!r} must be a finite number, not {as_written(number)}", key)
-            if bounded and abs(number) > LIMIT:
+            if bounded and abs(number) > LIMIT or abs(number) > 1e300:  # 1e300: beyond a float, or any length
                 self.fail(f"{self.what}: {key!r} must be between {-LIMIT:g} and {LIMIT:g}, not {as_written(number)}", key)
+            if number != 0 and abs(number) < SMALLEST:  # 1e-320: a length no body can have, and 1/x overflows
+                self.fail(f"{self.what}: {key!r} must be 0 or at least {SMALLEST:g} away from 0, not {as_written(number)}", key)
             return float(number)
         return value
 
@@ -166,8 +170,17 @@ class Table:
 
 
 def as_written(value: Any) -> str:
-    """A value as it was written in TOML, for messages."""
-    return str(value).lower() if isinstance(value, bool) else repr(value)
+    """A value as it was written in TOML, for messages (a number of 400 digits cut short)."""
+    text = str(value).lower() if isinstance(value, bool) else repr(value)
+    return text if len(text) <= 40 else f"{text[:20]}...({len(text)} characters)"
+
+
+def at_most(table: Table, key: str, items: list[Any], most: int = MOST) -> list[Any]:
+    """An array of tables ([[object]] ...) of at most `most`; more fails at the first one too many."""
+    if len(items) > most:
+        raise WorldError(f"more than {most} [[{key}]] tables; a world has at most {most}", file=table.file,
+                         line=table.lines.header(key, most))
+    return items
 
 
 def _kind_name(kind: type | tuple[type, ...]) -> str:
