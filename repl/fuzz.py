@@ -22,6 +22,7 @@ from pathlib import Path
 from typing import Callable
 
 from repl.commands import COMMANDS, Quit, dispatch
+from repl.fuzz_cases import HOSTILE_KINDS, hostile_cases
 from repl.sentences import Sentences
 from repl.session import Session
 from repl.transcript import TranscriptError, parse
@@ -93,10 +94,11 @@ class _Fuzz:
         if self.rnd.random() < 0.02:
             self.session = self._new_session()  # a fresh world now and then, so every world is visited
         self.said = ""  # what this case said or ran, for a finding
-        kind = self.rnd.choices(["grammar", "salad", "hostile", "command", "fault", "file"], [40, 20, 15, 10, 10, 5])[0]
+        kind = self.rnd.choices(["grammar", "salad", "hostile", "command", "fault", "file", *HOSTILE_KINDS],
+                                [40, 20, 15, 10, 10, 5, *HOSTILE_KINDS.values()])[0]
         try:
             {"grammar": self._grammar, "salad": self._salad, "hostile": self._hostile, "command": self._command,
-             "fault": self._fault, "file": self._file}[kind]()
+             "fault": self._fault, "file": self._file, **hostile_cases(self)}[kind]()
         except Quit:
             pass
         except Exception as err:

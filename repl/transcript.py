@@ -21,6 +21,7 @@ _LIMIT = re.compile(r"(\d+(?:\.\d+)?)s")
 _WORLD = re.compile(r"[A-Za-z0-9_\-]+")  # a shipped world's name
 _WORLD_FILE = re.compile(r"[^\x00-\x1f#]*[^\x00-\x1f#/\\]\.toml")  # or a world file: "shop.toml", "../worlds/shop.toml"
 _STORE = re.compile(r"[^\x00-\x1f#]*[^\x00-\x1f#/\\]\.json")  # a store file beside the transcript: "old.json"
+_HEARD_LIKE = re.compile(r"\(\s*heard\b", re.I)  # what starts like a heard-line
 _HEARD = re.compile(r"\(heard\s+(0(?:\.\d+)?|1(?:\.0+)?|\.\d+)\)\s*(.*)")
 
 STEP_KINDS = ("say", "wait", "until", "fault")
@@ -151,7 +152,12 @@ def _parse_line(path: str, number: int, raw: str, eol: str) -> Line:
         return mk("header", text=m.group(1) + ":" + m.group(2)) if m else mk("comment")
     if prefix == ">":
         if m := _HEARD.match(rest):  # heard, not typed: what was heard passes the confirmation first
+            if not m.group(2).strip():
+                raise TranscriptError(path, number, "a `(heard N)` line needs the words heard after it")
             return mk("say", text=m.group(2).strip(), confidence=float(m.group(1)))
+        if _HEARD_LIKE.match(rest):  # "(heard 1.5)", "(heard)": meant as heard, but no confidence from 0 to 1
+            raise TranscriptError(path, number, "bad `(heard N)`: N is the confidence, a number from 0 to 1, "
+                                                "as in `> (heard 0.42) go to the Beta desk`")
         return mk("say", text=rest)
     if prefix == "<":
         return mk("reply", text=rest)

@@ -114,7 +114,12 @@ def loads_toml(text: str, most: int = MAX_TOML_DEPTH) -> dict[str, Any]:
     deep = toml_depth(text, most)
     if deep is not None:
         raise tomllib.TOMLDecodeError(f"nested more than {most} deep (at line {deep[0]}, column {deep[1]})")
-    return tomllib.loads(text)
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError:
+        raise
+    except ValueError as err:  # an integer of more than 4,300 digits: Python will not convert it
+        raise tomllib.TOMLDecodeError(f"a number too long to read ({str(err).split(':')[0]})") from None
 
 
 def _size(n: int) -> str:

@@ -133,3 +133,22 @@ def test_normalisation() -> None:
     assert norm_reply("Done...") == "done"
     assert norm_reply("Hmm?") != norm_reply("Hmm, no")
     assert norm_action("retrieveFrom( block , alpha_desk )") == norm_action("retrievefrom(block,alpha_desk)")
+
+
+# -- a heard-line that is not one is refused at its line (issue 27) ----------------------------------------
+import pytest as _pytest  # noqa: E402
+
+from repl.transcript import TranscriptError as _TE, parse as _parse  # noqa: E402
+
+
+@_pytest.mark.parametrize("line", ["> (heard 1.5) go to the beta desk", "> (heard -0.2) stop", "> (heard) hello",
+                                   "> (heard abc) go", "> (heard 0.5 go to the beta desk", "> (Heard 2) yes",
+                                   "> (heard 0.9)", "> (heard nan) go"])
+def test_a_bad_heard_line_is_refused_at_its_line(line):
+    with _pytest.raises(_TE, match=r"t:3: .*heard"):
+        _parse(f"# world: office\n# a comment\n{line}\n", "t")
+
+
+def test_good_heard_lines_still_read():
+    t = _parse("# world: office\n> (heard 0.42) go to the beta desk\n> (heard 1) yes\n> (heard .9) no\n", "t")
+    assert [s.line.confidence for s in t.steps] == [0.42, 1.0, 0.9]
