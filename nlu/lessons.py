@@ -318,7 +318,7 @@ def new_verb(tokens: list[Token], lexicon: Lexicon, ctx: Context) -> Instruction
         starts = sorted({*starts, 2})  # a particle that is no place's: "drop off the red block at the desk"
     for k in (*starts, len(tokens)):
         name = tokens[:k]
-        if all(t.kind.startswith("V_") or t.kind in ("UP", "DOWN") for t in name) and not (
+        if all(t.kind.startswith("V_") or t.kind in ("UP", "DOWN") for t in name) and _built_in(name, lexicon) and not (
                 len(name) == 1 and name[0].kind in _ON_MEALS and k < len(tokens) and tokens[k].kind != "NOUN"):
             continue  # "set" alone is putting down; "pick up" picking up
         args = _things([t for t in tokens[k:] if t.kind not in SKIPPED_KINDS], lexicon, ctx)
@@ -327,6 +327,15 @@ def new_verb(tokens: list[Token], lexicon: Lexicon, ctx: Context) -> Instruction
         words = [w for t in name for w in ((t.said or t.text).lower() if t.kind == "UNKNOWN" else t.text).split()]
         return Instruction(action_name(words), args, verb=" ".join(words))
     return None
+
+
+def _built_in(name: list[Token], lexicon: Lexicon) -> bool:
+    """Whether a verb and its particle are one the robot has, taught or built in ("pick up", "set down"): a
+    taught or built-in verb with a particle its grammar does not take is a new name's start ("tidy up" when
+    "tidy" is taught, "set up the desk")."""
+    if len(name) == 1:
+        return True
+    return isinstance(parse("", [*name, Token("SOMETHING", "something")], lexicon), Instruct)
 
 
 def _things(rest: list[Token], lexicon: Lexicon, ctx: Context) -> tuple | None:  # type: ignore[type-arg]

@@ -179,9 +179,16 @@ def as_taught(words: list[str], lexicon: Lexicon) -> list[str]:
             continue
         if len(p) == 1 and _particle(w[1:2]):  # "tidy up the desk" for "tidy"
             return [*head, *p, *w[2:]]
-        if len(p) == 2 and w[1:2] != p[1:]:  # "chill" for "chill out"
+        if len(p) == 2 and w[1:2] != p[1:] and not _built_in_verb(w[0], lexicon):  # "chill" for "chill out"
             return [*head, *p, *w[1:]]
     return [*head, *w]
+
+
+def _built_in_verb(word: str, lexicon: Lexicon) -> bool:
+    """A verb of the robot's own: said without the particle a lesson's name has ("put" for "put away"), it is
+    still its own verb."""
+    kind = lexicon.phrases.get((word,), "")
+    return kind.startswith("V_") and kind != W.TAUGHT_KIND
 
 
 def _light_use(words: list[str], phrases: list[list[str]]) -> list[str] | None:
