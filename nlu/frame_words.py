@@ -72,12 +72,13 @@ MORE_OPENINGS = {
     **{p: "define" for p in ("this is how we", "here's how we", "here is how we", "this is how i", "here's how i",
                              "heres how we", "so this is how you", "so here's how you", "this is the way to",
                              "this is the way you", "here's the way to")},
-    **{p: "teach" for p in ("now i teach you to", "i'll teach you how", "let me teach you how", "i teach you",
-                            "i will learn you how to", "i learn you how to", "i learn you to", "i'm teaching you to",
-                            "i'm teaching you how to", "i'm going to teach you", "we're going to learn how to",
+    **{p: "teach" for p in ("i'll teach you how", "let me teach you how",
+                            "i will learn you how to", "i'm going to teach you", "we're going to learn how to",
                             "we are going to learn how to", "we're going to learn to", "let's learn how to",
                             "let's learn to", "time to learn to", "you're going to learn to")},
-    **{p: "show" for p in ("let me show you how", "i'll show you how", "i'm going to show you", "i'm showing you how to",
+    # said in the present, the lesson is taught as it is done
+    **{p: "show" for p in ("now i teach you to", "i teach you", "i learn you how to", "i learn you to",
+                           "i'm teaching you to", "i'm teaching you how to", "let me show you how", "i'll show you how", "i'm going to show you", "i'm showing you how to",
                            "i will show you", "let's see if you can learn to", "i'll show ya", "lemme show you")},
 }
 # More endings that name the lesson, after which its name follows ("this is how we tidy up").

@@ -344,6 +344,9 @@ def _things(rest: list[Token], lexicon: Lexicon, ctx: Context) -> tuple | None: 
     not matter: the lesson is about the world as it was when it began."""
     if not rest:
         return ()
+    # "deliver one block": a count of one before a thing's words is its article
+    rest = [Token("DET", "a") if t.kind == "ONE" and rest[k + 1:k + 2] and rest[k + 1].kind in ("NOUN", "ADJ", "NAME")
+            else t for k, t in enumerate(rest)]
     said = parse("", [Token(W.TAUGHT_KIND, "?"), *rest], lexicon)
     return said.instruction.args if isinstance(said, Instruct) else None
 

@@ -49,9 +49,17 @@ def base_verb(word: str) -> str:
 def base_name(words: list[str]) -> list[str]:
     """A lesson's name said with an -ing form ("patrolling", "do the tidying", "checking the desks"): as a verb."""
     n = prefix(words, W.GERUND_FRAMES)
-    if n and len(words) > n and words[n].endswith("ing") and base_verb(words[n]) != words[n]:
+    if n and len(words) > n and words[n].endswith("ing") and base_verb(words[n]) != words[n] \
+            and not _names_a_noun(words[n:]):
         return [base_verb(words[n]), *words[n + 1:]]
     return [base_verb(words[0]), *words[1:]] if words else words
+
+
+def _names_a_noun(words: list[str]) -> bool:
+    """'the evening round', 'the morning walk', 'the building tour': an -ing word English has as a noun, said
+    before another noun, is that noun's modifier, no verb ("evening" is not "even")."""
+    return len(words) > 1 and "NOUN" in getAllLemmas(words[0]) and words[1] not in W.PARTICLES \
+        and words[1].isalpha() and "NOUN" in getAllLemmas(words[1])
 
 
 def _is_verb(words: list[str], lexicon: Lexicon) -> bool:

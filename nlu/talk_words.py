@@ -8,6 +8,7 @@ TALK_ACK = "Mm-hm."  # "OK." is a promise (a goal taken, a correction applied, a
 SMALL_TALK = (
     (("sorry", "excuse me", "oops", "my bad", "pardon", "apologies", "whoops"), "No problem."),
     (("thank you", "thanks", "cheers", "ta"), "You're welcome."),
+    (("good morning", "good afternoon", "good evening", "good day"), "Hello."),  # a greeting before "good" as praise
     (("well done", "good job", "great", "nice", "good", "perfect", "awesome", "excellent", "brilliant", "cool"),
      "Thank you."),
     (("hello", "hi", "hey", "good morning", "good afternoon", "good evening", "howdy"), "Hello."),

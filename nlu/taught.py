@@ -25,12 +25,17 @@ def action_name(words: Iterable[str]) -> str:
     parts = [re.sub(r"[^a-z0-9]", "", w.lower()) for w in words]
     parts = [p for p in parts if p]
     name = parts[0] + "".join(p[:1].upper() + p[1:] for p in parts[1:]) if parts else "taught"
-    return name if re.match(r"[a-z_]", name) else f"taught_{name}"
+    # a verb whose name is one of the robot's own actions ("deliver a block" where "deliver" serves meals) is a
+    # variant of its own, so the built-in is never changed
+    return name if re.match(r"[a-z_]", name) and name not in _OWN_ACTIONS else f"{VARIANT}{name}"
+
+
+VARIANT = "taught_"
 
 
 def phrase_of(action: str) -> str:
-    """The words of a script's name: "swapTheBlocks" -> "swap the blocks"."""
-    return " ".join(w.lower() for w in re.findall(r"[A-Za-z][a-z]*|[0-9]+", action))
+    """The words of a script's name: "swapTheBlocks" -> "swap the blocks", "taught_deliver" -> "deliver"."""
+    return " ".join(w.lower() for w in re.findall(r"[A-Za-z][a-z]*|[0-9]+", action.removeprefix(VARIANT)))
 
 
 def taught_verbs(arities: Mapping[str, int]) -> tuple[TaughtVerb, ...]:

@@ -356,7 +356,7 @@ GERUND_FRAMES = ("go", "do the", "do some", "do", "go and do the", "go do the", 
 # spellings written out ("lemme" is "let me"), an offer first ("can I show you how to").
 LESSON_OPENINGS.update({
     **{p: "teach" for p in (
-        "i teach you how to", "i teach you to", "i teach you", "i going to teach you how to", "going to teach you how to",
+        "i going to teach you how to", "going to teach you how to",
         "going to teach you to", "i'm going to teach you", "can i teach you how to", "i can teach you how to",
         "let me tell you how to", "i'll tell you how to", "i will tell you how to", "i want teach you how to",
         "i'll teach you how you", "want to learn how to", "do you want to learn how to", "you're going to learn how to",
@@ -364,8 +364,9 @@ LESSON_OPENINGS.update({
         "let me train you to", "i will train you to", "i'll teach ya how to", "i'll teach ya to",
         "got to learn to", "got to learn how to", "you got to learn to", "you got to learn how to",
         "i'm going to teach you to", "i want to teach you how to", "i want to teach you to", "you need to learn how to", "you need to learn to")},
+    # "I teach you how to ...", said in the present: taught as it is done, like "I show you how to ...".
     **{p: "show" for p in (
-        "i show you how to", "i show you to", "going to show you how to", "i want to show you how to",
+        "i teach you how to", "i teach you to", "i teach you", "i show you how to", "i show you to", "going to show you how to", "i want to show you how to",
         "i'd like to show you how to", "can i show you how to", "i can show you how to", "allow me to show you how to",
         "let me show ya how to", "i'll show ya how to", "i going to show you how to", "i'm going to show you how to")},
 })

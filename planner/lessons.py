@@ -5,6 +5,7 @@ from __future__ import annotations
 from functools import cache
 from typing import Mapping
 
+from nlu.taught import VARIANT
 from planner.script_ties import tie_words
 from planner.library import GOAL_PHRASES, GOALS, PRIMITIVES, VARIANTS
 from planner.scripts import Call, Script, builtin_scripts
@@ -144,7 +145,7 @@ def head_words(script: Script, scripts: Mapping[str, Script]) -> str:
 def _phrase(action: str, said: list[str]) -> str:
     template = GOAL_PHRASES.get(action)
     if template is None or template.count("{") != len(said):  # a word the robot was taught: its name, then things
-        words = "".join(" " + c.lower() if c.isupper() else c for c in action).strip()
+        words = "".join(" " + c.lower() if c.isupper() else c for c in action.removeprefix(VARIANT)).strip()
         return " ".join([words, *said]) if said else words
     text = template.format(*said)
     for said, better in _SAID_BETTER.items():

@@ -11,8 +11,10 @@ from typing import Callable, Mapping, Sequence
 from nlu import Context, Instruction, Lexicon, Problem, understand
 from nlu.understand import resolve_instruction
 from nlu.semantics import Arg
+from sim2d.catalog import MOTION_ACTIONS
 from planner.lessons import built_in_arity, builtins, head_words
 from planner.library import GOAL_PHRASES, GOALS, NEEDS_SCRIPT, PRIMITIVES
+from planner.motion import own_steps
 from planner.phrasing import describe
 from planner.scripts import Call, ExpandError, Script, ScriptLoop, expand, generalise, replace_step
 from planner.script_ties import of_its_kind, tie_places
@@ -282,7 +284,7 @@ def _script_of(lesson: Lesson, ins: Instruction, known: Known) -> Taught:
         return Taught(steps.reply)
     if not steps:
         return Taught(f"You did not show me any steps for how to {lesson.phrase}.")
-    calls = _with_moves([Call(st.action, tuple(a.symbol or "" for a in st.args)) for st in steps], lesson.place)
+    calls = _with_moves([c for st in steps for c in _step_calls(st)], lesson.place)
     symbols = of_its_kind(ins.args, symbols, calls, known.lexicon.entities)
     script = tie_places(generalise(Call(ins.action, tuple(x or "" for x in symbols)), calls),
                         tuple(x or "" for x in symbols), lesson.place, known.homes, known.relations)
@@ -292,6 +294,14 @@ def _script_of(lesson: Lesson, ins: Instruction, known: Known) -> Taught:
     if wrong:
         return Taught(f"I cannot learn that: {wrong}.")
     return Taught("OK.", learn=script, call=with_symbols(ins, symbols))
+
+
+def _step_calls(st: Instruction) -> list[Call]:
+    """A step as the script's calls: a motion as the primitives it is carried out by ("turn right 180" is
+    turn(-180)), as its steps are run when said."""
+    if st.action in MOTION_ACTIONS:
+        return [Call(g.name, tuple(g.args)) for g in own_steps(st)]
+    return [Call(st.action, tuple(a.symbol or "" for a in st.args))]
 
 
 # Steps done where a thing is: the thing's argument, whose place the robot must be at (a tool use's workpiece).

@@ -12,9 +12,6 @@ from repl.lessons_study import Lesson, try_lesson
 from repl.session import Session
 
 _RAW = tomllib.loads((Path(__file__).parent / "lessons_corrected.toml").read_text())["lesson"]
-# Their clean twins fail too, for a reason outside the corrections: a taught turn cannot be replayed ("I cannot
-# twirl: ('left', '90')").
-_REPLAY_BUGS = {"building-grandparent-two-times", "building-nurse-before-that-turn"}
 # Shown while doing, the wrong step cannot be undone (a hit stays a hit), so the fact its check rules out holds
 # from the lesson itself, whatever was learnt: the lesson's check cannot tell (its script is checked below).
 _UNDOABLE = {"tools-grandparent-not-the-mallet"}
@@ -27,8 +24,6 @@ def _lesson(raw: dict, key: str) -> Lesson:
 
 
 def _marked(raw: dict, corrected: bool = True) -> object:
-    if raw["id"] in _REPLAY_BUGS:
-        return pytest.param(raw, id=raw["id"], marks=[pytest.mark.xfail(strict=True, reason="a taught turn is not replayed")])
     if corrected and raw["id"] in _UNDOABLE:
         return pytest.param(raw, id=raw["id"], marks=[pytest.mark.xfail(strict=True, reason="a hit cannot be undone")])
     return pytest.param(raw, id=raw["id"])

@@ -17,9 +17,6 @@ LESSONS = load(Path(__file__).with_name("lessons_general.toml"))
 NOT_YET = {
     "kitchen-dish-out-while-holding": "'dish out': 'out' is not known (words: worktree stepwords/frames)",
     "tools-knock-with-it": "'knock' is a built-in word for hitting: the lesson ends at its first step",
-    # a count and a direction are its parameters now (the use goes four squares west), but "I teach you how to"
-    # does not carry the steps out as they are taught, and the expected cell counts on the two squares south
-    "map-step-out-count-and-direction": "the lesson's steps are not done while taught ('I teach you how to')",
 }
 
 
