@@ -7,6 +7,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from nlu import frame_words as F
+from nlu.colloquial_words import COLLOQUIAL_FORMS
 from nlu import words as W
 from nlu.lexicon import Lexicon, Token, known_english
 from nlu.step_forms import base_verb, prefix
@@ -58,8 +59,9 @@ def names_loosely(part: list[str], lesson_words: tuple[str, ...]) -> bool:
     n = prefix(words, F.LOOSE_ENDS)
     if not n or not lesson_words:
         return False
-    rest = [base_verb(w) for w in words[n:] if w not in F.ENDING_ARTICLES]  # "that's looking in on the lab"
     own = set(lesson_words) - set(F.ENDING_ARTICLES)
+    # "that's looking in on the lab"; "the evening rounds" keeps its "evening"
+    rest = [w if w in own else base_verb(w) for w in words[n:] if w not in F.ENDING_ARTICLES]
     return bool(rest) and all(w in own for w in rest) and bool(set(rest) - set(W.LIGHT_VERBS))
 
 
@@ -127,9 +129,11 @@ def lesson_aside(words: list[str]) -> bool:
 
 def as_typed(tokens: list[Token]) -> list[Token]:
     """A lesson's name as it was typed: a word English knows is no misspelling of another ("greet" is not
-    "great", "pack" not "pick", "the shapes" not "the shaped"), so it stays a word of the new name."""
+    "great", "pack" not "pick", "the shapes" not "the shaped"), so it stays a word of the new name; a colloquial
+    verb ("yeet", "snag") is taught because the person takes it for one the robot does not know."""
     return [replace(t, kind="UNKNOWN", text=t.said, said=t.said)
             if t.said and t.kind != "UNKNOWN" and " " not in t.said and not t.text.isdigit() and known_english(t.said)
+            else replace(t, kind="UNKNOWN", said=t.text) if t.text in COLLOQUIAL_FORMS and not t.said
             else t for t in tokens]
 
 

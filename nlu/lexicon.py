@@ -10,6 +10,7 @@ from rapidfuzz.distance import OSA
 from nlu import words as W
 from nlu.arm_words import ARM_KIND, ARM_MOVES
 from nlu.aside_words import ASIDE, ASIDE_PHRASES
+from nlu.colloquial_words import COLLOQUIAL_FORMS
 from nlu.numbers import NUMBER_WORDS, as_digits
 from nlu.taught import TaughtVerb
 
@@ -134,6 +135,9 @@ class Lexicon:
         self._add_world_words()
         # A taught verb never takes a word from the robot or the world; a phrase of several words ("set the
         # table") is matched whole before its first word's own meaning.
+        for v in taught:  # a colloquial verb taught ("wander", "yeet") is the lesson, said of things or not
+            if v.phrase in COLLOQUIAL_FORMS:
+                self.phrases[tuple(split_words(v.phrase))] = W.TAUGHT_KIND
         self.taught = {v.phrase: v for v in taught
                        if self.phrases.setdefault(tuple(split_words(v.phrase)), W.TAUGHT_KIND) == W.TAUGHT_KIND}
         # A taught verb whose word is a built-in one ("swap", "serve"): said of things, it is the taught verb.
@@ -148,7 +152,8 @@ class Lexicon:
         # Misspellings are taken for the words of the world first, then for the robot's own words.
         world = {w for e in self.entities for w in (e.kind, *e.synonyms, *e.names, *e.descriptors)}
         # An aside's words are no guess for a misspelling ("mate" is not "make"), unless the robot's own too.
-        own = {w for p, k in self.phrases.items() if k != ASIDE for w in p}
+        # A colloquial verb is no guess either ("check" is not "chuck"): it is read only as typed.
+        own = {w for p, k in self.phrases.items() if k != ASIDE for w in p} - set(COLLOQUIAL_FORMS)
         self._spellable = sorted({w for w in own if w.isalpha() and len(w) >= 3} | set(NUMBER_WORDS))
         self._world_words = world
 

@@ -6,6 +6,7 @@ from __future__ import annotations
 import re
 
 from nlu import words as W
+from nlu.colloquial_words import base_of
 from nlu.casual_words import CHAT_TO, CHAT_TO_BEFORE
 from nlu.context import Context
 from sim2d.catalog import ONES
@@ -43,7 +44,7 @@ def base_verb(word: str) -> str:
     if not word.endswith("ing") or len(word) < 5:
         return word
     lemmas = getAllLemmas(word).get("VERB", ())
-    return lemmas[0] if lemmas else word
+    return lemmas[0] if lemmas else base_of(word) or word  # "yeeting", which English has not
 
 
 def base_name(words: list[str]) -> list[str]:

@@ -7,6 +7,7 @@ from nlu import words as W
 from nlu.context import Context
 from nlu.lexicon import Token
 from nlu.semantics import Problem, Reading
+from nlu.unknown_things import unknown_thing
 
 
 def note_guesses(reading: Reading, tokens: list[Token], ctx: Context) -> None:
@@ -38,8 +39,9 @@ def drop_unknown(reading: Reading, tokens: list[Token]) -> list[Token]:
             reading.problem = Problem(f"I don't know the word '{tokens[unknown[0]].said or tokens[unknown[0]].text}'.")
         return tokens
     slot = next((i for i in unknown if talk.in_slot(tokens, i)), None)
-    if slot is not None:
-        reading.problem = Problem(f"I don't know the word '{tokens[slot].said or tokens[slot].text}'.")
+    if slot is not None:  # a thing or place the world has not is asked about; a word in one is named
+        reading.problem = Problem(unknown_thing(tokens, slot) or
+                                  f"I don't know the word '{tokens[slot].said or tokens[slot].text}'.")
         return tokens
     reading.skipped += [tokens[i].text for i in unknown]
     reading.unknown = [tokens[i].said or tokens[i].text for i in unknown]

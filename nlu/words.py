@@ -2,6 +2,7 @@
 from typing import Literal
 
 from sim2d.catalog import GRID_WORDS, HEADING_WORDS, SMALL_NUMBERS, TOOL_USES
+from nlu.colloquial_words import COLLOQUIAL_FORMS
 
 # Editing terms that flag a fresh-start correction (paper §3.3, pruned from Heeman and Allen), then the
 # everyday variants people use: past tense ("I meant"), "make that", "rather", "scratch that" ...
@@ -181,6 +182,7 @@ VERBS = {
     "prepare": ("V_DELIVER", "deliver"), "cook": ("V_DELIVER", "deliver"), "fix": ("V_DELIVER", "deliver"),
     "approach": ("V_APPROACH", "approach"),
 }
+VERBS.update({said: VERBS[meant] for said, meant in COLLOQUIAL_FORMS.items() if said not in VERBS})  # "yeet", "snag"
 
 # Moving by distance and heading where the world is continuous (no grid): one table each, which the lexicon,
 # the grammar's terminals and the planner's steps all read.

@@ -32,14 +32,15 @@ def test_a_word_no_slot_needs_is_skipped(kitchen, text, skipped):
     assert skipped in r.skipped
 
 
-@pytest.mark.parametrize("text, word", [
-    ("Pick up the sprocket.", "sprocket"),
-    ("Put the milk in the shiny bin.", "shiny"),  # left out, it leaves several bins (the one milk: tests/nlu/test_skipping.py)
-    ("Put the milk on the sprocket, dear.", "sprocket"),
+@pytest.mark.parametrize("text, reply", [
+    ("Pick up the sprocket.", "I don't know a 'sprocket' here. What should I pick up?"),
+    # left out, it leaves several bins (the one milk: tests/nlu/test_skipping.py)
+    ("Put the milk in the shiny bin.", "I don't know the word 'shiny'."),
+    ("Put the milk on the sprocket, dear.", "I don't know a 'sprocket' here. Where should I put it?"),
 ])
-def test_an_unknown_word_where_a_thing_is_named_is_still_asked_about(kitchen, text, word):
+def test_an_unknown_word_where_a_thing_is_named_is_still_asked_about(kitchen, text, reply):
     r = understand(text, kitchen)
-    assert r.problem is not None and r.problem.reply == f"I don't know the word '{word}'."
+    assert r.problem is not None and r.problem.reply == reply
 
 
 def test_a_name_alone_is_not_skipped_without_an_instruction(kitchen):

@@ -57,9 +57,10 @@ COMMANDS: tuple[Command, ...] = (
 
 # an unknown word that would change which thing is meant is still asked about
 ASKED: tuple[tuple[str, str, str], ...] = (
-    ("office", "Go to the shiny desk.", "shiny"),
-    ("blocks", "Pick up the wobbly box.", "wobbly"),
-    ("kitchen", "Put the milk on the sprocket.", "sprocket"),
+    ("office", "Go to the shiny desk.", "I don't know the word 'shiny'."),
+    ("blocks", "Pick up the wobbly box.", "I don't know the word 'wobbly'."),
+    # a place the world has not is asked about as one (nlu/unknown_things.py)
+    ("kitchen", "Put the milk on the sprocket.", "I don't know a 'sprocket' here. Where should I put it?"),
 )
 
 LESSONS: tuple[Lesson, ...] = (

@@ -24,10 +24,10 @@ def test_a_lesson_of_such_lines_learns_the_steps_heard(case: Lesson):
     assert ok, seen
 
 
-@pytest.mark.parametrize("world, line, word", ASKED)
-def test_a_word_that_would_change_which_thing_is_meant_is_asked_about(world, line, word):
+@pytest.mark.parametrize("world, line, reply", ASKED)
+def test_a_word_that_would_change_which_thing_is_meant_is_asked_about(world, line, reply):
     s = Session(world)
-    assert s.say(line) == [f"I don't know the word '{word}'."]
+    assert s.say(line) == [reply]
     assert s.running() is None
 
 
@@ -40,4 +40,5 @@ def test_what_was_skipped_is_said_and_why_lists_it():
 
 def test_a_place_the_verb_needs_is_never_skipped():
     s = Session("kitchen")  # without "on the sprocket" it would be putting the milk down where it is held
-    assert s.say("Pick up the milk and put it on the sprocket.") == ["I don't know the word 'sprocket'."]
+    assert s.say("Pick up the milk and put it on the sprocket.") == \
+        ["I don't know a 'sprocket' here. Where should I put it?"]

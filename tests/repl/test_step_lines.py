@@ -58,8 +58,15 @@ def test_a_lesson_learns_the_steps_a_listener_heard(case: Lesson):
 
 def test_a_line_the_robot_reads_as_put_says_so_and_why_lists_the_filler():
     s = Session("office")
-    assert s.say("Pop the blue block all the way over on the Alpha desk.") == ["OK.", "(I took 'pop' as 'put'.)"]
+    assert s.say("Flump the blue block all the way over on the Alpha desk.") == ["OK.", "(I took 'flump' as 'put'.)"]
     assert "all the way over" in s.readings[-1].skipped
+
+
+def test_a_colloquial_verb_is_read_as_the_verb_it_means_without_a_guess():
+    s = Session("office")
+    assert s.say("Pop the blue block all the way over on the Alpha desk.") == ["OK."]
+    s.run_until_idle(120)
+    assert ("on", "blue_block", "alpha_desk") in s.facts()
 
 
 def test_them_with_nothing_named_before_still_asks():
