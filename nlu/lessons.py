@@ -15,6 +15,7 @@ from nlu.lesson_frames import (
 from nlu.lesson_names import POINTING, more_than_built_in, without_article
 from nlu.lexicon import SKIPPED_KINDS, Lexicon, Token, getAllLemmas
 from nlu.parser import parse
+from nlu.people_words import without_people
 from nlu.semantics import Again, Cannot, Social, Instruct, Instruction, Teach, TeachEnd, Utterance
 from nlu.step_forms import base_name, echoes_the_tool_verb, lesson_words
 from nlu.taught import action_name
@@ -155,7 +156,7 @@ def _opening(kind: str, rest: list[str], lexicon: Lexicon, ctx: Context) -> Utte
         return Teach(ins if isinstance(ins, Instruction) else None, while_doing=not steps, steps=steps,
                      ends=ended and bool(steps))
     cut = _steps_start(rest)
-    name = base_name(without_pointer(rest[:cut]))
+    name, people = without_people(base_name(without_pointer(rest[:cut])), lexicon)  # "for Sam", "Maria's desk"
     # "..., if you would", "..., sweetheart, it's ever so easy": a part after the name that is no step
     steps_words = [w for p in comma_parts(rest[cut:]) if not aside_tail(p, lexicon) for w in (*p, ",")]
     steps, ended, _ = _steps(steps_words)
@@ -171,7 +172,7 @@ def _opening(kind: str, rest: list[str], lexicon: Lexicon, ctx: Context) -> Utte
     if isinstance(ins, Cannot):
         return ins
     return Teach(ins, while_doing=kind == "show" and not steps, steps=steps, ends=ended,
-                 whole=kind == "define" and bool(steps) and not ended)
+                 whole=kind == "define" and bool(steps) and not ended, skipped=tuple(people))
 
 
 def _pointed_name(steps: tuple[str, ...], lexicon: Lexicon, ctx: Context) -> Instruction | None:

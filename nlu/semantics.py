@@ -182,6 +182,7 @@ class Teach(Said):
     steps: tuple[str, ...] = ()  # steps said in the same utterance ("to tidy the desk, first ..., then ...")
     ends: bool = False  # the utterance ends the lesson ("tidy means ..., and that's it")
     whole: bool = False  # said in one line ("tidy means ..."): learnt at once, and more steps may follow it
+    skipped: tuple[str, ...] = ()  # who the lesson is for or like, left out of its name ("for Sam")
 
 
 @dataclass(frozen=True)

@@ -3,6 +3,7 @@ the world, a taught verb asked for in a frame of its own, and the forms said aga
 a list, a correction in the past tense)."""
 from __future__ import annotations
 
+import re
 from dataclasses import replace
 
 from nlu.answering import by_order, picks_by_order
@@ -12,7 +13,7 @@ from nlu.lesson_edits import lesson_edit
 from nlu.lessons import read_lesson
 from nlu.lexicon import Lexicon
 from nlu.questions import read_question
-from nlu.semantics import Problem, Question, Reading, TeachEnd
+from nlu.semantics import Problem, Question, Reading, Teach, TeachEnd
 from nlu.skipping import ending_steps_known, ending_without
 from nlu.use_frames import taught_use
 from nlu.use_changes import again_changed
@@ -36,8 +37,18 @@ def whole_line(text: str, lexicon: Lexicon, ctx: Context, reading: Reading) -> s
         frame, reading.skipped = ending[0], ending[1]
     if isinstance(frame, TeachEnd) and frame.steps:  # "ez thats it": no step said before the end
         frame, reading.skipped = ending_steps_known(frame, lexicon)
+    if isinstance(frame, Teach) and frame.skipped:  # "... for Sam": who it is for is no part of the lesson
+        said = [as_typed_in(text, w) for w in frame.skipped]
+        reading.skipped += said
+        reading.asides += said  # said back as an aside is: "(I skipped 'for Sam'.)"
     if frame is not None:  # a lesson opened, ended or said whole, "do it again", a question: the policy acts on it
         reading.utterance = replace(frame, text=text, words=tuple(t.text for t in lexicon.tag(text)))
         reading.question = isinstance(frame, Question)
         return None
     return text
+
+
+def as_typed_in(text: str, words: str) -> str:
+    """`words` as `text` has them typed ("for Sam" for "for sam")."""
+    found = re.search(r"\s+".join(map(re.escape, words.split())), text, re.IGNORECASE)
+    return found.group(0) if found else words

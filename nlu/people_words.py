@@ -1,0 +1,48 @@
+"""Who a lesson is for or like, said in its name: "swap the blocks for Sam", "make tea like Grandma does", "clear
+Maria's desk". People the robot cannot know are no part of what it learns: the name is read without them, and
+the robot says what it skipped ("(I skipped 'for Sam'.)"), which `:why` lists."""
+from __future__ import annotations
+
+from nlu.lexicon import Lexicon
+from nlu.talk_words import TALK_WORDS
+
+# What introduces who a lesson is for or like, at the end of its name.
+_FOR_WHOM = ("for", "like", "just like")
+# What may follow the person: "like Grandma does", "the way my mum did it".
+_AFTER = ("does", "did", "do", "does it", "did it", "do it", "used to", "always does", "likes it", "wants it")
+_MOST_WORDS = 3  # a person's name is a few words ("my old aunt Mary")
+
+
+def _unknown(word: str, lexicon: Lexicon) -> bool:
+    tags = lexicon.tag(word)
+    return bool(tags) and all(t.kind == "UNKNOWN" for t in tags) and word not in TALK_WORDS
+
+
+def _person(words: list[str], lexicon: Lexicon) -> bool:
+    """A few words naming someone the robot cannot know: none of them a word of the robot or the world
+    ("Sam", "my mum", "the guests"), and not "me" or "you"."""
+    core = [w for w in words if w not in ("my", "the", "our", "your", "his", "her", "old")]
+    return bool(core) and len(words) <= _MOST_WORDS and all(_unknown(w, lexicon) for w in core)
+
+
+def without_people(name: list[str], lexicon: Lexicon) -> tuple[list[str], list[str]]:
+    """A lesson's name without the people in it: (the name, the words left out)."""
+    out, skipped = list(name), []
+    for i, w in enumerate(out):  # "clear Maria's desk": whose it is, the desk is still the desk
+        if i > 0 and w.endswith("'s") and _unknown(w, lexicon) and i + 1 < len(out) and not _unknown(out[i + 1], lexicon):
+            skipped.append(w)
+            out[i] = "the"
+    for lead in _FOR_WHOM:
+        n = len(lead.split())
+        for i in range(1, len(out) - n + 1):
+            if out[i:i + n] != lead.split():
+                continue
+            rest = out[i + n:]
+            for tail in sorted(_AFTER, key=len, reverse=True):
+                if " ".join(rest).endswith(" " + tail):
+                    rest = rest[: -len(tail.split())]
+                    break
+            if rest and _person(rest, lexicon):
+                skipped.append(" ".join(out[i:]))
+                return out[:i], skipped
+    return out, skipped
