@@ -342,7 +342,7 @@ def _with_moves(calls: list[Call], place: Where) -> list[Call]:
 
 def forget(ins: Instruction, known: Known) -> Taught:
     phrase = describe(ins, known.labels, generic=True)
-    if ins.action not in NEEDS_SCRIPT:
+    if ins.action not in NEEDS_SCRIPT and not is_new(ins.action):  # a verb taught is forgotten like the paper's
         return Taught(f"I cannot forget how to {phrase}: I was built knowing it.")
     if ins.action not in known.scripts:
         return Taught(f"I don't know how to {phrase}.")
