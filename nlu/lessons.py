@@ -15,6 +15,7 @@ from nlu.lesson_frames import (
 from nlu.lesson_names import POINTING, more_than_built_in, without_article
 from nlu.lexicon import SKIPPED_KINDS, Lexicon, Token, getAllLemmas
 from nlu.parser import parse
+from nlu.people_words import without_people
 from nlu.semantics import Again, Cannot, Social, Instruct, Instruction, Teach, TeachEnd, Utterance
 from nlu.step_forms import base_name, echoes_the_tool_verb, lesson_words
 from nlu.taught import action_name
@@ -155,7 +156,7 @@ def _opening(kind: str, rest: list[str], lexicon: Lexicon, ctx: Context) -> Utte
         return Teach(ins if isinstance(ins, Instruction) else None, while_doing=not steps, steps=steps,
                      ends=ended and bool(steps))
     cut = _steps_start(rest)
-    name = base_name(without_pointer(rest[:cut]))
+    name, people = without_people(base_name(without_pointer(rest[:cut])), lexicon)  # "for Sam", "Maria's desk"
     # "..., if you would", "..., sweetheart, it's ever so easy": a part after the name that is no step
     steps_words = [w for p in comma_parts(rest[cut:]) if not aside_tail(p, lexicon) for w in (*p, ",")]
     steps, ended, _ = _steps(steps_words)
@@ -171,7 +172,7 @@ def _opening(kind: str, rest: list[str], lexicon: Lexicon, ctx: Context) -> Utte
     if isinstance(ins, Cannot):
         return ins
     return Teach(ins, while_doing=kind == "show" and not steps, steps=steps, ends=ended,
-                 whole=kind == "define" and bool(steps) and not ended)
+                 whole=kind == "define" and bool(steps) and not ended, skipped=tuple(people))
 
 
 def _pointed_name(steps: tuple[str, ...], lexicon: Lexicon, ctx: Context) -> Instruction | None:
@@ -318,7 +319,7 @@ def new_verb(tokens: list[Token], lexicon: Lexicon, ctx: Context) -> Instruction
         starts = sorted({*starts, 2})  # a particle that is no place's: "drop off the red block at the desk"
     for k in (*starts, len(tokens)):
         name = tokens[:k]
-        if all(t.kind.startswith("V_") or t.kind in ("UP", "DOWN") for t in name) and not (
+        if all(t.kind.startswith("V_") or t.kind in ("UP", "DOWN") for t in name) and _built_in(name, lexicon) and not (
                 len(name) == 1 and name[0].kind in _ON_MEALS and k < len(tokens) and tokens[k].kind != "NOUN"):
             continue  # "set" alone is putting down; "pick up" picking up
         args = _things([t for t in tokens[k:] if t.kind not in SKIPPED_KINDS], lexicon, ctx)
@@ -329,12 +330,24 @@ def new_verb(tokens: list[Token], lexicon: Lexicon, ctx: Context) -> Instruction
     return None
 
 
+def _built_in(name: list[Token], lexicon: Lexicon) -> bool:
+    """Whether a verb and its particle are one the robot has, taught or built in ("pick up", "set down"): a
+    taught or built-in verb with a particle its grammar does not take is a new name's start ("tidy up" when
+    "tidy" is taught, "set up the desk")."""
+    if len(name) == 1:
+        return True
+    return isinstance(parse("", [*name, Token("SOMETHING", "something")], lexicon), Instruct)
+
+
 def _things(rest: list[Token], lexicon: Lexicon, ctx: Context) -> tuple | None:  # type: ignore[type-arg]
     """The things after a new verb's name, as its slots; None when they are not things of this world (the
     words of its things are the world's own: the parse takes no unknown word). Where the things are now does
     not matter: the lesson is about the world as it was when it began."""
     if not rest:
         return ()
+    # "deliver one block": a count of one before a thing's words is its article
+    rest = [Token("DET", "a") if t.kind == "ONE" and rest[k + 1:k + 2] and rest[k + 1].kind in ("NOUN", "ADJ", "NAME")
+            else t for k, t in enumerate(rest)]
     said = parse("", [Token(W.TAUGHT_KIND, "?"), *rest], lexicon)
     return said.instruction.args if isinstance(said, Instruct) else None
 

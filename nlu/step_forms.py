@@ -6,6 +6,7 @@ from __future__ import annotations
 import re
 
 from nlu import words as W
+from nlu.colloquial_words import base_of
 from nlu.casual_words import CHAT_TO, CHAT_TO_BEFORE
 from nlu.context import Context
 from sim2d.catalog import ONES
@@ -43,15 +44,23 @@ def base_verb(word: str) -> str:
     if not word.endswith("ing") or len(word) < 5:
         return word
     lemmas = getAllLemmas(word).get("VERB", ())
-    return lemmas[0] if lemmas else word
+    return lemmas[0] if lemmas else base_of(word) or word  # "yeeting", which English has not
 
 
 def base_name(words: list[str]) -> list[str]:
     """A lesson's name said with an -ing form ("patrolling", "do the tidying", "checking the desks"): as a verb."""
     n = prefix(words, W.GERUND_FRAMES)
-    if n and len(words) > n and words[n].endswith("ing") and base_verb(words[n]) != words[n]:
+    if n and len(words) > n and words[n].endswith("ing") and base_verb(words[n]) != words[n] \
+            and not _names_a_noun(words[n:]):
         return [base_verb(words[n]), *words[n + 1:]]
     return [base_verb(words[0]), *words[1:]] if words else words
+
+
+def _names_a_noun(words: list[str]) -> bool:
+    """'the evening round', 'the morning walk', 'the building tour': an -ing word English has as a noun, said
+    before another noun, is that noun's modifier, no verb ("evening" is not "even")."""
+    return len(words) > 1 and "NOUN" in getAllLemmas(words[0]) and words[1] not in W.PARTICLES \
+        and words[1].isalpha() and "NOUN" in getAllLemmas(words[1])
 
 
 def _is_verb(words: list[str], lexicon: Lexicon) -> bool:
@@ -179,9 +188,16 @@ def as_taught(words: list[str], lexicon: Lexicon) -> list[str]:
             continue
         if len(p) == 1 and _particle(w[1:2]):  # "tidy up the desk" for "tidy"
             return [*head, *p, *w[2:]]
-        if len(p) == 2 and w[1:2] != p[1:]:  # "chill" for "chill out"
+        if len(p) == 2 and w[1:2] != p[1:] and not _built_in_verb(w[0], lexicon):  # "chill" for "chill out"
             return [*head, *p, *w[1:]]
     return [*head, *w]
+
+
+def _built_in_verb(word: str, lexicon: Lexicon) -> bool:
+    """A verb of the robot's own: said without the particle a lesson's name has ("put" for "put away"), it is
+    still its own verb."""
+    kind = lexicon.phrases.get((word,), "")
+    return kind.startswith("V_") and kind != W.TAUGHT_KIND
 
 
 def _light_use(words: list[str], phrases: list[list[str]]) -> list[str] | None:
