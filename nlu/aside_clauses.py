@@ -9,6 +9,7 @@ from dataclasses import dataclass
 
 from nlu import aside_words as A
 from nlu.context import Context
+from nlu.ending_frames import named_end
 from nlu.lesson_edits import lesson_edit
 from nlu.lessons import read_lesson
 from nlu.lexicon import Lexicon, Token
@@ -76,6 +77,8 @@ def _sentence_aside(sentence: str, words: list[Word], lexicon: Lexicon, ctx: Con
     said = _opened(words)
     if len(said) < 2 or read_lesson(sentence, lexicon, ctx) is not None or lesson_edit(sentence) is not None:
         return False
+    if named_end([w.text.lower() for w in said]):  # "So that is how we tidy away.": a lesson's ending, no remark
+        return False
     lead = _lead(said, 0)
     telling = said[0].text in A.TELLING_SUBJECTS or _statement(said)
     if lead is None and not telling:
@@ -107,7 +110,7 @@ def _clause_asides(text: str, start: int, end: int, first: int, lexicon: Lexicon
 def _part_aside(words: list[Word], lexicon: Lexicon) -> bool:
     """'..., that's where my grandson sits', '..., the coffee is there', '..., just like I used to do'."""
     said = _opened(words)
-    if not said:
+    if not said or named_end([w.text.lower() for w in said]):  # "..., so that's how we tidy away"
         return False
     lead = _lead(said, 0)
     if lead is not None and lead in A.REASON_LEADS:

@@ -97,3 +97,14 @@ STEPS_TO_COME = ("this", "like this", "like so", "the following", "as follows", 
                  "let me show you", "i will show you", "listen", "listen carefully", "something like this",
                  "several things", "a few things", "a few steps", "some steps", "two things", "three things",
                  "two steps", "three steps", "this here", "these things", "the steps i tell you")
+
+# "Watch ..." and its kin open a lesson whose steps follow and whose ending names it: the verb, and what people
+# put after it ("Watch me closely.", "Now watch carefully.", "Just watch what I do.").
+_WATCH_VERBS = ("watch", "now watch", "just watch", "ok watch", "okay watch", "so watch", "right watch")
+_WATCH_AFTER = ("", "me", "this", "closely", "carefully", "me closely", "me carefully", "this closely",
+                "this carefully", "now", "me now", "this now", "here", "what i do", "what i'm doing",
+                "how it's done", "how i do it", "and see", "and learn", "me do this", "me do it", "this one")
+WATCH_OPENINGS = {
+    **{f"{v} {a}".strip(): "watch" for v in _WATCH_VERBS for a in _WATCH_AFTER},
+    **{p: "watch" for p in ("look at this", "look at me", "see this", "check this out", "follow me", "copy me",
+                            "do as i do", "do what i do", "observe me", "observe closely", "observe carefully")}}

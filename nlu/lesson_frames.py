@@ -8,6 +8,7 @@ from dataclasses import replace
 
 from nlu import frame_words as F
 from nlu.colloquial_words import COLLOQUIAL_FORMS
+from nlu.ending_frames import named_end
 from nlu import words as W
 from nlu.lexicon import Lexicon, Token, known_english
 from nlu.step_forms import base_verb, prefix
@@ -77,7 +78,7 @@ def ending_parts(words: list[str], lesson_words: tuple[str, ...]) -> tuple[list[
         part = parts[k - 1]
         if is_done(part) or names_loosely(part, lesson_words):
             ended = True
-        elif prefix(plain_part(part), (*W.LESSON_ENDS, *F.MORE_ENDS)) and not named:
+        elif (prefix(plain_part(part), (*W.LESSON_ENDS, *F.MORE_ENDS)) or named_end(plain_part(part))) and not named:
             named, ended = plain_part(part), True
         elif not is_tail(part):
             break

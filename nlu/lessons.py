@@ -8,6 +8,7 @@ from dataclasses import replace
 from nlu import frame_words as F
 from nlu import words as W
 from nlu.context import Context
+from nlu.ending_frames import named_end
 from nlu.lesson_frames import (
     aside_tail, as_typed, comma_parts, ending_alone, ending_parts, is_done, is_tail, lesson_aside, opening_after_lead,
     steps_to_come, without_pointer,
@@ -57,7 +58,7 @@ def read_lesson(text: str, lexicon: Lexicon, ctx: Context) -> Utterance | None:
         return Again()
     if not ctx.teaching and ending_alone(lesson_words(text)):
         return Social(NOT_LEARNING)  # "That's it, thanks!" with no lesson going on: told so, never a silent "OK."
-    n = _prefix(words, _ENDS)
+    n = _end_at(words) if ctx.teaching else _prefix(words, _ENDS)  # with none going on, "this is how we" opens
     if n and (ctx.teaching or " ".join(words[:n]) not in _OPENING_KINDS):
         ended = _ending(words[n:], lexicon, ctx)
         if ctx.teaching or not isinstance(ended, TeachEnd) or ended.instruction is not None:
@@ -80,7 +81,7 @@ def read_lesson(text: str, lexicon: Lexicon, ctx: Context) -> Utterance | None:
 
 
 NOT_LEARNING = "I was not learning anything; say 'I will teach you how to do something.'"
-_OPENING_KINDS = {**F.MORE_OPENINGS, **W.LESSON_OPENINGS}
+_OPENING_KINDS = {**F.MORE_OPENINGS, **W.LESSON_OPENINGS, **F.WATCH_OPENINGS}
 _OPENINGS = tuple(_OPENING_KINDS)
 _ENDS = (*W.LESSON_ENDS, *F.MORE_ENDS)
 
@@ -95,7 +96,7 @@ def _loose_ending(words: list[str], lexicon: Lexicon, ctx: Context) -> Utterance
     if got is None:
         return None
     before, named, _ = got
-    said = _ending(named[_prefix(named, _ENDS):], lexicon, ctx) if named else TeachEnd(None)
+    said = _ending(named[_end_at(named):], lexicon, ctx) if named else TeachEnd(None)
     steps = _steps(before)[0] if before else ()
     return replace(said, steps=steps) if isinstance(said, TeachEnd) else said
 
@@ -124,6 +125,12 @@ def _step_then_end(words: list[str], lexicon: Lexicon, ctx: Context) -> Utteranc
     return replace(said, steps=steps) if isinstance(said, TeachEnd) else said
 
 
+def _end_at(words: list[str]) -> int:
+    """How many words at the start of `words` are an ending that names the lesson: a phrase of the tables, or
+    one put together of their parts ("and so that was how we'd ...", nlu/ending_frames.py)."""
+    return max(_prefix(words, _ENDS), named_end(words))
+
+
 def _prefix(words: list[str], phrases: tuple[str, ...]) -> int:
     """How many words the longest of `phrases` that opens `words` has (0: none does)."""
     found = [len(p.split()) for p in phrases if words[: len(p.split())] == p.split()]
@@ -145,6 +152,8 @@ def _ending(rest: list[str], lexicon: Lexicon, ctx: Context) -> Utterance:
 
 
 def _opening(kind: str, rest: list[str], lexicon: Lexicon, ctx: Context) -> Utterance | None:
+    if kind == "show" and not [w for w in rest if w != ","]:
+        kind = "watch"  # "Watch me." / "Let me show you." alone: the steps come next and the ending names them
     if kind == "watch":
         steps, ended, name = _steps(rest)
         steps = tuple(s for s in steps if s not in F.OPENING_ASIDES)  # "Watch, please: ..."
@@ -242,7 +251,7 @@ def _steps(words: list[str]) -> tuple[tuple[str, ...], bool, list[str]]:
         words = words[max(1, _prefix(words, W.LESSON_STEP_MARKS)):] if words[0] != "," else words[1:]
     ended, name = False, []
     for i in range(len(words)):
-        n = _prefix(words[i:], _ENDS)
+        n = _end_at(words[i:])
         if n and i > 0:
             words, name, ended = words[:i], [w for w in words[i + n:] if w != ","], True
             break

@@ -248,6 +248,9 @@ def end(lesson: Lesson | None, ins: Instruction | None, known: Known) -> tuple[L
     if lesson is None:
         what = describe(ins, known.labels, generic=True) if ins is not None else "do something"
         return None, Taught(f"I was not learning anything; say 'I will teach you how to {what}.'")
+    if lesson.named is None and not lesson.said and ins is not None:
+        # "Watch closely." ... "This is how we tidy away.": before any step, the ending names the lesson to come
+        return start(None, ins, lesson.while_doing, dict(lesson.where), known)
     named = _named(lesson, ins)
     if named is None and ins is None:
         return lesson, Taught("What is it called? Say \"That's how you ...\" with its name.")

@@ -1,0 +1,67 @@
+"""The frames that end a lesson by naming it, in the many ways people put them together: "that's how you X",
+"and so that was how we X", "this is how I'd X", "that's exactly how you'd X", "and that, my friend, is how
+you X". A table of each part, and one reader of their order, instead of a list of every whole phrase."""
+from __future__ import annotations
+
+# Said before the frame: "and", "so", "okay so", "right, and"
+LEADS = ("and", "so", "now", "ok", "okay", "right", "well", "there", "see", "yep", "yes", "yeah", "alright", "then")
+# What points at what was shown: "that's", "that is", "this was"; "that, my friend, is": an aside between
+POINTERS = ("that's", "thats", "this's", "that", "this")
+BE = ("is", "was", "'s")
+# Between the pointer and "how": "that's exactly how", "that is basically how", "that's just how"
+DEGREES = ("exactly", "basically", "just", "really", "precisely", "simply", "pretty much", "more or less", "all")
+# Who does it: "how you", "how we'd", "how I would", "how to", "how one", "how people"
+SUBJECTS = ("you", "we", "i", "one", "people", "ya", "u", "to", "y'all", "you all", "folks", "somebody", "someone",
+            "a robot", "robots")
+CONTRACTED = {"you'd": "you", "we'd": "we", "i'd": "i", "you'll": "you", "we'll": "we", "i'll": "i", "ya'd": "ya"}
+# How they do it: "how you would", "how we usually", "how I like to"
+# ("do" and "get to" are not among them: "that's how you do the tidying", "that's how you get to the farm")
+MODALS = ("would", "should", "can", "could", "will", "might", "must", "may", "usually", "always", "normally",
+          "generally", "like to", "want to", "have to", "need to", "are going to", "am going to", "gonna", "ought to",
+          "tend to", "are supposed to", "am supposed to", "is supposed to", "are to")
+# An aside a pointer may take before its verb: "that, my friend, is how you ..."
+ASIDE_WORDS = 4
+
+
+def _phrase_at(words: list[str], i: int, phrases: tuple[str, ...]) -> int:
+    """How many words of the longest of `phrases` stand at words[i:] (0: none)."""
+    return max((len(p.split()) for p in phrases if words[i: i + len(p.split())] == p.split()), default=0)
+
+
+def _after_pointer(words: list[str], i: int) -> int | None:
+    """Where "how" may stand after the pointer at words[i] ("that's" / "that is" / "that, my friend, is")."""
+    word = words[i]
+    if word in ("that's", "thats", "this's"):
+        return i + 1
+    if i + 1 < len(words) and words[i + 1] in BE:
+        return i + 2
+    if i + 1 < len(words) and words[i + 1] == ",":  # "that, my friend, is how ..."
+        rest = words[i + 2:]
+        if "," in rest[:ASIDE_WORDS + 1]:
+            j = i + 2 + rest.index(",") + 1
+            if j < len(words) and words[j] in BE:
+                return j + 1
+    return None
+
+
+def named_end(words: list[str]) -> int:
+    """How many words at the start of `words` are a frame that ends a lesson with its name ("and so that's
+    how we'd" in "and so that's how we'd tidy away"); 0 when they are none, or when no name follows."""
+    i = 0
+    while i < len(words) and (words[i] in LEADS or words[i] == ","):
+        i += 1
+    if i >= len(words) or words[i] not in POINTERS:
+        return 0
+    j = _after_pointer(words, i)
+    if j is None:
+        return 0
+    j += _phrase_at(words, j, DEGREES)
+    if j >= len(words) or words[j] != "how":
+        return 0
+    j += 1
+    if j < len(words) and words[j] in CONTRACTED:
+        j += 1
+    else:
+        j += _phrase_at(words, j, SUBJECTS)
+    j += _phrase_at(words, j, MODALS)
+    return j if j < len(words) and words[j] != "," else 0
