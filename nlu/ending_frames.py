@@ -56,9 +56,16 @@ def named_end(words: list[str]) -> int:
     if j is None:
         return 0
     j += _phrase_at(words, j, DEGREES)
-    if j >= len(words) or words[j] != "how":
+    n = how_frame(words[j:])
+    return j + n if n else 0
+
+
+def how_frame(words: list[str]) -> int:
+    """How many words at the start of `words` are "how" with who does it and how they do ("how we'd", "how I
+    would", "how to", "how you"), when a name follows: "watch how I'd store a block"; 0 otherwise."""
+    if not words or words[0] != "how":
         return 0
-    j += 1
+    j = 1
     if j < len(words) and words[j] in CONTRACTED:
         j += 1
     else:

@@ -49,3 +49,13 @@ def test_with_no_lesson_going_on_a_named_frame_still_opens_one() -> None:
     s = taught("map", ["Listen, this is how we do the night shift.", "Go to the city.", "Go to the mountain.",
                        "Thanks, that's all."])
     assert any(n.lower().startswith("nightshift") or "night" in n.lower() for n in s.scripts)
+
+
+@pytest.mark.parametrize("opening, ending, name", [
+    ("Watch how we tidy away a block.", "That is how we tidy away a block.", "tidyAway"),
+    ("Watch how I'd store a block.", "That's how you store a block.", "store"),
+    ("See how I would stow a block.", "And that's how to stow a block.", "stow"),
+])
+def test_watch_how_names_the_lesson_as_it_opens(opening: str, ending: str, name: str) -> None:
+    s = taught("office", [opening, "Pick up the red block.", "Put it on the Beta desk.", ending])
+    assert name in s.scripts and s.scripts[name].params == ("?x",)
