@@ -73,7 +73,10 @@ def read_lesson(text: str, lexicon: Lexicon, ctx: Context) -> Utterance | None:
             return ended
     n = _prefix(words, _OPENINGS)
     if n:
-        return _opening(_OPENING_KINDS[" ".join(words[:n])], words[n:], lexicon, ctx)
+        kind = _OPENING_KINDS[" ".join(words[:n])]
+        if words[n - 1] == "how":  # "let me show you how we'd store ...": who does it is no part of the name
+            n += max(0, how_frame(["how", *words[n:]]) - 1)
+        return _opening(kind, words[n:], lexicon, ctx)
     n = _prefix(words, W.LESSON_SAY)
     if n:
         return _said_means(words[n:], lexicon, ctx)
@@ -159,8 +162,8 @@ def _opening(kind: str, rest: list[str], lexicon: Lexicon, ctx: Context) -> Utte
         if not n:
             return None
         kind, rest = "show", rest[n - 1:]
-    elif kind == "watch" and how_frame(rest):  # "Watch how we tidy away a block:": named as it opens
-        kind, rest = "show", rest[how_frame(rest):]
+    elif how_frame(rest):  # "Watch how we tidy away a block:", "I'll show you how we'd ...": named as it opens
+        kind, rest = "show" if kind == "watch" else kind, rest[how_frame(rest):]
     if kind == "watch":
         steps, ended, name = _steps(rest)
         steps = tuple(s for s in steps if s not in F.OPENING_ASIDES)  # "Watch, please: ..."

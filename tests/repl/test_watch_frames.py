@@ -59,3 +59,11 @@ def test_with_no_lesson_going_on_a_named_frame_still_opens_one() -> None:
 def test_watch_how_names_the_lesson_as_it_opens(opening: str, ending: str, name: str) -> None:
     s = taught("office", [opening, "Pick up the red block.", "Put it on the Beta desk.", ending])
     assert name in s.scripts and s.scripts[name].params == ("?x",)
+
+
+@pytest.mark.parametrize("opening", ["Let me show you how we would store a block.", "I'll show you how I usually store a block.",
+                                     "Okay, watch carefully, this is how we store a block.",
+                                     "Watch and learn how I store a block."])
+def test_who_does_it_after_how_is_no_part_of_the_name(opening: str) -> None:
+    s = taught("office", [opening, "Pick up the red block.", "Put it on the Beta desk.", "That is how we store a block."])
+    assert "store" in s.scripts
