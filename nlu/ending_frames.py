@@ -72,3 +72,18 @@ def how_frame(words: list[str]) -> int:
         j += _phrase_at(words, j, SUBJECTS)
     j += _phrase_at(words, j, MODALS)
     return j if j < len(words) and words[j] != "," else 0
+
+
+# What points at the name before "how ...": "Watch me, this is how I'd ...", "Watch me do this, it's how we ..."
+HOW_POINTERS = ("this is", "it's", "it is", "here's", "here is", "that's", "that is", "this's", "thats", "heres",
+                "this is just", "it's just", "this is exactly")
+
+
+def before_how(rest: list[str]) -> list[str]:
+    """An opening's words from their "how ..." when only a comma and a pointer come before it ("Watch me, this
+    is how I'd store a block"); else `rest` as it is."""
+    bare = list(rest)
+    while bare[:1] == [","]:
+        bare = bare[1:]
+    bare = bare[_phrase_at(bare, 0, HOW_POINTERS):]
+    return bare if how_frame(bare) else rest

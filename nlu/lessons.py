@@ -8,7 +8,7 @@ from dataclasses import replace
 from nlu import frame_words as F
 from nlu import words as W
 from nlu.context import Context
-from nlu.ending_frames import how_frame, named_end
+from nlu.ending_frames import before_how, how_frame, named_end
 from nlu.lesson_frames import (
     aside_tail, as_typed, comma_parts, ending_alone, ending_parts, is_done, is_tail, lesson_aside, opening_after_lead,
     steps_to_come, without_pointer,
@@ -157,6 +157,7 @@ def _ending(rest: list[str], lexicon: Lexicon, ctx: Context) -> Utterance:
 def _opening(kind: str, rest: list[str], lexicon: Lexicon, ctx: Context) -> Utterance | None:
     if kind == "show" and not [w for w in rest if w != ","]:
         kind = "watch"  # "Watch me." / "Let me show you." alone: the steps come next and the ending names them
+    rest = before_how(rest)
     if kind == "how":  # "See how I'd stow a block.": a lesson only when who does it follows
         n = how_frame(["how", *rest])
         if not n:

@@ -67,3 +67,10 @@ def test_watch_how_names_the_lesson_as_it_opens(opening: str, ending: str, name:
 def test_who_does_it_after_how_is_no_part_of_the_name(opening: str) -> None:
     s = taught("office", [opening, "Pick up the red block.", "Put it on the Beta desk.", "That is how we store a block."])
     assert "store" in s.scripts
+
+
+@pytest.mark.parametrize("opening", ["Watch me, this is how I'd store a block.", "Watch, here's how I'd store a block.",
+                                     "Watch me do this, it's how I'd store a block."])
+def test_a_pointer_before_how_is_no_part_of_the_name(opening: str) -> None:
+    s = taught("office", [opening, "Pick up the red block.", "Put it on the Beta desk.", "That's how you store a block."])
+    assert "store" in s.scripts
