@@ -18,8 +18,9 @@ from nlu.lessons import NOT_LEARNING
 from planner import lessons, teaching
 from planner.dialogue import (
     Ask, Cancel, CancelAll, Command, Confirm, Confirming, Conversation, Ended, Learn, LearnMeal, Note, Pause, Reply,
-    Resume, Rehear, Scene, Shown, Teaching, Unhalt,
+    Resume, Rehear, Scene, Shown, Stopped, Teaching, Unhalt,
 )
+from planner.resuming import go_on_after_stop
 from planner.answers import answer_question
 from planner.instructing import Planning, instruct
 from planner.going_back import back_to
@@ -120,7 +121,7 @@ def _answer(said: U.Utterance, reading: Reading, scene: Scene, talk: Conversatio
     known = _known(scene, means)
     match said:
         case U.Stop():
-            return (CancelAll(), Reply("OK."))
+            return (Stopped(talk.live(scene.pending), scene.time), CancelAll(), Reply("OK."))
         case U.Social(reply=reply) | U.Cannot(reply=reply):
             return (Reply(_learnt_already(talk) if reply == NOT_LEARNING and talk.ended else reply),)
         case U.Question(topic=topic):
@@ -301,6 +302,10 @@ def _resume(scene: Scene, talk: Conversation, means: Means) -> tuple[Command, ..
         acted = instruct(again, [told], scene, talk, means.planner)
         commands = tuple(c for c in acted.commands if not isinstance(c, Note))  # notes of a reading not kept
         return commands if acted.ok else (*commands, Reply("I cannot go on."))
+    if not scene.paused:
+        going_on = go_on_after_stop(scene, talk, means.planner)
+        if going_on is not None:
+            return going_on
     return (Resume("OK.", "OK, but I was not doing anything."),)
 
 

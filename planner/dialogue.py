@@ -37,6 +37,9 @@ class Conversation:
     confirming: Confirming | None = None  # "Shall I replace it?" asked, waiting for its yes or no
     shown: tuple[Part, ...] = ()  # a lesson shown while doing: each step kept, as the task it was done by
     ended: str | None = None  # the lesson that just ended, by its phrase: an ending said again is told so
+    # what "stop" dropped while it ran, and when: "keep going" goes on with it while it is recent
+    stopped: tuple[Part, ...] = ()
+    stopped_at: float = 0.0
 
     def context(self, pending: tuple[Task, ...], facts: frozenset[tuple[str, ...]], discourse: Discourse,
                 told: set[tuple[str, str]], where: Callable[[str], str | None]) -> Context:
@@ -96,6 +99,7 @@ class Scene:
     paused: bool = False
     foods: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))  # kind of food -> symbol
     taught: frozenset[str] = frozenset()  # the scripts the person taught, by name (the rest are built in)
+    time: float = 0.0  # the world's clock (seconds): how recent a stop is
 
     @property
     def current(self) -> Task | None:
@@ -166,6 +170,14 @@ class Resume:
 
     done: str
     otherwise: str
+
+
+@dataclass(frozen=True)
+class Stopped:
+    """What "stop" dropped (the parts under way or waiting) and when: what "keep going" may go on with."""
+
+    parts: tuple[Part, ...]
+    time: float
 
 
 @dataclass(frozen=True)
@@ -260,13 +272,14 @@ class LearnMeal:
     foods: tuple[str, ...]  # symbols
 
 
-Command = (Reply | Emit | Note | Submit | Replace | Cancel | CancelAll | Pause | Resume | Unhalt | Ask | Record | Learn
+Command = (Reply | Emit | Note | Submit | Replace | Cancel | CancelAll | Stopped | Pause | Resume | Unhalt | Ask | Record | Learn
            | LearnMeal | Teaching | Confirm | Shown | Undo | Rehear | Ended)
 
 
 def after(conversation: Conversation, keep: int, submitted: list[Part]) -> Conversation:
     """The conversation once a Record is applied."""
-    return replace(conversation, parts=conversation.parts[:keep] + tuple(submitted), taught=None, ended=None)
+    return replace(conversation, parts=conversation.parts[:keep] + tuple(submitted), taught=None, ended=None,
+                   stopped=())
 
 
 def shown_after(conversation: Conversation, keep: int, submitted: list[Part]) -> Conversation:
