@@ -64,7 +64,11 @@ def _substitute_value(old: Instruction, part: Arg, lexicon: Lexicon, ctx: Contex
             ref = Ref(f"{part.symbol} {slot.ref.head}", head=slot.ref.head, mods=(part.symbol or "",))
             return old.with_arg(i, Arg("distance", ref, slot.role, f"{n * UNITS[slot.ref.head]:g}"))
         if part.sem_type == "distance" and slot.sem_type == "angle" and "distance" not in {a.sem_type for a in old.args}:
+            if part.ref.head in UNITS:  # "turn right" ... "two inches": a length is no angle; asked, never coerced
+                return Problem(f"A turn goes by degrees, not by {part.ref.head}: how many degrees should I turn?")
             return old.with_arg(i, Arg("angle", Ref(f"{part.symbol} degrees"), slot.role, part.symbol))
+        if part.sem_type == "angle" and slot.sem_type == "distance" and "angle" not in {a.sem_type for a in old.args}:
+            return Problem(f"I go by a length, not by {part.ref.words}: how far should I go?")
         if slot.sem_type == part.sem_type and part.sem_type in ("direction", "distance", "angle", "heading", "sense"):
             return old.with_arg(i, replace(part, role=slot.role))
         if slot.sem_type == "meal" and part.sem_type in ("meal", "distance"):
