@@ -9,8 +9,9 @@ import re
 
 from nlu import words as W
 from nlu.context import Context
+from nlu.numbers import as_digits
 from nlu.motion_words import (
-    AMOUNTS, DUE, FACE_FRAMES, FULL_TURN, GO_ON_VERBS, MORE_WORDS, PICTURE_OF, REVERSE_PHRASES, REVERSE_VERBS,
+    AMOUNTS, DUE, FACE_FRAMES, FULL_TURN, HALF_SPINS, GO_ON_VERBS, MORE_WORDS, PICTURE_OF, REVERSE_PHRASES, REVERSE_VERBS,
     SIZE_WORDS, SPIN_FRAMES, TIMES,
 )
 from nlu.semantics import Instruction
@@ -18,7 +19,8 @@ from nlu.semantics import Instruction
 # What may open a line before its motion ("no,", "wait", "um", "okay so", "please") and close it ("please").
 _LEAD = tuple(sorted({*W.EDITING_TERMS, *W.EVERYDAY_EDITING_TERMS, *W.FILLERS, "please", "ok", "okay", "now", "just",
                       "and", "then", "so", "hey", "robot", "hey robot", "alright", "all right", "can you", "could you",
-                      "would you", "i want you to", "i need you to", "go ahead and", "actually", "instead"},
+                      "would you", "i want you to", "i need you to", "go ahead and", "actually", "instead",
+                      "negative", "oh dear", "dear", "whoa", "hmm", "oh dear no", "my mistake"},
                      key=lambda p: -len(p.split())))
 _TAIL = ("please", "now", "instead", "for me", "thanks", "thank you", "then", "ok", "okay", "again")
 _EDITS = frozenset((*W.EDITING_TERMS, *W.EVERYDAY_EDITING_TERMS, "actually"))
@@ -30,6 +32,9 @@ _DRIVE_VERBS = ("go", "move", "drive", "roll", "inch", "nudge", "scoot", "creep"
 _BACKWARDS = ("back up", "reverse", "back off", "backwards", "backward", "back", "in reverse")
 _OPPOSITE = {"left": "right", "right": "left", "up": "down", "down": "up", "north": "south", "south": "north",
              "east": "west", "west": "east"}
+# The note on a reading said as one motion more ("a bit more"): the motion is done again, never a refinement.
+MORE = "one motion more, not a refinement of the last"
+MORE_MARK = "\0"  # a form's said text opening with it is one motion more
 _UNIT = "|".join(sorted(map(re.escape, W.UNITS), key=len, reverse=True))
 _UNIT_SWAP = (
     re.compile(rf"^(?:(?:make it|make that|make those|in|i meant|i mean|i said|it's|its|it was|that's|that was|"
@@ -52,7 +57,7 @@ def _phrase(words: list[str], phrases: tuple[str, ...] | list[str]) -> int:
 
 def _split(text: str) -> tuple[list[str], list[str]]:
     """The words that open the line (editing terms, fillers, politeness) and the rest, without a closing please."""
-    words = re.findall(r"[a-z0-9']+", text.lower().replace("’", "'"))
+    words = as_digits(re.findall(r"[a-z0-9']+", text.lower().replace("’", "'")))[0]  # "three metres": 3 metres
     lead: list[str] = []
     while words and (n := _phrase(words, _LEAD)):
         lead, words = lead + words[:n], words[n:]
@@ -90,7 +95,17 @@ def reversed_motion(ins: Instruction | None) -> str | None:
     return _OPPOSITE.get(_arg(ins, "direction") or "")  # a move on a grid map
 
 
+_AMOUNT = re.compile(rf"^(?:another |a further |for another |for )?(?P<n>\d+(?:\.\d+)?|a|an|one) (?P<u>{_UNIT})$")
+
+
 def _reverse(lead: list[str], body: list[str], ctx: Context) -> str | None:
+    at = next((i for i in range(1, len(body)) if _AMOUNT.match(" ".join(body[i:]))), None)
+    if at is not None:  # "go back the way you came, three metres": that far the other way, a motion more
+        other = reversed_motion(ctx.last) if ctx.last is not None and ctx.last.action != "turn" else None
+        m = _AMOUNT.match(" ".join(body[at:]))
+        if other is not None and m and _reverse([], body[:at], ctx) is not None:
+            return MORE_MARK + _said(lead, f"go {other} {m['n']} {m['u']}")
+        return None
     n = _phrase(body, REVERSE_VERBS)
     rest = body[n:] if n and _phrase(body[n:], REVERSE_PHRASES) else body
     rest = rest[:-1] if rest[-1:] in (["around"], ["round"], ["instead"]) else rest
@@ -134,7 +149,8 @@ def _spin(lead: list[str], body: list[str]) -> str | None:
     side = _side(rest)
     if [w for w in rest if w not in (*_SIDES, "to", "the", "your", "around", "round")]:
         return None
-    return _said(lead, f"turn {side or 'right'} {FULL_TURN * times} degrees")
+    half = _phrase(body, HALF_SPINS) == n
+    return _said(lead, f"turn {side or 'right'} {(FULL_TURN // 2 if half else FULL_TURN) * times} degrees")
 
 
 def _face(lead: list[str], body: list[str]) -> str | None:
@@ -148,11 +164,22 @@ def _face(lead: list[str], body: list[str]) -> str | None:
     return _said(lead, f"face {' '.join(rest)}")
 
 
-def _going_on(lead: list[str], body: list[str]) -> str | None:
+def _going_on(lead: list[str], body: list[str], ctx: Context) -> str | None:
     n = _phrase(body, GO_ON_VERBS)
     rest = body[n:]
+    m = _AMOUNT.match(" ".join(rest)) if n else None
+    if m and body[0] in ("advance", "proceed"):  # "advance twenty feet": forward, whatever went before
+        return _said(lead, f"go forward {m['n']} {m['u']}")
+    if m and ctx.last is not None and ctx.last.action in ("drive", "driveHeading"):  # "keep going, another 3 metres"
+        way = _compass_word(float(_arg(ctx.last, "heading") or 0)) if ctx.last.action == "driveHeading" else \
+            "forward" if float(_arg(ctx.last, "sense") or 1) > 0 else "backwards"
+        return MORE_MARK + _said(lead, f"go {way} {m['n']} {m['u']}")
+    if not n and body[:1] and body[0] in W.SENSES and _AMOUNT.match(" ".join(body[1:])):
+        return _said(lead, f"go {' '.join(body)}")  # "Forward sixteen metres."
     if not n or not rest or rest[0] not in (*W.SENSES, "to", "towards", "toward", "into", *W.COMPASS):
         return None
+    if rest[0] in ("ahead", "straight"):  # "go ahead" is going on after a halt: the drive says "forward"
+        rest = ["forward", *rest[1:]]
     return _said(lead, f"go {' '.join(rest)}")
 
 
@@ -196,18 +223,20 @@ def _size(lead: list[str], body: list[str], ctx: Context) -> str | None:
     return None
 
 
-def plain_motion(text: str, motion: bool, ctx: Context) -> str | None:
-    """`text` said in the grammar's words, or None when it is no everyday motion form (or the world is not
-    steered by distance and angle)."""
+def plain_motion(text: str, motion: bool, ctx: Context) -> tuple[str, bool] | None:
+    """`text` said in the grammar's words, and whether it asks for one motion more ("a bit more"); None when
+    it is no everyday motion form (or the world is not steered by distance and angle)."""
     if not motion:
         return None
     lead, body = _split(text)
     if not body:
         return None
-    for form in (lambda: _reverse(lead, body, ctx), lambda: _units(lead, body, ctx), lambda: _spin(lead, body),
-                 lambda: _face(lead, body), lambda: _going_on(lead, body), lambda: _picture(lead, body),
-                 lambda: _size(lead, body, ctx)):
+    forms = (lambda: _reverse(lead, body, ctx), lambda: _units(lead, body, ctx), lambda: _spin(lead, body),
+                 lambda: _face(lead, body), lambda: _going_on(lead, body, ctx), lambda: _picture(lead, body),
+                 lambda: _size(lead, body, ctx))
+    for form in forms:
         said = form()
         if said is not None:
-            return said
+            more = form is forms[-1] or said.startswith(MORE_MARK)
+            return said.removeprefix(MORE_MARK), more
     return None

@@ -19,8 +19,10 @@ AMOUNTS = {
     "small": Amount("50 centimetres", "15 degrees"),  # "back up a little", "a bit more", "a little to the left"
     "large": Amount("3 metres", "90 degrees"),  # "a lot more", "go a good bit further"
 }
-# A full spin ("spin around", "do a 360") and a half turn ("turn around"), in degrees.
+# A full spin ("do a 360", "do a full circle") in degrees; "spin around", as people mostly mean it, is a half
+# turn, as "turn around" is ("spin around twice" comes back to where it faced).
 FULL_TURN = 360
+HALF_SPINS = ("spin around", "spin round", "spin", "do a spin", "twirl around", "swing around", "swing round")
 SIZE_WORDS = {
     "a little bit": "small", "a little": "small", "a bit": "small", "a tiny bit": "small", "a tad": "small",
     "slightly": "small", "a touch": "small", "a smidge": "small", "a hair": "small", "little bit": "small",
@@ -44,13 +46,14 @@ REVERSE_VERBS = ("turn", "go", "head", "move", "drive", "spin", "rotate", "swing
 # Frames that say "face X": "turn to face north", "face due south", "turn towards the kitchen".
 FACE_FRAMES = ("turn around to face", "turn round to face", "turn to face", "turn and face", "turn so you face",
                "turn so you're facing", "turn so that you face", "turn until you face", "rotate to face",
-               "spin to face", "face towards", "face toward", "turn towards", "turn toward", "look towards",
+               "spin to face", "turn until you look", "turn until you face", "turn until you're facing",
+               "turn till you face", "turn till you look", "turn so you look", "face towards", "face toward", "turn towards", "turn toward", "look towards",
                "look toward", "look at", "point at", "point towards", "point toward", "turn to look at",
                "turn and look at", "orient towards", "orient yourself towards", "orient to", "face")
 # "face due south", "head due north": "due" adds nothing.
 DUE = ("due",)
 # Going on in a sense said ("proceed forward", "continue straight", "keep going forward"): a drive that way.
-GO_ON_VERBS = ("proceed", "continue", "keep going", "keep moving", "carry on", "keep driving", "keep rolling",
+GO_ON_VERBS = ("advance", "proceed", "continue", "keep going", "keep moving", "carry on", "keep driving", "keep rolling",
                "move on", "go on", "keep on going", "keep heading")
 # A spin, and how many times: "spin around twice", "spin around 3 times", "do a 360", "do a full circle".
 SPIN_FRAMES = ("spin around", "spin round", "spin in a circle", "do a 360", "do a full circle", "do a full turn",

@@ -9,6 +9,7 @@ from nlu.answering import answer
 from nlu.aside_reading import read_around_asides
 from nlu.asides import mark_asides
 from nlu.whole_lines import whole_line
+from nlu.motion_forms import MORE
 from nlu import words as W
 from nlu.context import Context
 from nlu.continuation import orders_next
@@ -152,7 +153,8 @@ def _answer_question(reading: Reading, question: Problem, part: Arg, lexicon: Le
 def _instruction(reading: Reading, parsed: Instruct, lexicon: Lexicon, ctx: Context) -> None:
     ins = parsed.instruction
     heads: dict[int, str] = {}
-    part = _corrected_part(parsed, ins, ctx)
+    more = MORE in reading.notes and not parsed.flagged_correction  # "a bit more": one motion more, no refinement
+    part = None if more else _corrected_part(parsed, ins, ctx)
     if part is not None:
         reading.corrects, reading.part = ctx.parts[part], part
         heads = inherit_heads(ctx.parts[part], ins)

@@ -11,7 +11,7 @@ from nlu.correction_forms import said_plainly
 from nlu.lesson_edits import lesson_edit
 from nlu.lessons import read_lesson
 from nlu.lexicon import Lexicon
-from nlu.motion_forms import plain_motion
+from nlu.motion_forms import MORE, plain_motion
 from nlu.questions import read_question
 from nlu.semantics import Problem, Question, Reading, TeachEnd
 from nlu.skipping import ending_steps_known, ending_without
@@ -30,7 +30,10 @@ def whole_line(text: str, lexicon: Lexicon, ctx: Context, reading: Reading) -> s
     if picks_by_order(text):
         reading.problem = Problem("I did not offer a choice: which one do you mean? Say its name.")
         return None
-    text = plain_motion(text, lexicon.motion, ctx) or text  # "the other way", "sorry, metres", "a bit more"
+    motion = plain_motion(text, lexicon.motion, ctx)  # "the other way", "sorry, metres", "a bit more"
+    if motion is not None:
+        text = motion[0]
+        reading.notes += [f"said as '{text}'", *((MORE,) if motion[1] else ())]
     text = taught_use(text, lexicon)  # "Now you try: tidy the desk.", "Would you mind tidying ...?"
     frame = read_lesson(text, lexicon, ctx) or read_question(text, lexicon, ctx) or again_changed(text, lexicon, ctx)
     ending = ending_without(text, lexicon, ctx, read_lesson) if frame is None else None

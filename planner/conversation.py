@@ -24,6 +24,7 @@ from planner.resuming import go_on_after_stop
 from planner.answers import answer_question
 from planner.instructing import Planning, instruct
 from planner.going_back import back_to
+from planner.leaving import said_as_going
 from planner.lesson_open import kept_open, not_understood, open_line
 from planner.lesson_policy import edited, shown_with_the_end, taken_back_done_again
 from planner.phrasing import answer, what_was_seen
@@ -61,6 +62,7 @@ def _decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) ->
         return (*out, *opened)
     lesson, said = talk.lesson, reading.utterance
     back = back_to(lesson, reading.said, means.lexicon) if lesson is not None else None
+    back = back or (said_as_going(reading.said, scene, talk) if lesson is None else None)
     if back:  # "Then head back.": to where the robot was before the step just said, said plainly
         return (*out, Rehear(back))
     plain = meant(reading.said, means.lexicon) or staying(reading.said) \

@@ -101,4 +101,7 @@ def others(spec: WorldSpec) -> dict[str, str]:
 
 def relations(spec: WorldSpec) -> MappingProxyType:
     """How the world's places relate to a thing, one table per relation (a taught script's ties read them)."""
-    return MappingProxyType({"doorway": MappingProxyType(doorways(spec)), "other": MappingProxyType(others(spec))})
+    ways = doorways(spec)
+    rooms = {p.name: ways[p.name] for p in spec.places if p.area is not None and p.name in ways}  # "leave the room"
+    return MappingProxyType({"doorway": MappingProxyType(ways), "other": MappingProxyType(others(spec)),
+                             "room": MappingProxyType(rooms)})

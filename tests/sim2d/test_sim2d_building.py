@@ -18,7 +18,10 @@ DOORWAYS = {"kitchen_doorway": (-6.0, 1.0), "office_doorway": (4.0, 1.0), "lab_d
 LANDMARKS = {"hallway_end": "hallway end", "front_door": "front door", "exit_sign": "exit sign", "cone": "orange cone",
              "kitchen": "kitchen", "kitchen_table": "kitchen table", "plant": "potted plant", "office": "office",
              "office_chair": "office chair", "lab": "lab", "filing_cabinet": "filing cabinet", "lounge": "lounge",
-             "sofa": "blue sofa", "hallway": "hallway"}
+             "sofa": "blue sofa", "hallway": "hallway",
+             # landmarks commanders mention (issue 25)
+             "fire_extinguisher": "fire extinguisher", "crate": "wooden crate", "calendar": "calendar",
+             "shovel": "shovel", "boxes": "boxes"}
 COMPASS = {"north": 0, "northeast": 45, "east": 90, "southeast": 135, "south": 180, "southwest": 225, "west": 270,
            "northwest": 315}
 
@@ -57,7 +60,9 @@ def test_building_loads_with_walls_doorways_and_landmarks() -> None:
     for name, label in LANDMARKS.items():
         assert places[name].label == label and places[name].label.split()[-1] == places[name].kind
     assert places["hallway_end"].kind == "end"
-    assert dict(spec.synonyms) == {"sofa": ("couch",), "cone": ("pylon",)}
+    assert dict(spec.synonyms) == {"sofa": ("couch",), "cone": ("pylon",), "crate": ("wooden box",),
+                                   "calendar": ("wall calendar",), "shovel": ("spade",),
+                                   "boxes": ("cardboard boxes", "pile of boxes", "stack of boxes")}
     world = World(spec)
     assert (spec.robot.x, spec.robot.y) == (-8.0, 0.0) and abs(spec.robot.y) < 1  # in the hallway
     assert world.heading_degrees() == pytest.approx(90.0)  # heading 0 = +x = east
