@@ -176,7 +176,7 @@ def _going_on(lead: list[str], body: list[str], ctx: Context) -> str | None:
         return MORE_MARK + _said(lead, f"go {way} {m['n']} {m['u']}")
     if not n and body[:1] and body[0] in W.SENSES and _AMOUNT.match(" ".join(body[1:])):
         return _said(lead, f"go {' '.join(body)}")  # "Forward sixteen metres."
-    if not n or not rest or rest[0] not in (*W.SENSES, "to", "towards", "toward", "into", *W.COMPASS):
+    if not n or not rest or rest[0] not in (*W.SENSES, "to", "towards", "toward", "into", "through", "thru", *W.COMPASS):
         return None
     if rest[0] in ("ahead", "straight"):  # "go ahead" is going on after a halt: the drive says "forward"
         rest = ["forward", *rest[1:]]

@@ -25,6 +25,7 @@ from planner.answers import answer_question
 from planner.instructing import Planning, instruct
 from planner.going_back import back_to
 from planner.leaving import said_as_going
+from planner.by_relation import said_by_relation
 from planner.lesson_open import kept_open, not_understood, open_line
 from planner.lesson_policy import edited, shown_with_the_end, taken_back_done_again
 from planner.phrasing import answer, what_was_seen
@@ -65,6 +66,9 @@ def _decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) ->
     back = back or (said_as_going(reading.said, scene, talk) if lesson is None else None)
     if back:  # "Then head back.": to where the robot was before the step just said, said plainly
         return (*out, Rehear(back))
+    related = said_by_relation(reading.said, scene, talk, means.lexicon) if lesson is None else None
+    if related:  # "Go through the doorway on your left.": said again with the doorway that is
+        return (*out, *related)
     plain = meant(reading.said, means.lexicon) or staying(reading.said) \
         if lesson and reading.problem and not reading.problem.candidates else None
     if plain:  # "Not the fries, I make mistake. The cereal.": the correction it means, understood as said plainly

@@ -7,6 +7,7 @@ from types import MappingProxyType
 from typing import Callable, Mapping, Protocol
 
 from nlu.reference import Discourse
+from nlu.relation_words import Relation
 from nlu.semantics import Instruction, Problem
 from nlu.understand import Context
 from planner.goal_manager import Task
@@ -40,6 +41,7 @@ class Conversation:
     # what "stop" dropped while it ran, and when: "keep going" goes on with it while it is recent
     stopped: tuple[Part, ...] = ()
     stopped_at: float = 0.0
+    related: Related | None = None  # the last place picked by how it lay ("the doorway on your left")
 
     def context(self, pending: tuple[Task, ...], facts: frozenset[tuple[str, ...]], discourse: Discourse,
                 told: set[tuple[str, str]], where: Callable[[str], str | None]) -> Context:
@@ -100,6 +102,7 @@ class Scene:
     foods: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))  # kind of food -> symbol
     taught: frozenset[str] = frozenset()  # the scripts the person taught, by name (the rest are built in)
     time: float = 0.0  # the world's clock (seconds): how recent a stop is
+    heading: float = 0.0  # the robot's heading, degrees counter-clockwise from +x: its left and right
 
     @property
     def current(self) -> Task | None:
@@ -178,6 +181,16 @@ class Stopped:
 
     parts: tuple[Part, ...]
     time: float
+
+
+@dataclass(frozen=True)
+class Related:
+    """A place picked by how it lay from the robot, and the pose it was picked from (x, y, heading): what
+    "No, on your right." and "the second one" correct."""
+
+    relation: Relation
+    pose: tuple[float, float, float]
+    chosen: str
 
 
 @dataclass(frozen=True)
@@ -272,7 +285,7 @@ class LearnMeal:
     foods: tuple[str, ...]  # symbols
 
 
-Command = (Reply | Emit | Note | Submit | Replace | Cancel | CancelAll | Stopped | Pause | Resume | Unhalt | Ask | Record | Learn
+Command = (Reply | Emit | Note | Submit | Replace | Cancel | CancelAll | Stopped | Related | Pause | Resume | Unhalt | Ask | Record | Learn
            | LearnMeal | Teaching | Confirm | Shown | Undo | Rehear | Ended)
 
 

@@ -12,7 +12,7 @@ from planner import GoalManager
 from planner.conversation import Means, decide, remark
 from planner.dialogue import (
     Ask, Cancel, CancelAll, Command, Confirm, Conversation, Emit, Ended, Learn, LearnMeal, Note, Part, Pause, Record,
-    Replace, Rehear, Reply, Resume, Scene, Shown, Stopped, Submit, Teaching, Undo, Unhalt, after, shown_after, with_lesson,
+    Related, Replace, Rehear, Reply, Resume, Scene, Shown, Stopped, Submit, Teaching, Undo, Unhalt, after, shown_after, with_lesson,
 )
 from planner.domain import Domain
 from planner.library import schemas_for
@@ -193,6 +193,8 @@ class Session:
                     self.goals.cancel_all()
                 case Stopped(parts=parts, time=time):
                     self.talk = replace(self.talk, stopped=parts, stopped_at=time)
+                case Related() as related:
+                    self.talk = replace(self.talk, related=related)
                 case Pause(anyway=anyway):
                     self.talk = replace(self.talk, halted=self.goals.pause() or anyway or self.talk.halted)
                 case Resume(done=done, otherwise=otherwise):

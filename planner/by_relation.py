@@ -1,0 +1,172 @@
+"""Places picked by how they lie from the robot: "go through the doorway on your left", "take the second door on
+the right", "the nearest doorway", "the one by the exit sign", read from the robot's pose when they are said; and
+corrected like any slot ("No, on your right.", "Negative, the second one.", "the other door"), read from the pose
+the robot had when the place corrected was picked. The line is said again with the place's name, so it is taken,
+done and corrected like any; the robot says which place it took ("I took that as the kitchen doorway, on my left")."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from nlu import words as W
+from nlu.lexicon import Lexicon
+from nlu.relation_words import DOOR_WORDS, ROOM_NOUNS, Relation, Said, bare, find, words_of
+from planner.dialogue import Command, Conversation, Related, Rehear, Reply, Scene
+
+_ABEAM = 0.5  # metres: a place this far behind the robot's middle still counts as beside it
+_SIDEWAYS = 0.25  # metres off the line ahead: nearer than this, a place is ahead, on neither side
+# Verbs that, said of a doorway, mean going through it ("take the second door", "enter the door on your left").
+_THROUGH_VERBS = ("take", "enter", "use", "try", "turn into", "pull into", "duck into", "go into", "go in", "head into",
+                  "head in", "pop into", "step into", "go in through", "hang a", "pass through", "into")
+_LEAD = frozenset((*W.EDITING_TERMS, *W.EVERYDAY_EDITING_TERMS, *W.FILLERS, "no", "negative", "nope", "correction",
+                   "sorry", "wait", "actually", "instead", "i", "mean", "meant", "not", "that", "one", "please", "oh",
+                   "oops", "make", "it", "try", "go", "for", "the", ",", ".", "!", "?"))
+_EDIT_WORDS = ("no", "negative", "nope", "correction", "sorry", "wait", "actually", "oops")
+
+
+@dataclass(frozen=True)
+class _Place:
+    symbol: str
+    x: float
+    y: float
+
+
+def _kinds(lexicon: Lexicon) -> frozenset[str]:
+    return frozenset(k for e in lexicon.entities if e.sem_type == "location" for k in (e.kind, *e.synonyms))
+
+
+def _candidates(kind: str, scene: Scene, lexicon: Lexicon) -> list[_Place]:
+    """The places of the kind said, each where it is met: a room by its doorway, the rest where they stand."""
+    spots = {s.name: (s.x, s.y) for s in scene.spots}
+    rooms = scene.at.relations.get("room", {})
+    if kind in ROOM_NOUNS:
+        return [_Place(r, *spots[d]) for r, d in rooms.items() if d in spots]
+    kinds = ("doorway", "door") if kind in DOOR_WORDS and kind != "doorway" else \
+        ("doorway",) if kind == "doorway" else (kind,)
+    return [_Place(e.symbol, *spots[e.symbol]) for e in lexicon.entities
+            if e.sem_type == "location" and e.symbol in spots and (e.kind in kinds or kind in e.synonyms)]
+
+
+def _anchor(words: str, scene: Scene, lexicon: Lexicon) -> tuple[float, float] | None:
+    """Where the place a relation is by stands ("the exit sign", "the cone")."""
+    spots = {s.name: (s.x, s.y) for s in scene.spots}
+    said = words.split()
+    for e in lexicon.entities:
+        label = scene.labels.get(e.symbol, e.label).lower().removeprefix("the ").split()
+        if e.symbol in spots and (said == label or said == label[-len(said):] or said[-1:] in ([e.kind], [*e.synonyms])):
+            return spots[e.symbol]
+    return None
+
+
+def ordered(relation: Relation, pose: tuple[float, float, float], places: list[_Place],
+            anchor: tuple[float, float] | None = None, exclude: str | None = None) -> list[str]:
+    """The places that fit the relation, in the order "first", "second" count them from the robot at `pose`."""
+    x0, y0, heading = pose
+    a = math.radians(heading)
+    seen = []
+    for p in places:
+        dx, dy = p.x - x0, p.y - y0
+        ahead, left = dx * math.cos(a) + dy * math.sin(a), -dx * math.sin(a) + dy * math.cos(a)
+        seen.append((p.symbol, ahead, left, math.hypot(dx, dy)))
+    side = relation.side
+    fits = {
+        "left": lambda f, l: l > _SIDEWAYS and f > -_ABEAM, "right": lambda f, l: l < -_SIDEWAYS and f > -_ABEAM,
+        "ahead": lambda f, l: f > _ABEAM, "behind": lambda f, l: f < -_ABEAM,
+        None: lambda f, l: f > (_ABEAM if relation.order == 1 else -_ABEAM),
+    }[side]
+    kept = [s for s in seen if s[0] != exclude and fits(s[1], s[2])]
+    if not kept and side in ("left", "right"):  # nothing beside or ahead on that side: behind it, then
+        kept = [s for s in seen if s[0] != exclude and (s[2] > _SIDEWAYS) == (side == "left") and abs(s[2]) > _SIDEWAYS]
+    if relation.nearest or relation.furthest or (side is None and relation.order is None):
+        kept.sort(key=lambda s: s[3], reverse=relation.furthest)
+    else:
+        kept.sort(key=lambda s: -s[1] if side == "behind" else s[1])
+    if anchor is not None and not relation.order:
+        spot = {p.symbol: (p.x, p.y) for p in places}
+        kept.sort(key=lambda s: math.hypot(spot[s[0]][0] - anchor[0], spot[s[0]][1] - anchor[1]))
+    return [s[0] for s in kept]
+
+
+def _described(relation: Relation, anchor: str | None) -> str:
+    """How the robot says where the place it took lies: "on my left", "the second on my right", "the nearest"."""
+    where = {"left": "on my left", "right": "on my right", "ahead": "ahead of me", "behind": "behind me"}
+    nth = {1: "the first", 2: "the second", 3: "the third", 4: "the fourth", 5: "the fifth", -1: "the last"}
+    first = "the next one" if relation.order == 1 and relation.side is None else ""
+    parts = ["the nearest" if relation.nearest else "the furthest" if relation.furthest else
+             nth.get(relation.order or 0, "") if relation.order not in (None, 1) else first,
+             where.get(relation.side or "", ""), f"by the {anchor}" if anchor else ""]
+    return " ".join(p for p in parts if p) or "the other one"
+
+
+def _chosen(relation: Relation, pose: tuple[float, float, float], scene: Scene, lexicon: Lexicon,
+            exclude: str | None) -> str | Reply:
+    places = _candidates(relation.kind or "doorway", scene, lexicon)
+    anchor = _anchor(relation.anchor, scene, lexicon) if relation.anchor else None
+    if relation.anchor and anchor is None:
+        return Reply(f"I don't know the word '{relation.anchor.split()[-1]}'.")
+    order = ordered(relation, pose, places, anchor, exclude if relation.other else None)
+    if relation.other and not order and relation.side in ("left", "right"):  # no other on that side: the other side
+        flipped = Relation(relation.kind, "right" if relation.side == "left" else "left")
+        order = ordered(flipped, pose, places, anchor)
+    n = relation.order or 1
+    index = -1 if n < 0 else n - 1
+    if not order or index >= len(order):
+        noun = relation.kind if relation.kind and relation.kind not in ("one",) else "doorway"
+        return Reply(f"I don't see {'a' if n == 1 else 'that many'} {noun}{'' if n == 1 else 's'} "
+                     f"{_described(relation, relation.anchor)}.".replace("  ", " ").replace(" .", "."))
+    return order[index]
+
+
+def _via(words: list[str], said: Said, kind: str | None) -> list[str]:
+    """The words before the place, its verb said as going through it when it is a doorway taken or entered."""
+    before = words[:said.start]
+    for verb in sorted(_THROUGH_VERBS, key=lambda v: -len(v.split())):
+        n = len(verb.split())
+        if before[-n:] == verb.split():
+            go = "go to" if kind in ROOM_NOUNS else "go through"
+            return [*before[:-n], *go.split()]
+    return before
+
+
+def _joined(words: list[str]) -> str:
+    return " ".join(words).replace(" ,", ",").replace(" .", ".").replace(" ?", "?").replace(" !", "!")
+
+
+def said_by_relation(text: str, scene: Scene, talk: Conversation, lexicon: Lexicon) -> tuple[Command, ...] | None:
+    """The line said again with the place its relational reference picks (and which it took), or None when it
+    has none; a correction of a place so picked ("No, on your right.") as that place instead."""
+    if not lexicon.motion:
+        return None
+    words = words_of(text)
+    pose = (scene.robot[0], scene.robot[1], scene.heading)
+    memo = talk.related if talk.related is not None and _still_meant(talk.related, talk) else None
+    found = find(words, _kinds(lexicon), fragment=memo is not None)
+    relation, kept = (found.relation, found) if found is not None else (None, None)
+    if relation is None and memo is not None:
+        rest = [w for w in words if w not in _LEAD or w in ("left", "right")]
+        lead_end = next((i for i, w in enumerate(words) if w not in _LEAD), len(words))
+        relation = bare(words[lead_end:]) if rest else None
+        kept = Said(relation, lead_end, len(words)) if relation is not None else None
+    if relation is None or kept is None:
+        return None
+    correcting = memo is not None and (relation.kind is None or any(w in _EDIT_WORDS for w in words[:kept.start])
+                                       or relation.other)
+    if correcting and memo is not None:
+        relation, pose = memo.relation.instead(relation), memo.pose
+    chosen = _chosen(relation, pose, scene, lexicon, memo.chosen if memo is not None else None)
+    if isinstance(chosen, Reply):
+        return (chosen,)
+    label = scene.labels.get(chosen, chosen)
+    before = _via(words, kept, relation.kind)
+    if correcting and not any(w not in _LEAD for w in before):
+        said = _joined([*(w for w in before if w in _EDIT_WORDS or w == ",")] or ["no", ","]) + f" {label}."
+        said = said if said.split()[0] in _EDIT_WORDS else f"no, {label}."
+    else:
+        said = _joined([*before, *label.split(), *words[kept.end:]])
+    remark = f"(I took that as {label}, {_described(relation, relation.anchor)}.)"
+    return (Related(relation, pose, chosen), Rehear(said), Reply(remark))
+
+
+def _still_meant(memo: Related, talk: Conversation) -> bool:
+    """Whether the place picked by relation is still what the last task is about (a correction may reach it)."""
+    return bool(talk.parts) and any(a.symbol == memo.chosen for p in talk.parts for a in p.said.args)
