@@ -112,9 +112,29 @@ def _reverse(lead: list[str], body: list[str], ctx: Context) -> str | None:
     if not rest or _phrase(rest, REVERSE_PHRASES) != len(rest):
         return None
     other = reversed_motion(ctx.last)
+    if other is None and ctx.last is not None and ctx.last_motion is not None:
+        return _again_reversed(lead, ctx.last_motion)  # a picture since: the last motion again, the other way
     if other is None:
         return "go back where you were" if "came" in rest else None
     return _said(lead, other, correcting=True)
+
+
+def _again_reversed(lead: list[str], motion: Instruction) -> str | None:
+    """The last motion reversed as a correction of it would, said whole as one motion more ("turn left" ...
+    picture ... "the other way"): a relative one back through what it did and as far again the other way (the
+    picture's task replaced it, so there is no part left to correct)."""
+    other = reversed_motion(motion)
+    if other is None:
+        return None
+    if motion.action == "turn":
+        body = f"turn {other} {2 * float(_arg(motion, 'angle') or 90):g} degrees"
+    elif motion.action == "drive":
+        body = f"go {other} {2 * float(_arg(motion, 'distance') or 1):g} metres"
+    elif motion.action == "driveHeading":
+        body = f"go {other} {float(_arg(motion, 'distance') or 1):g} metres"
+    else:
+        body = f"face {other}"
+    return MORE_MARK + _said([w for w in lead if w not in _EDITS and w not in ("no", "sorry", "oops")], body)
 
 
 def _units(lead: list[str], body: list[str], ctx: Context) -> str | None:

@@ -81,6 +81,12 @@ class MotionFrames:
     def face(self, c: list[Any]) -> Instruction:
         return Instruction("face", (self.compass([t for t in c if isinstance(t, LarkToken)]),), verb=verb_of(c))
 
+    def face_bearing(self, c: list[Any]) -> Instruction:
+        """"face 237 degrees": the compass bearing said in degrees (a place's bearing is said so, planner/facing.py)."""
+        angle = next(x for x in c if isinstance(x, Arg))
+        return Instruction("face", (Arg("heading", Ref(f"{angle.symbol} degrees"), symbol=angle.symbol),),
+                           verb=verb_of(c))
+
     def heading(self, c: list[Any]) -> Instruction:
         distance = next((x for x in c if isinstance(x, Arg) and x.sem_type == "distance"), None)
         return Instruction("driveHeading", (self.compass([t for t in c if isinstance(t, LarkToken)]),

@@ -11,6 +11,7 @@ from nlu.correction_forms import said_plainly
 from nlu.lesson_edits import lesson_edit
 from nlu.lessons import read_lesson
 from nlu.lexicon import Lexicon
+from nlu.going_forms import plain_going
 from nlu.motion_forms import MORE, plain_motion
 from nlu.questions import read_question
 from nlu.semantics import Problem, Question, Reading, TeachEnd
@@ -30,6 +31,7 @@ def whole_line(text: str, lexicon: Lexicon, ctx: Context, reading: Reading) -> s
     if picks_by_order(text):
         reading.problem = Problem("I did not offer a choice: which one do you mean? Say its name.")
         return None
+    text = plain_going(text, lexicon.motion) or text  # "pop over to the lounge", "stop there a moment"
     motion = plain_motion(text, lexicon.motion, ctx)  # "the other way", "sorry, metres", "a bit more"
     if motion is not None:
         text = motion[0]

@@ -6,7 +6,7 @@ done and corrected like any; the robot says which place it took ("I took that as
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from nlu import words as W
 from nlu.lexicon import Lexicon
@@ -75,9 +75,10 @@ def ordered(relation: Relation, pose: tuple[float, float, float], places: list[_
         None: lambda f, l: f > (_ABEAM if relation.order == 1 else -_ABEAM),
     }[side]
     kept = [s for s in seen if s[0] != exclude and fits(s[1], s[2])]
-    if not kept and side in ("left", "right"):  # nothing beside or ahead on that side: behind it, then
+    behind = not kept and side in ("left", "right")
+    if behind:  # nothing beside or ahead on that side: on that side behind it, nearest first
         kept = [s for s in seen if s[0] != exclude and (s[2] > _SIDEWAYS) == (side == "left") and abs(s[2]) > _SIDEWAYS]
-    if relation.nearest or relation.furthest or (side is None and relation.order is None):
+    if relation.nearest or relation.furthest or behind or (side is None and relation.order is None):
         kept.sort(key=lambda s: s[3], reverse=relation.furthest)
     else:
         kept.sort(key=lambda s: -s[1] if side == "behind" else s[1])
@@ -138,7 +139,7 @@ def said_by_relation(text: str, scene: Scene, talk: Conversation, lexicon: Lexic
     if not lexicon.motion:
         return None
     words = words_of(text)
-    pose = (scene.robot[0], scene.robot[1], scene.heading)
+    pose = (scene.at.pose[0], scene.at.pose[1], math.degrees(scene.at.pose[2]) % 360)
     memo = talk.related if talk.related is not None and _still_meant(talk.related, talk) else None
     found = find(words, _kinds(lexicon), fragment=memo is not None)
     relation, kept = (found.relation, found) if found is not None else (None, None)
@@ -151,8 +152,17 @@ def said_by_relation(text: str, scene: Scene, talk: Conversation, lexicon: Lexic
         return None
     correcting = memo is not None and (relation.kind is None or any(w in _EDIT_WORDS for w in words[:kept.start])
                                        or relation.other)
+    if relation.other and memo is None:
+        return None  # "the other sofa" with nothing picked by relation before: the reference's own business
     if correcting and memo is not None:
+        after = "next" in words[kept.start:kept.end] and relation.side is None  # "no, the next one": past it
         relation, pose = memo.relation.instead(relation), memo.pose
+        relation = replace(relation, other=True, order=None) if after else relation
+    else:
+        spots = {sp.name: (sp.x, sp.y) for sp in scene.spots}
+        names = {scene.labels.get(e.symbol, e.label).lower().removeprefix("the "): spots[e.symbol]
+                 for e in lexicon.entities if e.symbol in spots}
+        pose = pose_after(words[:kept.start], pose, names)
     chosen = _chosen(relation, pose, scene, lexicon, memo.chosen if memo is not None else None)
     if isinstance(chosen, Reply):
         return (chosen,)
@@ -165,6 +175,31 @@ def said_by_relation(text: str, scene: Scene, talk: Conversation, lexicon: Lexic
         said = _joined([*before, *label.split(), *words[kept.end:]])
     remark = f"(I took that as {label}, {_described(relation, relation.anchor)}.)"
     return (Related(relation, pose, chosen), Rehear(said), Reply(remark))
+
+
+_TURNS = {"around": 180.0, "round": 180.0, "left": 90.0, "right": -90.0}
+
+
+def pose_after(before: list[str], pose: tuple[float, float, float], places: dict[str, tuple[float, float]]
+               ) -> tuple[float, float, float]:
+    """Where the robot will stand, and face, once the steps said before the reference in the same line are done
+    ("turn around, then go through the doorway on your left"): turns turn it, a place gone to moves it there,
+    facing the way it went. `places`: each place's words ("kitchen doorway") to where it is."""
+    x, y, heading = pose
+    text = " ".join(w for w in before if w.isalnum() or "'" in w)
+    for clause in text.replace(" and then ", " then ").replace(" and ", " then ").split(" then "):
+        said = clause.split()
+        turn = next((said[i + 1] for i, w in enumerate(said[:-1]) if w in ("turn", "spin", "rotate")
+                     and said[i + 1] in _TURNS), None)
+        if turn is not None:
+            heading = (heading + _TURNS[turn] * (2 if "twice" in said else 1)) % 360
+            continue
+        place = next((xy for name, xy in sorted(places.items(), key=lambda p: -len(p[0])) if f" {name}" in f" {clause}"
+                      and ("go" in said or "head" in said)), None)
+        if place is not None and math.hypot(place[0] - x, place[1] - y) > 0.1:
+            heading = math.degrees(math.atan2(place[1] - y, place[0] - x)) % 360
+            x, y = place
+    return x, y, heading
 
 
 def _still_meant(memo: Related, talk: Conversation) -> bool:

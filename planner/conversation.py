@@ -24,8 +24,9 @@ from planner.resuming import go_on_after_stop
 from planner.answers import answer_question
 from planner.instructing import Planning, instruct
 from planner.going_back import back_to
-from planner.leaving import said_as_going
+from planner.leaving import no_one_way_out, said_as_going
 from planner.by_relation import said_by_relation
+from planner.facing import said_as_facing
 from planner.lesson_open import kept_open, not_understood, open_line
 from planner.lesson_policy import edited, shown_with_the_end, taken_back_done_again
 from planner.phrasing import answer, what_was_seen
@@ -66,7 +67,8 @@ def _decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) ->
     back = back or (said_as_going(reading.said, scene, talk) if lesson is None else None)
     if back:  # "Then head back.": to where the robot was before the step just said, said plainly
         return (*out, Rehear(back))
-    related = said_by_relation(reading.said, scene, talk, means.lexicon) if lesson is None else None
+    related = (said_by_relation(reading.said, scene, talk, means.lexicon) or said_as_facing(reading.said, scene, means.lexicon)
+               or _one_way_out(reading.said, scene, means)) if lesson is None else None
     if related:  # "Go through the doorway on your left.": said again with the doorway that is
         return (*out, *related)
     plain = meant(reading.said, means.lexicon) or staying(reading.said) \
@@ -275,6 +277,13 @@ def _define_meal(number: str, foods: tuple[str, ...], scene: Scene) -> tuple[Com
 def _ask_first(question: str, then: tuple[Command, ...], otherwise: str) -> tuple[Command, ...]:
     """Ask before replacing what the robot knows; the answer (yes or no) does `then` or says `otherwise`."""
     return (Confirm(Confirming(then, otherwise)), Reply(question))
+
+
+def _one_way_out(text: str, scene: Scene, means: Means) -> tuple[Command, ...] | None:
+    """"Leave the room." where there are several ways out: said so (planner/leaving.py)."""
+    doorways = [e.symbol for e in means.lexicon.entities if e.kind == "doorway"]
+    said = no_one_way_out(text, scene, doorways) if means.lexicon.motion else None
+    return (said,) if said is not None else None
 
 
 def _known(scene: Scene, means: Means) -> Known:

@@ -42,6 +42,7 @@ class Conversation:
     stopped: tuple[Part, ...] = ()
     stopped_at: float = 0.0
     related: Related | None = None  # the last place picked by how it lay ("the doorway on your left")
+    motion: Instruction | None = None  # the last motion asked for: what "the other way" after a picture reverses
 
     def context(self, pending: tuple[Task, ...], facts: frozenset[tuple[str, ...]], discourse: Discourse,
                 told: set[tuple[str, str]], where: Callable[[str], str | None]) -> Context:
@@ -53,7 +54,7 @@ class Conversation:
                        under_way=next((i for i, p in enumerate(self.parts) if p.task in pending), None),
                        held=tuple(f[2] for f in facts if f[:2] == ("holding", "robot")), told=told,
                        teaching=self.lesson is not None, lesson_words=self.lesson.words() if self.lesson else (),
-                       lesson_steps=self.lesson is not None)
+                       lesson_steps=self.lesson is not None, last_motion=self.motion)
 
     def live(self, pending: tuple[Task, ...]) -> tuple[Part, ...]:
         """The parts that are under way or waiting."""
@@ -102,7 +103,6 @@ class Scene:
     foods: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))  # kind of food -> symbol
     taught: frozenset[str] = frozenset()  # the scripts the person taught, by name (the rest are built in)
     time: float = 0.0  # the world's clock (seconds): how recent a stop is
-    heading: float = 0.0  # the robot's heading, degrees counter-clockwise from +x: its left and right
 
     @property
     def current(self) -> Task | None:
@@ -289,10 +289,14 @@ Command = (Reply | Emit | Note | Submit | Replace | Cancel | CancelAll | Stopped
            | LearnMeal | Teaching | Confirm | Shown | Undo | Rehear | Ended)
 
 
+_MOTIONS = ("turn", "drive", "driveHeading", "face")  # what "the other way" may reverse
+
+
 def after(conversation: Conversation, keep: int, submitted: list[Part]) -> Conversation:
     """The conversation once a Record is applied."""
+    motions = [p.said for p in submitted if p.said.action in _MOTIONS]
     return replace(conversation, parts=conversation.parts[:keep] + tuple(submitted), taught=None, ended=None,
-                   stopped=())
+                   stopped=(), motion=motions[-1] if motions else conversation.motion)
 
 
 def shown_after(conversation: Conversation, keep: int, submitted: list[Part]) -> Conversation:

@@ -6,7 +6,7 @@ from __future__ import annotations
 import re
 
 from nlu.motion_words import BACK_WHERE, LEAVE_FRAMES, ROOM_WORDS
-from planner.dialogue import Conversation, Scene
+from planner.dialogue import Conversation, Reply, Scene
 
 _OPEN = re.compile(r"^(?:(?:please|ok|okay|now|just|so|alright|robot|hey|can you|could you|would you|and|then|"
                    r"no|sorry|wait|actually|um|uh)\s+)*")
@@ -41,4 +41,29 @@ def said_as_going(text: str, scene: Scene, talk: Conversation) -> str | None:
             next((f[2] for f in began if f[:2] == ("in", "robot")), None)
         return f"go to {scene.labels.get(place, place)}." if place else None
     return None
+
+
+def no_one_way_out(text: str, scene: Scene, doorways: list[str]) -> Reply | None:
+    """"Leave the room." said where there is no one way out (the hallway, with a doorway to each room): said so,
+    with the ways there are, nearest first, never a word it does not know. `doorways`: the world's, by symbol."""
+    said = _words(text)
+    frame = next((f for f in sorted(LEAVE_FRAMES, key=len, reverse=True) if said == f or said.startswith(f + " ")), None)
+    rest = said[len(frame):].strip() if frame is not None else None
+    here = next((f[2] for f in scene.at.facts if f[:2] == ("in", "robot")), None)
+    if rest is None or (rest and rest not in ROOM_WORDS and rest.removeprefix("the ") != scene.labels.get(
+            here or "", "").removeprefix("the ")):
+        return None
+    if here is None:
+        return Reply("I am not in a room, so there is none to leave.")
+    if here in scene.at.relations.get("room", {}):
+        return None  # one way out: said_as_going takes it
+    spots = {s.name: (s.x, s.y) for s in scene.spots}
+    ways = sorted((d for d in doorways if d in spots), key=lambda d: (spots[d][0] - scene.robot[0]) ** 2
+                  + (spots[d][1] - scene.robot[1]) ** 2)
+    if not ways:
+        return Reply(f"I see no way out of {scene.labels.get(here, here)}.")
+    names = [scene.labels.get(d, d) for d in ways]
+    listed = ", ".join(names[:-1]) + " or " + names[-1] if len(names) > 1 else names[0]
+    return Reply(f"There is more than one way out of {scene.labels.get(here, here)}: which should I go through, "
+                 f"{listed}?")
 

@@ -79,4 +79,4 @@ def scene_of(world: World, known: Knowledge, pending: tuple[Task, ...], paused: 
     foods = {e.kind: e.symbol for e in known.entities if e.sem_type == "food"}
     return Scene(at, MappingProxyType(dict(known.labels)), MappingProxyType(locations(at.facts)), spots,
                  world.robot_pose[:2], world, pending, paused, MappingProxyType(foods), frozenset(known.store.scripts),
-                 world.time, world.robot_pose[2])
+                 world.time)

@@ -117,3 +117,14 @@ def test_no_doorway_there_is_said_never_ok() -> None:
 def test_a_world_not_steered_by_pose_reads_such_words_as_before() -> None:
     _, replies = run(["Go to the desk on your left."], world="office")
     assert not any("I took that as" in r for r in replies[0])
+
+
+@pytest.mark.parametrize("said,where", [
+    ("turn around, then go through the doorway on your left", "lab"),  # facing west, the south side is the left
+    ("Spin round and then take the first door on your right.", "kitchen"),
+    ("Go to the hallway, then go through the doorway behind you.", "lab"),
+])
+def test_a_reference_after_steps_in_the_same_line_counts_from_where_they_leave_the_robot(said: str, where: str) -> None:
+    s, replies = run([said])
+    assert replies[0][0] == "OK."
+    assert room(s) == where
