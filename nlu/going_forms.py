@@ -24,6 +24,10 @@ _GO_TO = ("go down to", "go up to", "go over to", "go on over to", "go along to"
 _GO_INTO = ("pop into", "pop in to", "pop inside", "nip into", "nip in to", "duck into", "step into", "enter",
             "head on into", "go on into", "wander into", "get into", "get yourself into", "hop into", "head inside",
             "go on in to", "go in to", "pop in")
+_GO_THROUGH = ("go back out through", "go out through", "head back out through", "head out through", "go back through",
+               "head back through", "exit through", "exit via", "exit by", "leave through", "leave via", "leave by",
+               "go out via", "go out by", "go via", "head out via", "come back out through", "come out through",
+               "come back through", "get out through", "pass back through")
 _PICTURE_OF = ("make a photo of", "make a picture of", "make a photograph of", "shoot a photo of", "snap a pic of",
                "get a shot of", "take a shot of", "make a snapshot of", "do a photo of")
 _PICTURE = ("make a photo", "make a picture", "make a snapshot", "snap a pic", "snap a photo", "take a photo",
@@ -78,6 +82,7 @@ def plain_going(text: str, motion: bool) -> str | None:
         said = re.sub(rf",\s*{re.escape(closer)}\s*$", "", said)
     said = _swap(said, _GO_TO, "go to")
     said = _swap(said, _GO_INTO, "go into")
+    said = _swap(said, _GO_THROUGH, "go through")
     said = _swap(said, _PICTURE_OF, "take a picture of")
     said = _swap(said, _PICTURE, "take a picture")
     return said if said != line else None

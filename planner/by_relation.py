@@ -43,8 +43,13 @@ def _candidates(kind: str, scene: Scene, lexicon: Lexicon) -> list[_Place]:
         return [_Place(r, *spots[d]) for r, d in rooms.items() if d in spots]
     kinds = ("doorway", "door") if kind in DOOR_WORDS and kind != "doorway" else \
         ("doorway",) if kind == "doorway" else (kind,)
-    return [_Place(e.symbol, *spots[e.symbol]) for e in lexicon.entities
-            if e.sem_type == "location" and e.symbol in spots and (e.kind in kinds or kind in e.synonyms)]
+    found = [_Place(e.symbol, *spots[e.symbol]) for e in lexicon.entities
+             if e.sem_type == "location" and e.symbol in spots and (e.kind in kinds or kind in e.synonyms)]
+    here = next((f[2] for f in scene.at.facts if f[:2] == ("in", "robot")), None)
+    if here in rooms:  # in a room with one way out, what lies beyond its walls is neither ahead nor on a side
+        inside = scene.at.relations.get("doorway", {})
+        return [p for p in found if p.symbol == rooms[here] or inside.get(p.symbol) == rooms[here]]
+    return found
 
 
 def _anchor(words: str, scene: Scene, lexicon: Lexicon) -> tuple[float, float] | None:
@@ -112,9 +117,12 @@ def _chosen(relation: Relation, pose: tuple[float, float, float], scene: Scene, 
     n = relation.order or 1
     index = -1 if n < 0 else n - 1
     if not order or index >= len(order):
-        noun = relation.kind if relation.kind and relation.kind not in ("one",) else "doorway"
-        return Reply(f"I don't see {'a' if n == 1 else 'that many'} {noun}{'' if n == 1 else 's'} "
-                     f"{_described(relation, relation.anchor)}.".replace("  ", " ").replace(" .", "."))
+        noun = relation.kind or "doorway"
+        where = _described(replace(relation, order=None, nearest=False, furthest=False), relation.anchor)
+        where = "" if where == "the other one" else f" {where}"
+        if not order:
+            return Reply(f"I don't see {'an' if noun[0] in 'aeiou' else 'a'} {noun}{where}.")
+        return Reply(f"I see only {len(order)} {noun}{'' if len(order) == 1 else 's'}{where}.")
     return order[index]
 
 

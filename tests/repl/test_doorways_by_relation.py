@@ -110,7 +110,16 @@ def test_a_chain_goes_on_from_the_doorway_taken() -> None:
 
 def test_no_doorway_there_is_said_never_ok() -> None:
     s, replies = run(["Go to the hallway end.", "~", "Go through the third doorway on your left."])
-    assert replies[1][0] != "OK." and "don't see" in replies[1][0]
+    assert replies[1] == ["I see only 2 doorways on my left."]
+    assert room(s) == "hallway"
+
+
+def test_in_a_room_with_one_way_out_what_lies_beyond_its_walls_is_not_counted() -> None:
+    s, replies = run(["Go into the kitchen.", "~", "go to the doorway ahead of you"])
+    assert replies[1] == ["I don't see a doorway ahead of me."]
+    assert room(s) == "kitchen"
+    s, replies = run(["Go into the kitchen.", "~", "Go back out through the doorway behind you."])
+    assert replies[1][0] == "OK."
     assert room(s) == "hallway"
 
 
