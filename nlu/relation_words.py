@@ -132,6 +132,16 @@ def find(words: list[str], kinds: frozenset[str], fragment: bool = False) -> Sai
                         post.anchor, pre.other)
         if said.relational and (kind != "one" or start < at or post.relational):
             return Said(said, start, end)
+    return _turning(words, kinds)
+
+
+def _turning(words: list[str], kinds: frozenset[str]) -> Said | None:
+    """"Take the next left", "the second right": a way off to that side, in order (a doorway), its noun unsaid."""
+    for at, word in enumerate(words[1:], start=1):
+        ahead = words[at + 1] if at + 1 < len(words) else ""
+        if word in ("left", "right") and words[at - 1] in ORDINALS and _kind_at(ahead, kinds) is None:
+            start = at - 2 if at > 1 and words[at - 2] in _DETS else at - 1
+            return Said(Relation("doorway", side=word, order=ORDINALS[words[at - 1]]), start, at + 1)
     return None
 
 
