@@ -104,3 +104,10 @@ def test_the_other_way_after_a_picture_reverses_the_last_motion(motion: str, oth
     s, replies = run([motion, "~", "take a picture", "~", other])
     assert replies[2] == ["OK."]
     assert fact in facts(s)
+
+
+def test_a_place_picked_by_relation_can_be_faced() -> None:
+    s, replies = run(["turn to face the door on your right"])
+    assert replies[0] == ["OK.", "(The lab doorway is at a bearing of 101 degrees.)",
+                          "(I took that as the lab doorway, on my right.)"]
+    assert abs(((90 - math.degrees(s.pose()[2])) % 360) - 101) < 3
