@@ -29,6 +29,12 @@ _ANCHOR = re.compile(r"^(?:by|near|next to|beside|besides|close to|closest to|ne
                      r"(?=\s*(?:,|\.|;|!|\?|$|\s+then\b|\s+and\b|\s+please\b|\s+instead\b|\s+now\b))")
 
 
+FLIP = "the other side"  # a side said only as across from the one said before
+_ACROSS = {"left": "right", "right": "left", "ahead": "behind", "behind": "ahead"}
+_FLIPS = re.compile(r"(?:on\s+)?(?:the\s+)?(?:other|opposite)\s+side(?:\s+of\s+the\s+(?:hallway|hall|corridor))?|"
+                    r"(?:the\s+)?(?:one\s+)?across\s+(?:the\s+)?(?:hallway|hall|corridor|from\s+it)")
+
+
 @dataclass(frozen=True)
 class Relation:
     """How a place was picked out: its kind noun (None: "the one", the kind of what it corrects), the side it is
@@ -51,6 +57,8 @@ class Relation:
         """This relation corrected by `newer` ("No, on your right.", "the second one", "the other door"): what
         newer says replaces, the rest stays; a new side counts from the first again."""
         said = replace(self, kind=newer.kind or self.kind, other=newer.other, anchor=newer.anchor or self.anchor)
+        if newer.side == FLIP:  # "no, the other side": the side across from the one said
+            newer = replace(newer, side=_ACROSS.get(self.side or "", self.side))
         if newer.side is not None:
             said = replace(said, side=newer.side, order=newer.order, anchor=newer.anchor)
         if newer.order is not None or newer.nearest or newer.furthest:
@@ -149,6 +157,8 @@ def bare(words: list[str]) -> Relation | None:
     """A relation said alone, as a correction: "on your right", "to the left", "right side", "the second",
     "the next", "further along"; None when the words say more than that."""
     text = " ".join(w for w in words if w not in (",", ".", "!", "?"))
+    if _FLIPS.fullmatch(text):
+        return Relation(side=FLIP)
     for pattern in (_SIDE_PP, _BARE_SIDE):
         m = pattern.fullmatch(text) or pattern.match(text)
         if m and len(m[0]) == len(text):

@@ -10,7 +10,7 @@ from dataclasses import dataclass, replace
 
 from nlu import words as W
 from nlu.lexicon import Lexicon
-from nlu.relation_words import DOOR_WORDS, ROOM_NOUNS, Relation, Said, bare, find, words_of
+from nlu.relation_words import DOOR_WORDS, FLIP, ROOM_NOUNS, Relation, Said, bare, find, words_of
 from planner.dialogue import Command, Conversation, Related, Rehear, Reply, Scene
 
 _ABEAM = 0.5  # metres: a place this far behind the robot's middle still counts as beside it
@@ -56,10 +56,13 @@ def _anchor(words: str, scene: Scene, lexicon: Lexicon) -> tuple[float, float] |
     """Where the place a relation is by stands ("the exit sign", "the cone")."""
     spots = {s.name: (s.x, s.y) for s in scene.spots}
     said = words.split()
-    for e in lexicon.entities:
-        label = scene.labels.get(e.symbol, e.label).lower().removeprefix("the ").split()
-        if e.symbol in spots and (said == label or said == label[-len(said):] or said[-1:] in ([e.kind], [*e.synonyms])):
-            return spots[e.symbol]
+    named = [(e, scene.labels.get(e.symbol, e.label).lower().removeprefix("the ").split())
+             for e in lexicon.entities if e.symbol in spots]
+    for fits in (lambda e, label: said == label, lambda e, label: said == label[-len(said):],
+                 lambda e, label: " ".join(said) in (e.kind, *e.synonyms)):  # the whole name first, then its kind
+        found = [e for e, label in named if fits(e, label)]
+        if found:
+            return spots[found[0].symbol]
     return None
 
 
@@ -164,8 +167,11 @@ def said_by_relation(text: str, scene: Scene, talk: Conversation, lexicon: Lexic
         return None  # "the other sofa" with nothing picked by relation before: the reference's own business
     if correcting and memo is not None:
         after = "next" in words[kept.start:kept.end] and relation.side is None  # "no, the next one": past it
+        across = relation.side == FLIP  # "the other side": the one across from the place picked, nearest it
         relation, pose = memo.relation.instead(relation), memo.pose
         relation = replace(relation, other=True, order=None) if after else relation
+        if across:
+            relation = replace(relation, anchor=scene.labels.get(memo.chosen, memo.chosen).removeprefix("the "))
     else:
         spots = {sp.name: (sp.x, sp.y) for sp in scene.spots}
         names = {scene.labels.get(e.symbol, e.label).lower().removeprefix("the "): spots[e.symbol]

@@ -90,6 +90,9 @@ def test_left_and_right_follow_the_robots_heading_when_said() -> None:
     ("Go through the doorway on your left.", "Negative, the second one.", "office"),
     ("go through the door on your right", "no wait, the other door", "lounge"),
     ("Go through the first doorway on the left.", "Sorry, I meant the next one on the right.", "lab"),
+    ("Go through the doorway on your left.", "No, the other side.", "lab"),
+    ("go through the second doorway on your right", "sorry, the one across the hallway", "office"),
+    ("Go through the doorway on your left.", "no, the next one", "office"),
 ])
 def test_a_doorway_picked_by_relation_is_corrected_like_any_slot(first: str, then: str, where: str) -> None:
     s, replies = run([first, "1.5", then])
