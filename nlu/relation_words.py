@@ -25,7 +25,7 @@ _AHEAD = re.compile(r"^(?:straight ahead|up ahead|dead ahead|ahead of (?:you|me|
                     r"in front|facing (?:you|me))\b")
 _BEHIND = re.compile(r"^(?:behind (?:you|me|us)|behind|at your back|to your back|at the back)\b")
 _ANCHOR = re.compile(r"^(?:by|near|next to|beside|besides|close to|closest to|nearest to|nearest|closest|past|after|"
-                     r"beyond|opposite|across from|near to|at)\s+(?:the\s+)?(?P<a>[a-z][a-z ]*?)"
+                     r"beyond|opposite|across from|near to)\s+(?:the\s+)?(?P<a>[a-z][a-z ]*?)"
                      r"(?=\s*(?:,|\.|;|!|\?|$|\s+then\b|\s+and\b|\s+please\b|\s+instead\b|\s+now\b))")
 
 

@@ -108,11 +108,11 @@ def _described(relation: Relation, anchor: str | None) -> str:
 
 
 def _chosen(relation: Relation, pose: tuple[float, float, float], scene: Scene, lexicon: Lexicon,
-            exclude: str | None) -> str | Reply:
+            exclude: str | None) -> str | Reply | None:
     places = _candidates(relation.kind or "doorway", scene, lexicon)
     anchor = _anchor(relation.anchor, scene, lexicon) if relation.anchor else None
     if relation.anchor and anchor is None:
-        return Reply(f"I don't know the word '{relation.anchor.split()[-1]}'.")
+        return None  # "the potted plant by the window": no place of the world, so no relation it picks by
     order = ordered(relation, pose, places, anchor, exclude if relation.other else None)
     if relation.other and not order and relation.side in ("left", "right"):  # no other on that side: the other side
         flipped = Relation(relation.kind, "right" if relation.side == "left" else "left")
@@ -178,6 +178,8 @@ def said_by_relation(text: str, scene: Scene, talk: Conversation, lexicon: Lexic
                  for e in lexicon.entities if e.symbol in spots}
         pose = pose_after(words[:kept.start], pose, names)
     chosen = _chosen(relation, pose, scene, lexicon, memo.chosen if memo is not None else None)
+    if chosen is None:
+        return None
     if isinstance(chosen, Reply):
         return (chosen,)
     label = scene.labels.get(chosen, chosen)

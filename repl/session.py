@@ -193,8 +193,8 @@ class Session:
                     self.goals.cancel_all()
                 case Stopped(parts=parts, time=time):
                     self.talk = replace(self.talk, stopped=parts, stopped_at=time)
-                case Related() as related:
-                    self.talk = replace(self.talk, related=related)
+                case Related(relation=relation, pose=pose, chosen=chosen):
+                    self.talk = replace(self.talk, related=Related(relation, pose, chosen))
                 case Pause(anyway=anyway):
                     self.talk = replace(self.talk, halted=self.goals.pause() or anyway or self.talk.halted)
                 case Resume(done=done, otherwise=otherwise):
