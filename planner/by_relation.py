@@ -10,8 +10,10 @@ from dataclasses import dataclass, replace
 
 from nlu import words as W
 from nlu.lexicon import Lexicon
+from nlu.understand import understand
 from nlu.relation_words import DOOR_WORDS, FLIP, ROOM_NOUNS, Relation, Said, bare, find, words_of
 from planner.dialogue import Command, Conversation, Related, Rehear, Reply, Scene
+from planner.facing import said_as_facing
 
 _ABEAM = 0.5  # metres: a place this far behind the robot's middle still counts as beside it
 _SIDEWAYS = 0.25  # metres off the line ahead: nearer than this, a place is ahead, on neither side
@@ -190,6 +192,8 @@ def said_by_relation(text: str, scene: Scene, talk: Conversation, lexicon: Lexic
     else:
         said = _joined([*before, *label.split(), *words[kept.end:]])
     remark = f"(I took that as {label}, {_described(relation, relation.anchor)}.)"
+    if not correcting and understand(said, lexicon).problem is not None and said_as_facing(said, scene, lexicon) is None:
+        return (Rehear(said),)  # the rest of the line is not understood: its reply says so, with no word of the place
     return (Related(relation, pose, chosen), Rehear(said), Reply(remark))
 
 
