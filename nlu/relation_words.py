@@ -75,9 +75,18 @@ class Said:
     end: int
 
 
+# "Hang a left at the next doorway", "take a right into the second door": going through it, on that side.
+_HANG = re.compile(r"\b(?:hang|take|make|do|turn|swing|hook)\s+(?:a\s+)?(?P<s>left|right)\s+(?:at|into|in at|through|"
+                   r"in through|in)\s+(?:the\s+)?(?P<o>(?:" + "|".join(ORDINALS) + r")\s+)?(?P<k>door|doorway|"
+                   r"entrance|opening|room)s?\b")
+
+
 def words_of(text: str) -> list[str]:
     """The line as words and marks: "Go to the door, then left." -> go to the door , then left ."""
-    return re.findall(r"[a-z0-9]+(?:['-][a-z0-9]+)*|[,.;!?]", text.lower().replace("’", "'"))
+    said = text.lower().replace("’", "'")
+    said = _HANG.sub(lambda m: f"go {'to' if m['k'] == 'room' else 'through'} the {m['o'] or 'first '}{m['k']} "
+                     f"on your {m['s']}", said)
+    return re.findall(r"[a-z0-9]+(?:['-][a-z0-9]+)*|[,.;!?]", said)
 
 
 def _kind_at(word: str, kinds: frozenset[str]) -> str | None:

@@ -55,6 +55,8 @@ def test_the_words_of_a_relation_are_read_whatever_the_wording(said: str, relati
     ("Proceed through the last doorway on the right.", "lounge"),  # engineer
     ("Take the next left.", "kitchen"),  # commander: the noun left unsaid
     ("take the second right pls", "lounge"),
+    ("Hang a left at the next doorway.", "kitchen"),  # teenager
+    ("take a right into the second door please", "lounge"),
 ])
 def test_a_doorway_said_by_side_and_order_is_gone_through(said: str, where: str) -> None:
     s, replies = run([said])
