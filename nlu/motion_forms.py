@@ -30,8 +30,7 @@ _TURN_VERBS = ("turn", "rotate", "pivot", "swing", "veer", "spin", "angle", "bea
 _DRIVE_VERBS = ("go", "move", "drive", "roll", "inch", "nudge", "scoot", "creep", "edge", "come", "head", "back up",
                 "reverse", "back off", "advance")
 _BACKWARDS = ("back up", "reverse", "back off", "backwards", "backward", "back", "in reverse")
-_OPPOSITE = {"left": "right", "right": "left", "up": "down", "down": "up", "north": "south", "south": "north",
-             "east": "west", "west": "east"}
+_OPPOSITE = {"left": "right", "right": "left", "up": "down", "down": "up"}  # a compass word's: across the rose
 # The note on a reading said as one motion more ("a bit more"): the motion is done again, never a refinement.
 MORE = "one motion more, not a refinement of the last"
 MORE_MARK = "\0"  # a form's said text opening with it is one motion more
@@ -92,7 +91,8 @@ def reversed_motion(ins: Instruction | None) -> str | None:
         return "backwards" if float(_arg(ins, "sense") or 1) > 0 else "forward"
     if ins.action in ("driveHeading", "face"):
         return _compass_word((float(_arg(ins, "heading") or 0) + 180) % 360)
-    return _OPPOSITE.get(_arg(ins, "direction") or "")  # a move on a grid map
+    way = _arg(ins, "direction") or ""  # a move on a grid map, by side or by compass
+    return _OPPOSITE.get(way) or (_compass_word((W.COMPASS[way] + 180) % 360) if way in W.COMPASS else None)
 
 
 _AMOUNT = re.compile(rf"^(?:another |a further |for another |for )?(?P<n>\d+(?:\.\d+)?|a|an|one) (?P<u>{_UNIT})$")
