@@ -18,11 +18,15 @@ from nlu.lessons import NOT_LEARNING
 from planner import lessons, teaching
 from planner.dialogue import (
     Ask, Cancel, CancelAll, Command, Confirm, Confirming, Conversation, Ended, Learn, LearnMeal, Note, Pause, Reply,
-    Resume, Rehear, Scene, Shown, Teaching, Unhalt,
+    Resume, Rehear, Scene, Shown, Stopped, Teaching, Unhalt,
 )
+from planner.resuming import go_on_after_stop
 from planner.answers import answer_question
 from planner.instructing import Planning, instruct
 from planner.going_back import back_to
+from planner.leaving import no_one_way_out, said_as_going
+from planner.by_relation import said_by_relation
+from planner.facing import said_as_facing
 from planner.lesson_open import kept_open, not_understood, open_line
 from planner.lesson_policy import edited, shown_with_the_end, taken_back_done_again
 from planner.phrasing import answer, what_was_seen
@@ -60,8 +64,13 @@ def _decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) ->
         return (*out, *opened)
     lesson, said = talk.lesson, reading.utterance
     back = back_to(lesson, reading.said, means.lexicon) if lesson is not None else None
+    back = back or (said_as_going(reading.said, scene, talk) if lesson is None else None)
     if back:  # "Then head back.": to where the robot was before the step just said, said plainly
         return (*out, Rehear(back))
+    related = (said_by_relation(reading.said, scene, talk, means.lexicon) or said_as_facing(reading.said, scene, means.lexicon)
+               or _one_way_out(reading.said, scene, means)) if lesson is None else None
+    if related:  # "Go through the doorway on your left.": said again with the doorway that is
+        return (*out, *related)
     plain = meant(reading.said, means.lexicon) or staying(reading.said) \
         if lesson and reading.problem and not reading.problem.candidates else None
     if plain:  # "Not the fries, I make mistake. The cereal.": the correction it means, understood as said plainly
@@ -120,7 +129,7 @@ def _answer(said: U.Utterance, reading: Reading, scene: Scene, talk: Conversatio
     known = _known(scene, means)
     match said:
         case U.Stop():
-            return (CancelAll(), Reply("OK."))
+            return (Stopped(talk.live(scene.pending), scene.time), CancelAll(), Reply("OK."))
         case U.Social(reply=reply) | U.Cannot(reply=reply):
             return (Reply(_learnt_already(talk) if reply == NOT_LEARNING and talk.ended else reply),)
         case U.Question(topic=topic):
@@ -270,6 +279,13 @@ def _ask_first(question: str, then: tuple[Command, ...], otherwise: str) -> tupl
     return (Confirm(Confirming(then, otherwise)), Reply(question))
 
 
+def _one_way_out(text: str, scene: Scene, means: Means) -> tuple[Command, ...] | None:
+    """"Leave the room." where there are several ways out: said so (planner/leaving.py)."""
+    doorways = [e.symbol for e in means.lexicon.entities if e.kind == "doorway"]
+    said = no_one_way_out(text, scene, doorways) if means.lexicon.motion else None
+    return (said,) if said is not None else None
+
+
 def _known(scene: Scene, means: Means) -> Known:
     """What teaching reads, from the scene and the words."""
     return Known(means.lexicon, scene.at.scripts, scene.at.primitives, scene.labels, scene.taught, scene.at.homes,
@@ -301,6 +317,10 @@ def _resume(scene: Scene, talk: Conversation, means: Means) -> tuple[Command, ..
         acted = instruct(again, [told], scene, talk, means.planner)
         commands = tuple(c for c in acted.commands if not isinstance(c, Note))  # notes of a reading not kept
         return commands if acted.ok else (*commands, Reply("I cannot go on."))
+    if not scene.paused:
+        going_on = go_on_after_stop(scene, talk, means.planner)
+        if going_on is not None:
+            return going_on
     return (Resume("OK.", "OK, but I was not doing anything."),)
 
 

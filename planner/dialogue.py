@@ -7,6 +7,7 @@ from types import MappingProxyType
 from typing import Callable, Mapping, Protocol
 
 from nlu.reference import Discourse
+from nlu.relation_words import Relation
 from nlu.semantics import Instruction, Problem
 from nlu.understand import Context
 from planner.goal_manager import Task
@@ -37,6 +38,11 @@ class Conversation:
     confirming: Confirming | None = None  # "Shall I replace it?" asked, waiting for its yes or no
     shown: tuple[Part, ...] = ()  # a lesson shown while doing: each step kept, as the task it was done by
     ended: str | None = None  # the lesson that just ended, by its phrase: an ending said again is told so
+    # what "stop" dropped while it ran, and when: "keep going" goes on with it while it is recent
+    stopped: tuple[Part, ...] = ()
+    stopped_at: float = 0.0
+    related: Related | None = None  # the last place picked by how it lay ("the doorway on your left")
+    motion: Instruction | None = None  # the last motion asked for: what "the other way" after a picture reverses
 
     def context(self, pending: tuple[Task, ...], facts: frozenset[tuple[str, ...]], discourse: Discourse,
                 told: set[tuple[str, str]], where: Callable[[str], str | None]) -> Context:
@@ -48,7 +54,7 @@ class Conversation:
                        under_way=next((i for i, p in enumerate(self.parts) if p.task in pending), None),
                        held=tuple(f[2] for f in facts if f[:2] == ("holding", "robot")), told=told,
                        teaching=self.lesson is not None, lesson_words=self.lesson.words() if self.lesson else (),
-                       lesson_steps=self.lesson is not None)
+                       lesson_steps=self.lesson is not None, last_motion=self.motion)
 
     def live(self, pending: tuple[Task, ...]) -> tuple[Part, ...]:
         """The parts that are under way or waiting."""
@@ -96,6 +102,7 @@ class Scene:
     paused: bool = False
     foods: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))  # kind of food -> symbol
     taught: frozenset[str] = frozenset()  # the scripts the person taught, by name (the rest are built in)
+    time: float = 0.0  # the world's clock (seconds): how recent a stop is
 
     @property
     def current(self) -> Task | None:
@@ -166,6 +173,24 @@ class Resume:
 
     done: str
     otherwise: str
+
+
+@dataclass(frozen=True)
+class Stopped:
+    """What "stop" dropped (the parts under way or waiting) and when: what "keep going" may go on with."""
+
+    parts: tuple[Part, ...]
+    time: float
+
+
+@dataclass(frozen=True)
+class Related:
+    """A place picked by how it lay from the robot, and the pose it was picked from (x, y, heading): what
+    "No, on your right." and "the second one" correct."""
+
+    relation: Relation
+    pose: tuple[float, float, float]
+    chosen: str
 
 
 @dataclass(frozen=True)
@@ -260,13 +285,18 @@ class LearnMeal:
     foods: tuple[str, ...]  # symbols
 
 
-Command = (Reply | Emit | Note | Submit | Replace | Cancel | CancelAll | Pause | Resume | Unhalt | Ask | Record | Learn
+Command = (Reply | Emit | Note | Submit | Replace | Cancel | CancelAll | Stopped | Related | Pause | Resume | Unhalt | Ask | Record | Learn
            | LearnMeal | Teaching | Confirm | Shown | Undo | Rehear | Ended)
+
+
+_MOTIONS = ("turn", "drive", "driveHeading", "face")  # what "the other way" may reverse
 
 
 def after(conversation: Conversation, keep: int, submitted: list[Part]) -> Conversation:
     """The conversation once a Record is applied."""
-    return replace(conversation, parts=conversation.parts[:keep] + tuple(submitted), taught=None, ended=None)
+    motions = [p.said for p in submitted if p.said.action in _MOTIONS]
+    return replace(conversation, parts=conversation.parts[:keep] + tuple(submitted), taught=None, ended=None,
+                   stopped=(), motion=motions[-1] if motions else conversation.motion)
 
 
 def shown_after(conversation: Conversation, keep: int, submitted: list[Part]) -> Conversation:
