@@ -9,6 +9,8 @@ input arrives while the robot acts. Invariants:
 - every utterance with words gets at least one reply, each a non-empty sentence;
 - the robot's pose is finite and inside the world's bounds;
 - every "done" is said while the goal holds (read off the world at that instant);
+- "OK." is said only when goals or actions changed (repl/honesty.py), above all to the near-misses: commands
+  that look doable but are not, sentences with a word changed, fragments, questions and talk (repl/near_misses.py);
 - a malformed file gets its own error (TranscriptError, WorldError), never another exception."""
 from __future__ import annotations
 
@@ -22,6 +24,8 @@ from pathlib import Path
 from typing import Callable
 
 from repl.commands import COMMANDS, Quit, dispatch
+from repl.honesty import said_honestly
+from repl.near_misses import NearMisses, of_lexicon
 from repl.sentences import Sentences
 from repl.session import Session
 from repl.transcript import TranscriptError, parse
@@ -65,6 +69,7 @@ class _Fuzz:
         self.rnd, self.f = rnd, figures
         self.worlds = list_worlds()
         self.sentences = {w: Sentences(Session(w).lexicon) for w in self.worlds}
+        self.near: dict[str, NearMisses] = {w: of_lexicon(Session(w).lexicon) for w in self.worlds}
         # the checkout's transcripts when run inside it, else one written here: files to damage
         self.transcripts = [p.read_text(encoding="utf-8") for p in sorted(Path("transcripts").rglob("*.transcript"))][:40]
         self.transcripts = self.transcripts or [SAMPLE_TRANSCRIPT]
@@ -93,10 +98,11 @@ class _Fuzz:
         if self.rnd.random() < 0.02:
             self.session = self._new_session()  # a fresh world now and then, so every world is visited
         self.said = ""  # what this case said or ran, for a finding
-        kind = self.rnd.choices(["grammar", "salad", "hostile", "command", "fault", "file"], [40, 20, 15, 10, 10, 5])[0]
+        kind = self.rnd.choices(["grammar", "salad", "hostile", "command", "fault", "file", "near"],
+                                [40, 20, 15, 10, 10, 5, 20])[0]
         try:
             {"grammar": self._grammar, "salad": self._salad, "hostile": self._hostile, "command": self._command,
-             "fault": self._fault, "file": self._file}[kind]()
+             "fault": self._fault, "file": self._file, "near": self._near}[kind]()
         except Quit:
             pass
         except Exception as err:
@@ -110,13 +116,18 @@ class _Fuzz:
     def _say(self, text: str) -> None:
         self.said = text
         self.f.utterances += 1
-        replies = self.session.say(text)
+        replies, dishonest = said_honestly(self.session, text)
+        if dishonest is not None:
+            self.finding(dishonest)
         if text.strip() and not (replies and all(isinstance(r, str) and r.strip() for r in replies)):
             if any(ch.isalnum() for ch in text) or replies:
                 self.finding(f"no reply to {text[:80]!r}: {replies!r} (world {self.session.world_name})")
 
     def _grammar(self) -> None:
         self._say(self.sentences[self.session.world_name].sample(self.rnd))
+
+    def _near(self) -> None:
+        self._say(self.near[self.session.world_name].sample(self.rnd))
 
     def _salad(self) -> None:
         words = sorted(self.session.lexicon.words)
