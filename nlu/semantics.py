@@ -329,3 +329,5 @@ class Reading:
     halt: bool = False  # a correction not understood: halt and ask rather than go on with what was rejected
     talk: bool = False  # names nothing of the task: small talk, answered shortly while the task goes on
     question: bool = False  # asked as a question ("are you going to ...?"): never a correction
+    proposal: Instruction | None = None  # the second reader's offer for a line the grammar could not read
+    proposed: str | None = None  # the line it read that offer from: what a yes says again

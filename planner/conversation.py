@@ -21,6 +21,7 @@ from planner.dialogue import (
     Resume, Rehear, Scene, Shown, Teaching, Unhalt,
 )
 from planner.answers import answer_question
+from planner.offers import offered
 from planner.instructing import Planning, instruct
 from planner.going_back import back_to
 from planner.lesson_open import kept_open, not_understood, open_line
@@ -83,6 +84,9 @@ def _decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) ->
         return (*out, *_taught(lesson, *teaching.take(lesson, reading.said, _known(scene, means))))
     if reading.halt:  # the person rejected what is under way: stop moving and wait for the correction
         out.append(Pause(anyway=bool(talk.parts)))
+    offer = offered(reading, scene.labels)
+    if offer is not None:  # the grammar could not read the line; what its phrases say is offered
+        return (*out, *offer)
     if reading.problem is not None:
         return (*out, Reply(reading.problem.reply), *(Reply(r) for r in reading.remarks))
     if reading.talk:
