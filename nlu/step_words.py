@@ -9,6 +9,7 @@ from nlu.arm_words import (
 )
 from nlu.aside_words import ASIDE
 from nlu.context import Context
+from nlu.errands import errands
 from nlu.lexicon import Lexicon, Token, split_words
 from nlu.step_forms import lesson_words, plain_step, prefix
 from nlu.telegraphic import telegraphic
@@ -249,7 +250,7 @@ def _verb_at(words: list[str], lexicon: Lexicon) -> bool:
 def step_tokens(text: str, lexicon: Lexicon, ctx: Context) -> list[Token]:
     """The tagged words of a step or command, its parts joined and its verbs and places filled in as meant."""
     said, dropped = step_text(text, lexicon, ctx)
-    tokens = _commas_as_joins(_unknown_verb_as_put(telegraphic(lexicon.tag(said), lexicon)))
+    tokens = errands(_commas_as_joins(_unknown_verb_as_put(telegraphic(lexicon.tag(said), lexicon))))
     # what was left out is kept as asides: skipped before parsing, and listed by `:why`
     last = ctx.discourse.latest("location")  # "... and place it there as well": the place said last before
     before = lexicon.tag(last.label.removeprefix("the ")) if last is not None and last.label else []
