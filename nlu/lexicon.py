@@ -8,6 +8,7 @@ from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
 from nlu import words as W
+from nlu.request_leads import expanded
 from nlu.arm_words import ARM_KIND, ARM_MOVES
 from nlu.aside_words import ASIDE, ASIDE_PHRASES
 from nlu.numbers import NUMBER_WORDS, as_digits
@@ -59,7 +60,7 @@ def split_words(text: str) -> list[str]:
 
 def typed_words(text: str) -> list[str]:
     """The words as typed, capitals and all, so an unknown one is named exactly ("Schreibtisch")."""
-    return _WORD.findall(text.replace("\u2019", "'").replace("\u2018", "'"))
+    return expanded(_WORD.findall(text.replace("\u2019", "'").replace("\u2018", "'")))
 
 
 def getAllLemmas(word: str) -> dict[str, tuple[str, ...]]:

@@ -2,6 +2,7 @@
 from typing import Literal
 
 from sim2d.catalog import GRID_WORDS, HEADING_WORDS, SMALL_NUMBERS, TOOL_USES
+from nlu.request_leads import REQUEST_LEADS
 
 # Editing terms that flag a fresh-start correction (paper §3.3, pruned from Heeman and Allen), then the
 # everyday variants people use: past tense ("I meant"), "make that", "rather", "scratch that" ...
@@ -75,7 +76,7 @@ SKIP_WORDS = (
     "then please", "also", "maybe", "perhaps", "you should", "you can", "you could", "try to", "i think",
     "shaped", "right away", "once", "that's right", "that is right", "exactly", "correct", "yes", "yeah", "yep",
     "sure", "sounds good", "cool", "perfect", "real quick", "as well", "too", "yourself",
-)
+) + REQUEST_LEADS
 # Questions open with these: one not understood is answered shortly, never taken for a correction.
 QUESTION_OPENERS = ("are", "is", "how", "where", "what", "when", "why", "who", "which", "do", "does", "did", "have",
                     "has", "am", "was", "were", "isn't", "aren't")
