@@ -39,7 +39,7 @@ _HOLD = (("hold", "it", "there"), ("hold", "it"), ("keep", "holding", "it"), ("k
 _LATER = ("at the end", "in the end", "at last", "after that", "afterwards", "after this", "and after that",
           "and at the end", "and in the end", "and finally", "finally", "lastly", "next")
 _JOINS = ("and", "then", ",", "and then")
-_SUBJECTS = ("you", "we", "you will", "we will", "you would", "we would", "you just", "you then")
+_SUBJECTS = ("you", "we", "you will", "you would", "you just", "you then")  # "we would like ...": a lead-in
 _PLACE_PREPS = ("ON", "TO", "AT")
 _NP_KINDS = ("DET", "ADJ", "NAME", "NOUN", "FOOD", "OTHER", "ONE", "GENERIC", "PRONOUN")
 
