@@ -7,6 +7,8 @@ import re
 
 from lemminflect import getLemma
 
+from nlu.past_reports import reported
+
 # Negative commands in other words: what follows is what not to do.
 _NOT_TO = re.compile(r"^(?:(?:no|oh|wait|actually|sorry)[, ]+)*(?:there is |there's |theres )?(?:no need to|you (?:do not|don't|dont) "
                      r"(?:need|have) to|you need not|(?:don't|do not|dont) bother(?: to)?)"
@@ -38,6 +40,9 @@ def said_plainly(text: str, known: frozenset[str]) -> str | None:
     m = _SKIP.match(said)
     if m and m["verb"].endswith("ing") and len(m["verb"]) > 4:
         return f"don't {_base(m['verb'])}{m['rest']}"  # "skip going to the desk"
+    plain = reported(said)  # "I gave you the wrong place. It should have been the bridge."
+    if plain is not None:
+        return plain
     m = _WAS_WRONG.match(said)
     if m:
         return f"no, {m['rest']}"

@@ -6,7 +6,7 @@ from typing import Callable
 
 from nlu.lexicon import Entity
 from nlu.words import GENERAL_NOUNS
-from nlu.semantics import Problem, Ref
+from nlu.semantics import Instruction, Problem, Ref
 
 # How a reply names a semantic type ("The red block is not a place.").
 TYPE_NOUNS = {"location": "place", "object": "thing I can pick up", "tool": "tool", "workpiece": "thing to work on",
@@ -29,6 +29,8 @@ class Discourse:
     """What has been talked about, most recent last: the referents of 'it' and 'one'."""
 
     mentioned: list[Entity] = field(default_factory=list)
+    # what each correction replaced and by what, (old, new), most recent last: "the first one was right" undoes it
+    replaced: list[tuple[Instruction, Instruction]] = field(default_factory=list)
 
     def mention(self, e: Entity) -> None:
         if e in self.mentioned:

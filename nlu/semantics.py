@@ -322,6 +322,7 @@ class Reading:
     part: int | None = None  # which part of the last task (a sequence's) the correction reaches
     steps: list[Instruction] = field(default_factory=list)  # a sequence, each part resolved
     negated: Instruction | None = None  # "don't hit it": what not to do
+    after: str | None = None  # "don't pick it up, just go to the desk": what to do instead, said again after it
     skipped: list[str] = field(default_factory=list)  # words that carried no meaning of the instruction
     asides: list[str] = field(default_factory=list)  # of those, clauses that added no step ("because it's late")
     unknown: list[str] = field(default_factory=list)  # of those, words the robot does not know

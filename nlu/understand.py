@@ -9,6 +9,8 @@ from nlu.answering import answer
 from nlu.aside_reading import read_around_asides
 from nlu.asides import mark_asides
 from nlu.whole_lines import whole_line
+from nlu.negatives import read_negative
+from nlu.first_choice import read_first_choice
 from nlu.second_reading import read_second
 from nlu import words as W
 from nlu.context import Context
@@ -40,6 +42,12 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
     """Read one utterance; the Reading keeps every stage for `:why`. A clause that adds no step ("..., because
     the patient is waiting") is left out when the line reads whole without it."""
     ctx = ctx or Context()
+    back = read_first_choice(text, ctx)  # "no, the first one was right"
+    if back is not None:
+        return back
+    nope = read_negative(text, lexicon, ctx, lambda line: _understand(line, lexicon, ctx))  # "skip the socket"
+    if nope is not None:
+        return nope
     reading = read_around_asides(text, lexicon, ctx, lambda plain: _understand(plain, lexicon, ctx)) \
         or _understand(text, lexicon, ctx)
     return read_second(reading, text, lexicon, ctx, lambda line: _understand(line, lexicon, ctx))

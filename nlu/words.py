@@ -16,7 +16,8 @@ EVERYDAY_EDITING_TERMS = (
     "hang on", "hold on", "whoops", "err no", "no sorry", "sorry no", "no actually", "actually no", "not quite",
     "i misspoke", "nah", "wait a second", "wait a minute", "wait a moment", "wait a sec", "hold on a second",
     "hang on a second", "hold on a sec", "one second", "just a second", "just a moment", "hold it",
-    "let me correct myself", "let me correct that",
+    "let me correct myself", "let me correct that", "amend", "amendment", "change that", "correction to that",
+    "correction to the previous command", "error on my part", "let me change that", "ooh or", "or maybe",
 )
 # Editing terms that, said alone, drop the goal instead of asking what to do instead.
 CANCEL_TERMS = (

@@ -159,7 +159,7 @@ def _answer(said: U.Utterance, reading: Reading, scene: Scene, talk: Conversatio
             return _resume(scene, talk, means)
         case U.Negate():
             assert reading.negated is not None
-            return _negate(reading.negated, scene, talk)
+            return (*_negate(reading.negated, scene, talk), *((Rehear(reading.after),) if reading.after else ()))
         case U.Instruct() | U.Fragment() | U.SwapFoods() | U.Sequence():
             return _act(reading, scene, talk, means)
         case U.Halt():

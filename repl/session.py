@@ -171,6 +171,8 @@ class Session:
         reading = understand(text, self.lexicon, self.context)
         self.readings.append(reading)
         self._apply(decide(reading, self.scene(), self.talk, Means(self.goals, self.lexicon)), reading)
+        if reading.corrects is not None and reading.resolved is not None and reading.problem is None:
+            self.discourse.replaced.append((reading.corrects, reading.resolved))  # what "revert that" takes back
 
     def _apply(self, commands: tuple[Command, ...], reading: Reading) -> None:
         """Carry out the policy's commands in order."""
