@@ -3,11 +3,13 @@ the world, a taught verb asked for in a frame of its own, and the forms said aga
 a list, a correction in the past tense)."""
 from __future__ import annotations
 
+import re
 from dataclasses import replace
 
 from nlu.answering import by_order, picks_by_order
 from nlu.context import Context
 from nlu.correction_forms import said_plainly
+from nlu.thing_from import thing_by_place
 from nlu.lesson_edits import lesson_edit
 from nlu.lessons import read_lesson
 from nlu.lexicon import Lexicon
@@ -25,6 +27,7 @@ def whole_line(text: str, lexicon: Lexicon, ctx: Context, reading: Reading) -> s
         reading.utterance = edit
         return None
     text = by_order(text, ctx.question, lexicon) or text  # "the second": of the things just offered, by its name
+    text = thing_by_place(" ".join(re.findall(r"[a-z0-9']+|,", text.lower().replace("’", "'"))), lexicon, ctx) or text
     text = said_plainly(text, frozenset(w for e in lexicon.entities for w in (e.kind, *e.synonyms, *e.label.split()))) or text
     if picks_by_order(text):
         reading.problem = Problem("I did not offer a choice: which one do you mean? Say its name.")
