@@ -19,13 +19,22 @@ _ORDER = {**{w: n - 1 for w, n in W.ORDINALS.items()}, "last": -1, "latter": -1,
 _BY_ORDER = re.compile(rf"^(?:(?:no|yes|ok|okay|um|uh|oh|i mean|i meant|sorry)[, ]+)*(?:the |that )?(?:very )?"
                        rf"(?:number |option )?({'|'.join(map(re.escape, [*_ORDER, *SMALL_NUMBERS]))}|[1-9])"
                        rf"(?: one| block| thing| option| of (?:them|those))?(?:[, ]+please)?[.!]*$")
+# Words around an answer that say nothing of the choice: "The second one, dear.", "ooh, the last one, I think".
+_AROUND = re.compile(r"^(?:(?:ooh|oh|hmm|um|uh|er|erm|well|ah|so|ok|okay|yes|yeah|no|i mean|i meant|sorry|i'd say|i'll take)"
+                     r"[,.!]*\s+)*|(?:[,.!]*\s+(?:dear|please|pls|i think|i guess|i suppose|thanks|thank you|sorry|"
+                     r"obviously|of course|probably|maybe|i believe|mate|lol|then|surely|love|honey))*[,.!?]*$")
 _NUMBERS = {**{w: n - 1 for w, n in SMALL_NUMBERS.items()}, **{str(n): n - 1 for n in range(1, 10)}}
+
+
+def _answered(text: str) -> str:
+    """The answer without the words around it that say nothing of the choice."""
+    return _AROUND.sub("", text.strip().lower().replace("’", "'")).strip()
 
 
 def by_order(text: str, question: Problem | None, lexicon: Lexicon) -> str | None:
     """'the second' while "Which ... : A, B or C?" waits: how the robot names the second of those it offered
     ("the blue block"); None when `text` picks nothing by order or no such question waits."""
-    m = _BY_ORDER.match(text.strip().lower())
+    m = _BY_ORDER.match(_answered(text))
     if m is None or question is None or not question.candidates or question.pending is None:
         return None
     word = m.group(1)
@@ -42,7 +51,7 @@ def by_order(text: str, question: Problem | None, lexicon: Lexicon) -> str | Non
 
 def picks_by_order(text: str) -> bool:
     """'the second one', said when no choice was offered: it picks from nothing."""
-    m = _BY_ORDER.match(text.strip().lower())
+    m = _BY_ORDER.match(_answered(text))
     return m is not None and m.group(1) in _ORDER
 
 
@@ -53,6 +62,11 @@ def answer(question: Problem, part: Arg, lexicon: Lexicon, ctx: Context) -> Inst
     slot = ins.args[i]
     found = resolve(part.ref, slot.sem_type, lexicon.entities, ctx.discourse, head=slot.ref.head,
                     among=question.candidates)
+    if isinstance(found, Problem) and part.ref.head:  # "milk" for "Which bin ...?": the milk bin, by its name
+        named = replace(part.ref, head=None, mods=(*part.ref.mods, *part.ref.head.split()))
+        by_name = resolve(named, slot.sem_type, lexicon.entities, ctx.discourse, head=slot.ref.head,
+                          among=question.candidates)
+        found = by_name if not isinstance(by_name, Problem) else found
     if isinstance(found, Problem):
         # Not one of those named: the person may have changed their mind ("Actually, the arch one").
         found = resolve(part.ref, slot.sem_type, lexicon.entities, ctx.discourse, head=slot.ref.head)

@@ -6,6 +6,7 @@ from dataclasses import replace
 from nlu import words as W
 from nlu.context import Context
 from nlu.correction import slots_to_try
+from nlu.fragment_types import thing_kind
 from nlu.inference import fit_for, place_follows_object
 from nlu.lexicon import Entity, Lexicon
 from nlu.reference import resolve
@@ -22,9 +23,12 @@ def substitute(old: Instruction, part: Arg, lexicon: Lexicon, ctx: Context,
     order = sorted(order, key=lambda i: old.args[i].symbol not in rejected) if rejected else order
     if part.sem_type in ("direction", "distance", "meal", "angle", "heading", "sense"):
         return _substitute_value(old, part, lexicon, ctx)
+    kind = thing_kind(part.ref, lexicon)
     for i in order:
         slot = old.args[i]
-        ref = part.ref
+        ref = part.ref if kind is None or kind in part.ref.words else replace(part.ref, head=kind, mods=())
+        if kind is not None and slot.sem_type == "location":
+            continue  # "actually, the juice" is the orange juice, never its bin: it corrects a thing
         found = _resolve_in_slot(ref, slot, old, lexicon, ctx)
         if isinstance(found, Problem):
             if first_problem is None and found.candidates:

@@ -119,6 +119,12 @@ def _names(said: Instruction, part: Instruction) -> bool:
     return said.action == part.action and {a.symbol for a in said.args if a.symbol} <= {a.symbol for a in part.args}
 
 
+def _whole_task(dropped: Instruction | None, ctx: Context) -> bool:
+    """Whether each of the task's several parts has the thing not to be done (an errand of it)."""
+    things = {a.symbol for a in dropped.args if a.symbol and a.sem_type != "location"} if dropped else set()
+    return len(ctx.parts) > 1 and bool(things) and all(things & {a.symbol for a in p.args} for p in ctx.parts)
+
+
 def _restates(trial: Reading, dropped: Instruction, ctx: Context) -> bool:
     """'..., just go to the desk' asked 'Which desk?' while a part kept has one of those desks: it says again what
     is kept, and needs no question."""
@@ -156,6 +162,12 @@ def read_negative(text: str, lexicon: Lexicon, ctx: Context, read: Callable[[str
     if reading is None:
         return None
     reading.said = text
+    if nope.then is not None and _whole_task(reading.negated, ctx):
+        # "Don't move the red block. Move the blue block instead." after an errand of the red block: the errand is
+        # dropped whole, and what instead is a new instruction
+        dropped = read("cancel that")
+        dropped.said, dropped.after = text, nope.then
+        return dropped
     if nope.then is not None:
         trial = read(f"no, {nope.then}")
         dropped = reading.negated

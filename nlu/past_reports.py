@@ -21,7 +21,7 @@ _VALUE = re.compile(
     rf"^(?:(?:it|that|this|the {_W}(?: {_W})?) (?:should have been|should've been|shouldve been|should be|was meant to be|"
     r"was supposed to be|is supposed to be|was to be|ought to be|ought to have been|needed to be|must be|has to be|"
     r"had to be|is meant to be)|"
-    r"i (?:should have said|should've said|shouldve said|meant|meant to say|wanted|wanted to say|mean)|"
+    r"i (?:should have said|should've said|shouldve said|meant to say|meant|wanted to say|wanted|mean to say|mean)|"
     r"it should be|use|take)(?: ,)? (?P<rest>.+)$")
 _PAST = re.compile(r"should have been|should've been|shouldve been|was supposed|was meant|ought to have been|was to be")
 # "it was the blue table I wanted": the value between.

@@ -30,16 +30,27 @@ def _leads() -> tuple[str, ...]:
         out.add(o + " ".join(x for x in (s, m, h, w) if x) + e)
     out.update(f"you {m}" for m in ("will", "would", "shall", "must", "are going to", "are gonna"))
     out.update(("i will need you to", "i will have you", "we will need you to"))
+    # "gonna go to the desk", "you're gonna grab it": said of what comes next ("going to" is left alone, as
+    # "going to the desk" goes there)
+    out.update(("gonna", "you gonna", "you're gonna", "youre gonna", "ur gonna", "we're gonna", "you are gonna"))
     return tuple(sorted(out))
 
 
 REQUEST_LEADS = _leads()
 
 
+# Two words run together as one: "goto the Beta desk".
+RUN_TOGETHER = {"goto": "go to", "gotoo": "go to", "into": "into"}
+
+
 def expanded(words: list[str]) -> list[str]:
-    """The words with each pronoun's contraction as its two words (capitals kept on the first)."""
+    """The words with each pronoun's contraction as its two words (capitals kept on the first), and two words
+    run together as one ("goto") as the two."""
     out: list[str] = []
     for w in words:
+        if w.lower() in RUN_TOGETHER and " " in RUN_TOGETHER[w.lower()]:
+            out.extend(RUN_TOGETHER[w.lower()].split())
+            continue
         full = CONTRACTIONS.get(w.lower())
         out.extend([w.split("'")[0], full.split()[1]] if full else [w])
     return out

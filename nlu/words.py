@@ -157,7 +157,7 @@ VERBS = {
     "go": ("V_GO", "goTo"), "drive": ("V_GO", "goTo"), "head": ("V_GO", "goTo"), "come": ("V_GO", "goTo"),
     "get going": ("V_GO", "goTo"), "roll": ("V_GO", "goTo"), "return": ("V_GO", "goTo"),
     "head for": ("V_GO", "goTo"), "make for": ("V_GO", "goTo"), "make your way to": ("V_GO", "goTo"),
-    "go for": ("V_GO", "goTo"), "run to": ("V_GO", "goTo"),
+    "go for": ("V_GO", "goTo"), "run to": ("V_GO", "goTo"), "proceed to": ("V_GO", "goTo"),
     "navigate": ("V_GO", "goTo"), "travel": ("V_GO", "goTo"), "walk": ("V_GO", "goTo"),
     "move": ("V_MOVE", "goTo"),
     "stop": ("V_STOP", "stop"), "halt": ("V_STOP", "stop"), "cancel": ("V_STOP", "stop"), "freeze": ("V_STOP", "stop"),

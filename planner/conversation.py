@@ -153,8 +153,8 @@ def _answer(said: U.Utterance, reading: Reading, scene: Scene, talk: Conversatio
             return edited(said, scene, talk, means.planner, known)
         case U.EditScript(script=script, old=old, new=new):
             return _keep(teaching.edit(script, old, new, scene.where.get, known))
-        case U.Cancel():
-            return _cancel_last(scene, talk)
+        case U.Cancel():  # "Don't move the red block. Move the blue one instead.": what instead, heard after
+            return (*_cancel_last(scene, talk), *((Rehear(reading.after),) if reading.after else ()))
         case U.Resume():
             return _resume(scene, talk, means)
         case U.Negate():

@@ -58,6 +58,13 @@ def test_what_not_to_move_and_what_to_move_instead():
     assert ("on", "blue_block", "alpha_desk") in facts and ("on", "red_block", "alpha_desk") in facts
 
 
+def test_not_to_move_the_thing_of_an_errand_drops_the_errand():
+    replies, facts = _after("office", ["Take the blue block from the Beta desk to the Alpha desk.",
+                                       "Negative, don't move the blue block. Move the red block to the Beta desk instead."], 2.0)
+    assert replies[0] == "OK."
+    assert ("on", "blue_block", "beta_desk") in facts and ("on", "red_block", "beta_desk") in facts
+
+
 @pytest.mark.parametrize("then", ["wait dont", "no, don't!", "hold on, don't do it"])
 def test_a_bare_dont_drops_the_instruction(then):
     replies, facts = _after("office", ["Put the blue block on the Alpha desk.", then])
