@@ -36,13 +36,13 @@ def reported(said: str) -> str | None:
     the right value; None otherwise."""
     m = _REPORT.match(said + " ")
     body = said[m.end():].strip(" ,") if m else said
-    opened = m is not None
+    opened = m is not None and re.search(r"wrong|mistake|error|correction|messed", m.group(0)) is not None  # a report
     w = _WANTED.match(body)
     v = _VALUE.match(body) if w is None else None
     if w is None and v is None:
         return None
-    if v is not None and v.group(0).split()[0] in ("use", "take") and not opened:
-        return None  # "use the wrench" alone is an instruction, not a report
+    if v is not None and not opened and re.match(r"(?:use|take|i mean|i meant|i wanted) ", v.group(0)):
+        return None  # "use the wrench", "I mean, go to the desk": the grammar reads them, with their editing term
     lead = v.group(0)[: len(v.group(0)) - len(v["rest"])] if v is not None else ""
     if not opened and lead.startswith("the ") and not _PAST.search(lead):
         return None  # "the bolt should be tight": what a thing should be now, no report of what was said
