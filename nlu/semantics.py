@@ -323,6 +323,7 @@ class Reading:
     part: int | None = None  # which part of the last task (a sequence's) the correction reaches
     steps: list[Instruction] = field(default_factory=list)  # a sequence, each part resolved
     negated: Instruction | None = None  # "don't hit it": what not to do
+    after: str | None = None  # "don't pick it up, just go to the desk": what to do instead, said again after it
     skipped: list[str] = field(default_factory=list)  # words that carried no meaning of the instruction
     asides: list[str] = field(default_factory=list)  # of those, clauses that added no step ("because it's late")
     unknown: list[str] = field(default_factory=list)  # of those, words the robot does not know
@@ -330,3 +331,5 @@ class Reading:
     halt: bool = False  # a correction not understood: halt and ask rather than go on with what was rejected
     talk: bool = False  # names nothing of the task: small talk, answered shortly while the task goes on
     question: bool = False  # asked as a question ("are you going to ...?"): never a correction
+    proposal: Instruction | None = None  # the second reader's offer for a line the grammar could not read
+    proposed: str | None = None  # the line it read that offer from: what a yes says again

@@ -9,6 +9,7 @@ from nlu.arm_words import (
 )
 from nlu.aside_words import ASIDE
 from nlu.context import Context
+from nlu.errands import errands
 from nlu.lexicon import Lexicon, Token, split_words
 from nlu.step_forms import lesson_words, plain_step, prefix
 from nlu.telegraphic import telegraphic
@@ -38,7 +39,7 @@ _HOLD = (("hold", "it", "there"), ("hold", "it"), ("keep", "holding", "it"), ("k
 _LATER = ("at the end", "in the end", "at last", "after that", "afterwards", "after this", "and after that",
           "and at the end", "and in the end", "and finally", "finally", "lastly", "next")
 _JOINS = ("and", "then", ",", "and then")
-_SUBJECTS = ("you", "we", "you'll", "we'll", "you just", "you then")
+_SUBJECTS = ("you", "we", "you will", "you would", "you just", "you then")  # "we would like ...": a lead-in
 _PLACE_PREPS = ("ON", "TO", "AT")
 _NP_KINDS = ("DET", "ADJ", "NAME", "NOUN", "FOOD", "OTHER", "ONE", "GENERIC", "PRONOUN")
 
@@ -249,7 +250,7 @@ def _verb_at(words: list[str], lexicon: Lexicon) -> bool:
 def step_tokens(text: str, lexicon: Lexicon, ctx: Context) -> list[Token]:
     """The tagged words of a step or command, its parts joined and its verbs and places filled in as meant."""
     said, dropped = step_text(text, lexicon, ctx)
-    tokens = _commas_as_joins(_unknown_verb_as_put(telegraphic(lexicon.tag(said), lexicon)))
+    tokens = errands(_commas_as_joins(_unknown_verb_as_put(telegraphic(lexicon.tag(said), lexicon))))
     # what was left out is kept as asides: skipped before parsing, and listed by `:why`
     last = ctx.discourse.latest("location")  # "... and place it there as well": the place said last before
     before = lexicon.tag(last.label.removeprefix("the ")) if last is not None and last.label else []

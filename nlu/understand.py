@@ -10,6 +10,9 @@ from nlu.aside_reading import read_around_asides
 from nlu.asides import mark_asides
 from nlu.whole_lines import whole_line
 from nlu.motion_forms import MORE
+from nlu.negatives import read_negative
+from nlu.first_choice import read_first_choice
+from nlu.second_reading import read_second
 from nlu import words as W
 from nlu.context import Context
 from nlu.continuation import orders_next
@@ -43,8 +46,15 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
     ctx = ctx or Context()
     if (reply := too_long(text)) is not None:  # counted, not read: a megabyte pasted is answered at once
         return Reading(said=text[:MAX_CHARS], problem=Problem(reply))
-    return read_around_asides(text, lexicon, ctx, lambda plain: _understand(plain, lexicon, ctx)) \
+    back = read_first_choice(text, ctx)  # "no, the first one was right"
+    if back is not None:
+        return back
+    nope = read_negative(text, lexicon, ctx, lambda line: _understand(line, lexicon, ctx))  # "skip the socket"
+    if nope is not None:
+        return nope
+    reading = read_around_asides(text, lexicon, ctx, lambda plain: _understand(plain, lexicon, ctx)) \
         or _understand(text, lexicon, ctx)
+    return read_second(reading, text, lexicon, ctx, lambda line: _understand(line, lexicon, ctx))
 
 
 def _understand(text: str, lexicon: Lexicon, ctx: Context) -> Reading:

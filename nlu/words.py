@@ -3,6 +3,7 @@ from typing import Literal
 
 from sim2d.catalog import GRID_WORDS, HEADING_WORDS, SMALL_NUMBERS, TOOL_USES
 from nlu.colloquial_words import COLLOQUIAL_FORMS
+from nlu.request_leads import REQUEST_LEADS
 
 # Editing terms that flag a fresh-start correction (paper §3.3, pruned from Heeman and Allen), then the
 # everyday variants people use: past tense ("I meant"), "make that", "rather", "scratch that" ...
@@ -16,7 +17,8 @@ EVERYDAY_EDITING_TERMS = (
     "hang on", "hold on", "whoops", "err no", "no sorry", "sorry no", "no actually", "actually no", "not quite",
     "i misspoke", "nah", "wait a second", "wait a minute", "wait a moment", "wait a sec", "hold on a second",
     "hang on a second", "hold on a sec", "one second", "just a second", "just a moment", "hold it",
-    "let me correct myself", "let me correct that",
+    "let me correct myself", "let me correct that", "amend", "amendment", "change that", "correction to that",
+    "correction to the previous command", "error on my part", "let me change that", "ooh or", "or maybe",
 )
 # Editing terms that, said alone, drop the goal instead of asking what to do instead.
 CANCEL_TERMS = (
@@ -76,7 +78,7 @@ SKIP_WORDS = (
     "then please", "also", "maybe", "perhaps", "you should", "you can", "you could", "try to", "i think",
     "shaped", "right away", "once", "that's right", "that is right", "exactly", "correct", "yes", "yeah", "yep",
     "sure", "sounds good", "cool", "perfect", "real quick", "as well", "too", "yourself",
-)
+) + REQUEST_LEADS
 # Questions open with these: one not understood is answered shortly, never taken for a correction.
 QUESTION_OPENERS = ("are", "is", "how", "where", "what", "when", "why", "who", "which", "do", "does", "did", "have",
                     "has", "am", "was", "were", "isn't", "aren't")
@@ -156,7 +158,7 @@ VERBS = {
     "go": ("V_GO", "goTo"), "drive": ("V_GO", "goTo"), "head": ("V_GO", "goTo"), "come": ("V_GO", "goTo"),
     "get going": ("V_GO", "goTo"), "roll": ("V_GO", "goTo"), "return": ("V_GO", "goTo"),
     "head for": ("V_GO", "goTo"), "make for": ("V_GO", "goTo"), "make your way to": ("V_GO", "goTo"),
-    "go for": ("V_GO", "goTo"), "run to": ("V_GO", "goTo"),
+    "go for": ("V_GO", "goTo"), "run to": ("V_GO", "goTo"), "proceed to": ("V_GO", "goTo"),
     "navigate": ("V_GO", "goTo"), "travel": ("V_GO", "goTo"), "walk": ("V_GO", "goTo"),
     "move": ("V_MOVE", "goTo"),
     "stop": ("V_STOP", "stop"), "halt": ("V_STOP", "stop"), "cancel": ("V_STOP", "stop"), "freeze": ("V_STOP", "stop"),

@@ -22,6 +22,7 @@ from planner.dialogue import (
 )
 from planner.resuming import go_on_after_stop
 from planner.answers import answer_question
+from planner.offers import offered
 from planner.instructing import Planning, instruct
 from planner.going_back import back_to
 from planner.leaving import no_one_way_out, said_as_going
@@ -92,6 +93,9 @@ def _decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) ->
         return (*out, *_taught(lesson, *teaching.take(lesson, reading.said, _known(scene, means))))
     if reading.halt:  # the person rejected what is under way: stop moving and wait for the correction
         out.append(Pause(anyway=bool(talk.parts)))
+    offer = offered(reading, scene.labels)
+    if offer is not None:  # the grammar could not read the line; what its phrases say is offered
+        return (*out, *offer)
     if reading.problem is not None:
         return (*out, Reply(reading.problem.reply), *(Reply(r) for r in reading.remarks))
     if reading.talk:
@@ -158,13 +162,13 @@ def _answer(said: U.Utterance, reading: Reading, scene: Scene, talk: Conversatio
             return edited(said, scene, talk, means.planner, known)
         case U.EditScript(script=script, old=old, new=new):
             return _keep(teaching.edit(script, old, new, scene.where.get, known))
-        case U.Cancel():
-            return _cancel_last(scene, talk)
+        case U.Cancel():  # "Don't move the red block. Move the blue one instead.": what instead, heard after
+            return (*_cancel_last(scene, talk), *((Rehear(reading.after),) if reading.after else ()))
         case U.Resume():
             return _resume(scene, talk, means)
         case U.Negate():
             assert reading.negated is not None
-            return _negate(reading.negated, scene, talk)
+            return (*_negate(reading.negated, scene, talk), *((Rehear(reading.after),) if reading.after else ()))
         case U.Instruct() | U.Fragment() | U.SwapFoods() | U.Sequence():
             return _act(reading, scene, talk, means)
         case U.Halt():
