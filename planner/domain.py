@@ -6,6 +6,7 @@ from dataclasses import dataclass
 from typing import Iterable, Mapping
 
 from planner.actions import ActionSchema, ground_all
+from planner.belt import Belt, counted, next_plate
 from planner.strips import Fact, Goal, GroundAction
 
 ROBOT = "robot"
@@ -17,10 +18,11 @@ class Domain:
 
     schemas: tuple[ActionSchema, ...]
     objects: tuple[tuple[str, tuple[str, ...]], ...]
+    belt: Belt | None = None  # a plate the belt brings: its room is counted, and it can be sent on
 
     @classmethod
-    def of(cls, schemas: Iterable[ActionSchema], objects: Mapping[str, Iterable[str]]) -> Domain:
-        return cls(tuple(schemas), tuple((t, tuple(names)) for t, names in objects.items()))
+    def of(cls, schemas: Iterable[ActionSchema], objects: Mapping[str, Iterable[str]], belt: Belt | None = None) -> Domain:
+        return cls(tuple(schemas), tuple((t, tuple(names)) for t, names in objects.items()), belt)
 
     def everything(self) -> list[GroundAction]:
         """Every ground action of the world (what planning over the whole world would search)."""
@@ -36,8 +38,17 @@ class Domain:
         return names
 
     def ground(self, state: frozenset[Fact], goal: Goal) -> list[GroundAction]:
-        """Ground actions over the objects `state` and `goal` involve."""
-        return self._over(self.involved(state, goal.holds | goal.absent))
+        """Ground actions over the objects `state` and `goal` involve (with the belt's, when there is one)."""
+        names = self.involved(state, goal.holds | goal.absent)
+        if self.belt is None:
+            return self._over(names)
+        # what is on the plate counts: it may have to come off to make room, or ride on with the plate
+        names |= {f[1] for f in state if f[0] == "on" and f[2] == self.belt.plate} | {self.belt.plate}
+        names |= {home for food, home in self.belt.homes if food in names}
+        # the plate is sent on only when a goal asks for the next one (a new meal), never to undo or clear
+        sent = next_plate(state, self.belt) if any(f[0] == "at-arm" for f in goal.holds) else None
+        return [*(counted(self._over(names), self.belt) if self.belt.holds else self._over(names)),
+                *([sent] if sent is not None else [])]
 
     def matching(self, name: str, args: tuple[str, ...], state: frozenset[Fact]) -> list[GroundAction]:
         """Ground actions of primitive `name` called with `args` (a script's step), over what it involves."""

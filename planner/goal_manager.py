@@ -12,6 +12,7 @@ from planner.course import Course, Planned, plan_course
 from planner.domain import Domain
 from planner.monitor import Locate, Mismatch, Name, cap, compare, explain, help_request, watched
 from planner.strips import Check, Fact, Goal, GroundAction, fact_str, plan
+from planner.undo_words import undo_said
 from planner.task import Status, Task
 
 __all__ = ["Actuator", "GoalManager", "Task"]
@@ -288,8 +289,7 @@ class GoalManager:
         if course.given_up is not None:
             self.emit("reply", f"I cannot undo {course.given_up}.")
         elif course.undo_goal is not None and course.undo_goal.absent and not p.replans:
-            undone = " and ".join(f"not {fact_str(f)}" for f in sorted(course.undo_goal.absent))
-            self.emit("reply", f"First I must undo what I did: {undone}.")
+            self.emit("reply", undo_said(course.undo_goal, self.name))
         assert course.steps is not None
         p.plan, p.index, p.undo, p.undo_goal = list(course.steps), 0, course.undo, course.undo_goal
         if p.undo:

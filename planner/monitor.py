@@ -10,6 +10,7 @@ from dataclasses import dataclass
 from typing import Callable, Iterable
 
 from planner.strips import Fact, Goal, GroundAction, fact_str
+from planner.undo_words import be
 
 # Facts of the robot's own motion: a running step changes them, and where the robot stands is checked by
 # each step that needs it, so they are not watched.
@@ -115,7 +116,7 @@ def help_request(goal: Goal, plan: Iterable[GroundAction], name: Name, locate: L
     if not objects:
         return None
     where = [(obj, locate(obj)) for obj in objects]
-    said = [f"{cap(name(obj))} is {at}." if at is not None else f"I cannot find {name(obj)}." for obj, at in where]
+    said = [f"{cap(be(name(obj)))} {at}." if at is not None else f"I cannot find {name(obj)}." for obj, at in where]
     return " ".join([*said, "Can you help me?"])
 
 

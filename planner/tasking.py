@@ -20,6 +20,7 @@ from planner.motion import motion_plan
 from planner.scripts import Call, Script, expand
 from planner.script_binding import kind_in, replaced, with_more_things, with_swaps, with_unused_bound
 from planner.script_course import untie
+from planner.belt import on_plate, plate_number
 from planner.strips import Fact, Goal, GroundAction
 from planner.task import Task
 from planner.undo import Corrected
@@ -90,7 +91,7 @@ def goal_for(at: Situation, ins: Instruction, corrected: Corrected | None = None
         x, y = _move_target(at, ins, corrected, after)
         return Goal(frozenset({("cell", "robot", str(x), str(y))}))
     if ins.action == "deliver":
-        return _meal_goal(at, ins)
+        return _meal_goal(at, ins, corrected)
     if ins.action in GOALS_ABSENT:  # "lower your arm": what must no longer hold
         _, absent = GOALS_ABSENT[ins.action]
         return Goal(absent=frozenset(f for t in absent for f in bind(t, {})))
@@ -101,14 +102,19 @@ def goal_for(at: Situation, ins: Instruction, corrected: Corrected | None = None
     return Goal(frozenset(f for t in templates for f in bind(t, binding)))
 
 
-def _meal_goal(at: Situation, ins: Instruction) -> Goal | None:
-    """A meal is its foods on the plate; "with fries instead of grapes" swaps items (paper §4.2.1)."""
+def _meal_goal(at: Situation, ins: Instruction, corrected: Corrected | None = None) -> Goal | None:
+    """A meal is its foods on the plate; "with fries instead of grapes" swaps items (paper §4.2.1). A new
+    meal (not a correction) when something is on the plate at the arm goes on the next plate the belt
+    brings; a correction changes the plate at the arm (§3.6)."""
     foods = list(at.meals.get(ins.args[0].symbol or "", ()))
     if not foods or at.plate is None:
         return None
     for new, old in ins.swaps:
         foods = [new if f == old else f for f in foods]
     facts = tuple(("on", f, at.plate) for f in foods)
+    k = plate_number(at.facts)
+    if corrected is None and k is not None and on_plate(at.facts, at.plate):
+        return Goal(frozenset(facts) | {("at-arm", f"{at.plate}_{k + 1}")}, order=(("at-arm", f"{at.plate}_{k + 1}"), *facts))
     return Goal(frozenset(facts), order=facts)
 
 

@@ -11,8 +11,13 @@ from planner.strips import Fact, Goal, GroundAction
 _POSE = ("at", "in", "cell", "arm-up", "handempty", "facing", "near")
 
 
+# What follows from where things are (the plate's room, which plate is at the arm, a bin's supply): never
+# undone itself; undoing where things are sets it.
+_DERIVED = ("room", "at-arm", "stocked", "empty")
+
+
 def _incidental(f: Fact) -> bool:
-    return len(f) > 1 and f[1] == "robot" and f[0] in _POSE
+    return len(f) > 1 and f[1] == "robot" and f[0] in _POSE or f[0] in _DERIVED
 
 
 def _subject(f: Fact) -> str:

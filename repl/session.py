@@ -21,7 +21,7 @@ from planner.solvers import solver_named
 from planner.store import Store
 from planner.strips import Fact
 from repl.knowledge import Knowledge
-from repl.world_language import FACT_VOCABULARY, locations, objects_by_type
+from repl.world_language import FACT_VOCABULARY, belt_of, locations, objects_by_type
 from repl.world_state import facts_of, perturb_start, pose_of, scene_of, whereabouts
 from sim2d import DT, World
 from sim2d.faults import FaultError
@@ -50,7 +50,8 @@ class Session:
         self.log: list[Event] = []
         # What teaching changes; with no store path, taught things last as long as the session.
         self.known = Knowledge(self.world.spec, store or Store(None), self._emit)
-        domain = Domain.of(schemas_for(self.world.primitives()), objects_by_type(self.world.spec))
+        domain = Domain.of(schemas_for(self.world.primitives()), objects_by_type(self.world.spec),
+                           belt_of(self.world.spec))
         self.goals = GoalManager(domain, self.world, self.facts, self._emit, pose=self.pose, name=self.name_of,
                                  locate=self.locate, solver=solver_named(planner, domain))
         self.readings: list[Reading] = []

@@ -1,6 +1,8 @@
 """How the world's places and objects appear to language and to the planner."""
 from __future__ import annotations
 
+from planner.belt import Belt
+
 from types import MappingProxyType
 
 from nlu import Entity
@@ -68,7 +70,16 @@ def objects_by_type(spec: WorldSpec) -> dict[str, list[str]]:
 
 # Predicate -> arity of the facts sim2d reads off the physics (documented in transcripts/README.md).
 FACT_VOCABULARY = {"at": 2, "on": 2, "holding": 2, "handempty": 1, "arm-up": 1, "cell": 3,
-                   **{use.past: 2 for use in TOOL_USES}, "facing": 2, "on-floor": 1, "near": 2}
+                   **{use.past: 2 for use in TOOL_USES}, "facing": 2, "on-floor": 1, "near": 2,
+                   "at-arm": 1, "stocked": 1, "empty": 1, "room": 2}
+
+
+def belt_of(spec: WorldSpec) -> Belt | None:
+    """The plate a belt brings, for planning: how much it holds and where each food comes from."""
+    plate = next((p.name for p in spec.places if p.carried), None)
+    if plate is None or spec.conveyor is None:
+        return None
+    return Belt(plate, spec.conveyor.holds, tuple((o.name, o.on) for o in spec.objects if o.on))
 
 
 def doorways(spec: WorldSpec) -> dict[str, str]:

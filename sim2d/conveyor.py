@@ -14,7 +14,11 @@ class Conveyor:
     """The world's places by name, and the kinematic body of each carried one (its footprint and zone follow it)."""
 
     def __init__(self, space: pymunk.Space, spec: WorldSpec) -> None:
-        self.spec = spec
+        self.spec, self.space = spec, space
+        # plates carried on from the arm, oldest first: the belt takes each to its exit, and drops the oldest
+        # off its end when it holds more than `plates`; `turns` counts them (the plate at the arm is turns + 1)
+        self.served: list[pymunk.Body] = []
+        self.turns = 0
         self.places: dict[str, PlaceSpec] = {p.name: p for p in spec.places}
         self.carried: dict[str, pymunk.Body] = {}
         # The belt itself is only drawn: nothing rests on it but the carried place, which is a
@@ -35,7 +39,32 @@ class Conveyor:
             # the last step covers just the remainder, so it stops exactly at the station
             vx = max(-belt.speed, min(belt.speed, remaining / DT)) if abs(remaining) > 1e-9 else 0.0
             body.velocity = (vx, 0.0)
+        for k, body in enumerate(reversed(self.served)):
+            assert belt is not None
+            # served plates queue back from the exit, a plate's width apart, the newest last
+            width = next(p.width for p in self.places.values() if p.carried)
+            remaining = max(belt.exit or belt.x1, belt.station) - k * width - body.position.x
+            vx = max(0.0, min(belt.speed, remaining / DT)) if remaining > 1e-9 else 0.0
+            body.velocity = (vx, 0.0)
 
+    def next_plate(self) -> pymunk.Body | None:
+        """The belt carries the plate at the arm on (what is on it rides along) and brings an empty one from
+        its start; returns the plate that leaves the belt's end to make room, if one does."""
+        belt = self.spec.conveyor
+        name = next(iter(self.carried), None)
+        if belt is None or name is None:
+            return None
+        self.served.append(self.carried[name])
+        body = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
+        body.position = (belt.start, self.places[name].y)
+        self.space.add(body)
+        self.carried[name] = body
+        self.turns += 1
+        if len(self.served) + 1 > belt.plates:
+            gone = self.served.pop(0)
+            self.space.remove(gone)
+            return gone
+        return None
     @property
     def running(self) -> bool:
         """True while the belt is still carrying something to the station."""

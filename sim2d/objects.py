@@ -21,18 +21,44 @@ class LooseObjects:
         self.removed: set[str] = set()  # objects taken out of the world (a fault): named, but not there
         # table friction, or a pin to a carried place so it rides the belt
         self._holds: dict[str, tuple[pymunk.Constraint, ...]] = {}
+        # how many more of each object its place holds (a bin's supply), and what rides a served plate
+        self.supply: dict[str, int] = {o.name: o.supply - 1 for o in spec.objects}
+        self.served: list[tuple[pymunk.Body, pymunk.Body, tuple[pymunk.Constraint, ...]]] = []
 
     def build(self) -> None:
         """Add every object of the spec to the space and settle it where it lies."""
         for o in self.spec.objects:
-            body = pymunk.Body(OBJECT_MASS, pymunk.moment_for_box(OBJECT_MASS, (o.size, o.size)))
-            body.position = (o.x, o.y)
-            shape = pymunk.Poly.create_box(body, (o.size, o.size))
-            shape.friction = 0.5
-            shape.filter = OBJECT_FILTER
-            self.space.add(body, shape)
-            self.bodies[o.name] = body
-            self.settle(o.name)
+            self._add(o.name, o.size, o.x, o.y)
+
+    def _add(self, name: str, size: float, x: float, y: float) -> None:
+        """A box of edge `size` at (x, y), settled where it lies."""
+        body = pymunk.Body(OBJECT_MASS, pymunk.moment_for_box(OBJECT_MASS, (size, size)))
+        body.position = (x, y)
+        shape = pymunk.Poly.create_box(body, (size, size))
+        shape.friction = 0.5
+        shape.filter = OBJECT_FILTER
+        self.space.add(body, shape)
+        self.bodies[name] = body
+        self.settle(name)
+
+    def serve(self, plate: pymunk.Body, gone: pymunk.Body | None) -> list[str]:
+        """The belt has carried `plate` on: what is pinned to it rides on with it, no longer one of the world's
+        objects, and its place brings out another while its supply lasts; what rode `gone` (the plate off
+        the belt's end) leaves the world. Returns the objects served."""
+        out = []
+        for name, joints in list(self._holds.items()):
+            if joints and joints[0].a is plate:
+                self.served.append((plate, self.bodies.pop(name), self._holds.pop(name)))
+                out.append(name)
+                spec = next(o for o in self.spec.objects if o.name == name)
+                # a new one, where the first lay (before it settles, nothing is held by the old joints)
+                if self.supply.get(name, 0) > 0 and spec.on is not None:
+                    self.supply[name] -= 1
+                    self._add(name, spec.size, spec.x, spec.y)
+        for carrier, body, joints in [r for r in self.served if r[0] is gone]:
+            self.space.remove(*joints, body, *body.shapes)
+        self.served = [r for r in self.served if r[0] is not gone]
+        return out
 
     def unsettle(self, name: str) -> None:
         """Free a loose object from what holds it where it lies (before the gripper takes it)."""

@@ -63,12 +63,31 @@ class Observation:
             if p.around(rx, ry):
                 facts.add(("in", "robot", p.name))
         self._add_resting(facts, held, carried, (rx, ry))
+        self._add_belt(facts)
         facts |= {job for job, done in self.work.items() if done >= 1.0}
         if self.spec.compass:
             facing = self.body.facing()
             if facing is not None:
                 facts.add(("facing", "robot", facing))
         return frozenset(facts)
+
+    def _add_belt(self, facts: set[tuple[str, ...]]) -> None:
+        """The belt and the bins: at-arm names the plate at the station by its number along the belt
+        (plate_1 first); a bin that has more of its food to bring out is stocked, and one with none on it and
+        none left is empty."""
+        belt = self.spec.conveyor
+        for name in self.conveyor.carried:
+            facts.add(("at-arm", f"{name}_{self.conveyor.turns + 1}"))
+            if belt is not None and belt.holds:
+                taken = sum(1 for f in facts if f[0] == "on" and f[2] == name)
+                facts.add(("room", name, f"n{max(0, belt.holds - taken)}"))
+        for o in self.spec.objects:
+            if o.on is None or not self.conveyor.carried:
+                continue
+            if self.objects.supply.get(o.name, 0) > 0:
+                facts.add(("stocked", o.on))
+            elif not any(f[0] == "on" and f[2] == o.on for f in facts):
+                facts.add(("empty", o.on))
 
     def _add_resting(self, facts: set[tuple[str, ...]], held: str | None, carried: list[PlaceSpec],
                      robot: tuple[float, float]) -> None:

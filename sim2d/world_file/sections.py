@@ -12,11 +12,11 @@ TOP_KEYS = {"name", "description", "grid", "compass", "bounds", "robot", "convey
         "synonyms"}
 _BOUNDS = {"x0", "y0", "x1", "y1"}
 _ROBOT = {"x", "y", "heading", "overhead"}
-_CONVEYOR = {"y", "x0", "x1", "start", "station", "speed", "width"}
+_CONVEYOR = {"y", "x0", "x1", "start", "station", "speed", "width", "plates", "exit", "holds"}
 _PLACE = {"name", "label", "kind", "x", "y", "width", "depth", "zone", "solid", "carried", "area"}
 _AREA = ("x0", "y0", "x1", "y1")
 _ZONE = {"x", "y", "radius"}
-_OBJECT = {"name", "kind", "type", "colour", "shape", "size", "size_word", "on", "x", "y", "affords", "label"}
+_OBJECT = {"name", "kind", "type", "colour", "shape", "size", "size_word", "on", "x", "y", "affords", "label", "supply"}
 TOOL_USES = tuple(use.verb for use in CATALOG_TOOL_USES)  # what a tool `affords`: the tool primitives' verbs
 _WALL = {"x0", "y0", "x1", "y1", "thickness"}
 # A doorway's centre lies on a wall's line, within DOOR_ON_LINE of it, and at least DOOR_CLEAR from
@@ -68,7 +68,20 @@ def read_conveyor(raw: Any, file: str, lines: Lines) -> tuple[ConveyorSpec | Non
     for key, value in (("start", start), ("station", station)):
         if not x0 <= value <= x1:
             t.fail(f"[conveyor]: {key!r} must lie on the belt ({x0!r} to {x1!r}), not {value!r}", key)
-    return ConveyorSpec(t.get("y", NUM), x0, x1, start, station, t.positive("speed"), t.positive("width", 0.8)), t
+    exit_x = t.get("exit", NUM, default=x1)
+    if not station < exit_x <= x1:
+        t.fail(f"[conveyor]: 'exit' must lie on the belt past the station ({station!r} to {x1!r}), not {exit_x!r}", "exit")
+    plates, holds = _count(t, "plates", 1, 1), _count(t, "holds", 0, 0)
+    return ConveyorSpec(t.get("y", NUM), x0, x1, start, station, t.positive("speed"), t.positive("width", 0.8),
+                        plates, exit_x, holds), t
+
+
+def _count(t: Table, key: str, default: int, least: int) -> int:
+    """A whole number of at least `least` (true and false are not numbers here)."""
+    value = t.get(key, int, default=default)
+    if isinstance(value, bool) or value < least or value > 1000:
+        t.fail(f"{t.what}: {key!r} must be a whole number from {least} to 1000, not {value!r}", key)
+    return value
 
 
 def read_bounds(raw: Any, file: str, lines: Lines) -> tuple[tuple[float, float, float, float] | None, Table | None]:
@@ -186,7 +199,7 @@ def read_objects(raws: list[Any], seen: dict[str, str], places: list[PlaceSpec],
             name=oname, kind=t.get("kind", str), colour=t.get("colour", str, default=""),
             shape=t.get("shape", str, default="cube"), size=t.positive("size"), on=on, x=x, y=y,
             type=otype, size_word=t.choice("size_word", SIZE_WORDS, None), affords=affords,
-            label=t.get("label", str, default=""),
+            label=t.get("label", str, default=""), supply=_count(t, "supply", 1, 1),
         ), t))
     return objects
 

@@ -60,6 +60,7 @@ class ObjectSpec:
     size_word: str | None = None  # "small" / "large", when language should be able to say so
     affords: tuple[str, ...] = ()  # a tool's uses, its usual one first: ("hit",) for a hammer
     label: str = ""  # a name people call it by, said whole: "seven up", "energy drink"; "" for none
+    supply: int = 1  # how many of it its place holds: one more comes each time a plate carries one away
 
 
 @dataclass(frozen=True)
@@ -73,6 +74,9 @@ class ConveyorSpec:
     station: float
     speed: float  # m/s
     width: float = 0.8  # across the belt (along y), for drawing
+    plates: int = 1  # how many plates the belt holds: the one at the arm and those carried on, waiting
+    exit: float | None = None  # where a served plate is carried to (default: the belt's end, x1)
+    holds: int = 0  # how many foods a plate takes (0: no limit the planner knows of)
 
 
 @dataclass(frozen=True)

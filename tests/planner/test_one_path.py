@@ -47,7 +47,7 @@ def test_a_correction_is_planned_once_and_carried_out_as_planned(monkeypatch: py
     s.advance(12.0)  # the soda is on the plate
     calls = counted(monkeypatch)
     start = len(s.log)
-    assert s.say("Actually, deliver meal number one.") == ["OK.", "First I must undo what I did: not (on soda plate)."]
+    assert s.say("Actually, deliver meal number one.") == ["OK.", "First I'll put the soda back."]
     assert len(calls) == 1  # when it was said; starting the task planned nothing again
     (state, course), = calls
     assert str(course.undo_goal) == "(on soda soda_bin) and not (on soda plate)" and course.steps is not None

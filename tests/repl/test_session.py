@@ -83,7 +83,7 @@ def test_plan_view_marks_undo_steps_and_the_current_one():
     end = s.time + 60
     while not s.holds(("on", "soda", "plate")) and s.time < end:
         s.step()
-    assert s.say("Deliver meal number one instead.") == ["OK.", "First I must undo what I did: not (on soda plate)."]
+    assert s.say("Deliver meal number one instead.") == ["OK.", "First I'll put the soda back."]
     shown = plan_text(s)
     assert "1. undo graspObject(soda)" in shown.plain and "undo placeObject(soda,soda_bin)" in shown.plain
     assert any(span.style == "current" for span in shown.spans)

@@ -182,7 +182,7 @@ def test_replay_gif_of_scenario_5_is_small_and_captioned_with_what_was_said(tmp_
     assert 10 < im.n_frames <= 130 and gif.stat().st_size < 150_000  # the frame cap keeps a long run small
     said = {c[0] for c in watch.captions}
     assert "> Deliver meal number three." in said and "> Deliver meal number one instead." in said
-    assert any("First I must undo" in c[1] for c in watch.captions)
+    assert any("First I'll put" in c[1] for c in watch.captions)
 
 
 def test_pictures_do_not_change_what_passes_or_fails(tmp_path: Path) -> None:

@@ -1,0 +1,79 @@
+"""The belt in the plan: the plate's room as facts the planner counts with, and sending the plate on.
+
+The world says how much room the plate at the arm has left, `(room plate n2)`, and which plate stands there,
+`(at-arm plate_1)`. Putting a thing on the plate takes one place (`n2` -> `n1`), taking one off gives one
+back, so a meal that does not fit has no plan. `nextPlate()` carries the plate on, with all on it, and brings
+an empty one: ground from the state it starts in, since which foods ride away and which bins bring out
+another (those `stocked`) is read off that state. It cannot be undone."""
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+
+from planner.strips import Fact, GroundAction
+
+ROBOT = "robot"
+
+
+@dataclass(frozen=True)
+class Belt:
+    """The plate the belt brings, how many things it holds, and each food's bin (where another comes from)."""
+
+    plate: str
+    holds: int
+    homes: tuple[tuple[str, str], ...] = ()
+
+
+def room(n: int) -> str:
+    return f"n{n}"
+
+
+def free_places(state: Iterable[Fact], plate: str) -> int | None:
+    """How many more things the plate at the arm takes, as the state says; None when it says nothing."""
+    return next((int(f[2][1:]) for f in state if f[0] == "room" and f[1] == plate), None)
+
+
+def plate_number(state: Iterable[Fact]) -> int | None:
+    """Which plate is at the arm (1 for the first the belt brought), or None without a belt."""
+    return next((int(f[1].rsplit("_", 1)[1]) for f in state if f[0] == "at-arm"), None)
+
+
+def on_plate(state: Iterable[Fact], plate: str) -> list[str]:
+    return sorted(f[1] for f in state if f[0] == "on" and len(f) == 3 and f[2] == plate)
+
+
+def counted(actions: list[GroundAction], belt: Belt) -> list[GroundAction]:
+    """The actions with each put on and take off the plate made to count its room (one ground action for
+    each count it can start from); the rest as they are."""
+    out: list[GroundAction] = []
+    for a in actions:
+        onto = a.name == "placeObject" and len(a.args) == 2 and a.args[1] == belt.plate
+        off = a.name == "graspObject" and len(a.args) == 2 and a.args[1] == belt.plate
+        if not (onto or off):
+            out.append(a)
+            continue
+        for k in (range(1, belt.holds + 1) if onto else range(belt.holds)):
+            before, after = ("room", belt.plate, room(k)), ("room", belt.plate, room(k - 1 if onto else k + 1))
+            out.append(GroundAction(a.name, (*a.args, room(k)), a.pre | {before}, a.add | {after},
+                                    a.delete | {before}, a.reversible, a.call_args))
+    return out
+
+
+def next_plate(state: frozenset[Fact], belt: Belt) -> GroundAction | None:
+    """nextPlate() from `state`: the plate at the arm and all on it go; an empty plate, with all its room,
+    comes; each bin that is stocked brings out another of the food that went. None without a belt."""
+    k = plate_number(state)
+    if k is None:
+        return None
+    homes: Mapping[str, str] = dict(belt.homes)
+    going = on_plate(state, belt.plate)
+    refills = {("on", f, homes[f]) for f in going if f in homes and ("stocked", homes[f]) in state}
+    free = free_places(state, belt.plate)
+    delete = {("on", f, belt.plate) for f in going} | {("at-arm", f"{belt.plate}_{k}")}
+    if free is not None:
+        delete.add(("room", belt.plate, room(free)))
+    add = {("at-arm", f"{belt.plate}_{k + 1}")} | refills
+    if belt.holds:
+        add.add(("room", belt.plate, room(belt.holds)))
+    return GroundAction("nextPlate", (), frozenset({("handempty", ROBOT)}), frozenset(add),
+                        frozenset(delete - add), reversible=False)
