@@ -7,7 +7,7 @@ an empty one: ground from the state it starts in, since which foods ride away an
 another (those `stocked`) is read off that state. It cannot be undone."""
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 
 from planner.strips import Fact, GroundAction
@@ -77,3 +77,36 @@ def next_plate(state: frozenset[Fact], belt: Belt) -> GroundAction | None:
         add.add(("room", belt.plate, room(belt.holds)))
     return GroundAction("nextPlate", (), frozenset({("handempty", ROBOT)}), frozenset(add),
                         frozenset(delete - add), reversible=False)
+
+
+def why_unreachable(goal_holds: Iterable[Fact], state: frozenset[Fact], plate: str, homes: Mapping[str, str],
+                    label: Callable[[str], str]) -> str | None:
+    """Why a goal of things on the plate has no plan, said before "OK.": a bin with none of what is wanted
+    left, or too little room on the plate at the arm; None when it is neither."""
+    new_plate = any(f[0] == "at-arm" for f in goal_holds)
+    wanted = [f[1] for f in sorted(goal_holds) if f[0] == "on" and f[2] == plate and (new_plate or f not in state)]
+    there = {f[1] for f in state if f[0] in ("on", "on-floor")} | {f[2] for f in state if f[0] == "holding"}
+    if new_plate:  # what is on the plate now rides away with it
+        there -= set(on_plate(state, plate))
+    empty = [homes[f] for f in wanted if f not in there and ("empty", homes.get(f, "")) in state]
+    if empty:
+        return f"{listed_names([label(b) for b in empty])} {'is' if len(empty) == 1 else 'are'} empty"
+    free = free_places(state, plate)
+    if free is not None and len(wanted) > free and not new_plate:
+        return f"it needs {_places(len(wanted))} on the plate; {_count(free)} {'is' if free == 1 else 'are'} free"
+    return None
+
+
+def listed_names(items: list[str]) -> str:
+    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
+
+
+_WORDS = ("none", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten")
+
+
+def _count(n: int) -> str:
+    return _WORDS[n] if 0 <= n < len(_WORDS) else str(n)
+
+
+def _places(n: int) -> str:
+    return f"{_count(n)} place" + ("" if n == 1 else "s")

@@ -42,9 +42,8 @@ class Domain:
         names = self.involved(state, goal.holds | goal.absent)
         if self.belt is None:
             return self._over(names)
-        # what is on the plate counts: it may have to come off to make room, or ride on with the plate
-        names |= {f[1] for f in state if f[0] == "on" and f[2] == self.belt.plate} | {self.belt.plate}
-        names |= {home for food, home in self.belt.homes if food in names}
+        # nothing else on the plate is involved: room is made only where the person asks for it
+        names |= {self.belt.plate} | {home for food, home in self.belt.homes if food in names}
         # the plate is sent on only when a goal asks for the next one (a new meal), never to undo or clear
         sent = next_plate(state, self.belt) if any(f[0] == "at-arm" for f in goal.holds) else None
         return [*(counted(self._over(names), self.belt) if self.belt.holds else self._over(names)),

@@ -13,7 +13,8 @@ from planner.motion import off_the_map
 from planner.phrasing import describe
 from planner.scripts import ExpandError
 from planner.strips import GroundAction, Stopped
-from planner.tasking import Planned, Planner, Refusal, Request, plan_instruction
+from planner.belt import why_unreachable
+from planner.tasking import Planned, Planner, Refusal, Request, goal_for, plan_instruction
 
 
 class Planning(Planner, Protocol):
@@ -105,7 +106,11 @@ def _refusal(ins: Instruction, found: Planned | Refusal, description: str, scene
     if not isinstance(found, Refusal) or found.kind == "unknown":
         phrase = describe(ins, scene.labels, generic=True)
         return f"I cannot {phrase} because I do not know how to {phrase}."
-    return f"I cannot {description}."
+    at = scene.at
+    goal = goal_for(at, ins)
+    why = why_unreachable(goal.holds, at.facts, at.plate, at.homes, lambda s: scene.labels.get(s, s)) \
+        if goal is not None and at.plate is not None else None
+    return f"I cannot {description}: {why}." if why is not None else f"I cannot {description}."
 
 
 def _unsafe(found: Planned, description: str, scene: Scene, first: bool) -> str | None:

@@ -11,6 +11,9 @@ from planner.strips import Fact, Goal, GroundAction
 _POSE = ("at", "in", "cell", "arm-up", "handempty", "facing", "near")
 
 
+# Steps that serve what was made: their effects are the service's, not changes a correction undoes.
+SERVING = ("nextPlate",)
+
 # What follows from where things are (the plate's room, which plate is at the arm, a bin's supply): never
 # undone itself; undoing where things are sets it.
 _DERIVED = ("room", "at-arm", "stocked", "empty")
@@ -23,6 +26,17 @@ def _incidental(f: Fact) -> bool:
 def _subject(f: Fact) -> str:
     """What a fact is about: the first argument that is not the robot ('soda' in (on soda plate))."""
     return next((a for a in f[1:] if a != "robot"), "robot")
+
+
+def _after_serving(start: frozenset[Fact], executed: Sequence[GroundAction]) -> frozenset[Fact]:
+    """Where undoing goes back to: the state after the last plate was served, when the task served one (a
+    new plate's soda is not the soda that rode away on the last one, though both are `on soda plate`)."""
+    state, after = start, start
+    for a in executed:
+        state = a.apply(state)
+        if a.name in SERVING:
+            after = state
+    return after
 
 
 @dataclass(frozen=True)
@@ -38,12 +52,16 @@ class Undo:
 def undo_goal(start: frozenset[Fact], now: frozenset[Fact], new_goal: Goal, executed: Sequence[GroundAction]) -> Undo:
     """start: the state when the cancelled task began; now: the state after halting it;
     executed: its steps that ran (they say which effects cannot be undone)."""
+    start = _after_serving(start, executed)
     added = {f for f in now - start if not _incidental(f)}
     removed = {f for f in start - now if not _incidental(f)}
     wanted = {_subject(f) for f in new_goal.holds | new_goal.absent}
     # Only what the new goal does not contain and does not decide itself: facts about things it
     # mentions are left for its own plan to settle.
     unwanted = {f for f in added if f not in new_goal.holds}
+    # A plate the belt carried on is served: neither it nor the food each bin brought out in its place is
+    # undone, or said to be past undoing; the correction changes the plate at the arm (§3.6).
+    unwanted -= {f for a in executed if a.name in SERVING for f in a.add}
     cannot = {f for f in unwanted if any(f in a.add and not a.reversible for a in executed)}
     undo_absent = {f for f in unwanted - cannot if _subject(f) not in wanted}
     undone = {_subject(f) for f in undo_absent}
