@@ -110,3 +110,21 @@ def _count(n: int) -> str:
 
 def _places(n: int) -> str:
     return f"{_count(n)} place" + ("" if n == 1 else "s")
+
+
+def fits(goal_holds: Iterable[Fact], goal_absent: Iterable[Fact], state: frozenset[Fact], belt: Belt) -> bool:
+    """Whether the plate can take what the goal wants on it: a cheap bound that holds for every plan, so the
+    search is not made to prove, step by step, that five things do not go on a plate of four. The room is the
+    plate's free places and those of what the goal names (only that can be moved off: nothing else on the
+    plate is involved), or the whole of an empty plate when the goal asks for the next one."""
+    holds = list(goal_holds)
+    if not belt.holds:
+        return True
+    wanted = sum(1 for f in holds if f[0] == "on" and len(f) == 3 and f[2] == belt.plate)
+    if any(f[0] == "at-arm" for f in holds):
+        return wanted <= belt.holds
+    free = free_places(state, belt.plate)
+    if free is None:
+        return True
+    named = {w for f in (*holds, *goal_absent) for w in f[1:]}
+    return wanted <= free + sum(1 for f in on_plate(state, belt.plate) if f in named)

@@ -6,7 +6,7 @@ from dataclasses import dataclass
 from typing import Iterable, Mapping
 
 from planner.actions import ActionSchema, ground_all
-from planner.belt import Belt, counted, next_plate
+from planner.belt import Belt, counted, fits, next_plate
 from planner.strips import Fact, Goal, GroundAction
 
 ROBOT = "robot"
@@ -49,10 +49,17 @@ class Domain:
         return [*(counted(self._over(names), self.belt) if self.belt.holds else self._over(names)),
                 *([sent] if sent is not None else [])]
 
+    def fits(self, state: frozenset[Fact], goal: Goal) -> bool:
+        """False when the goal cannot fit on the plate at the arm, whatever the plan (planner/belt.py)."""
+        return self.belt is None or fits(goal.holds, goal.absent, state, self.belt)
+
     def matching(self, name: str, args: tuple[str, ...], state: frozenset[Fact]) -> list[GroundAction]:
         """Ground actions of primitive `name` called with `args` (a script's step), over what it involves."""
         facts = [(name, *args)]
-        return [a for a in self._over(self.involved(state, facts)) if a.name == name and a.call_args == args]
+        over = self._over(self.involved(state, facts))
+        if self.belt is not None and self.belt.holds:  # a script's put on the plate takes a place too
+            over = counted(over, self.belt)
+        return [a for a in over if a.name == name and a.call_args == args]
 
     def _over(self, names: set[str]) -> list[GroundAction]:
         return ground_all(list(self.schemas), {t: [n for n in pool if n in names] for t, pool in self.objects})

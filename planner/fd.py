@@ -18,12 +18,16 @@ import time
 from pathlib import Path
 
 from planner.actions import ActionSchema
+from planner.belt import Belt
 from planner.pddl import Names, PddlTask, export
 from planner.strips import Check, Fact, Goal, GroundAction, Stopped, in_order
 
 # Optimal (A* with LM-cut), as doinstead's own planner is on small tasks; "lama-first" is FD's fast satisficing one.
 OPTIMAL = "astar(lmcut())"
 SATISFICING = "lama-first"
+# LM-cut does not take conditional effects (nextPlate(): what is on the plate goes, its bin brings another):
+# A* with h^max is optimal as well and does.
+OPTIMAL_CONDITIONAL = "astar(hmax())"
 
 # FD's exit codes for "there is no plan" (translate or search proved it) — not failures.
 _UNSOLVABLE = {10, 11, 12}
@@ -119,6 +123,8 @@ def solve_pddl(task: PddlTask, objects: dict[str, list[str]], state: frozenset[F
                search: str = OPTIMAL, timeout: float | None = 300.0, check: Check | None = None,
                ) -> list[GroundAction] | None:
     """Solve an exported task with FD: the plan as the robot's ground actions (checked from `state`)."""
+    if search == OPTIMAL and "(when " in task.domain:
+        search = OPTIMAL_CONDITIONAL
     with tempfile.TemporaryDirectory(prefix="doinstead-fd-") as tmp:
         domain, problem = task.write(tmp)
         steps = run(domain, problem, search, timeout, check=check)
@@ -128,19 +134,20 @@ def solve_pddl(task: PddlTask, objects: dict[str, list[str]], state: frozenset[F
 def solve_with_fd(state: frozenset[Fact], goal: Goal, actions: list[GroundAction], *,
                   schemas: list[ActionSchema] | None = None, objects: dict[str, list[str]] | None = None,
                   search: str = OPTIMAL, timeout: float | None = 300.0,
-                  check: Check | None = None) -> list[GroundAction] | None:
+                  check: Check | None = None, belt: Belt | None = None) -> list[GroundAction] | None:
     """`planner.strips.plan` with FD: a plan from state to goal of the given ground actions, or None if there
     is none. A goal with an order is planned fact by fact, as `plan` does. With the schemas and objects the
     actions were ground from, FD is given the lifted domain (its own grounding is much faster than reading
     every ground action); without, each ground action is a PDDL action of its own."""
     if goal.order:
         return in_order(state, goal, lambda s, part: solve_with_fd(s, part, actions, schemas=schemas, objects=objects,
-                                                                    search=search, timeout=timeout, check=check))
+                                                                    search=search, timeout=timeout, check=check,
+                                                                    belt=belt))
     if goal.satisfied(state):
         return []
     if schemas is not None and objects is not None:
         # the steps read back are equal to the ground actions `ActionSchema.ground` makes of the schemas
-        return solve_pddl(export(schemas, objects, state, goal), objects, state, search, timeout, check)
+        return solve_pddl(export(schemas, objects, state, goal, belt=belt), objects, state, search, timeout, check)
     ground = ground_task(state, goal, actions)
     with tempfile.TemporaryDirectory(prefix="doinstead-fd-") as tmp:
         domain, problem = ground.write(tmp)

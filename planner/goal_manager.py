@@ -85,8 +85,12 @@ class GoalManager:
         if key not in self._plans:
             if len(self._plans) >= 16:
                 del self._plans[next(iter(self._plans))]
-            self._plans[key] = self.solver(state, goal, self._check) if self.solver is not None else \
-                plan(state, goal, self.domain.ground(state, goal) if self.domain is not None else self.actions, self._check)
+            if self.domain is not None and not self.domain.fits(state, goal):
+                self._plans[key] = None  # more than the plate holds: no plan, without searching for one
+            else:
+                self._plans[key] = self.solver(state, goal, self._check) if self.solver is not None else \
+                    plan(state, goal, self.domain.ground(state, goal) if self.domain is not None else self.actions,
+                         self._check)
         found = self._plans[key]
         return None if found is None else list(found)
 

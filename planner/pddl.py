@@ -17,6 +17,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from planner.actions import ActionSchema, bind
+from planner.belt import Belt, room
+from planner.pddl_belt import NEXT_PLATE, as_ours, kept_on_plate, belt_objects, belt_schemas, next_plate_action, static_facts
 from planner.strips import Fact, Goal, GroundAction
 
 # Planner types whose names PDDL keeps for itself.
@@ -38,6 +40,7 @@ class PddlTask:
     problem: str
     names: dict[str, str] = field(default_factory=dict)  # PDDL name, lower case -> the planner's name
     actions: dict[str, ActionSchema] = field(default_factory=dict)  # PDDL action name, lower case -> schema
+    belt: Belt | None = None  # the plate's room counted and nextPlate() (planner/pddl_belt.py)
 
     def write(self, directory: str | Path) -> tuple[Path, Path]:
         """domain.pddl and problem.pddl in the directory (made if needed); returns their paths."""
@@ -55,12 +58,16 @@ class PddlTask:
         out = []
         for words in steps:
             schema = self.actions.get(words[0].lower())
+            if self.belt is not None and words[0].lower() == NEXT_PLATE.lower():
+                schema = ActionSchema(NEXT_PLATE, params=tuple((f"a{i}", "slot") for i in range(len(words) - 1)))
             if schema is None:
                 raise PddlError(f"the plan names an action the domain does not have: {words[0]}")
             values = tuple(self.names.get(w.lower(), w) for w in words[1:])
             if len(values) != len(schema.params):
                 raise PddlError(f"{words[0]} takes {len(schema.params)} arguments, the plan gives {len(values)}")
             step = instantiate(schema, values, objects)
+            if self.belt is not None:
+                step = as_ours(step, state, self.belt)
             if state is not None:
                 if not step.applicable(state):
                     raise PddlError(f"the plan's step {step} cannot be taken: it needs {sorted(step.pre - state)}")
@@ -177,18 +184,32 @@ class _Declarations:
 
 
 def export(schemas: list[ActionSchema], objects: dict[str, list[str]], state: frozenset[Fact], goal: Goal, *,
-           world: str = "world", description: str = "", strips: bool = False) -> PddlTask:
+           world: str = "world", description: str = "", strips: bool = False, belt: Belt | None = None) -> PddlTask:
     """The domain of the schemas and the problem of reaching `goal` from `state`, over `objects` (the
-    planner's types: place, object, tool, ...). `strips`: free variables of deletes listed out, no forall."""
+    planner's types: place, object, tool, ...). `strips`: free variables of deletes listed out, no forall.
+    `belt`: the plate's room is counted, and the plate can be sent on when the goal asks for the next one
+    (as doinstead plans it: planner/domain.py)."""
+    sent = belt is not None and any(f[0] == "at-arm" for f in goal.holds)
+    if belt is not None:
+        goal = kept_on_plate(goal, state, belt, sent)
+        objects = belt_objects(objects, belt, state, goal.holds | goal.absent)
+        state = state | static_facts(belt, objects, state, goal.holds | goal.absent)
+        schemas = belt_schemas(schemas)
     parent, type_of = type_tree(objects)
+    arity = _arities(schemas, state | goal.holds | goal.absent)
+    constants = _constants(schemas, objects, type_of, strips)
+    if belt is not None and sent:  # what nextPlate() names
+        for pred, n in (("at-arm", 1), ("stocked", 1), ("home", 2), ("follows", 2), ("on", 2), ("room", 2)):
+            arity.setdefault(pred, n)
+        constants.update({belt.plate: type_of.get(belt.plate), room(belt.holds): type_of.get(room(belt.holds))})
     declared = _Declarations("doinstead-" + re.sub(r"[^a-z0-9-]", "-", world.lower()), parent, type_of,
-                             _arities(schemas, state | goal.holds | goal.absent),
-                             _constants(schemas, objects, type_of, strips), _action_names(schemas))
+                             arity, constants, _action_names(schemas))
     # One renaming for both files, made in the order names are first written: the domain's, then the problem's.
     name = Names()
-    domain = _domain(declared, objects, world, strips, name)
+    extra = next_plate_action(belt, _pddl_type("object"), name) if belt is not None and sent else []
+    domain = _domain(declared, objects, world, strips, name, extra)
     problem = _problem(declared, state, goal, description, name)
-    return PddlTask(domain, problem, name.back(), {n.lower(): s for n, s in declared.actions})
+    return PddlTask(domain, problem, name.back(), {n.lower(): s for n, s in declared.actions}, belt)
 
 
 def _arities(schemas: list[ActionSchema], facts: frozenset[Fact]) -> dict[str, int]:
@@ -239,10 +260,11 @@ def _action_names(schemas: list[ActionSchema]) -> tuple[tuple[str, ActionSchema]
     return tuple(named)
 
 
-def _domain(declared: _Declarations, objects: dict[str, list[str]], world: str, strips: bool, name: Names) -> str:
+def _domain(declared: _Declarations, objects: dict[str, list[str]], world: str, strips: bool, name: Names,
+            extra: list[str]) -> str:
     schemas = [s for _, s in declared.actions]
     requirements = [":strips", ":typing"]
-    if not strips and any(":" in w for s in schemas for t in s.delete for w in t.split() if w.startswith("?")):
+    if extra or not strips and any(":" in w for s in schemas for t in s.delete for w in t.split() if w.startswith("?")):
         requirements.append(":conditional-effects")  # PDDL files a forall in an effect under it
     d: list[str] = [
         f"; The robot's actions in the {world} world, written by doinstead from its action schemas "
@@ -259,6 +281,7 @@ def _domain(declared: _Declarations, objects: dict[str, list[str]], world: str, 
     d.append(f"  (:predicates {preds})")
     for n, s in declared.actions:
         d += _action(n, s, objects, strips, name)
+    d += extra
     d.append(")")
     return "\n".join(d) + "\n"
 
@@ -330,7 +353,8 @@ def _typed(names: dict[str, str | None], name: Names) -> str:
     return "\n    ".join(" ".join(xs) + f" - {t}" for t, xs in groups.items())
 
 
-def unreachable(goal: Goal, state: frozenset[Fact], schemas: list[ActionSchema]) -> list[Fact]:
-    """Goal facts that do not hold and that no schema adds or deletes: no PDDL planner can reach them."""
-    changed = {t.split()[0] for s in schemas for t in (*s.add, *s.delete)}
+def unreachable(goal: Goal, state: frozenset[Fact], schemas: list[ActionSchema], sent: bool = False) -> list[Fact]:
+    """Goal facts that do not hold and that no schema adds or deletes (nor nextPlate(), with a belt that can
+    send the plate on: `sent`): no PDDL planner can reach them."""
+    changed = {t.split()[0] for s in schemas for t in (*s.add, *s.delete)} | ({"at-arm"} if sent else set())
     return sorted(f for f in (goal.holds - state) | (goal.absent & state) if f[0] not in changed)

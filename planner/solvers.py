@@ -22,4 +22,4 @@ def solver_named(planner: str, domain: Domain) -> Solver | None:
         raise FDError("Fast Downward is not installed: pip install -e '.[fd]'")
     objects = {t: list(n) for t, n in domain.objects}
     return lambda state, goal, check: solve_with_fd(state, goal, [], schemas=list(domain.schemas), objects=objects,
-                                                    check=check)
+                                                    check=check, belt=domain.belt)

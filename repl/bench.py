@@ -17,6 +17,7 @@ from planner.domain import Domain
 from planner.library import schemas_for
 from planner.strips import Goal, plan
 from planner.tasking import goal_for
+from repl import bench_kitchen
 from repl.replay import replay_file
 from repl.session import Session
 from sim2d import World, list_worlds
@@ -221,6 +222,7 @@ def run(transcripts: Path | None = None) -> list[tuple[str, str]]:
     rows.append((f"kitchen meal plan ({len(found or [])} steps, {used} of {kitchen.goals.domain.size} ground actions)",
                  f"{(time.perf_counter() - start) * 1000:.1f} ms"))
     rows += _scale_rows()
+    rows += bench_kitchen.rows()  # the capacity-bound kitchen, ours against FD on the same PDDL
     building = Session("building")
     said = ["Turn right forty five degrees.", "Move forward ten feet.", "No, north west.", "Go ten feet east."]
     per = _rate(lambda: [(forget_parses(), understand(t, building.lexicon)) for t in said]) * len(said)

@@ -38,7 +38,8 @@ def session_pddl(session: Session, strips: bool = False) -> tuple[PddlTask, Task
         raise PddlError(f"'{task.description}' has no goal state to write: it is done when its steps are")
     schemas = schemas_for(session.world.primitives())
     state = session.facts()
-    missing = unreachable(goal, state, schemas)
+    belt = session.goals.domain.belt if session.goals.domain is not None else None
+    missing = unreachable(goal, state, schemas, sent=belt is not None)
     if missing:
         raise PddlError(f"no action reaches {' '.join('(' + ' '.join(f) + ')' for f in missing)}: "
                         f"'{task.description}' is made of given steps, not planned")
@@ -48,7 +49,7 @@ def session_pddl(session: Session, strips: bool = False) -> tuple[PddlTask, Task
     if task.fixed:
         description += "; doinstead does it with given steps (a script), the goal says what they achieve"
     pddl = export(schemas, objects_by_type(session.world.spec), state, goal, world=session.world_name,
-                  description=description, strips=strips)
+                  description=description, strips=strips, belt=belt)
     return pddl, task
 
 

@@ -13,6 +13,7 @@ import pytest
 from planner import fd
 from planner.actions import ActionSchema, ground_all
 from planner.library import schemas_for
+from planner.pddl_belt import STATIC
 from planner.pddl import PddlError, PddlTask, export, type_tree
 from planner.strips import Goal, plan
 from repl.cli import main as cli_main
@@ -159,7 +160,9 @@ def test_export_is_well_formed(world: str, instruction: str, length: int, strips
     pddl_name = {ours: p for p, ours in pddl.names.items()}
     for n, t in type_tree(objects_by_type(session.world.spec))[1].items():
         assert got["names"][pddl_name[n]] == ("thing" if t == "object" else t), n
-    assert {tuple(a) for a in got["init"]} == {(f[0], *(pddl_name[w] for w in f[1:])) for f in session.facts()}
+    # (with the belt's static facts: how counts and plates follow, each food's bin, where room is counted)
+    observed = {tuple(a) for a in got["init"] if a[0] not in STATIC}
+    assert observed == {(f[0], *(pddl_name[w] for w in f[1:])) for f in session.facts()}
     pos, neg = got["goal"]
     assert {tuple(a) for a in pos} == {tuple(f) for f in task.goal.holds}
     assert not neg
