@@ -42,6 +42,7 @@ CUES: tuple[tuple[str, str], ...] = (
               r"|(?:last|previous|latest|current) (?:command|instruction|order|request|thing i asked)"
               r"|remind me what|what (?:was |were )?(?:you|i) (?:was |were )?(?:told|asked)|instruction received"
               r"|what did you hear)\b"),
+    ("menu", r"\b(?:meals|menu)\b"),  # "what meals do you know?" (issue 26)
     ("meal", r"\bmeal\b"),
     ("how_many", r"\b(?:how many|how much|number of|count of|count the|total of|[a-z]+ count)\b"),
     ("where", r"\b(?:where|whereabouts|location|position)\b"),
@@ -150,6 +151,10 @@ def _asked(said: str, m: _Mentions, g: _Grounder) -> T.Topic | None:
     return T.Asked()
 
 
+def _menu(said: str, m: _Mentions, g: _Grounder) -> T.Topic | None:
+    return T.Menu() if not m.meals else _meal(said, m, g)  # "which of the meals has grapes, meal two?"
+
+
 def _meal(said: str, m: _Mentions, g: _Grounder) -> T.Topic | None:
     food = m.things[0][0] if m.things and len(m.things[0]) == 1 else None  # "does meal two include grapes?"
     return T.MealFoods(m.meals[0], food) if m.meals else m.missing
@@ -207,7 +212,7 @@ def _is_on(said: str, m: _Mentions, g: _Grounder) -> T.Topic | None:
 
 _READERS = {"why_stopped": lambda said, m, g: T.WhyStopped(), "next": lambda said, m, g: T.Next(),
             "reachable": lambda said, m, g: T.Reachable(g.places((m.things or [()])[0])),
-            "abilities": _abilities, "asked": _asked, "meal": _meal, "holding": _holding, "how_many": _how_many,
+            "abilities": _abilities, "asked": _asked, "meal": _meal, "menu": _menu, "holding": _holding, "how_many": _how_many,
             "where": _where, "doing": _doing, "on_place": _on_place, "is_on": _is_on}
 
 

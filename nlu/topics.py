@@ -102,5 +102,10 @@ class NotSeen:
     reply: str
 
 
-Topic = (Holding | WhereIs | WhereAmI | OnPlace | HowMany | IsOn | Doing | Next | Asked | MealFoods | Abilities
+@dataclass(frozen=True)
+class Menu:
+    """"What meals do you know?" / "What's on the menu?": every meal the robot can deliver, with its foods."""
+
+
+Topic = (Menu | Holding | WhereIs | WhereAmI | OnPlace | HowMany | IsOn | Doing | Next | Asked | MealFoods | Abilities
          | Reachable | WhyStopped | NotSeen)

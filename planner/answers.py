@@ -56,6 +56,7 @@ def answer_question(topic: T.Topic, scene: Scene, talk: Conversation, entities: 
             foods = scene.at.meals.get(meal, ())
             return f"Yes, {name(meal)} has {name(food)}." if food in foods else \
                 f"No: {name(meal)} is {_listed(foods, name)}." if foods else f"I don't know what is in {name(meal)}."
+        case T.Menu(): return _menu(scene.at.meals, name)  # noqa: E701  (issue 26: a line, for the size limit)
         case T.MealFoods(meal=meal):
             foods = scene.at.meals.get(meal, ())
             return f"{_cap(name(meal))} is {_listed(foods, name)}." if foods else f"I don't know what is in {name(meal)}."
@@ -170,3 +171,9 @@ def _why_stopped(scene: Scene, talk: Conversation) -> str:
     if talk.parts:
         return f"I finished what you asked: {describe(talk.parts[-1].said, scene.labels)}."
     return "Nobody has asked me to do anything yet."
+
+
+def _menu(meals: Mapping[str, Sequence[str]], name: Callable[[str], str]) -> str:
+    """"What meals do you know?": each meal the robot can deliver, with its foods (issue 26)."""
+    known = [f"{name(m)}: {_listed(foods, name)}" for m, foods in meals.items() if foods]
+    return "I know " + ("; ".join(known) + "." if known else "no meals here.")

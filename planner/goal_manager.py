@@ -13,6 +13,7 @@ from planner.domain import Domain
 from planner.monitor import Locate, Mismatch, Name, cap, compare, explain, help_request, watched
 from planner.strips import Check, Fact, Goal, GroundAction, fact_str, plan
 from planner.undo_words import undo_said
+from planner.belt import why_unreachable
 from planner.task import Status, Task
 
 __all__ = ["Actuator", "GoalManager", "Task"]
@@ -266,7 +267,10 @@ class GoalManager:
         self.emit("goal", f"{task.description}: {task.goal}")
         if course.steps is None:
             # The session checks feasibility before submitting, so this is a world that changed meanwhile.
-            self.emit("reply", f"I cannot {task.description} from here.")
+            belt = self.domain.belt if self.domain is not None else None
+            why = why_unreachable(task.goal.holds, p.start_facts, belt.plate, dict(belt.homes), self.name) \
+                if belt is not None and p.start_facts is not None else None
+            self.emit("reply", f"I cannot {task.description}: {why}." if why else f"I cannot {task.description} from here.")
             if task.replans:
                 self._ask_for_help(task, Mismatch())
             self._finish(task, "failed")

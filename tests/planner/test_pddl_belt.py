@@ -104,3 +104,21 @@ def test_a_script_step_onto_the_plate_counts_its_room() -> None:
     none = served(domain, state, meal([0, 1]))
     held = none - {("handempty", "robot")} | {("holding", "robot", "food3"), ("at", "robot", "plate")}
     assert not [a for a in domain.matching("placeObject", ("food3", "plate"), held) if a.applicable(held)]
+
+
+@pytest.mark.parametrize("said", ["Put the milk and the peaches on the plate.",
+                                  "Put the milk and the peaches on the plate, please.",
+                                  "Place the milk and the peaches onto the plate."])
+def test_a_later_part_that_does_not_fit_says_why(said: str) -> None:
+    """Meal three and the milk fill the plate; the milk again is nothing to do, and the peaches have no
+    place: the robot says so, not 'from here'."""
+    session = Session("kitchen")
+    for line in ("Deliver meal number three.", "Put the milk on the plate."):
+        session.say(line)
+        while not session.idle():
+            session.step()
+    replies = session.say(said)
+    while not session.idle():
+        session.step()
+    assert "I cannot put the peaches on the plate: it needs one place on the plate; none are free." in replies
+    assert ("on", "peaches", "peaches_bin") in session.facts()
