@@ -12,6 +12,8 @@ from planner.course import Course, Planned, plan_course
 from planner.domain import Domain
 from planner.monitor import Locate, Mismatch, Name, cap, compare, explain, help_request, watched
 from planner.strips import Check, Fact, Goal, GroundAction, fact_str, plan
+from planner.undo_words import undo_said
+from planner.belt import why_unreachable
 from planner.task import Status, Task
 
 __all__ = ["Actuator", "GoalManager", "Task"]
@@ -84,8 +86,12 @@ class GoalManager:
         if key not in self._plans:
             if len(self._plans) >= 16:
                 del self._plans[next(iter(self._plans))]
-            self._plans[key] = self.solver(state, goal, self._check) if self.solver is not None else \
-                plan(state, goal, self.domain.ground(state, goal) if self.domain is not None else self.actions, self._check)
+            if self.domain is not None and not self.domain.fits(state, goal):
+                self._plans[key] = None  # more than the plate holds: no plan, without searching for one
+            else:
+                self._plans[key] = self.solver(state, goal, self._check) if self.solver is not None else \
+                    plan(state, goal, self.domain.ground(state, goal) if self.domain is not None else self.actions,
+                         self._check)
         found = self._plans[key]
         return None if found is None else list(found)
 
@@ -261,7 +267,10 @@ class GoalManager:
         self.emit("goal", f"{task.description}: {task.goal}")
         if course.steps is None:
             # The session checks feasibility before submitting, so this is a world that changed meanwhile.
-            self.emit("reply", f"I cannot {task.description} from here.")
+            belt = self.domain.belt if self.domain is not None else None
+            why = why_unreachable(task.goal.holds, p.start_facts, belt.plate, dict(belt.homes), self.name) \
+                if belt is not None and p.start_facts is not None else None
+            self.emit("reply", f"I cannot {task.description}: {why}." if why else f"I cannot {task.description} from here.")
             if task.replans:
                 self._ask_for_help(task, Mismatch())
             self._finish(task, "failed")
@@ -288,8 +297,7 @@ class GoalManager:
         if course.given_up is not None:
             self.emit("reply", f"I cannot undo {course.given_up}.")
         elif course.undo_goal is not None and course.undo_goal.absent and not p.replans:
-            undone = " and ".join(f"not {fact_str(f)}" for f in sorted(course.undo_goal.absent))
-            self.emit("reply", f"First I must undo what I did: {undone}.")
+            self.emit("reply", undo_said(course.undo_goal, self.name))
         assert course.steps is not None
         p.plan, p.index, p.undo, p.undo_goal = list(course.steps), 0, course.undo, course.undo_goal
         if p.undo:
