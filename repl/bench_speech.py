@@ -34,7 +34,8 @@ class Recording:
     set: str
     utterances: tuple[str, ...]
     # "tuned": the decoder's settings were chosen on this voice; "held-out": kept aside while tuning;
-    # "unseen": recorded only after the tuning was done (the paper's sentences)
+    # "unseen": recorded only after the tuning was done (the paper's sentences); "real": flite's voices,
+    # built from recordings of real people, never tuned on
     group: str = "tuned"
 
 
@@ -117,11 +118,12 @@ def load(directory: str | Path) -> list[Recording]:
 
 
 def load_all(directory: str | Path) -> list[Recording]:
-    """The recordings of `directory` and, when it has them, of its `voices/` folder (the accent recordings)."""
+    """The recordings of `directory` and, when it has them, of its `voices/` folder (the accent recordings)
+    and its `flite/` folder (voices built from real people's recordings, group `real`)."""
     out = load(directory)
-    voices = Path(directory) / "voices"
-    if (voices / "recordings.tsv").is_file():
-        out += load(voices)
+    for folder in ("voices", "flite"):
+        if (Path(directory) / folder / "recordings.tsv").is_file():
+            out += load(Path(directory) / folder)
     return out
 
 
@@ -262,7 +264,7 @@ def voice_table(scores: dict[str, Score], recordings: list[Recording]) -> list[s
     its total."""
     group_of = {r.voice: r.group for r in recordings}
     lines = [f"  {'voice':<16} {'paper':>6} {'sentences':>10} {'WER':>7} {'as other':>9} {'acted':>6} {'asked':>6} {'needless':>9}"]
-    for group in ("tuned", "held-out", "unseen"):
+    for group in ("tuned", "held-out", "unseen", "real"):
         voices = sorted(v for v, g in group_of.items() if g == group and f"voice\t{v}" in scores)
         if not voices:
             continue

@@ -10,7 +10,8 @@ sequences, contrast; `answers`: the answers to "Did you say ...?") and what is s
 tests and `doinstead bench-speech` read it for the reference words.
 
 A recording already there is kept (espeak-ng's output differs a little between its versions, and the
-committed figures are for the committed files); `--again` makes every one anew.
+committed figures are for the committed files); `--again` makes every one anew. `--flite` makes only the
+recordings of flite's voices (flite/: voices built from real people's recordings, see FLITE_VOICES).
 """
 from __future__ import annotations
 
@@ -141,7 +142,53 @@ def main(again: bool = False) -> None:
     (HERE / "recordings.tsv").write_text("\n".join(rows) + "\n")
 
 
+# Voices built from recordings of real people: flite's (Debian: `apt-get install flite`), made from the CMU
+# ARCTIC recordings: awb a Scottish man, rms an American man, kal16 an American man (diphones), slt an
+# American woman. They are kept for measuring (the decoder's settings were never chosen on them): their
+# recordings go to flite/ with group `real`, and `doinstead bench-speech` reports them apart.
+FLITE_VOICES = ("awb", "rms", "kal16", "slt")
+FLITE = HERE / "flite"
+# The stop words said in several ways and at several speeds (flite's duration stretch: 0.8 faster, 1.3
+# slower), for the stop spotter's figures (set `stop`).
+STOPS = {"stop_please": "Please stop.", "halt": "Halt.", "freeze": "Freeze.", "stop_stop": "Stop, stop!",
+         "stop_now": "Stop right now."}
+STRETCHES = (0.8, 1.3)
+
+
+def flite(text: str, voice: str, out: Path, stretch: float = 1.0) -> None:
+    extra = ["--setf", f"duration_stretch={stretch}"] if stretch != 1.0 else []
+    subprocess.run(["flite", "-voice", voice, *extra, "-t", text, "-o", str(out)], check=True)
+    frames(out)  # flite's cmu voices speak 16 kHz mono 16-bit already: checked
+
+
+def main_flite(again: bool = False) -> None:
+    FLITE.mkdir(exist_ok=True)
+    rows = ["file\tworld\tvoice\tset\tgroup\ttext"]
+    lead = b"\0\0" * int(LEAD * RATE)
+    for voice in FLITE_VOICES:
+        said = {name: (world, text, set_of(name), 1.0) for name, (world, text) in UTTERANCES.items()}
+        said |= {name: ("office", text, "stop", 1.0) for name, text in STOPS.items()}
+        said |= {f"{name}_x{s}": ("office", text, "stop", s) for name, text in {"stop": "Stop.", **STOPS}.items()
+                 for s in STRETCHES}
+        for name, (world, text, kind, stretch) in said.items():
+            out = FLITE / f"{name}.{voice}.wav"
+            if again or not out.is_file():
+                flite(text, voice, out, stretch)
+            rows.append(f"{out.name}\t{world}\tflite {voice}\t{kind}\treal\t{text}")
+        for name, (world, parts, gap) in SCENARIOS.items():
+            out = FLITE / f"{name}.{voice}.wav"
+            if again or not out.is_file():
+                pieces = [frames(FLITE / f"{p}.{voice}.wav") for p in parts]
+                write(out, lead + (b"\0\0" * int(gap * RATE)).join(pieces) + lead)
+            rows.append(f"{out.name}\t{world}\tflite {voice}\tpaper\treal\t{' | '.join(UTTERANCES[p][1] for p in parts)}")
+    (FLITE / "recordings.tsv").write_text("\n".join(rows) + "\n")
+
+
 if __name__ == "__main__":
     import sys
 
-    main(again="--again" in sys.argv[1:])
+    if "--flite" in sys.argv[1:]:  # the flite voices only (espeak-ng and sox not needed)
+        main_flite(again="--again" in sys.argv[1:])
+    else:
+        main(again="--again" in sys.argv[1:])
+        main_flite(again="--again" in sys.argv[1:])
