@@ -15,7 +15,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from nlu.semantics import Cancel, Halt, Negate, Reading, Stop
+from nlu.semantics import Cancel, Halt, Instruct, Negate, Reading, Sequence, Stop
 
 # Below these confidences the robot asks before acting: a new instruction, and one that would cancel work in
 # progress. The paper's six sentences in the eleven tuned voices (tests/audio/voices): at 0.15, 4 of the 10
@@ -23,6 +23,10 @@ from nlu.semantics import Cancel, Halt, Negate, Reading, Stop
 # the beta desk" (0.21) was asked about. `doinstead bench-speech` counts what is asked, and how needlessly.
 ASK_BELOW = 0.15
 ASK_CORRECTION_BELOW = 0.5
+# A command heard while a task runs that would start something new (it corrects nothing): a correction
+# misheard comes out so ("No, the blue block." as "now fetch blue block"), and the robot said "OK." and went
+# for it. Heard at middling confidence it is asked about first, as a correction is.
+ASK_NEW_WHILE_BUSY_BELOW = 0.5
 
 # The answers to "Did you say ...?" (the speech grammar listens for them too).
 YES = ("yes", "yeah", "yep", "yes please", "yes i did", "correct", "that's right", "right")
@@ -106,19 +110,22 @@ def answer_of(text: str, asked: str | None = None) -> str | None:
     return said.pop() if len(said) == 1 else None
 
 
-KINDS = ("stop", "correction", "instruction")  # what an utterance heard would do, for its threshold
+KINDS = ("stop", "correction", "new", "instruction")  # what an utterance heard would do, for its threshold
 
 
 def kind_of(reading: Reading, busy: bool) -> str:
     """What acting on `reading` would do (`busy`: a task runs): "stop" (a stop, or a bare editing term that
     halts), "correction" (it cancels or changes work in progress: a correction of it, a cancel, a negation,
-    a correction not understood that halts and asks) or "instruction" (anything else)."""
+    a correction not understood that halts and asks), "new" (a command that starts something new while a
+    task runs) or "instruction" (anything else)."""
     u = reading.utterance
     if isinstance(u, Stop) or (isinstance(u, Halt) and busy):
         return "stop"
     if busy and (reading.halt or reading.corrects is not None or (
             u is not None and (isinstance(u, (Cancel, Negate)) or bool(u.edit_terms)))):
         return "correction"
+    if busy and isinstance(u, (Instruct, Sequence)) and reading.problem is None and not reading.question:
+        return "new"
     return "instruction"
 
 
@@ -147,7 +154,7 @@ class Confirmation:
 
     @staticmethod
     def threshold(kind: str) -> float:
-        return {"stop": 0.0, "correction": ASK_CORRECTION_BELOW}.get(kind, ASK_BELOW)
+        return {"stop": 0.0, "correction": ASK_CORRECTION_BELOW, "new": ASK_NEW_WHILE_BUSY_BELOW}.get(kind, ASK_BELOW)
 
     def typed(self, text: str) -> Decision | None:
         """A line typed while a question waits: a yes, a no or the same words again answer it, as heard ones
@@ -177,7 +184,8 @@ class Confirmation:
         if confidence is None:
             return Decision(text, None, "no confidence from the engine: acted on")
         limit = self.threshold(kind)
-        kind = {"stop": "a stop", "correction": "a correction of work in progress"}.get(kind, "an instruction")
+        kind = {"stop": "a stop", "correction": "a correction of work in progress",
+                "new": "something new while a task runs"}.get(kind, "an instruction")
         if confidence >= limit:
             return Decision(text, None, f"confidence {confidence:.2f} ≥ {limit:.2f} for {kind}: acted on")
         self.pending = Pending(text, shown or text, confidence)

@@ -7,7 +7,7 @@ what the robot is doing; paper §4). The decoder's own sentence is kept unless a
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Callable, Sequence
 
 from nlu.semantics import Cannot, Reading, label
@@ -18,6 +18,11 @@ from nlu.semantics import Cannot, Reading, label
 DECODED = 0.1
 MEANINGFUL = 0.15
 CORRECTION_WHILE_BUSY = 0.1
+# While a task runs, a sentence that would start something new loses to a near hearing that corrects the
+# task, when the sounds fit the correction within this much: a correction misheard as a command ("No, the
+# blue block." as "now fetch blue block") is the dangerous mishearing, a new command heard as a correction
+# at worst changes the task the person is about to replace anyway (and is asked about when unsure).
+CORRECTION_NEAR = 0.3
 
 
 @dataclass(frozen=True)
@@ -45,12 +50,14 @@ def rank(candidates: Sequence[tuple[str, float, str]], read: Callable[[str], Rea
     from nlu.confirm import kind_of
 
     out: list[Ranked] = []
+    kinds: dict[str, str] = {}
     for i, (text, score, how) in enumerate(candidates):
         reading = read(text)
         meant = means(reading)
         total = score + (MEANINGFUL if meant is not None else 0.0) + (DECODED if i == 0 else 0.0)
         notes = [how, f"means {meant}" if meant else "means nothing now"]
-        if busy and meant is not None and kind_of(reading, busy) == "correction":
+        kinds[text] = kind_of(reading, busy) if meant is not None else "nothing"
+        if busy and kinds[text] == "correction":
             total += CORRECTION_WHILE_BUSY
             notes.append("corrects the task under way")
         out.append(Ranked(text, score, total, "; ".join(notes)))
@@ -60,4 +67,9 @@ def rank(candidates: Sequence[tuple[str, float, str]], read: Callable[[str], Rea
     if first is not None and ordered[0].total <= first.total:
         ordered.remove(first)
         ordered.insert(0, first)
+    if busy and ordered and kinds[ordered[0].text] == "new":
+        near = [r for r in ordered if kinds[r.text] == "correction" and r.score >= ordered[0].score - CORRECTION_NEAR]
+        if near:
+            ordered.remove(near[0])
+            ordered.insert(0, replace(near[0], why=f"{near[0].why}; preferred to starting something new"))
     return ordered

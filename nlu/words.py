@@ -150,6 +150,11 @@ NUMBERS = SMALL_NUMBERS
 for _d in range(0, 101):
     FUNCTION_WORDS[str(_d)] = "NUM"
 
+# The words said to stop the robot: the parser reads them (VERBS), the speech grammar listens for them and
+# the stop spotter (repl/speech/stops.py) listens for them alone in every utterance. ("cancel" stops too
+# when typed, but "cancel that" is a cancel, so it is not spotted.)
+STOP_WORDS = ("stop", "halt", "freeze")
+
 # verb (or verb phrase) -> (frame terminal, action it names)
 VERBS = {
     "go": ("V_GO", "goTo"), "drive": ("V_GO", "goTo"), "head": ("V_GO", "goTo"), "come": ("V_GO", "goTo"),
@@ -158,7 +163,7 @@ VERBS = {
     "go for": ("V_GO", "goTo"), "run to": ("V_GO", "goTo"),
     "navigate": ("V_GO", "goTo"), "travel": ("V_GO", "goTo"), "walk": ("V_GO", "goTo"),
     "move": ("V_MOVE", "goTo"),
-    "stop": ("V_STOP", "stop"), "halt": ("V_STOP", "stop"), "cancel": ("V_STOP", "stop"), "freeze": ("V_STOP", "stop"),
+    **{w: ("V_STOP", "stop") for w in STOP_WORDS}, "cancel": ("V_STOP", "stop"),
     "retrieve": ("V_RETRIEVE", "retrieveFrom"), "fetch": ("V_RETRIEVE", "retrieveFrom"),
     "pick": ("V_PICK", "graspObject"),
     "grab": ("V_GRASP", "graspObject"), "grasp": ("V_GRASP", "graspObject"), "take": ("V_GRASP", "graspObject"),

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import re
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Callable
 
@@ -57,6 +57,10 @@ class Score:
     decoded_right: int = 0  # utterances the decoder's own best sentence had right (before re-ranking)
     decoded_as_other: int = 0  # utterances the decoder's own best sentence had as another valid command
     reranked: int = 0  # utterances where re-ranking the n-best took another sentence than the decoder's
+    stops: int = 0  # utterances said with a stop word (nlu/words.py STOP_WORDS)
+    stops_missed: int = 0  # of them, taken without one: the robot would not stop
+    nonstops: int = 0  # utterances said without a stop word
+    false_stops: int = 0  # of them, taken with one: the robot would stop unasked
     wrong: list[tuple[str, str, str]] = field(default_factory=list)  # file, reference, heard
 
     @property
@@ -68,23 +72,8 @@ class Score:
         return self.decoding / self.audio if self.audio else 0.0
 
     def add(self, other: "Score") -> None:
-        self.words += other.words
-        self.errors += other.errors
-        self.audio += other.audio
-        self.decoding += other.decoding
-        self.files += other.files
-        self.sentences += other.sentences
-        self.right += other.right
-        self.paper += other.paper
-        self.paper_right += other.paper_right
-        self.as_other += other.as_other
-        self.acted += other.acted
-        self.asked += other.asked
-        self.asked_right += other.asked_right
-        self.decoded_right += other.decoded_right
-        self.decoded_as_other += other.decoded_as_other
-        self.reranked += other.reranked
-        self.wrong += other.wrong
+        for f in fields(self):
+            setattr(self, f.name, getattr(self, f.name) + getattr(other, f.name))
 
 
 def reference_words(text: str) -> list[str]:
@@ -164,7 +153,7 @@ class Reader:
         return rank([(c.text, c.score, c.how) for c in h.nbest], self.read, self.busy)[0].text.split()
 
 
-def measure(engine, recordings: list[Recording]) -> dict[str, Score]:  # type: ignore[no-untyped-def]
+def measure(engine, recordings: list[Recording], noise: float | None = None) -> dict[str, Score]:  # type: ignore[no-untyped-def]
     """Scores per (set, voice), decoding each recording's utterances with its world's grammar; what is scored
     is what the session takes (the n-best re-ranked), beside what the decoder made of it first."""
     from repl.session import Session
@@ -182,7 +171,7 @@ def measure(engine, recordings: list[Recording]) -> dict[str, Score]:  # type: i
         engine.update(session.lexicon, has_grid(session))
         reader = Reader(session, recs[0].utterances[0])
         for r in recs:
-            s = _score(r, _decoded(engine, reader, r), reader)
+            s = _score(r, _decoded(engine, reader, r, noise), reader)
             for key in (f"{r.set}\t{r.voice}", f"{r.set}\tall", "all\tall", f"voice\t{r.voice}",
                         f"group\t{r.group}"):
                 scores.setdefault(key, Score()).add(s)
@@ -201,8 +190,14 @@ class _Decoded:
     sure: tuple[float | None, ...]
 
 
-def _decoded(engine, reader: Reader, r: Recording) -> _Decoded:  # type: ignore[no-untyped-def]
+def _decoded(engine, reader: Reader, r: Recording, noise: float | None = None) -> _Decoded:  # type: ignore[no-untyped-def]
     audio = read_wav(r.file)
+    if noise is not None:  # mixed with room noise `noise` dB below the speech (repl/speech/noise.py)
+        import zlib
+
+        from repl.speech.noise import with_noise
+
+        audio = replace(audio, samples=with_noise(audio.samples, noise, zlib.crc32(r.file.name.encode())))
     heard: list[list[str]] = []
     decoded: list[list[str]] = []
     sure: list[float | None] = []
@@ -236,10 +231,24 @@ def _score(r: Recording, got: _Decoded, reader: Reader) -> Score:
         s.decoded_right = sum(h == u for u, h in zip(said, got.decoded))
         s.decoded_as_other = sum(h != u and (m := reader.meaning(" ".join(h))) is not None
                                  and m != reader.meaning(" ".join(u)) for u, h in zip(said, got.decoded) if h)
+    _score_stops(s, pairs if cut_right else [(ref, flat)])
     if r.set == "paper" and len(said) == 1:
         s.paper, s.paper_right = 1, s.right
     _score_asking(s, pairs, got.sure if cut_right else (None,) * len(said), reader)
     return s
+
+
+def _score_stops(s: Score, pairs: list[tuple[list[str], list[str] | None]]) -> None:
+    """Utterances said with a stop word and taken without one (missed), and the other way (false stops)."""
+    from repl.speech.stops import has_stop
+
+    for u, h in pairs:
+        if has_stop(u):
+            s.stops += 1
+            s.stops_missed += not has_stop(h or [])
+        else:
+            s.nonstops += 1
+            s.false_stops += has_stop(h or [])
 
 
 def _score_asking(s: Score, pairs: list[tuple[list[str], list[str] | None]], sure: tuple[float | None, ...],
@@ -263,7 +272,8 @@ def voice_table(scores: dict[str, Score], recordings: list[Recording]) -> list[s
     another valid command; the tuned voices, then the held-out ones, then the unseen ones, each group with
     its total."""
     group_of = {r.voice: r.group for r in recordings}
-    lines = [f"  {'voice':<16} {'paper':>6} {'sentences':>10} {'WER':>7} {'as other':>9} {'acted':>6} {'asked':>6} {'needless':>9}"]
+    lines = [f"  {'voice':<16} {'paper':>6} {'sentences':>10} {'WER':>7} {'as other':>9} {'asked 1st':>9} {'acted':>6} "
+             f"{'asked':>6} {'needless':>9} {'stops missed':>12} {'false stops':>12}"]
     for group in ("tuned", "held-out", "unseen", "real"):
         voices = sorted(v for v, g in group_of.items() if g == group and f"voice\t{v}" in scores)
         if not voices:
@@ -273,13 +283,16 @@ def voice_table(scores: dict[str, Score], recordings: list[Recording]) -> list[s
             s = scores[f"voice\t{name}"] if name != "all" else scores[f"group\t{group}"]
             label = name if name != "all" else f"all {group}"
             lines.append(f"  {label:<16} {f'{s.paper_right}/{s.paper}':>6} {f'{s.right}/{s.sentences}':>10} "
-                         f"{s.wer:>7.1%} {s.as_other:>9} {s.acted:>6} {s.asked:>6} {s.asked_right:>9}")
+                         f"{s.wer:>7.1%} {s.as_other:>9} {s.as_other - s.acted:>9} {s.acted:>6} {s.asked:>6} "
+                         f"{s.asked_right:>9} {f'{s.stops_missed}/{s.stops}':>12} {f'{s.false_stops}/{s.nonstops}':>12}")
     return lines
 
 
 def main(audio: str = "tests/audio", vosk_model: str | None = None, open_vocabulary: bool = False,
-         voices: list[str] | None = None, sets: list[str] | None = None) -> int:
-    """`voices`, `sets`: only the recordings of these voices and sets (a subset, while tuning)."""
+         voices: list[str] | None = None, sets: list[str] | None = None, noise: list[float] | None = None,
+         stops: bool = True) -> int:
+    """`voices`, `sets`: only the recordings of these voices and sets (a subset, while tuning); `noise`: SNRs
+    (dB) to measure at too; `stops`: the stop words' table too (repl/bench_stops.py)."""
     try:
         recordings = load_all(audio)
     except SpeechError as err:
@@ -300,6 +313,13 @@ def main(audio: str = "tests/audio", vosk_model: str | None = None, open_vocabul
             continue
         print(f"\n{name}")
         print("\n".join(_report(scores, recordings)))
+        for level in noise or ():
+            print(f"\n  {name}, mixed with room noise at {level:g} dB SNR:")
+            print("\n".join(voice_table(measure(engine, recordings, level), recordings)))
+        if stops:
+            from repl.bench_stops import stop_table
+
+            print("\n".join(stop_table(engine, recordings)))
         measured = scores.get("all\tall", Score()).files
         if measured < len(recordings):
             print(f"  {len(recordings) - measured} of {len(recordings)} recordings not measured (see above)")

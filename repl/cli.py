@@ -100,6 +100,10 @@ def _add_measuring_commands(sub: argparse._SubParsersAction) -> None:
                     help="only this voice's recordings (repeatable), e.g. --voice en-gb")
     bs.add_argument("--set", action="append", dest="bench_sets", metavar="SET",
                     help="only this set's recordings (repeatable): paper, more, tolerant")
+    bs.add_argument("--noise", action="append", type=float, dest="bench_noise", metavar="DB",
+                    help="also measure mixed with room noise at this SNR in dB (repeatable), e.g. --noise 20 --noise 10")
+    bs.add_argument("--no-stops", action="store_false", dest="bench_stops",
+                    help="leave out the stop words' table (every voice at several speeds and noise levels)")
 
 
 def _add_pddl_command(sub: argparse._SubParsersAction) -> None:
@@ -193,7 +197,8 @@ def _run_command(args: argparse.Namespace) -> int:
 
         return bench_speech_main(args.audio, vosk_model=args.bench_vosk_model or args.vosk_model,
                                  open_vocabulary=args.bench_open_vocabulary or args.open_vocabulary,
-                                 voices=args.bench_voices, sets=args.bench_sets)
+                                 voices=args.bench_voices, sets=args.bench_sets, noise=args.bench_noise,
+                                 stops=args.bench_stops)
     if args.command == "fuzz":
         from repl.fuzz import main as fuzz_main
 

@@ -25,7 +25,7 @@ from lark.load_grammar import GrammarBuilder
 
 from nlu.confirm import NO, YES
 from nlu.lexicon import Lexicon
-from nlu.words import GENERAL_NOUNS
+from nlu.words import GENERAL_NOUNS, STOP_WORDS
 from sim2d.catalog import TENS as _TENS, TOOL_USES, number_in_words as number_words  # 25 -> "twenty five"
 from repl.speech.jsgf_rules import CannotFollow, Tuning, jsgf_rules
 
@@ -51,7 +51,7 @@ COMMON_PHRASES = {
     "V_USE": {"use", "try"},
     "V_DELIVER": {"deliver", "make", "serve"},
     "V_PUT": {"put", "place", "drop"},
-    "V_STOP": {"stop", "halt", "freeze"},
+    "V_STOP": set(STOP_WORDS),
     "V_SWAP": {"swap", "switch", "change"},
     "CANCEL": {"never mind", "cancel that", "scratch that", "forget it", "forget that", "forget about it"},
     "RESUME": {"go on", "continue", "carry on", "keep going"},

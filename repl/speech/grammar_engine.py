@@ -12,6 +12,7 @@ import numpy as np
 from nlu.lexicon import Lexicon
 from repl.speech import grammar as G
 from repl.speech import nbest as N
+from repl.speech import stops as S
 from repl.speech.errors import SpeechError
 
 # Each utterance's n-best list is made (nbest.py) for the session to choose from by what it understands.
@@ -44,6 +45,7 @@ class Heard:
     confidence: float | None = None  # 0..1; None: the engine gives none (Vosk)
     margin: float | None = None  # what the confidence was made from (pocketsphinx: see confidence_of)
     nbest: list[N.Candidate] = field(default_factory=list)  # the decoded sentence first (pocketsphinx)
+    spotted: str | None = None  # the stop word the stop spotter heard (stops.py), if any
 
 
 class Engine(Protocol):
@@ -100,10 +102,15 @@ class GrammarEngine:
         with self._lock:
             words = self._recognise(np.asarray(samples, dtype=np.int16))
             margin = self._margin if words else None
-            nbest = self._nbest(words) if words and NBEST else []
+            spotter = S.spotter() if not self.open_vocabulary else None
+            spotted = spotter.spotted(samples) if spotter is not None else None
+            if spotted is not None and not S.has_stop(words):
+                # a stop heard halts, whatever the grammar made of the utterance (stops.py)
+                words, margin = [spotted], None
+            nbest = self._nbest(words) if words and NBEST and spotted is None else []
         text = G.written(words)
         confidence = None if margin is None else confidence_of(margin)
-        return Heard(text, words, time.perf_counter() - t0, confidence, margin, nbest)
+        return Heard(text, words, time.perf_counter() - t0, confidence, margin, nbest, spotted)
 
     _margin: float | None = None  # the last utterance's, set by _recognise where the engine has one
 

@@ -153,6 +153,8 @@ FLITE = HERE / "flite"
 STOPS = {"stop_please": "Please stop.", "halt": "Halt.", "freeze": "Freeze.", "stop_stop": "Stop, stop!",
          "stop_now": "Stop right now."}
 STRETCHES = (0.8, 1.3)
+# Corrections a mishearing turned into new commands in these voices ("now fetch blue block"), said here too.
+FLITE_MORE = {"no_blue": ("blocks", "No, the blue block."), "no_alpha": ("office", "No, the Alpha desk.")}
 
 
 def flite(text: str, voice: str, out: Path, stretch: float = 1.0) -> None:
@@ -167,6 +169,7 @@ def main_flite(again: bool = False) -> None:
     lead = b"\0\0" * int(LEAD * RATE)
     for voice in FLITE_VOICES:
         said = {name: (world, text, set_of(name), 1.0) for name, (world, text) in UTTERANCES.items()}
+        said |= {name: (world, text, "more", 1.0) for name, (world, text) in FLITE_MORE.items()}
         said |= {name: ("office", text, "stop", 1.0) for name, text in STOPS.items()}
         said |= {f"{name}_x{s}": ("office", text, "stop", s) for name, text in {"stop": "Stop.", **STOPS}.items()
                  for s in STRETCHES}

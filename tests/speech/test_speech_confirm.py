@@ -67,7 +67,9 @@ def test_what_an_utterance_would_do_is_read_from_the_session_now() -> None:
     busy = not s.idle()
     assert busy
     assert kind_of(preview(s, "actually go to the alpha desk"), busy) == "correction"
-    assert kind_of(preview(s, "go to the alpha desk"), busy) == "instruction"  # queued after: cancels nothing
+    # starts something new (queued after: cancels nothing), so asked about at middling confidence
+    assert kind_of(preview(s, "go to the alpha desk"), busy) == "new"
+    assert kind_of(preview(s, "where are you"), busy) == "instruction"  # a question starts nothing
     assert kind_of(preview(s, "stop"), busy) == "stop" and kind_of(preview(s, "wait"), busy) == "stop"
     assert s.context.last is not None and len(s.readings) == 1  # previewing read nothing into the session
 
