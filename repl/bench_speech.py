@@ -231,24 +231,27 @@ def _score(r: Recording, got: _Decoded, reader: Reader) -> Score:
         s.decoded_right = sum(h == u for u, h in zip(said, got.decoded))
         s.decoded_as_other = sum(h != u and (m := reader.meaning(" ".join(h))) is not None
                                  and m != reader.meaning(" ".join(u)) for u, h in zip(said, got.decoded) if h)
-    _score_stops(s, pairs if cut_right else [(ref, flat)])
+    _score_stops(s, pairs if cut_right else [(ref, flat)], reader)
     if r.set == "paper" and len(said) == 1:
         s.paper, s.paper_right = 1, s.right
     _score_asking(s, pairs, got.sure if cut_right else (None,) * len(said), reader)
     return s
 
 
-def _score_stops(s: Score, pairs: list[tuple[list[str], list[str] | None]]) -> None:
-    """Utterances said with a stop word and taken without one (missed), and the other way (false stops)."""
+def _score_stops(s: Score, pairs: list[tuple[list[str], list[str] | None]], reader: Reader) -> None:
+    """Utterances said with a stop word that the robot would not halt on as taken (missed: "stop, stop!"
+    heard as "don't stop" is one), and utterances without one it would halt on (false stops)."""
+    from nlu.confirm import kind_of
     from repl.speech.stops import has_stop
 
     for u, h in pairs:
+        halts = bool(h) and kind_of(reader.read(" ".join(h or [])), True) == "stop"
         if has_stop(u):
             s.stops += 1
-            s.stops_missed += not has_stop(h or [])
+            s.stops_missed += not halts
         else:
             s.nonstops += 1
-            s.false_stops += has_stop(h or [])
+            s.false_stops += halts and not kind_of(reader.read(" ".join(u)), True) == "stop"
 
 
 def _score_asking(s: Score, pairs: list[tuple[list[str], list[str] | None]], sure: tuple[float | None, ...],

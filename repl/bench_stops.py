@@ -6,7 +6,9 @@ are counted in the voice table, as recorded and at each --noise level.
 """
 from __future__ import annotations
 
-from repl.bench_speech import Recording, reference_words
+import re
+from typing import Any
+
 from repl.speech.audio import read_wav
 from repl.speech.feed import has_grid
 from repl.speech.noise import NOISE_LEVELS, SPEEDS, at_speed, with_noise
@@ -18,14 +20,17 @@ VARIANTS = (("as said", 1.0, None), *((f"x{s:g}", s, None) for s in SPEEDS),
             *((f"{n:g} dB", 1.0, n) for n in NOISE_LEVELS))
 
 
+Recording = Any  # bench_speech.Recording (which imports this module)
+
+
 def stop_recordings(recordings: list[Recording]) -> list[Recording]:
     """The recordings of one utterance said with a stop word."""
-    return [r for r in recordings if len(r.utterances) == 1 and has_stop(reference_words(r.utterances[0]))]
+    return [r for r in recordings if len(r.utterances) == 1 and has_stop(re.findall(r"[a-z']+", r.utterances[0].lower()))]
 
 
 def heard_stop(engine, samples) -> bool:  # type: ignore[no-untyped-def]
     """Whether the robot takes a stop from `samples`: any utterance the segmenter cuts holds a stop word."""
-    return any(has_stop(engine.decode(seg.samples).words) for seg in split(samples, 16000))
+    return any(has_stop(engine.decode(seg.samples).words) for seg in split(samples, 16000))  # (as the robot takes it: a stop word)
 
 
 def stop_table(engine, recordings: list[Recording]) -> list[str]:  # type: ignore[no-untyped-def]

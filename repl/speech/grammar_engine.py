@@ -65,6 +65,7 @@ class GrammarEngine:
     def __init__(self, open_vocabulary: bool = False) -> None:
         self.open_vocabulary = open_vocabulary
         self.grammar: G.SpeechGrammar | None = None
+        self._lexicon: Lexicon | None = None
         self._phrases: list[tuple[str, ...]] = []
         self._built: dict[str, G.SpeechGrammar] = {}  # grammars made before, by vocabulary key
         self._lock = threading.Lock()  # the microphone's thread decodes while the REPL may change the world
@@ -72,6 +73,7 @@ class GrammarEngine:
     def update(self, lexicon: Lexicon, grid: bool | None = None) -> list[str]:
         """Follow the lexicon (and whether the world has a grid; None: not told, so every frame is listened
         for); returns messages for the person (words the engine cannot hear), once."""
+        self._lexicon = lexicon
         key = G.vocabulary_key(lexicon, grid)
         if self.grammar is not None and self.grammar.key == key:
             return []
@@ -102,9 +104,8 @@ class GrammarEngine:
         with self._lock:
             words = self._recognise(np.asarray(samples, dtype=np.int16))
             margin = self._margin if words else None
-            spotter = S.spotter() if not self.open_vocabulary else None
-            spotted = spotter.spotted(samples) if spotter is not None else None
-            if spotted is not None and not S.has_stop(words):
+            spotted = self._spotted if S.SPOT_STOPS and not self.open_vocabulary else None
+            if spotted is not None and not S.has_stop(words) and not self._halts(words):
                 # a stop heard halts, whatever the grammar made of the utterance (stops.py)
                 words, margin = [spotted], None
             nbest = self._nbest(words) if words and NBEST and spotted is None else []
@@ -113,6 +114,16 @@ class GrammarEngine:
         return Heard(text, words, time.perf_counter() - t0, confidence, margin, nbest, spotted)
 
     _margin: float | None = None  # the last utterance's, set by _recognise where the engine has one
+    _spotted: str | None = None  # the stop the last utterance's stop pass heard (stops.py), where there is one
+
+    def _halts(self, words: list[str]) -> bool:
+        """Whether the grammar's sentence already halts the robot ("hold on", "no wait"): editing terms alone."""
+        if self._lexicon is None or not words:
+            return False
+        from nlu.words import EDIT_KINDS
+
+        kinds = [t.kind for t in self._lexicon.tag(" ".join(words)) if t.kind not in ("FILLER", "COMMA", "SKIP")]
+        return bool(kinds) and all(k in EDIT_KINDS or k == "V_STOP" for k in kinds)
 
     def _nbest(self, words: list[str]) -> list[N.Candidate]:
         """The decoded sentence and its neighbours (nbest.py), scored on the last utterance's sounds; empty

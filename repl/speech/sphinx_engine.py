@@ -12,6 +12,8 @@ from repl.speech import fsg as F
 from repl.speech import grammar as G
 from repl.speech import nbest as N
 from repl.speech import pronunciations as P
+from repl.speech import stops as S
+from nlu.words import STOP_WORDS
 from repl.speech.errors import SpeechError
 from repl.speech.grammar_engine import GrammarEngine
 
@@ -109,8 +111,8 @@ class PocketsphinxEngine(GrammarEngine):
         except (RuntimeError, ValueError):  # a model without the phone LM: no confidence, nothing asked
             pass
         self._raw = b""  # the last utterance's sounds, for scoring its n-best
-        self._lexicon: Lexicon | None = None
         self._varied: set[str] = set()  # words given their variants already
+        self._stops: str | None = None  # the stop pass's search, made at first use (stops.py)
 
     def _add_variants(self, words: list[str]) -> None:
         """Each word's British pronunciations beside its own (pronunciations.py), added as word(2), word(3)
@@ -181,9 +183,31 @@ class PocketsphinxEngine(GrammarEngine):
             return []
         words = [w.split("(")[0] for w in hyp.hypstr.split() if not w.startswith(("<", "["))]
         self._raw, self._frames = raw, d.n_frames()
+        self._spotted = self._stop_pass(raw, math.log(hyp.score), d.n_frames()) if hyp.score > 0 else None
         if words and self._phones is not None and hyp.score > 0:
             self._margin = self._phone_margin(raw, math.log(hyp.score), d.n_frames())
         return words
+
+    def _stop_pass(self, raw: bytes, score: float, frames: int) -> str | None:
+        """The stop said, when the stop words' own grammar fits the sounds better than the robot's grammar
+        by STOP_MARGIN (stops.py); None otherwise."""
+        d = self.decoder
+        if not S.SPOT_STOPS or frames <= 0:
+            return None
+        grammar = d.current_search()
+        if self._stops is None:
+            words = tuple(w for w in STOP_WORDS if d.lookup_word(w) is not None)
+            d.add_jsgf_string("stops", S.stop_jsgf(words))
+            self._stops = "stops"
+        d.activate_search(self._stops)
+        try:
+            self._decode_raw(raw)
+            stop = d.hyp()
+        finally:
+            d.activate_search(grammar)
+        if stop is None or stop.score <= 0 or (math.log(stop.score) - score) / frames * 1000 < S.STOP_MARGIN:
+            return None
+        return next((w.split("(")[0] for w in stop.hypstr.split() if w.split("(")[0] in STOP_WORDS), None)
 
     def update(self, lexicon: Lexicon, grid: bool | None = None) -> list[str]:
         self._lexicon = lexicon

@@ -1,82 +1,36 @@
-"""The stop spotter: a pass of its own over every utterance heard, listening only for the words that stop
-the robot (nlu/words.py STOP_WORDS), beside the grammar's search.
+"""The stop pass: every utterance heard is searched a second time, with a grammar of the stop words alone
+(nlu/words.py STOP_WORDS), beside the robot's grammar.
 
-The grammar weighs a whole sentence, so a short "Stop." in a voice it fits poorly can come out as another
-short sentence ("something"), and the robot kept moving. A keyword search (pocketsphinx's keyphrase search)
-asks only whether a stop word was said anywhere; when it was and the grammar's sentence has no stop word,
-the utterance is taken as the stop word alone: halting is safe, going on is not. The spotter has its own
-pocketsphinx decoder, so it listens beside either engine (Vosk too).
+The robot's grammar weighs a whole sentence among thousands, so a short "Stop." in a voice it fits poorly
+came out as another short sentence ("something"), and the robot kept moving. The stop pass asks only
+whether the sounds are a stop: its sentence ("stop", "halt halt") is scored on the same sounds as the
+grammar's, and when it fits them better by STOP_MARGIN (the robot's grammar spreads its weight over
+thousands of sentences, the stop pass over a few), the utterance is taken as that
+stop, whatever the grammar made of it: halting is safe, going on is not. A sentence that already halts the
+robot is left as the grammar heard it ("no, wait!", "stop, go to the Alpha desk").
+
+pocketsphinx's keyphrase search (kws) was tried first, on the espeak voices: it could not tell a stop from
+other words. At threshold 1e-20 it spotted 4 of 14 recorded stops and fired on 38 of 174 other utterances;
+at 1e-40, 14 of 14 and 158 of 174.
 """
 from __future__ import annotations
 
-import threading
-from pathlib import Path
-
-import numpy as np
-
 from nlu.words import STOP_WORDS
-from repl.speech.errors import SpeechError
 
-# Spotting on: every utterance heard is searched for the stop words too.
+# The stop pass on: every utterance heard is searched for a stop too.
 SPOT_STOPS = True
 
-# How sure the keyphrase search must be of a stop word (pocketsphinx's kws threshold: smaller hears more).
-# Chosen on the espeak-ng voices (tests/audio, tests/audio/voices), never on flite's: see KWS_NOTES.
-KWS_THRESHOLD = 1e-20
-KWS_NOTES = "chosen on the espeak voices only"
+# How much better than the grammar's sentence the stop pass's must fit the sounds to be taken: the
+# difference of their scores per frame, in thousandths of the decoder's log score (as the confidence is
+# measured, grammar_engine.py). Chosen on the espeak-ng voices only, never on flite's: a stop said scored
+# +1.3 and above, other utterances +0.4 and below.
+STOP_MARGIN = 0.9
 
 
-class StopSpotter:
-    """A keyphrase search for the stop words; `spotted(samples)` is the stop word heard, or None."""
-
-    def __init__(self) -> None:
-        try:
-            import pocketsphinx
-        except ImportError as err:
-            raise SpeechError(f"speech: pocketsphinx cannot be imported ({err}); reinstall doinstead.") from None
-        pocketsphinx.set_loglevel("FATAL")
-        model = Path(pocketsphinx.get_model_path()) / "en-us"
-        self.decoder = pocketsphinx.Decoder(hmm=str(model / "en-us"), dict=str(model / "cmudict-en-us.dict"),
-                                            lm=None, loglevel="FATAL")
-        self.words = tuple(w for w in STOP_WORDS if self.decoder.lookup_word(w) is not None)
-        self._lock = threading.Lock()
-        if self.words:
-            import tempfile
-
-            with tempfile.TemporaryDirectory() as tmp:
-                keys = Path(tmp) / "stops.kws"
-                keys.write_text("".join(f"{w} /{KWS_THRESHOLD:g}/\n" for w in self.words))
-                self.decoder.add_kws("stops", str(keys))
-            self.decoder.activate_search("stops")
-
-    def spotted(self, samples: np.ndarray) -> str | None:
-        """The stop word said in `samples` (16 kHz int16, one utterance), or None."""
-        if not self.words:
-            return None
-        from repl.speech.sphinx_engine import with_noise_floor
-
-        raw = with_noise_floor(np.asarray(samples, dtype=np.int16)).astype("<i2").tobytes()
-        with self._lock:
-            d = self.decoder
-            d.reinit_feat()  # from the front end's first state, as the grammar's pass (sphinx_engine.py)
-            d.start_utt()
-            d.process_raw(raw, False, True)
-            d.end_utt()
-            hyp = d.hyp()
-        said = hyp.hypstr.split() if hyp is not None else []
-        return next((w for w in said if w in self.words), None)
-
-
-_SPOTTER: list[StopSpotter] = []
-
-
-def spotter() -> StopSpotter | None:
-    """The process's spotter, made at first use; None when spotting is off."""
-    if not SPOT_STOPS:
-        return None
-    if not _SPOTTER:
-        _SPOTTER.append(StopSpotter())
-    return _SPOTTER[0]
+def stop_jsgf(words: tuple[str, ...]) -> str:
+    """The stop pass's grammar: a stop word, perhaps said twice ("stop, stop!")."""
+    stop = " | ".join(words)
+    return f"#JSGF V1.0;\ngrammar stops;\npublic <s> = ({stop}) [{stop}];\n"
 
 
 def has_stop(words: list[str]) -> bool:
