@@ -666,6 +666,10 @@ def test_bench_speech_prints_word_error_rate_and_real_time_factor(tmp_path: Path
     out = capsys.readouterr().out
     assert out.startswith("2 recordings, ") and "pocketsphinx, grammar" in out
     assert any(line.split()[:5] == ["all", "all", "2", "6", "0.0%"] for line in out.splitlines()), out
+    # per voice: the stop heard (stops missed 0 of 1), "go to the beta desk" not taken for one (0 of 1)
+    row = next(line.split() for line in out.splitlines() if line.split()[:1] == ["en-us"] and "%" in line)
+    assert row[-2:] == ["0/1", "0/1"], out
+    assert "stops missed per voice" in out
     assert bench_speech(str(tmp_path / "nowhere")) == 2
     assert "no recordings.tsv in" in capsys.readouterr().out
 

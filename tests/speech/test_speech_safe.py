@@ -54,12 +54,12 @@ def test_a_recorded_stop_halts_the_robot(name: str, capsys: pytest.CaptureFixtur
 
 
 # a correction of the task under way, in each voice: (recording, world, what was said first, the fact it
-# ends with); the default run one voice each, a different one for each
+# ends with); the default run one in each voice, taking turns
 CORRECTIONS = [("no_beta", "office", "Go to the Alpha desk.", ("at", "robot", "beta_desk")),
                ("no_alpha", "office", "Go to the Beta desk.", ("at", "robot", "alpha_desk")),
                ("no_blue", "blocks", "Pick up the red block.", ("holding", "robot", "blue_round_block"))]
 HEARD_CORRECTIONS = [(f"{n}.{v}.wav", w, t, f) for i, (n, w, t, f) in enumerate(CORRECTIONS)
-                     for j, v in enumerate(VOICES) if THOROUGH or j == i % len(VOICES)]
+                     for j, v in enumerate(VOICES) if THOROUGH or i == j % len(CORRECTIONS)]
 
 
 @pytest.mark.parametrize("name, world, typed, fact", HEARD_CORRECTIONS, ids=[c[0] for c in HEARD_CORRECTIONS])
@@ -100,3 +100,18 @@ def test_a_near_hearing_that_corrects_is_taken_over_one_that_starts_something_ne
     first = rank([("pick up the blue block", -1.0, "decoded"), ("no the blue block", -1.05, "swap")],
                  lambda t: preview(idle, t), False)
     assert first[0].text == "pick up the blue block"
+
+
+def test_the_bench_mixes_noise_at_the_signal_to_noise_ratio_asked() -> None:
+    import numpy as np
+
+    from repl.speech.audio import read_wav
+    from repl.speech.noise import speech_power, with_noise
+
+    clean = read_wav(FLITE / "go_beta.rms.wav").samples
+    for snr in (20.0, 10.0, 5.0):
+        noisy = with_noise(clean, snr)
+        noise = noisy.astype(np.float64) - clean
+        measured = 10 * np.log10(speech_power(clean) / np.mean(noise ** 2))
+        assert abs(measured - snr) < 0.5, (snr, measured)
+    assert (with_noise(clean, 10.0) == with_noise(clean, 10.0)).all()  # the same noise each run
