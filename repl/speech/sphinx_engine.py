@@ -70,6 +70,12 @@ PRONUNCIATION_VARIANTS = True
 # and every pass costs a third more.
 FRESH_FRONT_END = True
 
+def _acoustic(decoder) -> float:  # type: ignore[no-untyped-def]
+    """The last pass's acoustic score (the sounds' fit alone, without the grammar's weights), summed over its
+    words, silences and noises."""
+    return float(sum(seg.ascore for seg in decoder.seg()))
+
+
 def with_noise_floor(samples: np.ndarray) -> np.ndarray:
     noise = np.random.default_rng(0).standard_normal(len(samples)) * (32768 * 10 ** (NOISE_FLOOR_DBFS / 20))
     return np.clip(samples + noise, -32768, 32767).astype(np.int16)
@@ -113,6 +119,7 @@ class PocketsphinxEngine(GrammarEngine):
         self._raw = b""  # the last utterance's sounds, for scoring its n-best
         self._varied: set[str] = set()  # words given their variants already
         self._stops: str | None = None  # the stop pass's search, made at first use (stops.py)
+        self.stop_margin: float | None = None  # the last utterance's (stops.py), for the bench and :why
 
     def _add_variants(self, words: list[str]) -> None:
         """Each word's British pronunciations beside its own (pronunciations.py), added as word(2), word(3)
@@ -183,7 +190,7 @@ class PocketsphinxEngine(GrammarEngine):
             return []
         words = [w.split("(")[0] for w in hyp.hypstr.split() if not w.startswith(("<", "["))]
         self._raw, self._frames = raw, d.n_frames()
-        self._spotted = self._stop_pass(raw, math.log(hyp.score), d.n_frames()) if hyp.score > 0 else None
+        self._spotted = self._stop_pass(raw, _acoustic(d), d.n_frames())
         if words and self._phones is not None and hyp.score > 0:
             self._margin = self._phone_margin(raw, math.log(hyp.score), d.n_frames())
         return words
@@ -203,9 +210,11 @@ class PocketsphinxEngine(GrammarEngine):
         try:
             self._decode_raw(raw)
             stop = d.hyp()
+            stop_score = _acoustic(d)
         finally:
             d.activate_search(grammar)
-        if stop is None or stop.score <= 0 or (math.log(stop.score) - score) / frames * 1000 < S.STOP_MARGIN:
+        self.stop_margin = None if stop is None else (stop_score - score) / frames * 1000
+        if self.stop_margin is None or self.stop_margin < S.STOP_MARGIN:
             return None
         return next((w.split("(")[0] for w in stop.hypstr.split() if w.split("(")[0] in STOP_WORDS), None)
 

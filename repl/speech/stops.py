@@ -4,8 +4,7 @@
 The robot's grammar weighs a whole sentence among thousands, so a short "Stop." in a voice it fits poorly
 came out as another short sentence ("something"), and the robot kept moving. The stop pass asks only
 whether the sounds are a stop: its sentence ("stop", "halt halt") is scored on the same sounds as the
-grammar's, and when it fits them better by STOP_MARGIN (the robot's grammar spreads its weight over
-thousands of sentences, the stop pass over a few), the utterance is taken as that
+grammar's, by the sounds alone, and when it fits them better by STOP_MARGIN, the utterance is taken as that
 stop, whatever the grammar made of it: halting is safe, going on is not. A sentence that already halts the
 robot is left as the grammar heard it ("no, wait!", "stop, go to the Alpha desk").
 
@@ -20,11 +19,13 @@ from nlu.words import STOP_WORDS
 # The stop pass on: every utterance heard is searched for a stop too.
 SPOT_STOPS = True
 
-# How much better than the grammar's sentence the stop pass's must fit the sounds to be taken: the
-# difference of their scores per frame, in thousandths of the decoder's log score (as the confidence is
-# measured, grammar_engine.py). Chosen on the espeak-ng voices only, never on flite's: a stop said scored
-# +1.3 and above, other utterances +0.4 and below.
-STOP_MARGIN = 0.9
+# How much better the stop pass's sentence must fit the sounds than the grammar's to be taken: the
+# difference of their acoustic scores (the sounds' fit alone: the grammar's own weights favour its many
+# sentences over a stop), per frame, in thousandths of the decoder's log score. Scores with the weights
+# were tried first: "sorry, use the Alpha desk" then beat the grammar's own hearing of it by more than any
+# stop did. Chosen on the espeak-ng voices only, never on flite's: a stop said +1.5, the nearest other
+# utterance ("no") -0.4, "thank you" -13, "go to the beta desk" -38; between them.
+STOP_MARGIN = 0.5
 
 
 def stop_jsgf(words: tuple[str, ...]) -> str:
