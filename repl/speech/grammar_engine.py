@@ -105,7 +105,8 @@ class GrammarEngine:
             words = self._recognise(np.asarray(samples, dtype=np.int16))
             margin = self._margin if words else None
             spotted = self._spotted if S.SPOT_STOPS and not self.open_vocabulary else None
-            if spotted is not None and not S.has_stop(words) and not self._halts(words):
+            unsure = margin is None or confidence_of(margin) < S.UNSURE_BELOW
+            if spotted is not None and unsure and not S.has_stop(words) and not self._halts(words):
                 # a stop heard halts, whatever the grammar made of the utterance (stops.py)
                 words, margin = [spotted], None
             nbest = self._nbest(words) if words and NBEST and spotted is None else []

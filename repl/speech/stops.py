@@ -26,6 +26,10 @@ SPOT_STOPS = True
 # stop did. Chosen on the espeak-ng voices only, never on flite's: a stop said +1.5, the nearest other
 # utterance ("no") -0.4, "thank you" -13, "go to the beta desk" -38; between them.
 STOP_MARGIN = 0.5
+# ... and only when the grammar is unsure of its own sentence (its confidence below this, as for asking:
+# nlu/confirm.py ASK_BELOW): "yes" heard surely is never taken for "freeze", though by the sounds alone
+# the stop pass fitted it better.
+UNSURE_BELOW = 0.15
 
 
 def stop_jsgf(words: tuple[str, ...]) -> str:
