@@ -38,6 +38,8 @@ def stop_table(engine, recordings: list[Recording]) -> list[str]:  # type: ignor
     from repl.session import Session
 
     stops = stop_recordings(recordings)
+    if not stops:
+        return ["\n  stops missed: none of the recordings is of a stop"]
     missed: dict[tuple[str, str], int] = {}
     said: dict[tuple[str, str], int] = {}
     names: list[str] = []

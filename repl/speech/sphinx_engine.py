@@ -73,7 +73,7 @@ FRESH_FRONT_END = True
 def _acoustic(decoder) -> float:  # type: ignore[no-untyped-def]
     """The last pass's acoustic score (the sounds' fit alone, without the grammar's weights), summed over its
     words, silences and noises."""
-    return float(sum(seg.ascore for seg in decoder.seg()))
+    return float(sum(seg.ascore for seg in decoder.seg() or ()))
 
 
 def with_noise_floor(samples: np.ndarray) -> np.ndarray:
