@@ -21,6 +21,7 @@ from planner.dialogue import (
     Resume, Rehear, Scene, Shown, Teaching, Unhalt,
 )
 from planner.answers import answer_question
+from planner.open_question import open_question
 from planner.instructing import Planning, instruct
 from planner.going_back import back_to
 from planner.lesson_open import kept_open, not_understood, open_line
@@ -86,7 +87,7 @@ def _decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) ->
     if reading.problem is not None:
         return (*out, Reply(reading.problem.reply), *(Reply(r) for r in reading.remarks))
     if reading.talk:
-        return (*out, Reply(_small_talk(reading, scene)))
+        return (*out, Reply(_asked_again(_small_talk(reading, scene), talk, scene)))
     assert said is not None
     if not isinstance(said, (U.Social, U.Question, U.Halt, U.AskLessons)):  # asking leaves a halt as it is
         out.append(Unhalt())
@@ -99,6 +100,12 @@ def remark(kind: str, text: str, seen: tuple[str, ...] | None, labels: Mapping[s
     if kind == "finished" and text == "takePicture()" and seen is not None:
         return what_was_seen(seen, labels)
     return None
+
+
+def _asked_again(reply: str, talk: Conversation, scene: Scene) -> str:
+    """Talk ("Thanks.") while a question waits is no answer to it: the robot still waits, so it asks again."""
+    asked = open_question(talk, scene.paused)
+    return f"{reply} {asked}" if asked and asked not in reply else reply
 
 
 def _small_talk(reading: Reading, scene: Scene) -> str:
@@ -122,7 +129,8 @@ def _answer(said: U.Utterance, reading: Reading, scene: Scene, talk: Conversatio
         case U.Stop():
             return (CancelAll(), Reply("OK."))
         case U.Social(reply=reply) | U.Cannot(reply=reply):
-            return (Reply(_learnt_already(talk) if reply == NOT_LEARNING and talk.ended else reply),)
+            reply = _learnt_already(talk) if reply == NOT_LEARNING and talk.ended else reply
+            return (Reply(_asked_again(reply, talk, scene) if isinstance(said, U.Social) else reply),)
         case U.Question(topic=topic):
             return (Reply(answer_question(topic, scene, talk, means.lexicon.entities)),)
         case U.DefineMeal(number=number, foods=foods):

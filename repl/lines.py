@@ -119,6 +119,14 @@ def default_color() -> bool:
     return "NO_COLOR" not in os.environ
 
 
+def _run_until_settled(session: Session, limit: float) -> bool:
+    """Step until the robot is idle or stands waiting on its own question, for at most `limit` seconds."""
+    end = session.time + limit
+    while not session.idle() and session.waiting_on() is None and session.time < end:
+        session.step()
+    return session.idle() or session.waiting_on() is not None
+
+
 def run_plain(session: Session, lines: list[str] | None = None, limit: float = 300.0) -> int:
     """Non-terminal input: say each line in turn, run until the robot is idle, print everything, exit."""
     printer = EventPrinter(session, color=False)
@@ -137,11 +145,14 @@ def run_plain(session: Session, lines: list[str] | None = None, limit: float = 3
             printer.flush()
             sys.stdout.write(report(f"handling {line[:60]!r}", err, session) + "\n")
     try:
-        idle = session.run_until_idle(limit)
+        idle = _run_until_settled(session, limit)
     except Exception as err:
         sys.stdout.write(report("running to the end", err, session) + "\n")
         idle = True
     printer.flush()
+    if (asked := session.waiting_on()) is not None and not session.idle():
+        sys.stdout.write(f"(waiting for an answer to {asked!r})\n")
+        return 0
     if not idle:
         sys.stdout.write(f"(still busy after {limit:.0f}s of simulated time)\n")
         return 1

@@ -15,6 +15,7 @@ from planner.dialogue import (
     Replace, Rehear, Reply, Resume, Scene, Shown, Submit, Teaching, Undo, Unhalt, after, shown_after, with_lesson,
 )
 from planner.domain import Domain
+from planner.open_question import open_question
 from planner.library import schemas_for
 from planner.scripts import Script
 from planner.solvers import solver_named
@@ -117,6 +118,13 @@ class Session:
     # -- reading the state (repl/world_state.py reads the world) -------------------------------------
     def idle(self) -> bool:
         return self.goals.idle() and self.world.status != "running"
+
+    def waiting_on(self) -> str | None:
+        """The question the robot asked and waits on while its task stands halted; None when it is not waiting.
+        A robot waiting for an answer is idle for whoever waits on it (piped input's exit code)."""
+        if self.world.status == "running":
+            return None
+        return open_question(self.talk, self.goals.paused)
 
     def running(self) -> str | None:
         current = self.world.current
