@@ -1,30 +1,12 @@
 """The robot's fixed English: function words, editing terms, fillers and the verbs of each action frame."""
 from typing import Literal
 
-from sim2d.catalog import GRID_WORDS, HEADING_WORDS, SMALL_NUMBERS, TOOL_USES
+from sim2d.catalog import (  # noqa: F401  the robot's own words are nlu's too: one table
+    CANCEL_TERMS, EDITING_TERMS, EVERYDAY_EDITING_TERMS, GRID_WORDS, HEADING_WORDS, INSTEAD, RESUME_WORDS, SMALL_NUMBERS,
+    STOP_VERBS, TOOL_USES,
+)
 
-# Editing terms that flag a fresh-start correction (paper §3.3, pruned from Heeman and Allen), then the
-# everyday variants people use: past tense ("I meant"), "make that", "rather", "scratch that" ...
-EDITING_TERMS = (
-    "no", "sorry", "i'm sorry", "wait", "excuse me", "oops", "i mean", "that is", "well", "actually", "i guess",
-)
-EVERYDAY_EDITING_TERMS = (
-    "i meant", "i meant to say", "i mean to say", "i wanted", "i wanted to say", "make that", "rather", "or rather",
-    "correction", "no wait", "wait no", "no no", "nope", "oh no", "my mistake", "my bad", "sorry i meant",
-    "on second thought", "on second thoughts", "change of plan", "change that to", "let me rephrase", "i mean it",
-    "hang on", "hold on", "whoops", "err no", "no sorry", "sorry no", "no actually", "actually no", "not quite",
-    "i misspoke", "nah", "wait a second", "wait a minute", "wait a moment", "wait a sec", "hold on a second",
-    "hang on a second", "hold on a sec", "one second", "just a second", "just a moment", "hold it",
-    "let me correct myself", "let me correct that",
-)
-# Editing terms that, said alone, drop the goal instead of asking what to do instead.
-CANCEL_TERMS = (
-    "never mind", "nevermind", "cancel that", "scratch that", "strike that", "forget it", "forget that",
-    "forget about it", "don't bother", "belay that", "don't do that", "don't do it", "do not do that",
-    "ignore that", "disregard that", "never mind that", "cancel it", "cancel the last one", "scrap that",
-    "scrap it", "forget what i said", "forget i said that", "forget i said anything", "cancel the last instruction",
-    "abort", "abort that",
-)
+# Editing terms, everyday editing terms and cancel terms: the robot's own words, sim2d/catalog.py's tables.
 # "I said X but I meant Y": what follows "I said" up to the next editing term is the part replaced.
 SAID_TERMS = ("i said", "i told you", "i asked for", "i asked you to")
 # Contrast: "not the Beta desk, the Alpha desk" / "the Alpha desk, not the Beta desk".
@@ -32,15 +14,9 @@ NOT_WORDS = ("not", "rather than")
 BUT_WORDS = ("but",)
 # A negative command names what not to do: "don't hit it".
 DONT_WORDS = ("don't", "do not", "dont", "never")
-# Going on after a halt ("Wait." ... "Go on.").
-RESUME_WORDS = ("go on", "continue", "carry on", "keep going", "resume", "as you were", "proceed", "go ahead",
-                "okay go on", "you can go on", "that's fine go on", "keep on", "don't stop", "do not stop",
-                "never mind go on", "keep at it")
 # Editing terms that also begin other phrases ("wait for me", "well done", "no thanks") get their own
 # terminal so the grammar can tell the two uses apart.
 OWN_TERMINAL = {"wait": "WAIT", "well": "WELL", "no": "NO"}
-# "instead" works like an editing term but also appears inside substitutions ("fries instead of grapes").
-INSTEAD = "instead"
 
 # The terminals of the words that edit what was said, by what each does: the one table the parser, the
 # repair, the interrupt check and the talk check draw their sets from (`editing_kinds`).
@@ -158,7 +134,7 @@ VERBS = {
     "go for": ("V_GO", "goTo"), "run to": ("V_GO", "goTo"),
     "navigate": ("V_GO", "goTo"), "travel": ("V_GO", "goTo"), "walk": ("V_GO", "goTo"),
     "move": ("V_MOVE", "goTo"),
-    "stop": ("V_STOP", "stop"), "halt": ("V_STOP", "stop"), "cancel": ("V_STOP", "stop"), "freeze": ("V_STOP", "stop"),
+    **{v: ("V_STOP", "stop") for v in STOP_VERBS},
     "retrieve": ("V_RETRIEVE", "retrieveFrom"), "fetch": ("V_RETRIEVE", "retrieveFrom"),
     "pick": ("V_PICK", "graspObject"),
     "grab": ("V_GRASP", "graspObject"), "grasp": ("V_GRASP", "graspObject"), "take": ("V_GRASP", "graspObject"),

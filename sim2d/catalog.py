@@ -155,3 +155,56 @@ def number_in_words(n: int) -> str:
         return ONES[n]
     tens, ones = divmod(n, 10)
     return TENS[tens] + ("" if ones == 0 else " " + ONES[ones])
+
+
+# The robot's own words: what the person steers it by, never the name of a thing. nlu reads them
+# (nlu/words.py takes these tables as they are); the world file refuses a label or synonym made of them, which
+# could never be reached: "go to the stop" stops, "the wait" halts.
+# Editing terms that flag a fresh-start correction (paper §3.3, pruned from Heeman and Allen), then the
+# everyday variants people use: past tense ("I meant"), "make that", "rather", "scratch that" ...
+EDITING_TERMS: tuple[str, ...] = (
+    "no", "sorry", "i'm sorry", "wait", "excuse me", "oops", "i mean", "that is", "well", "actually", "i guess",
+)
+EVERYDAY_EDITING_TERMS: tuple[str, ...] = (
+    "i meant", "i meant to say", "i mean to say", "i wanted", "i wanted to say", "make that", "rather", "or rather",
+    "correction", "no wait", "wait no", "no no", "nope", "oh no", "my mistake", "my bad", "sorry i meant",
+    "on second thought", "on second thoughts", "change of plan", "change that to", "let me rephrase", "i mean it",
+    "hang on", "hold on", "whoops", "err no", "no sorry", "sorry no", "no actually", "actually no", "not quite",
+    "i misspoke", "nah", "wait a second", "wait a minute", "wait a moment", "wait a sec", "hold on a second",
+    "hang on a second", "hold on a sec", "one second", "just a second", "just a moment", "hold it",
+    "let me correct myself", "let me correct that",
+)
+# Editing terms that, said alone, drop the goal instead of asking what to do instead.
+CANCEL_TERMS: tuple[str, ...] = (
+    "never mind", "nevermind", "cancel that", "scratch that", "strike that", "forget it", "forget that",
+    "forget about it", "don't bother", "belay that", "don't do that", "don't do it", "do not do that",
+    "ignore that", "disregard that", "never mind that", "cancel it", "cancel the last one", "scrap that",
+    "scrap it", "forget what i said", "forget i said that", "forget i said anything", "cancel the last instruction",
+    "abort", "abort that",
+)
+# Going on after a halt ("Wait." ... "Go on.").
+RESUME_WORDS: tuple[str, ...] = (
+    "go on", "continue", "carry on", "keep going", "resume", "as you were", "proceed", "go ahead", "okay go on",
+    "you can go on", "that's fine go on", "keep on", "don't stop", "do not stop", "never mind go on", "keep at it",
+)
+STOP_VERBS: tuple[str, ...] = ("stop", "halt", "cancel", "freeze")  # "Stop.": halt now and drop every goal
+# "instead" works like an editing term but also appears inside substitutions ("fries instead of grapes").
+INSTEAD = "instead"
+# Each of the robot's own words or phrases -> what it is to the robot, for the world file's messages.
+OWN_WORDS: dict[str, str] = {
+    **{w: "a word that stops the robot" for w in STOP_VERBS},
+    **{w: "a word that resumes a halted task" for w in RESUME_WORDS},
+    **{w: "a word that cancels an instruction" for w in CANCEL_TERMS},
+    **{w: "a word that corrects an instruction" for w in (*EDITING_TERMS, *EVERYDAY_EDITING_TERMS, INSTEAD)},
+}
+
+
+def own_words_in(name: str) -> str | None:
+    """The robot's own word or phrase inside `name` ("stop sign" -> "stop"), or None: a name holding one is
+    read as steering the robot, not as the thing."""
+    words = name.lower().split()
+    for n in range(len(words), 0, -1):
+        for i in range(len(words) - n + 1):
+            if (said := " ".join(words[i:i + n])) in OWN_WORDS:
+                return said
+    return None

@@ -13,7 +13,7 @@ from typing import Any
 from ..files import loads_toml, read_text, shown, why_unread
 from .bodies import Bodies
 from .checks import BOUNDS_MARGIN, check_possible
-from .names import check_object_labels, read_meals, read_synonyms
+from .names import check_object_labels, check_place_labels, read_meals, read_synonyms
 from .sections import (
     DOOR_CLEAR, DOOR_ON_LINE, OBJECT_TYPES, SIZE_WORDS, TOOL_USES, read_bounds, read_conveyor, read_objects,
     TOP_KEYS, read_places, read_robot, read_walls,
@@ -94,6 +94,7 @@ def parse_world(text: str, file: str = "<world>") -> WorldSpec:
     object_rows = read_objects(at_most(top, "object", top.get("object", list, default=[], desc="an array of [[object]] tables")), seen,
                                places, file, lines)
     objects = [o for o, _ in object_rows]
+    check_place_labels(places, [t for _, t, _ in place_rows])
     check_object_labels(places, objects, [t for _, t in object_rows])
     meals = read_meals(at_most(top, "meal", top.get("meal", list, default=[], desc="an array of [[meal]] tables")), seen, file, lines)
     synonyms = read_synonyms(top.get("synonyms", dict, default=None), places, objects, file, lines)

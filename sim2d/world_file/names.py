@@ -6,6 +6,8 @@ import re
 from dataclasses import replace
 from typing import Any
 
+from sim2d.catalog import OWN_WORDS, own_words_in
+
 from .spec import MealSpec, ObjectSpec, PlaceSpec
 from .table import Lines, Table, WorldError, as_written
 
@@ -49,14 +51,31 @@ _NOUN = re.compile(r"[a-z]+(?: [a-z]+)*")  # lowercase words, one space apart: "
 _LABEL = re.compile(r"[A-Za-z]+(?: [A-Za-z]+)*")  # words of letters, one space apart: "seven up", "Energy Drink"
 
 
+def refuse_own_words(name: str, t: Table, key: str, what: str = "label") -> None:
+    """A name holding one of the robot's own words ("stop", "no", "wait", "actually") is read as steering the
+    robot whenever it is said, so the thing it names could never be reached: refused at its line."""
+    if (own := own_words_in(name)) is not None:
+        t.fail(f"{t.what}: {what} {name!r} holds {own!r}, {OWN_WORDS[own]}: a person saying it would steer the "
+               f"robot, not name this; choose other words", key)
+
+
+def check_place_labels(places: list[PlaceSpec], tables: list[Table]) -> None:
+    """Place labels and kinds are what a person says to send the robot there: none of the robot's own words."""
+    for p, t in zip(places, tables):
+        refuse_own_words(p.label, t, "label")
+        refuse_own_words(p.kind, t, "kind", "kind")
+
+
 def check_object_labels(places: list[PlaceSpec], objects: list[ObjectSpec], tables: list[Table]) -> None:
     """An object's label is a name said whole; it must be words, and tell that object apart: no other
     object's label, nor a word the world already uses for something else (a kind, colour, shape ...)."""
     words = world_words(places, [replace(o, label="") for o in objects])
     given: dict[str, str] = {}
     for o, t in zip(objects, tables):
+        refuse_own_words(o.kind, t, "kind", "kind")
         if not o.label:
             continue
+        refuse_own_words(o.label, t, "label")
         if not _LABEL.fullmatch(o.label):
             t.fail(f"{t.what}: label {o.label!r} must be words of letters, one space apart, e.g. \"seven up\"",
                    "label")
@@ -115,6 +134,9 @@ def read_synonyms(
                        f"(e.g. \"table\")", kind)
             # the element's own line when the array spans several (a repeat's, not the first's)
             line = lines.value(noun, at, nouns[:j].count(noun))
+            if (own := own_words_in(noun)) is not None:
+                raise WorldError(f"[synonyms]: {kind!r} lists {noun!r}, which holds {own!r}, {OWN_WORDS[own]}: "
+                                 f"a person saying it would steer the robot, not name this", file, line)
             if noun == kind:
                 raise WorldError(f"[synonyms]: {kind!r} lists itself", file, line)
             if noun in given:
