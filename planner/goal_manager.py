@@ -8,6 +8,7 @@ from contextlib import contextmanager
 from typing import Callable, Protocol
 
 from nlu.semantics import Instruction
+from planner.carried import again_as_is, carried, dropped
 from planner.course import Course, Planned, plan_course
 from planner.domain import Domain
 from planner.monitor import Locate, Mismatch, Name, cap, compare, explain, help_request, watched
@@ -51,6 +52,7 @@ class GoalManager:
         self.name: Name = name or (lambda s: "the " + s.replace("_", " "))
         self.locate: Locate = locate or (lambda s: "somewhere I cannot say")
         self._watch: frozenset[Fact] = frozenset()  # what the running step and those after it rely on
+        self._carried: frozenset[Fact] = frozenset()  # held when the task began: a slip is told (planner/carried.py)
         self._starting = False  # _next_task's loop is running
         self._ticks = 0
         self.pose = pose
@@ -191,6 +193,8 @@ class GoalManager:
                 mismatch = compare(self._watch, frozenset(), self.observe())
                 if mismatch:
                     self._notice(task, mismatch, None)
+                else:
+                    self._tell_dropped(task)
             return
         step = task.step
         if self.actuator.status == "failed" and step is not None:
@@ -203,11 +207,21 @@ class GoalManager:
             if mismatch:
                 self._notice(task, mismatch, None)
                 return
+            self._tell_dropped(task)
             p = task.progress
             p.index += 1
             if p.undo_goal is not None and p.index >= p.undo:
                 p.undo_goal = None  # the undo is done; a later replan is for the task's own goal
         self._advance(task)
+
+    def _tell_dropped(self, task: Task) -> None:
+        """A thing carried along slipped, and nothing the task does next needs it: say so, and go on."""
+        lost = dropped(self._carried, task.plan, task.index, self.observe())
+        if lost:
+            self._carried -= lost
+            for text in explain(Mismatch(lost=lost), self.name, self.locate):
+                self.emit("reply", f"{text} I will still {task.description} without it.")
+            self.emit("noticed", " ".join(fact_str(f) for f in sorted(lost)))
 
     def _notice(self, task: Task, mismatch: Mismatch, failure: str | None) -> None:
         """The world is not as the plan has it: say what happened, then try again from what is observed, or
@@ -215,6 +229,13 @@ class GoalManager:
         said = explain(mismatch, self.name, self.locate)
         undoing = task.undo_goal is not None and task.index < task.undo
         retry = task.replans < self.MAX_REPLANS and (undoing or not task.fixed)
+        if failure is not None and not retry and task.replans < self.MAX_REPLANS and again_as_is(task.step, mismatch):
+            # given steps are not planned again, but a grasp that failed where the world is as planned is tried
+            # again where it stands: a bounded number of times, then help is asked (below)
+            self.emit("reply", f"{cap(failure)}; I will try again.")
+            task.progress.replans += 1
+            self._advance(task)
+            return
         if not said and failure is not None and retry:
             said = [f"{cap(failure)}; I will try again."]  # what went wrong, even when the world looks as planned
         for text in said:
@@ -255,6 +276,7 @@ class GoalManager:
             p.start_facts = self.observe()
             p.start_pose = self.pose() if self.pose is not None else None
         course = self._course(task, first)
+        self._carried = carried(self.observe())
         if first and p.corrects is not None:
             for fact in sorted(course.irreversible):
                 self.emit("reply", f"I cannot undo {fact_str(fact)}; I will go on with what I can.")

@@ -145,7 +145,7 @@ class _Fuzz:
         things = list(s.world.object_bodies) or ["nothing"]
         places = list(s.world.places)
         arg = {"slip": "", "move": f"{self.rnd.choice(things)} {self.rnd.choice(places)}", "push": "0.5 0.3",
-               "block": self.rnd.choice(places), "remove": self.rnd.choice(things)}[kind]
+               "block": self.rnd.choice(places), "remove": self.rnd.choice(things), "grip": ""}[kind]
         self.said = f"{kind} {arg}"
         s.inject(self.said)
 

@@ -20,6 +20,7 @@ FAULTS: dict[str, tuple[str, str]] = {
     "push": ("DX DY", "someone shoves the robot about (DX, DY) metres"),
     "block": ("PLACE | X Y", "a box is put in the way to a place (half way there), or at a point"),
     "remove": ("OBJECT", "someone takes an object away"),
+    "grip": ("", "the grip breaks: what it holds slips and no grasp holds, until `grip` again mends it"),
 }
 
 
@@ -46,7 +47,7 @@ def parse_fault(text: str) -> Fault:
     if not words or words[0].lower() not in FAULTS:
         raise FaultError(f"unknown fault {text.strip()!r}; faults: {usage()}")
     kind, args = words[0].lower(), tuple(words[1:])
-    counts = {"slip": (0,), "move": (2, 3), "push": (2,), "block": (1, 2), "remove": (1,)}[kind]
+    counts = {"slip": (0,), "move": (2, 3), "push": (2,), "block": (1, 2), "remove": (1,), "grip": (0,)}[kind]
     if len(args) not in counts:
         raise FaultError(f"{kind} takes {FAULTS[kind][0] or 'nothing'}, not {' '.join(args) or 'nothing'!r}")
     return Fault(kind, args)
@@ -128,6 +129,13 @@ def inject(world: Rooms, fault: Fault) -> str:
                 world.gripper.let_go()
             world.objects.remove(name)
             return f"{name} removed"
+        case "grip":
+            gripper = world.gripper
+            gripper.broken = not gripper.broken
+            if not gripper.broken:
+                return "the grip is mended"
+            name = gripper.let_go()
+            return "the grip broke" + (f"; {name} slipped from the gripper" if name else "")
     raise FaultError(f"unknown fault {fault.kind!r}")
 
 

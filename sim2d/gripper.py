@@ -42,6 +42,7 @@ class Gripper:
         # go, so a correction finds the state the facts promised.
         self.rest: tuple[float, float] | None = None
         self.returning = False
+        self.broken = False  # a fault: the grip will not close, so every grasp fails (sim2d/faults.py)
         self._pin: pymunk.PivotJoint | None = None
         self._joints: tuple[pymunk.Constraint, ...] = ()
 

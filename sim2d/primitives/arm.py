@@ -125,6 +125,8 @@ class GraspObject(ArmMove):
         bound = world.gripper.bound
         if self.started is None and bound is not None:
             return f"already holding {the(bound)}"
+        if self.started is not None and world.gripper.broken:
+            return f"my grip would not close on {the(obj)}"
         if self.started is not None and bound != obj:
             return f"{the(obj)} slipped out of my hand"
         return None
@@ -134,10 +136,14 @@ class GraspObject(ArmMove):
         return (p.x, p.y)
 
     def begin(self, world: Rooms) -> None:
+        if world.gripper.broken:  # a broken grip closes on nothing: the thing stays where it lies
+            return
         world.gripper.take(self.args[0])
         self.start_local = tuple(world.gripper.anchor)  # type: ignore[assignment]
 
     def move(self, world: Rooms, fraction: float) -> None:
+        if world.gripper.bound != self.args[0]:
+            return
         a, b = self.start_local, world.gripper.hand_local(self.args[0])
         world.gripper.carry(pymunk.Vec2d(a[0] + (b[0] - a[0]) * fraction, a[1] + (b[1] - a[1]) * fraction))
 
