@@ -21,7 +21,7 @@ from planner.dialogue import (
     Resume, Rehear, Scene, Shown, Teaching, Unhalt,
 )
 from planner.answers import answer_question
-from planner.open_question import open_question
+from planner.open_question import going_on, open_question
 from planner.instructing import Planning, instruct
 from planner.going_back import back_to
 from planner.lesson_open import kept_open, not_understood, open_line
@@ -91,7 +91,7 @@ def _decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) ->
     assert said is not None
     if not isinstance(said, (U.Social, U.Question, U.Halt, U.AskLessons)):  # asking leaves a halt as it is
         out.append(Unhalt())
-    return (*out, *_answer(said, reading, scene, talk, means))
+    return going_on((*out, *_answer(said, reading, scene, talk, means)), scene)
 
 
 def remark(kind: str, text: str, seen: tuple[str, ...] | None, labels: Mapping[str, str]) -> str | None:

@@ -174,6 +174,11 @@ class Unhalt:
 
 
 @dataclass(frozen=True)
+class GoOn:
+    """The halted task goes on, without a word more: what was said was taken and changed only tasks waiting."""
+
+
+@dataclass(frozen=True)
 class Ask:
     """The question waiting for its answer from now on (None: none)."""
 
@@ -260,8 +265,8 @@ class LearnMeal:
     foods: tuple[str, ...]  # symbols
 
 
-Command = (Reply | Emit | Note | Submit | Replace | Cancel | CancelAll | Pause | Resume | Unhalt | Ask | Record | Learn
-           | LearnMeal | Teaching | Confirm | Shown | Undo | Rehear | Ended)
+Command = (Reply | Emit | Note | Submit | Replace | Cancel | CancelAll | Pause | Resume | Unhalt | GoOn | Ask | Record
+           | Learn | LearnMeal | Teaching | Confirm | Shown | Undo | Rehear | Ended)
 
 
 def after(conversation: Conversation, keep: int, submitted: list[Part]) -> Conversation:

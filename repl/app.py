@@ -31,7 +31,7 @@ from repl.pace import WorldClock
 from repl.session import Session
 from repl.speech.feed import Item, feed, waiting_speech
 from repl.waiting import DEFAULT_LIMIT, Until, is_wait_command, not_reached, now, outcome, wait_for
-from repl.worker import Worker
+from repl.worker import Worker, hear_argument
 from sim2d.render import describe
 
 TICK = 1 / 30  # how often the ticker wakes; the physics itself always steps at Session.dt
@@ -143,6 +143,8 @@ def _prompt(session: Session, worker: Worker, history: Path | None, color: bool)
     def toolbar() -> ANSI:
         app = get_app_or_none()
         size = app.output.get_size() if app is not None else os.get_terminal_size()
+        if worker.hearing.busy:  # a recording is decoded: the world goes on, the toolbar says how far it got
+            return ANSI(toolbar_text(session, size.columns, size.rows, color, busy=worker.hearing.progress()))
         if worker.busy:  # the worker thread has the world: show what it is doing, not a half-made state
             return ANSI(toolbar_text(session, size.columns, size.rows, color, busy=worker.progress() or shown[0]))
         shown[0] = describe(session.world)
@@ -171,7 +173,7 @@ async def _read_typing(session: Session, printer: EventPrinter, worker: Worker, 
             line = await prompt.prompt_async("you> ")
         except KeyboardInterrupt:
             if waiting:
-                waiting[0].cancel()  # Ctrl-C during :wait stops waiting
+                waiting[0].cancel()  # Ctrl-C during :wait stops waiting, during :hear stops decoding
             continue  # Ctrl-C clears the line
         except EOFError:
             if handler.done() or warned or (session.idle() and not worker.busy):
@@ -208,6 +210,10 @@ async def _handle_lines(session: Session, printer: EventPrinter, worker: Worker,
                 waiting[:] = [asyncio.create_task(wait_live(session, line.strip()[len(":wait"):], printer))]
                 await asyncio.wait(waiting)
                 waiting.clear()
+            elif (path := hear_argument(line)) is not None:  # decoded off the loop: the world goes on
+                waiting[:] = [asyncio.create_task(worker.hearing.run(session, path))]
+                await asyncio.wait(waiting)
+                emit(waiting.pop().result(), printer.color)
             elif line.strip().startswith(":") or not line.strip() or asks_for_help(line):
                 handle(session, line, printer, realtime=True)
             else:

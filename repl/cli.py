@@ -74,6 +74,11 @@ def _add_run_commands(sub: argparse._SubParsersAction) -> None:
     fz = sub.add_parser("fuzz", help="hostile and random input at random instants in every world, invariants checked")
     fz.add_argument("--n", type=int, default=1000, help="how many cases (default: 1000)")
     fz.add_argument("--seed", type=int, default=0, help="the random seed (default: 0)")
+    sk = sub.add_parser("soak", help="long simulated mixed use of every world, invariants and memory checked")
+    sk.add_argument("--minutes", type=float, default=10.0, help="wall minutes, shared among the worlds (default: 10)")
+    sk.add_argument("--seed", type=int, default=0, help="the random seed (default: 0)")
+    sk.add_argument("--soak-world", action="append", dest="soak_worlds", metavar="WORLD",
+                    help="only this world (repeatable)")
     st = sub.add_parser("study", help="run the paper's user study through the session and compare")
     st.add_argument("--json", action="store_true", help="print the results as JSON")
     st.add_argument("--verbose", "-v", action="store_true", help="show every question, not only disagreements")
@@ -191,6 +196,10 @@ def _run_command(args: argparse.Namespace) -> int:
         from repl.fuzz import main as fuzz_main
 
         return fuzz_main(args.n, args.seed)
+    if args.command == "soak":
+        from repl.soak import main as soak_main
+
+        return soak_main(args.minutes, args.seed, args.soak_worlds)
     assert args.command == "worlds", args.command  # argparse allows no other
     print("\n".join(list_worlds()))
     return 0

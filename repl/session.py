@@ -12,7 +12,7 @@ from planner import GoalManager
 from planner.conversation import Means, decide, remark
 from planner.dialogue import (
     Ask, Cancel, CancelAll, Command, Confirm, Conversation, Emit, Ended, Learn, LearnMeal, Note, Part, Pause, Record,
-    Replace, Rehear, Reply, Resume, Scene, Shown, Submit, Teaching, Undo, Unhalt, after, shown_after, with_lesson,
+    Replace, Rehear, Reply, Resume, GoOn, Scene, Shown, Submit, Teaching, Undo, Unhalt, after, shown_after, with_lesson,
 )
 from planner.domain import Domain
 from planner.open_question import open_question
@@ -205,6 +205,8 @@ class Session:
                     self._reply(done if self.goals.resume() else otherwise)
                 case Unhalt():
                     self.talk = replace(self.talk, halted=False)
+                case GoOn():
+                    self.goals.resume()
                 case Ask(question=question):
                     self.talk = replace(self.talk, question=question)
                 case Teaching(lesson=lesson, taught=taught):
@@ -228,3 +230,4 @@ class Session:
                     self._reply(self.known.keep_meal(number, foods))
                 case _:
                     assert_never(command)
+

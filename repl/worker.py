@@ -12,6 +12,7 @@ import time
 from typing import Callable
 
 from nlu.interrupt import heard_interrupts, interrupts
+from repl.hearing import Hearing
 from repl.session import Session
 from repl.speech.feed import say_typed
 
@@ -27,6 +28,7 @@ class Worker:
         self.line: str | None = None  # what is being said (understood and planned) now
         self.since = 0.0
         self._said = False
+        self.hearing = Hearing()  # `:hear FILE.wav` decoded in a thread of its own, while the world goes on
 
     @property
     def busy(self) -> bool:
@@ -75,3 +77,11 @@ class Worker:
             await asyncio.to_thread(saying)
         finally:
             self.line = None
+
+
+def hear_argument(line: str) -> str | None:
+    """The recording of a typed `:hear FILE.wav`, unquoted; None for any other line (and `:hear` alone)."""
+    words = line.strip().split(maxsplit=1)
+    if len(words) == 2 and words[0].lower() == ":hear":
+        return words[1].strip().strip("'\"")
+    return None

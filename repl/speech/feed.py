@@ -94,10 +94,13 @@ class Speech:
         """One utterance (16 kHz int16) as text for the parser."""
         return self.engine().decode(samples).text
 
-    def hear_file(self, path: str | Path, announce: bool = False) -> str:
+    def hear_file(self, path: str | Path, announce: bool = False,
+                  progress: Callable[[int, int], None] | None = None, stop: threading.Event | None = None) -> str:
         """Decode a recording's utterances into the queue; returns a line saying what was done (queued
         before the utterances too, if `announce`). A recording that cannot be read is a SpeechError. A
-        decoding that runs longer than the recording (and DECODE_TIMEOUT) stops; what was heard is kept."""
+        decoding that runs longer than the recording (and DECODE_TIMEOUT) stops; what was heard is kept.
+        `progress` is told (utterances decoded, of how many) as it goes; once `stop` is set (Ctrl-C) it stops, and
+        nothing of the recording is queued."""
         rec = read_wav(path)
         engine = self.engine()
         from repl.speech import vad
@@ -114,6 +117,10 @@ class Speech:
         limit = max(DECODE_TIMEOUT, rec.seconds)
         started = time.monotonic()
         for done, seg in enumerate(segments):
+            if progress is not None:
+                progress(done, len(segments))
+            if stop is not None and stop.is_set():
+                return f"speech: stopped decoding {name} at Ctrl-C, after {done} of {len(segments)} utterances; none is said."
             took = time.monotonic() - started
             if done and took > limit:
                 items.append(Item("message", f"speech: stopped decoding {shown(path)} after {took:.0f} s, longer "
@@ -131,6 +138,8 @@ class Speech:
         notes = f" ({'; '.join(rec.notes)})" if rec.notes else ""
         n = len(segments)
         line = f"speech: {name}: {n} utterance{'s' if n != 1 else ''}, {rec.seconds:.1f} s{notes}."
+        if stop is not None and stop.is_set():  # Ctrl-C during the last utterance
+            return f"speech: stopped decoding {name} at Ctrl-C, after {n} of {n} utterances; none is said."
         if announce:
             self.tell(line)
         self.queue.extend(items)

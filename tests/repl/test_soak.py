@@ -1,0 +1,56 @@
+"""`doinstead soak`: simulated mixed use of every world (the shipped conversations at other instants, faults, talk
+and answers at odd moments) finds no exception, no silent stall, no false "done" and no growing memory. A short
+run here; an hour with DOINSTEAD_THOROUGH=1."""
+from __future__ import annotations
+
+import os
+import random
+import subprocess
+import sys
+from pathlib import Path
+
+from thorough import THOROUGH
+
+from repl import soak
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_a_short_soak_of_every_world_finds_nothing():
+    minutes = 60.0 if THOROUGH else 1.0
+    figures = soak.run(minutes, seed=5, root=ROOT / "transcripts")
+    assert figures.worlds >= 5 and figures.conversations >= figures.worlds
+    assert figures.faults and figures.odd and figures.done
+    assert figures.findings == [], "\n".join(figures.findings)
+    if THOROUGH:  # ten minutes a world: each is judged on its memory
+        assert set(figures.memory) == set(soak.conversations(ROOT / "transcripts"))
+
+
+def test_the_soak_finds_a_silent_stall():
+    """The stall check can fail: a robot made to halt without asking is found standing still."""
+    figures = soak.Figures()
+    s = soak._Soak("office", random.Random(0), figures)
+    s.s.say("Go to the Beta desk.")
+    s.s.advance(0.5)
+    s.s.goals.pause()  # halted, with no question asked
+    s.rest()
+    assert figures.findings and "still busy" in figures.findings[0]
+
+
+def test_the_soak_finds_a_false_done():
+    figures = soak.Figures()
+    s = soak._Soak("office", random.Random(0), figures)
+    s.s.goals.emit("achieved", "go to the Beta desk")  # said while nothing is done
+    s.s.say("Go to the Beta desk.")
+    s.s.advance(0.2)
+    s.s.goals.emit("achieved", "go to the Beta desk")
+    assert any("does not hold" in f for f in figures.findings)
+
+
+def test_doinstead_soak_prints_its_figures_and_exits_0():
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    out = subprocess.run([sys.executable, "-m", "repl", "soak", "--minutes", "0.75", "--soak-world", "blocks"],
+                         capture_output=True, text=True, cwd=ROOT, timeout=600, env=env)
+    assert out.returncode == 0, out.stdout + out.stderr
+    # long enough for blocks' conversations to go round more than once: its memory is judged
+    assert "conversations" in out.stdout and "blocks: traced memory" in out.stdout and "\n0 findings" in out.stdout
