@@ -23,6 +23,7 @@ from planner.dialogue import (
 from planner.resuming import go_on_after_stop
 from planner.answers import answer_question
 from planner.offers import offered
+from planner.open_question import going_on, open_question
 from planner.instructing import Planning, instruct
 from planner.going_back import back_to
 from planner.leaving import no_one_way_out, said_as_going
@@ -99,11 +100,11 @@ def _decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) ->
     if reading.problem is not None:
         return (*out, Reply(reading.problem.reply), *(Reply(r) for r in reading.remarks))
     if reading.talk:
-        return (*out, Reply(_small_talk(reading, scene)))
+        return (*out, Reply(_asked_again(_small_talk(reading, scene), talk, scene)))
     assert said is not None
     if not isinstance(said, (U.Social, U.Question, U.Halt, U.AskLessons)):  # asking leaves a halt as it is
         out.append(Unhalt())
-    return (*out, *_answer(said, reading, scene, talk, means))
+    return going_on((*out, *_answer(said, reading, scene, talk, means)), scene)
 
 
 def remark(kind: str, text: str, seen: tuple[str, ...] | None, labels: Mapping[str, str]) -> str | None:
@@ -112,6 +113,12 @@ def remark(kind: str, text: str, seen: tuple[str, ...] | None, labels: Mapping[s
     if kind == "finished" and text == "takePicture()" and seen is not None:
         return what_was_seen(seen, labels)
     return None
+
+
+def _asked_again(reply: str, talk: Conversation, scene: Scene) -> str:
+    """Talk ("Thanks.") while a question waits is no answer to it: the robot still waits, so it asks again."""
+    asked = open_question(talk, scene.paused)
+    return f"{reply} {asked}" if asked and asked not in reply else reply
 
 
 def _small_talk(reading: Reading, scene: Scene) -> str:
@@ -135,7 +142,8 @@ def _answer(said: U.Utterance, reading: Reading, scene: Scene, talk: Conversatio
         case U.Stop():
             return (Stopped(talk.live(scene.pending), scene.time), CancelAll(), Reply("OK."))
         case U.Social(reply=reply) | U.Cannot(reply=reply):
-            return (Reply(_learnt_already(talk) if reply == NOT_LEARNING and talk.ended else reply),)
+            reply = _learnt_already(talk) if reply == NOT_LEARNING and talk.ended else reply
+            return (Reply(_asked_again(reply, talk, scene) if isinstance(said, U.Social) else reply),)
         case U.Question(topic=topic):
             return (Reply(answer_question(topic, scene, talk, means.lexicon.entities)),)
         case U.DefineMeal(number=number, foods=foods):

@@ -199,6 +199,11 @@ class Unhalt:
 
 
 @dataclass(frozen=True)
+class GoOn:
+    """The halted task goes on, without a word more: what was said was taken and changed only tasks waiting."""
+
+
+@dataclass(frozen=True)
 class Ask:
     """The question waiting for its answer from now on (None: none)."""
 
@@ -285,8 +290,8 @@ class LearnMeal:
     foods: tuple[str, ...]  # symbols
 
 
-Command = (Reply | Emit | Note | Submit | Replace | Cancel | CancelAll | Stopped | Related | Pause | Resume | Unhalt | Ask | Record | Learn
-           | LearnMeal | Teaching | Confirm | Shown | Undo | Rehear | Ended)
+Command = (Reply | Emit | Note | Submit | Replace | Cancel | CancelAll | Stopped | Related | Pause | Resume | Unhalt
+           | GoOn | Ask | Record | Learn | LearnMeal | Teaching | Confirm | Shown | Undo | Rehear | Ended)
 
 
 _MOTIONS = ("turn", "drive", "driveHeading", "face")  # what "the other way" may reverse

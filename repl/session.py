@@ -12,9 +12,11 @@ from planner import GoalManager
 from planner.conversation import Means, decide, remark
 from planner.dialogue import (
     Ask, Cancel, CancelAll, Command, Confirm, Conversation, Emit, Ended, Learn, LearnMeal, Note, Part, Pause, Record,
-    Related, Replace, Rehear, Reply, Resume, Scene, Shown, Stopped, Submit, Teaching, Undo, Unhalt, after, shown_after, with_lesson,
+    Related, Replace, Rehear, Reply, Resume, GoOn, Scene, Shown, Stopped, Submit, Teaching, Undo, Unhalt, after,
+    shown_after, with_lesson,
 )
 from planner.domain import Domain
+from planner.open_question import open_question
 from planner.library import schemas_for
 from planner.scripts import Script
 from planner.solvers import solver_named
@@ -122,6 +124,13 @@ class Session:
     def idle(self) -> bool:
         return self.goals.idle() and self.world.status != "running"
 
+    def waiting_on(self) -> str | None:
+        """The question the robot asked and waits on while its task stands halted; None when it is not waiting.
+        A robot waiting for an answer is idle for whoever waits on it (piped input's exit code)."""
+        if self.world.status == "running":
+            return None
+        return open_question(self.talk, self.goals.paused)
+
     def running(self) -> str | None:
         current = self.world.current
         return None if current is None else f"{current[0]}({','.join(current[1])})"
@@ -207,6 +216,8 @@ class Session:
                     self._reply(done if self.goals.resume() else otherwise)
                 case Unhalt():
                     self.talk = replace(self.talk, halted=False)
+                case GoOn():
+                    self.goals.resume()
                 case Ask(question=question):
                     self.talk = replace(self.talk, question=question)
                 case Teaching(lesson=lesson, taught=taught):
@@ -230,3 +241,4 @@ class Session:
                     self._reply(self.known.keep_meal(number, foods))
                 case _:
                     assert_never(command)
+
