@@ -314,7 +314,8 @@ def new_verb(tokens: list[Token], lexicon: Lexicon, ctx: Context) -> Instruction
             and not verb_word:
         return None
     # a thing's phrase starts after the name, not inside another phrase ("set the | table" is no split)
-    starts = [i for i in range(1, len(tokens)) if tokens[i].kind in _ARG_START and tokens[i - 1].kind not in _ARG_START]
+    starts = [i for i in range(1, len(tokens)) if tokens[i].kind in _ARG_START and (tokens[i - 1].kind not in _ARG_START
+                                                                                    or i == 1 and noun_verb)]
     if len(tokens) > 2 and tokens[1].kind == "FROM" and tokens[2].kind in _ARG_START:
         starts = sorted({*starts, 2})  # a particle that is no place's: "drop off the red block at the desk"
     for k in (*starts, len(tokens)):

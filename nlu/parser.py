@@ -346,9 +346,18 @@ def parse(text: str, tokens: list[Token], lexicon: Lexicon, repaired: str = "", 
     return _parse(text, tokens, lexicon, repaired)
 
 
+# What follows a noun said as a taught verb ("plate the milk", "bin up the fries"), and what cannot come before
+# it (a noun after these is a thing's: "the plate").
+_AFTER_NOUN_VERB = ("DET", "UP", "DOWN", "FROM", "FOOD", "ADJ", "PRONOUN")
+_BEFORE_NOUN = ("DET", "ADJ", "NOUN", "OTHER", "ON", "TO", "AT", "FROM", "WITH", "NUM", "ONE")
+
+
 def _as_taught(tokens: list[Token], lexicon: Lexicon) -> list[Token] | None:
     """`tokens` with a built-in verb that is also a taught one's word as the taught verb; None: none is."""
     k = next((i for i, t in enumerate(tokens) if t.kind.startswith("V_")), None)
+    if k is None:  # a noun taught as a verb ("plate the soda"), said before the thing it is done to
+        k = next((i for i, t in enumerate(tokens[:-1]) if t.kind == "NOUN" and t.text in lexicon.shadowed
+                  and tokens[i + 1].kind in _AFTER_NOUN_VERB and (i == 0 or tokens[i - 1].kind not in _BEFORE_NOUN)), None)
     if k is None or tokens[k].text not in lexicon.shadowed:
         return None
     return [*tokens[:k], Token(W.TAUGHT_KIND, tokens[k].text, tokens[k].said), *tokens[k + 1:]]

@@ -9,7 +9,7 @@ from dataclasses import replace
 
 from nlu.semantics import Instruction
 from planner.domain import Domain
-from planner.scripts import Call, ExpandError, Script
+from planner.scripts import Call, ExpandError, Script, tied
 
 # The kinds a thing may be, the most particular first: a tool is an object too.
 KINDS = ("tool", "place", "object")
@@ -43,7 +43,7 @@ def with_unused_bound(script: Script, args: tuple[str, ...], kind: Kind) -> Scri
     parameter with none of its kind to stand for, or several (which one is not said), stays as it is."""
     steps = list(script.steps)
     for param, thing in zip(script.params, args):
-        if any(param in s.args for s in steps) or any(thing in s.args for s in steps):
+        if any(param in (a, (tied(a) or ("", ""))[0]) for s in steps for a in s.args) or any(thing in s.args for s in steps):
             continue
         wanted = kind(thing)
         found = {a for s in steps for a in s.args if wanted is not None and not a.startswith("?") and kind(a) == wanted}

@@ -23,11 +23,16 @@ def untie(calls: list[Call], facts: frozenset[Fact], homes: Mapping[str, str],
           relations: Mapping[str, Mapping[str, str]] | None = None) -> list[Call]:
     """Each tied place ("fries.home", "fries.place", "lounge.doorway", "beta_desk.other") as the place it is in
     this world: where the thing belongs, or where it lies when the script begins (where it belongs while it is in
-    hand), or how the world relates a place to it (its room's doorway, the other place of its kind)."""
+    hand), or how the world relates a place to it (its room's doorway, the other place of its kind); a tied thing
+    ("beta_desk.on.red_block") as the one lying on that place when the script begins."""
     on = {f[1]: f[2] for f in facts if f[0] == "on" and len(f) == 3}
     others: set[str] = set()
 
     def place(arg: str) -> str:
+        if ".on." in arg:
+            return _lying_on(*arg.split(".on.", 1), on)
+        if ".in." in arg:
+            return _standing_in(*arg.split(".in.", 1), relations or {})
         thing, dot, kind = arg.rpartition(".")
         if not dot or not thing:
             return arg
@@ -44,6 +49,27 @@ def untie(calls: list[Call], facts: frozenset[Fact], homes: Mapping[str, str],
         return found
 
     return _taken_from_there([Call(c.name, tuple(place(a) for a in c.args)) for c in calls], others, on)
+
+
+def _standing_in(room: str, taught: str, relations: Mapping[str, Mapping[str, str]]) -> str:
+    """The place in `room` of the kind of the lesson's own (`taught`): that one if it stands there, else the
+    one of its kind there, else the room itself (the office has no table: into the office)."""
+    rooms, kinds = relations.get("room", {}), relations.get("kind", {})
+    there = sorted(p for p, r in rooms.items() if r == room and kinds.get(p) == kinds.get(taught))
+    return taught if taught in there else there[0] if len(there) == 1 else room
+
+
+def _lying_on(place: str, taught: str, on: Mapping[str, str]) -> str:
+    """The thing lying on `place` now: the lesson's own (`taught`) if it lies there, else the one thing there;
+    ExpandError saying so when none does, or several and which one is not said."""
+    there = sorted(t for t, p in on.items() if p == place)
+    if taught in there:
+        return taught
+    if len(there) != 1:
+        said = place.replace("_", " ")
+        raise ExpandError(f"nothing lies on the {said}" if not there else
+                          f"there are {len(there)} things on the {said}: say which one")
+    return there[0]
 
 
 def _taken_from_there(calls: list[Call], places: set[str], on: Mapping[str, str]) -> list[Call]:

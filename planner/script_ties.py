@@ -6,24 +6,28 @@ from typing import Callable, Mapping, Sequence
 
 from nlu.lexicon import Entity
 from nlu.semantics import Arg
-from planner.scripts import Call, Script, tie, tied
+from planner.scripts import TIES, Call, Script, tie, tied
 
 
 def tie_places(script: Script, values: tuple[str, ...], place: Callable[[str], str | None],
-               homes: Mapping[str, str], relations: Mapping[str, Mapping[str, str]] | None = None) -> Script:
+               homes: Mapping[str, str], relations: Mapping[str, Mapping[str, str]] | None = None,
+               lying: Callable[[str], tuple[str, ...]] = lambda place: ()) -> Script:
     """`script` with each constant place that was a parameter's thing's own replaced by that tie: where the
     thing lay when teaching began (?x_place: "swap the red box and the green box" puts each where the other
     lay), else where it belongs (?x_home: "put it back in the soda bin"), else how the world relates a place to it
     (`relations`: ?x_doorway, the doorway of the room it is or stands in, "check on the kitchen" through the
     kitchen doorway; ?x_other, the other place of its kind, "prep the Beta desk" from the Alpha desk). `values`:
-    what each parameter was in the lesson. A place the phrase names is a parameter already, and stays one."""
+    what each parameter was in the lesson. A place the phrase names is a parameter already, and stays one; the
+    one thing that lay on it when teaching began (`lying`: what did) is what lies on it (?x_on)."""
     ties: dict[str, str] = {}
     for var, thing in zip(script.params, values):
-        ways = (*((kind, table.get(thing)) for kind, table in (relations or {}).items()),
+        ways = (*((kind, table.get(thing)) for kind, table in (relations or {}).items() if kind in TIES),
                 ("home", homes.get(thing)), ("place", place(thing)))
         for kind, own in ways:  # the later wins: a lesson's place first
             if own and own not in values and (kind != "other" or own in _brought_from(script.steps, var)):
                 ties[own] = tie(var, kind)
+    ties.update(_lying_on(script, values, lying, ties))
+    ties.update(_standing_in(script, values, (relations or {}).get("room", {}), ties))
     if not ties:
         return script
     steps = script.steps
@@ -33,6 +37,29 @@ def tie_places(script: Script, values: tuple[str, ...], place: Callable[[str], s
             and not any((tied(ties.get(a, "")) or ("", ""))[1] == "other" for a in s.args)}
     return Script(script.name, script.params, tuple(
         s if i in kept else Call(s.name, tuple(ties.get(a, a) for a in s.args)) for i, s in enumerate(steps)))
+
+
+def _lying_on(script: Script, values: tuple[str, ...], lying: Callable[[str], tuple[str, ...]],
+              taken: Mapping[str, str]) -> dict[str, str]:
+    """The thing of the steps that lay alone, when teaching began, on a place the lesson's name said, tied to
+    that place (?y_on): "tidy the Alpha desk" took the red block because it was the block on the Alpha desk.
+    Where several lay on it, which one the steps took is not told by that relation, and none is tied."""
+    out: dict[str, str] = {}
+    things = {a for s in script.steps for a in s.args if not a.startswith("?")}
+    for var, value in zip(script.params, values):
+        there = lying(value) if value else ()
+        if len(there) == 1 and there[0] in things and there[0] not in values and there[0] not in taken:
+            out[there[0]] = tie(var, "on", there[0])
+    return out
+
+
+def _standing_in(script: Script, values: tuple[str, ...], rooms: Mapping[str, str],
+                 taken: Mapping[str, str]) -> dict[str, str]:
+    """Each place of the steps standing in a room the lesson's name said, tied to that room (?y_in_P): "check
+    the kitchen" went to the kitchen table, the table of whatever room it is used with."""
+    places = {a for s in script.steps for a in s.args if not a.startswith("?")}
+    return {p: tie(var, "in", p) for var, value in zip(script.params, values) for p in sorted(places)
+            if value and rooms.get(p) == value and p not in values and p not in taken}
 
 
 def _brought_from(steps: tuple[Call, ...], var: str) -> set[str]:
@@ -55,9 +82,18 @@ def _brought_from(steps: tuple[Call, ...], var: str) -> set[str]:
 
 
 def tie_words(arg: str) -> str | None:
-    """A tied place said back: "its home", "its place", "the other one"; None for any other argument."""
+    """A tied argument said back: "its home", "its place", "the other one", "what lies on it"; None for any
+    other argument."""
     found = tied(arg)
-    return None if found is None else "the other one" if found[1] == "other" else f"its {found[1]}"
+    if found is None:
+        return None
+    return {"other": "the other one", "on": "what lies on it", "in": f"the {_kind_word(arg)} in it"}.get(
+        found[1], f"its {found[1]}")
+
+
+def _kind_word(arg: str) -> str:
+    """The lesson's own place of a tie "in" said by its last word: ?x_in_kitchen_table -> "table"."""
+    return arg.rpartition("_")[2]
 
 
 def of_its_kind(args: Sequence[Arg], symbols: tuple[str | None, ...], calls: Sequence[Call],

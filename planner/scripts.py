@@ -52,24 +52,40 @@ class Call:
 # puts them in the fries bin. Bound, it is "fries.home", which the planner reads off the world it plans in.
 # ?x_doorway is the doorway of the room ?x is (or stands in): "check on the kitchen" went through the kitchen's;
 # ?x_other the other place of ?x's kind, where the kind has two ("prep the Beta desk" took from the Alpha desk).
+# ?x_on_T is a thing, not a place: the one lying on the place ?x when the script is used, T the lesson's ("tidy
+# the Alpha desk" moved the red block on it; "tidy the Beta desk" moves the block on that desk). Bound, it is
+# "beta_desk.on.red_block": the lesson's thing is the one taken where it lies there among others.
+# ?x_in_T is the place of T's kind in the room ?x, T the lesson's ("check the kitchen" went to the kitchen table;
+# "check the office", which has no table, goes into the office). Bound, "office.in.kitchen_table".
 TIES = ("place", "home", "doorway", "other")
+NAMED = ("on", "in")  # the ties that name the lesson's own thing after the parameter
 
 
-def tie(var: str, kind: str) -> str:
-    return f"{var}_{kind}"
+def tie(var: str, kind: str, thing: str = "") -> str:
+    return f"{var}_{kind}_{thing}" if kind in NAMED else f"{var}_{kind}"
 
 
 def tied(arg: str) -> tuple[str, str] | None:
-    """The parameter and the kind of place a tied variable names ("?x_home" -> ("?x", "home")), or None."""
+    """The parameter and the kind of place a tied variable names ("?x_home" -> ("?x", "home"), "?x_on_red_block"
+    -> ("?x", "on")), or None."""
+    if not arg.startswith("?"):
+        return None
+    named = next((k for k in NAMED if f"_{k}_" in arg), None)
+    if named is not None:
+        return arg.partition(f"_{named}_")[0], named
     base, _, kind = arg.rpartition("_")
-    return (base, kind) if arg.startswith("?") and kind in TIES and base else None
+    return (base, kind) if kind in TIES and base else None
 
 
 def _bound(arg: str, binding: dict[str, str]) -> str:
     if arg in binding:
         return binding[arg]
     ref = tied(arg)
-    return f"{binding[ref[0]]}.{ref[1]}" if ref is not None and ref[0] in binding else arg
+    if ref is None or ref[0] not in binding:
+        return arg
+    if ref[1] in NAMED:
+        return f"{binding[ref[0]]}.{ref[1]}.{arg.partition(f'_{ref[1]}_')[2]}"
+    return f"{binding[ref[0]]}.{ref[1]}"
 
 
 @dataclass(frozen=True)

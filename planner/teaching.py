@@ -57,6 +57,10 @@ class Lesson:
         """The place `thing` was on when teaching began."""
         return next((place for name, place in self.where if name == thing), None)
 
+    def lying(self, place: str) -> tuple[str, ...]:
+        """The things that were on `place` when teaching began."""
+        return tuple(name for name, at in self.where if at == place)
+
     def words(self) -> tuple[str, ...]:
         """The words the lesson is called by: an ending that says only them names it ("the paper round")."""
         named = self.named.verb.split() + [w for a in self.named.args for w in a.ref.words.split()] if self.named else []
@@ -287,7 +291,7 @@ def _script_of(lesson: Lesson, ins: Instruction, known: Known) -> Taught:
     calls = _with_moves([c for st in steps for c in _step_calls(st)], lesson.place)
     symbols = of_its_kind(ins.args, symbols, calls, known.lexicon.entities)
     script = tie_places(generalise(Call(ins.action, tuple(x or "" for x in symbols)), calls),
-                        tuple(x or "" for x in symbols), lesson.place, known.homes, known.relations)
+                        tuple(x or "" for x in symbols), lesson.place, known.homes, known.relations, lesson.lying)
     if any(a == "" for c in script.steps for a in c.args):
         return Taught(f"I cannot learn that: a step says \"something\", and \"{lesson.phrase}\" names nothing it could be.")
     wrong = _cannot_run(script, lesson.phrase, known)

@@ -99,6 +99,15 @@ def others(spec: WorldSpec) -> dict[str, str]:
     return {a: b for pair in kinds.values() if len(pair) == 2 for a, b in (pair, pair[::-1])}
 
 
+def rooms(spec: WorldSpec) -> dict[str, str]:
+    """Each place standing in a room (not its doorway), to that room: the kitchen table is in the kitchen."""
+    return {p.name: room.name for room in spec.places if room.area is not None for p in spec.places
+            if p.area is None and p.kind != "doorway" and room.around(p.x, p.y)}
+
+
 def relations(spec: WorldSpec) -> MappingProxyType:
-    """How the world's places relate to a thing, one table per relation (a taught script's ties read them)."""
-    return MappingProxyType({"doorway": MappingProxyType(doorways(spec)), "other": MappingProxyType(others(spec))})
+    """How the world's places relate to a thing, one table per relation (a taught script's ties read them):
+    a place's doorway and other, and (read, not tied) the room a place stands in and the kind of each place."""
+    return MappingProxyType({"doorway": MappingProxyType(doorways(spec)), "other": MappingProxyType(others(spec)),
+                             "room": MappingProxyType(rooms(spec)),
+                             "kind": MappingProxyType({p.name: p.kind for p in spec.places})})
