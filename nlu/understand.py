@@ -25,6 +25,7 @@ from nlu.lexicon import SKIPPED_KINDS, Entity, Lexicon, Token
 from nlu.parser import parse
 from nlu.reference import resolve
 from nlu.repair import MAX_WORDS, repair
+from nlu.open_slots import wait_for_answer
 from nlu.semantics import (
     Again, Arg, AskLessons, Cancel, Cannot, DefineMeal, EditLesson, EditScript, Forget, Fragment, Halt, Instruct,
     Instruction, Negate, Problem, Question, Reading, Resume, Sequence, Social, Stop, SwapFoods, TaskUtterance, Teach, TeachEnd,
@@ -68,6 +69,8 @@ def _understand(text: str, lexicon: Lexicon, ctx: Context) -> Reading:
     read = with_use_changes(lambda trial, words: _read(trial, words, lexicon, ctx), lexicon, ctx)  # "..., but use X"
     if reading.problem is None:
         read(reading, kept)
+    else:  # "Where should I put it?" about a place the world has not: the answer fills it
+        wait_for_answer(reading, tokens, lexicon, read)
     if may_read_without(reading, tokens):  # "use the milk this time": read without what fills no slot
         read_without(reading, tokens, read)
     # in a lesson, a taught phrase's word may say the lesson's own name ("hide by the cabinet instead")

@@ -6,6 +6,7 @@ from functools import cache
 from typing import Mapping
 
 from nlu.taught import VARIANT
+from planner.motion_steps import wrong_motion_step
 from planner.script_ties import tie_words
 from planner.library import GOAL_PHRASES, GOALS, PRIMITIVES, VARIANTS
 from planner.scripts import Call, Script, builtin_scripts
@@ -88,6 +89,9 @@ def _why_unusable(script: Script, known: Mapping[str, Script], bad: Mapping[str,
             return f"its step {step} is nothing I know how to do"
         if arities is not None and len(step.args) not in arities:
             return f"its step {step} needs {_things(min(arities))}, not {len(step.args)}"
+        wrong = wrong_motion_step(step) if step.name not in known or step.name in MOTION_PRIMITIVES else None
+        if wrong is not None:  # "turn(right,180)" from an older version: this one keeps turn(-180)
+            return wrong
     return None
 
 

@@ -29,6 +29,8 @@ def untie(calls: list[Call], facts: frozenset[Fact], homes: Mapping[str, str],
     others: set[str] = set()
 
     def place(arg: str) -> str:
+        if arg.lstrip("-").replace(".", "", 1).isdigit():
+            return arg  # a motion's amount (drive(1.5)), no tie
         if ".on." in arg:
             return _lying_on(*arg.split(".on.", 1), on)
         if ".in." in arg:

@@ -48,7 +48,9 @@ def _lying_on(script: Script, values: tuple[str, ...], lying: Callable[[str], tu
     things = {a for s in script.steps for a in s.args if not a.startswith("?")}
     for var, value in zip(script.params, values):
         there = lying(value) if value else ()
-        if len(there) == 1 and there[0] in things and there[0] not in values and there[0] not in taken:
+        # a thing the steps put on that place is brought there ("gather the blocks on the Beta desk"), not taken off
+        brought = {s.args[0] for s in script.steps if s.name == "placeObject" and s.args[1:2] == (var,)}
+        if len(there) == 1 and there[0] in things - brought and there[0] not in values and there[0] not in taken:
             out[there[0]] = tie(var, "on", there[0])
     return out
 

@@ -12,7 +12,8 @@ from importlib import resources
 # a second, where lark's parser took half a minute.
 _WS = r"[ \t]*"
 _NAME = r"[A-Za-z_][A-Za-z0-9_]*"
-_ARG = rf"(?:\?[a-z_][a-z0-9_]*|{_NAME})"
+_NUMBER = r"-?[0-9]+(?:\.[0-9]+)?"  # a motion's amount: turn(-180), drive(1.5)
+_ARG = rf"(?:\?[a-z_][a-z0-9_]*|{_NAME}|{_NUMBER})"
 _ARGS = rf"{_WS}(?:{_ARG}{_WS}(?:,{_WS}{_ARG}{_WS})*)?"
 # groups: the name (None for a blank line or a comment), the arguments as written, ':' for a head
 _LINE = re.compile(rf"{_WS}(?:({_NAME}){_WS}\(({_ARGS})\){_WS}(:?){_WS})?(?:#.*)?\r?")

@@ -67,3 +67,11 @@ def test_a_place_in_the_room_named_is_that_room_s_place_of_its_kind_else_the_roo
                              "Go to the kitchen.", "Air out the office.")
     assert replies[-1] == "OK."
     assert ("at", "robot", "office") in session.facts()
+
+
+def test_a_thing_the_steps_bring_to_the_place_named_is_no_thing_lying_on_it():
+    session, replies = _talk("office", "Here's how you stack up the Beta desk: put the red block on the Beta desk, "
+                             "then put the blue block on the Beta desk.", "Done.",
+                             "Put the red block on the Beta desk.", "Stack up the Alpha desk.")
+    assert replies[-1] == "OK."
+    assert ("on", "blue_block", "alpha_desk") in session.facts()
