@@ -76,6 +76,8 @@ def _sentence_aside(sentence: str, words: list[Word], lexicon: Lexicon, ctx: Con
     said = _opened(words)
     if len(said) < 2 or read_lesson(sentence, lexicon, ctx) is not None or lesson_edit(sentence) is not None:
         return False
+    if role_named(said, lexicon):  # "White table is the home."
+        return True
     lead = _lead(said, 0)
     telling = said[0].text in A.TELLING_SUBJECTS or _statement(said)
     if lead is None and not telling:
@@ -97,6 +99,9 @@ def _clause_asides(text: str, start: int, end: int, first: int, lexicon: Lexicon
         for i in range(len(words)):
             if words[i].start == first:
                 continue  # the sentence's first word opens the step itself ("When I say ...", "So you ...")
+            if words[i].text in _POINTING and role_named(words[i:], lexicon):  # "... on the white table thats its bed"
+                found.append((words[i - 1].end, words[-1].end, words[i].start))
+                break
             stop = _inline_aside(words, i, lexicon)
             if stop is not None:
                 found.append((words[i - 1].end if i else a, stop, words[i].start))
@@ -109,6 +114,8 @@ def _part_aside(words: list[Word], lexicon: Lexicon) -> bool:
     said = _opened(words)
     if not said:
         return False
+    if role_named(said, lexicon):  # "..., that's its bed"
+        return True
     lead = _lead(said, 0)
     if lead is not None and lead in A.REASON_LEADS:
         if lead in A.NEED_SUBJECT and not _subject_at(said, len(lead.split(" ")), words):
@@ -138,6 +145,35 @@ def _inline_aside(words: list[Word], i: int, lexicon: Lexicon) -> int | None:
     if stop < len(words) and words[stop].text == "then" and words[stop - 1].text == "and":
         stop -= 1
     return words[stop - 1].end if _adds_no_step(words[i:stop], lexicon, names_allowed=True) else None
+
+
+# What says a thing just named is something to the person: "that's its bed", "this is the home".
+_POINTING = frozenset({"that's", "thats", "that", "this", "it's", "its", "it"})
+_NAMING = ("that's", "thats", "that is", "this is", "it's", "it is", "is", "are")
+_ROLE_DETERMINERS = frozenset({"the", "its", "his", "her", "their", "our", "my", "your", "a", "an"})
+
+
+def role_named(words: list[Word], lexicon: Lexicon) -> bool:
+    """'White table is the home.', 'thats its bed', 'this is the kitty's house': what a thing of the step is to
+    the person, in words the world has not ("home", "bed"), naming none of its things: a remark, no step. Its
+    subject is a pointing word or a thing of the world said with no verb."""
+    texts = [w.text for w in words]
+    for naming in _NAMING:
+        parts = naming.split(" ")
+        k = next((i for i in range(len(texts)) if texts[i:i + len(parts)] == parts), None)
+        if k is None:
+            continue
+        subject, rest = texts[:k], texts[k + len(parts):]
+        if not rest or rest[0] not in _ROLE_DETERMINERS or len(rest) < 2 or len(rest) > 4:
+            return False
+        if any(t in A.CORRECTING for t in texts):
+            return False
+        said = lexicon.tag(" ".join(rest[1:]))
+        if not all(t.kind == "UNKNOWN" for t in said):
+            return False
+        told = lexicon.tag(" ".join(subject)) if subject else []
+        return all(t.kind in (*_THING_KINDS, "DET") for t in told) and (bool(subject) or naming != "is")
+    return False
 
 
 def _opened(words: list[Word]) -> list[Word]:
