@@ -150,13 +150,15 @@ def _inline_aside(words: list[Word], i: int, lexicon: Lexicon) -> int | None:
 # What says a thing just named is something to the person: "that's its bed", "this is the home".
 _POINTING = frozenset({"that's", "thats", "that", "this", "it's", "its", "it"})
 _NAMING = ("that's", "thats", "that is", "this is", "it's", "it is", "is", "are")
-_ROLE_DETERMINERS = frozenset({"the", "its", "his", "her", "their", "our", "my", "your", "a", "an"})
+# "its bed", "his dinner"; "the home" only of a thing named ("White table is the home"): "this is a bunny hop",
+# "that's the bunny hop" name a lesson
+_ROLE_DETERMINERS = frozenset({"its", "his", "her", "their", "our", "my", "your"})
 
 
 def role_named(words: list[Word], lexicon: Lexicon) -> bool:
     """'White table is the home.', 'thats its bed', 'this is the kitty's house': what a thing of the step is to
     the person, in words the world has not ("home", "bed"), naming none of its things: a remark, no step. Its
-    subject is a pointing word or a thing of the world said with no verb."""
+    subject is a pointing word or a thing of the world said with no verb; "this is a bunny hop" names a lesson."""
     texts = [w.text for w in words]
     for naming in _NAMING:
         parts = naming.split(" ")
@@ -164,7 +166,7 @@ def role_named(words: list[Word], lexicon: Lexicon) -> bool:
         if k is None:
             continue
         subject, rest = texts[:k], texts[k + len(parts):]
-        if not rest or rest[0] not in _ROLE_DETERMINERS or len(rest) < 2 or len(rest) > 4:
+        if len(rest) < 2 or len(rest) > 4 or rest[0] not in _ROLE_DETERMINERS and not (rest[0] == "the" and subject):
             return False
         if any(t in A.CORRECTING for t in texts):
             return False

@@ -42,3 +42,10 @@ def test_after_a_comma_in_the_kitchen():
 def test_a_role_that_names_a_thing_of_the_world_is_no_remark():
     _, replies = _talk("office", "Put the red block on the Beta desk, that's the blue block.")
     assert replies[-1] != "OK."
+
+
+def test_this_is_a_name_still_names_the_lesson():
+    session, replies = _talk("map", "watch!! this is a bunny hop", "go 2 squares up", "thats a bunny hop!!",
+                             "Do a bunny hop.")
+    assert not any("skipped" in r for r in replies)
+    assert replies[-1] == "OK."
