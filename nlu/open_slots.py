@@ -7,16 +7,18 @@ from dataclasses import replace
 from typing import Callable
 
 from nlu import talk
+from nlu.context import Context
 from nlu.lexicon import SKIPPED_KINDS, Lexicon, Token
 from nlu.semantics import Reading
 
 Read = Callable[[Reading, list[Token]], None]
 
 
-def wait_for_answer(reading: Reading, tokens: list[Token], lexicon: Lexicon, read: Read) -> None:
+def wait_for_answer(reading: Reading, tokens: list[Token], lexicon: Lexicon, ctx: Context, read: Read) -> None:
     """`reading`'s question about an unknown phrase made one its answer fills: the instruction with that slot
-    open, and the candidates every thing of its kind. Left as it is when the line reads no other way."""
-    if reading.problem is None or not reading.problem.reply.endswith("?") or reading.problem.pending:
+    open, and the candidates every thing of its kind. Left as it is when the line reads no other way, and in a
+    lesson, whose steps are kept as said (the step is said again whole)."""
+    if ctx.lesson_steps or reading.problem is None or not reading.problem.reply.endswith("?") or reading.problem.pending:
         return
     unknown = [i for i, t in enumerate(tokens) if t.kind == "UNKNOWN" and talk.in_slot(tokens, i)]
     if not unknown:

@@ -70,7 +70,7 @@ def _understand(text: str, lexicon: Lexicon, ctx: Context) -> Reading:
     if reading.problem is None:
         read(reading, kept)
     else:  # "Where should I put it?" about a place the world has not: the answer fills it
-        wait_for_answer(reading, tokens, lexicon, read)
+        wait_for_answer(reading, tokens, lexicon, ctx, read)
     if may_read_without(reading, tokens):  # "use the milk this time": read without what fills no slot
         read_without(reading, tokens, read)
     # in a lesson, a taught phrase's word may say the lesson's own name ("hide by the cabinet instead")
