@@ -40,7 +40,7 @@ def _kinds(lexicon: Lexicon) -> frozenset[str]:
 def _candidates(kind: str, scene: Scene, lexicon: Lexicon) -> list[_Place]:
     """The places of the kind said, each where it is met: a room by its doorway, the rest where they stand."""
     spots = {s.name: (s.x, s.y) for s in scene.spots}
-    rooms = scene.at.relations.get("room", {})
+    rooms = scene.at.relations.get("way_out", {})
     if kind in ROOM_NOUNS:
         return [_Place(r, *spots[d]) for r, d in rooms.items() if d in spots]
     kinds = ("doorway", "door") if kind in DOOR_WORDS and kind != "doorway" else \

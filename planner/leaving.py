@@ -21,7 +21,7 @@ def _words(text: str) -> str:
 def said_as_going(text: str, scene: Scene, talk: Conversation) -> str | None:
     """The going `text` asks for, said plainly ("go through the kitchen doorway."), or None when it asks none."""
     said = _words(text)
-    ways = scene.at.relations.get("room", {})  # each room with one doorway, to it
+    ways = scene.at.relations.get("way_out", {})  # each room with one doorway, to it
     rooms = {scene.labels.get(symbol, symbol).removeprefix("the "): symbol for symbol in ways}
     for frame in sorted(LEAVE_FRAMES, key=len, reverse=True):
         if said == frame or said.startswith(frame + " "):
@@ -55,7 +55,7 @@ def no_one_way_out(text: str, scene: Scene, doorways: list[str]) -> Reply | None
         return None
     if here is None:
         return Reply("I am not in a room, so there is none to leave.")
-    if here in scene.at.relations.get("room", {}):
+    if here in scene.at.relations.get("way_out", {}):
         return None  # one way out: said_as_going takes it
     spots = {s.name: (s.x, s.y) for s in scene.spots}
     ways = sorted((d for d in doorways if d in spots), key=lambda d: (spots[d][0] - scene.robot[0]) ** 2

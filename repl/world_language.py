@@ -110,9 +110,19 @@ def others(spec: WorldSpec) -> dict[str, str]:
     return {a: b for pair in kinds.values() if len(pair) == 2 for a, b in (pair, pair[::-1])}
 
 
+def rooms(spec: WorldSpec) -> dict[str, str]:
+    """Each place standing in a room (not its doorway), to that room: the kitchen table is in the kitchen."""
+    return {p.name: room.name for room in spec.places if room.area is not None for p in spec.places
+            if p.area is None and p.kind != "doorway" and room.around(p.x, p.y)}
+
+
 def relations(spec: WorldSpec) -> MappingProxyType:
-    """How the world's places relate to a thing, one table per relation (a taught script's ties read them)."""
+    """How the world's places relate to a thing, one table per relation (a taught script's ties read them):
+    a place's doorway and other; (read, not tied) the room a place stands in, the kind of each place, and each
+    room with one doorway to that doorway, its way out ("leave the room")."""
     ways = doorways(spec)
-    rooms = {p.name: ways[p.name] for p in spec.places if p.area is not None and p.name in ways}  # "leave the room"
     return MappingProxyType({"doorway": MappingProxyType(ways), "other": MappingProxyType(others(spec)),
-                             "room": MappingProxyType(rooms)})
+                             "room": MappingProxyType(rooms(spec)),
+                             "kind": MappingProxyType({p.name: p.kind for p in spec.places}),
+                             "way_out": MappingProxyType({p.name: ways[p.name] for p in spec.places
+                                                          if p.area is not None and p.name in ways})})
