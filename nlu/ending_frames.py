@@ -87,3 +87,9 @@ def before_how(rest: list[str]) -> list[str]:
         bare = bare[1:]
     bare = bare[_phrase_at(bare, 0, HOW_POINTERS):]
     return bare if how_frame(bare) else rest
+
+
+def modal_at(words: list[str], i: int) -> int:
+    """How many words at words[i:] say how they do it ("would", "usually", "like to"), when a name follows."""
+    n = _phrase_at(words, i, MODALS)
+    return n if i + n < len(words) and words[i + n] != "," else 0

@@ -8,7 +8,7 @@ from dataclasses import replace
 from nlu import frame_words as F
 from nlu import words as W
 from nlu.context import Context
-from nlu.ending_frames import before_how, how_frame, named_end
+from nlu.ending_frames import SUBJECTS, before_how, how_frame, modal_at, named_end
 from nlu.lesson_frames import (
     aside_tail, as_typed, comma_parts, ending_alone, ending_parts, is_done, is_tail, lesson_aside, opening_after_lead,
     steps_to_come, without_pointer,
@@ -76,6 +76,8 @@ def read_lesson(text: str, lexicon: Lexicon, ctx: Context) -> Utterance | None:
         kind = _OPENING_KINDS[" ".join(words[:n])]
         if words[n - 1] == "how":  # "let me show you how we'd store ...": who does it is no part of the name
             n += max(0, how_frame(["how", *words[n:]]) - 1)
+        elif words[n - 1] in SUBJECTS:  # "watch how I would store ...": nor how they do it
+            n += modal_at(words, n)
         return _opening(kind, words[n:], lexicon, ctx)
     n = _prefix(words, W.LESSON_SAY)
     if n:

@@ -23,6 +23,16 @@ USE_LEADS = tuple(sorted((
 _MARKS = (",",)
 
 
+def says_taught(text: str, lexicon: Lexicon) -> bool:
+    """Whether `text` says a taught verb's words ("Twirl."): what was taught beats an everyday form of the same
+    words ("twirl" as a spin), as a taught verb beats a built-in reading."""
+    words = [w for w in lesson_words(text) if w not in _MARKS]
+    for phrase in (p.split() for p in lexicon.taught):
+        if any(words[i: i + len(phrase)] == phrase for i in range(len(words))):
+            return True
+    return False
+
+
 def taught_use(text: str, lexicon: Lexicon) -> str:
     """`text` as a plain request for a taught verb when it asks for one in a frame; else `text` as it is."""
     phrases = [p.split() for p in lexicon.taught]

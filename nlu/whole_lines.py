@@ -18,7 +18,7 @@ from nlu.motion_forms import MORE, plain_motion
 from nlu.questions import read_question
 from nlu.semantics import Problem, Question, Reading, Teach, TeachEnd
 from nlu.skipping import ending_steps_known, ending_without
-from nlu.use_frames import taught_use
+from nlu.use_frames import says_taught, taught_use
 from nlu.use_changes import again_changed
 
 
@@ -34,8 +34,9 @@ def whole_line(text: str, lexicon: Lexicon, ctx: Context, reading: Reading) -> s
     if picks_by_order(text):
         reading.problem = Problem("I did not offer a choice: which one do you mean? Say its name.")
         return None
-    text = plain_going(text, lexicon.motion) or text  # "pop over to the lounge", "stop there a moment"
-    motion = plain_motion(text, lexicon.motion, ctx)  # "the other way", "sorry, metres", "a bit more"
+    taught = says_taught(text, lexicon)  # "Twirl." once taught: the lesson, not a spin
+    text = (None if taught else plain_going(text, lexicon.motion)) or text  # "pop over to the lounge"
+    motion = None if taught else plain_motion(text, lexicon.motion, ctx)  # "the other way", "sorry, metres"
     if motion is not None:
         text = motion[0]
         reading.notes += [f"said as '{text}'", *((MORE,) if motion[1] else ())]

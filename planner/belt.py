@@ -11,6 +11,7 @@ from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 
 from planner.strips import Fact, GroundAction
+from sim2d.catalog import SMALL_NUMBER_WORDS
 
 ROBOT = "robot"
 
@@ -101,11 +102,8 @@ def listed_names(items: list[str]) -> str:
     return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
 
 
-_WORDS = ("none", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten")
-
-
 def _count(n: int) -> str:
-    return _WORDS[n] if 0 <= n < len(_WORDS) else str(n)
+    return "none" if n == 0 else SMALL_NUMBER_WORDS.get(n, str(n))
 
 
 def _places(n: int) -> str:

@@ -66,9 +66,10 @@ def examples(scene: Scene, entities: Sequence[Entity]) -> Examples:
 
 def _going(scene: Scene, places: list[Entity]) -> list[tuple[Example, str | None]]:
     """Going somewhere: into a room where the world has rooms (a place entered by its doorway, driven into)."""
-    doorways = scene.at.relations.get("doorway", {})
-    open_ground = {s.name for s in scene.spots if not s.solid}
-    rooms = [p for p in places if p.symbol in doorways and p.symbol in open_ground]
+    relations = scene.at.relations
+    entered = {*relations.get("way_out", {}), *relations.get("room", {}).values()}  # places with an area
+    here = {f[2] for f in scene.at.facts if f[:2] == ("in", "robot")}  # "Go to the hallway." from the hallway: no
+    rooms = [p for p in places if p.symbol in entered and p.symbol not in here]
     if rooms:
         return [(Example("go into a room", f"Go to {rooms[0].label}."),
                  f"Actually, {rooms[1].label}." if len(rooms) > 1 else None)]

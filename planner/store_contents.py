@@ -11,7 +11,7 @@ from functools import cache
 from pathlib import Path
 
 from planner.scripts import Script, ScriptError, parse_scripts
-from sim2d.catalog import MOTION_PRIMITIVES
+from sim2d.catalog import BELT_PRIMITIVES, MOTION_PRIMITIVES
 from sim2d.files import Refused, TooBig, read_bytes
 
 VERSION = 1
@@ -197,7 +197,7 @@ def _primitive_names() -> frozenset[str]:
     (the catalog's; tests/structure/test_catalog.py checks they are the simulator's primitives)."""
     from planner.library import PRIMITIVES, VARIANTS
 
-    return frozenset(PRIMITIVES) | frozenset(VARIANTS) | frozenset(MOTION_PRIMITIVES)
+    return frozenset(PRIMITIVES) | frozenset(VARIANTS) | frozenset(MOTION_PRIMITIVES) | frozenset(BELT_PRIMITIVES)
 
 
 def _show(value: object) -> str:

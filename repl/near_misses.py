@@ -8,6 +8,7 @@ import random
 
 from nlu.lexicon import Entity, Lexicon
 from repl.sentences import Sentences
+from sim2d.catalog import HEADINGS
 
 # Verbs and phrases a person tries that name no action of any world, with the words that go with them.
 UNDOABLE = (
@@ -38,7 +39,7 @@ class NearMisses:
     def __init__(self, sentences: Sentences, things: list[str], places: list[str], directions: list[str]) -> None:
         self.sentences = sentences
         self.things, self.places = things or ["the box"], places or ["the door"]
-        self.directions = directions or ["north"]
+        self.directions = directions or [HEADINGS[0].word]
 
     def sample(self, rnd: random.Random, kind: str | None = None) -> str:
         kind = kind or rnd.choice(self.KINDS)

@@ -123,6 +123,9 @@ RELATIVE_MOTIONS: tuple[str, ...] = tuple(m.action for m in MOTIONS if m.relativ
 GRID_MOVE = "move"
 # What the simulator carries out of the motions: a script step may name these (planner/store_contents.py).
 MOTION_PRIMITIVES: tuple[str, ...] = (*(m.action for m in MOTIONS if m.primitive), GRID_MOVE)
+# The belt's own step (the plate at the arm carried on, an empty one brought): built from the state by
+# planner/belt.py, carried out by sim2d/primitives/belt.py, never the name of a taught script.
+BELT_PRIMITIVES: tuple[str, ...] = ("nextPlate",)
 
 
 # Number words: the words numbers are made of, read by text2num (nlu/numbers.py), said by the speech grammar

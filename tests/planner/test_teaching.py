@@ -148,7 +148,7 @@ def test_teaching_while_doing_learns_neither_the_wrong_step_nor_its_undo():
     finish(s)
     assert s.holds(("holding", "robot", "blue_block"))
     replies = s.say("Actually, grab the red block.")
-    assert replies[0] == "OK." and any("undo" in r for r in replies)
+    assert replies[0] == "OK." and any("undo" in r or "back" in r for r in replies)  # "First I'll put the blue block back."
     finish(s)
     assert s.holds(("holding", "robot", "red_block")) and s.holds(("on", "blue_block", "beta_desk"))
     assert s.say("That is how you retrieve the block from the Alpha desk.") == ["OK."]

@@ -148,5 +148,6 @@ def test_a_reference_after_steps_in_the_same_line_counts_from_where_they_leave_t
 
 def test_a_line_not_understood_for_its_other_words_names_no_doorway_taken() -> None:
     s, replies = run(["Go through the doorway on your left and frobnicate."])
-    assert replies[0] == ["I don't know the word 'frobnicate'."]
+    # not taken: named as not understood (the second reader may offer what it did read, and asks)
+    assert "frobnicate" in replies[0][0] and "OK." not in replies[0]
     assert room(s) == "hallway"

@@ -9,14 +9,13 @@ from repl.session import Session
 
 @pytest.mark.parametrize("world,line,offer", [
     ("kitchen", "the milk on the plate put", "Do you want me to put the milk on the plate?"),  # phrases first
+    # ("turn to face north" and "proceed forward" are read whole now, by the everyday motion forms of issue 25)
     ("kitchen", "put on the plate the milk please", "Do you want me to put the milk on the plate?"),  # engineer
     ("kitchen", "milk plate put", "Do you want me to put the milk on the plate?"),  # non-native, telegraphic
     ("kitchen", "the cereal grab", "Do you want me to pick up the cereal?"),  # teenager
     ("office", "to the beta desk go", "Do you want me to go to the Beta desk?"),
     ("office", "red block beta desk put", "Do you want me to put the red block on the Beta desk?"),
     ("tools", "the bolt with the wrench tighten", "Do you want me to tighten the grey bolt with the wrench?"),
-    ("building", "turn to face north", "Do you want me to face north?"),  # elderly
-    ("building", "proceed forward", "Do you want me to move forward 1 metre?"),
 ])
 def test_an_unreadable_line_is_offered_from_its_phrases(world: str, line: str, offer: str) -> None:
     s = Session(world)

@@ -296,4 +296,4 @@ def test_the_simulator_carries_out_exactly_the_primitives_the_planner_and_the_ca
     from planner.library import PRIMITIVES as PLANNED, VARIANTS
     from sim2d.primitives import PRIMITIVES as SIMULATED
 
-    assert set(SIMULATED) == (set(PLANNED) | set(VARIANTS) | set(C.MOTION_PRIMITIVES))
+    assert set(SIMULATED) == (set(PLANNED) | set(VARIANTS) | set(C.MOTION_PRIMITIVES) | set(C.BELT_PRIMITIVES))
