@@ -5,18 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from repl.session import Session
-
-
-def _after(world: str, lines: list[str], wait: float = 1.0) -> tuple[list[str], frozenset]:
-    s = Session(world)
-    replies: list[str] = []
-    for i, line in enumerate(lines):
-        if i:
-            s.advance(wait)
-        replies = s.say(line)
-    s.run_until_idle(120)
-    return replies, s.facts()
+from talking import said_meanwhile as _after
 
 
 BACK = ["no, sorry, the first one was correct after all", "hmm revert that", "Let's go back to what I asked for at first.",

@@ -2,18 +2,7 @@
 used afterwards of another ("plate the grapes"), while "the plate" stays the plate. Several worlds and personas."""
 from __future__ import annotations
 
-from repl.session import Session
-
-STEPS = 400
-
-
-def _talk(world: str, *lines: str) -> tuple[Session, list[str]]:
-    session = Session(world)
-    replies: list[str] = []
-    for line in lines:
-        replies += session.say(line)
-        session.run_until_idle(STEPS)
-    return session, replies
+from talking import talk as _talk
 
 
 def test_plate_taught_with_the_soda_plates_the_grapes():

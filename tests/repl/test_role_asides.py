@@ -3,18 +3,7 @@ its bed", "that's his dinner"): a remark, no step and no question about a 'home'
 after a comma or run on; several personas and worlds. Issue 23 item 2 (steps in people's words)."""
 from __future__ import annotations
 
-from repl.session import Session
-
-STEPS = 400
-
-
-def _talk(world: str, *lines: str) -> tuple[Session, list[str]]:
-    session = Session(world)
-    replies: list[str] = []
-    for line in lines:
-        replies += session.say(line)
-        session.run_until_idle(STEPS)
-    return session, replies
+from talking import talk as _talk
 
 
 def test_a_sentence_naming_the_place_s_role_is_no_step():

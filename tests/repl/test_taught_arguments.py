@@ -4,18 +4,7 @@ the name did not have stands for the constant of its kind in the steps; the part
 taught one when used of things. Other wordings and worlds than the development sets."""
 from __future__ import annotations
 
-from repl.session import Session
-
-STEPS = 400
-
-
-def _talk(world: str, *lines: str) -> tuple[Session, list[str]]:
-    session = Session(world)
-    replies: list[str] = []
-    for line in lines:
-        replies += session.say(line)
-        session.run_until_idle(STEPS)
-    return session, replies
+from talking import talk as _talk
 
 
 def test_a_thing_said_at_use_stands_for_the_thing_the_steps_pick_up():

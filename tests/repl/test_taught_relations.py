@@ -3,18 +3,7 @@ the lesson's name said is, at use, the thing lying on the place said then ("tidy
 block; "tidy the Beta desk" takes the block on the Beta desk). Other wordings and worlds than the sets."""
 from __future__ import annotations
 
-from repl.session import Session
-
-STEPS = 400
-
-
-def _talk(world: str, *lines: str) -> tuple[Session, list[str]]:
-    session = Session(world)
-    replies: list[str] = []
-    for line in lines:
-        replies += session.say(line)
-        session.run_until_idle(STEPS)
-    return session, replies
+from talking import talk as _talk
 
 
 def test_the_block_on_the_desk_said_at_use_is_the_one_moved():
