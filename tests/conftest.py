@@ -1,7 +1,7 @@
 """Test settings: how hard property tests try, and reproducible examples on CI.
 
-The default run (`python -m pytest`, as the README and .ci/run say) is sized to finish in under 3 minutes on a
-2-core machine: property tests draw fewer examples (each test's quick count is the first argument of
+The default run (`python -m pytest`, as the README and .ci/run say) runs on every core (pytest-xdist) and took
+6 min 30 s on a 2-core machine on 2026-12-21 (the aim, issue 29, is under 3 minutes): property tests draw fewer examples (each test's quick count is the first argument of
 `thorough.examples(quick, thorough)`), and the word-error-rate test decodes a fixed subset of the committed
 recordings (one voice per utterance, every set and world).
 
