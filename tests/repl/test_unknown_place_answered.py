@@ -2,18 +2,7 @@
 answered like any question the robot asks: the answer fills the slot and the instruction goes ahead."""
 from __future__ import annotations
 
-from repl.session import Session
-
-STEPS = 400
-
-
-def _talk(world: str, *lines: str) -> tuple[Session, list[str]]:
-    session = Session(world)
-    replies: list[str] = []
-    for line in lines:
-        replies += session.say(line)
-        session.run_until_idle(STEPS)
-    return session, replies
+from talking import talk as _talk
 
 
 def test_where_to_put_it_answered_by_a_desk():
