@@ -4,7 +4,8 @@ you X". A table of each part, and one reader of their order, instead of a list o
 from __future__ import annotations
 
 # Said before the frame: "and", "so", "okay so", "right, and"
-LEADS = ("and", "so", "now", "ok", "okay", "right", "well", "there", "see", "yep", "yes", "yeah", "alright", "then")
+LEADS = ("and", "so", "now", "ok", "okay", "right", "well", "there", "see", "yep", "yes", "yeah", "alright", "then",
+         "yo", "look")
 # What points at what was shown: "that's", "that is", "this was"; "that, my friend, is": an aside between
 POINTERS = ("that's", "thats", "this's", "that", "this")
 BE = ("is", "was", "'s")
@@ -56,8 +57,18 @@ def named_end(words: list[str]) -> int:
     if j is None:
         return 0
     j += _phrase_at(words, j, DEGREES)
-    n = how_frame(words[j:])
+    n = how_frame(words[j:]) or _called(words, j)
     return j + n if n else 0
+
+
+# The name said outright: "that's called red shuffle", "this is named red sweep", "that is what I call ..."
+CALLED = ("called", "named", "known as", "what i call", "what we call", "what you call", "what i'd call",
+          "what i would call", "what we'd call", "what we would call")
+
+
+def _called(words: list[str], j: int) -> int:
+    n = _phrase_at(words, j, CALLED)
+    return n if n and j + n < len(words) and words[j + n] != "," else 0
 
 
 def how_frame(words: list[str]) -> int:

@@ -106,7 +106,10 @@ _WATCH_AFTER = ("", "me", "this", "closely", "carefully", "me closely", "me care
                 "how it's done", "how i do it", "and see", "and learn", "me do this", "me do it", "this one")
 WATCH_OPENINGS = {
     **{f"{v} {a}".strip(): "watch" for v in _WATCH_VERBS for a in _WATCH_AFTER},
-    **{p: "watch" for p in ("look at this", "look at me", "see this", "check this out", "follow me", "copy me",
+    **{p: "watch" for p in ("let me show you something", "let me show you how it's done", "let me demonstrate",
+                            "i'll demonstrate", "let me show you how it is done", "i'll show you something",
+                            "yo watch this", "yo watch", "look watch me", "look at this", "look at me", "see this",
+                            "check this out", "follow me", "copy me",
                             "do as i do", "do what i do", "observe me", "observe closely", "observe carefully")},
     # "See how I'd stow a block": named as it opens, only when who does it follows (nlu/ending_frames.how_frame)
     **{p: "how" for p in ("see how", "look how", "observe how", "now see how", "just see how", "look at how",

@@ -74,3 +74,16 @@ def test_who_does_it_after_how_is_no_part_of_the_name(opening: str) -> None:
 def test_a_pointer_before_how_is_no_part_of_the_name(opening: str) -> None:
     s = taught("office", [opening, "Pick up the red block.", "Put it on the Beta desk.", "That's how you store a block."])
     assert "store" in s.scripts
+
+
+@pytest.mark.parametrize("lines", [
+    ["Yo watch this.", "Grab the red block off the Alpha desk and put it on the Beta desk.",
+     "That is called shifting the red block."],
+    ["Let me show you.", "You take red block from Alpha desk.", "You put it on Beta desk.", "This is called shift red."],
+    ["Let me demonstrate.", "Pick up the red block from the Alpha desk.", "Put it on the Beta desk.",
+     "That's what I call shifting the red block."],
+])
+def test_a_name_said_outright_ends_a_watch_lesson(lines: list[str]) -> None:
+    # written blind by a helper who never read the parser: "that's called X", "what I call X"
+    s = taught("office", lines)
+    assert "shift" in s.scripts
