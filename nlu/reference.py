@@ -154,11 +154,19 @@ def _none_fits(ref: Ref, want_head: str | None, sem_type: str, entities: list[En
     return Problem(f"I don't see {'another ' + described if ref.other else _article(described)}.")
 
 
+MOST_LISTED = 9  # the most things a "Which ... do you mean" question names one by one (the kitchen's nine bins)
+
+
 def _which(candidates: list[Entity], want_head: str | None) -> Problem:
     """Several fit a definite description: which one is meant, named by the kind they share."""
     kinds, types = {e.kind for e in candidates}, {e.sem_type for e in candidates}
     general = GENERAL_NOUNS.get(next(iter(types)), "one") if len(types) == 1 else "one"
     kind = want_head or (candidates[0].kind if len(kinds) == 1 else general)
     names = [e.label or e.symbol for e in candidates]
+    symbols = tuple(e.symbol for e in candidates)
+    if len(names) > MOST_LISTED or len(set(names)) < len(names):
+        # a list of a thousand, or of names that do not tell them apart ("the block, the block, ..."), helps no one
+        alike = " and their names do not tell them apart" if len(set(names)) < len(names) else ""
+        return Problem(f"Which {kind} do you mean? There are {len(names):,} of them{alike}.", candidates=symbols)
     listed = ", ".join(names[:-1]) + " or " + names[-1]
-    return Problem(f"Which {kind} do you mean: {listed}?", candidates=tuple(e.symbol for e in candidates))
+    return Problem(f"Which {kind} do you mean: {listed}?", candidates=symbols)

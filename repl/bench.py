@@ -17,7 +17,7 @@ from planner.domain import Domain
 from planner.library import schemas_for
 from planner.strips import Goal, plan
 from planner.tasking import goal_for
-from repl import bench_kitchen
+from repl import bench_kitchen, bench_scale
 from repl.replay import replay_file
 from repl.session import Session
 from sim2d import World, list_worlds
@@ -222,6 +222,7 @@ def run(transcripts: Path | None = None) -> list[tuple[str, str]]:
     rows.append((f"kitchen meal plan ({len(found or [])} steps, {used} of {kitchen.goals.domain.size} ground actions)",
                  f"{(time.perf_counter() - start) * 1000:.1f} ms"))
     rows += _scale_rows()
+    rows += bench_scale.big_world_rows()  # a generated building of 1,000 places and 1,000 objects
     rows += bench_kitchen.rows()  # the capacity-bound kitchen, ours against FD on the same PDDL
     building = Session("building")
     said = ["Turn right forty five degrees.", "Move forward ten feet.", "No, north west.", "Go ten feet east."]
@@ -247,6 +248,7 @@ def run(transcripts: Path | None = None) -> list[tuple[str, str]]:
             n, p50, p99, worst = latency
             rows.append((f"reply to an utterance of the paper's scenarios ({n} said)",
                          f"p50 {p50:.1f} ms, p99 {p99:.1f} ms (target < 20); a shape not heard before: up to {worst:.0f} ms"))
+        rows += bench_scale.cold_reply_rows(transcripts)
     elif transcripts is not None:  # run outside the checkout: say so rather than drop the row
         rows.append(("headless replay", f"not measured: no directory {str(transcripts)!r} (give --transcripts DIR)"))
     return rows

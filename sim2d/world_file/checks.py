@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from .bodies import Bodies
+from .nearby import BoxIndex
 from .reach import FreeGrid
 from .shapes import (
     EPS, ROBOT_RADIUS, Box, boxes_overlap, circle_box, crosses, defined_at, grow, num_text, object_key, place_box,
@@ -26,22 +27,29 @@ def check_possible(bodies: Bodies, bounds: Box | None, bt: Table | None) -> Box:
 
 
 def _check_bodies(b: Bodies) -> None:
-    """Solid places, objects and walls do not overlap; every object rests on a place; the robot starts free."""
+    """Solid places, objects and walls do not overlap; every object rests on a place; the robot starts free.
+    Each body is compared with the earlier ones near it (nearby.py), the first that overlaps it blamed."""
     solid = b.solid()
+    boxes = [place_box(p) for p, _ in solid]
+    index = BoxIndex(boxes)
     for i, (p, t) in enumerate(solid):
-        box = place_box(p)
-        for q, u in solid[:i]:
-            if boxes_overlap(box, place_box(q)):
+        box = boxes[i]
+        for j in index.near(box):
+            if j < i and boxes_overlap(box, boxes[j]):
+                u = solid[j][1]
                 t.fail(f"{t.what} overlaps {u.what} {defined_at(u)}: 'x', 'y', 'width', 'depth' give it "
-                       f"{span_text(box)}, and that one {span_text(place_box(q))}", "x")
+                       f"{span_text(box)}, and that one {span_text(boxes[j])}", "x")
         for w, wt in b.walls:
             if crosses(box, w):
                 t.fail(f"{t.what} crosses {wall_text(w, wt)}: 'x', 'y', 'width', 'depth' give it {span_text(box)}", "x")
+    circles = [circle_box(o.x, o.y, o.size / 2) for o, _ in b.objects]
+    index = BoxIndex(circles)
     for i, (o, t) in enumerate(b.objects):
-        box = circle_box(o.x, o.y, o.size / 2)
+        box = circles[i]
         key = object_key(t, "x")
-        for o2, t2 in b.objects[:i]:
-            if boxes_overlap(box, circle_box(o2.x, o2.y, o2.size / 2)):
+        for j in index.near(box):
+            if j < i and boxes_overlap(box, circles[j]):
+                o2, t2 = b.objects[j]
                 t.fail(f"{t.what} overlaps {t2.what} {defined_at(t2)}: squares {num_text(o.size)} m and {num_text(o2.size)} m "
                        f"across at {where_text(t, o.x, o.y)} and {point_text(o2.x, o2.y)}", key)
         for w, wt in b.walls:
@@ -56,10 +64,11 @@ def _check_resting(b: Bodies) -> None:
     """Every object's centre lies on a place's footprint (solid or not: a bin, a plate), on its `on` place
     when it names one; nothing floats on the floor."""
     tables = {p.name: t for p, t, _ in b.places}
+    by_name = {p.name: p for p, _, _ in b.places}
     for o, t in b.objects:
         key = object_key(t, "x")
         if o.on is not None:
-            p = next(p for p, _, _ in b.places if p.name == o.on)
+            p = by_name[o.on]
             if not p.contains(o.x, o.y):
                 t.fail(f"{t.what} is not on {tables[p.name].what} {defined_at(tables[p.name])} that 'on' names: its "
                        f"centre {where_text(t, o.x, o.y)} lies off that footprint ({span_text(place_box(p))})", key)
@@ -73,19 +82,31 @@ def _check_resting(b: Bodies) -> None:
                    f"({other})", key)
 
 
-def _blocker(b: Bodies, x: float, y: float, objects: bool) -> str | None:
-    """What a robot at (x, y) would overlap: a solid place, a wall or (if `objects`) an object; None if free."""
-    for p, t in b.solid():
-        if point_box_distance(x, y, place_box(p)) < ROBOT_RADIUS - EPS:
-            return f"{t.what} {defined_at(t)}"
-    for w, t in b.walls:
-        if w.distance(x, y) < ROBOT_RADIUS + w.thickness / 2 - EPS:
-            return wall_text(w, t)
-    if objects:
-        for o, t in b.objects:
-            if point_box_distance(x, y, circle_box(o.x, o.y, o.size / 2)) < ROBOT_RADIUS - EPS:
+class _Blockers:
+    """What a robot at a point would overlap, with the solid places and objects found by where they lie."""
+
+    def __init__(self, b: Bodies) -> None:
+        self.b = b
+        self.solid = b.solid()
+        self.solid_index = BoxIndex([place_box(p) for p, _ in self.solid])
+        self.object_index = BoxIndex([circle_box(o.x, o.y, o.size / 2) for o, _ in b.objects])
+
+    def at(self, x: float, y: float, objects: bool) -> str | None:
+        """A solid place, a wall or (if `objects`) an object a robot at (x, y) would overlap; None if free."""
+        reach = circle_box(x, y, ROBOT_RADIUS)
+        for i in self.solid_index.near(reach):
+            p, t = self.solid[i]
+            if point_box_distance(x, y, place_box(p)) < ROBOT_RADIUS - EPS:
                 return f"{t.what} {defined_at(t)}"
-    return None
+        for w, t in self.b.walls:
+            if w.distance(x, y) < ROBOT_RADIUS + w.thickness / 2 - EPS:
+                return wall_text(w, t)
+        if objects:
+            for i in self.object_index.near(reach):
+                o, t = self.b.objects[i]
+                if point_box_distance(x, y, circle_box(o.x, o.y, o.size / 2)) < ROBOT_RADIUS - EPS:
+                    return f"{t.what} {defined_at(t)}"
+        return None
 
 
 def _check_robot(b: Bodies) -> None:
@@ -93,7 +114,7 @@ def _check_robot(b: Bodies) -> None:
     r = b.robot
     if r.overhead:
         return
-    other = _blocker(b, r.x, r.y, objects=True)
+    other = _Blockers(b).at(r.x, r.y, objects=True)
     if other is not None:
         b.rt.fail(f"[robot]: the robot overlaps {other}: it is a circle {num_text(ROBOT_RADIUS)} m in radius at "
                   f"'x', 'y' = {point_text(r.x, r.y)} (only an overhead arm, overhead = true, may start over things)", "x")
@@ -117,9 +138,10 @@ def _check_zones(b: Bodies, bounds: Box) -> None:
         return
     x0, y0, x1, y1 = bounds
     zones = [(p, zt) for p, _, zt in b.places if not p.carried]
+    blockers = _Blockers(b)
     for p, zt in zones:
         z = p.zone
-        other = _blocker(b, z.x, z.y, objects=False)
+        other = blockers.at(z.x, z.y, objects=False)
         if other is None and not (x0 + ROBOT_RADIUS <= z.x <= x1 - ROBOT_RADIUS
                                   and y0 + ROBOT_RADIUS <= z.y <= y1 - ROBOT_RADIUS):
             other = "the edge of [bounds]"

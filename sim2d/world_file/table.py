@@ -9,7 +9,8 @@ from typing import Any, NoReturn
 # Every number in a file is finite, and all but a heading lie within LIMIT of 0 (metres, for lengths).
 LIMIT = 1e4
 SMALLEST = 1e-3  # ... and none but 0 is nearer to it than this (a millimetre: a block 1e-300 across has no mass)
-MOST = 500  # places, objects, walls or meals in one world: a world of 10^6 objects is refused, not built for ever
+MOST = 2000  # places, objects, walls or meals in one world: a world of 10^6 objects is refused, not built for ever;
+# a building of 1,000 places and 1,000 objects (the bench, issue 29) is within it
 
 
 class WorldError(Exception):
@@ -34,17 +35,17 @@ class Lines:
 
     def __init__(self, text: str) -> None:
         self.lines = text.splitlines()
+        # header lines by (table, array), found once: a world of 1,000 places asked for each one's header, and
+        # a scan from the top for each made loading quadratic (23 s of 41)
+        self._headers: dict[tuple[str, bool], list[int]] = {}
 
     def header(self, table: str, index: int = 0, array: bool = True) -> int | None:
         """1-based line of the index-th `[[table]]` (or `[table]`) header."""
-        pat = re.compile(r"^\s*\[\[\s*%s\s*\]\]" % re.escape(table) if array else r"^\s*\[\s*%s\s*\]" % re.escape(table))
-        seen = 0
-        for i, line in enumerate(self.lines):
-            if pat.match(line):
-                if seen == index:
-                    return i + 1
-                seen += 1
-        return None
+        found = self._headers.get((table, array))
+        if found is None:
+            pat = re.compile(r"^\s*\[\[\s*%s\s*\]\]" % re.escape(table) if array else r"^\s*\[\s*%s\s*\]" % re.escape(table))
+            found = self._headers[(table, array)] = [i + 1 for i, line in enumerate(self.lines) if pat.match(line)]
+        return found[index] if 0 <= index < len(found) else None
 
     def key(self, key: str, start: int | None) -> int | None:
         """1-based line of `key =` inside the table starting at `start` (top level if None);

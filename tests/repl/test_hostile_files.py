@@ -96,9 +96,9 @@ def test_a_grid_too_fine_and_too_many_objects_are_refused_with_a_word(tmp_path):
     out = doinstead("--world", str(_world(tmp_path, "grid", fine)))
     assert out.returncode == 2 and "'grid' must be 0 or at least 0.001" in _clean(out), out.stderr
     many = OFFICE + "".join(f'\n[[object]]\nname = "x{i}"\nkind = "block"\ncolour = "red"\nsize = 0.1\non = "alpha_desk"\n'
-                            for i in range(600))
+                            for i in range(2100))
     out = doinstead("--world", str(_world(tmp_path, "many", many)), timeout=60)
-    assert out.returncode == 2 and "a world has at most 500" in _clean(out), out.stderr
+    assert out.returncode == 2 and "a world has at most 2000" in _clean(out), out.stderr
 
 
 def test_a_transcript_naming_a_hostile_world_fails_at_its_world_line(tmp_path, fifo):
