@@ -23,6 +23,9 @@ _SIDE_PP = re.compile(r"^(?:on|to|at|towards|toward|off|along|on to)\s+(?:your|t
 _BARE_SIDE = re.compile(r"^(?:your|the|my|ur)?\s*(?P<s>left|right)(?:[\s-]hand)?(?:\s+side)\b")  # "right side"
 _AHEAD = re.compile(r"^(?:straight ahead|up ahead|dead ahead|ahead of (?:you|me|us)|ahead|in front of (?:you|me|us)|"
                     r"in front|facing (?:you|me))\b")
+# "the table in the kitchen", "the chair inside the office", "the crate down in the lab": the room it stands in.
+_IN_ROOM = re.compile(r"^(?:(?:over|down|up|back|out)\s+)?(?:in|inside|in\s+the\s+middle\s+of|within|from)\s+(?:the\s+)?"
+                      r"(?P<r>(?!there\b|here\b|it\b)[a-z]+)\b")
 _BEHIND = re.compile(r"^(?:behind (?:you|me|us)|behind|at your back|to your back|at the back)\b")
 _ANCHOR = re.compile(r"^(?:by|near|next to|beside|besides|close to|closest to|nearest to|nearest|closest|past|after|"
                      r"beyond|opposite|across from|near to)\s+(?:the\s+)?(?P<a>[a-z][a-z ]*?)"
@@ -48,10 +51,11 @@ class Relation:
     furthest: bool = False
     anchor: str | None = None
     other: bool = False
+    room: str | None = None  # "the table in the kitchen": the room it stands in, by the words said
 
     @property
     def relational(self) -> bool:
-        return bool(self.side or self.order or self.nearest or self.furthest or self.anchor or self.other)
+        return bool(self.side or self.order or self.nearest or self.furthest or self.anchor or self.other or self.room)
 
     def instead(self, newer: Relation) -> Relation:
         """This relation corrected by `newer` ("No, on your right.", "the second one", "the other door"): what
@@ -106,6 +110,9 @@ def _after(words: list[str], at: int) -> tuple[Relation, int]:
     m = _ANCHOR.match(rest)
     if m:
         return Relation(anchor=m["a"].strip()), at + len(m[0].split())
+    m = _IN_ROOM.match(rest)
+    if m:
+        return Relation(room=m["r"]), at + len(m[0].split())
     return Relation(), at
 
 
@@ -139,14 +146,20 @@ def _before(words: list[str], at: int) -> tuple[Relation, int]:
 def find(words: list[str], kinds: frozenset[str], fragment: bool = False) -> Said | None:
     """The first relational reference in `words` to a thing of one of `kinds` (or a doorway, a room); with
     `fragment`, "the second one" and "the other one" count too (a correction of one said before)."""
+    named: tuple[str, int] | None = None  # the last noun said, and where its phrase starts
     for at, word in enumerate(words):
         kind = _kind_at(word, kinds)
-        if kind is None or (kind == "one" and not fragment):
+        appositive = kind == "one" and named is not None and words[max(0, at - 2):at] == [",", "the"]
+        if kind is None or (kind == "one" and not fragment and not appositive):
             continue
         pre, start = _before(words, at)
+        if appositive and named is not None:  # "the plant, the one past the doorway": the plant, so picked
+            kind, start = named
+        elif kind != "one":
+            named = (kind, start)
         post, end = _after(words, at + 1)
         said = Relation(None if kind == "one" else kind, post.side or pre.side, pre.order, pre.nearest, pre.furthest,
-                        post.anchor, pre.other)
+                        post.anchor, pre.other, post.room)
         if said.relational and (kind != "one" or start < at or post.relational):
             return Said(said, start, end)
     return _turning(words, kinds)

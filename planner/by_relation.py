@@ -11,6 +11,7 @@ from dataclasses import dataclass, replace
 from nlu import words as W
 from nlu.lexicon import Lexicon
 from nlu.understand import understand
+from nlu.route_forms import plain_route
 from nlu.relation_words import DOOR_WORDS, FLIP, ROOM_NOUNS, Relation, Said, bare, find, words_of
 from planner.dialogue import Command, Conversation, Related, Rehear, Reply, Scene
 from planner.facing import said_as_facing
@@ -82,7 +83,9 @@ def ordered(relation: Relation, pose: tuple[float, float, float], places: list[_
     fits = {
         "left": lambda f, l: l > _SIDEWAYS and f > -_ABEAM, "right": lambda f, l: l < -_SIDEWAYS and f > -_ABEAM,
         "ahead": lambda f, l: f > _ABEAM, "behind": lambda f, l: f < -_ABEAM,
-        None: lambda f, l: f > (_ABEAM if relation.order == 1 else -_ABEAM),
+        # by a place or in a room, and no order: wherever it stands, even behind
+        None: (lambda f, l: True) if relation.order is None and (relation.anchor or relation.room) else
+        lambda f, l: f > (_ABEAM if relation.order == 1 else -_ABEAM),
     }[side]
     kept = [s for s in seen if s[0] != exclude and fits(s[1], s[2])]
     behind = not kept and side in ("left", "right")
@@ -98,6 +101,31 @@ def ordered(relation: Relation, pose: tuple[float, float, float], places: list[_
     return [s[0] for s in kept]
 
 
+def in_room(relation: Relation, places: list[_Place], scene: Scene, lexicon: Lexicon) -> list[_Place] | Reply | None:
+    """The places that stand in the room the relation names ("the calendar in the lab"), its doorway with them;
+    None when the word names no room (the reference is not this one's business); said so when none stands there,
+    with the room each of that kind is in."""
+    rooms = {**{r: r for r in scene.at.relations.get("way_out", {})},
+             **{r: r for r in scene.at.relations.get("room", {}).values()}}
+    named = [e.symbol for e in lexicon.entities if e.symbol in rooms and relation.room in (
+        e.kind, *e.synonyms, scene.labels.get(e.symbol, e.label).lower().removeprefix("the "))]
+    if len(named) != 1:
+        return None
+    room, stands = named[0], scene.at.relations.get("room", {})
+    door = scene.at.relations.get("way_out", {}).get(room)
+    inside = [p for p in places if stands.get(p.symbol) == room or p.symbol == door]
+    if inside:
+        return inside
+    noun = relation.kind or "doorway"
+    elsewhere = sorted({scene.labels.get(stands[p.symbol], stands[p.symbol]) for p in places if p.symbol in stands})
+    said = f"I don't see {'an' if noun[0] in 'aeiou' else 'a'} {noun} in {scene.labels.get(room, room)}."
+    if len(places) == 1 and elsewhere:
+        said += f" {scene.labels.get(places[0].symbol, places[0].symbol).capitalize()} is in {elsewhere[0]}."
+    elif elsewhere:
+        said += f" There {'is one' if len(elsewhere) == 1 else 'are some'} in {' and '.join(elsewhere)}."
+    return Reply(said)
+
+
 def _described(relation: Relation, anchor: str | None) -> str:
     """How the robot says where the place it took lies: "on my left", "the second on my right", "the nearest"."""
     where = {"left": "on my left", "right": "on my right", "ahead": "ahead of me", "behind": "behind me"}
@@ -105,13 +133,19 @@ def _described(relation: Relation, anchor: str | None) -> str:
     first = "the next one" if relation.order == 1 and relation.side is None else ""
     parts = ["the nearest" if relation.nearest else "the furthest" if relation.furthest else
              nth.get(relation.order or 0, "") if relation.order not in (None, 1) else first,
-             where.get(relation.side or "", ""), f"by the {anchor}" if anchor else ""]
+             where.get(relation.side or "", ""), f"by the {anchor}" if anchor else "",
+             f"in the {relation.room}" if relation.room else ""]
     return " ".join(p for p in parts if p) or "the other one"
 
 
 def _chosen(relation: Relation, pose: tuple[float, float, float], scene: Scene, lexicon: Lexicon,
             exclude: str | None) -> str | Reply | None:
     places = _candidates(relation.kind or "doorway", scene, lexicon)
+    if relation.room is not None:  # "the table in the kitchen": only what stands in that room
+        inside = in_room(relation, places, scene, lexicon)
+        if inside is None or isinstance(inside, Reply):
+            return inside
+        places = inside
     anchor = _anchor(relation.anchor, scene, lexicon) if relation.anchor else None
     if relation.anchor and anchor is None:
         return None  # "the potted plant by the window": no place of the world, so no relation it picks by
@@ -151,7 +185,7 @@ def said_by_relation(text: str, scene: Scene, talk: Conversation, lexicon: Lexic
     has none; a correction of a place so picked ("No, on your right.") as that place instead."""
     if not lexicon.motion:
         return None
-    words = words_of(text)
+    words = words_of(plain_route(text, True) or text)  # "go two doors down": the second doorway
     pose = (scene.at.pose[0], scene.at.pose[1], math.degrees(scene.at.pose[2]) % 360)
     memo = talk.related if talk.related is not None and _still_meant(talk.related, talk) else None
     found = find(words, _kinds(lexicon), fragment=memo is not None)

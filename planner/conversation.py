@@ -26,8 +26,9 @@ from planner.offers import offered
 from planner.open_question import going_on, open_question
 from planner.instructing import Planning, instruct
 from planner.going_back import back_to
-from planner.leaving import no_one_way_out, said_as_going
+from planner.leaving import said_as_going, which_way_out
 from planner.by_relation import said_by_relation
+from planner.place_answers import answered_by_relation, nearest_first
 from planner.facing import said_as_facing
 from planner.lesson_open import kept_open, not_understood, open_line
 from planner.lesson_policy import edited, shown_with_the_end, taken_back_done_again
@@ -49,6 +50,7 @@ def decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> 
     """The commands that answer `reading`, read against `talk` in `scene`, in the order to carry them out;
     last, what it skipped of the line ("(I skipped 'because the patient is waiting'.)")."""
     skipped = skipped_remark(reading)
+    reading.problem = nearest_first(reading.problem, scene, means.lexicon)  # "the second" counts along from here
     return (*_decide(reading, scene, talk, means), *((Reply(skipped),) if skipped else ()))
 
 
@@ -69,7 +71,8 @@ def _decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) ->
     back = back or (said_as_going(reading.said, scene, talk) if lesson is None else None)
     if back:  # "Then head back.": to where the robot was before the step just said, said plainly
         return (*out, Rehear(back))
-    related = (said_by_relation(reading.said, scene, talk, means.lexicon) or said_as_facing(reading.said, scene, means.lexicon)
+    related = (answered_by_relation(reading.said, scene, talk, means.lexicon)
+               or said_by_relation(reading.said, scene, talk, means.lexicon) or said_as_facing(reading.said, scene, means.lexicon)
                or _one_way_out(reading.said, scene, means)) if lesson is None else None
     if related:  # "Go through the doorway on your left.": said again with the doorway that is
         return (*out, *related)
@@ -294,8 +297,7 @@ def _ask_first(question: str, then: tuple[Command, ...], otherwise: str) -> tupl
 def _one_way_out(text: str, scene: Scene, means: Means) -> tuple[Command, ...] | None:
     """"Leave the room." where there are several ways out: said so (planner/leaving.py)."""
     doorways = [e.symbol for e in means.lexicon.entities if e.kind == "doorway"]
-    said = no_one_way_out(text, scene, doorways) if means.lexicon.motion else None
-    return (said,) if said is not None else None
+    return which_way_out(text, scene, doorways, means.lexicon) if means.lexicon.motion else None
 
 
 def _known(scene: Scene, means: Means) -> Known:

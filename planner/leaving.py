@@ -6,7 +6,11 @@ from __future__ import annotations
 import re
 
 from nlu.motion_words import BACK_WHERE, LEAVE_FRAMES, ROOM_WORDS
-from planner.dialogue import Conversation, Reply, Scene
+from dataclasses import replace
+
+from nlu.lexicon import Lexicon
+from nlu.understand import understand
+from planner.dialogue import Ask, Command, Conversation, Reply, Scene
 
 _OPEN = re.compile(r"^(?:(?:please|ok|okay|now|just|so|alright|robot|hey|can you|could you|would you|and|then|"
                    r"no|sorry|wait|actually|um|uh)\s+)*")
@@ -41,6 +45,24 @@ def said_as_going(text: str, scene: Scene, talk: Conversation) -> str | None:
             next((f[2] for f in began if f[:2] == ("in", "robot")), None)
         return f"go to {scene.labels.get(place, place)}." if place else None
     return None
+
+
+def which_way_out(text: str, scene: Scene, doorways: list[str], lexicon: Lexicon) -> tuple[Command, ...] | None:
+    """"Leave the room." where there are several ways out, asked as a question waiting for its answer, so that
+    "the lab doorway", "the one on the left" or "the second" answer it (a going through the doorway picked)."""
+    said = no_one_way_out(text, scene, doorways)
+    if said is None:
+        return None
+    ways = tuple(d for d in _WAYS.findall(said.text) if d)
+    going = understand("go through the doorway", lexicon).problem
+    names = {scene.labels.get(d, d): d for d in doorways}
+    offered = tuple(names[w] for w in ways if w in names)
+    if going is None or going.pending is None or len(offered) < 2:
+        return (said,)
+    return (Ask(replace(going, reply=said.text, candidates=offered)), said)
+
+
+_WAYS = re.compile(r"(the [a-z ]+? doorway)")
 
 
 def no_one_way_out(text: str, scene: Scene, doorways: list[str]) -> Reply | None:
