@@ -24,6 +24,10 @@ _GO_TO = ("go down to", "go up to", "go over to", "go on over to", "go along to"
 _GO_INTO = ("pop into", "pop in to", "pop inside", "nip into", "nip in to", "duck into", "step into", "enter",
             "head on into", "go on into", "wander into", "get into", "get yourself into", "hop into", "head inside",
             "go on in to", "go in to", "pop in")
+_GO_BACK_INTO = ("pop back out into", "pop back out to", "go back out into", "go back out to", "head back out into",
+                 "head back out to", "come back out into", "come back out to", "step back out into", "nip back out into",
+                 "pop back into", "go back into", "head back into", "step back into", "get back into", "get back out into",
+                 "back out into")
 _GO_THROUGH = ("go back out through", "go out through", "head back out through", "head out through", "go back through",
                "head back through", "exit through", "exit via", "exit by", "leave through", "leave via", "leave by",
                "go out via", "go out by", "go via", "head out via", "come back out through", "come out through",
@@ -81,6 +85,7 @@ def plain_going(text: str, motion: bool) -> str | None:
     for closer in sorted(_CLOSERS, key=len, reverse=True):
         said = re.sub(rf",\s*{re.escape(closer)}\s*$", "", said)
     said = _swap(said, _GO_TO, "go to")
+    said = _swap(said, _GO_BACK_INTO, "go into")  # "pop back out into the hallway": going into it again
     said = _swap(said, _GO_INTO, "go into")
     said = _swap(said, _GO_THROUGH, "go through")
     said = _swap(said, _PICTURE_OF, "take a picture of")

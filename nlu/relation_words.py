@@ -108,6 +108,9 @@ def _after(words: list[str], at: int) -> tuple[Relation, int]:
         if m:
             return Relation(side=side or m["s"]), at + len(m[0].split())
     m = _ANCHOR.match(rest)
+    if m and m["a"].strip() in ("that", "it", "this", "there", "that one", "this one"):  # "the (next) one after that"
+        following = m[0].split()[0] in ("past", "after", "beyond")
+        return Relation(order=1 if following else None), at + len(m[0].split())
     if m:
         return Relation(anchor=m["a"].strip()), at + len(m[0].split())
     m = _IN_ROOM.match(rest)
@@ -158,8 +161,8 @@ def find(words: list[str], kinds: frozenset[str], fragment: bool = False) -> Sai
         elif kind != "one":
             named = (kind, start)
         post, end = _after(words, at + 1)
-        said = Relation(None if kind == "one" else kind, post.side or pre.side, pre.order, pre.nearest, pre.furthest,
-                        post.anchor, pre.other, post.room)
+        said = Relation(None if kind == "one" else kind, post.side or pre.side, pre.order or post.order, pre.nearest,
+                        pre.furthest, post.anchor, pre.other, post.room)
         if said.relational and (kind != "one" or start < at or post.relational):
             return Said(said, start, end)
     return _turning(words, kinds)

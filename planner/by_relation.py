@@ -187,7 +187,8 @@ def said_by_relation(text: str, scene: Scene, talk: Conversation, lexicon: Lexic
         return None
     words = words_of(plain_route(text, True) or text)  # "go two doors down": the second doorway
     pose = (scene.at.pose[0], scene.at.pose[1], math.degrees(scene.at.pose[2]) % 360)
-    memo = talk.related if talk.related is not None and _still_meant(talk.related, talk) else None
+    memo = talk.related if talk.related is not None and _still_meant(talk.related, talk) else _named(talk, scene,
+                                                                                                      lexicon)
     found = find(words, _kinds(lexicon), fragment=memo is not None)
     relation, kept = (found.relation, found) if found is not None else (None, None)
     if relation is None and memo is not None:
@@ -201,8 +202,10 @@ def said_by_relation(text: str, scene: Scene, talk: Conversation, lexicon: Lexic
                                        or relation.other)
     if relation.other and memo is None:
         return None  # "the other sofa" with nothing picked by relation before: the reference's own business
+    after = False
     if correcting and memo is not None:
-        after = "next" in words[kept.start:kept.end] and relation.side is None  # "no, the next one": past it
+        span = words[kept.start:kept.end]  # "no, the next one", "the one after it": past it
+        after = ("next" in span or any(w in ("after", "past", "beyond") for w in span)) and relation.side is None
         across = relation.side == FLIP  # "the other side": the one across from the place picked, nearest it
         relation, pose = memo.relation.instead(relation), memo.pose
         relation = replace(relation, other=True, order=None) if after else relation
@@ -225,7 +228,7 @@ def said_by_relation(text: str, scene: Scene, talk: Conversation, lexicon: Lexic
         said = said if said.split()[0] in _EDIT_WORDS else f"no, {label}."
     else:
         said = _joined([*before, *label.split(), *words[kept.end:]])
-    remark = f"(I took that as {label}, {_described(relation, relation.anchor)}.)"
+    remark = f"(I took that as {label}, {'the next one' if after else _described(relation, relation.anchor)}.)"
     if not correcting and understand(said, lexicon).problem is not None and said_as_facing(said, scene, lexicon) is None:
         return (Rehear(said),)  # the rest of the line is not understood: its reply says so, with no word of the place
     return (Related(relation, pose, chosen), Rehear(said), Reply(remark))
@@ -254,6 +257,17 @@ def pose_after(before: list[str], pose: tuple[float, float, float], places: dict
             heading = math.degrees(math.atan2(place[1] - y, place[0] - x)) % 360
             x, y = place
     return x, y, heading
+
+
+def _named(talk: Conversation, scene: Scene, lexicon: Lexicon) -> Related | None:
+    """The doorway the last task goes to, named ("go to the kitchen doorway"), as if picked from where the robot
+    stands now: what "no, the next one" and "the other door" correct."""
+    doors = {e.symbol for e in lexicon.entities if e.kind == "doorway"}
+    said = [a.symbol for a in talk.parts[-1].said.args if a.symbol in doors] if talk.parts else []
+    if len(said) != 1:
+        return None
+    pose = (scene.at.pose[0], scene.at.pose[1], math.degrees(scene.at.pose[2]) % 360)
+    return Related(Relation("doorway"), pose, said[0])
 
 
 def _still_meant(memo: Related, talk: Conversation) -> bool:

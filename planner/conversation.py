@@ -28,6 +28,7 @@ from planner.instructing import Planning, instruct
 from planner.going_back import back_to
 from planner.leaving import said_as_going, which_way_out
 from planner.by_relation import said_by_relation
+from planner.picture_of import said_as_picture
 from planner.place_answers import answered_by_relation, nearest_first
 from planner.facing import said_as_facing
 from planner.lesson_open import kept_open, not_understood, open_line
@@ -49,9 +50,10 @@ class Means:
 def decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> tuple[Command, ...]:
     """The commands that answer `reading`, read against `talk` in `scene`, in the order to carry them out;
     last, what it skipped of the line ("(I skipped 'because the patient is waiting'.)")."""
-    skipped = skipped_remark(reading)
     reading.problem = nearest_first(reading.problem, scene, means.lexicon)  # "the second" counts along from here
-    return (*_decide(reading, scene, talk, means), *((Reply(skipped),) if skipped else ()))
+    said = _decide(reading, scene, talk, means)
+    skipped = skipped_remark(reading)
+    return (*said, *((Reply(skipped),) if skipped else ()))
 
 
 def _decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> tuple[Command, ...]:
@@ -70,9 +72,11 @@ def _decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) ->
     back = back_to(lesson, reading.said, means.lexicon) if lesson is not None else None
     back = back or (said_as_going(reading.said, scene, talk) if lesson is None else None)
     if back:  # "Then head back.": to where the robot was before the step just said, said plainly
+        reading.asides = []  # "the way you came" was no aside: the going back is what the line said
         return (*out, Rehear(back))
     related = (answered_by_relation(reading.said, scene, talk, means.lexicon)
                or said_by_relation(reading.said, scene, talk, means.lexicon) or said_as_facing(reading.said, scene, means.lexicon)
+               or said_as_picture(reading.said, scene, means.lexicon)
                or _one_way_out(reading.said, scene, means)) if lesson is None else None
     if related:  # "Go through the doorway on your left.": said again with the doorway that is
         return (*out, *related)

@@ -10,6 +10,7 @@ from dataclasses import replace
 
 from nlu.lexicon import Lexicon
 from nlu.understand import understand
+from planner.way_back import way_back
 from planner.dialogue import Ask, Command, Conversation, Reply, Scene
 
 _OPEN = re.compile(r"^(?:(?:please|ok|okay|now|just|so|alright|robot|hey|can you|could you|would you|and|then|"
@@ -39,6 +40,9 @@ def said_as_going(text: str, scene: Scene, talk: Conversation) -> str | None:
             if door is None or room != here:
                 return None
             return f"go through {scene.labels.get(door, door)}."
+    back = way_back(text, scene, talk)  # "go back the way you came": where the last task began
+    if back is not None:
+        return back
     if said in BACK_WHERE and talk.parts:
         began = talk.parts[-1].task.start_facts or frozenset()
         place = next((f[2] for f in began if f[:2] == ("at", "robot")), None) or \

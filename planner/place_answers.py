@@ -18,7 +18,8 @@ _LISTED = re.compile(r"^(?P<ask>.*?: )(?P<names>.*)\?$")
 # What may open or close an answer ("Um, the one on the left, please."): it says nothing of which one.
 _AROUND = frozenset(("um", "uh", "er", "erm", "oh", "well", "ok", "okay", "please", "i", "mean", "meant", "want", "go",
                      "to", "through", "take", "with", "yes", "yeah", "hmm", "so", "like", "just", "pick", "choose",
-                     "you", "can", "should", "let's", "lets", "try", ",", ".", "!", "?", "sir", "dear", "thanks"))
+                     "you", "can", "should", "let's", "lets", "try", ",", ".", "!", "?", "sir", "dear", "thanks",
+                     "pls", "plz", "thx", "ta", "mate", "bro", "dude", "man", "ma'am", "now", "then", "there"))
 
 
 def nearest_first(problem: Problem | None, scene: Scene, lexicon: Lexicon) -> Problem | None:

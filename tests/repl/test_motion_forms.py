@@ -124,7 +124,7 @@ def test_spinning_around_turns_full_circles(said: str, turns: int) -> None:
 
 def test_a_picture_of_something_reports_what_is_in_view() -> None:
     s, replies = run(["turn left", "~", "take a picture of the exit sign"])
-    assert replies[1] == ["OK."]
+    assert replies[1][0] == "OK."  # then "(I turn to face the exit sign first ...)": it is off to the right
     assert any("I took a picture" in e.text for e in s.log if e.kind == "reply")
 
 

@@ -1,0 +1,52 @@
+"""Going back the way the robot came ("go back the way you came", "retrace your steps", "turn around and go back
+to where you started"): to where the last task began. A task begun at a place goes back to that place; one begun
+at no place (the middle of the hallway) goes back to that very spot, by turning to face it and driving there, when
+it is in the room the robot is in now (else to that room: a straight line would cross its walls). Said plainly,
+so it is taken, done and corrected like any going."""
+from __future__ import annotations
+
+import math
+import re
+
+from planner.dialogue import Conversation, Scene
+
+# "turn around and", "now", "ok" may open it; what says the going back itself, as words run together. One opened
+# by "no," or "wait" is a correction of the motion under way ("no, back the way you came"): the other way, not this.
+_OPEN = r"^(?:(?:ok|okay|now|so|right|alright|please|robot|and|then|um|uh|just|" \
+        r"turn around|turn round|spin around|about face|u turn|do a u turn)\s+(?:and\s+)?(?:then\s+)?)*"
+_BACK = re.compile(_OPEN + r"(?:(?:go|head|come|drive|move|get|make your way|travel|walk|roll)\s+)?"
+                   r"(?:(?:back|right back|straight back|all the way back)\s+)?(?:"
+                   r"the way (?:you|we|u|ya) came(?: in)?(?: from)?|(?:to\s+)?where (?:you|we|u) (?:started|began|started from|"
+                   r"came from|set off from|set out from|were at first|first were|started out)|"
+                   r"to (?:the|your) (?:start|beginning|starting point|starting spot|starting position|start point|"
+                   r"start position|original position|original spot)|retrace your steps|"
+                   r"return (?:the way you came|to where you (?:started|began|came from)|to (?:the|your) (?:start|"
+                   r"beginning|starting point|starting position|original position)))"
+                   r"(?:\s+(?:please|now|then|again|thanks))*$")
+_TURNED = re.compile(r"^(?:\w+\s+)*?(?:turn around|turn round|spin around|about face|u turn)\b")
+
+
+def way_back(text: str, scene: Scene, talk: Conversation) -> str | None:
+    """The going back `text` asks for, said plainly, or None when it asks none or no task began before."""
+    said = " ".join(re.findall(r"[a-z0-9']+", text.lower().replace("’", "'").replace("-", " ")))
+    if not _BACK.match(said) or not talk.parts:
+        return None
+    began = talk.parts[0].task
+    facts, pose = began.start_facts or frozenset(), began.start_pose
+    place = next((f[2] for f in facts if f[:2] == ("at", "robot")), None)
+    if place is not None:
+        return f"go to {scene.labels.get(place, place)}."
+    room = next((f[2] for f in facts if f[:2] == ("in", "robot")), None)
+    here = next((f[2] for f in scene.at.facts if f[:2] == ("in", "robot")), None)
+    if pose is None:
+        return None
+    if room is not None and room != here:
+        return f"go to {scene.labels.get(room, room)}."
+    x, y = scene.at.pose[0], scene.at.pose[1]
+    distance = math.hypot(pose[0] - x, pose[1] - y)
+    if distance < 0.2:
+        return None  # already there: nothing to go back by
+    bearing = round(math.degrees(math.atan2(pose[0] - x, pose[1] - y))) % 360  # compass: 0 north, 90 east
+    # whole metres when near enough, else centimetres: the grammar reads whole numbers only ("2.5" is not read)
+    amount = f"{round(distance)} metres" if abs(distance - round(distance)) < 0.15 else f"{round(distance * 100)} centimetres"
+    return f"face {bearing} degrees and then go forward {amount}."
