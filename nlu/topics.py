@@ -107,5 +107,28 @@ class Menu:
     """"What meals do you know?" / "What's on the menu?": every meal the robot can deliver, with its foods."""
 
 
-Topic = (Menu | Holding | WhereIs | WhereAmI | OnPlace | HowMany | IsOn | Doing | Next | Asked | MealFoods | Abilities
+@dataclass(frozen=True)
+class Served:
+    """"What have you served?" / "Which meals are done?" / "Have you served meal two?" (`meal`) / "What was on
+    the first plate?" (`plate`: its number along the belt, 1 first; 0: the last carried on)."""
+
+    meal: str | None = None
+    plate: int | None = None
+
+
+@dataclass(frozen=True)
+class AtArm:
+    """"Which plate is at the arm?" / "How many plates are left?" (`count`)."""
+
+    count: bool = False
+
+
+@dataclass(frozen=True)
+class Stock:
+    """"What's left in the bins?" / "How many grapes are left?" (`food`)."""
+
+    food: str | None = None
+
+
+Topic = (Served | AtArm | Stock | Menu | Holding | WhereIs | WhereAmI | OnPlace | HowMany | IsOn | Doing | Next | Asked | MealFoods | Abilities
          | Reachable | WhyStopped | NotSeen)

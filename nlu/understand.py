@@ -11,6 +11,8 @@ from nlu.asides import mark_asides
 from nlu.whole_lines import whole_line
 from nlu.motion_forms import MORE
 from nlu.negatives import read_negative
+from nlu.plate_clearing import read_clearing
+from nlu.meal_series import read_another, read_meal_series
 from nlu.first_choice import read_first_choice
 from nlu.second_reading import read_second
 from nlu import words as W
@@ -50,6 +52,11 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
     back = read_first_choice(text, ctx)  # "no, the first one was right"
     if back is not None:
         return back
+    cleared = read_clearing(text, lexicon, ctx, lambda line: _understand(line, lexicon, ctx)) \
+        or read_meal_series(text, lexicon, ctx, lambda line: _understand(line, lexicon, ctx)) \
+        or read_another(text, lexicon, ctx, lambda line: _understand(line, lexicon, ctx))  # "clear the plate", "another one"
+    if cleared is not None:
+        return cleared
     nope = read_negative(text, lexicon, ctx, lambda line: _understand(line, lexicon, ctx))  # "skip the socket"
     if nope is not None:
         return nope

@@ -16,6 +16,7 @@ from nlu.lexicon import Lexicon
 from nlu.going_forms import plain_going
 from nlu.motion_forms import MORE, plain_motion
 from nlu.questions import read_question
+from nlu.service_questions import read_service_question
 from nlu.semantics import Problem, Question, Reading, Teach, TeachEnd
 from nlu.skipping import ending_steps_known, ending_without
 from nlu.use_frames import says_taught, taught_use
@@ -41,7 +42,8 @@ def whole_line(text: str, lexicon: Lexicon, ctx: Context, reading: Reading) -> s
         text = motion[0]
         reading.notes += [f"said as '{text}'", *((MORE,) if motion[1] else ())]
     text = taught_use(text, lexicon)  # "Now you try: tidy the desk.", "Would you mind tidying ...?"
-    frame = read_lesson(text, lexicon, ctx) or read_question(text, lexicon, ctx) or again_changed(text, lexicon, ctx)
+    frame = read_lesson(text, lexicon, ctx) or read_service_question(text, lexicon) or read_question(text, lexicon, ctx) \
+        or again_changed(text, lexicon, ctx)
     ending = ending_without(text, lexicon, ctx, read_lesson) if frame is None else None
     if ending is not None:  # "That's his lunch": the lesson's end, with words that fill no slot
         frame, reading.skipped = ending[0], ending[1]

@@ -7,6 +7,7 @@ from typing import Callable, Iterable, Mapping, Sequence, assert_never
 from nlu import topics as T
 from nlu.lexicon import Entity
 from planner.dialogue import Conversation, Scene
+from planner.service_answers import service_answer
 from planner.help_examples import abilities, examples
 from planner.phrasing import answer as doing_or_where, describe
 from sim2d.catalog import small_number
@@ -51,12 +52,12 @@ def answer_question(topic: T.Topic, scene: Scene, talk: Conversation, entities: 
                 return f"Next I will {_listed(later, str)}."
             return f"Nothing after {scene.current.description}." if scene.current else "Nothing; I have nothing to do."
         case T.Asked():
-            said = [describe(p.said, scene.labels) for p in talk.parts]
-            return f"You asked me to {_listed(said, str, 'then')}." if said else "You have not asked me to do anything yet."
+            return _asked(scene, talk)
         case T.MealFoods(meal=meal, food=str() as food):
             foods = scene.at.meals.get(meal, ())
             return f"Yes, {name(meal)} has {name(food)}." if food in foods else \
                 f"No: {name(meal)} is {_listed(foods, name)}." if foods else f"I don't know what is in {name(meal)}."
+        case T.Served() | T.AtArm() | T.Stock(): return service_answer(topic, scene)  # noqa: E701
         case T.Menu(): return _menu(scene.at.meals, name)  # noqa: E701  (issue 26: a line, for the size limit)
         case T.MealFoods(meal=meal):
             foods = scene.at.meals.get(meal, ())
@@ -71,6 +72,11 @@ def answer_question(topic: T.Topic, scene: Scene, talk: Conversation, entities: 
             return reply
         case _:
             assert_never(topic)
+
+
+def _asked(scene: Scene, talk: Conversation) -> str:
+    said = [describe(p.said, scene.labels) for p in talk.parts]
+    return f"You asked me to {_listed(said, str, 'then')}." if said else "You have not asked me to do anything yet."
 
 
 def _namer(labels: Mapping[str, str]) -> Callable[[str], str]:

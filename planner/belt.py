@@ -14,6 +14,9 @@ from planner.strips import Fact, GroundAction
 from sim2d.catalog import SMALL_NUMBER_WORDS
 
 ROBOT = "robot"
+# The belt's record of the service: what each plate carried on held, the meals served, what each bin holds. Read by questions and
+# checks; no action needs or changes it, so it is left out of what is planned over and exported.
+RECORD = ("served", "served-on", "stock")
 
 
 @dataclass(frozen=True)

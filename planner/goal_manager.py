@@ -319,7 +319,7 @@ class GoalManager:
         if course.given_up is not None:
             self.emit("reply", f"I cannot undo {course.given_up}.")
         elif course.undo_goal is not None and course.undo_goal.absent and not p.replans:
-            self.emit("reply", undo_said(course.undo_goal, self.name))
+            self.emit("reply", undo_said(course.undo_goal, self.name, bool(task.goal.holds or task.goal.absent)))
         assert course.steps is not None
         p.plan, p.index, p.undo, p.undo_goal = list(course.steps), 0, course.undo, course.undo_goal
         if p.undo:

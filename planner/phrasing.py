@@ -21,6 +21,10 @@ def describe(ins: Instruction, labels: Mapping[str, str], generic: bool = False)
                          *(("and " if k else "with ") + labels.get(n, n) + (f" instead of {labels.get(o, o)}" if o else "")
                            for k, (n, o) in enumerate(ins.swaps))])
     template = GOAL_PHRASES.get(ins.action, ins.action)
+    if ins.action == "putBack" and len(said) > 1:  # "put the soda and the fries back"
+        said, template = [", ".join(said[:-1]) + " and " + said[-1]], GOAL_PHRASES["putBack"]
+    if ins.action == "deliver" and len(said) > 1:  # the plate said: "make room for meal three"
+        template = "clear {1} and deliver {0}"
     if template.count("{") > len(said):
         template = template.split(" from ")[0]  # "retrieve something" without its place
     if template.count("{") > len(said):  # "turn the bolt" without its tool, in a lesson or a negation

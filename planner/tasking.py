@@ -21,6 +21,7 @@ from planner.scripts import Call, Script, expand
 from planner.script_binding import kind_in, replaced, with_more_things, with_swaps, with_unused_bound
 from planner.script_course import untie
 from planner.belt import on_plate, plate_number
+from planner.plate_goals import plate_goal
 from planner.strips import Fact, Goal, GroundAction
 from planner.task import Task
 from planner.undo import Corrected
@@ -69,7 +70,7 @@ def plan_instruction(at: Situation, req: Request, planner: Planner) -> Planned |
     notes: list[str] = []
     moves = _move_plan(at, req, corrected) or motion_plan(ins, req.corrects, corrected, at.pose)
     given, given_undo = moves if moves is not None else (_script_plan(at, req, corrected, notes, planner), 0)
-    goal = goal_for(at, ins, corrected, _cell_of(req.after.holds) if req.after is not None else None)
+    goal = goal_for(at, ins, corrected, _cell_of(req.after.holds) if req.after is not None else None, req.after)
     if goal is None and ins.action in at.scripts:
         goal = Goal()  # a script with no goal state: done when its steps are
     if goal is None:
@@ -83,15 +84,18 @@ def plan_instruction(at: Situation, req: Request, planner: Planner) -> Planned |
 
 
 def goal_for(at: Situation, ins: Instruction, corrected: Corrected | None = None,
-             after: tuple[int, int] | None = None) -> Goal | None:
+             after: tuple[int, int] | None = None, before: Goal | None = None) -> Goal | None:
     """The goal state an instruction asks for; None when nothing known reaches it."""
     if ins.action in MOTION_ACTIONS:
         return Goal()  # done when its steps are: where it ends is read off the body
     if ins.action == "move":
         x, y = _move_target(at, ins, corrected, after)
         return Goal(frozenset({("cell", "robot", str(x), str(y))}))
+    cleared = plate_goal(at, ins)  # "clear the plate", "put the grapes back", "make room for meal three"
+    if cleared is not None:
+        return cleared
     if ins.action == "deliver":
-        return _meal_goal(at, ins, corrected)
+        return _meal_goal(at, ins, corrected, before)
     if ins.action in GOALS_ABSENT:  # "lower your arm": what must no longer hold
         _, absent = GOALS_ABSENT[ins.action]
         return Goal(absent=frozenset(f for t in absent for f in bind(t, {})))
@@ -102,10 +106,13 @@ def goal_for(at: Situation, ins: Instruction, corrected: Corrected | None = None
     return Goal(frozenset(f for t in templates for f in bind(t, binding)))
 
 
-def _meal_goal(at: Situation, ins: Instruction, corrected: Corrected | None = None) -> Goal | None:
+def _meal_goal(at: Situation, ins: Instruction, corrected: Corrected | None = None,
+               before: Goal | None = None) -> Goal | None:
     """A meal is its foods on the plate; "with fries instead of grapes" swaps items (paper §4.2.1). A new
     meal (not a correction) when something is on the plate at the arm goes on the next plate the belt
-    brings; a correction changes the plate at the arm (§3.6)."""
+    brings, and so does one done after a task that puts things on a plate (`before`: "deliver meal one and
+    meal three", or meal three asked for while meal one is under way); a correction changes the plate at the
+    arm (§3.6)."""
     foods = list(at.meals.get(ins.args[0].symbol or "", ()))
     if not foods or at.plate is None:
         return None
@@ -113,7 +120,10 @@ def _meal_goal(at: Situation, ins: Instruction, corrected: Corrected | None = No
         foods = [new if f == old else f for f in foods]
     facts = tuple(("on", f, at.plate) for f in foods)
     k = plate_number(at.facts)
-    if corrected is None and k is not None and on_plate(at.facts, at.plate):
+    ahead = before is not None and any(f[0] == "on" and f[2] == at.plate for f in before.holds)
+    if ahead and before is not None:  # the plate the task before it leaves at the arm
+        k = plate_number(before.holds) or k
+    if corrected is None and k is not None and (ahead or on_plate(at.facts, at.plate)):
         return Goal(frozenset(facts) | {("at-arm", f"{at.plate}_{k + 1}")}, order=(("at-arm", f"{at.plate}_{k + 1}"), *facts))
     return Goal(frozenset(facts), order=facts)
 

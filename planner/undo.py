@@ -5,6 +5,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from planner.belt import RECORD
 from planner.strips import Fact, Goal, GroundAction
 
 # The robot's own pose is incidental to what a goal means: never undone.
@@ -16,7 +17,7 @@ SERVING = ("nextPlate",)
 
 # What follows from where things are (the plate's room, which plate is at the arm, a bin's supply): never
 # undone itself; undoing where things are sets it.
-_DERIVED = ("room", "at-arm", "stocked", "empty")
+_DERIVED = ("room", "at-arm", "stocked", "empty", *RECORD)
 
 
 def _incidental(f: Fact) -> bool:

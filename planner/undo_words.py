@@ -24,9 +24,10 @@ def listed(items: list[str]) -> str:
     return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
 
 
-def undo_said(goal: Goal, name: Name) -> str:
+def undo_said(goal: Goal, name: Name, first: bool = True) -> str:
     """'First I'll put the red block back.': what an undo goal undoes, as things put back where they were
-    (what the robot holds or set down that the new goal does not want); anything else by its facts."""
+    (what the robot holds or set down that the new goal does not want); anything else by its facts. Not
+    `first` when the undo is all there is to do ("undo that"): 'I'll put the red block back.'"""
     back: list[str] = []
     other: list[Fact] = []
     for f in sorted(goal.absent):
@@ -37,4 +38,4 @@ def undo_said(goal: Goal, name: Name) -> str:
             back.append(name(thing))
     parts = [f"put {listed(back)} back"] if back else []
     parts += [f"undo {fact_str(f)}" for f in other]
-    return f"First I'll {' and '.join(parts)}."
+    return f"{'First I' if first else 'I'}'ll {' and '.join(parts)}."

@@ -5,6 +5,7 @@ import sys
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from planner.belt import RECORD
 from planner.actions import ground_all
 from planner.library import schemas_for
 from planner.pddl import PddlError, PddlTask, export, merged_goal, unreachable
@@ -37,7 +38,7 @@ def session_pddl(session: Session, strips: bool = False) -> tuple[PddlTask, Task
     if not (goal.holds or goal.absent):
         raise PddlError(f"'{task.description}' has no goal state to write: it is done when its steps are")
     schemas = schemas_for(session.world.primitives())
-    state = session.facts()
+    state = frozenset(f for f in session.facts() if f[0] not in RECORD)  # the belt's record plans nothing
     belt = session.goals.domain.belt if session.goals.domain is not None else None
     missing = unreachable(goal, state, schemas, sent=belt is not None)
     if missing:

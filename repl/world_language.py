@@ -71,7 +71,8 @@ def objects_by_type(spec: WorldSpec) -> dict[str, list[str]]:
 # Predicate -> arity of the facts sim2d reads off the physics (documented in transcripts/README.md).
 FACT_VOCABULARY = {"at": 2, "on": 2, "holding": 2, "handempty": 1, "arm-up": 1, "cell": 3,
                    **{use.past: 2 for use in TOOL_USES}, "facing": 2, "on-floor": 1, "near": 2,
-                   "at-arm": 1, "stocked": 1, "empty": 1, "room": 2}
+                   "at-arm": 1, "stocked": 1, "empty": 1, "room": 2,
+                   "served": 1, "served-on": 2, "stock": 2}
 
 
 def belt_of(spec: WorldSpec) -> Belt | None:

@@ -19,6 +19,9 @@ class Conveyor:
         # off its end when it holds more than `plates`; `turns` counts them (the plate at the arm is turns + 1)
         self.served: list[pymunk.Body] = []
         self.turns = 0
+        # what each plate carried on held, plate 1 first: the belt's record of the service (a plate that has
+        # dropped off the end is still one that was served)
+        self.log: list[tuple[str, ...]] = []
         self.places: dict[str, PlaceSpec] = {p.name: p for p in spec.places}
         self.carried: dict[str, pymunk.Body] = {}
         # The belt itself is only drawn: nothing rests on it but the carried place, which is a

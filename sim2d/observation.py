@@ -73,9 +73,13 @@ class Observation:
 
     def _add_belt(self, facts: set[tuple[str, ...]]) -> None:
         """The belt and the bins: at-arm names the plate at the station by its number along the belt
-        (plate_1 first); a bin that has more of its food to bring out is stocked, and one with none on it and
-        none left is empty."""
+        (plate_1 first); a bin that has more of its food to bring out is stocked, one with none on it and none
+        left is empty, and its stock says how many it holds, the one out included; served-on names what each
+        plate carried on held, and served a meal of the world file that some plate carried on held exactly."""
         belt = self.spec.conveyor
+        for k, foods in enumerate(self.conveyor.log, 1):
+            facts |= {("served-on", f, f"plate_{k}") for f in foods}
+            facts |= {("served", m.name) for m in self.spec.meals if foods and sorted(m.foods) == list(foods)}
         for name in self.conveyor.carried:
             facts.add(("at-arm", f"{name}_{self.conveyor.turns + 1}"))
             if belt is not None and belt.holds:
@@ -84,7 +88,9 @@ class Observation:
         for o in self.spec.objects:
             if o.on is None or not self.conveyor.carried:
                 continue
-            if self.objects.supply.get(o.name, 0) > 0:
+            more = self.objects.supply.get(o.name, 0)
+            facts.add(("stock", o.on, f"n{more + sum(1 for f in facts if f[0] == 'on' and f[2] == o.on)}"))
+            if more > 0:
                 facts.add(("stocked", o.on))
             elif not any(f[0] == "on" and f[2] == o.on for f in facts):
                 facts.add(("empty", o.on))

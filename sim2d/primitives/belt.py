@@ -24,7 +24,7 @@ class NextPlate(Primitive):
         world.body.brake()
         plate = next(iter(world.conveyor.carried.values()))
         gone = world.conveyor.next_plate()
-        world.objects.serve(plate, gone)
+        world.conveyor.log.append(tuple(sorted(world.objects.serve(plate, gone))))
         self.sent = True
 
     def update(self, world: Rooms) -> Status:
