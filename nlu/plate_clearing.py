@@ -23,8 +23,12 @@ Read = Callable[[str], Reading]
 _LEAD = (r"(?:(?:please|pls|plz|could you|can you|would you|will you|could u|can u|kindly|now|ok|okay|so|and|then|robot"
          r"|hey|yo|um|uh|oh|dear|just|go ahead and|i need you to|i want you to|i'd like you to|id like you to|you should"
          r"|you need to|let's|lets|let us|we'll|we will|we should|time to|alright|right|actually|no|wait|sorry|hmm|well"
-         r"|first|first of all|can we|could we|shall we|gotta|you gotta) )*")
-_TAIL = r"(?: (?:please|pls|plz|now|for me|dear|thanks|thank you|right now|first|then|quickly|ok|okay|if you can))*"
+         r"|first|first of all|can we|could we|shall we|gotta|you gotta|you|bruh|bro|nah|nope|dude|mate|lol|ugh|oops"
+         r"|i(?:'ve| have)? changed my mind|i changed my mind|on second thought|you know what|would you be so kind as to"
+         r"|would you mind|be a dear and|do me a favour and|do me a favor and|if you could|if you would|kindly|gently"
+         r"|could you please|can you please|would you please|i'd like to|id like to|i want to|we need to|i think) )*")
+_TAIL = r"(?: (?:please|pls|plz|now|for me|dear|thanks|thank you|thx|ta|cheers|right now|first|then|quickly|ok|okay" \
+        r"|if you can|if you could|for now|lol|love|hun|mate|buddy|sweetie|sir|robot|again|already|real quick|asap))*"
 _THE = r"(?:the |that |this |your |my |our )?"
 _PLATE = rf"{_THE}(?:plate|dish)"
 _ALL = r"(?:everything|it all|all of it|all|all the food|all food|all the stuff|the food|the lot|the whole lot|all the things" \
@@ -91,6 +95,7 @@ def _put_back(said: str, lexicon: Lexicon) -> list[str] | None:
     forms = (rf"(?:put|take|bring|move|return|send|set|place) {foods} back{_BACK}",
              rf"(?:take|get|remove|lift|pull|grab) {foods} (?:off|from|away from|off of)(?: of)? {_PLATE}{_BACK}",
              rf"(?:take|get|remove) {foods} (?:off|away|out)(?: again)?",
+             rf"(?:take|get|lift|pull) off {foods}(?: from {_PLATE})?", rf"(?:put|bring|send|take) back {foods}{_BACK}",
              rf"(?:return|remove) {foods}(?: (?:from|off) {_PLATE})?{_BACK}",
              rf"{foods} (?:off|back)(?: {_PLATE})?{_BACK}")
     for form in forms:

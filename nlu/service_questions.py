@@ -23,8 +23,8 @@ _SERVED = re.compile(rf"\b{_DONE}\b")
 _PLATE_N = re.compile(r"\b(?:(?P<ord>" + "|".join(_ORDINALS) + r") (?:plate|dish)|(?:plate|dish) (?:number |no |#)?"
                       r"(?P<num>\d+|" + "|".join(SMALL_NUMBERS) + r"))\b")
 _AT_ARM = re.compile(r"\b(?:which|what) (?:plate|dish)\b|\b(?:plate|dish) (?:is )?(?:at|by|under|in front of|near) "
-                     r"(?:the |your |you )?(?:arm|station|you)\b|\bhow many (?:plates|dishes)\b|\b(?:plates|dishes) "
-                     r"(?:are )?(?:left|remaining|gone|served|used|done|so far)\b")
+                     r"(?:the |your |you )?(?:arm|station|you)\b|\bhow many (?:plates?|dishes)\b|\b(?:plates?|dishes) "
+                     r"(?:are |is )?(?:left|remaining|gone|served|used|done|so far)\b")
 _STOCK = re.compile(r"\b(?:left|remaining|remain|supply|supplies|stock|stocked|run out|ran out|running out|running low"
                     r"|out of|still (?:have|got))\b")
 _BINS = re.compile(r"\b(?:bins?|containers?|food|foods|ingredients|stuff)\b")
@@ -43,12 +43,14 @@ def read_service_question(text: str, lexicon: Lexicon) -> Question | None:
 
 def _topic(said: str, lexicon: Lexicon) -> T.Topic | None:
     food = _named(said, lexicon, "food")
-    if _STOCK.search(said) and (food is not None or _BINS.search(said)) and not re.search(r"\b(?:plates|dishes)\b", said):
+    empty_bin = food is not None and re.search(r"\bbin (?:is |are )?(?:empty|out|bare)\b|\bempty\b.*\bbin\b", said)
+    if (_STOCK.search(said) or empty_bin) and (food is not None or _BINS.search(said)) \
+            and not re.search(r"\b(?:plates?|dishes)\b", said):
         return T.Stock(food)
     if _AT_ARM.search(said) and not _SERVED_MEAL.search(said):
         return T.AtArm(count=bool(re.search(r"\bhow many\b|\bleft\b|\bremaining\b", said)))
     plate = _PLATE_N.search(said)
-    if plate is not None and re.search(r"\b(?:was|were|had|did|went|go|served|carried|held)\b", said):
+    if plate is not None:  # "what was on the first plate?", "what's on plate 1?"
         n = plate["num"]
         return T.Served(plate=_ORDINALS[plate["ord"]] if plate["ord"] else int(n) if n.isdigit() else SMALL_NUMBERS[n])
     if _SERVED.search(said) and not re.search(r"\b(?:doing|going to|will you|are you (?:making|serving))\b", said):

@@ -14,6 +14,7 @@ from planner.phrasing import describe
 from planner.scripts import ExpandError
 from planner.strips import GroundAction, Stopped
 from planner.belt import why_unreachable
+from planner.supply import short_of
 from planner.tasking import Planned, Planner, Refusal, Request, goal_for, plan_instruction
 
 
@@ -41,6 +42,9 @@ def instruct(reading: Reading, said: list[Instruction], scene: Scene, talk: Conv
         corrected = halted_task(scene, talk)
     notes: list[Command] = [Note(f"corrects {reading.corrects}")] if reading.corrects is not None else []
     planned, failed = _plan_parts(reading, said, scene, corrected, planner, notes)
+    if failed is None and len(planned) > 1 and scene.at.plate is not None:  # "serve meal two four times"
+        failed = short_of([p[1].goal for p in planned], scene.at.facts, scene.at.plate, scene.at.homes,
+                          lambda s: scene.labels.get(s, s))
     if failed is not None:
         return Acted(False, (*notes, Reply(failed)))
     pending = scene.pending

@@ -26,7 +26,7 @@ def service_answer(topic: T.Served | T.AtArm | T.Stock, scene: Scene) -> str:
             return _stock(facts, at.homes, food, name)
         case T.AtArm(count=count):
             gone = f"{_number(len(plates))} {'has' if len(plates) == 1 else 'have'} gone on" if plates else "none has gone on yet"
-            holding = f", with {listed([name(f) for f in here])}" if here else ", empty"
+            holding = f", with {_what(tuple(here), at.meals, name)}" if here else ", empty"
             lead = f"The belt brings a new plate for each meal: {gone}, and " if count else ""
             return _cap(f"{lead}plate {k} is at the arm{holding}.")
         case T.Served(plate=int() as n):

@@ -66,7 +66,15 @@ def cases(domain: Domain, state: frozenset[Fact]) -> list[Case]:
         Case("a new meal of 4 on the third plate", on_two, meal([30, 31, 32, 33], next_one=3)),
         Case("2 more on a plate with 1 place free (refused)", on_two, meal([50, 51])),
         Case("a meal whose bin is empty (refused)", gone, meal([5, 6])),
+        Case("a meal of 3 with a clearing step ('make room for ...': the full plate cleared, not sent on)", full,
+             cleared(meal([10, 11, 12]), [0, 1, 2, 3])),
     ]
+
+
+def cleared(goal: Goal, back: list[int]) -> Goal:
+    """`goal` with the foods `back` put back in their bins first (planner/plate_goals.py)."""
+    home: tuple[Fact, ...] = tuple(("on", f"food{i}", f"bin{i}") for i in back)
+    return Goal(goal.holds | frozenset(home), goal.absent, order=(*home, *goal.order))
 
 
 def _ours(domain: Domain, case: Case) -> tuple[list[GroundAction] | None, float]:

@@ -42,9 +42,10 @@ class Conveyor:
             # the last step covers just the remainder, so it stops exactly at the station
             vx = max(-belt.speed, min(belt.speed, remaining / DT)) if abs(remaining) > 1e-9 else 0.0
             body.velocity = (vx, 0.0)
-        for k, body in enumerate(reversed(self.served)):
+        for k, body in enumerate(self.served):
             assert belt is not None
-            # served plates queue back from the exit, a plate's width apart, the newest last
+            # served plates queue back from the exit, a plate's width apart, the oldest at the exit and the newest
+            # last (each only goes on: the newest stops behind the one before it, not on top of it)
             width = next(p.width for p in self.places.values() if p.carried)
             remaining = max(belt.exit or belt.x1, belt.station) - k * width - body.position.x
             vx = max(0.0, min(belt.speed, remaining / DT)) if remaining > 1e-9 else 0.0

@@ -23,7 +23,7 @@ class LooseObjects:
         self._holds: dict[str, tuple[pymunk.Constraint, ...]] = {}
         # how many more of each object its place holds (a bin's supply), and what rides a served plate
         self.supply: dict[str, int] = {o.name: o.supply - 1 for o in spec.objects}
-        self.served: list[tuple[pymunk.Body, pymunk.Body, tuple[pymunk.Constraint, ...]]] = []
+        self.served: list[tuple[pymunk.Body, str, pymunk.Body, tuple[pymunk.Constraint, ...]]] = []
 
     def build(self) -> None:
         """Add every object of the spec to the space and settle it where it lies."""
@@ -48,17 +48,22 @@ class LooseObjects:
         out = []
         for name, joints in list(self._holds.items()):
             if joints and joints[0].a is plate:
-                self.served.append((plate, self.bodies.pop(name), self._holds.pop(name)))
+                self.served.append((plate, name, self.bodies.pop(name), self._holds.pop(name)))
                 out.append(name)
                 spec = next(o for o in self.spec.objects if o.name == name)
                 # a new one, where the first lay (before it settles, nothing is held by the old joints)
                 if self.supply.get(name, 0) > 0 and spec.on is not None:
                     self.supply[name] -= 1
                     self._add(name, spec.size, spec.x, spec.y)
-        for carrier, body, joints in [r for r in self.served if r[0] is gone]:
+        for carrier, _, body, joints in [r for r in self.served if r[0] is gone]:
             self.space.remove(*joints, body, *body.shapes)
         self.served = [r for r in self.served if r[0] is not gone]
         return out
+
+    def riding(self, plate: pymunk.Body) -> list[tuple[str, float, float, float]]:
+        """What rides a plate carried on: each food's name, x, y and angle in degrees (for drawing)."""
+        return [(name, b.position.x, b.position.y, math.degrees(b.angle) % 360.0)
+                for carrier, name, b, _ in self.served if carrier is plate]
 
     def unsettle(self, name: str) -> None:
         """Free a loose object from what holds it where it lies (before the gripper takes it)."""

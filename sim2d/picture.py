@@ -163,6 +163,7 @@ def draw(
     _grid(d, world, vp)
     _belt(d, world, vp)
     _places(d, world, vp, small if labels else None)
+    _served(d, world, vp)
     _walls(d, world, vp)
     _obstacles(d, world, vp)
     held = world.held
@@ -271,6 +272,18 @@ def _places(d: ImageDraw.ImageDraw, world: World, vp: Viewport, label_font: obje
                    label_font)
 
 
+def _served(d: ImageDraw.ImageDraw, world: World, vp: Viewport) -> None:
+    """Plates the belt has carried on, each with the food it carries, where the belt has them; paler."""
+    plate = next((p for p in world.spec.places if p.carried), None)
+    if plate is None:
+        return
+    fill = _mix(place_colour(plate.kind, plate.label, plate.solid), FLOOR, 0.3)
+    specs = {o.name: o for o in world.spec.objects}
+    for x, y, riding in world.served_plates():
+        d.ellipse(_box(vp, x, y, plate.width, plate.depth), fill=fill, outline=_mix(fill, (0, 0, 0), 0.35), width=2)
+        _objects(d, world, vp, [specs[n] for n, *_ in riding if n in specs], {n: (a, b, t) for n, a, b, t in riding})
+
+
 def _label(d: ImageDraw.ImageDraw, vp: Viewport, x: float, edges: tuple[float, float], text: str, room: float,
            f: object) -> None:
     """A place's name under it (above it at the picture's foot): a word a line when it is wider than the
@@ -308,11 +321,13 @@ def _obstacles(d: ImageDraw.ImageDraw, world: World, vp: Viewport) -> None:
         d.polygon([c for v in verts for c in vp.to_pixel(v.x, v.y)], fill=OBSTACLE, outline=_mix(OBSTACLE, (0, 0, 0), 0.4))
 
 
-def _objects(d: ImageDraw.ImageDraw, world: World, vp: Viewport, objects: Iterable[ObjectSpec]) -> None:
-    held = world.held
-    poses = world.body_positions()
+def _objects(d: ImageDraw.ImageDraw, world: World, vp: Viewport, objects: Iterable[ObjectSpec],
+             riding: dict[str, tuple[float, float, float]] | None = None) -> None:
+    """Objects where their bodies are (`riding`: those on a plate carried on, where it has them)."""
+    held = world.held if riding is None else None
+    poses = world.body_positions() if riding is None else riding
     for o in objects:
-        if o.name not in world.object_bodies:
+        if o.name not in poses or o.name == "robot":
             continue  # taken out of the world (a fault): not drawn
         x, y, angle = poses[o.name]
         fill = object_colour(o.name, o.colour)

@@ -212,6 +212,9 @@ def map_grid(world: World, width: int, height: int) -> MapGrid:
     for o in present:
         ox, oy, _ = poses[o.name]
         canvas.put(ox, oy, letters[o.name], o.name)
+    for _, _, riding in world.served_plates():  # the food on plates the belt carried on, where it has them
+        for name, fx, fy, _ in riding:
+            canvas.put(fx, fy, letters.get(name, "*"), name)
     rx, ry, rh = poses["robot"]
     canvas.put(rx, ry, _ARROWS[int(((rh + 45) % 360) // 90)], "robot")
     shown = {p.name: letters[p.name] for p in spec.places} | {o.name: letters[o.name] for o in present}

@@ -153,6 +153,10 @@ class World:
     def place_now(self, name: str) -> PlaceSpec:
         return self.conveyor.place_now(name)
 
+    def served_plates(self) -> list[tuple[float, float, list[tuple[str, float, float, float]]]]:
+        """Each plate the belt has carried on and still holds, oldest first: where it is and what rides it."""
+        return [(b.position.x, b.position.y, self.objects.riding(b)) for b in self.conveyor.served]
+
     def place_moving(self, name: str) -> bool:
         return self.conveyor.moving(name)
 

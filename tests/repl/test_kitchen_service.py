@@ -18,7 +18,9 @@ def _on_plate(facts: frozenset) -> set:
 @pytest.mark.parametrize("line", [
     "clear the plate", "Clear the plate, please.", "could you clear off the plate for me dear", "yo empty the plate",
     "take everything off the plate", "Please remove all the food from the plate.", "wipe the plate clean",
-    "put it all back", "ok so empty out the dish"])
+    "put it all back", "ok so empty out the dish", "Would you be so kind as to clear off that plate, dear?",
+    "yo clear it", "clear plate lol", "Make plate empty please.", "Reset the plate.", "nah start over",
+    "Okay so I changed my mind, can we start over?"])
 def test_clearing_puts_every_food_back_in_its_bin(line: str) -> None:
     s, replies = talk("kitchen", SERVED_TWO, line)
     assert replies[-1] == "OK."
@@ -39,7 +41,11 @@ def test_a_plate_already_clear_is_said_before_ok() -> None:
     ("remove the orange juice from the plate", "orange_juice"), ("put the grapes back", "grapes"),
     ("Put the grapes back in their bin.", "grapes"), ("return the peanut butter", "peanut_butter"),
     ("grapes back please", "grapes"), ("Could you put the grapes back where they came from?", "grapes"),
-    ("get the orange juice off the dish", "orange_juice")])
+    ("get the orange juice off the dish", "orange_juice"), ("Put the grapes back where they belong, love.", "grapes"),
+    ("bruh take the grapes off", "grapes"), ("Please you remove grapes from plate.", "grapes"),
+    ("Return orange juice to its bin.", "orange_juice"), ("take off the grapes", "grapes"),
+    ("put back the peanut butter", "peanut_butter"),
+    ("Hmm, actually just take the grapes off the plate for now", "grapes")])
 def test_one_food_put_back(line: str, food: str) -> None:
     s, replies = talk("kitchen", SERVED_TWO, line)
     assert replies[-1] == "OK."
@@ -138,11 +144,11 @@ def test_the_service_asked_about() -> None:
               "On plate 2, at the arm: meal number one (the peaches, the cereal and the milk).")
     assert replies[2:] == [
         served, served, "Yes, meal number two went out on plate 1.", "No, I have not served meal number three yet.",
-        "Plate 2 is at the arm, with the cereal, the milk and the peaches.",
+        "Plate 2 is at the arm, with meal number one (the peaches, the cereal and the milk).",
         "Plate 1 carried meal number two (the peanut butter, the orange juice and the grapes).",
         "Every bin has two left, but the chicken bin has three, the fries bin has three and the soda bin has three.",
-        "The belt brings a new plate for each meal: one has gone on, and plate 2 is at the arm, with the cereal, the "
-        "milk and the peaches.", served]
+        "The belt brings a new plate for each meal: one has gone on, and plate 2 is at the arm, with meal number one "
+        "(the peaches, the cereal and the milk).", served]
     facts = s.facts()
     assert ("served", "meal_two") in facts and ("stock", "grapes_bin", "n2") in facts
 
@@ -152,3 +158,27 @@ def test_a_correction_after_the_plate_moved_on_changes_the_plate_at_the_arm() ->
     assert replies[-2:] == ["OK.", "First I'll put the chicken, the fries and the soda back."]
     facts = s.facts()
     assert ("served", "meal_one") in facts and ("at-arm", "plate_2") in facts and _on_plate(facts) == MEAL_TWO
+
+
+@pytest.mark.parametrize("line, reply", [
+    ("whats left in the bins", "Every bin has two left, but the cereal bin has three, the milk bin has three and the "
+                               "peaches bin has three."),
+    ("Which meals you have served?", "I have served one plate: plate 1, meal number two"),
+    ("Has meal two gone out yet?", "Yes, meal number two went out on plate 1."),
+    ("So what have you made so far, then?", "I have served one plate: plate 1, meal number two"),
+    ("what plate are you on?", "Plate 2 is at the arm, with meal number three"),
+    ("How many plate is left?", "The belt brings a new plate for each meal: one has gone on, and plate 2"),
+    ("any soda left?", "The soda bin has two left."), ("are we out of grapes?", "The grapes bin has two left."),
+    ("is the soda bin empty?", "The soda bin has two left."),
+    ("what's on plate 1?", "Plate 1 carried meal number two"),
+    ("what did the first plate have on it?", "Plate 1 carried meal number two")])
+def test_the_service_asked_in_other_words(line: str, reply: str) -> None:
+    _, replies = talk("kitchen", "Deliver meal number two.", "Deliver meal number three.", line)
+    assert replies[-1].startswith(reply)
+
+
+def test_a_series_the_bins_cannot_serve_is_refused_before_ok() -> None:
+    s, replies = talk("kitchen", "serve meal two four times")
+    assert replies == ["I cannot do all of that: the grapes bin, the orange juice bin and the peanut butter bin have "
+                       "only three left."]
+    assert not _on_plate(s.facts()) and ("at-arm", "plate_1") in s.facts()
