@@ -19,6 +19,9 @@ class Conveyor:
         # off its end when it holds more than `plates`; `turns` counts them (the plate at the arm is turns + 1)
         self.served: list[pymunk.Body] = []
         self.turns = 0
+        # what each plate carried on held, plate 1 first: the belt's record of the service (a plate that has
+        # dropped off the end is still one that was served)
+        self.log: list[tuple[str, ...]] = []
         self.places: dict[str, PlaceSpec] = {p.name: p for p in spec.places}
         self.carried: dict[str, pymunk.Body] = {}
         # The belt itself is only drawn: nothing rests on it but the carried place, which is a
@@ -39,9 +42,10 @@ class Conveyor:
             # the last step covers just the remainder, so it stops exactly at the station
             vx = max(-belt.speed, min(belt.speed, remaining / DT)) if abs(remaining) > 1e-9 else 0.0
             body.velocity = (vx, 0.0)
-        for k, body in enumerate(reversed(self.served)):
+        for k, body in enumerate(self.served):
             assert belt is not None
-            # served plates queue back from the exit, a plate's width apart, the newest last
+            # served plates queue back from the exit, a plate's width apart, the oldest at the exit and the newest
+            # last (each only goes on: the newest stops behind the one before it, not on top of it)
             width = next(p.width for p in self.places.values() if p.carried)
             remaining = max(belt.exit or belt.x1, belt.station) - k * width - body.position.x
             vx = max(0.0, min(belt.speed, remaining / DT)) if remaining > 1e-9 else 0.0
