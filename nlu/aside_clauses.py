@@ -130,7 +130,9 @@ def _part_aside(words: list[Word], lexicon: Lexicon) -> bool:
         said_more = len(said) > len(lead.split(" ")) or lead in ("you know", "you see")
         return said_more and _adds_no_step(said, lexicon, names_allowed=lead not in A.MAY_NAME)
     if said[0].text in A.TELLING_SUBJECTS and len(said) > 1 or _statement(said):
-        return _adds_no_step(said, lexicon, names_allowed=False)
+        # "..., my husband wants his chicken": what someone wants is the reason, and may name the thing
+        wants = any(w.text in _WANTING for w in said[1:5])
+        return _adds_no_step(said, lexicon, names_allowed=wants)
     return False
 
 
@@ -150,6 +152,9 @@ def _inline_aside(words: list[Word], i: int, lexicon: Lexicon) -> int | None:
     return words[stop - 1].end if _adds_no_step(words[i:stop], lexicon, names_allowed=True) else None
 
 
+# What someone is said to want or like: a reason for the step, not a step ("..., she loves her peaches").
+_WANTING = frozenset({"wants", "wanted", "likes", "liked", "loves", "loved", "needs", "prefers", "enjoys", "fancies",
+                      "adores", "craves", "asked", "ordered", "hates", "is", "was", "can't", "won't", "doesn't"})
 # What says a thing just named is something to the person: "that's its bed", "this is the home".
 _POINTING = frozenset({"that's", "thats", "that", "this", "it's", "its", "it"})
 _NAMING = ("that's", "thats", "that is", "this is", "it's", "it is", "is", "are")

@@ -106,11 +106,12 @@ def part_naming(thing: str, lexicon: Lexicon, ctx: Context) -> Instruction | Non
         return None
     fits = {e.symbol for e in lexicon.entities
             if words <= {e.kind, *e.synonyms, *e.names, *e.descriptors, *e.label.lower().split()}}
-    for i in ctx.search_order():
-        part = ctx.parts[i]
-        named = [a.symbol for a in part.args if a.symbol in fits]
-        if named:
-            return part
+    # a thing moved before a place: "no need to move the blue one" names the blue block, not the blue table it goes on
+    for places in (False, True):
+        for i in ctx.search_order():
+            part = ctx.parts[i]
+            if any(a.symbol in fits and (places or a.sem_type != "location") for a in part.args):
+                return part
     return None
 
 

@@ -45,7 +45,7 @@ CUES: tuple[tuple[str, str], ...] = (
     ("menu", r"\b(?:meals|menu)\b"),  # "what meals do you know?" (issue 26)
     ("meal", r"\bmeal\b"),
     ("how_many", r"\b(?:how many|how much|number of|count of|count the|total of|[a-z]+ count)\b"),
-    ("where", r"\b(?:where|whereabouts|location|position)\b"),
+    ("where", r"\b(?:where|whereabouts|location|position|(?:which|what) (?:room|place|part|area|spot|bit|zone))\b"),
     ("holding", r"\b(?:holding|carrying|gripping|grasping|clutching|hold of|got hold|in (?:your|you) (?:hand|hands|gripper"
                 r"|grip|claw)|your (?:hand|hands|gripper|grip|claw)|(?:hand|hands|gripper|grip|claw|grabber) (?:is |are )?"
                 r"(?:empty|free|full)|you (?:hold|have|carry|got)\b|in the (?:hand|gripper))\b"),
@@ -53,9 +53,13 @@ CUES: tuple[tuple[str, str], ...] = (
                     r"|stand still|standing still)\b|\bwhat (?:is wrong|happened|went wrong)\b"),
     ("next", r"\bnext\b|\bafter (?:this|that)\b|\b(?:left|queued|waiting|still) to do\b|\bon your list\b"),
     ("doing", r"\b(?:doing|up to|busy|working on|what is going on|your (?:task|job|plan))\b"),
-    ("on_place", r"\b(?:what|anything|something|contents|content|list|empty|bare|clear|stuff|objects|things|items)\b"),
+    ("on_place", r"\b(?:what|which|anything|something|contents|content|list|empty|bare|clear|stuff|objects|things|items)\b"),
     ("is_on", r"\b(?:on|at|in|near|by|reached|arrived|got to|made it to)\b"),
 )
+# A light verb said as a request ("do meal one", "let's do meal one today, okay?"): no question, even with a "?"
+# ("do you ...", "does meal two have grapes?" ask).
+_DOING = re.compile(r"^(?:let's |lets |let us |now |just |can you |could you |please )*(?:do|make|prepare|cook|fix)"
+                    r"(?! (?:you|i|we|they|it|that|this|ya)\b)(?: (?:the|a|an|number|me|us))* meal\b")
 _COMPILED = tuple((name, re.compile(cue)) for name, cue in CUES)
 _WH = re.compile(r"\b(?:what|where|which|how|whereabouts|why)\b")
 _ASKS = re.compile(r"^(?:is|are|do|does|did|have|has|was|were|am|any|anything)\b|\b(?:yes or no|right|correct|yet)$"
@@ -119,7 +123,7 @@ def _topic(clause: _Clause, ground: _Grounder) -> T.Topic | None:
     # a request names what to do before it asks anything: "put the milk where the plate is", "could you put ...?"
     act = next((i for i, t in enumerate(tokens) if t.kind.startswith("V_") and t.text not in _NOT_ACTS), None)
     wh = next((i for i, t in enumerate(tokens) if _WH.fullmatch(t.text)), None)
-    if (act is not None and (wh is None or act < wh)) or said.startswith("what if"):
+    if (act is not None and (wh is None or act < wh)) or said.startswith("what if") or _DOING.match(said):
         return None
     asks = clause.asked or wh is not None or bool(_ASKS.search(said))
     if not asks or (unknown_verb(tokens) and wh is None and not _TERSE.search(said)):
@@ -162,6 +166,8 @@ def _meal(said: str, m: _Mentions, g: _Grounder) -> T.Topic | None:
 
 def _holding(said: str, m: _Mentions, g: _Grounder) -> T.Topic | None:
     yes_no = bool(_ASKS.search(said)) and not re.search(r"\bwhat\b", said)
+    if m.at and not re.search(r"\b(?:hand|hands|gripper|grip|claw|holding|carrying)\b", said):
+        return None  # "which tools have you got there on the workbench?": what is on the place (`_on_place`)
     if m.things:
         return T.Holding(m.things[0][0], yes_no=True)
     return T.Holding(yes_no=yes_no, empty=bool(_EMPTY.search(said)))

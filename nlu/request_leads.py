@@ -33,14 +33,36 @@ def _leads() -> tuple[str, ...]:
     # "gonna go to the desk", "you're gonna grab it": said of what comes next ("going to" is left alone, as
     # "going to the desk" goes there)
     out.update(("gonna", "you gonna", "you're gonna", "youre gonna", "ur gonna", "we're gonna", "you are gonna"))
+    # "ur gonna wanna grab the spanner", "you'll want to": what the person wants done, said of the robot
+    out.update(f"{s} {w}" for s in ("gonna", "you gonna", "you're gonna", "youre gonna", "ur gonna", "you are gonna",
+                                   "you will", "you are going to", "you're going to") for w in ("wanna", "want to"))
+    out.update(("wanna", "yo", "yo yo", "your going to want to", "going to want to", "you're going to want to",
+                "you are going to want to", "you will want to", "you'll want to"))  # chat forms written out
+    out.update(POLITE_TAILS)
+    out.update(PREFACES)
     return tuple(sorted(out))
+
+
+# Said after a request and asking nothing more of it: "..., if it's no trouble", "..., when you get a chance".
+POLITE_TAILS = tuple(f"{i} {w}" for i in ("if", "only if") for w in (
+    "it's no trouble", "it is no trouble", "it's not too much trouble", "it is not too much trouble",
+    "it's not any trouble", "you don't mind", "you do not mind", "you dont mind", "possible", "that's ok",
+    "that's okay", "that's alright", "that's all right", "that is ok", "that is okay", "that is alright", "you please",
+    "you get a chance", "you have a moment", "you have a minute", "it's ok", "it's okay", "it's alright",
+    "it is ok", "it is okay", "it's not a bother", "it's no bother", "it is no bother", "that's fine",
+    "that's no trouble")) + ("when you get a chance", "when you have a moment", "whenever you can",
+                             "when you can", "no rush", "no hurry", "in your own time", "at your leisure")
+# Said before a request to announce it: "Okay so here's the thing, I'd really like ...".
+PREFACES = ("here's the thing", "here is the thing", "here's the deal", "here is the deal", "here's what",
+            "here is what", "the thing is", "so here's the thing", "so the thing is", "here's the plan",
+            "here is the plan", "here's my request", "here's what i want", "here's what i need")
 
 
 REQUEST_LEADS = _leads()
 
 
 # Two words run together as one: "goto the Beta desk".
-RUN_TOGETHER = {"goto": "go to", "gotoo": "go to", "into": "into"}
+RUN_TOGETHER = {"goto": "go to", "gotoo": "go to", "into": "into", "nvm": "never mind", "nevermind": "never mind"}
 
 
 def expanded(words: list[str]) -> list[str]:

@@ -34,7 +34,7 @@ def _spelt_out(word: str, after: str) -> list[str]:
     before an -ing form ("so ur looking down the hall")."""
     if word in CHAT_TO and after in CHAT_TO_BEFORE:
         return ["to"]
-    if word == "ur" and after.endswith("ing"):
+    if word == "ur" and (after.endswith("ing") or after in ("gonna", "gunna", "wanna", "gotta")):  # "ur gonna grab it"
         return ["you're"]
     return W.CASUAL_FORMS.get(word, word).split()
 

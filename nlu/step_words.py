@@ -10,6 +10,7 @@ from nlu.arm_words import (
 from nlu.aside_words import ASIDE
 from nlu.context import Context
 from nlu.errands import errands
+from nlu.joins import joined
 from nlu.lexicon import Lexicon, Token, split_words
 from nlu.step_forms import lesson_words, plain_step, prefix
 from nlu.telegraphic import telegraphic
@@ -34,12 +35,17 @@ _TOOL_VERBS = tuple(v for use in TOOL_USES for v in use.verbs if " " not in v)
 _SOUNDS = (*_TOOL_VERBS, "boom", "pow", "bam", "wham", "clang", "crash", "yay", "woo", "there")
 # Keeping hold of what is held is nothing to do: "hold it there", "keep holding it".
 _HOLD = (("hold", "it", "there"), ("hold", "it"), ("keep", "holding", "it"), ("keep", "hold", "of", "it"),
-         ("hold", "on", "to", "it"), ("keep", "it", "there"), ("hold", "them", "there"), ("hold", "them"))
+         ("hold", "on", "to", "it"), ("keep", "it", "there"), ("hold", "them", "there"), ("hold", "them"),
+         # staying where it went is nothing more to do either: "go to the desk and wait there"; nor is touching nothing
+         ("wait", "there"), ("stay", "there"), ("wait", "for", "me", "there"), ("stay", "put"), ("wait", "here"),
+         ("stay", "here"), ("don't", "touch", "anything"), ("do", "not", "touch", "anything"), ("dont", "touch", "anything"),
+         ("don't", "touch", "a", "thing"), ("don't", "do", "anything", "else"), ("touch", "nothing"))
 # Order words inside a line, said as "then": "go to the lab and at the end you go to the door".
 _LATER = ("at the end", "in the end", "at last", "after that", "afterwards", "after this", "and after that",
           "and at the end", "and in the end", "and finally", "finally", "lastly", "next")
 _JOINS = ("and", "then", ",", "and then")
 _SUBJECTS = ("you", "we", "you will", "you would", "you just", "you then")  # "we would like ...": a lead-in
+_BEFORE_SUBJECT = ("please", "now", "so", "ok", "okay", "no", "right", "well", "then", "just", "oh")
 _PLACE_PREPS = ("ON", "TO", "AT")
 _NP_KINDS = ("DET", "ADJ", "NAME", "NOUN", "FOOD", "OTHER", "ONE", "GENERIC", "PRONOUN")
 
@@ -233,7 +239,8 @@ def _subjects_dropped(words: list[str], lexicon: Lexicon, dropped: list[str]) ->
         lead = 1 if words[i] in ("there", "here") else 0  # "and there you go to the table" ("there you go": none)
         n = prefix(words[i + lead:], _SUBJECTS)
         n = n + lead if n else 0
-        if n and (not out or out[-1] in _JOINS) and i + n + lead < len(words) and _verb_at(words[i + n:], lexicon):
+        opens = not out or out[-1] in _JOINS or out[-1] in _BEFORE_SUBJECT  # "no, please you put the fries ..."
+        if n and opens and i + n + lead < len(words) and _verb_at(words[i + n:], lexicon):
             dropped.append(" ".join(words[i:i + n]))
             i += n
             continue
@@ -250,7 +257,7 @@ def _verb_at(words: list[str], lexicon: Lexicon) -> bool:
 def step_tokens(text: str, lexicon: Lexicon, ctx: Context) -> list[Token]:
     """The tagged words of a step or command, its parts joined and its verbs and places filled in as meant."""
     said, dropped = step_text(text, lexicon, ctx)
-    tokens = errands(_commas_as_joins(_unknown_verb_as_put(telegraphic(lexicon.tag(said), lexicon))))
+    tokens = errands(joined(_commas_as_joins(_unknown_verb_as_put(telegraphic(lexicon.tag(said), lexicon)))))
     # what was left out is kept as asides: skipped before parsing, and listed by `:why`
     last = ctx.discourse.latest("location")  # "... and place it there as well": the place said last before
     before = lexicon.tag(last.label.removeprefix("the ")) if last is not None and last.label else []

@@ -128,8 +128,10 @@ def _verbless_puts(tokens: list[Token]) -> list[Token]:
     for s, e in reversed(_clauses(tokens)):
         if any(t.kind.startswith("V_") or t.kind == "PRONOUN" for t in out[s:e]):
             continue
+        while s < e and out[s].kind in ("SKIP", "FILLER"):  # "no, I think the blue block to the Alpha desk"
+            s += 1
         k = next((j for j in range(s, e) if out[j].kind not in (*_NP, "AND")), e)
-        if k > s and out[s].kind in _NP and k + 1 < e and out[k].kind in ("ON", "AT") and out[k + 1].kind in _NP:
+        if k > s and out[s].kind in _NP and k + 1 < e and out[k].kind in ("ON", "AT", "TO") and out[k + 1].kind in _NP:
             out.insert(s, _PUT)
     return out
 
@@ -150,6 +152,8 @@ def _object_left_out(tokens: list[Token]) -> list[Token]:
 def _each_put(tokens: list[Token]) -> list[Token]:
     """'put the chicken and the fries on the plate': each thing put there in turn (the robot holds one at a time)."""
     for s, e in _clauses(tokens):
+        while s < e - 1 and tokens[s].kind in ("SKIP", "FILLER"):  # "could you put ...", "um, put ..."
+            s += 1
         if tokens[s].kind not in _PUTS:
             continue
         k = next((j for j in range(s + 1, e) if tokens[j].kind not in (*_NP, "AND")), e)
@@ -191,8 +195,12 @@ def _places_gone_to(tokens: list[Token], lexicon: Lexicon) -> list[Token]:
     place alone is a correction's part: "the lab")."""
     if any(t.kind.startswith("V_") or t.kind.startswith("EDIT") or t.kind in ("NO", "WAIT") for t in tokens):
         return tokens
-    spans = _clauses(tokens)
-    if len(spans) < 2 or not all(all(t.kind in _NP for t in tokens[s:e]) and _names_a_place(tokens[s:e], lexicon) for s, e in spans):
+    quiet = ("SKIP", "FILLER")  # "..., and then the city, please": a please is no part of the route
+    spans = [(s, e) for s, e in _clauses(tokens) if any(t.kind not in quiet for t in tokens[s:e])]
+    spans = [(next(k for k in range(s, e) if tokens[k].kind not in quiet), e) for s, e in spans]
+    if len(spans) < 2 or not all(all(t.kind in (*_NP, *quiet) for t in tokens[s:e])
+                                 and _names_a_place([t for t in tokens[s:e] if t.kind not in quiet], lexicon)
+                                 for s, e in spans):
         return tokens
     out = list(tokens)
     for s, _ in reversed(spans):

@@ -12,6 +12,7 @@ from nlu.whole_lines import whole_line
 from nlu.motion_forms import MORE
 from nlu.negatives import read_negative
 from nlu.first_choice import read_first_choice
+from nlu.meal_omissions import read_left_out
 from nlu.second_reading import read_second
 from nlu import words as W
 from nlu.context import Context
@@ -50,6 +51,9 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
     back = read_first_choice(text, ctx)  # "no, the first one was right"
     if back is not None:
         return back
+    omitted = read_left_out(text, lexicon, ctx, lambda line: _understand(line, lexicon, ctx))  # "skip the milk"
+    if omitted is not None:
+        return omitted
     nope = read_negative(text, lexicon, ctx, lambda line: _understand(line, lexicon, ctx))  # "skip the socket"
     if nope is not None:
         return nope

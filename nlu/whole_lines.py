@@ -6,6 +6,7 @@ from __future__ import annotations
 import re
 from dataclasses import replace
 
+from nlu.by_content import by_content
 from nlu.answering import by_order, picks_by_order
 from nlu.context import Context
 from nlu.correction_forms import said_plainly
@@ -29,6 +30,7 @@ def whole_line(text: str, lexicon: Lexicon, ctx: Context, reading: Reading) -> s
         reading.utterance = edit
         return None
     text = by_order(text, ctx.question, lexicon) or text  # "the second": of the things just offered, by its name
+    text = by_content(text, ctx.question, lexicon, ctx) or text  # "the one with the peaches in it": the peaches bin
     text = thing_by_place(" ".join(re.findall(r"[a-z0-9']+|,", text.lower().replace("’", "'"))), lexicon, ctx) or text
     text = said_plainly(text, frozenset(w for e in lexicon.entities for w in (e.kind, *e.synonyms, *e.label.split()))) or text
     if picks_by_order(text):

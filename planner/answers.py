@@ -107,6 +107,11 @@ def _where(thing: str, scene: Scene) -> str:
         here = [f[2] for f in facts if f[:2] == ("at", "robot")]
         if thing in here:
             return f"I am at {name(thing)}."
+        room = next((r for r in scene.spots if r.name != thing and r.holds(spot.x, spot.y)), None)
+        if room is not None:  # "where's the blue sofa?": in the room it stands in, as a person says it
+            mine = next((r for r in scene.spots if r.holds(*scene.robot)), None)
+            here = " too" if mine is room else f"; I am in {name(mine.name)}" if mine is not None else ""
+            return f"{_cap(name(thing))} is in {name(room.name)}{here}."
         return f"{_cap(name(thing))} is at ({spot.x:.1f}, {spot.y:.1f}); I am at " \
             f"({scene.robot[0]:.1f}, {scene.robot[1]:.1f})."
     return f"I don't know where {name(thing)} is."

@@ -31,7 +31,7 @@ from planner.by_relation import said_by_relation
 from planner.facing import said_as_facing
 from planner.lesson_open import kept_open, not_understood, open_line
 from planner.lesson_policy import edited, shown_with_the_end, taken_back_done_again
-from planner.phrasing import answer, what_was_seen
+from planner.phrasing import answer, describe, what_was_seen
 from planner.script_binding import again_with
 from planner.teaching import Known, Lesson, Taught
 
@@ -355,4 +355,5 @@ def _negate(ins: Instruction, scene: Scene, talk: Conversation) -> tuple[Command
         if told.action == ins.action and said <= {a.symbol for a in told.args} \
                 and part.task.goal.satisfied(scene.at.facts):
             return (Reply(f"That is done already: I did {part.task.description}."),)
-    return (Reply("OK, I won't."),)
+    # Nothing under way or waiting is that: "OK" would promise a change there is none of (issue 24)
+    return (Reply(f"I wasn't going to {describe(ins, scene.labels)}, so nothing changes."),)

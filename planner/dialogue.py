@@ -72,6 +72,10 @@ class Spot:
     x: float
     y: float
     solid: bool = True
+    area: tuple[float, float, float, float] | None = None  # a room's floor (x0, y0, x1, y1): what is *in* it
+
+    def holds(self, x: float, y: float) -> bool:
+        return self.area is not None and self.area[0] <= x <= self.area[2] and self.area[1] <= y <= self.area[3]
 
 
 class WorldChecks(Protocol):

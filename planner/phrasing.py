@@ -26,8 +26,8 @@ def describe(ins: Instruction, labels: Mapping[str, str], generic: bool = False)
     if template.count("{") > len(said):  # "turn the bolt" without its tool, in a lesson or a negation
         template = template.split(" with ")[0].split(" on ")[0]
     text = template.format(*said)
-    for new, old in ins.swaps:
-        text += f" with {labels.get(new, new)} instead of {labels.get(old, old)}"
+    for new, old in ins.swaps:  # no new food: left out ("skip the milk")
+        text += f" with {labels.get(new, new)} instead of {labels.get(old, old)}" if new else f" without {labels.get(old, old)}"
     return text
 
 

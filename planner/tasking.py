@@ -109,8 +109,11 @@ def _meal_goal(at: Situation, ins: Instruction, corrected: Corrected | None = No
     foods = list(at.meals.get(ins.args[0].symbol or "", ()))
     if not foods or at.plate is None:
         return None
-    for new, old in ins.swaps:
+    for new, old in ins.swaps:  # a swap with no new food ("skip the milk") leaves the old one out
         foods = [new if f == old else f for f in foods]
+    foods = [f for f in foods if f]
+    if not foods:
+        return None
     facts = tuple(("on", f, at.plate) for f in foods)
     k = plate_number(at.facts)
     if corrected is None and k is not None and on_plate(at.facts, at.plate):

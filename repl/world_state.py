@@ -75,7 +75,7 @@ def scene_of(world: World, known: Knowledge, pending: tuple[Task, ...], paused: 
     """What the conversation policy reads of the world and the tasks, taken once per utterance; the world
     itself only answers the policy's checks of steps planned."""
     at = situation_of(world, known)
-    spots = tuple(Spot(p.name, p.x, p.y, getattr(p, "solid", True)) for p in world.spec.places)
+    spots = tuple(Spot(p.name, p.x, p.y, getattr(p, "solid", True), getattr(p, "area", None)) for p in world.spec.places)
     foods = {e.kind: e.symbol for e in known.entities if e.sem_type == "food"}
     return Scene(at, MappingProxyType(dict(known.labels)), MappingProxyType(locations(at.facts)), spots,
                  world.robot_pose[:2], world, pending, paused, MappingProxyType(foods), frozenset(known.store.scripts),

@@ -30,4 +30,5 @@ def test_a_pronoun_contraction_reads_as_its_two_words(line: str, task: str) -> N
 def test_a_contraction_the_robot_has_a_table_for_is_left_alone() -> None:
     s = Session("office")
     assert s.say("That's all.") != ["OK."]  # no lesson: not taken as an instruction
-    assert s.say("Don't go to the Beta desk.") == ["OK, I won't."]
+    # nothing was under way: no "OK" for a change there is none of (issue 24)
+    assert s.say("Don't go to the Beta desk.") == ["I wasn't going to go to the Beta desk, so nothing changes."]
