@@ -14,6 +14,7 @@ from nlu.negatives import read_negative
 from nlu.plate_clearing import read_clearing
 from nlu.meal_series import read_another, read_meal_series
 from nlu.first_choice import read_first_choice
+from nlu.meal_omissions import read_left_out
 from nlu.second_reading import read_second
 from nlu import words as W
 from nlu.context import Context
@@ -52,6 +53,9 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
     back = read_first_choice(text, ctx)  # "no, the first one was right"
     if back is not None:
         return back
+    omitted = read_left_out(text, lexicon, ctx, lambda line: _understand(line, lexicon, ctx))  # "skip the milk"
+    if omitted is not None:
+        return omitted
     cleared = read_clearing(text, lexicon, ctx, lambda line: _understand(line, lexicon, ctx)) \
         or read_meal_series(text, lexicon, ctx, lambda line: _understand(line, lexicon, ctx)) \
         or read_another(text, lexicon, ctx, lambda line: _understand(line, lexicon, ctx))  # "clear the plate", "another one"
