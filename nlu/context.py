@@ -26,6 +26,7 @@ class Context:
     lesson_words: tuple[str, ...] = ()  # the words of the lesson's name: "that's the paper round" ends it
     # a lesson's steps are read in order: "Then the milk." and "East 3." are one step more, not a correction
     lesson_steps: bool = False
+    lesson_action: str = ""  # the action a lesson teaches: a step that says it is an example (planner/lesson_things.py)
     last_motion: Instruction | None = None  # the last motion asked for, even with a picture since: "now the other way"
 
     @property

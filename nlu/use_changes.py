@@ -27,7 +27,16 @@ _JOINS = ("COMMA", "AND", "SEQ", "BUT", "THEN")
 
 # What asks for the last task again, before its changes ("do it again, but with the blue block").
 _AGAIN = tuple(sorted({*W.AGAIN_PHRASES, "same as before", "the same as before", "like before", "same as last time",
-                       "do the same as before", "do it like before"}, key=lambda p: -len(p.split())))
+                       "do the same as before", "do it like before", "do the same thing", "the same", "same",
+                       "the same thing", "do likewise", "likewise"}, key=lambda p: -len(p.split())))
+# Said before a request to do the last task again with other things: "Now do that with the blue block.", "Great.
+# Now do the same for the yellow one.", "OK so do it again with the mallet."
+_LEADS = ("now", "ok", "okay", "so", "and", "great", "good", "nice", "alright", "right", "please", "cool", "then",
+          "next", "perfect", "thanks", "thank", "you", "can", "could", "would", "will")
+# What opens the thing the task is done with this time, when it is no change said with "with" or "instead":
+# "the same for the blue one", "likewise to the Alpha desk" is a change of place, read as said.
+_FOR = ("for", "on", "about")
+_POLITE = ("please", "thanks", "too", "as", "well", "now", "pls", "plz")  # "..., the green box too please"
 
 
 def again_changed(text: str, lexicon: Lexicon, ctx: Context) -> Again | None:
@@ -36,11 +45,15 @@ def again_changed(text: str, lexicon: Lexicon, ctx: Context) -> Again | None:
     if ctx.teaching:
         return None
     tokens = lexicon.tag(text)
+    while tokens and (tokens[0].text in _LEADS or tokens[0].kind in ("COMMA", "SEQ")):
+        tokens = tokens[1:]
     words = [t.text for t in tokens]
     n = next((len(p.split()) for p in _AGAIN if words[:len(p.split())] == p.split()), 0)
     rest = [t for t in tokens[n:] if t.kind not in ("AGAIN",)]
-    while rest and rest[0].kind in _JOINS:
+    while rest and (rest[0].kind in _JOINS or rest[0].text in _FOR):
         rest = rest[1:]
+    while rest and (rest[-1].text in _POLITE or rest[-1].kind in ("COMMA", "SEQ", "SKIP", "THANKS")):
+        rest = rest[:-1]
     if not n or not rest:
         return None
     swaps = _changes(rest, lexicon, ctx)

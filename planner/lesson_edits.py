@@ -9,6 +9,7 @@ from typing import assert_never
 from nlu import Context, Instruction
 from nlu.semantics import EditLesson, Problem
 from planner.phrasing import describe
+from planner.lesson_things import lesson_context
 from planner.teaching import Known, Lesson, replay
 
 
@@ -48,7 +49,7 @@ def edit_lesson(lesson: Lesson, said: EditLesson, known: Known) -> Edited | str:
 
 def _steps(lesson: Lesson, said: tuple[str, ...], known: Known) -> Steps | str:
     """The lesson's steps with what was said for each; no step of None (what was said before the first)."""
-    found = replay(said, known.lexicon, Context(where=lesson.place), lenient=True)
+    found = replay(said, known.lexicon, lesson_context(lesson, known.lexicon), lenient=True)
     if isinstance(found, Problem):
         return found.reply.split(": ", 1)[-1]
     return [(st.ins, st.said) for st in found if st.ins is not None]

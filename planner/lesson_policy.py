@@ -22,6 +22,7 @@ from planner.phrasing import describe
 from planner.strips import Fact, Goal, fact_str
 from nlu.context import Context
 from nlu.semantics import Problem
+from planner.lesson_things import lesson_context
 from planner.teaching import Known, Lesson, replay
 from planner.undo import undo_goal
 
@@ -135,7 +136,7 @@ def taken_back_done_again(before: Lesson, after: Lesson, said: str, scene: Scene
     if not before.taken_back or after.said[:len(before.said)] != before.said \
             or len(after.said) != len(before.said) + len(before.taken_back) + 1:
         return None
-    got = replay(after.said, known.lexicon, Context(where=after.place), lenient=True)
+    got = replay(after.said, known.lexicon, lesson_context(after, known.lexicon), lenient=True)
     if isinstance(got, Problem) or not got or got[-1].ins is None:
         return None
     acted = instruct(Reading(said=said), [got[-1].ins], scene, replace(talk, parts=()), planner)
@@ -148,7 +149,7 @@ def shown_with_the_end(lesson: Lesson | None, steps: tuple[str, ...], scene: Sce
     are carried out like every step before them (the ending then keeps them in the script)."""
     if lesson is None or not lesson.while_doing or not steps:
         return ()
-    got = replay((*lesson.said, *steps), known.lexicon, Context(where=lesson.place), lenient=True)
+    got = replay((*lesson.said, *steps), known.lexicon, lesson_context(lesson, known.lexicon), lenient=True)
     if isinstance(got, Problem):
         return ()
     now = [st.ins for st in got if st.ins is not None and st.settled and min(st.said) >= len(lesson.said)]

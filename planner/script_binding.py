@@ -63,8 +63,19 @@ def with_swaps(script: Script, swaps: tuple[tuple[str, str], ...], kind: Kind) -
         if old and not any(old in s.args for s in steps):
             raise ExpandError(f"none of its steps uses the {old.replace('_', ' ')}")
         found = old or _stood_for(steps, new, kind)
-        steps = [Call(s.name, tuple(new if a == found else a for a in s.args)) for s in steps]
+        steps = [_taken_where_it_lies(Call(s.name, tuple(new if a == found else a for a in s.args)), new, found)
+                 for s in steps]
     return Script(script.name, script.params, tuple(steps))
+
+
+def _taken_where_it_lies(step: Call, new: str, old: str) -> Call:
+    """A step that took the old thing from its place takes the new one from where that lies: "serve a drink, but
+    use the milk" takes the milk from the milk bin, not from the orange juice bin (a place tied to a thing is
+    read off the world when the step is planned: planner/script_course.py)."""
+    if step.name == "retrieveFrom" and len(step.args) > 1 and step.args[0] == new and new != old \
+            and not step.args[1].startswith("?") and "." not in step.args[1]:
+        return Call(step.name, (new, f"{new}.place", *step.args[2:]))
+    return step
 
 
 def replaced(script: Script, swaps: tuple[tuple[str, str], ...], kind: Kind) -> tuple[str, ...]:

@@ -18,6 +18,7 @@ from planner.motion import own_steps
 from planner.phrasing import describe
 from planner.scripts import Call, ExpandError, Script, ScriptLoop, expand, generalise, replace_step
 from planner.script_ties import of_its_kind, tie_places
+from planner.lesson_things import is_example, lesson_context, lesson_things
 
 Where = Callable[[str], "str | None"]  # the place a thing is on
 
@@ -125,6 +126,10 @@ def replay(said: Sequence[str], lexicon: Lexicon, ctx: Context, lenient: bool = 
         problem = reading.problem
         if problem is not None and not (lenient and problem.candidates):
             return Problem(f"I could not learn the step '{text}': {problem.reply}")
+        if problem is None and (is_example(reading.resolved, ctx.lesson_action) and not reading.steps
+                                or reading.steps and all(is_example(s, ctx.lesson_action) for s in reading.steps)):
+            continue  # "like hide the blue brick": an example of the lesson (planner/lesson_things.py), no step
+        reading.steps = [s for s in reading.steps if not is_example(s, ctx.lesson_action)]
         flagged = reading.utterance is not None and getattr(reading.utterance, "flagged_correction", False)
         if problem is not None and problem.pending is not None and not (flagged and steps):
             steps.append(Step(problem.pending[0], (i,), settled=False))
@@ -218,7 +223,7 @@ def take(lesson: Lesson, text: str, known: Known) -> tuple[Lesson, Taught]:
     """A step: kept as said; its meaning (and any correction in it) is settled when teaching ends.
     It is tried now, with the steps before it, so a step that cannot mean anything is refused at once
     (and the lesson stays as it was)."""
-    ctx = Context(where=lesson.place)
+    ctx = lesson_context(lesson, known.lexicon)
     again = _of_the_step_taken_back(lesson, text, known)
     if again is not None:
         return replace(lesson, said=again, taken_back=()), Taught("OK.")
@@ -233,11 +238,11 @@ def _of_the_step_taken_back(lesson: Lesson, text: str, known: Known) -> tuple[st
     than the one before it ("We'll use the grapes instead."), or None when it is a step of its own."""
     if not lesson.taken_back:
         return None
-    alone = replay([*lesson.said, text], known.lexicon, Context(where=lesson.place), lenient=True)
+    alone = replay([*lesson.said, text], known.lexicon, lesson_context(lesson, known.lexicon), lenient=True)
     if isinstance(alone, list) and alone and alone[-1].said == (len(lesson.said),):
         return None  # a step of its own: "Put the grapes on the plate."
     said = (*lesson.said, *lesson.taken_back, text)
-    steps = replay(said, known.lexicon, Context(where=lesson.place), lenient=True)
+    steps = replay(said, known.lexicon, lesson_context(lesson, known.lexicon), lenient=True)
     if isinstance(steps, Problem) or not steps or len(steps[-1].said) < 2 or steps[-1].said[-1] != len(said) - 1:
         return None
     return said
@@ -283,9 +288,11 @@ def _named(lesson: Lesson, ins: Instruction | None) -> Instruction | None:
 
 
 def _script_of(lesson: Lesson, ins: Instruction, known: Known) -> Taught:
-    ctx = Context(where=lesson.place)
-    symbols = resolve_known(ins, known.lexicon, ctx)
-    ctx.salient = tuple(x for x in symbols if x)
+    ctx = lesson_context(lesson, known.lexicon)
+    things = lesson_things(lesson, known.lexicon) if ins == lesson.named else ()
+    symbols = tuple(x or (things[k] if k < len(things) else None)
+                    for k, x in enumerate(resolve_known(ins, known.lexicon, Context(where=lesson.place))))
+    ctx.salient = tuple(dict.fromkeys((*ctx.salient, *(x for x in symbols if x))))
     steps = prune(lesson.said, known.lexicon, ctx)
     if isinstance(steps, Problem):
         return Taught(steps.reply)

@@ -17,6 +17,7 @@ from planner.dialogue import (
 )
 from planner.domain import Domain
 from planner.open_question import open_question
+from planner.lesson_things import named_things
 from planner.library import schemas_for
 from planner.scripts import Script
 from planner.solvers import solver_named
@@ -221,6 +222,9 @@ class Session:
                 case Ask(question=question):
                     self.talk = replace(self.talk, question=question)
                 case Teaching(lesson=lesson, taught=taught):
+                    if lesson is not None and self.talk.lesson is None:  # "Grab it." as a first step: the thing named
+                        for entity in named_things(lesson, self.lexicon):
+                            self.discourse.mention(entity)
                     self.talk = replace(with_lesson(self.talk, lesson), taught=taught or self.talk.taught)
                     self.known.teaching(lesson)
                 case Rehear(text=text):
