@@ -1,22 +1,28 @@
-"""Test settings: how hard property tests try, and reproducible examples on CI.
+"""Test settings: which tests run, how hard property tests try, and reproducible examples on CI.
 
-The default run (`python -m pytest`, as the README and .ci/run say) runs on every core (pytest-xdist) and took
-6 min 30 s on a 2-core machine on 2026-12-21 (the aim, issue 29, is under 3 minutes): property tests draw fewer examples (each test's quick count is the first argument of
-`thorough.examples(quick, thorough)`), and the word-error-rate test decodes a fixed subset of the committed
-recordings (one voice per utterance, every set and world).
+The daily run (`python -m pytest`, as the README says) runs on every core (pytest-xdist) and leaves out the
+tests marked `thorough`: the full sweeps (every voice, every transcript piped through the CLI, every instant),
+the long fuzz runs and the slow duplicates of a behaviour that a representative case in the daily run already
+guards. Property tests draw their quick count (the first argument of `thorough.examples(quick, thorough)`), and
+the word-error-rate test decodes a fixed subset of the committed recordings (one voice per utterance, every set
+and world).
 
-The thorough run draws every property test's full count and decodes all the recordings:
+The thorough run, which CI (.ci/run) runs after the daily one, runs what the daily run leaves out, and again,
+at full strength, every property test (full counts) and every test marked `deeper` (all the recordings):
 
     DOINSTEAD_THOROUGH=1 python -m pytest
 
-On CI (CI set) property tests draw the same examples every run, so a landing is reproducible; the thorough run
-does too when both are set. `doinstead bench-speech` measures word error rate on all the recordings as well.
+DOINSTEAD_THOROUGH=long adds what takes an hour (the soak of every world). `-m` on the command line picks
+tests as usual (`python -m pytest -m thorough` runs the thorough tests at quick counts). On CI (CI set)
+property tests draw the same examples every run, so a landing is reproducible. `python -m pytest -p cpu_times`
+prints what each test costs in CPU seconds (tests/cpu_times.py), which a loaded machine does not blur.
 """
 import os
 
 import pytest
 from hypothesis import settings
 
+from hypothesis import is_hypothesis_test
 from thorough import THOROUGH
 
 # The tests run with no config file of the person running them (repl/config.py); a test that wants one names it.
@@ -31,6 +37,27 @@ if THOROUGH:
     settings.load_profile("ci-thorough" if os.environ.get("CI") else "thorough")
 elif os.environ.get("CI"):
     settings.load_profile("ci")
+
+
+@pytest.hookimpl(trylast=True)
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    """The daily run leaves out the `thorough` tests; the thorough run keeps only them, the property tests and
+    the `deeper` tests (the rest ran in the daily run, the same in both). A `-m` given picks instead."""
+    if config.option.markexpr:
+        return
+
+    def thorough_only(item: pytest.Item) -> bool:
+        return item.get_closest_marker("thorough") is not None
+
+    def harder(item: pytest.Item) -> bool:
+        return (item.get_closest_marker("deeper") is not None
+                or isinstance(item, pytest.Function) and is_hypothesis_test(item.obj))
+
+    keep = [i for i in items if thorough_only(i) or harder(i)] if THOROUGH else [i for i in items if not thorough_only(i)]
+    if len(keep) < len(items):
+        kept = set(map(id, keep))
+        config.hook.pytest_deselected(items=[i for i in items if id(i) not in kept])
+        items[:] = keep
 
 
 def pytest_collection_finish(session: pytest.Session) -> None:

@@ -250,7 +250,7 @@ _NOISE = ["flibber", "désk", "机器", ",", "?", "!", "--", "'", "don't", "not"
           "twenty", "five", "hundred", "a", "one", "never mind", "i said", "i meant", "could you", "dsek", "blok"]
 
 
-@settings(max_examples=examples(500, 3000), deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=examples(150, 3000), deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.lists(st.sampled_from(_WORDS + _NOISE), min_size=0, max_size=14), st.booleans())
 def test_the_tolerant_parser_never_raises(words, after_an_instruction):
     lex = _LEXICONS["kitchen" if "meal" in words else "office"]

@@ -126,6 +126,7 @@ def test_scenario5_corrected_as_the_chicken_is_being_put_down() -> None:
     _meal_one_served_without_a_word(FOUND_BY_HYPOTHESIS)
 
 
+@pytest.mark.deeper
 def test_scenario5_corrected_at_each_instant_of_putting_the_chicken_down() -> None:
     s = Session("kitchen")
     s.say("Deliver meal number three.")
@@ -133,6 +134,6 @@ def test_scenario5_corrected_at_each_instant_of_putting_the_chicken_down() -> No
     started = {e.text: e.time for e in s.log if e.kind == "started"}["placeObject(chicken,plate)"]
     ended = {e.text: e.time for e in s.log if e.kind == "finished"}["placeObject(chicken,plate)"]
     steps = round((ended - started) / s.dt)
-    every = 1 if THOROUGH else 2  # every physics step in the thorough run; every other one (31) by default
+    every = 1 if THOROUGH else 6  # every physics step in the thorough run; every sixth (11) by default
     for k in range(0, steps + 1, every):
         _meal_one_served_without_a_word(started + k * s.dt)

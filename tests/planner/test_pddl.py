@@ -261,8 +261,12 @@ def _pyperplan_solve(directory: Path) -> list[str] | None:
     return None if found is None else [op.name for op in found]
 
 
+# A meal (12 steps) costs pyperplan's A* a minute of CPU on the kitchen's files: it runs in the thorough run;
+# the daily run solves the kitchen's files for one food put on the plate (4 steps, a tenth of a second).
 @pytest.mark.parametrize("world,instruction,length", [t for t in TYPICAL if t[0] != "kitchen"] +
-                         [("kitchen", "Deliver meal number one.", 12)], ids=lambda x: str(x))
+                         [("kitchen", "Put the milk on the plate.", 4),
+                          pytest.param("kitchen", "Deliver meal number one.", 12, marks=pytest.mark.thorough)],
+                         ids=lambda x: str(x))
 def test_pyperplan_solves_the_strips_files(world: str, instruction: str, length: int, tmp_path: Path) -> None:
     session = adopted(world, instruction)
     pddl, _ = session_pddl(session, strips=True)

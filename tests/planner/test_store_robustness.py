@@ -22,6 +22,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from lark import Lark, Token, Tree
 from lark.exceptions import UnexpectedInput
+from thorough import examples
 
 from planner import store as store_module
 from planner.scripts import Call, Script, ScriptError, parse_scripts
@@ -380,13 +381,13 @@ _LINES = ["s(?x):", "t(?x, ?y):", "u():", "s(a):", "v( ?y ) : # h", "    goTo(?x
           "\tgraspObject(?x, blue)", "    goTo(?z)", "", "# c", "   ", "    bad line", "goTo(?x", "\r", "    s(?x)"]
 
 
-@settings(max_examples=3000, deadline=None)
+@settings(max_examples=examples(500, 3000), deadline=None)
 @given(st.lists(st.sampled_from(_PIECES), max_size=14).map("".join))
 def test_the_fast_reader_reads_what_the_grammar_does(text):
     assert outcome(parse_scripts, text) == outcome(reference_parse, text)
 
 
-@settings(max_examples=3000, deadline=None)
+@settings(max_examples=examples(500, 3000), deadline=None)
 @given(st.lists(st.sampled_from(_LINES), max_size=10), st.sampled_from(["\n", "\r\n"]))
 def test_the_fast_reader_finds_the_errors_lark_did(lines, newline):
     text = newline.join(lines)

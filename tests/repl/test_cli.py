@@ -48,7 +48,13 @@ def test_a_missing_world_is_named():
 
 
 def test_replay_exit_codes(tmp_path):
-    assert doinstead("replay", str(ROOT / "transcripts" / "office")).returncode == 0
+    # A folder of transcripts that pass (tests/repl/test_transcripts.py replays every one of them in process)
+    passing = tmp_path / "passing"
+    passing.mkdir()
+    for name in ("correction_after_arrival", "correction_before_moving", "go_to_each_desk"):
+        (passing / f"{name}.transcript").write_text((ROOT / "transcripts" / "office" / f"{name}.transcript").read_text())
+    out = doinstead("replay", str(passing))
+    assert out.returncode == 0 and "3 passed" in out.stdout, out.stdout
     wrong = tmp_path / "wrong.transcript"
     wrong.write_text("# world: office\n> Go to the Beta desk.\n< No.\n")
     out = doinstead("replay", str(wrong), str(tmp_path / "missing.transcript"))

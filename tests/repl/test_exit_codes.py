@@ -59,6 +59,7 @@ BY_WORLD = _by_world()
 SAMPLE = 1 if THOROUGH else 4
 
 
+@pytest.mark.deeper
 @pytest.mark.parametrize("world", sorted(BY_WORLD))
 def test_every_shipped_transcript_piped_through_the_cli_exits_0_and_never_stalls(world):
     paths = BY_WORLD[world][::SAMPLE]

@@ -8,7 +8,6 @@ import pytest
 
 from repl import fuzz_hostile as H
 from repl.fuzz import run
-from thorough import THOROUGH
 
 
 def test_every_hostile_file_kind_given_to_every_path_option_is_refused_in_time():
@@ -30,7 +29,7 @@ def test_answers_at_odd_moments_never_leave_the_robot_silently_busy():
     assert findings == []
 
 
-@pytest.mark.skipif(not THOROUGH, reason="the long fuzz run is for the thorough suite (DOINSTEAD_THOROUGH=1)")
+@pytest.mark.thorough  # the long fuzz run: DOINSTEAD_THOROUGH=1
 def test_a_long_fuzz_run_with_the_hostile_kinds_breaks_no_invariant():
     figures = run(5000, seed=27)
     assert figures.findings == []

@@ -14,7 +14,8 @@ WORLDS = ["office", "blocks", "tools", "map", "kitchen"]
 _VOCAB = {w: Session(w).lexicon.vocabulary() for w in WORLDS}
 
 
-@settings(max_examples=examples(150, 1000), deadline=None, suppress_health_check=[HealthCheck.too_slow])
+# The daily run draws a sample each run (a different one each time off CI); the thorough run, 1000.
+@settings(max_examples=examples(50, 1000), deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.sampled_from(WORLDS), st.data())
 def test_any_words_get_a_reply_and_the_session_goes_on(world, data):
     words = st.sampled_from(_VOCAB[world] + [",", ".", "?", "flibber", "'", "-", "42"])
@@ -33,8 +34,9 @@ def test_any_words_get_a_reply_and_the_session_goes_on(world, data):
 _SENTENCES = {w: Sentences(Session(w).lexicon) for w in WORLDS}
 
 
-# 60 examples: with the fixes of bd8450e undone, 60 found a crash with each of 9 seeds tried.
-@settings(max_examples=examples(60, 500), deadline=None, suppress_health_check=[HealthCheck.too_slow])
+# With the fixes of bd8450e undone, 60 examples found a crash with each of 9 seeds tried: the thorough run draws
+# 500; the daily run 30, and the crashes found are tests of their own (tests/planner/test_teaching.py).
+@settings(max_examples=examples(30, 500), deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.sampled_from(WORLDS), st.integers(0, 2**32), st.lists(st.sampled_from([0.0, 0.3, 1.0, 4.0]), min_size=5, max_size=5))
 def test_sentences_the_grammar_allows_get_a_reply_while_the_robot_acts(world, seed, pauses):
     # Grammatical but odd sentences reach further than word salad: "let me teach you how to stop",
@@ -51,9 +53,10 @@ def test_sentences_the_grammar_allows_get_a_reply_while_the_robot_acts(world, se
     assert s.idle()
 
 
-# 300 examples even in the quick run: with the fix of b9ddbe5 undone, 100 found the crash with 6 of 10 seeds,
-# 150 with 9 of 10, 300 with all 10.
-@settings(max_examples=examples(300, 1000), deadline=None, suppress_health_check=[HealthCheck.too_slow])
+# With the fix of b9ddbe5 undone, 100 examples found the crash with 6 of 10 seeds, 150 with 9 of 10, 300 with
+# all 10: the thorough run (CI) draws 1000; the daily run 100, and the crash found is a test of its own
+# (tests/planner/test_teaching.py), so the daily run keeps looking for new ones.
+@settings(max_examples=examples(100, 1000), deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.sampled_from(WORLDS), st.integers(0, 2**32), st.booleans(), st.integers(1, 3))
 def test_lessons_made_of_sentences_the_grammar_allows_get_replies_and_leave_runnable_scripts(world, seed, shown, steps):
     # A step with a "something" the phrase does not name, or shown steps that could not be done, once made

@@ -1,6 +1,6 @@
 """`doinstead soak`: simulated mixed use of every world (the shipped conversations at other instants, faults, talk
 and answers at odd moments) finds no exception, no silent stall, no false "done" and no growing memory. A short
-run here; an hour with DOINSTEAD_THOROUGH=1."""
+run here; an hour with DOINSTEAD_THOROUGH=long."""
 from __future__ import annotations
 
 import os
@@ -9,21 +9,32 @@ import subprocess
 import sys
 from pathlib import Path
 
-from thorough import THOROUGH
+import pytest
+from thorough import LONG
 
 from repl import soak
 
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def test_a_short_soak_of_every_world_finds_nothing():
-    minutes = 60.0 if THOROUGH else 1.0
+def _soak_finds_nothing(minutes: float) -> soak.Figures:
     figures = soak.run(minutes, seed=5, root=ROOT / "transcripts")
     assert figures.worlds >= 5 and figures.conversations >= figures.worlds
     assert figures.faults and figures.odd and figures.done
     assert figures.findings == [], "\n".join(figures.findings)
-    if THOROUGH:  # ten minutes a world: each is judged on its memory
-        assert set(figures.memory) == set(soak.conversations(ROOT / "transcripts"))
+    return figures
+
+
+def test_a_short_soak_of_every_world_finds_nothing():
+    _soak_finds_nothing(1.0)
+
+
+@pytest.mark.thorough
+@pytest.mark.skipif(not LONG, reason="an hour: DOINSTEAD_THOROUGH=long")
+def test_an_hour_s_soak_of_every_world_finds_nothing_and_no_memory_grows():
+    figures = _soak_finds_nothing(60.0)
+    # ten minutes a world: each is judged on its memory
+    assert set(figures.memory) == set(soak.conversations(ROOT / "transcripts"))
 
 
 def test_the_soak_finds_a_silent_stall():

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from speech_decode import BACKGROUND, wer_recordings
-from thorough import THOROUGH
+from thorough import THOROUGH, sweep
 
 from nlu.lexicon import Entity, Lexicon
 from repl.app import EventPrinter, feed_speech, handle, start_listening
@@ -263,6 +263,7 @@ def wer_heard(request: pytest.FixtureRequest) -> dict[str, tuple[str, ...]]:
 WER_RECORDINGS = wer_recordings()
 
 
+@pytest.mark.deeper
 def test_word_error_rate_on_the_committed_recordings_is_at_most_5_percent(
         wer_heard: dict[str, tuple[str, ...]]) -> None:
     assert {(r.set, r.world) for r in WER_RECORDINGS} == {(r.set, r.world) for r in RECORDINGS}
@@ -280,8 +281,13 @@ def test_word_error_rate_on_the_committed_recordings_is_at_most_5_percent(
     assert errors / words <= 0.05, f"WER {errors / words:.1%} on the paper's scenarios"
 
 
-def test_the_helper_process_hears_what_this_one_does(wer_heard: dict[str, tuple[str, ...]]) -> None:
+def test_the_helper_process_hears_what_this_one_does(wer_heard: dict[str, tuple[str, ...]],
+                                                     request: pytest.FixtureRequest) -> None:
     # The word-error-rate test reads what tests/speech_decode.py heard in its own process: the same as here.
+    # Under pytest-xdist there is no helper process (conftest.py): wer_heard was decoded here, and the
+    # comparison could not fail.
+    if request.config.stash.get(BACKGROUND, None) is None:
+        pytest.skip("no helper process decoded the recordings (pytest-xdist runs them in the test's worker)")
     some = [r for r in WER_RECORDINGS if r.file.name.startswith(("go_beta.", "move_up."))]
     assert {r.world for r in some} == {"office", "map"}
     assert all(wer_heard[r.file.name] == heard(r.file.name, r.world) for r in some)
@@ -310,7 +316,7 @@ def test_a_names_noun_is_listened_for_before_the_words_that_can_follow_a_name() 
     assert heard("voices/no_beta.en-us_m7.wav", "office") == ("no the beta desk",)
 
 
-@pytest.mark.parametrize("voice", VOICES)
+@pytest.mark.parametrize("voice", sweep(VOICES, lambda i, _: i == 0))  # the other voices: thorough
 def test_it_and_something_are_heard(voice: str) -> None:
     # "it" was once missing from the speech grammar, and "turn it with the socket" was heard as "to the socket"
     assert " ".join(heard(f"turn_socket.{tag(voice)}.wav", "tools")).startswith("turn it with")
@@ -353,13 +359,13 @@ SCENARIOS = [
 ]
 
 
-# Each scenario in every voice in the thorough run; in the default run each in one voice, a different one for
+# Each scenario in every voice in the thorough run; in the daily run each in one voice, a different one for
 # each (the word-error-rate test decodes the scenarios too, in the voices of its own subset).
-HEARD_SCENARIOS = [(*s, v) for i, s in enumerate(SCENARIOS) for j, v in enumerate(VOICES)
-                   if THOROUGH or j == i % len(VOICES)]
+HEARD_SCENARIOS = [(*s, v) for s in SCENARIOS for v in VOICES]
 
 
-@pytest.mark.parametrize("world, name, transcript, voice", HEARD_SCENARIOS,
+@pytest.mark.parametrize("world, name, transcript, voice",
+                         sweep(HEARD_SCENARIOS, lambda k, _: k % len(VOICES) == k // len(VOICES) % len(VOICES)),
                          ids=[f"{s[1]}-{s[3]}" for s in HEARD_SCENARIOS])
 def test_a_scenario_heard_ends_as_its_typed_transcript(world: str, name: str, transcript: str, voice: str,
                                                          capsys: pytest.CaptureFixture[str]) -> None:
@@ -371,7 +377,7 @@ def test_a_scenario_heard_ends_as_its_typed_transcript(world: str, name: str, tr
     assert session.facts() == final_facts_typed(transcript)
 
 
-@pytest.mark.parametrize("voice", VOICES)
+@pytest.mark.parametrize("voice", sweep(VOICES, lambda i, _: i == 1))  # the other voices: thorough
 def test_a_meal_swap_heard_puts_the_swapped_food_on_the_plate(voice: str, capsys: pytest.CaptureFixture[str]) -> None:
     # "number" and "with milk instead of" are quiet, nasal or short: once heard as silence, and the swap lost
     session, out = run_heard("kitchen", f"meal_three_milk.{tag(voice)}.wav", capsys)
@@ -380,7 +386,7 @@ def test_a_meal_swap_heard_puts_the_swapped_food_on_the_plate(voice: str, capsys
     assert on_plate == {"soda", "milk", "chicken"}
 
 
-@pytest.mark.parametrize("voice", VOICES)
+@pytest.mark.parametrize("voice", sweep(VOICES, lambda i, _: i == 2))  # the other voices: thorough
 def test_the_other_one_said_after_a_typed_instruction_takes_the_other_block(voice: str,
                                                                              capsys: pytest.CaptureFixture[str]) -> None:
     session, out = run_heard("office", f"other_one.{tag(voice)}.wav", capsys,

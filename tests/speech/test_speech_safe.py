@@ -1,13 +1,13 @@
 """Speech that is safe to act on, heard from voices built from real people's recordings (flite's, in
 tests/audio/flite; the decoder was never tuned on them): a recorded stop halts the robot, a recorded
 correction is applied as a correction and never started as a new command. The default run hears a fixed
-small subset; DOINSTEAD_THOROUGH=1 every stop and correction in every voice."""
+small subset; the thorough run (DOINSTEAD_THOROUGH=1) every stop and correction in every voice."""
 from __future__ import annotations
 
 from pathlib import Path
 
 import pytest
-from thorough import THOROUGH
+from thorough import sweep
 
 from nlu.confirm import Confirmation, kind_of
 from nlu.rerank import rank
@@ -21,8 +21,8 @@ FLITE = Path(__file__).resolve().parents[2] / "tests" / "audio" / "flite"
 RECORDINGS = load(FLITE)
 VOICES = sorted({r.voice.split()[-1] for r in RECORDINGS})
 STOP_FILES = sorted(r.file.name for r in RECORDINGS if has_stop(reference_words(r.utterances[0])))
-# the default run: "Stop." as said in each voice; thorough: every stop, every way, every voice
-STOPS = STOP_FILES if THOROUGH else [f"stop.{v}.wav" for v in VOICES]
+# the daily run: "Stop." as said in each voice; thorough: every stop, every way, every voice
+STOPS = sweep(STOP_FILES, lambda _, name: name in {f"stop.{v}.wav" for v in VOICES})
 
 
 def heard_while_driving(name: str, capsys: pytest.CaptureFixture[str], typed: str, world: str = "office",
@@ -58,11 +58,13 @@ def test_a_recorded_stop_halts_the_robot(name: str, capsys: pytest.CaptureFixtur
 CORRECTIONS = [("no_beta", "office", "Go to the Alpha desk.", ("at", "robot", "beta_desk")),
                ("no_alpha", "office", "Go to the Beta desk.", ("at", "robot", "alpha_desk")),
                ("no_blue", "blocks", "Pick up the red block.", ("holding", "robot", "blue_round_block"))]
-HEARD_CORRECTIONS = [(f"{n}.{v}.wav", w, t, f) for i, (n, w, t, f) in enumerate(CORRECTIONS)
-                     for j, v in enumerate(VOICES) if THOROUGH or i == j % len(CORRECTIONS)]
+DAILY = {(i, j) for i in range(len(CORRECTIONS)) for j in range(len(VOICES)) if i == j % len(CORRECTIONS)}
+HEARD_CORRECTIONS = [(f"{n}.{v}.wav", w, t, f) for i, (n, w, t, f) in enumerate(CORRECTIONS) for j, v in enumerate(VOICES)]
+DAILY_CORRECTIONS = [(i, j) in DAILY for i in range(len(CORRECTIONS)) for j in range(len(VOICES))]
 
 
-@pytest.mark.parametrize("name, world, typed, fact", HEARD_CORRECTIONS, ids=[c[0] for c in HEARD_CORRECTIONS])
+@pytest.mark.parametrize("name, world, typed, fact", sweep(HEARD_CORRECTIONS, lambda k, _: DAILY_CORRECTIONS[k]),
+                         ids=[c[0] for c in HEARD_CORRECTIONS])
 def test_a_recorded_correction_is_applied_as_a_correction_never_as_a_new_command(
         name: str, world: str, typed: str, fact: tuple[str, ...], capsys: pytest.CaptureFixture[str]) -> None:
     session, out = heard_while_driving(name, capsys, typed, world)
