@@ -41,6 +41,8 @@ _UNIT_SWAP = (
                rf"that's in|that was in|not feet|measure in|do it in)\s+)?(?P<u>{_UNIT})"
                rf"(?:\s+(?:not|instead of|rather than|not in)\s+(?:{_UNIT}))?(?:\s+(?:not\s+(?:{_UNIT})))?$"),
     re.compile(rf"^not (?:in )?(?:{_UNIT}),? (?:but |i meant |i mean )?(?:in )?(?P<u>{_UNIT})$"),
+    # "twelve metres, not feet", "12 metres not 12 feet": the amount said again in the other unit
+    re.compile(rf"^(?P<n>\d+) (?P<u>{_UNIT}),? (?:not|instead of|rather than) (?:\d+ )?(?:{_UNIT})$"),
 )
 
 
@@ -145,6 +147,7 @@ def _units(lead: list[str], body: list[str], ctx: Context) -> str | None:
     number = next((w for w in (said.words.split() if said else []) if re.fullmatch(r"\d+(?:\.\d+)?", w)), None)
     if number is None and ctx.last.action == "turn":
         number = _arg(ctx.last, "angle")  # a length for an angle: asked about, never taken (nlu/grounding.py)
+    number = m["n"] if "n" in m.groupdict() and m["n"] else number
     return _said(lead, f"{number} {m['u']}", correcting=True) if number else None
 
 

@@ -26,6 +26,7 @@ _AHEAD = re.compile(r"^(?:straight ahead|up ahead|dead ahead|ahead of (?:you|me|
 # "the table in the kitchen", "the chair inside the office", "the crate down in the lab": the room it stands in.
 _IN_ROOM = re.compile(r"^(?:(?:over|down|up|back|out)\s+)?(?:in|inside|in\s+the\s+middle\s+of|within|from)\s+(?:the\s+)?"
                       r"(?P<r>(?!there\b|here\b|it\b)[a-z]+)\b")
+_ALSO = re.compile(r"^,?\s*(?:and\s+)?(?:on|to)\s+(?:your|the|my|ur)\s+(?:left|right)(?:[\s-]hand)?(?:\s+side)?\b")
 _BEHIND = re.compile(r"^(?:behind (?:you|me|us)|behind|at your back|to your back|at the back)\b")
 _ANCHOR = re.compile(r"^(?:by|near|next to|beside|besides|close to|closest to|nearest to|nearest|closest|past|after|"
                      r"beyond|opposite|across from|near to)\s+(?:the\s+)?(?P<a>[a-z][a-z ]*?)"
@@ -106,7 +107,9 @@ def _after(words: list[str], at: int) -> tuple[Relation, int]:
     for pattern, side in ((_SIDE_PP, None), (_BARE_SIDE, None), (_AHEAD, "ahead"), (_BEHIND, "behind")):
         m = pattern.match(rest)
         if m:
-            return Relation(side=side or m["s"]), at + len(m[0].split())
+            end = at + len(m[0].split())
+            also = _ALSO.match(" ".join(words[end:])) if side else None  # "behind you, on the right side"
+            return Relation(side=side or m["s"]), end + (len(also[0].split()) if also else 0)
     m = _ANCHOR.match(rest)
     if m and m["a"].strip() in ("that", "it", "this", "there", "that one", "this one"):  # "the (next) one after that"
         following = m[0].split()[0] in ("past", "after", "beyond")

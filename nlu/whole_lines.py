@@ -14,6 +14,7 @@ from nlu.lesson_edits import lesson_edit
 from nlu.lessons import read_lesson
 from nlu.lexicon import Lexicon
 from nlu.going_forms import plain_going
+from nlu.commander_words import everyday_said
 from nlu.route_forms import nouns_of, plain_route
 from nlu.motion_forms import MORE, plain_motion
 from nlu.questions import read_question
@@ -36,6 +37,7 @@ def whole_line(text: str, lexicon: Lexicon, ctx: Context, reading: Reading) -> s
         reading.problem = Problem("I did not offer a choice: which one do you mean? Say its name.")
         return None
     taught = says_taught(text, lexicon)  # "Twirl." once taught: the lesson, not a spin
+    text = (None if taught else everyday_said(text, lexicon.motion)) or text  # "do a u-turn", "look to your left"
     route = None if taught else plain_route(text, lexicon.motion, nouns_of(lexicon.entities) if lexicon.motion else None)
     text = route or text  # "keep going until the lab doorway", "go two doors down"
     text = (None if taught else plain_going(text, lexicon.motion)) or text  # "pop over to the lounge"

@@ -11,10 +11,12 @@ from dataclasses import dataclass, replace
 from nlu import words as W
 from nlu.lexicon import Lexicon
 from nlu.understand import understand
+from nlu.commander_words import everyday_said
 from nlu.route_forms import plain_route
 from nlu.relation_words import DOOR_WORDS, FLIP, ROOM_NOUNS, Relation, Said, bare, find, words_of
 from planner.dialogue import Command, Conversation, Related, Rehear, Reply, Scene
 from planner.facing import said_as_facing
+from planner.pose_ahead import pose_when_done
 
 _ABEAM = 0.5  # metres: a place this far behind the robot's middle still counts as beside it
 _SIDEWAYS = 0.25  # metres off the line ahead: nearer than this, a place is ahead, on neither side
@@ -24,6 +26,7 @@ _THROUGH_VERBS = ("take", "enter", "use", "try", "turn into", "pull into", "duck
 _LEAD = frozenset((*W.EDITING_TERMS, *W.EVERYDAY_EDITING_TERMS, *W.FILLERS, "no", "negative", "nope", "correction",
                    "sorry", "wait", "actually", "instead", "i", "mean", "meant", "not", "that", "one", "please", "oh",
                    "oops", "make", "it", "try", "go", "for", "the", ",", ".", "!", "?"))
+_NEXT = ("now", "then", "next", "and", "ok", "okay", "so", "right", ",")  # a place said with no verb after these: go
 _EDIT_WORDS = ("no", "negative", "nope", "correction", "sorry", "wait", "actually", "oops")
 
 
@@ -176,6 +179,22 @@ def _via(words: list[str], said: Said, kind: str | None) -> list[str]:
     return before
 
 
+def _name_dropped(before: list[str], label: str, synonyms: tuple[str, ...] = ()) -> list[str]:
+    """The words before the kind noun without the rest of the place's name ("the filing" of "the filing cabinet
+    in the lab", "the stack of" of "the stack of boxes"): the place is said again whole."""
+    name = label.lower().split()
+    i = len(before)
+    for other in (s.split()[:-1] for s in synonyms):
+        if other and before[-len(other):] == other:
+            i = len(before) - len(other)
+            break
+    while i > 0 and before[i - 1] in name[:-1]:
+        i -= 1
+    if i < len(before) and i > 0 and before[i - 1] in ("the", "a", "an", "that", "this", "your"):
+        i -= 1
+    return before[:i]
+
+
 def _joined(words: list[str]) -> str:
     return " ".join(words).replace(" ,", ",").replace(" .", ".").replace(" ?", "?").replace(" !", "!")
 
@@ -185,13 +204,15 @@ def said_by_relation(text: str, scene: Scene, talk: Conversation, lexicon: Lexic
     has none; a correction of a place so picked ("No, on your right.") as that place instead."""
     if not lexicon.motion:
         return None
+    text = everyday_said(text, True) or text  # "enter in the lounge", "other way, other way"
     words = words_of(plain_route(text, True) or text)  # "go two doors down": the second doorway
     pose = (scene.at.pose[0], scene.at.pose[1], math.degrees(scene.at.pose[2]) % 360)
     memo = talk.related if talk.related is not None and _still_meant(talk.related, talk) else _named(talk, scene,
                                                                                                       lexicon)
     found = find(words, _kinds(lexicon), fragment=memo is not None)
     relation, kept = (found.relation, found) if found is not None else (None, None)
-    if relation is None and memo is not None:
+    named = memo is not None and memo is not talk.related  # a doorway named, not picked by relation
+    if relation is None and memo is not None and not named:  # "go ahead" is no correction of a doorway named
         rest = [w for w in words if w not in _LEAD or w in ("left", "right")]
         lead_end = next((i for i, w in enumerate(words) if w not in _LEAD), len(words))
         relation = bare(words[lead_end:]) if rest else None
@@ -215,14 +236,17 @@ def said_by_relation(text: str, scene: Scene, talk: Conversation, lexicon: Lexic
         spots = {sp.name: (sp.x, sp.y) for sp in scene.spots}
         names = {scene.labels.get(e.symbol, e.label).lower().removeprefix("the "): spots[e.symbol]
                  for e in lexicon.entities if e.symbol in spots}
-        pose = pose_after(words[:kept.start], pose, names)
+        pose = pose_after(words[:kept.start], pose_when_done(scene, talk), names)  # after what is under way
     chosen = _chosen(relation, pose, scene, lexicon, memo.chosen if memo is not None else None)
     if chosen is None:
         return None
     if isinstance(chosen, Reply):
         return (chosen,)
     label = scene.labels.get(chosen, chosen)
-    before = _via(words, kept, relation.kind)
+    synonyms = next((e.synonyms for e in lexicon.entities if e.symbol == chosen), ())
+    before = _name_dropped(_via(words, kept, relation.kind), label, synonyms)
+    if not correcting and all(w in _NEXT for w in before):  # "Now the doorway behind you.": going there next
+        before = [*before, "go", "to"]
     if correcting and not any(w not in _LEAD for w in before):
         said = _joined([*(w for w in before if w in _EDIT_WORDS or w == ",")] or ["no", ","]) + f" {label}."
         said = said if said.split()[0] in _EDIT_WORDS else f"no, {label}."

@@ -77,7 +77,7 @@ def _decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) ->
     related = (answered_by_relation(reading.said, scene, talk, means.lexicon)
                or said_by_relation(reading.said, scene, talk, means.lexicon) or said_as_facing(reading.said, scene, means.lexicon)
                or said_as_picture(reading.said, scene, means.lexicon)
-               or _one_way_out(reading.said, scene, means)) if lesson is None else None
+               or _one_way_out(reading.said, scene, means, talk)) if lesson is None else None
     if related:  # "Go through the doorway on your left.": said again with the doorway that is
         return (*out, *related)
     plain = meant(reading.said, means.lexicon) or staying(reading.said) \
@@ -298,10 +298,10 @@ def _ask_first(question: str, then: tuple[Command, ...], otherwise: str) -> tupl
     return (Confirm(Confirming(then, otherwise)), Reply(question))
 
 
-def _one_way_out(text: str, scene: Scene, means: Means) -> tuple[Command, ...] | None:
+def _one_way_out(text: str, scene: Scene, means: Means, talk: Conversation) -> tuple[Command, ...] | None:
     """"Leave the room." where there are several ways out: said so (planner/leaving.py)."""
     doorways = [e.symbol for e in means.lexicon.entities if e.kind == "doorway"]
-    return which_way_out(text, scene, doorways, means.lexicon) if means.lexicon.motion else None
+    return which_way_out(text, scene, doorways, means.lexicon, talk) if means.lexicon.motion else None
 
 
 def _known(scene: Scene, means: Means) -> Known:

@@ -10,6 +10,7 @@ from dataclasses import replace
 
 from nlu.lexicon import Lexicon
 from nlu.understand import understand
+from planner.rooms_after import room_after
 from planner.way_back import way_back
 from planner.dialogue import Ask, Command, Conversation, Reply, Scene
 
@@ -34,7 +35,7 @@ def said_as_going(text: str, scene: Scene, talk: Conversation) -> str | None:
             rest = rest.removeprefix("the ") if rest not in ROOM_WORDS else rest
             if rest and rest not in ROOM_WORDS and rest not in rooms:
                 return None
-            here = next((f[2] for f in scene.at.facts if f[:2] == ("in", "robot")), None)
+            here = room_after(scene, talk)
             room = rooms.get(rest, here)
             door = ways.get(room or "")
             if door is None or room != here:
@@ -51,10 +52,11 @@ def said_as_going(text: str, scene: Scene, talk: Conversation) -> str | None:
     return None
 
 
-def which_way_out(text: str, scene: Scene, doorways: list[str], lexicon: Lexicon) -> tuple[Command, ...] | None:
+def which_way_out(text: str, scene: Scene, doorways: list[str], lexicon: Lexicon,
+                  talk: Conversation | None = None) -> tuple[Command, ...] | None:
     """"Leave the room." where there are several ways out, asked as a question waiting for its answer, so that
     "the lab doorway", "the one on the left" or "the second" answer it (a going through the doorway picked)."""
-    said = no_one_way_out(text, scene, doorways)
+    said = no_one_way_out(text, scene, doorways, talk)
     if said is None:
         return None
     ways = tuple(d for d in _WAYS.findall(said.text) if d)
@@ -69,13 +71,13 @@ def which_way_out(text: str, scene: Scene, doorways: list[str], lexicon: Lexicon
 _WAYS = re.compile(r"(the [a-z ]+? doorway)")
 
 
-def no_one_way_out(text: str, scene: Scene, doorways: list[str]) -> Reply | None:
+def no_one_way_out(text: str, scene: Scene, doorways: list[str], talk: Conversation | None = None) -> Reply | None:
     """"Leave the room." said where there is no one way out (the hallway, with a doorway to each room): said so,
     with the ways there are, nearest first, never a word it does not know. `doorways`: the world's, by symbol."""
     said = _words(text)
     frame = next((f for f in sorted(LEAVE_FRAMES, key=len, reverse=True) if said == f or said.startswith(f + " ")), None)
     rest = said[len(frame):].strip() if frame is not None else None
-    here = next((f[2] for f in scene.at.facts if f[:2] == ("in", "robot")), None)
+    here = room_after(scene, talk)
     if rest is None or (rest and rest not in ROOM_WORDS and rest.removeprefix("the ") != scene.labels.get(
             here or "", "").removeprefix("the ")):
         return None

@@ -9,6 +9,7 @@ import math
 import re
 
 from planner.dialogue import Conversation, Scene
+from planner.rooms_after import room_after
 
 # "turn around and", "now", "ok" may open it; what says the going back itself, as words run together. One opened
 # by "no," or "wait" is a correction of the motion under way ("no, back the way you came"): the other way, not this.
@@ -33,13 +34,13 @@ def way_back(text: str, scene: Scene, talk: Conversation) -> str | None:
         return None
     began = talk.parts[0].task
     facts, pose = began.start_facts or frozenset(), began.start_pose
+    if pose is None:  # said before the task began: back to where the robot is now, once it is done
+        facts, pose = scene.at.facts, scene.at.pose
     place = next((f[2] for f in facts if f[:2] == ("at", "robot")), None)
     if place is not None:
         return f"go to {scene.labels.get(place, place)}."
     room = next((f[2] for f in facts if f[:2] == ("in", "robot")), None)
-    here = next((f[2] for f in scene.at.facts if f[:2] == ("in", "robot")), None)
-    if pose is None:
-        return None
+    here = room_after(scene, talk)
     if room is not None and room != here:
         return f"go to {scene.labels.get(room, room)}."
     x, y = scene.at.pose[0], scene.at.pose[1]

@@ -50,6 +50,7 @@ def test_the_doorways_offered_are_listed_nearest_first() -> None:
     ("Go to the chair in the office.", "office_chair", "office"),  # engineer
     ("Navigate to the plant past the kitchen doorway.", "plant", "kitchen"),
     ("Go over to the plant, the one past the doorway.", "plant", "kitchen"),  # chatty: said again as "the one"
+    ("go check out the filing cabinet in the lab", "filing_cabinet", "lab"),  # teenager: its name said whole
 ])
 def test_a_landmark_is_picked_by_the_room_it_stands_in(line: str, at: str, room: str) -> None:
     s, replies = talk("building", line)
@@ -149,3 +150,58 @@ def test_through_the_second_door_down_and_back_out_into_the_hallway() -> None:
     assert replies[0] == "OK." and _in(s.facts()) == "lab", replies
     s, replies = talk("building", "Pop into the lab for me.", "Lovely, now pop back out into the hallway.")
     assert replies == ["OK.", "OK."] and _in(s.facts()) == "hallway", replies
+
+
+@pytest.mark.parametrize("line,facing,room", [
+    ("make a U-turn", "west", "hallway"),  # commander
+    ("pull a u turn pls", "west", "hallway"),  # teenager
+    ("Look over to your right, please.", "south", "hallway"),  # elderly
+    ("look behind you", "west", "hallway"),
+    ("Step in the lab.", None, "lab"),  # non-native
+    ("Please enter into the kitchen.", None, "kitchen"),
+    ("Go to the lounge, find the sofa and then turn to face south.", "south", "lounge"),  # nurse
+    ("Drive forward two metres. Turn left. Forward two metres.", "north", "kitchen"),  # engineer: "forward 2 m"
+])
+def test_everyday_commander_words_are_read_as_the_motion_they_mean(line: str, facing: str | None, room: str) -> None:
+    s, replies = talk("building", line)
+    assert replies[0] == "OK." and _in(s.facts()) == room, (replies, s.facts())
+    assert facing is None or _facing(s.facts()) == facing, s.facts()
+
+
+@pytest.mark.parametrize("first,second,facing", [
+    ("Turn right.", "No, other way, other way!", "north"),  # said twice for urgency: once
+    ("turn left", "wait wait, the other way", "south"),
+])
+def test_a_correction_said_twice_is_one_correction(first: str, second: str, facing: str) -> None:
+    replies, facts = said_meanwhile("building", [first, second], wait=0.3)
+    assert replies[0] == "OK." and _facing(facts) == facing, (replies, facts)
+
+
+@pytest.mark.parametrize("lines", [
+    ["Go to the lounge doorway.", "Stop.", "nvm, carry on"],  # teenager
+    ["Go to the lounge doorway.", "Stop there a moment.", "Okay, go ahead then."],  # chatty
+])
+def test_going_on_after_a_stop_however_it_is_said(lines: list[str]) -> None:
+    replies, facts = said_meanwhile("building", lines, wait=1.5)
+    assert replies[0].startswith("OK, going on with") and _at(facts) == "lounge_doorway", (replies, facts)
+
+
+def test_an_amount_said_again_in_another_unit_replaces_the_one_said() -> None:
+    s = said_meanwhile("building", ["Drive forward three feet.", "3 metres, not feet."], wait=0.5)
+    replies, facts = s
+    assert replies == ["OK."], replies
+
+
+def test_said_while_a_drive_is_under_way_a_relation_counts_from_where_it_ends() -> None:
+    s, replies = talk("building", "Go forward six metres.")  # from x -8 to x -2: past the kitchen doorway
+    replies = s.say("Take the next doorway on your left.")
+    s.run_until_idle(200)
+    assert replies[0] == "OK." and _in(s.facts()) == "office", (replies, s.facts())
+
+
+def test_leave_the_room_said_on_the_way_is_the_room_it_is_going_to() -> None:
+    s = talk("building")[0]
+    s.say("Head into the lab.")
+    replies = s.say("Then leave the room.")
+    s.run_until_idle(200)
+    assert replies[0].startswith("OK") and _in(s.facts()) == "hallway", (replies, s.facts())
