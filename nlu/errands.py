@@ -16,7 +16,13 @@ _TAKE, _FROM, _THEN, _PUT, _IT, _ON = (Token("V_GRASP", "take"), Token("FROM", "
 
 
 def errands(tokens: list[Token]) -> list[Token]:
-    return _to_me(_from_to(tokens))
+    return _fetch_me(_to_me(_from_to(tokens)))
+
+
+def _fetch_me(tokens: list[Token]) -> list[Token]:
+    """'fetch me the red box', 'get me the hammer': any verb that carries, said with 'me', is 'bring me'."""
+    return [Token("V_GIVE", "bring", t.said) if t.kind in _TO_ME and i + 1 < len(tokens) and tokens[i + 1].kind == "ME"
+            else t for i, t in enumerate(tokens)]
 
 
 def _np_end(tokens: list[Token], i: int) -> int:

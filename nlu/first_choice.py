@@ -53,4 +53,18 @@ def read_first_choice(text: str, ctx: Context) -> Reading | None:
     return reading
 
 
-__all__ = ["goes_back_to_first", "read_first_choice", "Instruction"]
+# "No, scratch that, the hammer was right.": the thing said to be right is the correction ("no, the hammer").
+_NAMED_RIGHT = re.compile(r"(?:^|[,.;!] |^(?:\w+ ){0,3})(?P<x>(?:the|that|my) (?!first|original|one\b)[a-z' ]{2,40}?) "
+                          r"(?:was|is|were|had it) (?:right|correct|fine|ok|okay|good|what i wanted|the right one)"
+                          r"(?: after all| all along)?[.!]*$")
+
+
+def named_as_right(text: str, ctx: Context) -> str | None:
+    """'..., the hammer was right' while a correction stands: the line it means, 'no, the hammer'; else None."""
+    if not ctx.discourse.replaced or ctx.teaching:
+        return None
+    m = _NAMED_RIGHT.search(text.lower().replace("’", "'").strip())
+    return f"no, {m['x']}" if m else None
+
+
+__all__ = ["goes_back_to_first", "named_as_right", "read_first_choice", "Instruction"]

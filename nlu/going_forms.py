@@ -20,7 +20,10 @@ _GO_TO = ("go down to", "go up to", "go over to", "go on over to", "go along to"
           "stand in front of", "stand at", "go and wait by", "go wait by", "go and park by", "go park by",
           "park by", "park next to", "park yourself by", "go and have a look at", "go have a look at",
           "go and look at", "go take a look at", "go and take a look at", "go and check out", "go check out",
-          "go and check on", "go check on", "go and see", "go see", "come over to", "come down to")
+          "go and check on", "go check on", "go and see", "go see", "come over to", "come down to",
+          # issue 24: a stop on the way, said in passing ("then swing by the filing cabinet")
+          "swing by", "swing past", "swing over to", "swing round to", "swing round by", "stop by", "stop off at",
+          "drop by", "call by", "call in at", "come back out to", "go back out to", "head back out to")
 _GO_INTO = ("pop into", "pop in to", "pop inside", "nip into", "nip in to", "duck into", "step into", "enter",
             "head on into", "go on into", "wander into", "get into", "get yourself into", "hop into", "head inside",
             "go on in to", "go in to", "pop in")
@@ -56,10 +59,10 @@ _UNHURRIED = re.compile(r"^(?:(?:oh|ok|okay|and|so|hey|well)\s+)*(?:(?:there's\s
 
 
 def _swap(line: str, phrases: tuple[str, ...], said: str) -> str:
+    """Each phrase in the line said as `said`, the longest first: a long command may say several ("pop into the
+    lab, then swing by the cabinet, and then come back out to the hallway")."""
     for phrase in sorted(phrases, key=len, reverse=True):
-        line, n = re.subn(rf"(^|[\s,]){re.escape(phrase)}(?=\s|$|[,.!?])", lambda m: m[1] + said, line, count=1)
-        if n:
-            return line
+        line = re.sub(rf"(^|[\s,]){re.escape(phrase)}(?=\s|$|[,.!?])", lambda m: m[1] + said, line)
     return line
 
 
@@ -78,6 +81,8 @@ def plain_going(text: str, motion: bool) -> str | None:
     said = line
     for opener in sorted(_OPENERS, key=len, reverse=True):
         said = re.sub(rf"^(?:(?:oh|well|so|um|uh),?\s+)*{re.escape(opener)}\b,?\s*", "", said)
+    # "Right, could you ...": "right" opening a request with a comma is a discourse marker, not a direction
+    said = re.sub(r"^(?:right|alright|all right),\s*(?=(?:could|can|would|will|please|now|so|then|i|you)\b)", "", said)
     for closer in sorted(_CLOSERS, key=len, reverse=True):
         said = re.sub(rf",\s*{re.escape(closer)}\s*$", "", said)
     said = _swap(said, _GO_TO, "go to")

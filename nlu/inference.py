@@ -7,7 +7,7 @@ from typing import Callable
 
 from nlu.lexicon import Entity, Lexicon
 from nlu.reference import Discourse
-from nlu.semantics import Instruction, Problem, Reading, Ref
+from nlu.semantics import Arg, Instruction, Problem, Reading, Ref
 from sim2d.catalog import TOOL_USES, ToolUse
 
 # The tool uses by action, from the catalog: each is said as a verb and a gerund ("hit", "hitting").
@@ -70,3 +70,10 @@ def place_follows_object(ins: Instruction | Problem, changed: int, lexicon: Lexi
         return ins
     discourse.mention(e)
     return ins.with_arg(place_at, replace(ins.args[place_at], ref=Ref(e.label or e.symbol), symbol=there))
+
+
+def ask_for_tool(ins: Instruction, lexicon: Lexicon) -> Problem:
+    """'What should I use?' for a tool use said without its tool, waiting on the tool's slot: "the spanner", the
+    answer, fills it (and picks among the tools fit for the use)."""
+    asked = replace(ins, args=(*ins.args, Arg("tool", Ref(""), "with")))
+    return Problem("What should I use?", pending=(asked, len(ins.args)), candidates=fit_for(ins.action, lexicon))

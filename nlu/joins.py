@@ -11,6 +11,7 @@ from nlu.lexicon import Token
 
 _JOINS = ("COMMA", "AND", "THEN", "SEQ")
 _QUIET = ("FILLER", "SKIP")  # fillers and words that fill no slot, said between the joining words
+_FILLER_WORDS = ("like", "basically", "y'know", "ya know", "you know", "i guess", "kinda", "sorta", "erm")
 _AFTER = ("after", "afterwards", "afterward", "later")
 _NP = ("DET", "ADJ", "NAME", "NOUN", "FOOD", "OTHER", "ONE", "GENERIC")
 _FETCH = ("V_GRASP", "V_PICK", "V_GIVE", "V_RETRIEVE")
@@ -20,7 +21,18 @@ _WHERE = ("ON", "IN", "AT")
 
 
 def joined(tokens: list[Token]) -> list[Token]:
-    return _where_it_is(_onward(_runs_as_one(_after_as_then(tokens))))
+    return _no_trailing_comma(_where_it_is(_onward(_runs_as_one(_after_as_then(tokens)))))
+
+
+def _no_trailing_comma(tokens: list[Token]) -> list[Token]:
+    """'fetch me the red box, dear': a comma with nothing but words that fill no slot after it ends nothing."""
+    end = len(tokens)
+    while end and tokens[end - 1].kind in (*_QUIET, "ASIDE"):
+        end -= 1
+    k = end
+    while k and tokens[k - 1].kind == "COMMA":
+        k -= 1
+    return tokens[:k] + tokens[end:] if k < end and k else tokens
 
 
 _ONWARD = ("on", "onward", "onwards", "along", "over", "across", "back")
@@ -55,9 +67,9 @@ def _runs_as_one(tokens: list[Token]) -> list[Token]:
             i += 1
             continue
         j = i
-        while j < len(tokens) and tokens[j].kind in (*_JOINS, *_QUIET):
+        while j < len(tokens) and (tokens[j].kind in (*_JOINS, *_QUIET) or _filler(tokens[j])):
             j += 1
-        run = tokens[i:j]
+        run = [Token("FILLER", t.text) if _filler(t) else t for t in tokens[i:j]]
         joins = [t for t in run if t.kind in _JOINS]
         then = next((t for t in joins if t.kind == "THEN"), None)
         if then is not None and len(joins) > 1 and j < len(tokens):
@@ -66,6 +78,10 @@ def _runs_as_one(tokens: list[Token]) -> list[Token]:
             out += run
         i = j
     return out
+
+
+def _filler(t: Token) -> bool:
+    return t.kind == "UNKNOWN" and t.text.lower() in _FILLER_WORDS
 
 
 def _where_it_is(tokens: list[Token]) -> list[Token]:

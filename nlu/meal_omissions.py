@@ -22,7 +22,7 @@ _DET = r"(?:(?:the|any|a|some|that|those) )?"
 _SWAP = re.compile(r"\b(?:instead|rather|swap|replace|switch|change)\b")
 # What may be said around the food left out and adds nothing: "oh, and no fries, thanks".
 _AROUND = frozenset("oh and but so please thanks thank you ok okay actually wait dear also too either as well just "
-                    "sorry um uh er no i mean then".split())
+                    "sorry um uh er no i mean then this time today tonight for now me either please".split())
 
 
 def _names(food: Entity) -> list[str]:
@@ -30,8 +30,8 @@ def _names(food: Entity) -> list[str]:
     return sorted((n for n in said if n), key=len, reverse=True)
 
 
-def _left_out(text: str, lexicon: Lexicon) -> tuple[Entity, str] | None:
-    """The food the line says to leave out, and the line without those words; None when it says none."""
+def _left_out(text: str, lexicon: Lexicon) -> tuple[list[Entity], str] | None:
+    """The foods the line says to leave out, and the line without those words; None when it says none."""
     line = " ".join(re.findall(r"[a-z0-9']+", text.lower().replace("’", "'")))
     if _SWAP.search(line) or re.search(r"\b(?:don't|dont|do not) forget\b", line):
         return None
@@ -44,10 +44,12 @@ def _left_out(text: str, lexicon: Lexicon) -> tuple[Entity, str] | None:
             if m:
                 found.append((food, m))
                 break
-    if len(found) != 1:  # none, or two foods: a swap or a list, not one food left out
+    if not found:
         return None
-    food, m = found[0]
-    return food, (line[:m.start()] + " " + line[m.end():]).strip()
+    rest = line
+    for _, m in sorted(found, key=lambda f: -f[1].start()):  # each food said with its own cue: each left out
+        rest = rest[:m.start()] + " " + rest[m.end():]
+    return [f for f, m in sorted(found, key=lambda f: f[1].start())], " ".join(rest.split())  # in the order said
 
 
 def _meal_has(ins: Instruction, food: Entity, lexicon: Lexicon) -> bool:
@@ -71,22 +73,27 @@ def read_left_out(text: str, lexicon: Lexicon, ctx: Context, read: Callable[[str
     got = _left_out(text, lexicon)
     if got is None:
         return None
-    food, rest = got
+    foods, rest = got
+    note = "leaves out " + " and ".join(f.label for f in foods)
     if set(rest.split()) - _AROUND:  # "serve meal one without the milk": the meal said with it
         reading = read(rest)
         ins = reading.resolved
         if reading.problem is not None or ins is None or ins.action != "deliver" or reading.steps \
-                or not _meal_has(ins, food, lexicon):
+                or not all(_meal_has(ins, f, lexicon) for f in foods):
             return None
-        reading.said, reading.resolved = text, _without(ins, food)
-        reading.notes.append(f"leaves out {food.label}")
+        reading.said, reading.resolved = text, _all_without(ins, foods)
+        reading.notes.append(note)
         return reading
     i = next((k for k in range(len(ctx.parts) - 1, -1, -1) if ctx.parts[k].action == "deliver"), None)
-    if i is None or not _meal_has(ctx.parts[i], food, lexicon):
+    if i is None or not all(_meal_has(ctx.parts[i], f, lexicon) for f in foods):
         return None
     old = ctx.parts[i]
-    swaps = (("", food.kind),)
     said = SwapFoods(text=text, words=tuple(text.split()), edit_terms=("(leaves a food out)",),
-                     meal=old.args[0], swaps=swaps)
-    return Reading(said=text, utterance=said, resolved=_without(old, food), corrects=old, part=i,
-                   notes=[f"leaves out {food.label}"])
+                     meal=old.args[0], swaps=tuple(("", f.kind) for f in foods))
+    return Reading(said=text, utterance=said, resolved=_all_without(old, foods), corrects=old, part=i, notes=[note])
+
+
+def _all_without(ins: Instruction, foods: list[Entity]) -> Instruction:
+    for food in foods:
+        ins = _without(ins, food)
+    return ins

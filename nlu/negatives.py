@@ -70,6 +70,8 @@ def _instead(rest: list[str]) -> str | None:
         words = _without_openers(clause).split()
         while words and words[0] in _INSTEAD_LEADS:
             words = words[1:]
+        if words[:2] in (["do", "it"], ["do", "that"], ["do", "this"], ["try", "it"]) and words[2:3] in (["with"], ["using"]):
+            words = words[2:]  # "..., do it with the socket": the tool in place of the one not to use
         said = " ".join(words)
         if said and said not in _OPENERS and not _COMMENTS.match(said):
             kept.append(said)
@@ -87,6 +89,8 @@ def negative(text: str) -> NotThis | None:
     if at is None:
         return None
     rest = _instead(clauses[at + 1:])
+    if _BARE.match(clauses[at]) and rest is not None:  # "actually don't, use the mallet instead": what instead
+        return NotThis(None, None, rest)
     for head in _stages(clauses[at]):
         m = re.match(rf"^{_THING_ONLY} (?P<thing>(?:the |that |this |those |these )?[a-z0-9' ]+?)(?: (?:part|step|bit|one too))?$", head)
         if m and not re.match(r"^(?:it|that|what i said)$", m["thing"]):
@@ -156,6 +160,14 @@ def read_negative(text: str, lexicon: Lexicon, ctx: Context, read: Callable[[str
     nope = negative(text) if ctx.parts and not ctx.teaching and not ctx.lesson_steps else None
     if nope is None:
         return None
+    place = ctx.discourse.latest("location")
+    if nope.said is not None and place is not None and place.label:  # "don't go there": the place named last
+        nope = NotThis(re.sub(r"\b(?:over |back )?there\b", f"to {place.label.lower()}", nope.said), None, nope.then)
+    if nope.said is None and nope.thing is None and nope.then is not None:
+        trial = read(f"no, {nope.then}")  # "actually don't, use the mallet instead": the correction it says
+        if trial.problem is None and not trial.talk:
+            trial.said = text
+            return trial
     if nope.said is None and nope.thing is None:  # "wait, don't": the last instruction dropped
         reading: Reading | None = read("cancel that")
     else:

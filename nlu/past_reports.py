@@ -10,6 +10,8 @@ _W = r"[a-z']+"
 # Clauses that report a mistake and name no value: any number of them open the line.
 _REPORT = re.compile(
     r"^(?:(?:no|oh|sorry|oops|wait|actually|hmm|ugh|shoot|oh shoot|oh dear|dear|excuse me|whoops|damn|darn|argh|my bad|"
+    r"goodness|oh goodness|my goodness|gosh|oh gosh|oh my|oh my goodness|good grief|silly me|oh no|oh man|oh boy|"
+    r"dear me|oh dear me|heavens|oh heavens|bother|oh bother|drat|oh drat|blimey|"
     r"my mistake|error on my part|correction to (?:the|my) (?:previous|last) (?:command|instruction|one)|correction|"
     rf"(?:that|it|this) (?:was|is) (?:the )?wrong(?: {_W})?|"
     rf"i (?:gave|told|said|was saying|was giving|asked for|picked|chose) (?:you )?(?:the )?wrong(?: {_W})?|"

@@ -68,7 +68,8 @@ _ASKS = re.compile(r"^(?:is|are|do|does|did|have|has|was|were|am|any|anything)\b
 # Verbs that name no request in a question ("your hand", "how many places", "what does it contain").
 _NOT_ACTS = frozenset({"hand", "hold", "place", "contain", "have", "carry", "grip", "grasp", "clutch", "got", "position",
                        "count", "report", "list"})
-_OPENING = re.compile(r"^(?:(?:yo|hey|hi|so|ok|okay|um|uh|hmm|and|but|oh|well|robot|sorry|excuse me|please) )+")
+_OPENING = re.compile(r"^(?:(?:yo|hey|hi|so|ok|okay|um|uh|hmm|and|but|oh|well|robot|sorry|excuse me|please"
+                      r"|(?:y'know|you know|ya know|guess) what) )+")  # "Y'know what, I reckon ...": no question
 _TERSE = re.compile(r"\b(?:contents|capabilities|abilities|location|position|count)\b")  # "current position"
 _EMPTY = re.compile(r"\b(?:empty|bare|clear|free)\b")
 # Kinds of token a phrase naming a thing or place is made of.

@@ -51,11 +51,20 @@ POLITE_TAILS = tuple(f"{i} {w}" for i in ("if", "only if") for w in (
     "you get a chance", "you have a moment", "you have a minute", "it's ok", "it's okay", "it's alright",
     "it is ok", "it is okay", "it's not a bother", "it's no bother", "it is no bother", "that's fine",
     "that's no trouble")) + ("when you get a chance", "when you have a moment", "whenever you can",
-                             "when you can", "no rush", "no hurry", "in your own time", "at your leisure")
+                             "when you can", "no rush", "no hurry", "in your own time", "at your leisure",
+                             # a tag question or a thanks in advance: "..., won't you? That'd be great."
+                             "won't you", "wont you", "wouldn't you", "can't you", "will ya", "won't ya",
+                             *(f"that{b} be {w}" for b in ("'d", " would", " will", "'ll") for w in (
+                                 "great", "lovely", "nice", "perfect", "wonderful", "brilliant", "awesome", "fab",
+                                 "fantastic", "helpful", "super", "grand", "ace", "amazing")))
 # Said before a request to announce it: "Okay so here's the thing, I'd really like ...".
 PREFACES = ("here's the thing", "here is the thing", "here's the deal", "here is the deal", "here's what",
             "here is what", "the thing is", "so here's the thing", "so the thing is", "here's the plan",
-            "here is the plan", "here's my request", "here's what i want", "here's what i need")
+            "here is the plan", "here's my request", "here's what i want", "here's what i need",
+            "it's time to", "it is time to", "now it's time to", "time to", "y'know what", "you know what",
+            "ya know what", "i reckon", "i reckon we should", "i reckon you should", "we should", "i think we should",
+            "maybe we should", "we ought to", "you ought to", "we need to", "we'd better", "you'd better",
+            "we had better", "you had better", "let's go ahead and")
 
 
 REQUEST_LEADS = _leads()

@@ -240,7 +240,8 @@ def _subjects_dropped(words: list[str], lexicon: Lexicon, dropped: list[str]) ->
         n = prefix(words[i + lead:], _SUBJECTS)
         n = n + lead if n else 0
         opens = not out or out[-1] in _JOINS or out[-1] in _BEFORE_SUBJECT  # "no, please you put the fries ..."
-        if n and opens and i + n + lead < len(words) and _verb_at(words[i + n:], lexicon):
+        marker = words[i + n:i + n + 2] in (["know", "what"], ["see", "what"])  # "you know what, ...": no subject
+        if n and opens and not marker and i + n + lead < len(words) and _verb_at(words[i + n:], lexicon):
             dropped.append(" ".join(words[i:i + n]))
             i += n
             continue

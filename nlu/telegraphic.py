@@ -30,7 +30,7 @@ def telegraphic(tokens: list[Token], lexicon: Lexicon) -> list[Token]:
     out = _bare_foods(tokens)
     out = _one_more(_made_so(_drop_off(_go_and_do(out))))
     out = _places_gone_to(out, lexicon)
-    out = _object_left_out(_verbless_puts(out))
+    out = _object_left_out(_verbless_puts(out, lexicon))
     return _set_down_once(_each_put(out))
 
 
@@ -121,17 +121,19 @@ def _one_more(tokens: list[Token]) -> list[Token]:
     return out
 
 
-def _verbless_puts(tokens: list[Token]) -> list[Token]:
+def _verbless_puts(tokens: list[Token], lexicon: Lexicon) -> list[Token]:
     """'orange juice on the plate', '..., the green box on the white table': a part that names things and a place
     they go on, with no verb, is a put."""
     out = list(tokens)
     for s, e in reversed(_clauses(tokens)):
         if any(t.kind.startswith("V_") or t.kind == "PRONOUN" for t in out[s:e]):
             continue
-        while s < e and out[s].kind in ("SKIP", "FILLER"):  # "no, I think the blue block to the Alpha desk"
-            s += 1
+        while s < e and (out[s].kind in ("SKIP", "FILLER", "NO") or out[s].kind.startswith("EDIT")):
+            s += 1  # "no, I think the blue block to the Alpha desk"
         k = next((j for j in range(s, e) if out[j].kind not in (*_NP, "AND")), e)
-        if k > s and out[s].kind in _NP and k + 1 < e and out[k].kind in ("ON", "AT", "TO") and out[k + 1].kind in _NP:
+        # "to" only of a thing: "the farm to the bridge" is a route, no put
+        into = ("ON", "AT") if k > s and _names_a_place(out[s:k], lexicon) else ("ON", "AT", "TO")
+        if k > s and out[s].kind in _NP and k + 1 < e and out[k].kind in into and out[k + 1].kind in _NP:
             out.insert(s, _PUT)
     return out
 

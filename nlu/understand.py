@@ -11,7 +11,7 @@ from nlu.asides import mark_asides
 from nlu.whole_lines import whole_line
 from nlu.motion_forms import MORE
 from nlu.negatives import read_negative
-from nlu.first_choice import read_first_choice
+from nlu.first_choice import named_as_right, read_first_choice
 from nlu.meal_omissions import read_left_out
 from nlu.second_reading import read_second
 from nlu import words as W
@@ -20,7 +20,7 @@ from nlu.continuation import orders_next
 from nlu.taught import said_in_part
 from nlu.correction import inherit_heads, is_correction, tool_kept
 from nlu.grounding import resolve_instruction, substitute
-from nlu.inference import refuse_unfit_tool, switch_to_the_tools_use
+from nlu.inference import ask_for_tool, refuse_unfit_tool, switch_to_the_tools_use
 from nlu.skipping import may_read_without, read_without
 from nlu.unknown_words import drop_unknown, note_guesses
 from nlu.use_changes import changed_part, with_use_changes
@@ -51,6 +51,10 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
     back = read_first_choice(text, ctx)  # "no, the first one was right"
     if back is not None:
         return back
+    right = named_as_right(text, ctx)  # "No, scratch that, the hammer was right."
+    if right is not None and (again := _understand(right, lexicon, ctx)).problem is None and not again.talk:
+        again.said = text
+        return again
     omitted = read_left_out(text, lexicon, ctx, lambda line: _understand(line, lexicon, ctx))  # "skip the milk"
     if omitted is not None:
         return omitted
@@ -181,8 +185,8 @@ def _instruction(reading: Reading, parsed: Instruct, lexicon: Lexicon, ctx: Cont
     exclude = _rejected_symbols(parsed, lexicon, ctx)
     if _needs_tool(ins) and parsed.flagged_correction:  # "no, loosen it": with the tool the step was said with
         ins = tool_kept(ctx.parts[part] if part is not None else ctx.last, ins) or ins
-    if _needs_tool(ins):
-        reading.problem = Problem("What should I use?")
+    if _needs_tool(ins):  # "Tighten the bolt." ... "the spanner": the answer fills the tool's slot
+        reading.problem = ask_for_tool(ins, lexicon)
         return
     _settle(reading, resolve_instruction(ins, lexicon, ctx, heads, exclude=exclude))
     _refuse_unfit_tool(reading, lexicon)

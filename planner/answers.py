@@ -11,9 +11,22 @@ from planner.help_examples import abilities, examples
 from planner.phrasing import answer as doing_or_where, describe
 from sim2d.catalog import small_number
 
+# What a question asks of the world as it is now: a task under way may change that answer soon.
+_STATE_TOPICS = (T.Holding, T.WhereIs, T.OnPlace, T.HowMany, T.IsOn)
+
+
 def answer_question(topic: T.Topic, scene: Scene, talk: Conversation, entities: Sequence[Entity] = ()) -> str:
     """The answer to a question about `topic`, read off `scene` and `talk` (and the world's things, as nlu
-    knows them, for what the robot can do)."""
+    knows them, for what the robot can do). Asked while a task is under way, an answer about how the world is
+    says so ("Nothing; my hand is empty. That is for now: I am going to pick up the red block."): a person
+    asking right after the request would otherwise take the answer as the task's result."""
+    said = _answer(topic, scene, talk, entities)
+    if isinstance(topic, _STATE_TOPICS) and scene.current is not None and not scene.paused:
+        return f"{said} That is for now: I am going to {scene.current.description}."
+    return said
+
+
+def _answer(topic: T.Topic, scene: Scene, talk: Conversation, entities: Sequence[Entity]) -> str:
     facts, name = scene.at.facts, _namer(scene.labels)
     held = [f[2] for f in facts if f[:2] == ("holding", "robot")]
     match topic:

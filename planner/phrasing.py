@@ -26,8 +26,12 @@ def describe(ins: Instruction, labels: Mapping[str, str], generic: bool = False)
     if template.count("{") > len(said):  # "turn the bolt" without its tool, in a lesson or a negation
         template = template.split(" with ")[0].split(" on ")[0]
     text = template.format(*said)
-    for new, old in ins.swaps:  # no new food: left out ("skip the milk")
-        text += f" with {labels.get(new, new)} instead of {labels.get(old, old)}" if new else f" without {labels.get(old, old)}"
+    for new, old in ins.swaps:
+        if new:
+            text += f" with {labels.get(new, new)} instead of {labels.get(old, old)}"
+    gone = [labels.get(old, old) for new, old in ins.swaps if not new]  # no new food: left out ("skip the milk")
+    if gone:
+        text += " without " + (gone[0] if len(gone) == 1 else ", ".join(gone[:-1]) + " or " + gone[-1])
     return text
 
 
