@@ -104,3 +104,35 @@ def modal_at(words: list[str], i: int) -> int:
     """How many words at words[i:] say how they do it ("would", "usually", "like to"), when a name follows."""
     n = _phrase_at(words, i, MODALS)
     return n if i + n < len(words) and words[i + n] != "," else 0
+
+
+# What names the lesson just shown outright, the name after it ("that's a red run", "call that the red drop",
+# "this one we call it red carry", "that procedure is called red handoff"): the pointer, a word for what was
+# shown, its verb, and a naming word.
+_SHOWN = ("procedure", "route", "one", "thing", "move", "trick", "routine", "bit", "part", "task", "job", "dance",
+          "sequence", "lesson", "little", "whole")
+_CALL = ("call that", "call it", "call this", "we call it", "we call this", "we call that", "i call it", "i call this",
+         "i call that", "let's call it", "let's call this", "let's call that", "we'll call it", "i'll call it",
+         "you can call it", "name it", "call this one", "we call", "i call", "they call it", "people call it")
+
+
+def pointer_at(words: list[str]) -> int:
+    """How many words at the start of `words` point at what was just shown to name it ("that's", "this was",
+    "that procedure is called", "call it", "this one we call it"), when a name follows; 0 otherwise."""
+    j = _phrase_at(words, 0, _CALL)
+    if not j:
+        i = 0
+        while i < len(words) and words[i] in LEADS:
+            i += 1
+        if i >= len(words) or words[i] not in POINTERS:
+            return 0
+        shown = _phrase_at(words, i + 1, _SHOWN) if words[i] in ("that", "this") else 0
+        at = _after_pointer(words, i + shown)
+        if at is None and shown:  # "this one we call it red carry"
+            n = _phrase_at(words, i + shown + 1, _CALL)
+            at = i + shown + 1 + n if n else None
+        if at is None:
+            return 0
+        j = at + _phrase_at(words, at, DEGREES)
+        j += _phrase_at(words, j, CALLED) or _phrase_at(words, j, _CALL)
+    return j if j < len(words) and words[j] != "," else 0

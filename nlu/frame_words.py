@@ -34,7 +34,11 @@ MORE_DONE = ("is all", "is finish", "is finished", "is ready", "is end", "finish
              "that's all you need", "that's all you do", "that's all you need to do", "lesson's over",
              "that's that done", "that's how it goes", "it's that easy", "that's how simple it is",
              "it's as easy as that", "and there you go", "and there you have it", "all done now", "done done",
-             "finished now", "that's the end of it", "that's all for this one", "that's all for that one")
+             "finished now", "that's the end of it", "that's all for this one", "that's all for that one",
+             # handing over to the learner ends the showing: "Ok your turn.", "Now you try."
+             "your turn", "now your turn", "now it's your turn", "it's your turn", "you try", "now you try",
+             "now you try it", "you try it", "your go", "now your go", "over to you", "now over to you",
+             "now you do it", "you do it now", "now you", "your turn now", "let's see you do it", "try it yourself")
 # Frames that point at what was just shown; the lesson's own words after them name it loosely.
 LOOSE_ENDS = ("that's", "this is", "that was", "this was", "there's", "here's", "there you have",
               "and that's", "so that's", "now that's", "so this is", "now you've got", "you've got",
@@ -85,7 +89,7 @@ MORE_OPENINGS = {
 MORE_ENDS = ("this is how we", "this is how to", "this is how i", "that's how we", "and this is how we",
              "so this is how to", "so this is how we", "so this is how you", "that's the way we", "that's the way you",
              "that's how one", "so now you know how to", "and now you know how to", "now you know how we",
-             "you now know how to", "this is how one")
+             "you now know how to", "this is how one", "you know how to", "you know how we", "you now know how we")
 # Endings that also acknowledge what the robot said: with no lesson going on they are no ending.
 ACKNOWLEDGEMENTS = ("got it", "understood", "got that", "you got it", "do you understand", "ok done", "end",
                     "i'm done", "i am done", "we're done", "we are done", "done now", "stop learning")
@@ -104,13 +108,24 @@ _WATCH_VERBS = ("watch", "now watch", "just watch", "ok watch", "okay watch", "s
 _WATCH_AFTER = ("", "me", "this", "closely", "carefully", "me closely", "me carefully", "this closely",
                 "this carefully", "now", "me now", "this now", "here", "what i do", "what i'm doing",
                 "how it's done", "how i do it", "and see", "and learn", "me do this", "me do it", "this one")
+_SHOW_OPENERS = ("let me", "lemme", "i'll", "i will", "i want to", "i wanna", "i'd like to", "i would like to",
+                 "i'm going to", "i'm gonna", "i am going to", "gonna", "i", "now i", "i can", "let's", "i'm")
+_SHOWN_THINGS = ("something", "a thing", "one thing", "something new", "a new thing", "something cool", "a trick",
+                 "a little trick", "something else", "something now", "now something", "now one thing", "now",
+                 "one thing now", "a new trick", "something fun", "a fun thing", "something useful", "a little thing",
+                 "a cool trick", "a cool thing", "how it's done", "how i do it", "what i do", "this", "it")
 WATCH_OPENINGS = {
     **{f"{v} {a}".strip(): "watch" for v in _WATCH_VERBS for a in _WATCH_AFTER},
     **{p: "watch" for p in ("let me show you something", "let me show you how it's done", "let me demonstrate",
                             "i'll demonstrate", "let me show you how it is done", "i'll show you something",
                             "yo watch this", "yo watch", "look watch me", "look at this", "look at me", "see this",
                             "check this out", "follow me", "copy me",
-                            "do as i do", "do what i do", "observe me", "observe closely", "observe carefully")},
+                            "do as i do", "do what i do", "observe me", "observe closely", "observe carefully",
+                            "see how i do it", "watch how i do it", "look how i do it", "see how it's done",
+                            "watch how it's done", "see what i do", "see what i'm doing")},
+    # "I want to show you something.", "I'm gonna teach you a thing", "Let me teach you something new."
+    **{f"{o} {v} you {t}".replace("  ", " ").strip(): "watch" for o in _SHOW_OPENERS for v in ("show", "teach")
+       for t in _SHOWN_THINGS},
     # "See how I'd stow a block": named as it opens, only when who does it follows (nlu/ending_frames.how_frame)
     **{p: "how" for p in ("see how", "look how", "observe how", "now see how", "just see how", "look at how",
                           "see here how")}}

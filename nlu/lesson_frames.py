@@ -48,7 +48,7 @@ def is_done(part: list[str]) -> bool:
     """An ending that does not name the lesson: "that's it", "is all", "there you go"."""
     done = (*W.LESSON_DONE, *F.MORE_DONE)
     raw = " ".join(F.ENDING_SPELLINGS.get(w, w) for w in part)
-    if raw in done:
+    if raw in done or plain_part(part)[:2] == ["end", "of"]:  # "End of procedure.", "end of demonstration"
         return True
     return raw not in F.ENDING_TAILS and raw not in W.STEP_TAILS and " ".join(plain_part(part)) in done
 

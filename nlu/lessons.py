@@ -8,12 +8,14 @@ from dataclasses import replace
 from nlu import frame_words as F
 from nlu import words as W
 from nlu.context import Context
-from nlu.ending_frames import SUBJECTS, before_how, how_frame, modal_at, named_end
+from nlu.ending_frames import SUBJECTS, before_how, how_frame, modal_at, named_end, pointer_at
 from nlu.lesson_frames import (
     aside_tail, as_typed, comma_parts, ending_alone, ending_parts, is_done, is_tail, lesson_aside, opening_after_lead,
     steps_to_come, without_pointer,
 )
 from nlu.lesson_names import POINTING, more_than_built_in, without_article
+from nlu.named_endings import pointed_ending
+from nlu.noun_names import EVALUATIONS, noun_name, remark
 from nlu.lexicon import SKIPPED_KINDS, Lexicon, Token, getAllLemmas
 from nlu.parser import parse
 from nlu.people_words import without_people
@@ -44,7 +46,7 @@ def read_lesson(text: str, lexicon: Lexicon, ctx: Context) -> Utterance | None:
     """The lesson frame `text` is said in, as a Teach, a TeachEnd or an Again; None when it is none."""
     if ctx.teaching and lesson_aside(lesson_words(text)):
         return Teach(None)  # "Are you ready?": said to the learner, no step; the lesson going on answers it
-    words = _without_preamble(lesson_words(text))
+    words = _without_preamble(lesson_words(text), lexicon)
     if not ctx.teaching and _OPENING_KINDS.get(" ".join(words[:_prefix(words, _OPENINGS)]), "watch") == "watch":
         words = opening_after_lead(words, _OPENINGS)  # "Quick, here's how you ...", "Watch closely, this is how we ..."
     while words and words[-1] == ",":
@@ -68,7 +70,7 @@ def read_lesson(text: str, lexicon: Lexicon, ctx: Context) -> Utterance | None:
         if last is not None:
             return last
     if ctx.teaching:
-        ended = _loose_ending(words, lexicon, ctx)
+        ended = _loose_ending(words, lexicon, ctx) or pointed_ending(words, lexicon, ctx, _steps, phrase_reading)
         if ended is not None:
             return ended
     n = _prefix(words, _OPENINGS)
@@ -101,12 +103,12 @@ def _loose_ending(words: list[str], lexicon: Lexicon, ctx: Context) -> Utterance
     if got is None:
         return None
     before, named, _ = got
-    said = _ending(named[_end_at(named):], lexicon, ctx) if named else TeachEnd(None)
+    said = _ending(named[_end_at(named) or pointer_at(named):], lexicon, ctx) if named else TeachEnd(None)
     steps = _steps(before)[0] if before else ()
     return replace(said, steps=steps) if isinstance(said, TeachEnd) else said
 
 
-def _without_preamble(words: list[str]) -> list[str]:
+def _without_preamble(words: list[str], lexicon: Lexicon) -> list[str]:
     """The words after what may open a line before a lesson's frame: "OK, so, now ...", "Can I teach you
     something? ..." (a part up to a comma that is small talk before a lesson)."""
     while True:
@@ -115,6 +117,9 @@ def _without_preamble(words: list[str]) -> list[str]:
         cut = words.index(",") if "," in words else -1
         if cut <= 0 or " ".join(words[:cut]) not in W.LESSON_PREAMBLES:
             return words
+        if " ".join(words[:cut]) in _OPENING_KINDS and all(  # "Let me show you something, love.": it opens
+                is_tail(p) or aside_tail(p, lexicon) and not _prefix(p, _OPENINGS) for p in comma_parts(words[cut + 1:])):
+            return words[:cut]
         words = words[cut + 1:]
 
 
@@ -153,12 +158,13 @@ def _ending(rest: list[str], lexicon: Lexicon, ctx: Context) -> Utterance:
     own = set(ctx.lesson_words)
     if ctx.teaching and not isinstance(got, Instruction) and own and all(w in own for w in name):
         return TeachEnd(None)  # the lesson's own words, said loosely: "that's how we do the paper round"
-    return got if isinstance(got, Cannot) else TeachEnd(got)
+    thing = noun_name(rest, lexicon) if not isinstance(got, Instruction) else None  # "that's called red shuffle"
+    return TeachEnd(thing) if thing else got if isinstance(got, Cannot) else TeachEnd(got)
 
 
 def _opening(kind: str, rest: list[str], lexicon: Lexicon, ctx: Context) -> Utterance | None:
-    if kind == "show" and not [w for w in rest if w != ","]:
-        kind = "watch"  # "Watch me." / "Let me show you." alone: the steps come next and the ending names them
+    if kind == "show" and (not [w for w in rest if w != ","] or rest[0] == ","):
+        kind = "watch"  # "Watch me." / "Let me show you." alone (or with a remark): the steps come, the ending names them
     rest = before_how(rest)
     if kind == "how":  # "See how I'd stow a block.": a lesson only when who does it follows
         n = how_frame(["how", *rest])
@@ -174,6 +180,7 @@ def _opening(kind: str, rest: list[str], lexicon: Lexicon, ctx: Context) -> Utte
         pointed = _pointed_name(steps[:1], lexicon, ctx) if ins is None else None
         if pointed is not None:  # "watch!! this is a bunny hop": the lesson to come, named
             return Teach(pointed, while_doing=len(steps) == 1, steps=steps[1:], ends=ended and len(steps) > 1)
+        steps = tuple(s for s in steps if not remark(s.split()))  # "Watch me, this is super easy."
         # "Watch: this is how you tidy up." names the lesson to come: an ending with no steps before it ends none
         return Teach(ins if isinstance(ins, Instruction) else None, while_doing=not steps, steps=steps,
                      ends=ended and bool(steps))
@@ -203,7 +210,8 @@ def _pointed_name(steps: tuple[str, ...], lexicon: Lexicon, ctx: Context) -> Ins
     words = [F.ENDING_SPELLINGS.get(w, w) for w in steps[0].split()] if steps else []
     n = _prefix(words, POINTING)
     name = words[n:]
-    if not n or not name or not any(t.kind == "UNKNOWN" for t in lexicon.tag(" ".join(name))):
+    if not n or not name or not any(t.kind == "UNKNOWN" for t in lexicon.tag(" ".join(name))) or \
+            name[-1] in EVALUATIONS:  # "this is super easy": how the lesson is, not its name
         return None
     ins = phrase_reading(name, lexicon, ctx, "TEACH")
     return ins if isinstance(ins, Instruction) else None

@@ -255,6 +255,10 @@ def end(lesson: Lesson | None, ins: Instruction | None, known: Known) -> tuple[L
     if lesson.named is None and not lesson.said and ins is not None:
         # "Watch closely." ... "This is how we tidy away.": before any step, the ending names the lesson to come
         return start(None, ins, lesson.while_doing, dict(lesson.where), known)
+    if lesson.named is None and ins is not None and ins.action not in NEEDS_SCRIPT and not is_new(ins.action):
+        # "So this is how to carry red." after steps shown unnamed: a script of a primitive's name would call
+        # itself or hide the built-in, so the lesson ends and the robot says it has that already
+        return None, Taught(f"I know how to {describe(ins, known.labels, generic=True)} already.")
     named = _named(lesson, ins)
     if named is None and ins is None:
         return lesson, Taught("What is it called? Say \"That's how you ...\" with its name.")
