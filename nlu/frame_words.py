@@ -129,3 +129,6 @@ WATCH_OPENINGS = {
     # "See how I'd stow a block": named as it opens, only when who does it follows (nlu/ending_frames.how_frame)
     **{p: "how" for p in ("see how", "look how", "observe how", "now see how", "just see how", "look at how",
                           "see here how")}}
+# "I'd like to show you my morning walk", "I wanna teach you the coffee run": a name follows (the tables above
+# say the same words first where they have them).
+SHOW_OPENINGS = {f"{o} {v} you": v for o in _SHOW_OPENERS for v in ("show", "teach") if o not in ("i", "let's", "i'm")}

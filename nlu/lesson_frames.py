@@ -48,7 +48,8 @@ def is_done(part: list[str]) -> bool:
     """An ending that does not name the lesson: "that's it", "is all", "there you go"."""
     done = (*W.LESSON_DONE, *F.MORE_DONE)
     raw = " ".join(F.ENDING_SPELLINGS.get(w, w) for w in part)
-    if raw in done or plain_part(part)[:2] == ["end", "of"]:  # "End of procedure.", "end of demonstration"
+    # "End of procedure.", "and end of demonstration"
+    if raw in done or [w for w in part if w not in F.ENDING_LEADS][:2] == ["end", "of"]:
         return True
     return raw not in F.ENDING_TAILS and raw not in W.STEP_TAILS and " ".join(plain_part(part)) in done
 

@@ -12,7 +12,7 @@ from nlu.semantics import Arg, Instruction, Problem
 NAME_ARTICLES = ("a", "an", "the", "my", "your", "our", "some", "his", "her", "their")
 # What points at a name in a step that opens a lesson: "watch!! this is a bunny hop".
 POINTING = ("this is", "here's", "here is", "this one is", "this is called", "this one's called", "this is the",
-            "now this is")
+            "now this is", "called", "named", "known as")
 # Words a built-in's reading leaves out that the person said as part of the name: "pass me the screwdriver".
 _LEFT_OUT = ("ME", "US", "HIM", "HER", "THEM")
 

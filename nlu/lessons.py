@@ -13,9 +13,9 @@ from nlu.lesson_frames import (
     aside_tail, as_typed, comma_parts, ending_alone, ending_parts, is_done, is_tail, lesson_aside, opening_after_lead,
     steps_to_come, without_pointer,
 )
-from nlu.lesson_names import POINTING, more_than_built_in, without_article
+from nlu.lesson_names import NAME_ARTICLES, POINTING, more_than_built_in, without_article
 from nlu.named_endings import pointed_ending
-from nlu.noun_names import EVALUATIONS, noun_name, remark
+from nlu.noun_names import EVALUATIONS, noun_name, remark, thing_named
 from nlu.lexicon import SKIPPED_KINDS, Lexicon, Token, getAllLemmas
 from nlu.parser import parse
 from nlu.people_words import without_people
@@ -88,7 +88,7 @@ def read_lesson(text: str, lexicon: Lexicon, ctx: Context) -> Utterance | None:
 
 
 NOT_LEARNING = "I was not learning anything; say 'I will teach you how to do something.'"
-_OPENING_KINDS = {**F.MORE_OPENINGS, **W.LESSON_OPENINGS, **F.WATCH_OPENINGS}
+_OPENING_KINDS = {**F.SHOW_OPENINGS, **F.MORE_OPENINGS, **W.LESSON_OPENINGS, **F.WATCH_OPENINGS}
 _OPENINGS = tuple(_OPENING_KINDS)
 _ENDS = (*W.LESSON_ENDS, *F.MORE_ENDS)
 
@@ -173,6 +173,8 @@ def _opening(kind: str, rest: list[str], lexicon: Lexicon, ctx: Context) -> Utte
         kind, rest = "show", rest[n - 1:]
     elif how_frame(rest):  # "Watch how we tidy away a block:", "I'll show you how we'd ...": named as it opens
         kind, rest = "show" if kind == "watch" else kind, rest[how_frame(rest):]
+    if kind in ("show", "teach") and rest[:1] == ["to"]:  # "I want to teach you to tidy up"
+        rest = rest[1:]
     if kind == "watch":
         steps, ended, name = _steps(rest)
         steps = tuple(s for s in steps if s not in F.OPENING_ASIDES)  # "Watch, please: ..."
@@ -196,6 +198,8 @@ def _opening(kind: str, rest: list[str], lexicon: Lexicon, ctx: Context) -> Utte
     if not name:
         return None
     ins = phrase_reading(name, lexicon, ctx, "SHOW" if kind == "show" else "TEACH")
+    if not isinstance(ins, Instruction) and kind in ("show", "teach") and name[0] in NAME_ARTICLES:  # "my morning walk"
+        ins = thing_named(name, lexicon) or ins
     if ins is None:
         return None
     if isinstance(ins, Cannot):
@@ -214,7 +218,7 @@ def _pointed_name(steps: tuple[str, ...], lexicon: Lexicon, ctx: Context) -> Ins
             name[-1] in EVALUATIONS:  # "this is super easy": how the lesson is, not its name
         return None
     ins = phrase_reading(name, lexicon, ctx, "TEACH")
-    return ins if isinstance(ins, Instruction) else None
+    return ins if isinstance(ins, Instruction) else thing_named(name, lexicon)  # "a trick called red shift"
 
 
 def _said_means(rest: list[str], lexicon: Lexicon, ctx: Context) -> Utterance | None:

@@ -69,3 +69,16 @@ def remark(words: list[str]) -> bool:
 
 _REMARK_LEADS = ("this", "it's", "its", "it", "that's", "oh", "so", "this's", "thats", "really", "very", "super",
                  "kinda", "pretty", "quite", "easy", "simple", "fun")
+
+
+_CALLED = ("called", "named", "known as")
+
+
+def thing_named(words: list[str], lexicon: Lexicon) -> Instruction | None:
+    """An opening's name said as a thing's: "my morning walk", "a procedure called red shift" (the name after
+    "called"); None when it is none."""
+    at = next((i for i, w in enumerate(words[:4]) if w in _CALLED), None)
+    if at is not None:
+        n = 2 if words[at:at + 2] == ["known", "as"] else 1
+        return noun_name(words[at + n:], lexicon) or None
+    return noun_name(words, lexicon)

@@ -94,3 +94,24 @@ def test_handing_over_to_the_learner_ends_a_lesson_named_as_it_opened(ending: st
     said(s, "Go to the lab.")
     said(s, "Lock up.")
     assert ("at", "robot", "hallway_end") in s.facts()
+
+
+@pytest.mark.parametrize("world, lines, setup, use, fact", [
+    ("map", ["I'd like to show you my morning walk.", "First we go to the lake.", "Then go to the mountain.",
+             "That's my morning walk, dear."], "Go to the bridge.", "Do my morning walk.", ("at", "robot", "mountain")),
+    ("office", ["I'll show you a trick called red shift.", *OFFICE_STEPS, "That's it."],
+     "Put the red block on the Alpha desk.", "Red shift, please.", ("on", "red_block", "beta_desk")),
+    ("building", ["I wanna teach you the coffee run, it's my favourite.", "Go to the kitchen.", "Then go to the office.",
+                  "And there you have it, the coffee run!"], "Go to the lab.", "Can you do the coffee run?",
+     ("at", "robot", "office")),
+    ("blocks", ["I want to teach you to stack the star.", "Pick up the orange star block.",
+                "Put it on the white table.", "Got it?"], "Put the orange star block on the blue table.",
+     "Stack the star.", ("on", "orange_star_block", "white_table")),
+])
+def test_an_opening_names_the_lesson_as_a_thing_or_after_called(world: str, lines: list[str], setup: str, use: str,
+                                                                 fact: tuple[str, ...]) -> None:
+    s = taught(world, lines)
+    said(s, setup)
+    assert fact not in s.facts()
+    said(s, use)
+    assert fact in s.facts()
