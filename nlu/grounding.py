@@ -11,6 +11,7 @@ from nlu.inference import fit_for, place_follows_object
 from nlu.lexicon import Entity, Lexicon
 from nlu.reference import resolve
 from nlu.semantics import Arg, Instruction, Problem, Ref
+from nlu.put_where import with_place
 from nlu.words import UNITS
 
 
@@ -41,6 +42,9 @@ def substitute(old: Instruction, part: Arg, lexicon: Lexicon, ctx: Context,
         return place_follows_object(result, i, lexicon, ctx.where, ctx.discourse)
     if first_problem is not None:
         return first_problem
+    placed = with_place(old, part)
+    if placed is not None:  # "Put it down." ... "On the Beta desk.": where it goes (nlu/put_where.py)
+        return resolve_instruction(placed, lexicon, ctx, {}, keep={0: old.args[0].symbol} if old.args[0].symbol else {})
     return Problem(f"I don't see how {part.ref.words} fits what you asked.")
 
 

@@ -20,6 +20,7 @@ from nlu.people_words import without_people
 from nlu.semantics import Again, Cannot, Social, Instruct, Instruction, Teach, TeachEnd, Utterance
 from nlu.step_forms import base_name, echoes_the_tool_verb, lesson_words
 from nlu.taught import action_name
+from nlu.split_names import movable, split_name
 from sim2d.catalog import TOOL_USES
 
 # What may open an utterance before a lesson's frame: "OK, so, now I'll teach you ...".
@@ -342,15 +343,23 @@ def new_verb(tokens: list[Token], lexicon: Lexicon, ctx: Context) -> Instruction
         starts = sorted({*starts, 2})  # a particle that is no place's: "drop off the red block at the desk"
     for k in (*starts, len(tokens)):
         name = tokens[:k]
+        inside = split_name(tokens, starts, lambda t: _things([x for x in t if x.kind not in SKIPPED_KINDS], lexicon, ctx),
+                            lambda arg: movable(arg, lexicon), _said_word, action_name) if k == len(tokens) else None
+        if inside is not None:  # "put a block to sleep": the thing said inside the name (nlu/split_names.py)
+            return inside
         if all(t.kind.startswith("V_") or t.kind in ("UP", "DOWN") for t in name) and _built_in(name, lexicon) and not (
                 len(name) == 1 and name[0].kind in _ON_MEALS and k < len(tokens) and tokens[k].kind != "NOUN"):
             continue  # "set" alone is putting down; "pick up" picking up
         args = _things([t for t in tokens[k:] if t.kind not in SKIPPED_KINDS], lexicon, ctx)
         if args is None:
             continue
-        words = [w for t in name for w in ((t.said or t.text).lower() if t.kind == "UNKNOWN" else t.text).split()]
+        words = [w for t in name for w in _said_word(t)]
         return Instruction(action_name(words), args, verb=" ".join(words))
     return None
+
+
+def _said_word(t: Token) -> list[str]:
+    return ((t.said or t.text).lower() if t.kind == "UNKNOWN" else t.text).split()
 
 
 def _built_in(name: list[Token], lexicon: Lexicon) -> bool:

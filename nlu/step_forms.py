@@ -6,6 +6,7 @@ from __future__ import annotations
 import re
 
 from nlu import words as W
+from nlu.split_names import said_around
 from nlu.colloquial_words import base_of
 from nlu.casual_words import CHAT_TO, CHAT_TO_BEFORE
 from nlu.context import Context
@@ -180,6 +181,9 @@ def as_taught(words: list[str], lexicon: Lexicon) -> list[str]:
         w = [base_verb(w[0]), *w[1:]]
     if not w or any(w[: len(p)] == p and (len(p) > 1 or not _particle(w[1:2])) for p in phrases):
         return [*head, *w]
+    around = said_around(w, lexicon)  # "put the green crate to sleep" for "put to sleep"
+    if around is not None:
+        return [*head, *around]
     light = _light_use(w, phrases)
     if light is not None:
         return [*head, *light]

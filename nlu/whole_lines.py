@@ -20,6 +20,7 @@ from nlu.semantics import Problem, Question, Reading, Teach, TeachEnd
 from nlu.skipping import ending_steps_known, ending_without
 from nlu.use_frames import says_taught, taught_use
 from nlu.use_changes import again_changed
+from nlu.taught_counts import repeated_use
 
 
 def whole_line(text: str, lexicon: Lexicon, ctx: Context, reading: Reading) -> str | None:
@@ -41,6 +42,7 @@ def whole_line(text: str, lexicon: Lexicon, ctx: Context, reading: Reading) -> s
         text = motion[0]
         reading.notes += [f"said as '{text}'", *((MORE,) if motion[1] else ())]
     text = taught_use(text, lexicon)  # "Now you try: tidy the desk.", "Would you mind tidying ...?"
+    text = repeated_use(text, lexicon) or text  # "do 2 bunny hops": "bunny hop, then bunny hop"
     frame = read_lesson(text, lexicon, ctx) or read_question(text, lexicon, ctx) or again_changed(text, lexicon, ctx)
     ending = ending_without(text, lexicon, ctx, read_lesson) if frame is None else None
     if ending is not None:  # "That's his lunch": the lesson's end, with words that fill no slot

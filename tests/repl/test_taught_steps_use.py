@@ -83,3 +83,51 @@ def test_a_thing_swapped_at_use_is_taken_from_where_it_lies(use):
                             "Now I set it down on the plate.", "That's a drink served.", use)
     assert ("on", "milk", "plate") in session.facts(), replies
     assert ("on", "milk", "milk_bin") not in session.facts()
+
+
+@pytest.mark.parametrize("world, lines, use, fact, not_fact", [
+    ("blocks", ["i will teach you how to put a block to sleep", "pick up the orange star block",
+                "and put it on the white table", "ok done"],
+     ["put the green crate to sleep"], ("on", "green_box", "white_table"), ("on", "green_box", "blue_table")),
+    ("office", ["Let me show you how to tuck a block away.", "Grab the red block.", "Put it on the Beta desk.",
+                "That's how you tuck a block away."],
+     ["Put the blue block on the Alpha desk.", "Could you tuck the blue brick away, please?"],
+     ("on", "blue_block", "beta_desk"), ("on", "blue_block", "alpha_desk")),
+    ("blocks", ["ok so im gonna teach you how to send a box to bed", "pick up the red box", "put it on the blue table",
+                "thats how you send a box to bed"],
+     ["now send the green triangle block to bed"],
+     ("on", "green_triangle_block", "blue_table"), ("on", "green_triangle_block", "white_table")),
+])
+def test_a_thing_said_inside_the_lessons_name_is_its_parameter(world, lines, use, fact, not_fact):
+    session, replies = talk(world, *lines, *use)
+    assert fact in session.facts() and not_fact not in session.facts(), replies
+
+
+@pytest.mark.parametrize("use", ["do 2 bunny hops", "bunny hop twice", "do a bunny hop twice please",
+                                 "Do the bunny hop two times.", "two bunny hops please"])
+def test_a_count_with_a_task_taught_with_no_things_does_it_that_many_times(use):
+    session, replies = talk("map", "watch!! this is a bunny hop", "go 2 squares up", "and then 1 square to the right",
+                            "thats a bunny hop!!", "Go to the bridge.", use)
+    assert ("cell", "robot", "6", "3") in session.facts(), replies
+
+
+def test_a_count_repeats_a_route_lesson_in_the_building_and_is_said_back_once():
+    session, replies = talk("building", "Let me show you how to do the rounds.", "Go to the kitchen doorway.",
+                            "Then go to the lounge doorway.", "That's how you do the rounds.", "Go to the front door.",
+                            "Do the rounds twice, please.")
+    assert ("at", "robot", "lounge_doorway") in session.facts(), replies
+    assert "I don't" not in replies[-1]
+
+
+@pytest.mark.parametrize("where", ["On the Beta desk, please.", "on the beta table", "No, on the Beta desk."])
+def test_a_place_said_after_put_it_down_is_where_it_goes_in_a_lesson(where):
+    session, replies = talk("office", "I will teach you how to stow a block.", "Pick up the red block.", "Put it down.",
+                            where, "That's how you stow a block.", "Put the blue block on the Alpha desk.",
+                            "Please stow the blue block.")
+    assert ("on", "blue_block", "beta_desk") in session.facts(), replies
+    assert not any("fits what you asked" in r for r in replies)
+
+
+def test_a_place_said_after_put_it_down_is_where_it_goes_outside_a_lesson_too():
+    session, replies = talk("blocks", "Pick up the red box.", "Set it down.", "On the blue table.")
+    assert ("on", "red_box", "blue_table") in session.facts(), replies
