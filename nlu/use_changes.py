@@ -143,7 +143,7 @@ def _changes(tail: list[Token], lexicon: Lexicon, ctx: Context) -> tuple[Swap, .
         else:
             parts[-1].append(t)
     swaps: list[Swap] = []
-    for words in (p for p in parts if p):
+    for words in (_without_when(p) for p in parts if p):
         parsed = parse(" ".join(t.text for t in words), _without_its_step(words), lexicon)
         if not isinstance(parsed, Fragment):
             return None
@@ -153,6 +153,20 @@ def _changes(tail: list[Token], lexicon: Lexicon, ctx: Context) -> tuple[Swap, .
             return None
         swaps.append((new, old))
     return tuple(swaps) or None
+
+
+# When a change holds, said after it: "use the hammer for the whack this time", "the milk for once".
+_WHEN = (("this", "time"), ("this", "once"), ("for", "once"), ("just", "this", "time"), ("for", "now"), ("today",),
+         ("instead",), ("now",), ("please",), ("this", "one", "time"))
+
+
+def _without_when(words: list[Token]) -> list[Token]:
+    """A change's words without when it holds at their end (it holds for this use, as every change said so does)."""
+    said = [t.text.lower() for t in words]
+    for when in sorted(_WHEN, key=len, reverse=True):
+        if len(said) > len(when) and tuple(said[-len(when):]) == when:
+            return _without_when(words[:-len(when)])
+    return words
 
 
 def _without_its_step(words: list[Token]) -> list[Token]:

@@ -131,3 +131,15 @@ def test_a_place_said_after_put_it_down_is_where_it_goes_in_a_lesson(where):
 def test_a_place_said_after_put_it_down_is_where_it_goes_outside_a_lesson_too():
     session, replies = talk("blocks", "Pick up the red box.", "Set it down.", "On the blue table.")
     assert ("on", "red_box", "blue_table") in session.facts(), replies
+
+
+@pytest.mark.parametrize("use", [
+    "Go on and service the bolt, but use the hammer for the whack this time.",
+    "Service the bolt, but use the hammer for the whack just this time.",
+    "service the bolt but use the hammer for the whack for once",
+])
+def test_when_a_change_holds_said_after_it_is_no_thing_of_the_change(use):
+    session, replies = talk("tools", "I'll teach you how to service the bolt.", "You give it a good whack with the mallet,",
+                            "then you loosen it with the wrench,", "and then you give it a turn with the screwdriver.",
+                            "That's how you service the bolt.", use)
+    assert ("hit", "bolt", "hammer") in session.facts(), replies
