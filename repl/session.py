@@ -100,6 +100,12 @@ class Session:
             self.step()
         return self.idle()
 
+    def _mention_named(self, lesson: object) -> None:
+        """A lesson begun: the things its name says are the ones talked of ("Grab it." as its first step)."""
+        if lesson is not None and self.talk.lesson is None:
+            for entity in named_things(lesson, self.lexicon):  # type: ignore[arg-type]
+                self.discourse.mention(entity)
+
     def say(self, text: str) -> list[str]:
         """The person says something; returns the robot's replies to it."""
         start = len(self.log)
@@ -222,9 +228,7 @@ class Session:
                 case Ask(question=question):
                     self.talk = replace(self.talk, question=question)
                 case Teaching(lesson=lesson, taught=taught):
-                    if lesson is not None and self.talk.lesson is None:  # "Grab it." as a first step: the thing named
-                        for entity in named_things(lesson, self.lexicon):
-                            self.discourse.mention(entity)
+                    self._mention_named(lesson)
                     self.talk = replace(with_lesson(self.talk, lesson), taught=taught or self.talk.taught)
                     self.known.teaching(lesson)
                 case Rehear(text=text):
