@@ -57,7 +57,15 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
     if len(keep) < len(items):
         kept = set(map(id, keep))
         config.hook.pytest_deselected(items=[i for i in items if id(i) not in kept])
-        items[:] = keep
+    # The longest tests first, so that on every core the short ones fill in after them instead of one long
+    # test holding up the end of the run (the same order in every xdist worker: a stable sort)
+    items[:] = sorted(keep, key=lambda i: not any(name in i.nodeid for name in LONGEST))
+
+
+# The tests that cost the most CPU seconds (`python -m pytest -p cpu_times`), each 10 s or more
+LONGEST = ("test_word_error_rate_on_the_committed_recordings", "test_every_paraphrase_and_negative_agrees",
+           "test_lessons_made_of_sentences_the_grammar_allows", "test_any_words_get_a_reply_and_the_session_goes_on",
+           "test_the_tolerant_parser_never_raises", "test_a_bounded_fuzz_run_breaks_no_invariant")
 
 
 def pytest_collection_finish(session: pytest.Session) -> None:

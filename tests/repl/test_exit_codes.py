@@ -55,8 +55,9 @@ def _by_world() -> dict[str, list[Path]]:
 
 
 BY_WORLD = _by_world()
-# The quick run pipes every fourth transcript of each world; the thorough run all of them.
-SAMPLE = 1 if THOROUGH else 4
+# The daily run pipes every eighth transcript of each world (each is replayed in process by
+# tests/repl/test_transcripts.py); the thorough run all of them.
+SAMPLE = 1 if THOROUGH else 8
 
 
 @pytest.mark.deeper

@@ -7,6 +7,7 @@ from __future__ import annotations
 import random
 
 import pytest
+from thorough import examples
 
 from repl.honesty import said_honestly
 from repl.near_misses import of_lexicon
@@ -26,6 +27,7 @@ def _in_context(world: str, context: str, rnd: random.Random) -> Session:
     return s
 
 
+@pytest.mark.deeper  # three lines of each kind in each context daily, six in the thorough run
 @pytest.mark.parametrize("world", list_worlds())
 def test_no_ok_without_a_change_for_generated_near_misses(world: str) -> None:
     rnd = random.Random(world)
@@ -34,7 +36,7 @@ def test_no_ok_without_a_change_for_generated_near_misses(world: str) -> None:
         s = _in_context(world, context, rnd)
         lines = of_lexicon(s.lexicon)
         for kind in lines.KINDS:
-            for _ in range(6):
+            for _ in range(examples(3, 6)):
                 replies, dishonest = said_honestly(s, lines.sample(rnd, kind))
                 assert replies, "every line gets a reply"
                 if dishonest:

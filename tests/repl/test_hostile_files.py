@@ -14,6 +14,7 @@ from pathlib import Path
 
 import pexpect
 import pytest
+from thorough import THOROUGH
 
 ROOT = Path(__file__).resolve().parents[2]
 OFFICE = (ROOT / "sim2d" / "worlds" / "office.toml").read_text(encoding="utf-8")
@@ -52,9 +53,10 @@ def _hostile(tmp_path: Path, fifo: Path) -> dict[str, tuple[str, str]]:
             "dir": (str(tmp_path), "is a directory, not a file"), "big": (str(big), "at most 1.0 MB is read")}
 
 
+@pytest.mark.deeper  # each file daily by --config or by $DOINSTEAD_CONFIG in turn; by both in the thorough run
 def test_a_hostile_config_file_is_a_warning_and_the_robot_starts(tmp_path, fifo):
-    for name, (path, said) in _hostile(tmp_path, fifo).items():
-        for how in ("flag", "env"):
+    for i, (name, (path, said)) in enumerate(_hostile(tmp_path, fifo).items()):
+        for how in ("flag", "env") if THOROUGH else (("flag", "env")[i % 2],):
             out = doinstead(*(["--config", path] if how == "flag" else []), env={"DOINSTEAD_CONFIG": path} if how == "env" else None)
             both = _clean(out)
             assert out.returncode == 0, (name, how, both[-500:])

@@ -10,7 +10,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from thorough import LONG
+from thorough import LONG, THOROUGH
 
 from repl import soak
 
@@ -25,8 +25,11 @@ def _soak_finds_nothing(minutes: float) -> soak.Figures:
     return figures
 
 
+@pytest.mark.deeper
 def test_a_short_soak_of_every_world_finds_nothing():
-    _soak_finds_nothing(1.0)
+    # The soak runs for wall time: a quarter of a minute here (a core's worth of the daily run's time), a
+    # minute in the thorough run, an hour with DOINSTEAD_THOROUGH=long
+    _soak_finds_nothing(1.0 if THOROUGH else 0.25)
 
 
 @pytest.mark.thorough
@@ -58,10 +61,21 @@ def test_the_soak_finds_a_false_done():
     assert any("does not hold" in f for f in figures.findings)
 
 
-def test_doinstead_soak_prints_its_figures_and_exits_0():
+def _doinstead_soak(minutes: str) -> subprocess.CompletedProcess[str]:
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
-    out = subprocess.run([sys.executable, "-m", "repl", "soak", "--minutes", "0.75", "--soak-world", "blocks"],
+    out = subprocess.run([sys.executable, "-m", "repl", "soak", "--minutes", minutes, "--soak-world", "blocks"],
                          capture_output=True, text=True, cwd=ROOT, timeout=600, env=env)
     assert out.returncode == 0, out.stdout + out.stderr
+    return out
+
+
+def test_doinstead_soak_prints_its_figures_and_exits_0():
+    out = _doinstead_soak("0.05")  # three seconds of wall time
+    assert "conversations" in out.stdout and "\n0 findings" in out.stdout
+
+
+@pytest.mark.thorough  # 45 s of wall time
+def test_doinstead_soak_long_enough_to_judge_memory_prints_it():
+    out = _doinstead_soak("0.75")
     # long enough for blocks' conversations to go round more than once: its memory is judged
     assert "conversations" in out.stdout and "blocks: traced memory" in out.stdout and "\n0 findings" in out.stdout
