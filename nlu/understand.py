@@ -10,11 +10,7 @@ from nlu.aside_reading import read_around_asides
 from nlu.asides import mark_asides
 from nlu.whole_lines import whole_line
 from nlu.motion_forms import MORE
-from nlu.negatives import read_negative
-from nlu.plate_clearing import read_clearing
-from nlu.meal_series import read_another, read_meal_series
-from nlu.first_choice import named_as_right, read_first_choice
-from nlu.meal_omissions import read_left_out
+from nlu.line_readers import read_whole_line
 from nlu.second_reading import read_second
 from nlu import words as W
 from nlu.context import Context
@@ -50,24 +46,9 @@ def understand(text: str, lexicon: Lexicon, ctx: Context | None = None) -> Readi
     ctx = ctx or Context()
     if (reply := too_long(text)) is not None:  # counted, not read: a megabyte pasted is answered at once
         return Reading(said=text[:MAX_CHARS], problem=Problem(reply))
-    back = read_first_choice(text, ctx)  # "no, the first one was right"
-    if back is not None:
-        return back
-    right = named_as_right(text, ctx)  # "No, scratch that, the hammer was right."
-    if right is not None and (again := _understand(right, lexicon, ctx)).problem is None and not again.talk:
-        again.said = text
-        return again
-    omitted = read_left_out(text, lexicon, ctx, lambda line: _understand(line, lexicon, ctx))  # "skip the milk"
-    if omitted is not None:
-        return omitted
-    cleared = read_clearing(text, lexicon, ctx, lambda line: _understand(line, lexicon, ctx)) \
-        or read_meal_series(text, lexicon, ctx, lambda line: _understand(line, lexicon, ctx)) \
-        or read_another(text, lexicon, ctx, lambda line: _understand(line, lexicon, ctx))  # "clear the plate", "another one"
-    if cleared is not None:
-        return cleared
-    nope = read_negative(text, lexicon, ctx, lambda line: _understand(line, lexicon, ctx))  # "skip the socket"
-    if nope is not None:
-        return nope
+    whole = read_whole_line(text, lexicon, ctx, lambda line: _understand(line, lexicon, ctx))  # nlu/line_readers.py
+    if whole is not None:
+        return whole
     reading = read_around_asides(text, lexicon, ctx, lambda plain: _understand(plain, lexicon, ctx)) \
         or _understand(text, lexicon, ctx)
     return read_second(reading, text, lexicon, ctx, lambda line: _understand(line, lexicon, ctx))

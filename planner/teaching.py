@@ -11,10 +11,9 @@ from typing import Callable, Mapping, Sequence
 from nlu import Context, Instruction, Lexicon, Problem, understand
 from nlu.understand import resolve_instruction
 from nlu.semantics import Arg
-from sim2d.catalog import MOTION_ACTIONS
 from planner.lessons import built_in_arity, builtins, head_words
 from planner.library import GOAL_PHRASES, GOALS, NEEDS_SCRIPT, PRIMITIVES
-from planner.motion import own_steps
+from planner.script_steps import step_calls, with_moves
 from planner.phrasing import describe
 from planner.scripts import Call, ExpandError, Script, ScriptLoop, expand, generalise, replace_step
 from planner.script_ties import of_its_kind, tie_places
@@ -302,7 +301,7 @@ def _script_of(lesson: Lesson, ins: Instruction, known: Known) -> Taught:
         return Taught(steps.reply)
     if not steps:
         return Taught(f"You did not show me any steps for how to {lesson.phrase}.")
-    calls = _with_moves([c for st in steps for c in _step_calls(st)], lesson.place)
+    calls = with_moves([c for st in steps for c in step_calls(st)], lesson.place)
     symbols = of_its_kind(ins.args, symbols, calls, known.lexicon.entities)
     script = tie_places(generalise(Call(ins.action, tuple(x or "" for x in symbols)), calls),
                         tuple(x or "" for x in symbols), lesson.place, known.homes, known.relations, lesson.lying)
@@ -312,50 +311,6 @@ def _script_of(lesson: Lesson, ins: Instruction, known: Known) -> Taught:
     if wrong:
         return Taught(f"I cannot learn that: {wrong}.")
     return Taught("OK.", learn=script, call=with_symbols(ins, symbols))
-
-
-def _step_calls(st: Instruction) -> list[Call]:
-    """A step as the script's calls: a motion as the primitives it is carried out by ("turn right 180" is
-    turn(-180)), as its steps are run when said."""
-    if st.action in MOTION_ACTIONS:
-        return [Call(g.name, tuple(g.args)) for g in own_steps(st)]
-    return [Call(st.action, tuple(a.symbol or "" for a in st.args))]
-
-
-# Steps done where a thing is: the thing's argument, whose place the robot must be at (a tool use's workpiece).
-_AT_THING = {"graspObject": 0, **{name: 0 for name, schema in PRIMITIVES.items() if schema.call == ("w", "t")}}
-
-
-def _with_moves(calls: list[Call], place: Where) -> list[Call]:
-    """A step said as an instruction ("put it on the Alpha desk") is a goal the robot goes to reach; in a
-    script each step is a primitive, so the going comes first where the robot would be elsewhere."""
-    out: list[Call] = []
-    at: str | None = None
-    moved: dict[str, str] = {}
-    held: set[str] = set()
-    for call in calls:
-        thing = call.args[0] if call.name == "placeObject" and call.args else None
-        source = (moved.get(thing) or place(thing)) if thing and thing not in held else None
-        if thing and source:  # "the cereal goes on the plate": put there, it is taken first from where it lies
-            if source != at:
-                out.append(Call("goTo", (source,)))
-                at = source
-            out.append(Call("graspObject", (thing,)))
-        # what a step other than going or putting down names may be in hand after it (a script's grasp, a tool)
-        held = held - {thing} if thing else held if call.name in ("goTo", "approach") else held | set(call.args)
-        there = call.args[1] if call.name == "placeObject" and len(call.args) > 1 else \
-            (moved.get(call.args[0]) or place(call.args[0])) if call.name in _AT_THING and call.args else None
-        if call.name in ("goTo", "approach") and call.args:
-            at = call.args[0]
-        elif there and there != at:
-            out.append(Call("goTo", (there,)))
-            at = there
-        if call.name == "placeObject" and len(call.args) == 1 and at:  # "put it down": where the robot is
-            call = Call(call.name, (call.args[0], at))
-        if call.name == "placeObject" and len(call.args) > 1:
-            moved[call.args[0]] = call.args[1]
-        out.append(call)
-    return out
 
 
 def forget(ins: Instruction, known: Known) -> Taught:
