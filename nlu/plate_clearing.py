@@ -7,6 +7,7 @@
   bins (`putBack`), after what is under way.
 - "make room for meal three", "serve meal three, clear the plate first", "clear the plate and then make meal
   three": the meal on the plate at the arm, what else is on it put back first (a `deliver` with the plate said).
+- "send the plate on", "next plate please": the belt carries the plate at the arm on and brings an empty one.
 - "undo that", "take that back": what the last task did is undone (§3.6), as a correction to do nothing (`undo`).
 Each is a goal the planner plans like any other, and a correction undoes it like any other."""
 from __future__ import annotations
@@ -44,6 +45,9 @@ _CLEAR = (rf"(?:clear|empty|wipe|clean|tidy|unload|strip|clear off|clear up|clea
 _FROM_SCRATCH = r"(?:over|again|afresh|anew|from scratch|from the (?:beginning|top|start)|all over again)"
 _START_OVER = (rf"(?:start|begin|do it|do this|do that|try|let's go|go|do the plate) {_FROM_SCRATCH}(?: {_FROM_SCRATCH})?", r"(?:redo|restart|reset)(?: it| everything| the plate| the dish| all)?(?: from scratch)?",
                r"scratch everything", r"back to square one", r"from the top", r"start from scratch")
+_SEND_ON = (rf"(?:send|move|pass|carry|push|roll) {_PLATE} (?:on|along|down|away|off|out|through)(?: the belt)?"
+            rf"|(?:bring |give |get )?(?:me |us )?(?:a |the )?(?:next|new|fresh|clean|empty|another) (?:plate|dish)"
+            rf"|(?:run|move|start) the (?:belt|conveyor)(?: belt)?|(?:this|the) (?:plate|dish) is (?:done|finished|ready)")
 _BACK = r"(?: (?:in|into|to|on) (?:the |its |their |it's |his |her )?(?:own )?(?:bins?|places?|boxes|box|containers?)" \
         r"| where (?:it|they) (?:came|come|was|were|belongs?|goes|go|lives?)(?: from)?)?"
 
@@ -73,6 +77,10 @@ def read_clearing(text: str, lexicon: Lexicon, ctx: Context, read: Read) -> Read
     said = _words(text)
     if _whole(r"undo (?:that|it|this|what you did|the last (?:one|thing|task))|take (?:that|it) back|undo", said):
         return _undo(text, ctx)
+    if _whole(_SEND_ON, said):  # "send the plate on", "next plate please": the belt brings the next one
+        if not _on_plate(lexicon, ctx, plate):
+            return Reading(said=text, problem=Problem(f"Nothing is on {plate.label} yet: it stays at the arm."))
+        return _reading(text, Instruction("sendPlate", (_plate_arg(plate),), verb="send"), ctx, None)
     if any(_whole(p, said) for p in _START_OVER):
         return _clear(text, lexicon, ctx, plate, replace_current=True)
     if any(_whole(p, said) for p in _CLEAR):
@@ -80,6 +88,12 @@ def read_clearing(text: str, lexicon: Lexicon, ctx: Context, read: Read) -> Read
     back = _put_back(said, lexicon)
     if back is not None:
         return _back(text, back, lexicon, ctx, plate)
+    only = _only(said, lexicon, ctx)
+    if only is not None:  # "clear the plate." ... "No, just the grapes.": those back, the rest left (or put back) on it
+        found = _back(text, only, lexicon, ctx, plate, also_undone=True)
+        if found.resolved is not None and ctx.parts:
+            found.corrects, found.part = ctx.parts[-1], len(ctx.parts) - 1
+        return found
     return _with_a_meal(text, said, lexicon, ctx, plate, read)
 
 
@@ -107,6 +121,18 @@ def _put_back(said: str, lexicon: Lexicon) -> list[str] | None:
     return None
 
 
+def _only(said: str, lexicon: Lexicon, ctx: Context) -> list[str] | None:
+    """The foods a correction of a clearing names ("no, just the grapes", "only the soda", "I meant the fries"),
+    or None when the last task was no clearing or the line says more."""
+    if ctx.last is None or ctx.last.action not in ("clearPlate", "putBack"):
+        return None
+    m = re.fullmatch(rf"{_LEAD}(?:(?:i mean|i meant|i said|not all|not everything|just|only|instead) )*{_food_list(lexicon)}"
+                     rf"(?: (?:only|back|off|instead|please|then))*", said)
+    if m is None:
+        return None
+    return [e.symbol for e in _foods(lexicon) if re.search(rf"\b{re.escape(e.kind)}\b", m["foods"])]
+
+
 def _on_plate(lexicon: Lexicon, ctx: Context, plate: Entity) -> list[str]:
     return [e.symbol for e in _foods(lexicon) if ctx.where(e.symbol) == plate.symbol or e.symbol in ctx.held]
 
@@ -119,9 +145,11 @@ def _clear(text: str, lexicon: Lexicon, ctx: Context, plate: Entity, replace_cur
     return _reading(text, ins, ctx, at)
 
 
-def _back(text: str, foods: list[str], lexicon: Lexicon, ctx: Context, plate: Entity) -> Reading:
+def _back(text: str, foods: list[str], lexicon: Lexicon, ctx: Context, plate: Entity, also_undone: bool = False) -> Reading:
+    """`foods` back in their bins; one not on the plate is named (`also_undone`: a correction of a clearing, whose
+    undo puts back on the plate what the clearing took off, so a food in its bin is no reason to refuse)."""
     labels = {e.symbol: e.label for e in _foods(lexicon)}
-    away = [f for f in foods if ctx.where(f) != plate.symbol and f not in ctx.held]
+    away = [] if also_undone else [f for f in foods if ctx.where(f) != plate.symbol and f not in ctx.held]
     if away:
         where = ctx.where(away[0])
         home = next((e.label for e in lexicon.entities if e.symbol == where), "its bin")

@@ -46,7 +46,7 @@ def _topic(said: str, lexicon: Lexicon) -> T.Topic | None:
     empty_bin = food is not None and re.search(r"\bbin (?:is |are )?(?:empty|out|bare)\b|\bempty\b.*\bbin\b", said)
     if (_STOCK.search(said) or empty_bin) and (food is not None or _BINS.search(said)) \
             and not re.search(r"\b(?:plates?|dishes)\b", said):
-        return T.Stock(food)
+        return T.Stock(food, empty=bool(empty_bin) or bool(re.search(r"\b(?:out of|run out|ran out)\b", said)))
     if _AT_ARM.search(said) and not _SERVED_MEAL.search(said):
         return T.AtArm(count=bool(re.search(r"\bhow many\b|\bleft\b|\bremaining\b", said)))
     plate = _PLATE_N.search(said)

@@ -125,9 +125,10 @@ class AtArm:
 
 @dataclass(frozen=True)
 class Stock:
-    """"What's left in the bins?" / "How many grapes are left?" (`food`)."""
+    """"What's left in the bins?" / "How many grapes are left?" (`food`) / "Is the grapes bin empty?" (`empty`)."""
 
     food: str | None = None
+    empty: bool = False
 
 
 Topic = (Served | AtArm | Stock | Menu | Holding | WhereIs | WhereAmI | OnPlace | HowMany | IsOn | Doing | Next | Asked | MealFoods | Abilities

@@ -16,6 +16,7 @@ from nlu.confirm import answer_of
 from nlu.lesson_lines import meant, sentences, staying
 from nlu.lessons import NOT_LEARNING
 from planner import lessons, teaching
+from planner.served_corrections import past_the_arm
 from planner.dialogue import (
     Ask, Cancel, CancelAll, Command, Confirm, Confirming, Conversation, Ended, Learn, LearnMeal, Note, Pause, Reply,
     Resume, Rehear, Scene, Shown, Stopped, Teaching, Unhalt,
@@ -195,6 +196,7 @@ def _act(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> tu
         return acted.ok, acted.commands
 
     lesson = talk.lesson
+    reading = past_the_arm(reading, scene) or reading  # "no, meal two instead of meal one" once meal one went out
     if lesson is not None and reading.resolved is not None and (not reading.steps or reading.corrects is None):
         # Teaching while doing: each step is carried out as it is taught; corrections (and any undo they
         # need) run for real, but the script is still pruned from what was said.

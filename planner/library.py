@@ -94,7 +94,7 @@ GOAL_PHRASES: dict[str, str] = {
     **{use.action: use.goal_phrase for use in TOOL_USES},
     "deliver": "deliver {0}",
     # the plate's own (planner/plate_goals.py): a meal said with the plate is put on it once it is cleared
-    "clearPlate": "clear {0}", "putBack": "put {0} back", "undo": "undo what I did",
+    "clearPlate": "clear {0}", "putBack": "put {0} back", "undo": "undo what I did", "sendPlate": "send {0} on",
     "raiseArm": "raise the arm",
     "lowerArm": "lower the arm",
     **{m.action: m.goal_phrase for m in MOTIONS},

@@ -1,6 +1,7 @@
 """The goals of clearing and re-plating (issue 26; read by nlu/plate_clearing.py): every food on the plate at the
 arm back in its bin (`clearPlate`), the foods named back in theirs (`putBack`), a meal on the plate at the arm with
-what else is on it put back first (`deliver` with the plate said), and nothing at all (`undo`: what the corrected
+what else is on it put back first (`deliver` with the plate said), the next plate at the arm (`sendPlate`), and
+nothing at all (`undo`: what the corrected
 task did is undone, §3.6, and nothing more is wanted)."""
 from __future__ import annotations
 
@@ -8,7 +9,7 @@ from collections.abc import Mapping
 from typing import Protocol
 
 from nlu.semantics import Instruction
-from planner.belt import on_plate
+from planner.belt import on_plate, plate_number
 from planner.strips import Fact, Goal
 
 
@@ -36,6 +37,9 @@ def plate_goal(at: Situation, ins: Instruction) -> Goal | None:
     match ins.action:
         case "undo":
             return Goal()
+        case "sendPlate" if plate is not None:
+            k = plate_number(at.facts) or 1
+            return Goal(frozenset({("at-arm", f"{plate}_{k + 1}")}), order=(("at-arm", f"{plate}_{k + 1}"),))
         case "clearPlate" if plate is not None:
             return Goal(_home(at, [*on_plate(at.facts, plate), *held]) | {("handempty", "robot")})
         case "putBack":

@@ -22,8 +22,9 @@ def service_answer(topic: T.Served | T.AtArm | T.Stock, scene: Scene) -> str:
     k = plate_number(facts) or 1
     here = on_plate(facts, plate)
     match topic:
-        case T.Stock(food=food):
-            return _stock(facts, at.homes, food, name)
+        case T.Stock(food=food, empty=empty):
+            said = _stock(facts, at.homes, food, name)
+            return f"{'Yes' if said.endswith(' empty.') else 'No'}, {said[:1].lower()}{said[1:]}" if empty and food else said
         case T.AtArm(count=count):
             gone = f"{_number(len(plates))} {'has' if len(plates) == 1 else 'have'} gone on" if plates else "none has gone on yet"
             holding = f", with {_what(tuple(here), at.meals, name)}" if here else ", empty"

@@ -9,6 +9,7 @@ from tests.talking import talk
 SERVED_TWO = "Deliver meal number two."
 MEAL_TWO = {("on", "peanut_butter", "plate"), ("on", "orange_juice", "plate"), ("on", "grapes", "plate")}
 MEAL_THREE = {("on", "soda", "plate"), ("on", "fries", "plate"), ("on", "chicken", "plate")}
+MEAL_ONE = {("on", "peaches", "plate"), ("on", "cereal", "plate"), ("on", "milk", "plate")}
 
 
 def _on_plate(facts: frozenset) -> set:
@@ -168,8 +169,8 @@ def test_a_correction_after_the_plate_moved_on_changes_the_plate_at_the_arm() ->
     ("So what have you made so far, then?", "I have served one plate: plate 1, meal number two"),
     ("what plate are you on?", "Plate 2 is at the arm, with meal number three"),
     ("How many plate is left?", "The belt brings a new plate for each meal: one has gone on, and plate 2"),
-    ("any soda left?", "The soda bin has two left."), ("are we out of grapes?", "The grapes bin has two left."),
-    ("is the soda bin empty?", "The soda bin has two left."),
+    ("any soda left?", "The soda bin has two left."), ("are we out of grapes?", "No, the grapes bin has two left."),
+    ("is the soda bin empty?", "No, the soda bin has two left."),
     ("what's on plate 1?", "Plate 1 carried meal number two"),
     ("what did the first plate have on it?", "Plate 1 carried meal number two")])
 def test_the_service_asked_in_other_words(line: str, reply: str) -> None:
@@ -182,3 +183,60 @@ def test_a_series_the_bins_cannot_serve_is_refused_before_ok() -> None:
     assert replies == ["I cannot do all of that: the grapes bin, the orange juice bin and the peanut butter bin have "
                        "only three left."]
     assert not _on_plate(s.facts()) and ("at-arm", "plate_1") in s.facts()
+
+
+@pytest.mark.parametrize("line", ["no, meal two instead of meal one", "I meant meal two, not meal one",
+                                  "I said meal two not meal one"])
+def test_rejecting_a_meal_that_went_out_serves_the_new_one_and_keeps_the_plate_at_the_arm(line: str) -> None:
+    s, replies = talk("kitchen", "Deliver meal number one.", "Deliver meal number three.", line)
+    assert replies[-2:] == ["OK.", "Meal number one went out already, on plate 1, so I'll serve meal number two on the "
+                                   "next plate and keep meal number three."]
+    facts = s.facts()
+    assert {("served", "meal_one"), ("served", "meal_three"), ("at-arm", "plate_3")} <= facts
+    assert _on_plate(facts) == MEAL_TWO
+
+
+@pytest.mark.parametrize("line, kept", [("no, just the grapes", "grapes"), ("only the orange juice", "orange_juice"),
+                                        ("I meant the grapes", "grapes")])
+def test_a_clearing_corrected_to_some_foods_puts_the_others_back_on_the_plate(line: str, kept: str) -> None:
+    from repl.session import Session
+    s = Session("kitchen")
+    s.say(SERVED_TWO)
+    s.run_until_idle(300)
+    s.say("clear the plate")
+    s.advance(6)  # the peanut butter is back in its bin by now
+    assert s.say(line)[0] == "OK."
+    s.run_until_idle(300)
+    assert _on_plate(s.facts()) == MEAL_TWO - {("on", kept, "plate")}
+
+
+@pytest.mark.parametrize("line", ["send the plate on", "next plate please", "Bring me a fresh plate.", "run the belt"])
+def test_sending_the_plate_on_by_hand(line: str) -> None:
+    s, replies = talk("kitchen", SERVED_TWO, line, line)
+    assert replies[-2:] == ["OK.", "Nothing is on the plate yet: it stays at the arm."]
+    assert {("served", "meal_two"), ("at-arm", "plate_2"), ("room", "plate", "n4")} <= s.facts()
+
+
+@pytest.mark.parametrize("line, plates, meal", [
+    ("Let's have meal one twice.", 3, MEAL_ONE), ("Another meal two, please.", 2, MEAL_TWO),
+    ("two meal threes please", 3, MEAL_THREE), ("Do meal 2 again.", 2, MEAL_TWO), ("Same again please.", 2, MEAL_TWO),
+    ("And one more of those, love.", 2, MEAL_TWO), ("meal one, meal two and meal three", 4, MEAL_THREE),
+    ("Can I get meal one and meal three please?", 3, MEAL_THREE)])
+def test_new_meals_said_every_way_go_on_new_plates(line: str, plates: int, meal: set) -> None:
+    s, replies = talk("kitchen", SERVED_TWO, line)
+    assert replies == ["OK.", "OK."]
+    assert ("at-arm", f"plate_{plates}") in s.facts() and _on_plate(s.facts()) == meal
+    assert ("served", "meal_two") in s.facts()
+
+
+def test_plates_carried_on_are_drawn_with_their_food_one_behind_another() -> None:
+    from sim2d.render import ascii_map
+    s, _ = talk("kitchen", "serve meal two", "serve meal one", "serve meal three")
+    plates = s.world.served_plates()
+    assert [sorted(n for n, *_ in riding) for _, _, riding in plates] == [
+        ["grapes", "orange_juice", "peanut_butter"], ["cereal", "milk", "peaches"]]
+    (x1, _, _), (x2, _, _) = plates
+    assert x1 - x2 >= 0.8 - 1e-6 and x2 > 0.5  # past the station, a plate's width apart (they used to overlap)
+    belt_rows = [row for row in ascii_map(s.world).splitlines() if "===" in row]
+    drawn = "".join(belt_rows)
+    assert all(mark in drawn for mark in "pogerm")  # each food riding a served plate, on the belt
