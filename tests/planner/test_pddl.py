@@ -11,6 +11,7 @@ from pathlib import Path
 import pytest
 
 from planner import fd
+from planner.belt import RECORD
 from planner.actions import ActionSchema, ground_all
 from planner.library import schemas_for
 from planner.pddl_belt import STATIC
@@ -162,7 +163,8 @@ def test_export_is_well_formed(world: str, instruction: str, length: int, strips
         assert got["names"][pddl_name[n]] == ("thing" if t == "object" else t), n
     # (with the belt's static facts: how counts and plates follow, each food's bin, where room is counted)
     observed = {tuple(a) for a in got["init"] if a[0] not in STATIC}
-    assert observed == {(f[0], *(pddl_name[w] for w in f[1:])) for f in session.facts()}
+    # (less the belt's record of the service, which no action needs: planner/belt.py RECORD)
+    assert observed == {(f[0], *(pddl_name[w] for w in f[1:])) for f in session.facts() if f[0] not in RECORD}
     pos, neg = got["goal"]
     assert {tuple(a) for a in pos} == {tuple(f) for f in task.goal.holds}
     assert not neg
