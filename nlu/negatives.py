@@ -29,7 +29,14 @@ _COMMENTS = re.compile(r"^(?:i (?:don't|dont|do not) need (?:it|that|them)|(?:th
                        r"the .+ (?:is|are) enough|that's all|thats all|that is all|not needed)\b")
 # Words around a thing that are not its name: "skip the grapes please", "don't pick up the block".
 _PARTICLES = frozenset("please too also either up down off out over it them as well now".split())
-_BARE = re.compile(rf"^(?:(?:{'|'.join(_OPENERS)}) )*(?:don't|dont|do not)(?: do it| do that)?$")
+# "don't", "actually don't do that": after the openers are taken off (_without_openers), not by a pattern of
+# openers, whose "no" and "no no" backtracked without end on "no no no ..." (the fuzz's hostile line)
+_BARE = re.compile(r"^(?:don't|dont|do not)(?: do it| do that)?$")
+
+
+def _bare(clause: str) -> bool:
+    """A "don't" with nothing after it: what not to do is the task under way."""
+    return bool(_BARE.match(_without_openers(clause)))
 
 
 @dataclass(frozen=True)
@@ -83,13 +90,13 @@ def negative(text: str) -> NotThis | None:
     clauses = _clauses(text)
     if not clauses:
         return None
-    if _BARE.match(" ".join(clauses)):
+    if _bare(" ".join(clauses)):
         return NotThis(None, None, None)
     at = next((i for i, c in enumerate(clauses) if _without_openers(c)), None)
     if at is None:
         return None
     rest = _instead(clauses[at + 1:])
-    if _BARE.match(clauses[at]) and rest is not None:  # "actually don't, use the mallet instead": what instead
+    if _bare(clauses[at]) and rest is not None:  # "actually don't, use the mallet instead": what instead
         return NotThis(None, None, rest)
     for head in _stages(clauses[at]):
         m = re.match(rf"^{_THING_ONLY} (?P<thing>(?:the |that |this |those |these )?[a-z0-9' ]+?)(?: (?:part|step|bit|one too))?$", head)
