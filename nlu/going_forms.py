@@ -22,7 +22,7 @@ _GO_TO = ("go down to", "go up to", "go over to", "go on over to", "go along to"
           "go and look at", "go take a look at", "go and take a look at", "go and check out", "go check out",
           "go and check on", "go check on", "go and see", "go see", "come over to", "come down to",
           # issue 24: a stop on the way, said in passing ("then swing by the filing cabinet")
-          "swing by", "swing past", "swing over to", "swing round to", "swing round by", "stop by", "stop off at",
+          "swing by", "swing past", "swing over to", "swing round to", "swing round by", "stop off at",
           "drop by", "call by", "call in at", "come back out to", "go back out to", "head back out to")
 _GO_INTO = ("pop into", "pop in to", "pop inside", "nip into", "nip in to", "duck into", "step into", "enter",
             "head on into", "go on into", "wander into", "get into", "get yourself into", "hop into", "head inside",

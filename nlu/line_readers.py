@@ -37,8 +37,8 @@ def _named_as_right(text: str, lexicon: Lexicon, ctx: Context, read: Read) -> Re
 LINE_READERS: tuple[Callable[[str, Lexicon, Context, Read], Reading | None], ...] = (
     _first_choice,
     _named_as_right,
+    read_clearing,  # "clear the plate", "take the soda off the plate" (before the next: "take off the grapes")
     read_left_out,  # "skip the milk", "no fries, thanks"
-    read_clearing,  # "clear the plate", "take the soda off the plate"
     read_meal_series,  # "serve meals one and three"
     read_another,  # "another one", "serve the next meal"
     read_negative,  # "don't go to the Beta desk", "skip the socket"

@@ -9,8 +9,10 @@ import re
 from typing import Iterable
 
 from nlu.lexicon import Entity
+from sim2d.catalog import SMALL_NUMBERS
 
-_COUNTS = {"one": 1, "1": 1, "a": 1, "two": 2, "2": 2, "three": 3, "3": 3, "four": 4, "4": 4, "five": 5, "5": 5}
+# doors counted: "a", one to five in words (sim2d/catalog.py's number words) or in digits
+_COUNTS = {"a": 1, **{w: n for w, n in SMALL_NUMBERS.items() if n <= 5}, **{str(n): n for n in range(1, 6)}}
 _NTH = {1: "first", 2: "second", 3: "third", 4: "fourth", 5: "fifth"}
 _ORDINALS = {"first": 1, "1st": 1, "second": 2, "2nd": 2, "third": 3, "3rd": 3, "fourth": 4, "4th": 4, "next": 0,
              "last": -1}

@@ -57,7 +57,9 @@ def test_asking_while_a_task_runs_answers_and_the_task_goes_on():
     reply = s.say("what are you doing?")
     assert reply == ["I am going to put the red block on the Beta desk."]
     where = " ".join(s.say("where's the red block?"))
-    assert where in ("The red block is on the Alpha desk.", "I am holding the red block.")
+    # where it is now, and that the task under way will change it (issue 24's "That is for now")
+    assert where.startswith(("The red block is on the Alpha desk.", "I am holding the red block."))
+    assert "put the red block on the Beta desk" in where
     s.run_until_idle(120)
     assert ("on", "red_block", "beta_desk") in s.facts()
     assert "I finished what you asked" in " ".join(s.say("why did you stop?"))

@@ -82,7 +82,7 @@ COMMANDS: tuple[Command, ...] = (
     Command("kitchen", "non-native", "Take the chicken and put her on the plate.", holds=(f("on", "chicken", "plate"),)),
     Command("kitchen", "teenager", "the cereal goes on the plate too",
             holds=(f("on", "cereal", "plate"), f("on", "milk", "plate")), before=("Put the milk on the plate.",)),
-    Command("kitchen", "child", "take the soda off the plate", holds=(f("holding", "robot", "soda"),),
+    Command("kitchen", "child", "take the soda off the plate", holds=(f("on", "soda", "soda_bin"),),  # back in its bin (issue 26)
             before=("Put the soda on the plate.",), ready=(f("on", "soda", "plate"),)),
     Command("kitchen", "grandparent", "Pop the peanut butter on the plate, nice and gentle.",
             holds=(f("on", "peanut_butter", "plate"),)),

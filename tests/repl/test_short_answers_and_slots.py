@@ -11,7 +11,7 @@ from repl.session import Session
     ("office", "Pick up the block, please.", "The first one, love.", ("holding", "robot", "red_block")),
     ("office", "Pick up the block, please.", "The second one, dear.", ("holding", "robot", "blue_block")),
     ("tools", "fetch the tool", "hmm, the last one I guess", ("holding", "robot", "mallet")),
-    ("building", "Go to the doorway.", "number three please", ("at", "robot", "lab_doorway")),
+    ("building", "Go to the doorway.", "number three please", ("at", "robot", "office_doorway")),  # listed nearest first
     ("kitchen", "go over to the bin", "soda", ("at", "robot", "soda_bin")),
     ("blocks", "Go to the table.", "Oh, the blue one, obviously, sorry", ("at", "robot", "blue_table")),
 ])

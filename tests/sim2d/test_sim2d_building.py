@@ -62,7 +62,8 @@ def test_building_loads_with_walls_doorways_and_landmarks() -> None:
     assert places["hallway_end"].kind == "end"
     assert dict(spec.synonyms) == {"sofa": ("couch",), "cone": ("pylon",), "crate": ("wooden box",),
                                    "calendar": ("wall calendar",), "shovel": ("spade",),
-                                   "boxes": ("cardboard boxes", "pile of boxes", "stack of boxes")}
+                                   "boxes": ("cardboard boxes", "pile of boxes", "stack of boxes"),
+                                   "hallway": ("hall", "corridor")}
     world = World(spec)
     assert (spec.robot.x, spec.robot.y) == (-8.0, 0.0) and abs(spec.robot.y) < 1  # in the hallway
     assert world.heading_degrees() == pytest.approx(90.0)  # heading 0 = +x = east
