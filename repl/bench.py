@@ -102,20 +102,8 @@ def _office_problem(desks: int) -> tuple[Domain, frozenset]:
 
 
 def office_world(desks: int) -> World:
-    """An office world of `desks` desks in rows of 20, 3 m apart, a block on each (for the bench)."""
-    return World(parse_world(office_world_text(desks), f"<office of {desks} desks>"))
-
-
-def office_world_text(desks: int) -> str:
-    """The world file of `office_world`."""
-    lines = ['name = "office"', "[robot]", "x = -3.0", "y = -3.0"]
-    for i in range(desks):
-        x, y = (i % 20) * 3.0, (i // 20) * 3.0
-        lines += ["[[place]]", f'name = "desk{i}"', f'label = "desk {i}"', 'kind = "desk"', f"x = {x}", f"y = {y}",
-                  "width = 1.2", "depth = 0.6", f"zone = {{ x = {x}, y = {y - 0.9}, radius = 0.4 }}"]
-    for i in range(desks):
-        lines += ["[[object]]", f'name = "block{i}"', 'kind = "block"', "size = 0.1", f'on = "desk{i}"']
-    return "\n".join(lines) + "\n"
+    """The generated office building of `desks` desks, a block on each (for the bench)."""
+    return World(parse_world(bench_scale.big_world_text(desks, desks), f"<office of {desks} desks>"))
 
 
 def _fd_figure(domain: Domain, state: frozenset, goal: Goal, ours_ms: float) -> str:

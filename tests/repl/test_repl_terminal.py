@@ -74,17 +74,10 @@ def test_bad_input_and_ctrl_c_keep_the_session(repl):
 
 
 def _office_with_a_gamma_desk(desks: int) -> str:
-    """The bench's office of `desks` desks, each labelled with a made-up word, desk 150 "gamma desk"."""
-    from itertools import product
+    """The bench's generated office of `desks` desks, a block on each, desk 150 labelled "gamma desk"."""
+    from repl.bench_scale import big_world_text, label
 
-    from repl.bench import office_world_text
-
-    text = office_world_text(desks)
-    syllables = ["ka", "lo", "mi", "nu", "pe", "ri", "so", "tu", "va", "ze", "bo", "di", "fa", "gu", "he"]
-    words = ["".join(p) for p in product(syllables, syllables)]
-    for i in range(desks):
-        text = text.replace(f'label = "desk {i}"\n', f'label = "{"gamma" if i == 150 else words[i]} desk"\n')
-    return text
+    return big_world_text(desks, desks).replace(f'label = "{label(150)} desk"\n', 'label = "gamma desk"\n')
 
 
 @pytest.mark.skipif(not __import__("planner.fd").fd.available(), reason="Fast Downward is not installed (the fd extra)")
