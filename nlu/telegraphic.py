@@ -160,7 +160,7 @@ def _each_put(tokens: list[Token]) -> list[Token]:
             continue
         k = next((j for j in range(s + 1, e) if tokens[j].kind not in (*_NP, "AND")), e)
         things = _split_on_and(tokens[s + 1:k])
-        if len(things) < 2 or k + 1 >= e or tokens[k].kind not in ("ON", "AT"):
+        if len(things) < 2 or k + 1 >= e or tokens[k].kind not in ("ON", "AT", "TO"):  # "move A and B to the desk"
             continue
         place = tokens[k:e]
         parts = [[tokens[s], *thing, *place] for thing in things]

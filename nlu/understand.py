@@ -24,6 +24,7 @@ from nlu.unknown_words import drop_unknown, note_guesses
 from nlu.use_changes import changed_part, with_use_changes
 from nlu.step_words import step_tokens, them_as_it
 from nlu.plural import THEM, spread_them
+from nlu.quantified import count_out
 from nlu.lexicon import SKIPPED_KINDS, Entity, Lexicon, Token
 from nlu.parser import parse
 from nlu.reference import resolve
@@ -63,6 +64,11 @@ def _understand(text: str, lexicon: Lexicon, ctx: Context) -> Reading:
     if said is None:  # a lesson's frame or edit, a question, an order picking from nothing: read whole
         return reading
     text = said
+    counted = count_out(text, lexicon, ctx)  # "put both blocks on the Beta desk": each block named
+    if counted.reply is not None:
+        reading.problem = Problem(counted.reply)
+        return reading
+    text = counted.text or text
     # "you pick up the block", "step 2, ...", "..., thanks"; then "Harold, ...", "... nice and gentle": no slot needs them
     tokens = them_as_it(spread_them(mark_asides(step_tokens(text, lexicon, ctx))), ctx)
     if any(t.text == THEM and t.kind == "UNKNOWN" for t in tokens):  # no things named before it in the line

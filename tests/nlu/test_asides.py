@@ -56,7 +56,26 @@ def test_a_place_named_for_its_food_and_in_into_inside_as_on(kitchen):
         assert r.resolved.args[-1].symbol.endswith("_bin"), text
 
 
-@pytest.mark.parametrize("text", ["Put every block on the Alpha desk.", "Pick up each block."])
-def test_a_quantifier_asks_which_one_rather_than_sink_the_line(text):
+@pytest.mark.parametrize("text", ["Pick up each block.", "Grab both blocks.", "pick up all of the blocks"])
+def test_taking_hold_of_several_asks_which_one_rather_than_sink_the_line(text):
     r = understand(text, Session("office").lexicon)
     assert r.problem is not None and r.problem.reply.startswith("Which block do you mean"), r.problem
+
+
+@pytest.mark.parametrize("text", ["Put every block on the Alpha desk.", "put both blocks on the alpha desk please",
+                                  "Could you move all the blocks to the Alpha desk?", "put all of the bricks on the alpha desk",
+                                  "Put everything on the Alpha desk.", "put the red and blue blocks on the alpha desk"])
+def test_a_quantified_put_is_each_thing_in_turn(text):
+    r = understand(text, Session("office").lexicon)
+    assert r.problem is None, r.problem
+    assert [(s.action, s.args[0].symbol, s.args[-1].symbol) for s in r.steps] == \
+        [("placeObject", "red_block", "alpha_desk"), ("placeObject", "blue_block", "alpha_desk")]
+
+
+@pytest.mark.parametrize(("text", "reply"), [("Put the three blocks on the Beta desk.", "I see 2 blocks, not 3"),
+                                             ("Move all the blocks from the Beta desk to the Alpha desk.", "There are no blocks on the Beta desk.")])
+def test_a_count_the_world_does_not_bear_out_is_said(text, reply):
+    s = Session("office")
+    s.say("Put the blue block on the Alpha desk.")
+    s.run_until_idle(120)
+    assert s.say(text)[0].startswith(reply)
