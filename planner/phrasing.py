@@ -29,6 +29,8 @@ def describe(ins: Instruction, labels: Mapping[str, str], generic: bool = False)
         template = template.split(" from ")[0]  # "retrieve something" without its place
     if template.count("{") > len(said):  # "turn the bolt" without its tool, in a lesson or a negation
         template = template.split(" with ")[0].split(" on ")[0]
+    if template.count("{") > len(said):  # "face {0}" said with no heading ("... to face maybe"): named vaguely
+        said = [*said, *["somewhere" if ins.action in ("goTo", "face") else "something"] * (template.count("{") - len(said))]
     text = template.format(*said)
     for new, old in ins.swaps:
         if new:

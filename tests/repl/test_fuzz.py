@@ -17,3 +17,16 @@ def test_damaged_files_differ_from_the_original() -> None:
     rnd = random.Random(1)
     text = "# world: office\n> Go to the Beta desk.\n< OK.\n~ until idle\n"
     assert sum(_mutate(rnd, text) != text for _ in range(50)) >= 40
+
+
+def test_a_lesson_opened_with_a_verb_and_no_things_is_answered_not_crashed() -> None:
+    """Found by an outside fuzz (kitchen): 'to face maybe' opened a lesson of 'face' with no heading, and naming
+    it ("face {0}") raised IndexError out of the session."""
+    from repl.session import Session
+
+    s = Session("kitchen")
+    for line in ("you to with face after step are not tidy on", "the how scratch", "it's meal then"):
+        s.say(line)
+        s.run_until_idle(5)
+    assert s.say("to face maybe") == ["I know how to face somewhere already."]
+    assert s.say("Put the milk on the plate.") == ["OK."]
