@@ -64,6 +64,8 @@ def _matching(words: list[str], lexicon: Lexicon, listed: bool = False) -> list[
     if listed and ("and" not in words[:-1] or _singular(words[-1]) == words[-1]):
         return None
     words = [w for w in words if w not in ("and", "or", ",")]
+    if not words:  # "every and ...": no thing said
+        return None
     head = _singular(words[-1])
     pool = [e for e in lexicon.entities if _kind_of(e, head)]
     mods = words[:-1]
@@ -100,7 +102,7 @@ def _counted(text: str, start: int, end: int, things: list[Entity], plural: str,
         if prep in ("from", "off") or _LATER_PLACE.search(rest_after) or not _PUTTING.search(text[:start]):
             # where they are now, not where they go ("pick up all the blocks on the blue table")
             if where is None:  # "from the purple table", "from the table" (which?): left to the parser
-                return Counted()
+                return Counted(text=text)
             things = [e for e in things if ctx.where(e.symbol) == where.symbol]
             end = words_after[used - 1].end()
             if not things:
@@ -116,8 +118,13 @@ def _counted(text: str, start: int, end: int, things: list[Entity], plural: str,
     return Counted(text=text[:start] + " and ".join(e.label or f"the {e.kind}" for e in things) + text[end:])
 
 
+_BOTH_NAMED = re.compile(r"\b(?:both|all)\s+(?:of\s+)?(?=(?:the|my)\s+[^,]+?\s+and\s+)", re.IGNORECASE)
+
+
 def count_out(text: str, lexicon: Lexicon, ctx: Context) -> Counted:
-    """The line with its quantified phrase named thing by thing; Counted() when it has none this world counts."""
+    """The line with its quantified phrase named thing by thing; Counted() when it has none this world counts.
+    'both the fries and the soda' names them already: the 'both' is left out."""
+    text = _BOTH_NAMED.sub("", text)
     words = list(_WORD.finditer(text))
     every = _EVERYTHING.search(text)
     if every is not None:
@@ -133,4 +140,4 @@ def count_out(text: str, lexicon: Lexicon, ctx: Context) -> Counted:
         plural = after[n - 1].group().lower()
         want = None if q.re is _LISTED else 2 if q.group("q").lower().startswith("both") else _COUNTS.get((q.group("n1") or q.group("n2") or "").lower())
         return _counted(text, q.start(), after[n - 1].end(), things, plural, want, after[n:], lexicon, ctx)  # type: ignore[arg-type]
-    return Counted()
+    return Counted(text=text)

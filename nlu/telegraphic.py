@@ -27,11 +27,45 @@ def telegraphic(tokens: list[Token], lexicon: Lexicon) -> list[Token]:
     """The tagged words with what telegraphic speech leaves out filled in; as they are when nothing is."""
     if not tokens:
         return tokens
-    out = _bare_foods(tokens)
+    out = _listed(_bare_foods(tokens))
     out = _one_more(_made_so(_drop_off(_go_and_do(out))))
     out = _places_gone_to(out, lexicon)
     out = _object_left_out(_verbless_puts(out, lexicon))
     return _set_down_once(_each_put(out))
+
+
+def _listed(tokens: list[Token]) -> list[Token]:
+    """'the milk, the cereal(,) and the grapes': a list of things, its commas read as 'and' (not as parts)."""
+    out: list[Token] = []
+    i = 0
+    while i < len(tokens):
+        j = i
+        groups, joins = 0, []
+        while j < len(tokens) and tokens[j].kind in _NP:
+            k = j
+            while k < len(tokens) and tokens[k].kind in _NP:
+                k += 1
+            groups += 1
+            m = k
+            while m < len(tokens) and tokens[m].kind in ("COMMA", "AND"):
+                m += 1
+            if m == k or m >= len(tokens) or tokens[m].kind not in _NP:
+                j = k
+                break
+            joins.append(tokens[k:m])
+            j = m
+        kinds = [t.kind for js in joins for t in js]
+        if (groups >= 3 and "COMMA" in kinds and kinds[-1] == "AND") or ["COMMA", "AND"] in [[t.kind for t in js] for js in joins]:
+            if j + 1 < len(tokens) and tokens[j].kind == "COMMA" and tokens[j + 1].kind in ("ON", "AT", "TO"):
+                j += 1  # "the blue block, and the red block, on the desk": the comma after the list too
+            part = tokens[i:j]
+            out += [Token("AND", "and") if t.kind == "COMMA" else t for n, t in enumerate(part)
+                    if not (t.kind == "COMMA" and (n + 1 == len(part) or part[n + 1].kind == "AND"))]
+            i = j
+        else:
+            out.append(tokens[i])
+            i += 1
+    return out
 
 
 def _clauses(tokens: list[Token]) -> list[tuple[int, int]]:
@@ -158,7 +192,7 @@ def _each_put(tokens: list[Token]) -> list[Token]:
             s += 1
         if tokens[s].kind not in _PUTS:
             continue
-        k = next((j for j in range(s + 1, e) if tokens[j].kind not in (*_NP, "AND")), e)
+        k = next((j for j in range(s + 1, e) if tokens[j].kind not in (*_NP, "AND", "COMMA")), e)  # "A, B and C"
         things = _split_on_and(tokens[s + 1:k])
         if len(things) < 2 or k + 1 >= e or tokens[k].kind not in ("ON", "AT", "TO"):  # "move A and B to the desk"
             continue
@@ -185,8 +219,10 @@ def _set_down_once(tokens: list[Token]) -> list[Token]:
 def _split_on_and(np: list[Token]) -> list[list[Token]]:
     parts: list[list[Token]] = [[]]
     for t in np:
-        if t.kind == "AND":
+        if t.kind in ("AND", "COMMA") and parts[-1]:  # "the milk, the cereal and the grapes"; ", and"
             parts.append([])
+        elif t.kind in ("AND", "COMMA"):
+            continue
         else:
             parts[-1].append(t)
     return parts if all(parts) else [np]
