@@ -15,6 +15,7 @@ from nlu.meal_series import read_another, read_meal_series
 from nlu.negatives import read_negative
 from nlu.plate_clearing import read_clearing
 from nlu.semantics import Reading
+from nlu.several_instead import read_several_instead
 
 Read = Callable[[str], Reading]  # the grammar's reading of a line, as nlu.understand gives it
 
@@ -42,6 +43,7 @@ LINE_READERS: tuple[Callable[[str, Lexicon, Context, Read], Reading | None], ...
     read_meal_series,  # "serve meals one and three"
     read_another,  # "another one", "serve the next meal"
     read_negative,  # "don't go to the Beta desk", "skip the socket"
+    read_several_instead,  # "Actually, both blocks.", "No, the red block and the blue block."
 )
 
 
