@@ -36,7 +36,8 @@ def refuse_unfit_tool(ins: Instruction, lexicon: Lexicon) -> Instruction | Probl
     uses = [_USES[a].verb for a in tool.affords if a in _USES]
     listed = ", ".join(uses[:-1]) + " or " + uses[-1] if len(uses) > 1 else uses[0]
     name = tool.label or tool.symbol
-    return Problem(f"{name[:1].upper()}{name[1:]} is not for {_USES[ins.action].gerund}; I can {listed} with it.")
+    return Problem(f"{name[:1].upper()}{name[1:]} is not for {_USES[ins.action].gerund}; I can {listed} with it.",
+                   refused=ins)
 
 
 def switch_to_the_tools_use(ins: Instruction, lexicon: Lexicon, reading: Reading) -> Instruction:

@@ -12,6 +12,7 @@ from nlu import topics as T, words as W
 from nlu.arm_words import ARM_MOVES
 from nlu.earley import EDIT_KINDS, build_in_background, forget_parses, grammar, hint, parse_tree
 from nlu.lexicon import Lexicon, Token
+from nlu.taught import built_in_words, with_articles
 from nlu.motion_frames import MotionFrames, action_of, as_arg, refs_in, verb_of
 from nlu.semantics import (
     Arg, AskLessons, Cancel, Cannot, DefineMeal, EditScript, Forget, Fragment, Halt, Instruct, Instruction, Negate,
@@ -157,8 +158,9 @@ class _ToSemantics(MotionFrames, Transformer):  # type: ignore[type-arg]
         """A taught verb: its things are typed when they are grounded, by what each one is (or by its
         preposition: "from", "to" and "on" name places)."""
         verb = str(c[0])
-        args = tuple(Arg("any", x) if isinstance(x, Ref) else replace(x, sem_type="any") if x.role == "with" else x
-                     for x in refs_in(c))
+        # "on" names a thing as often as a place ("double up on milk", "stack it on the blue block")
+        args = tuple(Arg("any", x) if isinstance(x, Ref) else replace(x, sem_type="any") if x.role in ("with", "on")
+                     else x for x in refs_in(c))
         return Instruction(self.taught_actions.get(verb, verb), args, verb=verb)
 
     def arm(self, c: list[Any]) -> Instruction:
@@ -338,9 +340,15 @@ def parse(text: str, tokens: list[Token], lexicon: Lexicon, repaired: str = "", 
           ) -> Utterance | Problem:
     """Parse already-repaired tokens; a failure becomes a Problem with a specific reply. A verb taught under a
     built-in's word ("swap the soda for the milk") is read as taught first, unless a meal is said or served."""
+    tokens = with_articles(tokens, Token)  # "pair the chicken with soda": a bare food after a taught verb
+    alone = built_in_words(tokens, lexicon.tag)
+    if alone is not None:  # "tighten the bolt with the socket" when "tighten the bolt" was taught: the built-in
+        said = _parse(text, alone, lexicon, repaired)
+        if isinstance(said, Instruct) and said.instruction.action not in {v.action for v in lexicon.taught.values()}:
+            return said
     taught = _as_taught(tokens, lexicon) if not meal and not any(t.kind == "MEAL" for t in tokens) else None
     if taught is not None:
-        said = _parse(text, taught, lexicon, repaired)
+        said = _parse(text, with_articles(taught, Token), lexicon, repaired)
         if isinstance(said, Instruct) and said.instruction.action in {v.action for v in lexicon.shadowed.values()}:
             return said
     return _parse(text, tokens, lexicon, repaired)

@@ -307,6 +307,9 @@ class Problem:
     candidates: tuple[str, ...] = ()
     pending: tuple[Instruction, int] | None = None
     corrects: Instruction | None = None
+    # An instruction understood whole but refused for what it asks ("turn the bolt with the hammer": the hammer is
+    # not for turning): a correction said next ("no, with the wrench") mends it.
+    refused: Instruction | None = None
 
 
 @dataclass

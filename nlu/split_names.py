@@ -1,5 +1,5 @@
 """A taught verb whose thing is said inside its name (issue 23): "put a block to sleep", "turn the bolt around",
-"send a block home". The name is the verb and the words after the thing ("put to sleep"), the thing its
+"send a block home", "inspect the calendar and report back". The name is the verb and the words after the thing ("put to sleep"), the thing its
 parameter; at use the thing may be said in the same place ("put the green crate to sleep"), which is read as the
 name said whole, then its thing ("put to sleep the green crate").
 
@@ -19,7 +19,8 @@ _CLOSERS = ("TO", "UP", "DOWN", "AWAY", "BACK", "OFF", "OUT", "AROUND", "OVER")
 
 
 # What opens a thing said inside a name at use: "put the green crate to sleep", "tuck it away".
-_THING_OPENS = ("the", "a", "an", "this", "that", "my", "your", "our", "it", "him", "her", "them", "one", "each")
+_THING_OPENS = ("the", "a", "an", "this", "that", "my", "your", "our", "it", "him", "her", "them", "one", "each",
+                "at", "to", "on", "with", "from")
 
 
 def _closes(tail: Sequence[Token], things: Things) -> bool:
@@ -28,9 +29,11 @@ def _closes(tail: Sequence[Token], things: Things) -> bool:
     if not tail:
         return False
     first = tail[0]
+    rest = [t for t in tail[1:]]
+    if first.kind == "AND":  # "inspect the calendar and report back": what follows "and" is no thing, but a doing
+        return bool(rest) and things(rest) is None and not any(t.kind == "AND" for t in rest)
     if first.kind not in _CLOSERS and first.text.lower() not in W.PARTICLES:
         return False
-    rest = [t for t in tail[1:]]
     return not rest or any(t.kind == "UNKNOWN" for t in rest) and things(rest) is None
 
 
@@ -42,7 +45,8 @@ def split_name(tokens: Sequence[Token], starts: Sequence[int], things: Things, i
         for j in range(k + 1, len(tokens)):
             tail = list(tokens[j:])
             args = things(list(tokens[k:j])) if _closes(tail, things) else None
-            if args and len(args) == 1 and is_thing(args[0]):
+            # a place too before "and ...": "peek at the fire extinguisher and come back"
+            if args and len(args) == 1 and (is_thing(args[0]) or tail[0].kind == "AND"):
                 words = [w for t in (*tokens[:k], *tail) for w in words_of(t)]
                 return Instruction(action_name(words), args, verb=" ".join(words))
     return None

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
-from typing import Iterable, Mapping
+from typing import Callable, Iterable, Mapping
 
 from nlu import words as W
 
@@ -43,6 +43,43 @@ def taught_verbs(arities: Mapping[str, int]) -> tuple[TaughtVerb, ...]:
     ("retrieveFrom", "approach"), whose words it has already."""
     return tuple(TaughtVerb(phrase_of(name), name, n) for name, n in sorted(arities.items())
                  if name not in _OWN_ACTIONS and phrase_of(name))
+
+
+# What may come right before a food's word in its own phrase ("the fries", "cold milk"): no article is wanted there.
+_LEADS_A_FOOD = ("DET", "ADJ", "NAME", "OTHER", "FOOD", "ONE", "NUM")
+
+
+def with_articles(kinds_and_texts: list, make: Callable, always: bool = False) -> list:  # type: ignore[type-arg]
+    """A taught verb's tokens with an article before each food said bare ("pair the chicken with soda", "double
+    up on milk and cereal", "garnish with grapes"): people leave a food's article out, and the grammar's thing
+    takes a food only after one (a bare food is a meal's swap elsewhere). Only with a taught verb said, or
+    `always` (the things a taught task is done again with: "do the same with grapes and peaches")."""
+    if not always and not any(t.kind == W.TAUGHT_KIND for t in kinds_and_texts):
+        return kinds_and_texts
+    out = []
+    for k, t in enumerate(kinds_and_texts):
+        before = kinds_and_texts[k - 1].kind if k else ""
+        if t.kind == "FOOD" and before not in _LEADS_A_FOOD:
+            out.append(make("DET", "the"))
+        out.append(t)
+    return out
+
+
+# What opens more things after a taught phrase: said with them, a phrase that begins with a built-in verb may be
+# the built-in ("tighten the bolt" taught, "tighten the bolt with the socket" said).
+_MORE_THINGS = ("WITH", "FROM", "TO", "ON", "AT")
+
+
+def built_in_words(tokens: list, tag: Callable[[str], list]) -> list | None:  # type: ignore[type-arg]
+    """`tokens` with a taught phrase that begins with a built-in verb ("tighten the bolt") said word by word, when
+    more things follow it than the phrase has: the built-in may read the line whole, and a lesson named with its
+    words never takes its uses away (issue 23, item 6). None when there is no such phrase."""
+    for k, t in enumerate(tokens):
+        words = t.text.split()
+        if t.kind == W.TAUGHT_KIND and len(words) > 1 and words[0] in W.VERBS \
+                and any(x.kind in _MORE_THINGS for x in tokens[k + 1:]):
+            return [*tokens[:k], *(x for w in words for x in tag(w)), *tokens[k + 1:]]
+    return None
 
 
 def said_in_part(unknown: Iterable[str], taught: Iterable[str]) -> str | None:

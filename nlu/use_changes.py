@@ -14,6 +14,7 @@ from nlu.lexicon import Entity, Lexicon, Token
 from nlu.parser import parse
 from nlu.reference import resolve
 from nlu.grounding import resolve_instruction
+from nlu.taught import with_articles
 from nlu.semantics import Again, Arg, Fragment, Instruct, Instruction, Reading
 
 Read = Callable[[Reading, list[Token]], None]
@@ -144,7 +145,7 @@ def _changes(tail: list[Token], lexicon: Lexicon, ctx: Context) -> tuple[Swap, .
             parts[-1].append(t)
     swaps: list[Swap] = []
     for words in (_without_when(p) for p in parts if p):
-        parsed = parse(" ".join(t.text for t in words), _without_its_step(words), lexicon)
+        parsed = parse(" ".join(t.text for t in words), with_articles(_without_its_step(words), Token, always=True), lexicon)
         if not isinstance(parsed, Fragment):
             return None
         new = _thing(parsed.part, lexicon, ctx)

@@ -32,7 +32,7 @@ from planner.by_relation import said_by_relation
 from planner.picture_of import said_as_picture
 from planner.place_answers import answered_by_relation, nearest_first
 from planner.facing import said_as_facing
-from planner.lesson_open import kept_open, not_understood, open_line
+from planner.lesson_open import kept_open, open_line, partly_understood
 from planner.lesson_policy import edited, shown_with_the_end, taken_back_done_again
 from planner.phrasing import answer, describe, what_was_seen
 from planner.script_binding import again_with
@@ -96,6 +96,9 @@ def _decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) ->
         if ended is None and taught.learn is not None:
             kept = replace(taught, reply=f"I take it that was how to {lesson.phrase}.")
             return (*out, *_taught(lesson, ended, kept), Rehear(reading.said), Ended(lesson.phrase))
+    if lesson is not None and reading.problem is not None and reading.problem.refused is not None:
+        # "Then turn the bolt with the hammer." refused: kept aside, so "no, with the wrench" next mends that step
+        return (*out, Teaching(replace(lesson, taken_back=(reading.said,))), Reply(reading.problem.reply))
     if lesson is not None and not lesson.while_doing and isinstance(said, (U.Instruct, U.Fragment, U.SwapFoods,
                                                                            U.Sequence)):
         # A step of a lesson: what it means is settled when teaching ends (§3.4), not against what runs now.
@@ -241,7 +244,7 @@ def _lesson_at_once(lesson: Lesson | None, ins: Instruction | None, while_doing:
         else:
             missed.append((step, taken[1].reply))
     if missed:
-        return got[0], Taught(not_understood(got[0], missed))
+        return partly_understood(got[0], missed, ends[1] and not ends[0], known)
     if not any(ends):
         return got
     ended = teaching.end(got[0], None, known)

@@ -66,3 +66,19 @@ def not_understood(lesson: Lesson | None, missed: list[tuple[str, str]]) -> str:
     what = lesson.phrase if lesson is not None and lesson.phrase else "do this"
     said = "; ".join(f"'{step}' ({why.rstrip('.')})" for step, why in missed)
     return f"I'll learn how to {what}, but I did not understand {said}. Say it again, or go on."
+
+
+def partly_understood(lesson: Lesson | None, missed: list[tuple[str, str]], one_line: bool,
+                      known: Known) -> tuple[Lesson | None, Taught]:
+    """A lesson opened with steps the robot could not read. Opened for steps to follow, it stays open. Said in one
+    line ("When I say tidy up, I mean ..."), what was understood of it is learnt and open like any lesson said so
+    (a line that is no step of it closes it, and is done); with nothing understood, nothing is learnt and no
+    lesson stays open to swallow what is said next."""
+    if not one_line or lesson is None:
+        return lesson, Taught(not_understood(lesson, missed))
+    ended, taught = teaching.end(lesson, None, known) if lesson.said else (lesson, None)
+    if ended is not None or taught is None or taught.learn is None:
+        said = "; ".join(f"'{step}' ({why.rstrip('.')})" for step, why in missed)
+        return None, Taught(f"I did not understand {said}, so I have not learnt how to {lesson.phrase}. "
+                            "Say it again.")
+    return kept_open(lesson, taught), replace(taught, reply=not_understood(lesson, missed))

@@ -105,13 +105,15 @@ def again_with(said: list[Instruction], swaps: tuple[tuple[str, str], ...], doma
     if len(said) != 1:
         return "Which part should I do again with that? Say it whole."
     kind = kind_in(domain.objects) if domain is not None else (lambda name: None)
-    ins, left = said[0], []
+    ins, left, taken = said[0], [], set()
     for new, old in swaps:
-        slot = next((i for i, a in enumerate(ins.args) if a.symbol and (a.symbol == old or not old and
+        # "do the same with grapes and peaches": each new thing takes the next slot of its kind, in order
+        slot = next((i for i, a in enumerate(ins.args) if a.symbol and i not in taken and (a.symbol == old or not old and
                      kind(a.symbol) is not None and kind(a.symbol) == kind(new))), None)
         if slot is None:
             left.append((new, old))
         else:
+            taken.add(slot)
             ins = ins.with_arg(slot, replace(ins.args[slot], symbol=new))
     if left and not taught(ins.action):
         return f"I don't see how the {left[0][0].replace('_', ' ')} fits what I did."

@@ -36,7 +36,17 @@ def tie_places(script: Script, values: tuple[str, ...], place: Callable[[str], s
     kept = {i for i, s in enumerate(steps[:-1]) if s.name in ("goTo", "approach") and steps[i + 1].name == "graspObject"
             and not any((tied(ties.get(a, "")) or ("", ""))[1] == "other" for a in s.args)}
     return Script(script.name, script.params, tuple(
-        s if i in kept else Call(s.name, tuple(ties.get(a, a) for a in s.args)) for i, s in enumerate(steps)))
+        s if i in kept else Call(s.name, tuple(_tied_in(s, a, ties) for a in s.args)) for i, s in enumerate(steps)))
+
+
+def _tied_in(step: Call, arg: str, ties: Mapping[str, str]) -> str:
+    """`arg` of `step` as tied; but a thing put on the very place it lay was put on that place as said ("shelve
+    the blue block means: pick it up, put it on the Beta desk", taught where it lay there): where it lies when
+    used would make the step do nothing."""
+    got = ties.get(arg, arg)
+    if step.name == "placeObject" and step.args[1:2] == (arg,) and got == tie(step.args[0], "place"):
+        return arg
+    return got
 
 
 def _lying_on(script: Script, values: tuple[str, ...], lying: Callable[[str], tuple[str, ...]],

@@ -123,8 +123,13 @@ def replay(said: Sequence[str], lexicon: Lexicon, ctx: Context, lenient: bool = 
         ctx.last = steps[-1].ins if steps else None
         reading = understand(text, lexicon, ctx)
         problem = reading.problem
+        if problem is not None and problem.refused is not None and i + 1 < len(said):
+            # "Then turn the bolt with the hammer." (refused: the hammer is not for turning) "No, with the wrench.":
+            # the step as said waits for its correction, and is no step without one
+            steps.append(Step(problem.refused, (i,), settled=False))
+            continue
         if problem is not None and not (lenient and problem.candidates):
-            return Problem(f"I could not learn the step '{text}': {problem.reply}")
+            return Problem(f"I could not learn the step '{text}': {problem.reply}", refused=problem.refused)
         if problem is None and (is_example(reading.resolved, ctx.lesson_action) and not reading.steps
                                 or reading.steps and all(is_example(s, ctx.lesson_action) for s in reading.steps)):
             continue  # "like hide the blue brick": an example of the lesson (planner/lesson_things.py), no step
@@ -227,8 +232,9 @@ def take(lesson: Lesson, text: str, known: Known) -> tuple[Lesson, Taught]:
     if again is not None:
         return replace(lesson, said=again, taken_back=()), Taught("OK.")
     tried = prune([*lesson.said, text], known.lexicon, ctx, lenient=True)
-    if isinstance(tried, Problem):
-        return lesson, Taught(tried.reply.split(": ", 1)[-1])
+    if isinstance(tried, Problem):  # a step refused for what it asks is kept aside: a correction next mends it
+        kept = replace(lesson, taken_back=(text,)) if tried.refused is not None else lesson
+        return kept, Taught(tried.reply.split(": ", 1)[-1])
     return lesson.with_step(text), Taught("OK.")
 
 
