@@ -7,9 +7,14 @@ from nlu.lexicon import Lexicon
 from nlu.talk_words import TALK_WORDS
 
 # What introduces who a lesson is for or like, at the end of its name.
-_FOR_WHOM = ("for", "like", "just like")
+_FOR_WHOM = ("for", "like", "just like", "to")
+# The person teaching, at the end of a name: "present the red block to me", "make a snack for us".
+_TO_ME = (("to", "me"), ("for", "me"), ("to", "us"), ("for", "us"))
 # What may follow the person: "like Grandma does", "the way my mum did it".
 _AFTER = ("does", "did", "do", "does it", "did it", "do it", "used to", "always does", "likes it", "wants it")
+# Anyone at a place, said in a name: the place is what the lesson is done at ("wave to someone at a desk").
+_SOMEONE = ("someone", "somebody", "anyone", "anybody", "whoever", "people", "everyone", "everybody")
+_WHERE_ONE_IS = ("at", "by", "on", "in", "near")
 _MOST_WORDS = 3  # a person's name is a few words ("my old aunt Mary")
 
 
@@ -21,17 +26,23 @@ def _unknown(word: str, lexicon: Lexicon) -> bool:
 def _person(words: list[str], lexicon: Lexicon) -> bool:
     """A few words naming someone the robot cannot know: none of them a word of the robot or the world
     ("Sam", "my mum", "the guests"), and not "me" or "you"."""
-    core = [w for w in words if w not in ("my", "the", "our", "your", "his", "her", "old")]
+    core = [w for w in words if w not in ("my", "the", "our", "your", "his", "her", "old", "a", "an", "some")]
     return bool(core) and len(words) <= _MOST_WORDS and all(_unknown(w, lexicon) for w in core)
 
 
 def without_people(name: list[str], lexicon: Lexicon) -> tuple[list[str], list[str]]:
     """A lesson's name without the people in it: (the name, the words left out)."""
     out, skipped = list(name), []
+    if len(out) > 3 and tuple(out[-2:]) in _TO_ME:
+        return out[:-2], [" ".join(out[-2:])]
     for i, w in enumerate(out):  # "clear Maria's desk": whose it is, the desk is still the desk
         if i > 0 and w.endswith("'s") and _unknown(w, lexicon) and i + 1 < len(out) and not _unknown(out[i + 1], lexicon):
             skipped.append(w)
             out[i] = "the"
+    for i in range(1, len(out) - 1):  # "wave hello to someone at a desk": the someone is whoever is at the desk
+        if out[i] in _SOMEONE and out[i + 1] in _WHERE_ONE_IS and i + 2 < len(out):
+            skipped.append(f"{out[i]} {out[i + 1]}")
+            return [*out[:i], *out[i + 2:]], skipped
     for lead in _FOR_WHOM:
         n = len(lead.split())
         for i in range(1, len(out) - n + 1):

@@ -11,6 +11,7 @@ from typing import Callable, Mapping, Sequence
 from nlu import Context, Instruction, Lexicon, Problem, understand
 from nlu.understand import resolve_instruction
 from nlu.semantics import Arg
+from nlu.taught import VARIANT
 from planner.lessons import built_in_arity, builtins, head_words
 from planner.library import GOAL_PHRASES, GOALS, NEEDS_SCRIPT, PRIMITIVES
 from planner.script_steps import step_calls, with_moves
@@ -193,6 +194,9 @@ def start(lesson: Lesson | None, ins: Instruction | None, while_doing: bool, whe
         return lesson, Taught(f"I am still learning how to {lesson.phrase}.")
     if ins is None:
         return Lesson("", "do this", while_doing, where=tuple(sorted(where.items()))), Taught("OK.")
+    if not is_new(ins.action) and ins.verb and all(t.kind == "UNKNOWN" for t in known.lexicon.tag(ins.verb)):
+        # a word never heard whose name is one of the robot's inner actions ("undo the bolt"): a verb of its own
+        ins = replace(ins, action=f"{VARIANT}{ins.action}")
     phrase = describe(ins, known.labels, generic=True)
     # (a seam for refusing lessons named like the robot's own actions: they come here with is_new false)
     if ins.action not in NEEDS_SCRIPT and not is_new(ins.action):
