@@ -233,6 +233,7 @@ def _lesson_at_once(lesson: Lesson | None, ins: Instruction | None, while_doing:
     """A lesson opened, with the steps said in the same utterance taken, and ended if it says so ("..., and
     that's it"); said in one line ("to tidy the desk, first ..., then ...", `ends[1]`), it is learnt at once and
     stays open for more steps (planner/lesson_open.py). The first reply that is not "OK." is the answer."""
+    lesson = teaching.still_open(lesson)
     got = teaching.start(lesson, ins, while_doing, scene.where, known)
     if lesson is not None or got[0] is None:
         return got

@@ -72,13 +72,16 @@ def partly_understood(lesson: Lesson | None, missed: list[tuple[str, str]], one_
                       known: Known) -> tuple[Lesson | None, Taught]:
     """A lesson opened with steps the robot could not read. Opened for steps to follow, it stays open. Said in one
     line ("When I say tidy up, I mean ..."), what was understood of it is learnt and open like any lesson said so
-    (a line that is no step of it closes it, and is done); with nothing understood, nothing is learnt and no
-    lesson stays open to swallow what is said next."""
+    (a line that is no step of it closes it, and is done); with nothing understood, nothing is learnt, and the
+    lesson is open for its steps shown while doing: nothing said next is swallowed undone."""
     if not one_line or lesson is None:
         return lesson, Taught(not_understood(lesson, missed))
     ended, taught = teaching.end(lesson, None, known) if lesson.said else (lesson, None)
     if ended is not None or taught is None or taught.learn is None:
+        # nothing learnt: open for the steps to be shown, each done as it is said, so a command said next is
+        # done all the same (and is a step if the lesson is ended)
         said = "; ".join(f"'{step}' ({why.rstrip('.')})" for step, why in missed)
-        return None, Taught(f"I did not understand {said}, so I have not learnt how to {lesson.phrase}. "
-                            "Say it again.")
+        return replace(lesson, while_doing=True, unread=True), Taught(
+            f"I did not understand {said}, so I have not learnt how to {lesson.phrase} yet. "
+            "Say it again, or show me.")
     return kept_open(lesson, taught), replace(taught, reply=not_understood(lesson, missed))

@@ -53,6 +53,9 @@ class Lesson:
     # What was said for the step just taken back: a correction said next is of that step ("Undo that last part."
     # ... "We'll use the grapes instead.": the step taken back, with the grapes).
     taken_back: tuple[str, ...] = ()
+    # Opened by a line whose steps were not understood ("When I say patrol, I mean ... zork ..."): what is said next
+    # is shown while doing, and an opening said next (that line again, or another) begins anew.
+    unread: bool = False
 
     def place(self, thing: str) -> str | None:
         """The place `thing` was on when teaching began."""
@@ -184,12 +187,18 @@ def is_new(action: str) -> bool:
     return action not in PRIMITIVES and action not in GOALS and action not in GOAL_PHRASES
 
 
+def still_open(lesson: Lesson | None) -> Lesson | None:
+    """The lesson an opening said now finds going on: none when it was opened by a line not understood."""
+    return None if lesson is None or lesson.unread else lesson
+
+
 def start(lesson: Lesson | None, ins: Instruction | None, while_doing: bool, where: Mapping[str, str],
           known: Known) -> tuple[Lesson | None, Taught]:
     """'I will teach you how to ...': a lesson begins. `where`: the place each thing is on now; the lesson is
     about that world. `ins` None: the ending will name it ("watch: ...")."""
     if lesson is not None and ins is None:  # "Are you ready?", "Watch closely.": said to the learner
         return lesson, Taught(f"I'm listening: show me the next step of how to {lesson.phrase}.")
+    lesson = still_open(lesson)
     if lesson is not None:
         return lesson, Taught(f"I am still learning how to {lesson.phrase}.")
     if ins is None:

@@ -146,3 +146,19 @@ def test_do_the_same_with_two_other_foods_fills_both_slots():
     for food in ("soda", "fries", "grapes", "peaches"):
         assert s.holds(("on", food, "plate"))
     assert not s.holds(("on", "milk", "plate"))
+
+
+def test_a_definition_not_understood_is_then_shown_or_said_again():
+    s = Session("blocks")
+    said(s, "Staging the red box means you pick up the red box and hold it at the blue table.")
+    said(s, "Pick up the red box.", "Go to the blue table.")
+    assert said(s, "Done.")[0] == ["OK."]
+    said(s, "Put the red box on the white table.")
+    assert said(s, "Stage the yellow arch block.")[0] == ["OK."]
+    assert s.holds(("holding", "robot", "yellow_arch_block")) and s.holds(("at", "robot", "blue_table"))
+    b = Session("building")
+    said(b, "When I say patrol, I mean go to the lab and then zork around a bit.")
+    assert said(b, "When I say patrol, I mean go to the lab and then go to the lounge.")[0] == ["OK."]
+    said(b, "Go to the kitchen.")
+    assert said(b, "Patrol.")[0] == ["OK."]
+    assert b.holds(("at", "robot", "lounge"))
