@@ -1,5 +1,5 @@
 """Who a lesson is for or like, said in its name: "swap the blocks for Sam", "make tea like Grandma does", "clear
-Maria's desk". People the robot cannot know are no part of what it learns: the name is read without them, and
+Maria's desk"; where and when it is said ("sightsee around here"). People the robot cannot know are no part of what it learns: the name is read without them, and
 the robot says what it skipped ("(I skipped 'for Sam'.)"), which `:why` lists."""
 from __future__ import annotations
 
@@ -15,6 +15,12 @@ _AFTER = ("does", "did", "do", "does it", "did it", "do it", "used to", "always 
 # Anyone at a place, said in a name: the place is what the lesson is done at ("wave to someone at a desk").
 _SOMEONE = ("someone", "somebody", "anyone", "anybody", "whoever", "people", "everyone", "everybody")
 _WHERE_ONE_IS = ("at", "by", "on", "in", "near")
+# Where and when a lesson is said, at the end of its name: no part of what is done ("sightsee around here").
+_HERE_AND_NOW = tuple(sorted((
+    "around here", "round here", "in here", "here", "over here", "out here", "right here", "there", "over there",
+    "now", "right now", "today", "tonight", "every morning", "every day", "each morning", "each day", "for a bit",
+    "for a while", "real quick", "properly", "nicely", "quickly", "again"), key=lambda t: -len(t.split())))
+_THEIR = ("a", "an", "the", "my", "our", "your", "his", "her", "their", "some")
 _MOST_WORDS = 3  # a person's name is a few words ("my old aunt Mary")
 
 
@@ -35,6 +41,11 @@ def without_people(name: list[str], lexicon: Lexicon) -> tuple[list[str], list[s
     out, skipped = list(name), []
     if len(out) > 3 and tuple(out[-2:]) in _TO_ME:
         return out[:-2], [" ".join(out[-2:])]
+    for tail in _HERE_AND_NOW:  # "sightsee around here", "tidy up in here every morning": where and when it is said
+        n = len(tail.split())
+        if len(out) > n and " ".join(out[-n:]) == tail:
+            kept, more = without_people(out[:-n], lexicon)
+            return kept, [*more, tail]
     for i, w in enumerate(out):  # "clear Maria's desk": whose it is, the desk is still the desk
         if i > 0 and w.endswith("'s") and _unknown(w, lexicon) and i + 1 < len(out) and not _unknown(out[i + 1], lexicon):
             skipped.append(w)
@@ -53,7 +64,8 @@ def without_people(name: list[str], lexicon: Lexicon) -> tuple[list[str], list[s
                 if " ".join(rest).endswith(" " + tail):
                     rest = rest[: -len(tail.split())]
                     break
-            if rest and _person(rest, lexicon):
+            # "to" leads a person only with its article ("to a patient", "to my mum"): "put a box to bed" is a name
+            if rest and _person(rest, lexicon) and (lead != "to" or rest[0] in _THEIR):
                 skipped.append(" ".join(out[i:]))
                 return out[:i], skipped
     return out, skipped

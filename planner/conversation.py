@@ -83,6 +83,7 @@ def _decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) ->
         return (*out, *related)
     plain = meant(reading.said, means.lexicon) or staying(reading.said) \
         if lesson and reading.problem and not reading.problem.candidates else None
+    plain = plain or (teaching.way_said(lesson, reading.said, _known(scene, means)) if lesson else None)
     if plain:  # "Not the fries, I make mistake. The cereal.": the correction it means, understood as said plainly
         return (*out, Rehear(plain))
     each = sentences(reading.said) if lesson and reading.problem and not reading.problem.candidates else []

@@ -19,6 +19,7 @@ from planner.phrasing import describe
 from planner.scripts import Call, ExpandError, Script, ScriptLoop, expand, generalise, replace_step
 from planner.script_ties import of_its_kind, tie_places
 from planner.lesson_things import is_example, lesson_context, lesson_things
+from planner.lesson_way_steps import plainly
 
 Where = Callable[[str], "str | None"]  # the place a thing is on
 
@@ -187,6 +188,16 @@ def is_new(action: str) -> bool:
     return action not in PRIMITIVES and action not in GOALS and action not in GOAL_PHRASES
 
 
+def way_said(lesson: Lesson | None, text: str, known: Known) -> str | None:
+    """A step of the lesson said by its room's relation ("go to its doorway"), said plainly ("go to the kitchen
+    doorway."); None when it is no such step, or names no doorway here."""
+    if lesson is None or lesson.named is None:
+        return None
+    named = resolve_known(lesson.named, known.lexicon, Context(where=lesson.place))
+    plain = plainly(text, named, known.relations, known.labels)
+    return plain if plain != text else None
+
+
 def still_open(lesson: Lesson | None) -> Lesson | None:
     """The lesson an opening said now finds going on: none when it was opened by a line not understood."""
     return None if lesson is None or lesson.unread else lesson
@@ -241,6 +252,7 @@ def take(lesson: Lesson, text: str, known: Known) -> tuple[Lesson, Taught]:
     It is tried now, with the steps before it, so a step that cannot mean anything is refused at once
     (and the lesson stays as it was)."""
     ctx = lesson_context(lesson, known.lexicon)
+    text = way_said(lesson, text, known) or text  # "go to its doorway": the doorway of the lesson's room
     again = _of_the_step_taken_back(lesson, text, known)
     if again is not None:
         return replace(lesson, said=again, taken_back=()), Taught("OK.")

@@ -162,3 +162,43 @@ def test_a_definition_not_understood_is_then_shown_or_said_again():
     said(b, "Go to the kitchen.")
     assert said(b, "Patrol.")[0] == ["OK."]
     assert b.holds(("at", "robot", "lounge"))
+
+
+@pytest.mark.parametrize("world, opening, skipped, steps, use, fact", [
+    ("map", "Here's how you sightsee around here.", "around here", ("Go to the bridge.", "Then go to the lake."),
+     "Let's sightsee, please.", ("at", "robot", "lake")),
+    ("office", "Okay, I'll show you how to tidy up in here.", "in here", ("Go to the Beta desk.",),
+     "Can you tidy up, please?", ("at", "robot", "beta_desk")),
+    ("building", "Let me teach you how to water the potted plant every morning.", "every morning",
+     ("You go to the potted plant.", "Then you face south."), "Would you water the office chair?",
+     ("at", "robot", "office_chair")),
+    ("office", "Now then, I'd like to show you how to present the red block to me.", "to me",
+     ("You pick up the red block.", "Then go to the Beta desk."), "Would you present the blue block now, please?",
+     ("holding", "robot", "blue_block")),
+    ("kitchen", "I'll teach you how to serve up the soda to a patient.", "to a patient",
+     ("Put the soda on the plate.", "Then go to the milk bin."), "Serve up the peaches.", ("on", "peaches", "plate")),
+])
+def test_where_when_and_for_whom_a_lesson_is_said_is_no_part_of_its_name(world, opening, skipped, steps, use, fact):
+    s = Session(world)
+    assert said(s, opening)[0] == ["OK.", f"(I skipped '{skipped}'.)"]
+    said(s, *steps, "That's it.")
+    if world == "office":
+        said(s, "Go to the Alpha desk.")
+    assert said(s, use)[0] == ["OK."]
+    assert s.holds(fact)
+
+
+@pytest.mark.parametrize("name, opening, steps, use, script, fact", [
+    ("air", "Let me show you how to air the kitchen.", ("Go to its doorway.", "Then go into the kitchen."), "Air the lab.",
+     ["goTo(?x_doorway)", "goTo(?x)"], ("at", "robot", "lab")),
+    ("bounce", "lemme show u how to bounce from the lab", ("go into the lab", "then leave through the way out",
+                                                 "then go to the front door"), "bounce from the lounge",
+     ["goTo(?x)", "goThrough(?x_doorway)", "goTo(front_door)"], ("at", "robot", "front_door")),
+])
+def test_a_step_by_the_rooms_doorway_is_tied_to_the_room_it_is_used_on(name, opening, steps, use, script, fact):
+    s = Session("building")
+    said(s, opening, *steps, "That's it.")
+    assert [str(c) for c in s.scripts[name].steps] == script
+    said(s, "Go to the front door." if name == "air" else "Go to the kitchen.")
+    assert said(s, use)[0] == ["OK."]
+    assert s.holds(fact)
