@@ -32,7 +32,7 @@ from planner.by_relation import said_by_relation
 from planner.picture_of import said_as_picture
 from planner.place_answers import answered_by_relation, nearest_first
 from planner.facing import said_as_facing
-from planner.lesson_open import kept_open, not_understood, open_line
+from planner.lesson_open import kept_open, open_line, partly_understood
 from planner.lesson_policy import edited, shown_with_the_end, taken_back_done_again
 from planner.phrasing import answer, describe, what_was_seen
 from planner.script_binding import again_with
@@ -83,6 +83,7 @@ def _decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) ->
         return (*out, *related)
     plain = meant(reading.said, means.lexicon) or staying(reading.said) \
         if lesson and reading.problem and not reading.problem.candidates else None
+    plain = plain or (teaching.way_said(lesson, reading.said, _known(scene, means)) if lesson else None)
     if plain:  # "Not the fries, I make mistake. The cereal.": the correction it means, understood as said plainly
         return (*out, Rehear(plain))
     each = sentences(reading.said) if lesson and reading.problem and not reading.problem.candidates else []
@@ -96,6 +97,9 @@ def _decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) ->
         if ended is None and taught.learn is not None:
             kept = replace(taught, reply=f"I take it that was how to {lesson.phrase}.")
             return (*out, *_taught(lesson, ended, kept), Rehear(reading.said), Ended(lesson.phrase))
+    if lesson is not None and reading.problem is not None and reading.problem.refused is not None:
+        # "Then turn the bolt with the hammer." refused: kept aside, so "no, with the wrench" next mends that step
+        return (*out, Teaching(replace(lesson, taken_back=(reading.said,))), Reply(reading.problem.reply))
     if lesson is not None and not lesson.while_doing and isinstance(said, (U.Instruct, U.Fragment, U.SwapFoods,
                                                                            U.Sequence)):
         # A step of a lesson: what it means is settled when teaching ends (§3.4), not against what runs now.
@@ -230,6 +234,7 @@ def _lesson_at_once(lesson: Lesson | None, ins: Instruction | None, while_doing:
     """A lesson opened, with the steps said in the same utterance taken, and ended if it says so ("..., and
     that's it"); said in one line ("to tidy the desk, first ..., then ...", `ends[1]`), it is learnt at once and
     stays open for more steps (planner/lesson_open.py). The first reply that is not "OK." is the answer."""
+    lesson = teaching.still_open(lesson)
     got = teaching.start(lesson, ins, while_doing, scene.where, known)
     if lesson is not None or got[0] is None:
         return got
@@ -241,7 +246,7 @@ def _lesson_at_once(lesson: Lesson | None, ins: Instruction | None, while_doing:
         else:
             missed.append((step, taken[1].reply))
     if missed:
-        return got[0], Taught(not_understood(got[0], missed))
+        return partly_understood(got[0], missed, ends[1] and not ends[0], known)
     if not any(ends):
         return got
     ended = teaching.end(got[0], None, known)

@@ -11,6 +11,7 @@ from typing import Callable, Mapping, Sequence
 from nlu import Context, Instruction, Lexicon, Problem, understand
 from nlu.understand import resolve_instruction
 from nlu.semantics import Arg
+from nlu.taught import VARIANT
 from planner.lessons import built_in_arity, builtins, head_words
 from planner.library import GOAL_PHRASES, GOALS, NEEDS_SCRIPT, PRIMITIVES
 from planner.script_steps import step_calls, with_moves
@@ -18,6 +19,7 @@ from planner.phrasing import describe
 from planner.scripts import Call, ExpandError, Script, ScriptLoop, expand, generalise, replace_step
 from planner.script_ties import of_its_kind, tie_places
 from planner.lesson_things import is_example, lesson_context, lesson_things
+from planner.lesson_way_steps import plainly
 
 Where = Callable[[str], "str | None"]  # the place a thing is on
 
@@ -52,6 +54,9 @@ class Lesson:
     # What was said for the step just taken back: a correction said next is of that step ("Undo that last part."
     # ... "We'll use the grapes instead.": the step taken back, with the grapes).
     taken_back: tuple[str, ...] = ()
+    # Opened by a line whose steps were not understood ("When I say patrol, I mean ... zork ..."): what is said next
+    # is shown while doing, and an opening said next (that line again, or another) begins anew.
+    unread: bool = False
 
     def place(self, thing: str) -> str | None:
         """The place `thing` was on when teaching began."""
@@ -123,8 +128,13 @@ def replay(said: Sequence[str], lexicon: Lexicon, ctx: Context, lenient: bool = 
         ctx.last = steps[-1].ins if steps else None
         reading = understand(text, lexicon, ctx)
         problem = reading.problem
+        if problem is not None and problem.refused is not None and i + 1 < len(said):
+            # "Then turn the bolt with the hammer." (refused: the hammer is not for turning) "No, with the wrench.":
+            # the step as said waits for its correction, and is no step without one
+            steps.append(Step(problem.refused, (i,), settled=False))
+            continue
         if problem is not None and not (lenient and problem.candidates):
-            return Problem(f"I could not learn the step '{text}': {problem.reply}")
+            return Problem(f"I could not learn the step '{text}': {problem.reply}", refused=problem.refused)
         if problem is None and (is_example(reading.resolved, ctx.lesson_action) and not reading.steps
                                 or reading.steps and all(is_example(s, ctx.lesson_action) for s in reading.steps)):
             continue  # "like hide the blue brick": an example of the lesson (planner/lesson_things.py), no step
@@ -178,16 +188,35 @@ def is_new(action: str) -> bool:
     return action not in PRIMITIVES and action not in GOALS and action not in GOAL_PHRASES
 
 
+def way_said(lesson: Lesson | None, text: str, known: Known) -> str | None:
+    """A step of the lesson said by its room's relation ("go to its doorway"), said plainly ("go to the kitchen
+    doorway."); None when it is no such step, or names no doorway here."""
+    if lesson is None or lesson.named is None:
+        return None
+    named = resolve_known(lesson.named, known.lexicon, Context(where=lesson.place))
+    plain = plainly(text, named, known.relations, known.labels)
+    return plain if plain != text else None
+
+
+def still_open(lesson: Lesson | None) -> Lesson | None:
+    """The lesson an opening said now finds going on: none when it was opened by a line not understood."""
+    return None if lesson is None or lesson.unread else lesson
+
+
 def start(lesson: Lesson | None, ins: Instruction | None, while_doing: bool, where: Mapping[str, str],
           known: Known) -> tuple[Lesson | None, Taught]:
     """'I will teach you how to ...': a lesson begins. `where`: the place each thing is on now; the lesson is
     about that world. `ins` None: the ending will name it ("watch: ...")."""
     if lesson is not None and ins is None:  # "Are you ready?", "Watch closely.": said to the learner
         return lesson, Taught(f"I'm listening: show me the next step of how to {lesson.phrase}.")
+    lesson = still_open(lesson)
     if lesson is not None:
         return lesson, Taught(f"I am still learning how to {lesson.phrase}.")
     if ins is None:
         return Lesson("", "do this", while_doing, where=tuple(sorted(where.items()))), Taught("OK.")
+    if not is_new(ins.action) and ins.verb and all(t.kind == "UNKNOWN" for t in known.lexicon.tag(ins.verb)):
+        # a word never heard whose name is one of the robot's inner actions ("undo the bolt"): a verb of its own
+        ins = replace(ins, action=f"{VARIANT}{ins.action}")
     phrase = describe(ins, known.labels, generic=True)
     # (a seam for refusing lessons named like the robot's own actions: they come here with is_new false)
     if ins.action not in NEEDS_SCRIPT and not is_new(ins.action):
@@ -223,12 +252,14 @@ def take(lesson: Lesson, text: str, known: Known) -> tuple[Lesson, Taught]:
     It is tried now, with the steps before it, so a step that cannot mean anything is refused at once
     (and the lesson stays as it was)."""
     ctx = lesson_context(lesson, known.lexicon)
+    text = way_said(lesson, text, known) or text  # "go to its doorway": the doorway of the lesson's room
     again = _of_the_step_taken_back(lesson, text, known)
     if again is not None:
         return replace(lesson, said=again, taken_back=()), Taught("OK.")
     tried = prune([*lesson.said, text], known.lexicon, ctx, lenient=True)
-    if isinstance(tried, Problem):
-        return lesson, Taught(tried.reply.split(": ", 1)[-1])
+    if isinstance(tried, Problem):  # a step refused for what it asks is kept aside: a correction next mends it
+        kept = replace(lesson, taken_back=(text,)) if tried.refused is not None else lesson
+        return kept, Taught(tried.reply.split(": ", 1)[-1])
     return lesson.with_step(text), Taught("OK.")
 
 
