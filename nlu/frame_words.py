@@ -5,8 +5,13 @@ from nlu.aside_words import VOCATIVES
 
 # How "that's" is written: without its apostrophe, or in full.
 ENDING_SPELLINGS = {"thats": "that's", "thts": "that's", "tht's": "that's", "heres": "here's", "theres": "there's",
-                    "its": "it's", "whats": "what's"}
-ENDING_PHRASINGS = {"that is": "that's", "it is": "it's", "there is": "there's", "here is": "here's"}
+                    "its": "it's", "whats": "what's", "ez": "easy", "pz": "peasy", "ezpz": "easy peasy",
+                    "eazy": "easy", "ezy": "easy", "fin": "finished", "finito": "finished", "fini": "finished"}
+# What points at what was shown, in its tenses and pointers ("this is all", "that was everything", "it was
+# all"): as "that's", so each ending's table says it once.
+ENDING_PHRASINGS = {"that is": "that's", "it is": "it's", "there is": "there's", "here is": "here's",
+                    "this is": "that's", "this was": "that's", "that was": "that's", "it was": "it's",
+                    "this's": "that's", "it's all": "that's all", "that be": "that's", "it be": "it's"}
 # Words that fill an ending and change nothing: "that's basically it", "that's pretty much all".
 ENDING_FILLERS = ("basically", "really", "pretty", "much", "just", "kind", "sort", "of", "actually", "literally",
                   "um", "uh", "erm", "like", "all in all", "honestly", "lol", "haha", "hehe", "xd", "innit")
@@ -39,6 +44,14 @@ MORE_DONE = ("is all", "is finish", "is finished", "is ready", "is end", "finish
              "your turn", "now your turn", "now it's your turn", "it's your turn", "you try", "now you try",
              "now you try it", "you try it", "your go", "now your go", "over to you", "now over to you",
              "now you do it", "you do it now", "now you", "your turn now", "let's see you do it", "try it yourself")
+# How easy the whole was, said alone after the steps ("ez", "easy peasy", "piece of cake"): it ends the lesson;
+# said after a step in the same line ("put it down, easy") it is only a tail of that step.
+EVALUATION_ENDS = ("easy", "easy peasy", "simple", "simple as that", "easy as that", "as easy as that",
+                   "piece of cake", "nothing to it", "nothing more to it", "no big deal", "that's easy", "so easy",
+                   "super easy", "too easy", "very easy", "that's simple", "so simple", "easy enough", "not hard",
+                   "not so hard", "see easy", "that's easy enough", "nothing to it really", "a piece of cake",
+                   "that's a piece of cake", "child's play", "easy stuff", "easy as pie", "simple enough", "easy peasy lemon squeezy",
+                   "easy breezy", "super simple", "that's that easy", "see how easy", "see how easy that is")
 # Frames that point at what was just shown; the lesson's own words after them name it loosely.
 LOOSE_ENDS = ("that's", "this is", "that was", "this was", "there's", "here's", "there you have",
               "and that's", "so that's", "now that's", "so this is", "now you've got", "you've got",

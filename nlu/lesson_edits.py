@@ -8,7 +8,7 @@ import re
 
 from nlu import lesson_edit_words as E
 from nlu import words as W
-from nlu.lexicon import split_words
+from nlu.lexicon import Lexicon, split_words
 from nlu.semantics import EditLesson
 
 # Words around an edit that carry nothing of it: editing terms, fillers, requests ("oops, undo that please").
@@ -23,6 +23,7 @@ _TIMES = re.compile(r"^(?:(?:do|repeat) (?:that|it|that step|the last step) )?(?
 
 def lesson_edit(text: str) -> EditLesson | None:
     """The edit of the lesson `text` says, or None when it says something else (a step, say)."""
+    text = re.sub(r"\s+[-\u2013\u2014]+\s+|[\u2013\u2014]", ", ", text)  # "undo that - on the desk": a dash parts clauses
     words = _trimmed([w for w in split_words(text) if w != ","])
     said = " ".join(words)
     if said in _KINDS:
@@ -76,6 +77,24 @@ def _in_clauses(text: str) -> EditLesson | None:
         rest = text[end:].strip()
         return EditLesson(text=text, words=tuple(split_words(text)), kind=kind, rest=rest)  # type: ignore[arg-type]
     return None
+
+
+# A part of a step said alone: where it goes ("on the white table"), or the thing ("the blue one").
+_FRAGMENT_KINDS = ("ON", "TO", "AT", "IN", "INTO", "ONTO", "WITH", "DET", "ADJ", "NAME", "NOUN", "FOOD", "OTHER",
+                   "ONE", "GENERIC", "NUM", "DIRECTION", "UNIT", "COMMA", "SKIP", "FILLER")
+
+
+def as_correction(edit: EditLesson, lexicon: Lexicon) -> str | None:
+    """'Ah sorry, scratch that, on the white table.': a take-back followed by a part of a step with no verb
+    replaces that part of the step taken back, as "no, on the white table." does; None when what follows is
+    no such part (a whole step, an aside, nothing)."""
+    rest = edit.rest.strip(" .!?,;:")
+    if edit.kind != "scratch" or not rest:
+        return None
+    tokens = [t for t in lexicon.tag(rest) if t.kind not in ("SKIP", "FILLER")]
+    if not tokens or tokens[0].kind in ("COMMA", "NUM") or not all(t.kind in _FRAGMENT_KINDS for t in tokens):
+        return None
+    return f"no, {rest}."
 
 
 def _reordered(text: str) -> EditLesson | None:

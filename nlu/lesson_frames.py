@@ -54,6 +54,16 @@ def is_done(part: list[str]) -> bool:
     return raw not in F.ENDING_TAILS and raw not in W.STEP_TAILS and " ".join(plain_part(part)) in done
 
 
+def evaluation_alone(words: list[str]) -> bool:
+    """A whole line that only says how easy the lesson was ("ez", "easy peasy, thanks", "piece of cake lol"):
+    said after its steps, it ends it."""
+    parts = comma_parts(words)
+    said = [" ".join(F.ENDING_SPELLINGS.get(w, w) for w in p) if " ".join(F.ENDING_SPELLINGS.get(w, w) for w in p)
+            in F.EVALUATION_ENDS else " ".join(plain_part(p)) for p in parts]  # "piece of cake" keeps its "of"
+    return any(s in F.EVALUATION_ENDS for s in said) and all(s in F.EVALUATION_ENDS or is_tail(p)
+                                                             for s, p in zip(said, parts))
+
+
 def names_loosely(part: list[str], lesson_words: tuple[str, ...]) -> bool:
     """'That's the paper round', 'This is set up', 'that's a snack': the lesson's own words after a pointing
     frame, with no word that is not the lesson's (only while a lesson is taught, whose words they are)."""

@@ -10,11 +10,13 @@ from nlu import words as W
 from nlu.context import Context
 from nlu.ending_frames import SUBJECTS, before_how, how_frame, modal_at, named_end, pointer_at
 from nlu.lesson_frames import (
-    aside_tail, as_typed, comma_parts, ending_alone, ending_parts, is_done, is_tail, lesson_aside, opening_after_lead,
+    aside_tail, as_typed, comma_parts, ending_alone, evaluation_alone, ending_parts, is_done, is_tail, lesson_aside, opening_after_lead,
     steps_to_come, without_pointer,
 )
+from nlu.lesson_steps import ENDS, end_at, line_steps, place_alone, steps_start
 from nlu.lesson_names import NAME_ARTICLES, POINTING, more_than_built_in, without_article
 from nlu.named_endings import pointed_ending
+from nlu.opening_forms import canonical_opening
 from nlu.noun_names import EVALUATIONS, noun_name, remark, thing_named
 from nlu.lexicon import SKIPPED_KINDS, Lexicon, Token, getAllLemmas
 from nlu.parser import parse
@@ -39,15 +41,13 @@ _NEEDS = {"placeObject": 2, **{u.action: 2 for u in TOOL_USES}}
 # name a new action on them, as a taught verb beats the built-in reading when it is used (nlu/parser.py). A bare
 # noun after one is its name's ("change table for the blue block").
 _ON_MEALS = ("V_SWAP", "V_DELIVER")
-_STEP_SPLIT = ("then", "and then", "next", "after that", "afterwards", "finally", "lastly", "and finally",
-               "second", "secondly", "third", "thirdly", "last", "step two", "step three", "after")
-
-
 def read_lesson(text: str, lexicon: Lexicon, ctx: Context) -> Utterance | None:
     """The lesson frame `text` is said in, as a Teach, a TeachEnd or an Again; None when it is none."""
     if ctx.teaching and lesson_aside(lesson_words(text)):
         return Teach(None)  # "Are you ready?": said to the learner, no step; the lesson going on answers it
     words = _without_preamble(lesson_words(text), lexicon)
+    if not ctx.teaching:  # "yo lemme show u how to ...", "I show you how you ...": said as the tables' own
+        words = canonical_opening(words)
     if not ctx.teaching and _OPENING_KINDS.get(" ".join(words[:_prefix(words, _OPENINGS)]), "watch") == "watch":
         words = opening_after_lead(words, _OPENINGS)  # "Quick, here's how you ...", "Watch closely, this is how we ..."
     while words and words[-1] == ",":
@@ -55,13 +55,13 @@ def read_lesson(text: str, lexicon: Lexicon, ctx: Context) -> Utterance | None:
     joined = " ".join(w for w in words if w != ",")
     if not joined:
         return None
-    if ctx.teaching and joined in W.LESSON_DONE:
-        return TeachEnd(None)
+    if ctx.teaching and (joined in W.LESSON_DONE or evaluation_alone(words)):
+        return TeachEnd(None)  # "that's it", and "ez" or "piece of cake" said alone after the steps
     if joined in W.AGAIN_PHRASES and not ctx.teaching:
         return Again()
     if not ctx.teaching and ending_alone(lesson_words(text)):
         return Social(NOT_LEARNING)  # "That's it, thanks!" with no lesson going on: told so, never a silent "OK."
-    n = _end_at(words) if ctx.teaching else _prefix(words, _ENDS)  # with none going on, "this is how we" opens
+    n = end_at(words) if ctx.teaching else _prefix(words, ENDS)  # with none going on, "this is how we" opens
     if n and (ctx.teaching or " ".join(words[:n]) not in _OPENING_KINDS):
         ended = _ending(words[n:], lexicon, ctx)
         if ctx.teaching or not isinstance(ended, TeachEnd) or ended.instruction is not None:
@@ -71,10 +71,12 @@ def read_lesson(text: str, lexicon: Lexicon, ctx: Context) -> Utterance | None:
         if last is not None:
             return last
     if ctx.teaching:
-        ended = _loose_ending(words, lexicon, ctx) or pointed_ending(words, lexicon, ctx, _steps, phrase_reading)
+        ended = _loose_ending(words, lexicon, ctx) or pointed_ending(words, lexicon, ctx, line_steps, phrase_reading)
         if ended is not None:
             return ended
     n = _prefix(words, _OPENINGS)
+    if n and words[n - 1] == "to" and place_alone(words[n:], lexicon):
+        return None  # "Then to bridge.": a going said without its verb, no lesson named
     if n:
         kind = _OPENING_KINDS[" ".join(words[:n])]
         if words[n - 1] == "how":  # "let me show you how we'd store ...": who does it is no part of the name
@@ -91,7 +93,6 @@ def read_lesson(text: str, lexicon: Lexicon, ctx: Context) -> Utterance | None:
 NOT_LEARNING = "I was not learning anything; say 'I will teach you how to do something.'"
 _OPENING_KINDS = {**F.SHOW_OPENINGS, **F.MORE_OPENINGS, **W.LESSON_OPENINGS, **F.WATCH_OPENINGS}
 _OPENINGS = tuple(_OPENING_KINDS)
-_ENDS = (*W.LESSON_ENDS, *F.MORE_ENDS)
 
 
 def _loose_ending(words: list[str], lexicon: Lexicon, ctx: Context) -> Utterance | None:
@@ -104,8 +105,8 @@ def _loose_ending(words: list[str], lexicon: Lexicon, ctx: Context) -> Utterance
     if got is None:
         return None
     before, named, _ = got
-    said = _ending(named[_end_at(named) or pointer_at(named):], lexicon, ctx) if named else TeachEnd(None)
-    steps = _steps(before)[0] if before else ()
+    said = _ending(named[end_at(named) or pointer_at(named):], lexicon, ctx) if named else TeachEnd(None)
+    steps = line_steps(before)[0] if before else ()
     return replace(said, steps=steps) if isinstance(said, TeachEnd) else said
 
 
@@ -126,7 +127,7 @@ def _without_preamble(words: list[str], lexicon: Lexicon) -> list[str]:
 
 def _step_then_end(words: list[str], lexicon: Lexicon, ctx: Context) -> Utterance | None:
     """The last steps and the ending in one line: a TeachEnd with those steps; None when no ending closes it."""
-    steps, ended, name = _steps(words)
+    steps, ended, name = line_steps(words)
     # what carries nothing, said as if a step: "thanks", or "bang!" after hitting
     steps = tuple(s for k, s in enumerate(steps) if s not in W.STEP_TAILS
                   and not (k and echoes_the_tool_verb(steps[k - 1].split(), s, lexicon)))
@@ -134,12 +135,6 @@ def _step_then_end(words: list[str], lexicon: Lexicon, ctx: Context) -> Utteranc
         return None
     said = _ending(name, lexicon, ctx)
     return replace(said, steps=steps) if isinstance(said, TeachEnd) else said
-
-
-def _end_at(words: list[str]) -> int:
-    """How many words at the start of `words` are an ending that names the lesson: a phrase of the tables, or
-    one put together of their parts ("and so that was how we'd ...", nlu/ending_frames.py)."""
-    return max(_prefix(words, _ENDS), named_end(words))
 
 
 def _prefix(words: list[str], phrases: tuple[str, ...]) -> int:
@@ -177,9 +172,9 @@ def _opening(kind: str, rest: list[str], lexicon: Lexicon, ctx: Context) -> Utte
     if kind in ("show", "teach") and rest[:1] == ["to"]:  # "I want to teach you to tidy up"
         rest = rest[1:]
     if kind == "watch":
-        steps, ended, name = _steps(rest)
+        steps, ended, name = line_steps(rest)
         steps = tuple(s for s in steps if s not in F.OPENING_ASIDES)  # "Watch, please: ..."
-        ins = phrase_reading(name, lexicon, ctx, "TEACH_END") if name else None
+        ins = phrase_reading(base_name(name), lexicon, ctx, "TEACH_END") if name else None  # "called chilling"
         pointed = _pointed_name(steps[:1], lexicon, ctx) if ins is None else None
         if pointed is not None:  # "watch!! this is a bunny hop": the lesson to come, named
             return Teach(pointed, while_doing=len(steps) == 1, steps=steps[1:], ends=ended and len(steps) > 1)
@@ -187,11 +182,11 @@ def _opening(kind: str, rest: list[str], lexicon: Lexicon, ctx: Context) -> Utte
         # "Watch: this is how you tidy up." names the lesson to come: an ending with no steps before it ends none
         return Teach(ins if isinstance(ins, Instruction) else None, while_doing=not steps, steps=steps,
                      ends=ended and bool(steps))
-    cut = _steps_start(rest)
+    cut = steps_start(rest)
     name, people = without_people(base_name(without_pointer(rest[:cut])), lexicon)  # "for Sam", "Maria's desk"
     # "..., if you would", "..., sweetheart, it's ever so easy": a part after the name that is no step
     steps_words = [w for p in comma_parts(rest[cut:]) if not aside_tail(p, lexicon) for w in (*p, ",")]
-    steps, ended, _ = _steps(steps_words)
+    steps, ended, _ = line_steps(steps_words)
     pointed = steps_to_come(steps)  # "To tidy up, do this:": the steps come next
     steps = () if pointed else steps
     if kind == "define" and not steps and not pointed and (rest[:1] == ["to"] or not name):
@@ -245,7 +240,7 @@ def _means(words: list[str], lexicon: Lexicon, ctx: Context) -> Utterance | None
 
 def _whole(name: list[str], after: list[str], lexicon: Lexicon, ctx: Context) -> Utterance | None:
     """A lesson in one utterance: its name, then its steps."""
-    steps, ended, _ = _steps(after)
+    steps, ended, _ = line_steps(after)
     if not name or not steps:
         return None
     ins = phrase_reading([w for w in name if w != ","], lexicon, ctx, "TEACH")
@@ -254,55 +249,6 @@ def _whole(name: list[str], after: list[str], lexicon: Lexicon, ctx: Context) ->
     if steps_to_come(steps):  # "When I say bring home a block, I mean this:": a lesson opened, its steps to come
         return Teach(ins)
     return Teach(ins, steps=steps, ends=ended, whole=not ended)
-
-
-def _steps_start(rest: list[str]) -> int:
-    """Where the steps begin after a lesson's name: at a comma or a word that opens them ("first", "by")."""
-    for i in range(1, len(rest)):
-        # "by" opens steps said as -ing forms ("by going to the desk"); "stop by the shop" is a name
-        if rest[i] == "," or _prefix(rest[i:], W.LESSON_STEP_MARKS) and (rest[i] != "by" or _ing(rest[i + 1:])):
-            return i
-    return len(rest)
-
-
-def _ing(words: list[str]) -> bool:
-    return bool(words) and words[0].endswith("ing")
-
-
-def _steps(words: list[str]) -> tuple[tuple[str, ...], bool, list[str]]:
-    """The steps said in one utterance, each as its own words (split at commas and at "then", "next", ...);
-    whether an ending closes them ("..., and that's it"), and the name an ending gives them."""
-    words = list(words)
-    while words and (words[0] == "," or _prefix(words, W.LESSON_STEP_MARKS)):
-        words = words[max(1, _prefix(words, W.LESSON_STEP_MARKS)):] if words[0] != "," else words[1:]
-    ended, name = False, []
-    for i in range(len(words)):
-        n = _end_at(words[i:])
-        if n and i > 0:
-            words, name, ended = words[:i], [w for w in words[i + n:] if w != ","], True
-            break
-        tail = " ".join(w for w in words[i:] if w != ",")
-        # a one-word ending only after a comma or "and": "go to the hallway end" is no ending
-        if i > 0 and tail in W.LESSON_DONE and (" " in tail or words[i - 1] in (",", "and")):
-            words, ended = words[:i], True
-            break
-    while words and words[-1] in (",", "and", "so"):
-        words = words[:-1]
-    parts: list[list[str]] = [[]]
-    i = 0
-    while i < len(words):
-        n = _prefix(words[i:], _STEP_SPLIT) if i == 0 or words[i - 1] == "," or not parts[-1] else 0
-        if words[i] == ",":
-            parts.append([])
-            i += 1
-        elif n and parts[-1]:
-            parts.append([])
-            i += n
-        else:
-            parts[-1].append(words[i])
-            i += 1
-    steps = tuple(" ".join(p) for p in parts if p and " ".join(p) not in ("and", "then"))
-    return steps, ended, name
 
 
 def _content(name: list[str], lexicon: Lexicon) -> list[Token]:

@@ -10,6 +10,7 @@ from nlu.split_names import said_around
 from nlu.colloquial_words import base_of
 from nlu.casual_words import CHAT_TO, CHAT_TO_BEFORE
 from nlu.context import Context
+from nlu.step_orders import in_order
 from sim2d.catalog import ONES
 from nlu.lexicon import SKIPPED_KINDS, Lexicon, getAllLemmas, split_words
 
@@ -152,7 +153,7 @@ def plain_step(text: str, lexicon: Lexicon, ctx: Context) -> str:
     words = lesson_words(text)
     if not words:
         return text
-    words = _without_numbering(_without_tails(words, lexicon))
+    words = in_order(_without_numbering(_without_tails(words, lexicon)), lexicon)
     lead: list[str] = []
     while (n := prefix(words, _ORDER)) and len(words) > n:
         lead, words = [*lead, *words[:n]], words[n:]

@@ -11,8 +11,9 @@ from nlu.answering import by_order, picks_by_order
 from nlu.context import Context
 from nlu.correction_forms import said_plainly
 from nlu.thing_from import thing_by_place
-from nlu.lesson_edits import lesson_edit
+from nlu.lesson_edits import as_correction, lesson_edit
 from nlu.lessons import read_lesson
+from nlu.opening_forms import mention_named
 from nlu.lexicon import Lexicon
 from nlu.going_forms import plain_going
 from nlu.commander_words import everyday_said
@@ -30,6 +31,10 @@ from nlu.taught_counts import repeated_use
 def whole_line(text: str, lexicon: Lexicon, ctx: Context, reading: Reading) -> str | None:
     """The line to parse, said plainly; None when the line is read whole here (`reading` then holds it)."""
     edit = lesson_edit(text) if ctx.teaching else None
+    corrected = as_correction(edit, lexicon) if edit is not None else None
+    if corrected is not None:  # "scratch that, on the white table": the step's part replaced, as a correction
+        text, edit, reading.said = corrected, None, corrected
+        reading.notes.append(f"said as '{corrected}'")
     if edit is not None:  # "scratch that last step": the policy edits the lesson (and undoes what it did)
         reading.utterance = edit
         return None
@@ -58,6 +63,8 @@ def whole_line(text: str, lexicon: Lexicon, ctx: Context, reading: Reading) -> s
         frame, reading.skipped = ending[0], ending[1]
     if isinstance(frame, TeachEnd) and frame.steps:  # "ez thats it": no step said before the end
         frame, reading.skipped = ending_steps_known(frame, lexicon)
+    if isinstance(frame, Teach) and not ctx.teaching:
+        mention_named(frame, lexicon, ctx)  # "You put it on the white table.": it is the lesson's thing
     if isinstance(frame, Teach) and frame.skipped:  # "... for Sam": who it is for is no part of the lesson
         said = [as_typed_in(text, w) for w in frame.skipped]
         reading.skipped += said

@@ -14,6 +14,7 @@ from typing import Callable, Protocol, Sequence
 
 from nlu import Context, Instruction, Lexicon, understand
 from nlu.grounding import resolve_instruction
+from nlu.opening_forms import said_inside
 from nlu.lexicon import Entity
 from nlu.semantics import Arg, Problem
 from planner.library import GOAL_PHRASES, GOALS, PRIMITIVES
@@ -109,5 +110,7 @@ def lesson_context(lesson: Lesson, lexicon: Lexicon) -> Context:
         entity = next((e for e in lexicon.entities if e.symbol == symbol), None)
         if entity is not None:
             ctx.discourse.mention(entity)
+    for entity in said_inside(lesson.named, lexicon) if lesson.named is not None else ():
+        ctx.discourse.mention(entity)  # "send the orange star block home", learnt whole: its steps' "it"
     ctx.salient = things
     return ctx
