@@ -27,10 +27,30 @@ ENDING_TAILS = ("well done", "good job", "good work", "nice work", "thanks", "th
                 "any questions", "questions", "alright", "right", "all right", "yes", "yeah", "cool",
                 "no more", "nothing else", "that's the lesson", "clear", "is that clear", "ok then", "you did it",
                 "did you get that", "did you get it", "can you remember that", "remember that", "remember it",
-                "got that", "you got that", "have you got it", "you've got it", "makes sense", "make sense")
+                "got that", "you got that", "have you got it", "you've got it", "makes sense", "make sense",
+                "you understand", "do you understand", "understand me", "you follow", "you get it", "get it",
+                "capisce", "comprende", "savvy", "yes", "you know")
 VOCATIVE_PARTS = VOCATIVES
+# "When I say X, I mean ...", in more of people's tenses and words (nlu/words.py's LESSON_SAY has the rest).
+MORE_SAY = ("when i am saying", "when i'm saying", "if i'm saying", "if i am saying", "whenever i'm saying",
+            "every time i say", "each time i say", "anytime i say", "any time i say", "when you hear me say",
+            "if you hear me say", "whenever you hear me say", "when i tell you", "if i tell you", "when i ask for",
+            "if i ask for", "when i ask you for", "if i ever say", "when i said", "when i will say", "when i says",
+            "if i said", "when i do say", "when i talk about", "once i say")
+# A label that names the lesson after it: "Lesson: retire the red block.", "New task - tidy the desk".
+LABELS = ("lesson", "new lesson", "task", "new task", "skill", "new skill", "trick", "new trick", "procedure",
+          "new procedure", "next lesson", "today's lesson", "lesson one", "lesson two", "exercise", "new exercise",
+          "routine", "new routine", "job", "new job", "how to", "lesson time", "next task", "next trick")
+# Said after a name never heard, pointing at the steps to come: "Patrol the bridge. Here's how."
+AFTER_NAME = ("here's how", "here's how you do it", "here's how it's done", "here's how it goes", "this is how",
+              "this is how you do it", "this is how it's done", "like this", "do it like this", "like so",
+              "let me show you", "i'll show you", "i'll show you how", "let me show you how", "watch",
+              "watch me", "watch how", "it goes like this", "it's like this", "goes like this", "you do it like this",
+              "you do this", "do this", "here goes", "this way", "i'll teach you", "let me teach you",
+              "i will show you", "i will show you how", "i will teach you", "here is how", "here is how you do it")
 # More endings that do not name the lesson.
-MORE_DONE = ("is all", "is finish", "is finished", "is ready", "is end", "finish now", "is over", "it's finish", "that's all", "it's all", "that's it", "this is it", "that's everything",
+MORE_DONE = ("is like this", "it is like this", "it's like this", "that's like this", "is like that",
+             "it's like that", "that's how it is", "is so", "it's so", "like that", "is all", "is finish", "is finished", "is ready", "is end", "finish now", "is over", "it's finish", "that's all", "it's all", "that's it", "this is it", "that's everything",
              "finish", "finished", "done", "that's it for that", "that's all there is", "that's it then",
              "that's all then", "that's it really", "end of", "and that is all", "that will do", "that'll do",
              "that's enough", "all good", "there you are", "there we are", "there we go", "there you go",

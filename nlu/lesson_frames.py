@@ -12,6 +12,7 @@ from nlu.ending_frames import named_end
 from nlu import words as W
 from nlu.lexicon import Lexicon, Token, known_english
 from nlu.step_forms import base_verb, prefix
+from nlu.step_orders import in_order
 
 
 def comma_parts(words: list[str]) -> list[list[str]]:
@@ -128,7 +129,7 @@ def aside_tail(part: list[str], lexicon: Lexicon) -> bool:
         return False
     if prefix(part, F.OPENING_ASIDES) or is_tail(part):
         return True
-    first = lexicon.tag(said)[:1]
+    first = lexicon.tag(" ".join(in_order(part, lexicon)))[:1]  # "red block you put on Beta desk" is a step
     return not first or not first[0].kind.startswith("V_")
 
 

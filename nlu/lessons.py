@@ -16,7 +16,7 @@ from nlu.lesson_frames import (
 from nlu.lesson_steps import ENDS, end_at, line_steps, place_alone, steps_start
 from nlu.lesson_names import NAME_ARTICLES, POINTING, more_than_built_in, without_article
 from nlu.named_endings import pointed_ending
-from nlu.opening_forms import canonical_opening
+from nlu.opening_forms import canonical_opening, without_tail
 from nlu.noun_names import EVALUATIONS, noun_name, remark, thing_named
 from nlu.lexicon import SKIPPED_KINDS, Lexicon, Token, getAllLemmas
 from nlu.parser import parse
@@ -45,9 +45,12 @@ def read_lesson(text: str, lexicon: Lexicon, ctx: Context) -> Utterance | None:
     """The lesson frame `text` is said in, as a Teach, a TeachEnd or an Again; None when it is none."""
     if ctx.teaching and lesson_aside(lesson_words(text)):
         return Teach(None)  # "Are you ready?": said to the learner, no step; the lesson going on answers it
-    words = _without_preamble(lesson_words(text), lexicon)
+    words = lesson_words(text)
+    if not ctx.teaching:  # "Lesson: retire ...", "Patrol the bridge. Here's how.": said as the tables' own
+        words = canonical_opening(words, lexicon)
+    words = _without_preamble(words, lexicon)
     if not ctx.teaching:  # "yo lemme show u how to ...", "I show you how you ...": said as the tables' own
-        words = canonical_opening(words)
+        words = canonical_opening(words, lexicon)
     if not ctx.teaching and _OPENING_KINDS.get(" ".join(words[:_prefix(words, _OPENINGS)]), "watch") == "watch":
         words = opening_after_lead(words, _OPENINGS)  # "Quick, here's how you ...", "Watch closely, this is how we ..."
     while words and words[-1] == ",":
@@ -83,8 +86,8 @@ def read_lesson(text: str, lexicon: Lexicon, ctx: Context) -> Utterance | None:
             n += max(0, how_frame(["how", *words[n:]]) - 1)
         elif words[n - 1] in SUBJECTS:  # "watch how I would store ...": nor how they do it
             n += modal_at(words, n)
-        return _opening(kind, words[n:], lexicon, ctx)
-    n = _prefix(words, W.LESSON_SAY)
+        return _opening(kind, without_tail(words[n:]), lexicon, ctx)  # "... the red block today"
+    n = _prefix(words, (*W.LESSON_SAY, *F.MORE_SAY))
     if n:
         return _said_means(words[n:], lexicon, ctx)
     return _means(words, lexicon, ctx)

@@ -26,6 +26,15 @@ BARE_VERBS = {"pick": ("up",)}
 # What a going is said with when its verb is left out: "then into the office", "and over to the lab".
 GOING_PREPS = ("into", "over to", "over into", "on to", "back to", "back into", "in to", "out to",
                "down to", "up to", "through", "on into", "across to", "round to", "around to", "along to")
+# What is said of a place a thing is put on: "on the workbench where it belongs".
+BELONGING = ("where it belongs", "where they belong", "where it goes", "where they go", "where it lives",
+             "where they live", "where it was", "where they were", "where it came from", "where it should be",
+             "where it sits", "where it's kept", "where it is kept", "where you found it", "where it started",
+             "where it used to be", "where it always goes", "where it's supposed to be", "where it ought to be")
+# Going on there: "go on to the mountain", "head on over to the lab".
+GOING_ON = ("on to", "onto", "on over to", "on up to", "on down to", "on ahead to", "on through to")
+# Order words the grammar reads itself at a step's start.
+_KNOWN_ORDER = frozenset({"then", "and", "first", "next", "finally", "and then", "now", "lastly", "firstly"})
 _PRONOUNS = ("it", "them", "that", "this", "one")
 _NP_KINDS = ("DET", "ADJ", "NAME", "NOUN", "FOOD", "OTHER", "ONE", "GENERIC", "NUM")
 _SPLIT = ("then", "and then", "and after that", "after that", "and next", "next")
@@ -47,7 +56,9 @@ def in_order(words: list[str], lexicon: Lexicon) -> list[str]:
     """`words` with each part read in the grammar's order (the module's doc), a part that says only what is not
     done left out beside one that says a step; as they are when none needs it."""
     parts = _parts(words, lexicon)
-    kept = [p for p in parts if not _not_done(p[1])]
+    # only after a step: "Wait, the flibber block." and "don't go there, go here" are no step with what is not done
+    first = next((k for k, p in enumerate(parts) if p[1] and not _not_done(p[1])), len(parts))
+    kept = [p for k, p in enumerate(parts) if k <= first or not _not_done(p[1])]
     if kept and len(kept) < len(parts) and any(p[1] for p in kept):
         parts = kept
         while parts and not parts[-1][1]:
@@ -57,7 +68,7 @@ def in_order(words: list[str], lexicon: Lexicon) -> list[str]:
 
 
 # Staying where the step left the robot, said after it ("go to the plate and you wait there"): nothing more to do.
-STAYING = ("wait there", "stay there", "wait", "stay", "wait a bit", "wait a moment", "wait a second", "stay put",
+STAYING = ("wait there", "stay there", "wait a bit", "wait a moment", "wait a second", "stay put",
            "hang on there", "stand there", "wait here", "stay here", "just wait", "just wait there", "just stay there",
            "hold on there", "wait for a bit", "wait a little", "stay there a bit", "wait there a bit",
            "wait there for a bit", "stand still", "hang around there", "hang out there", "wait for me there",
@@ -115,13 +126,35 @@ def _part(words: list[str], lexicon: Lexicon) -> list[str]:
         words = words[d:]  # "okay so first you ...": the discourse words carry nothing
     while (n := prefix(words, W.LESSON_STEP_WORDS)) and len(words) > n:
         lead, words = [*lead, *words[:n]], words[n:]
+    if lead and not set(lead) <= _KNOWN_ORDER:
+        lead = ["then"]  # "and after you move south": an order word the grammar has not, as the one it has
     if (n := prefix(words, ARRIVALS)) and len(words) > n:
         words = words[n:]  # "once you get there, face north"
     words = _carried(_fronted(_arrival_after(_without_staying(words), lexicon), lexicon), lexicon)
+    words = _going_on(_without_belonging(words, lexicon), lexicon)
     if (g := prefix(words, GOING_PREPS)) and _thing_alone(words[g:], lexicon):
         words = ["go", *words]  # "and then into the office": going there
     n = prefix(words, W.STEP_SUBJECTS) if _verb_at(words[prefix(words, W.STEP_SUBJECTS):], lexicon) else 0
     return [*lead, *words[:n], *_with_particle(words[n:], lexicon)]
+
+
+def _without_belonging(words: list[str], lexicon: Lexicon) -> list[str]:
+    """'put it back on the workbench where it belongs': the place, without what is said of it."""
+    for tail in BELONGING:
+        n = len(tail.split())
+        if len(words) > n + 2 and words[-n:] == tail.split() and \
+                lexicon.tag(" ".join(words[-n - 1:-n]))[-1:] and lexicon.tag(words[-n - 1])[-1].kind in ("NOUN", "NAME"):
+            return words[:-n]
+    return words
+
+
+def _going_on(words: list[str], lexicon: Lexicon) -> list[str]:
+    """'go on to the mountain', 'carry on over to the farm': going on there is going there."""
+    for j in range(len(words) - 2):
+        n = prefix(words[j + 1:], GOING_ON)
+        if n and len(words) > j + n + 1 and [t.kind for t in lexicon.tag(words[j])] == ["V_GO"]:
+            return [*words[:j + 1], "to", *_going_on(words[j + 1 + n:], lexicon)]
+    return words
 
 
 def _thing_alone(words: list[str], lexicon: Lexicon) -> bool:
@@ -168,7 +201,8 @@ def _fronted(words: list[str], lexicon: Lexicon) -> list[str]:
 
 def _carried(words: list[str], lexicon: Lexicon) -> list[str]:
     """'go to the fries bin with it': going there, what is held carried along (the robot keeps it)."""
-    tokens = lexicon.tag(" ".join(words[:3]))
+    start = max((i + 1 for i, w in enumerate(words) if w in ("and", "then")), default=0)  # "... and go to X with it"
+    tokens = lexicon.tag(" ".join(words[start:start + 3]))
     if not tokens or tokens[0].kind != "V_GO":
         return words
     for c in CARRIED:
