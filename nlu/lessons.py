@@ -213,7 +213,10 @@ def _pointed_name(steps: tuple[str, ...], lexicon: Lexicon, ctx: Context) -> Ins
     words = [F.ENDING_SPELLINGS.get(w, w) for w in steps[0].split()] if steps else []
     n = _prefix(words, POINTING)
     name = words[n:]
-    if not n or not name or not any(t.kind == "UNKNOWN" for t in lexicon.tag(" ".join(name))) or \
+    said = name
+    if not n and len(words) > 1 and words[0].endswith("ing") and lexicon.tag(words[0])[0].kind == "UNKNOWN":
+        n, said, name = 1, words, base_name(words)  # "Watch: seating the bolt.": the name, as its -ing form
+    if not n or not name or not any(t.kind == "UNKNOWN" for t in lexicon.tag(" ".join(said))) or \
             name[-1] in EVALUATIONS:  # "this is super easy": how the lesson is, not its name
         return None
     ins = phrase_reading(name, lexicon, ctx, "TEACH")

@@ -131,9 +131,9 @@ def _part(words: list[str], lexicon: Lexicon) -> list[str]:
     if (n := prefix(words, ARRIVALS)) and len(words) > n:
         words = words[n:]  # "once you get there, face north"
     words = _carried(_fronted(_arrival_after(_without_staying(words), lexicon), lexicon), lexicon)
-    words = _going_on(_without_belonging(words, lexicon), lexicon)
     if (g := prefix(words, GOING_PREPS)) and _thing_alone(words[g:], lexicon):
         words = ["go", *words]  # "and then into the office": going there
+    words = _going_on(_without_belonging(words, lexicon), lexicon)
     n = prefix(words, W.STEP_SUBJECTS) if _verb_at(words[prefix(words, W.STEP_SUBJECTS):], lexicon) else 0
     return [*lead, *words[:n], *_with_particle(words[n:], lexicon)]
 
