@@ -46,7 +46,18 @@ def base_verb(word: str) -> str:
     if not word.endswith("ing") or len(word) < 5:
         return word
     lemmas = getAllLemmas(word).get("VERB", ())
-    return lemmas[0] if lemmas else base_of(word) or word  # "yeeting", which English has not
+    return lemmas[0] if lemmas else base_of(word) or _spelt_base(word)  # "yeeting", which English has not
+
+
+def _spelt_base(word: str) -> str:
+    """The verb of an -ing form by its spelling alone ("prepping" -> "prep", "vibing" -> "vibe", "zooming" ->
+    "zoom"): a doubled consonant is one, and a consonant, vowel, consonant before "ing" had an "e"."""
+    stem = word[:-3]
+    if len(stem) >= 3 and stem[-1] == stem[-2] and stem[-1] not in "aeiouls":
+        return stem[:-1]
+    if len(stem) >= 2 and stem[-1] in "bcdgkmprtvz" and stem[-2] in "aiou" and stem[-3:-2] not in ("", "a", "e", "i", "o", "u"):
+        return stem + "e" if len(stem) <= 3 else stem
+    return stem
 
 
 def base_name(words: list[str]) -> list[str]:

@@ -175,3 +175,78 @@ def test_it_in_the_first_step_is_the_thing_the_lesson_names():
                "That's it, that's all there is to it!")
     assert s.holds(("on", "orange_star_block", "white_table")) and s.holds(("at", "robot", "blue_table"))
     assert any("placeObject" in v.render() for v in s.scripts.values())
+
+
+# Openings named by a label, by a pointer after the name, walked through, asked first, or with a time after.
+@pytest.mark.parametrize("world,opening,steps,use,fact", [
+    ("office", "Lesson: retire the red block.", ("Pick up the red block.", "Put it on the Beta desk."),
+     "Retire the blue block.", ("on", "blue_block", "beta_desk")),
+    ("kitchen", "New task - plate the soda", ("grab the soda", "put it on the plate"), "plate the fries",
+     ("on", "fries", "plate")),
+    ("map", "Patrol the bridge. Here's how.", ("Go to the bridge.", "Move west one square."), "Patrol the city.",
+     ("cell", "robot", "2", "2")),  # the city's square, then one west
+    ("office", "Let me walk you through how to retire the red block.", ("Pick up the red block.",
+                                                                        "Put it on the Beta desk."),
+     "Retire the blue block.", ("on", "blue_block", "beta_desk")),
+    ("office", "Mind if I show you how to retire the red block?", ("Pick up the red block.", "Put it on the Beta desk."),
+     "Retire the blue block.", ("on", "blue_block", "beta_desk")),
+    ("office", "We're gonna learn how to retire the red block today.", ("Pick up the red block.",
+                                                                        "Put it on the Beta desk."),
+     "Retire the blue block.", ("on", "blue_block", "beta_desk")),
+    ("tools", "I'll walk you through prepping the hammer.", ("Pick up the hammer.", "Go to the workbench."),
+     "prep the mallet", ("holding", "robot", "mallet")),
+])
+def test_more_openings(world, opening, steps, use, fact):
+    s = lesson(world, opening, *steps, "That's it.")
+    if world == "office":
+        s.say("Put the red block on the Alpha desk.")
+        s.run_until_idle(300)
+    assert s.say(use) == ["OK."]
+    s.run_until_idle(300)
+    assert s.holds(fact), sorted(f for f in s.facts() if "robot" in f)
+
+
+def test_show_me_how_is_asked_of_the_robot_and_opens_no_lesson():
+    s = Session("office")
+    assert s.say("show me how to retire the red block") != ["OK."]
+    assert "retire" not in s.scripts
+
+
+@pytest.mark.parametrize("world,line,use,fact", [
+    ("blocks", "When I am saying park the orange star block, I mean you take it and you put it on the white table.",
+     "Please park the purple long block.", ("on", "purple_long_block", "white_table")),
+    ("map", "When I say detour to the mountain, I mean go to the forest first and then go on to the mountain.",
+     "Detour to the farm.", ("at", "robot", "farm")),
+    ("blocks", "Inspect the green triangle block means: pick up the green triangle block and go to the blue table "
+               "with it, where the light is better.", "Inspect the yellow arch block.", ("at", "robot", "blue_table")),
+])
+def test_a_lesson_said_in_one_line_with_steps_in_people_shapes(world, line, use, fact):
+    s = Session(world)
+    assert s.say(line)[0] == "OK."
+    if world == "blocks":
+        s.say("Put the purple long block on the blue table." if "park" in line else
+              "Put the yellow arch block on the white table.")
+        s.run_until_idle(300)
+    assert s.say(use) == ["OK."]
+    s.run_until_idle(300)
+    assert s.holds(fact)
+
+
+@pytest.mark.parametrize("world,steps,last", [
+    ("map", ("I show you how to back away from the city.", "You go to the city, and after you move south two square."),
+     "move(down, 2)"),
+    ("tools", ("I'll show you how to test the hammer.", "Pick up the hammer.",
+               "Then put it back on the workbench where it belongs."), "placeObject(?x, ?x_place)"),
+    ("map", ("Here's how you take the scenic route to the city.", "First go to the lake.", "And then on to the city."),
+     "goTo(?x)"),
+])
+def test_steps_after_an_order_word_the_grammar_has_not_or_with_what_is_said_of_their_place(world, steps, last):
+    s = lesson(world, *steps, "Is like this.")
+    assert any(v.render().splitlines()[-1].strip() == last for v in s.scripts.values()), \
+        [v.render() for v in s.scripts.values()]
+
+
+def test_watch_and_a_name_said_as_its_ing_form():
+    s = lesson("tools", "Watch: seating the bolt.", "Tighten the bolt with the wrench.", "Then hit it with the mallet.",
+               "End.")
+    assert "seat" in s.scripts
