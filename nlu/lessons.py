@@ -22,6 +22,7 @@ from nlu.lexicon import SKIPPED_KINDS, Lexicon, Token, getAllLemmas
 from nlu.parser import parse
 from nlu.people_words import without_people
 from nlu.semantics import Again, Cannot, Social, Instruct, Instruction, Teach, TeachEnd, Utterance
+from nlu.step_orders import in_order
 from nlu.step_forms import base_name, echoes_the_tool_verb, lesson_words
 from nlu.taught import action_name
 from nlu.split_names import movable, split_name
@@ -188,7 +189,7 @@ def _opening(kind: str, rest: list[str], lexicon: Lexicon, ctx: Context) -> Utte
     cut = steps_start(rest)
     name, people = without_people(base_name(without_pointer(rest[:cut])), lexicon)  # "for Sam", "Maria's desk"
     # "..., if you would", "..., sweetheart, it's ever so easy": a part after the name that is no step
-    steps_words = [w for p in comma_parts(rest[cut:]) if not aside_tail(p, lexicon) for w in (*p, ",")]
+    steps_words = [w for p in comma_parts(in_order(rest[cut:], lexicon)) if not aside_tail(p, lexicon) for w in (*p, ",")]
     steps, ended, _ = line_steps(steps_words)
     pointed = steps_to_come(steps)  # "To tidy up, do this:": the steps come next
     steps = () if pointed else steps
@@ -246,7 +247,7 @@ def _means(words: list[str], lexicon: Lexicon, ctx: Context) -> Utterance | None
 
 def _whole(name: list[str], after: list[str], lexicon: Lexicon, ctx: Context) -> Utterance | None:
     """A lesson in one utterance: its name, then its steps."""
-    steps, ended, _ = line_steps(after)
+    steps, ended, _ = line_steps(in_order(after, lexicon))  # "the soda, grab it": one step, its thing first
     if not name or not steps:
         return None
     ins = phrase_reading([w for w in name if w != ","], lexicon, ctx, "TEACH")

@@ -36,6 +36,8 @@ GOING_ON = ("on to", "onto", "on over to", "on up to", "on down to", "on ahead t
 # Order words the grammar reads itself at a step's start.
 _KNOWN_ORDER = frozenset({"then", "and", "first", "next", "finally", "and then", "now", "lastly", "firstly"})
 _PRONOUNS = ("it", "them", "that", "this", "one")
+# Said between who does a step and its verb: "the fries you also put on the plate".
+_ADVERBS = ("also", "just", "then", "now", "always", "carefully", "gently", "simply", "quickly", "too", "next")
 _NP_KINDS = ("DET", "ADJ", "NAME", "NOUN", "FOOD", "OTHER", "ONE", "GENERIC", "NUM")
 _SPLIT = ("then", "and then", "and after that", "after that", "and next", "next")
 
@@ -100,9 +102,13 @@ def _parts(words: list[str], lexicon: Lexicon) -> list[tuple[list[str], list[str
     while i <= len(words):
         n = prefix(words[i:], _SPLIT) if i < len(words) and (not part or words[i - 1] == ",") else 0
         bare = part[prefix(part, W.LESSON_STEP_WORDS):]  # "then the blue block, you put it ..."
-        if i < len(words) and words[i] == "," and _thing_alone(bare, lexicon) and _fronted(
-                [*bare, *words[i + 1:]], lexicon) != [*bare, *words[i + 1:]]:
-            i += 1  # "the blue block, you put it on the desk": the thing said first, before a comma
+        later = words[i + 1:]
+        if i < len(words) and words[i] == "," and _thing_alone(bare, lexicon) and \
+                _fronted([*bare, *later], lexicon, bare=not prefix(later, W.STEP_SUBJECTS)) != [*bare, *later]:
+            if prefix(later, W.STEP_SUBJECTS):
+                i += 1  # "the blue block, you put it on the desk": the thing said first, before a comma
+            else:
+                words = [*words[:i], "you", *later]  # "the soda, grab it": as if who does it were said
             continue
         if i == len(words) or words[i] == "," or (n and part):
             out.append((joint, _part(part, lexicon)))
@@ -177,12 +183,14 @@ def _arrival_after(words: list[str], lexicon: Lexicon) -> list[str]:
     return words
 
 
-def _fronted(words: list[str], lexicon: Lexicon) -> list[str]:
-    """'red block you put on Beta desk', 'the bolt, you tighten it with the wrench': the thing first, then who
-    does it and the verb; said as the verb, the thing (for the pronoun that stands for it), and the rest."""
+def _fronted(words: list[str], lexicon: Lexicon, bare: bool = False) -> list[str]:
+    """'red block you put on Beta desk', 'the mallet, you hit the bolt with it', 'the soda, grab it': the thing
+    first, then who does it (when `bare`, after a comma, no one need be said) and the verb; said as the verb and
+    the rest, the thing where the pronoun that stands for it is, or after the verb when none does."""
     for k in range(1, min(len(words), 7)):
         n = prefix(words[k:], W.STEP_SUBJECTS)
-        if not n or not _verb_at(words[k + n:], lexicon):
+        n += prefix(words[k + n:], _ADVERBS) if n else 0  # "the fries you also put on the plate"
+        if not (n or bare and k == len([w for w in words[:k]])) or not _verb_at(words[k + n:], lexicon):
             continue
         thing = [w for w in words[:k] if w != ","]
         if not _thing_alone(thing, lexicon):
@@ -191,11 +199,12 @@ def _fronted(words: list[str], lexicon: Lexicon) -> list[str]:
         verb = lexicon.tag(" ".join(rest[:4]))[0].text.split()
         v = len(verb) if rest[:len(verb)] == verb else 1
         after = rest[v:]
-        particle = after[:1] if after[:1] and after[0] in W.PARTICLES and after[1:2] and after[1] in _PRONOUNS else []
-        after = after[len(particle):]
-        if after[:1] and after[0] in _PRONOUNS:
-            after = after[1:]  # "you put it on ...": "it" is the thing said first
-        return [*rest[:v], *particle, *thing, *after]
+        at = next((i for i, w in enumerate(after) if w in _PRONOUNS[:2]), None)
+        if at is not None:  # "you hit the bolt with it", "grab it": "it" is the thing said first
+            return [*rest[:v], *after[:at], *thing, *after[at + 1:]]
+        if bare:
+            return words
+        return [*rest[:v], *thing, *after]
     return words
 
 

@@ -250,3 +250,20 @@ def test_watch_and_a_name_said_as_its_ing_form():
     s = lesson("tools", "Watch: seating the bolt.", "Tighten the bolt with the wrench.", "Then hit it with the mallet.",
                "End.")
     assert "seat" in s.scripts
+
+
+@pytest.mark.parametrize("world,lines,steps", [
+    ("kitchen", ("I will teach you how to prep lunch", "the soda, grab it", "so, uh, then you put it on the plate",
+                 "the fries you also put on the plate"),
+     ["graspObject(soda)", "placeObject(soda, plate)", "graspObject(fries)", "placeObject(fries, plate)"]),
+    ("tools", ("I will teach you how to service the bolt", "with the wrench you tighten it",
+               "the mallet, you hit the bolt with it", "next the pliers, you loosen the bolt with them"),
+     ["tightenWith(?x, wrench)", "hitWith(?x, mallet)", "loosenWith(?x, pliers)"]),
+    ("kitchen", ("To prep lunch, the soda, grab it, then put it on the plate.",),
+     ["graspObject(soda)", "placeObject(soda, plate)"]),
+])
+def test_the_thing_said_first_stands_where_its_pronoun_is(world, lines, steps):
+    s = lesson(world, *lines, *(() if len(lines) == 1 else ("thats all folks",)))
+    name = "service" if world == "tools" else "prepLunch"
+    done = [line.strip() for line in s.scripts[name].render().splitlines()[1:]]
+    assert [x for x in done if not x.startswith("goTo")] == steps
