@@ -59,9 +59,10 @@ def in_order(words: list[str], lexicon: Lexicon) -> list[str]:
     done left out beside one that says a step; as they are when none needs it."""
     parts = _parts(words, lexicon)
     # only after a step: "Wait, the flibber block." and "don't go there, go here" are no step with what is not done
-    first = next((k for k, p in enumerate(parts) if p[1] and not _not_done(p[1])), len(parts))
+    first = next((k for k, p in enumerate(parts) if p[1] and not _not_done(p[1])
+                  and any(t.kind.startswith("V_") for t in lexicon.tag(" ".join(p[1])))), len(parts))
     kept = [p for k, p in enumerate(parts) if k <= first or not _not_done(p[1])]
-    if kept and len(kept) < len(parts) and any(p[1] for p in kept):
+    if first < len(parts) and len(kept) < len(parts):
         parts = kept
         while parts and not parts[-1][1]:
             parts = parts[:-1]
