@@ -12,6 +12,7 @@ from nlu.ending_frames import named_end
 from nlu import words as W
 from nlu.lexicon import Lexicon, Token, known_english
 from nlu.step_forms import base_verb, prefix
+from nlu.step_orders import in_order
 
 
 def comma_parts(words: list[str]) -> list[list[str]]:
@@ -52,6 +53,16 @@ def is_done(part: list[str]) -> bool:
     if raw in done or [w for w in part if w not in F.ENDING_LEADS][:2] == ["end", "of"]:
         return True
     return raw not in F.ENDING_TAILS and raw not in W.STEP_TAILS and " ".join(plain_part(part)) in done
+
+
+def evaluation_alone(words: list[str]) -> bool:
+    """A whole line that only says how easy the lesson was ("ez", "easy peasy, thanks", "piece of cake lol"):
+    said after its steps, it ends it."""
+    parts = comma_parts(words)
+    said = [" ".join(F.ENDING_SPELLINGS.get(w, w) for w in p) if " ".join(F.ENDING_SPELLINGS.get(w, w) for w in p)
+            in F.EVALUATION_ENDS else " ".join(plain_part(p)) for p in parts]  # "piece of cake" keeps its "of"
+    return any(s in F.EVALUATION_ENDS for s in said) and all(s in F.EVALUATION_ENDS or is_tail(p)
+                                                             for s, p in zip(said, parts))
 
 
 def names_loosely(part: list[str], lesson_words: tuple[str, ...]) -> bool:
@@ -118,7 +129,7 @@ def aside_tail(part: list[str], lexicon: Lexicon) -> bool:
         return False
     if prefix(part, F.OPENING_ASIDES) or is_tail(part):
         return True
-    first = lexicon.tag(said)[:1]
+    first = lexicon.tag(" ".join(in_order(part, lexicon)))[:1]  # "red block you put on Beta desk" is a step
     return not first or not first[0].kind.startswith("V_")
 
 
