@@ -8,7 +8,9 @@ from __future__ import annotations
 
 import re
 
-_NUMBERS = r"(?:\d+|one|two|three|four|five|six|seven|eight|nine|ten|a|an|half a)"
+# a number as said before a unit, a fraction and all ("2.5", "seven and a half", "six point five", "half a")
+_NUMBERS = r"(?:(?:\d+(?:[.,]\d+)?|one|two|three|four|five|six|seven|eight|nine|ten|a|an)(?:\s+(?:and\s+a\s+(?:half|" \
+           r"quarter)|point\s+[a-z0-9]+))?|half a)"
 _UNITS = r"(?:metres|meters|metre|meter|m|feet|foot|ft|yards|yard|inches|inch|centimetres|centimeters|cm|degrees)"
 _COMPASS = r"(?:north|south|east|west|northeast|northwest|southeast|southwest|north east|north west|south east|" \
            r"south west)"
@@ -34,6 +36,8 @@ _SWAPS: tuple[tuple[re.Pattern[str], str], ...] = (
     (re.compile(rf"\blook\s+(?:to\s+(?:the\s+)?)?(?P<c>{_COMPASS})\b"), r"face \g<c>"),
     (re.compile(rf"(?:^|(?<=[.;,!?]\s)|(?<=\bthen\s)|(?<=\band\s))(?P<d>forward|forwards|backward|backwards|"
                 rf"straight ahead|ahead)\s+(?={_NUMBERS}\s+{_UNITS}\b)"), r"go \g<d> "),
+    # "go ahead six metres" goes forward ("go ahead" alone goes on with what was stopped)
+    (re.compile(rf"\bgo\s+(?:straight\s+)?ahead\s+(?={_NUMBERS}\s+{_UNITS}\b)"), "go forward "),
     (re.compile(r"\b(?P<v>go|head|walk|drive|move|step|get)\s+in\s+(?=the\s)"), r"\g<v> into "),
     (re.compile(r"\benter\s+(?:in|into|inside)\s+(?=the\s|[a-z])"), "enter "),
     (re.compile(rf"\b(?P<v>face|turn|point)\s+(?:to|towards|toward)\s+(?:the\s+)?(?P<c>{_COMPASS})\b"), r"face \g<c>"),

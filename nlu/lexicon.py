@@ -12,6 +12,7 @@ from nlu.request_leads import expanded
 from nlu.arm_words import ARM_KIND, ARM_MOVES
 from nlu.aside_words import ASIDE, ASIDE_PHRASES
 from nlu.colloquial_words import COLLOQUIAL_FORMS
+from nlu.decimals import FRACTION_WORDS, is_number, with_decimal_points
 from nlu.numbers import NUMBER_WORDS, as_digits
 from nlu.taught import TaughtVerb
 
@@ -42,7 +43,7 @@ class Token:
 
 # Words of any script, so an unknown word is named as typed ("désk"); commas kept because they mark where a
 # spoken repair starts.
-_WORD = re.compile(r"\d+|[^\W\d_]+(?:'[^\W_]+)?|,")  # digits stand apart: "50cm" is 50 cm, "7up" 7 up
+_WORD = re.compile(r"\d+(?:\.\d+)?|[^\W\d_]+(?:'[^\W_]+)?|,")  # digits stand apart: "50cm" is 50 cm, "7up" 7 up; "2.5" is one number
 
 # The kinds of token a name of the world's several words can be: taken whole before the robot's own words.
 _WHOLE_KINDS = ("NAME", "NOUN", "FOOD")
@@ -61,7 +62,7 @@ def split_words(text: str) -> list[str]:
 
 def typed_words(text: str) -> list[str]:
     """The words as typed, capitals and all, so an unknown one is named exactly ("Schreibtisch")."""
-    return expanded(_WORD.findall(text.replace("\u2019", "'").replace("\u2018", "'")))
+    return expanded(_WORD.findall(with_decimal_points(text.replace("\u2019", "'").replace("\u2018", "'"))))
 
 
 def getAllLemmas(word: str) -> dict[str, tuple[str, ...]]:
@@ -223,7 +224,7 @@ class Lexicon:
     def spelling(self, word: str) -> str | None:
         """The one word of the lexicon a misspelt word is closest to, within a few edits; None when none or
         several are as close (a guess between two words is no guess)."""
-        if word in self.words or word in W.TALK_WORDS or word in NUMBER_WORDS:
+        if word in self.words or word in W.TALK_WORDS or word in NUMBER_WORDS or word in FRACTION_WORDS:
             return None
         drawn = re.sub(r"(.)\1\1+", r"\1\1", word)  # a word drawn out ("wheee", "pleeease"): said longer
         if drawn != word:
@@ -264,7 +265,7 @@ class Lexicon:
         typed = typed_words(text)
         lower = [w.lower() for w in typed]
         # Misspellings first, so a misspelt number word is read as a number.
-        spelt = self._digits_as_names([w if w == "," or w.isdigit() else (self.spelling(w) or w) for w in lower])
+        spelt = self._digits_as_names([w if w == "," or is_number(w) else (self.spelling(w) or w) for w in lower])
         words = _ordinal_meals(spelt)
         whole = self._whole_names(words)
         ws, origin = as_digits(words, frozenset(k for start, n in whole.items() for k in range(start, start + n)))
@@ -273,7 +274,7 @@ class Lexicon:
         said: dict[int, str] = {}  # as typed, where it was read as another word: a misspelling
         unknown_as_typed: dict[int, str] = {}  # an unknown word, capitals and all ("Schreibtisch")
         for j, k in enumerate(origin):  # the meal ordinals keep the count of words, so k indexes `typed` too
-            if spelt[k] != lower[k] and not spelt[k].isdigit():
+            if spelt[k] != lower[k] and not is_number(spelt[k]):
                 said[j] = lower[k]
             unknown_as_typed[j] = typed[k]
         out: list[Token] = []
@@ -294,7 +295,7 @@ class Lexicon:
                     i += n
                     break
             else:
-                kind = "NUM" if ws[i].isdigit() else "UNKNOWN"
+                kind = "NUM" if is_number(ws[i]) else "UNKNOWN"
                 out.append(Token(kind, ws[i], said.get(i, "") or (unknown_as_typed.get(i, "") if kind == "UNKNOWN" else "")))
                 i += 1
         return out

@@ -42,7 +42,7 @@ _UNIT_SWAP = (
                rf"(?:\s+(?:not|instead of|rather than|not in)\s+(?:{_UNIT}))?(?:\s+(?:not\s+(?:{_UNIT})))?$"),
     re.compile(rf"^not (?:in )?(?:{_UNIT}),? (?:but |i meant |i mean )?(?:in )?(?P<u>{_UNIT})$"),
     # "twelve metres, not feet", "12 metres not 12 feet": the amount said again in the other unit
-    re.compile(rf"^(?P<n>\d+) (?P<u>{_UNIT}),? (?:not|instead of|rather than) (?:\d+ )?(?:{_UNIT})$"),
+    re.compile(rf"^(?P<n>\d+(?:\.\d+)?) (?P<u>{_UNIT}),? (?:not|instead of|rather than) (?:\d+(?:\.\d+)? )?(?:{_UNIT})$"),
 )
 
 

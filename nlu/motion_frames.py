@@ -6,6 +6,7 @@ from typing import Any
 from lark import Token as LarkToken
 
 from nlu import words as W
+from nlu.decimals import is_number, number_value
 from nlu.semantics import Arg, Instruction, Ref
 
 # A drive without its distance goes a metre; the empty words say it was not said, so a refinement can add it.
@@ -103,6 +104,6 @@ class MotionFrames:
         n = self.amount(c)
         return Arg("distance", Ref(str(n)), symbol=str(n))
 
-    def amount(self, c: list[LarkToken]) -> int:
+    def amount(self, c: list[LarkToken]) -> int | float:
         word = str(c[0])
-        return int(word) if word.isdigit() else W.NUMBERS[word]
+        return number_value(word) if is_number(word) else W.NUMBERS[word]

@@ -5,6 +5,7 @@ from functools import lru_cache
 
 from text_to_num import text2num
 
+from nlu.decimals import fold, is_number
 from sim2d.catalog import NUMBER_WORDS, SCALES
 
 # "a hundred" is one hundred; text2num wants the "one".
@@ -45,11 +46,11 @@ def as_digits(words: list[str], keep: frozenset[int] = frozenset()) -> tuple[lis
             i += 1
             continue
         n = next((j for j in range(len(span), 0, -1) if _value(tuple(span[:j])) is not None), 0)
-        if n == 0 or (n == 1 and words[i] == "one") or words[i].isdigit():
+        if n == 0 or (n == 1 and words[i] == "one") or is_number(words[i]):
             out.append(words[i])
             i += 1
             continue
         value = _value(tuple(span[:n]))
         out.append(str(value))
         i += n
-    return out, origin
+    return fold(out, origin)  # "seven point five", "seven and a half": one number, 7.5
