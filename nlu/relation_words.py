@@ -28,9 +28,16 @@ _IN_ROOM = re.compile(r"^(?:(?:over|down|up|back|out)\s+)?(?:in|inside|in\s+the\
                       r"(?P<r>(?!there\b|here\b|it\b)[a-z]+)\b")
 _ALSO = re.compile(r"^,?\s*(?:and\s+)?(?:on|to)\s+(?:your|the|my|ur)\s+(?:left|right)(?:[\s-]hand)?(?:\s+side)?\b")
 _BEHIND = re.compile(r"^(?:behind (?:you|me|us)|behind|at your back|to your back|at the back)\b")
-_ANCHOR = re.compile(r"^(?:by|near|next to|beside|besides|close to|closest to|nearest to|nearest|closest|past|after|"
-                     r"beyond|opposite|across from|near to)\s+(?:the\s+)?(?P<a>[a-z][a-z ]*?)"
-                     r"(?=\s*(?:,|\.|;|!|\?|$|\s+then\b|\s+and\b|\s+please\b|\s+instead\b|\s+now\b))")
+_ANCHOR = re.compile(r"^(?:(?:just|right|immediately|straight)\s+)?(?P<p>by|near|next to|beside|besides|close to|"
+                     r"closest to|nearest to|nearest|closest|past|after|beyond|opposite|across from|near to|before|"
+                     r"short of|this side of|the other side of|on the far side of|on the near side of|"
+                     r"on this side of|on the other side of)\s+(?:the\s+)?(?P<a>[a-z][a-z ]*?)"
+                     r"(?=\s*(?:,|\.|;|!|\?|$|\s+then\b|\s+and\b|\s+please\b|\s+instead\b|\s+now\b|\s+on\b|"
+                     r"\s+to\s+(?:your|the|my|ur)\b|\s+in\b|\s+go\b|\s+(?:head|drive|move|walk)\b))")
+# How a place lies from the one it is said by, along the way the robot faces: past it, short of it, or by it.
+ANCHOR_WAYS = {"past": "past", "after": "past", "beyond": "past", "the other side of": "past",
+               "on the far side of": "past", "on the other side of": "past", "before": "before", "short of": "before",
+               "this side of": "before", "on this side of": "before", "on the near side of": "before"}
 
 
 FLIP = "the other side"  # a side said only as across from the one said before
@@ -53,6 +60,8 @@ class Relation:
     anchor: str | None = None
     other: bool = False
     room: str | None = None  # "the table in the kitchen": the room it stands in, by the words said
+    # "by" the anchor, or along the robot's heading "past" it or "before" it ("the first door past the cone")
+    way: str = "by"
 
     @property
     def relational(self) -> bool:
@@ -61,7 +70,8 @@ class Relation:
     def instead(self, newer: Relation) -> Relation:
         """This relation corrected by `newer` ("No, on your right.", "the second one", "the other door"): what
         newer says replaces, the rest stays; a new side counts from the first again."""
-        said = replace(self, kind=newer.kind or self.kind, other=newer.other, anchor=newer.anchor or self.anchor)
+        said = replace(self, kind=newer.kind or self.kind, other=newer.other, anchor=newer.anchor or self.anchor,
+                       way=newer.way if newer.anchor else self.way)
         if newer.side == FLIP:  # "no, the other side": the side across from the one said
             newer = replace(newer, side=_ACROSS.get(self.side or "", self.side))
         if newer.side is not None:
@@ -102,7 +112,23 @@ def _kind_at(word: str, kinds: frozenset[str]) -> str | None:
 
 
 def _after(words: list[str], at: int) -> tuple[Relation, int]:
-    """What follows the noun at `at`: a side, ahead or behind, or a place it is by; and where it ends."""
+    """What follows the noun at `at`, one modifier after another ("on your left past the kitchen", "past the cone
+    on the right"): a side, ahead or behind, a place it is by, past or before, a room; and where it ends."""
+    said, end = _one_after(words, at)
+    while end > at:
+        more, further = _one_after(words, end)
+        if further == end or any((getattr(said, f) is not None) and (getattr(more, f) is not None)
+                                 for f in ("side", "anchor", "room", "order")):
+            break
+        said = replace(said, side=said.side or more.side, order=said.order or more.order,
+                       anchor=said.anchor or more.anchor, way=more.way if more.anchor else said.way,
+                       room=said.room or more.room)
+        at, end = end, further
+    return said, end
+
+
+def _one_after(words: list[str], at: int) -> tuple[Relation, int]:
+    """One modifier after the noun at `at`: a side, ahead or behind, or a place it is by; and where it ends."""
     rest = " ".join(words[at:])
     for pattern, side in ((_SIDE_PP, None), (_BARE_SIDE, None), (_AHEAD, "ahead"), (_BEHIND, "behind")):
         m = pattern.match(rest)
@@ -115,7 +141,7 @@ def _after(words: list[str], at: int) -> tuple[Relation, int]:
         following = m[0].split()[0] in ("past", "after", "beyond")
         return Relation(order=1 if following else None), at + len(m[0].split())
     if m:
-        return Relation(anchor=m["a"].strip()), at + len(m[0].split())
+        return Relation(anchor=m["a"].strip(), way=ANCHOR_WAYS.get(m["p"], "by")), at + len(m[0].split())
     m = _IN_ROOM.match(rest)
     if m:
         return Relation(room=m["r"]), at + len(m[0].split())
@@ -165,7 +191,7 @@ def find(words: list[str], kinds: frozenset[str], fragment: bool = False) -> Sai
             named = (kind, start)
         post, end = _after(words, at + 1)
         said = Relation(None if kind == "one" else kind, post.side or pre.side, pre.order or post.order, pre.nearest,
-                        pre.furthest, post.anchor, pre.other, post.room)
+                        pre.furthest, post.anchor, pre.other, post.room, post.way)
         if said.relational and (kind != "one" or start < at or post.relational):
             return Said(said, start, end)
     return _turning(words, kinds)

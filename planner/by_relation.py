@@ -98,7 +98,12 @@ def ordered(relation: Relation, pose: tuple[float, float, float], places: list[_
         kept.sort(key=lambda s: s[3], reverse=relation.furthest)
     else:
         kept.sort(key=lambda s: -s[1] if side == "behind" else s[1])
-    if anchor is not None and not relation.order:
+    if anchor is not None and relation.way != "by":  # "past the cone", "before the exit sign": along the heading
+        mark = (anchor[0] - x0) * math.cos(a) + (anchor[1] - y0) * math.sin(a)
+        past = relation.way == "past"
+        kept = [s for s in kept if s[1] > -_ABEAM and (s[1] > mark if past else s[1] < mark)]
+        kept.sort(key=lambda s: s[1] if past or relation.order else -s[1])  # "just before it": the nearest it
+    elif anchor is not None and not relation.order:
         spot = {p.symbol: (p.x, p.y) for p in places}
         kept.sort(key=lambda s: math.hypot(spot[s[0]][0] - anchor[0], spot[s[0]][1] - anchor[1]))
     return [s[0] for s in kept]
@@ -136,7 +141,7 @@ def _described(relation: Relation, anchor: str | None) -> str:
     first = "the next one" if relation.order == 1 and relation.side is None else ""
     parts = ["the nearest" if relation.nearest else "the furthest" if relation.furthest else
              nth.get(relation.order or 0, "") if relation.order not in (None, 1) else first,
-             where.get(relation.side or "", ""), f"by the {anchor}" if anchor else "",
+             where.get(relation.side or "", ""), f"{relation.way} the {anchor}" if anchor else "",
              f"in the {relation.room}" if relation.room else ""]
     return " ".join(p for p in parts if p) or "the other one"
 

@@ -231,7 +231,7 @@ def check(item: Item) -> dict[str, Any]:
     for words in item.never_says:
         if any(words in x for x in said_last):
             problems.append(f"said {words!r} to {item.say[-1]!r}")
-    if not s.idle():
+    if not s.idle() and s.waiting_on() is None:  # halted on a question it asked is waiting, as for piped input
         problems.append(f"still busy after {study.LIMIT:g}s")
     return _row(item, decision, problems, missed, replies, started)
 
