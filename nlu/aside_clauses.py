@@ -54,6 +54,8 @@ def cut_asides(text: str, lexicon: Lexicon, ctx: Context) -> Cut | None:
             continue
         if not found.group().rstrip().endswith("?"):  # "Sorry, where are you?": a question asks, it is no aside
             spans += _clause_asides(text, found.start(), found.end(), words[0].start, lexicon)
+        else:  # "I left my glasses somewhere, could you ...?": a request asked, what was told before it aside
+            spans += story_aside(text, found.start(), found.end(), lexicon)
     if not spans:
         return None
     asides = tuple(text[own:end].strip(" ,.!?;\u2014\u2013-") for _, end, own in spans)
@@ -93,9 +95,12 @@ def _sentence_aside(sentence: str, words: list[Word], lexicon: Lexicon, ctx: Con
 def _clause_asides(text: str, start: int, end: int, first: int, lexicon: Lexicon) -> list[tuple[int, int, int]]:
     """The asides inside one sentence: a part after a comma that is one, or a clause a subordinator opens."""
     cuts = [start, *(m.start() + start for m in _COMMA.finditer(text[start:end])), end]
-    found: list[tuple[int, int, int]] = []
+    found = story_aside(text, start, end, lexicon)
+    found_story = bool(found)
     for k, (a, b) in enumerate(zip(cuts, cuts[1:])):
         words = _words(text, a, b)
+        if k == 0 and found_story:
+            continue
         if k > 0 and _part_aside(words, lexicon):
             found.append((a, b, words[0].start if words else a))
             continue
@@ -110,6 +115,31 @@ def _clause_asides(text: str, start: int, end: int, first: int, lexicon: Lexicon
                 found.append((words[i - 1].end if i else a, stop, words[i].start))
                 break
     return found
+
+
+def story_aside(text: str, start: int, end: int, lexicon: Lexicon) -> list[tuple[int, int, int]]:
+    """The sentence's first part when it tells how things stand before a request, a question or not ("I left my
+    glasses somewhere, could you pop into the office?"): [(start, end, where its words start)], or []."""
+    cuts = [start, *(m.start() + start for m in _COMMA.finditer(text[start:end])), end]
+    if len(cuts) < 3:
+        return []
+    words = _words(text, cuts[0], cuts[1])
+    if _story_before_request(words, _words(text, cuts[1], cuts[2]), lexicon):
+        return [(cuts[0], cuts[1], words[0].start)]
+    return []
+
+
+def _story_before_request(words: list[Word], then: list[Word], lexicon: Lexicon) -> bool:
+    """A part that tells how things stand, said before a request ("I left my glasses somewhere, could you ...",
+    "my phone's in there somewhere, please ..."): it names nothing of the world and asks nothing itself."""
+    said = [w.text for w in then[:2]]
+    asks = said[:1] in (["please"], ["pls"], ["plz"]) or said in _ASKING
+    return bool(words) and asks and words[0].text in _STORY_SUBJECTS and len(words) > 1 and \
+        _adds_no_step(words, lexicon, names_allowed=False)
+
+
+_STORY_SUBJECTS = frozenset({*A.TELLING_SUBJECTS, "i", "i'm", "im", "i've", "ive", "i'd", "it's", "its"})
+_ASKING = [[v, y] for v in ("could", "can", "would", "will", "cud", "can't", "couldn't") for y in ("you", "u", "ya")]
 
 
 def _part_aside(words: list[Word], lexicon: Lexicon) -> bool:

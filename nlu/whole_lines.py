@@ -15,6 +15,7 @@ from nlu.lesson_edits import lesson_edit
 from nlu.lessons import read_lesson
 from nlu.lexicon import Lexicon
 from nlu.going_forms import plain_going
+from nlu.presented import presented_then_said
 from nlu.commander_words import everyday_said
 from nlu.route_forms import nouns_of, plain_route
 from nlu.motion_forms import MORE, plain_motion
@@ -40,6 +41,7 @@ def whole_line(text: str, lexicon: Lexicon, ctx: Context, reading: Reading) -> s
     if picks_by_order(text):
         reading.problem = Problem("I did not offer a choice: which one do you mean? Say its name.")
         return None
+    text = presented_then_said(text) or text  # "There's a crate in the lab, go to it": go to the crate in the lab
     taught = says_taught(text, lexicon)  # "Twirl." once taught: the lesson, not a spin
     text = (None if taught else everyday_said(text, lexicon.motion)) or text  # "do a u-turn", "look to your left"
     route = None if taught else plain_route(text, lexicon.motion, nouns_of(lexicon.entities) if lexicon.motion else None)

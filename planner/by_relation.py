@@ -13,6 +13,7 @@ from nlu.lexicon import Lexicon
 from nlu.understand import understand
 from nlu.commander_words import everyday_said
 from nlu.route_forms import plain_route
+from nlu.presented import presented_then_said
 from nlu.relation_words import DOOR_WORDS, FLIP, ROOM_NOUNS, Relation, Said, bare, find, words_of
 from planner.dialogue import Command, Conversation, Related, Rehear, Reply, Scene
 from planner.facing import said_as_facing
@@ -39,6 +40,19 @@ class _Place:
 
 def _kinds(lexicon: Lexicon) -> frozenset[str]:
     return frozenset(k for e in lexicon.entities if e.sem_type == "location" for k in (e.kind, *e.synonyms))
+
+
+def _kind_nouns(words: list[str], lexicon: Lexicon) -> list[str]:
+    """The words with each other noun of several words for a place's kind said as the kind ("the wooden box in the
+    lab": the crate in the lab), so that a relation finds its noun."""
+    nouns = {tuple(n.split()): e.kind for e in lexicon.entities if e.sem_type == "location" for n in e.synonyms
+             if " " in n}
+    out, i = [], 0
+    while i < len(words):
+        n = next((len(k) for k in sorted(nouns, key=len, reverse=True) if tuple(words[i:i + len(k)]) == k), 0)
+        out.append(nouns[tuple(words[i:i + n])] if n else words[i])
+        i += n or 1
+    return out
 
 
 def _candidates(kind: str, scene: Scene, lexicon: Lexicon) -> list[_Place]:
@@ -209,8 +223,9 @@ def said_by_relation(text: str, scene: Scene, talk: Conversation, lexicon: Lexic
     has none; a correction of a place so picked ("No, on your right.") as that place instead."""
     if not lexicon.motion:
         return None
+    text = presented_then_said(text) or text  # "there's a doorway on your left, go to it"
     text = everyday_said(text, True) or text  # "enter in the lounge", "other way, other way"
-    words = words_of(plain_route(text, True) or text)  # "go two doors down": the second doorway
+    words = _kind_nouns(words_of(plain_route(text, True) or text), lexicon)  # "go two doors down": the second doorway
     pose = (scene.at.pose[0], scene.at.pose[1], math.degrees(scene.at.pose[2]) % 360)
     memo = talk.related if talk.related is not None and _still_meant(talk.related, talk) else _named(talk, scene,
                                                                                                       lexicon)
