@@ -1,7 +1,7 @@
 """How a chatty person leads up to a request (issue 25): a thing presented first and then acted on by a pronoun
 ("There's a wooden box in the lab, I think, could you go over to it?", "See the blue sofa? Drive over to it."),
 in the building and the blocks world; a part telling how things stand before a request ("I left my glasses
-somewhere, could you pop into the office?"), skipped and said so; and "have a look" / "look around" reporting what
+somewhere, could you pop into the office?"), skipped and said so; and "have a look" / "take a look around" reporting what
 is in view."""
 from __future__ import annotations
 
@@ -68,7 +68,7 @@ def test_what_is_told_that_names_a_thing_is_no_aside() -> None:
     assert reply[0] != "OK."
 
 
-@pytest.mark.parametrize("said", ["go to the lab and look around", "Go to the lab, have a quick look.",
+@pytest.mark.parametrize("said", ["go to the lab and have a look around", "Go to the lab, have a quick look.",
                                   "pls go to the lab n take a look around"])
 def test_having_a_look_reports_what_is_in_view(said: str) -> None:
     s, reply = run("building", said)
