@@ -15,6 +15,7 @@ from nlu.meal_series import read_another, read_meal_series
 from nlu.negatives import read_negative
 from nlu.plate_clearing import read_clearing
 from nlu.semantics import Reading
+from nlu.undo_reading import read_undo
 
 Read = Callable[[str], Reading]  # the grammar's reading of a line, as nlu.understand gives it
 
@@ -37,6 +38,7 @@ def _named_as_right(text: str, lexicon: Lexicon, ctx: Context, read: Read) -> Re
 LINE_READERS: tuple[Callable[[str, Lexicon, Context, Read], Reading | None], ...] = (
     _first_choice,
     _named_as_right,
+    read_undo,  # "undo that", in every world
     read_clearing,  # "clear the plate", "take the soda off the plate" (before the next: "take off the grapes")
     read_left_out,  # "skip the milk", "no fries, thanks"
     read_meal_series,  # "serve meals one and three"

@@ -8,7 +8,7 @@
 - "make room for meal three", "serve meal three, clear the plate first", "clear the plate and then make meal
   three": the meal on the plate at the arm, what else is on it put back first (a `deliver` with the plate said).
 - "send the plate on", "next plate please": the belt carries the plate at the arm on and brings an empty one.
-- "undo that", "take that back": what the last task did is undone (§3.6), as a correction to do nothing (`undo`).
+("undo that", in every world: nlu/undo_reading.py.)
 Each is a goal the planner plans like any other, and a correction undoes it like any other."""
 from __future__ import annotations
 
@@ -75,8 +75,6 @@ def read_clearing(text: str, lexicon: Lexicon, ctx: Context, read: Read) -> Read
     if plate is None or ctx.teaching or not any(e.sem_type == "meal" for e in lexicon.entities):
         return None
     said = _words(text)
-    if _whole(r"undo (?:that|it|this|what you did|the last (?:one|thing|task))|take (?:that|it) back|undo", said):
-        return _undo(text, ctx)
     if _whole(_SEND_ON, said):  # "send the plate on", "next plate please": the belt brings the next one
         if not _on_plate(lexicon, ctx, plate):
             return Reading(said=text, problem=Problem(f"Nothing is on {plate.label} yet: it stays at the arm."))
@@ -181,13 +179,6 @@ def _with_a_meal(text: str, said: str, lexicon: Lexicon, ctx: Context, plate: En
     return _reading(text, meal, ctx, None)
 
 
-def _undo(text: str, ctx: Context) -> Reading:
-    if not ctx.parts:
-        return Reading(said=text, problem=Problem("There is nothing to undo: I have not done anything yet."))
-    at = ctx.under_way if ctx.under_way is not None and ctx.under_way < len(ctx.parts) else len(ctx.parts) - 1
-    return _reading(text, Instruction("undo", (), verb="undo"), ctx, at)
-
-
 def _reading(text: str, ins: Instruction, ctx: Context, at: int | None) -> Reading:
     """A reading of `ins`, in place of the part `at` of the last task when it is given (a correction of it)."""
     reading = Reading(said=text, utterance=Instruct(text=text, instruction=ins, edit_terms=("(replaces)",) if at is not None
@@ -196,6 +187,10 @@ def _reading(text: str, ins: Instruction, ctx: Context, at: int | None) -> Readi
         reading.corrects, reading.part = ctx.parts[at], at
     reading.notes.append(f"the plate: {ins}")
     return reading
+
+
+said_whole = _whole  # the line is one of these forms, with the leads and tails people put around it
+reading_of = _reading
 
 
 def _plate_arg(plate: Entity) -> Arg:

@@ -13,7 +13,7 @@ from planner.course import Course, Planned, plan_course
 from planner.domain import Domain
 from planner.monitor import Locate, Mismatch, Name, cap, compare, explain, help_request, watched
 from planner.strips import Check, Fact, Goal, GroundAction, fact_str, plan
-from planner.undo_words import undo_said
+from planner.undo_words import NOTHING_UNDONE, nothing_undone, undo_said
 from planner.belt import why_unreachable
 from planner.task import Status, Task
 
@@ -320,6 +320,8 @@ class GoalManager:
             self.emit("reply", f"I cannot undo {course.given_up}.")
         elif course.undo_goal is not None and course.undo_goal.absent and not p.replans:
             self.emit("reply", undo_said(course.undo_goal, self.name, bool(task.goal.holds or task.goal.absent)))
+        elif nothing_undone(task.spec.said, course.undo_goal) and not p.replans:
+            self.emit("reply", NOTHING_UNDONE)
         assert course.steps is not None
         p.plan, p.index, p.undo, p.undo_goal = list(course.steps), 0, course.undo, course.undo_goal
         if p.undo:

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from typing import Callable
 
+from nlu.semantics import Instruction
 from planner.strips import Fact, Goal, fact_str
 
 Name = Callable[[str], str]
@@ -39,3 +40,12 @@ def undo_said(goal: Goal, name: Name, first: bool = True) -> str:
     parts = [f"put {listed(back)} back"] if back else []
     parts += [f"undo {fact_str(f)}" for f in other]
     return f"{'First I' if first else 'I'}'ll {' and '.join(parts)}."
+
+
+# "Undo that" after a task that changed only where the robot is (its pose is never undone, planner/undo.py).
+NOTHING_UNDONE = "There was nothing to undo: that changed only where I am. Tell me where to go."
+
+
+def nothing_undone(said: Instruction | None, undo: Goal | None) -> bool:
+    """Whether an "undo that" found nothing the last task changed to put back."""
+    return said is not None and said.action == "undo" and (undo is None or not (undo.holds or undo.absent))
