@@ -25,6 +25,7 @@ from planner.store import Store
 from planner.strips import Fact
 from repl.knowledge import Knowledge
 from repl.world_language import FACT_VOCABULARY, belt_of, locations, objects_by_type
+from planner.served_meals import with_meals_served
 from repl.world_state import facts_of, perturb_start, pose_of, scene_of, whereabouts
 from sim2d import DT, World
 from sim2d.faults import FaultError
@@ -142,8 +143,8 @@ class Session:
         current = self.world.current
         return None if current is None else f"{current[0]}({','.join(current[1])})"
 
-    def facts(self) -> frozenset[Fact]:
-        return facts_of(self.world)
+    def facts(self) -> frozenset[Fact]:  # the meals taught are served as the world file's are
+        return with_meals_served(facts_of(self.world), {f"meal_{n}": f for n, f in self.known.store.meals.items()})
 
     def pose(self) -> tuple[float, float, float]:
         return pose_of(self.world)
