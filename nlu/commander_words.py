@@ -33,11 +33,10 @@ _SWAPS: tuple[tuple[re.Pattern[str], str], ...] = (
     (re.compile(rf"\ba\s+few\s+(?=(?:metres|meters|feet|yards|steps)\b)"), "3 "),
     (re.compile(r"\blook\s+(?:to\s+|over\s+to\s+)?(?:your\s+|the\s+|ur\s+)?(?P<s>left|right)\b"), r"turn \g<s>"),
     (re.compile(r"\blook\s+(?:behind\s+(?:you|yourself)|back)\b"), "turn around"),  # "look around" is no turn
-    # "have a look", "take a look around": what is in view is reported, as a picture's is
+    # "have a look", "take a look around": what is in view is reported, as a picture's is ("have a look at the
+    # chair" is left to the grammar: going to see it)
     (re.compile(r"\b(?:have|take|get)\s+a\s+(?:quick\s+|good\s+|little\s+|wee\s+)?(?:look|peek|peep|gander)"
-                r"(?:\s+(?:a)?round)?\s+(?:at|of)\s+"), "take a picture of "),
-    (re.compile(r"\b(?:have|take|get)\s+a\s+(?:quick\s+|good\s+|little\s+|wee\s+)?(?:look|peek|peep|gander)"
-                r"(?:\s+(?:a)?round)?\b"), "take a picture"),  # "look around" alone stays a name a lesson may take
+                r"(?:\s+(?:a)?round)?\b(?!\s+(?:at|of|for)\b)"), "take a picture"),  # "look around" alone stays a name a lesson may take
     (re.compile(rf"\blook\s+(?:to\s+(?:the\s+)?)?(?P<c>{_COMPASS})\b"), r"face \g<c>"),
     (re.compile(rf"(?:^|(?<=[.;,!?]\s)|(?<=\bthen\s)|(?<=\band\s))(?P<d>forward|forwards|backward|backwards|"
                 rf"straight ahead|ahead)\s+(?={_NUMBERS}\s+{_UNITS}\b)"), r"go \g<d> "),
