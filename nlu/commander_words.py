@@ -8,7 +8,9 @@ from __future__ import annotations
 
 import re
 
-_NUMBERS = r"(?:\d+|one|two|three|four|five|six|seven|eight|nine|ten|a|an|half a)"
+# a number as said before a unit, a fraction and all ("2.5", "seven and a half", "six point five", "half a")
+_NUMBERS = r"(?:(?:\d+(?:[.,]\d+)?|one|two|three|four|five|six|seven|eight|nine|ten|a|an)(?:\s+(?:and\s+a\s+(?:half|" \
+           r"quarter)|point\s+[a-z0-9]+))?|half a)"
 _UNITS = r"(?:metres|meters|metre|meter|m|feet|foot|ft|yards|yard|inches|inch|centimetres|centimeters|cm|degrees)"
 _COMPASS = r"(?:north|south|east|west|northeast|northwest|southeast|southwest|north east|north west|south east|" \
            r"south west)"
@@ -31,9 +33,15 @@ _SWAPS: tuple[tuple[re.Pattern[str], str], ...] = (
     (re.compile(rf"\ba\s+few\s+(?=(?:metres|meters|feet|yards|steps)\b)"), "3 "),
     (re.compile(r"\blook\s+(?:to\s+|over\s+to\s+)?(?:your\s+|the\s+|ur\s+)?(?P<s>left|right)\b"), r"turn \g<s>"),
     (re.compile(r"\blook\s+(?:behind\s+(?:you|yourself)|back)\b"), "turn around"),  # "look around" is no turn
+    # "have a look", "take a look around": what is in view is reported, as a picture's is ("have a look at the
+    # chair" is left to the grammar: going to see it)
+    (re.compile(r"\b(?:have|take|get)\s+a\s+(?:quick\s+|good\s+|little\s+|wee\s+)?(?:look|peek|peep|gander)"
+                r"(?:\s+(?:a)?round)?\b(?!\s+(?:at|of|for)\b)"), "take a picture"),  # "look around" alone stays a name a lesson may take
     (re.compile(rf"\blook\s+(?:to\s+(?:the\s+)?)?(?P<c>{_COMPASS})\b"), r"face \g<c>"),
     (re.compile(rf"(?:^|(?<=[.;,!?]\s)|(?<=\bthen\s)|(?<=\band\s))(?P<d>forward|forwards|backward|backwards|"
                 rf"straight ahead|ahead)\s+(?={_NUMBERS}\s+{_UNITS}\b)"), r"go \g<d> "),
+    # "go ahead six metres" goes forward ("go ahead" alone goes on with what was stopped)
+    (re.compile(rf"\bgo\s+(?:straight\s+)?ahead\s+(?={_NUMBERS}\s+{_UNITS}\b)"), "go forward "),
     (re.compile(r"\b(?P<v>go|head|walk|drive|move|step|get)\s+in\s+(?=the\s)"), r"\g<v> into "),
     (re.compile(r"\benter\s+(?:in|into|inside)\s+(?=the\s|[a-z])"), "enter "),
     (re.compile(rf"\b(?P<v>face|turn|point)\s+(?:to|towards|toward)\s+(?:the\s+)?(?P<c>{_COMPASS})\b"), r"face \g<c>"),
