@@ -11,6 +11,7 @@ from nlu.semantics import Instruction, Reading
 from nlu.talk import small_talk
 from nlu.words import TALK_ACK
 from nlu.understand import ASK_INSTEAD
+from planner.phrasing import NOTHING_TO_STOP
 from nlu.aside_reading import skipped_remark
 from nlu.confirm import answer_of
 from nlu.lesson_lines import meant, sentences, staying
@@ -148,6 +149,8 @@ def _answer(said: U.Utterance, reading: Reading, scene: Scene, talk: Conversatio
     known = _known(scene, means)
     match said:
         case U.Stop():
+            if not scene.pending and not scene.paused:  # nothing to stop: "OK." would promise a stop (issue 24)
+                return (Reply(NOTHING_TO_STOP),)
             return (Stopped(talk.live(scene.pending), scene.time), CancelAll(), Reply("OK."))
         case U.Social(reply=reply) | U.Cannot(reply=reply):
             reply = _learnt_already(talk) if reply == NOT_LEARNING and talk.ended else reply
@@ -189,7 +192,7 @@ def _answer(said: U.Utterance, reading: Reading, scene: Scene, talk: Conversatio
             return _act(reading, scene, talk, means)
         case U.Halt():
             # Only editing terms ("No!", "Wait."): halt, and the next utterance says what to do instead.
-            return (Pause(anyway=True), Reply(ASK_INSTEAD)) if talk.parts else (Reply("OK."),)
+            return (Pause(anyway=True), Reply(ASK_INSTEAD)) if talk.parts else (Reply(NOTHING_TO_STOP),)
         case _:
             assert_never(said)
 

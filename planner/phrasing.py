@@ -7,6 +7,9 @@ from nlu.semantics import Arg, Instruction
 from planner.library import GOAL_PHRASES
 from planner.strips import Fact
 
+# "Stop." or "No no no!" with nothing under way, waiting or paused: no stop is done, so no "OK." (issue 24)
+NOTHING_TO_STOP = "I wasn't doing anything, so there is nothing to stop. What would you like me to do?"
+
 
 def describe(ins: Instruction, labels: Mapping[str, str], generic: bool = False) -> str:
     """How the robot says an instruction; generic: things to pick up become "something" (Scenario 2)."""

@@ -7,7 +7,6 @@ What counts as a change is read off the session itself, never off the reading: t
 during the line and the state a line can change (the tasks pending, the pause, the lesson, what is known)."""
 from __future__ import annotations
 
-from nlu.semantics import Halt, Stop
 from repl.session import Session
 
 ACK = "OK."
@@ -27,9 +26,6 @@ def said_honestly(s: Session, text: str) -> tuple[list[str], str | None]:
     replies = s.say(text)
     events = {e.kind for e in s.log[start:]}
     if ACK not in replies or events & CHANGES or _state(s) != before:
-        return replies, None
-    said = s.readings[-1].utterance if s.readings else None
-    if isinstance(said, (Stop, Halt)):  # "Stop." / "Wait." with nothing under way: a stop done all the same
         return replies, None
     why = s.readings[-1].notes if s.readings else []
     return replies, f"'OK.' with nothing changed for {text[:80]!r} (world {s.world_name}; {'; '.join(why) or 'no notes'})"
