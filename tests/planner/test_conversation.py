@@ -15,6 +15,7 @@ from nlu import understand
 from nlu.semantics import Instruction, Reading
 from planner import dialogue
 from planner.conversation import Means, decide
+from planner.phrasing import NOTHING_TO_STOP
 from planner.dialogue import (
     Ask, Cancel, CancelAll, Command, Conversation, Learn, LearnMeal, Pause, Record, Replace, Reply, Resume, Submit,
     Teaching, Unhalt,
@@ -84,7 +85,9 @@ def test_stop_cancels_everything_and_a_bare_wait_halts_only_with_a_task() -> Non
     s = _started("office", "Go to the Beta desk.")
     assert _decide(s, "Stop.")[-2:] == (CancelAll(), Reply("OK."))
     assert _decide(s, "Wait.")[-2:] == (Pause(anyway=True), Reply("What should I do instead?"))
-    assert _decide(Session("office"), "Wait.")[-1] == Reply("OK.")
+    # with nothing under way no stop is done, so no "OK." (issue 24): it says so and asks
+    assert _decide(Session("office"), "Wait.")[-1] == Reply(NOTHING_TO_STOP)
+    assert _decide(Session("office"), "Stop.")[-1] == Reply(NOTHING_TO_STOP)
 
 
 def test_an_ambiguous_description_asks_and_remembers_the_question() -> None:
