@@ -11,7 +11,7 @@ from typing import Callable
 
 from nlu.context import Context
 from nlu.lexicon import Entity, Lexicon
-from nlu.semantics import Instruction, Reading, SwapFoods
+from nlu.semantics import Instruction, Problem, Reading, SwapFoods
 
 # What says a food is not wanted, right before it ("skip the milk", "no fries", "don't put the soda").
 _CUES = (r"skip|skipping|leave out|leave off|forget about|forget|drop|no|without|hold|minus|omit|except|except for|"
@@ -86,11 +86,37 @@ def read_left_out(text: str, lexicon: Lexicon, ctx: Context, read: Callable[[str
         return reading
     i = next((k for k in range(len(ctx.parts) - 1, -1, -1) if ctx.parts[k].action == "deliver"), None)
     if i is None or not all(_meal_has(ctx.parts[i], f, lexicon) for f in foods):
-        return None
+        return _no_such_food(text, foods, ctx.parts[i] if i is not None else None, lexicon)
     old = ctx.parts[i]
     said = SwapFoods(text=text, words=tuple(text.split()), edit_terms=("(leaves a food out)",),
                      meal=old.args[0], swaps=tuple(("", f.kind) for f in foods))
     return Reading(said=text, utterance=said, resolved=_all_without(old, foods), corrects=old, part=i, notes=[note])
+
+
+# The cues that say nothing but "leave it out" ("hold", "drop", "not", "no" may begin a correction or a grasp).
+_ONLY_OMITTING = re.compile(r"^(?:\w+ )*?(?:skip|skipping|leave out|leave off|omit|minus|without|no need for|"
+                            r"(?:don't|dont|do not) (?:put|add|include|serve)|i (?:don't|dont|do not) want|nothing with)\b")
+
+
+def _no_such_food(text: str, foods: list[Entity], meal: Instruction | None, lexicon: Lexicon) -> Reading | None:
+    """"Skip the milk." with no meal asked for, or of a meal without milk: said so, never a word called unknown
+    nor an "OK." that changes nothing (issue 24). None when the line may mean something else."""
+    line = " ".join(re.findall(r"[a-z0-9']+", text.lower().replace("’", "'")))
+    named = " and ".join(f.label for f in foods)
+    if meal is None:
+        if not _ONLY_OMITTING.match(line):
+            return None
+        having = next((e for e in lexicon.entities if e.parts and foods[0].symbol in e.parts), None)
+        example = f" Say the meal with it: 'serve {having.label.removeprefix('the ')} without {named}'." if having else ""
+        return Reading(said=text, problem=Problem(f"No meal is asked for yet, so I cannot leave out {named}.{example}"))
+    entity = next((e for e in lexicon.entities if meal.args and e.symbol == meal.args[0].symbol), None)
+    if entity is None:
+        return None
+    parts = [next((e.label for e in lexicon.entities if e.symbol == p), p) for p in entity.parts]
+    listed = ", ".join(parts[:-1]) + " and " + parts[-1] if len(parts) > 1 else "".join(parts)
+    meal_name = entity.label[0].upper() + entity.label[1:] if entity.label else "That meal"
+    return Reading(said=text, problem=Problem(f"{meal_name} has no {named.removeprefix('the ')} to leave out: "
+                                              f"it is {listed}."))
 
 
 def _all_without(ins: Instruction, foods: list[Entity]) -> Instruction:

@@ -7,6 +7,7 @@ from nlu import words as W
 from nlu.context import Context
 from nlu.lexicon import Token
 from nlu.semantics import Problem, Reading
+from nlu.unknown_activities import unknown_activity
 from nlu.unknown_things import unknown_thing
 
 
@@ -26,6 +27,10 @@ def drop_unknown(reading: Reading, tokens: list[Token]) -> list[Token]:
     the task gets a short reply."""
     unknown = [i for i, t in enumerate(tokens) if t.kind == "UNKNOWN"]
     if not unknown:
+        return tokens
+    activity = unknown_activity(tokens)
+    if activity is not None:  # "do 2 bunny hops": an activity it has no word for, named with how to teach it
+        reading.problem, reading.question = Problem(activity), False  # "Could you do a dance?" asks it done
         return tokens
     verb = talk.unknown_verb(tokens)
     if verb is not None:

@@ -29,6 +29,7 @@ from planner.open_question import going_on, open_question
 from planner.instructing import Planning, instruct
 from planner.going_back import back_to
 from planner.leaving import said_as_going, which_way_out
+from planner.way_back import no_way_back
 from planner.by_relation import said_by_relation
 from planner.picture_of import said_as_picture
 from planner.place_answers import answered_by_relation, nearest_first
@@ -72,7 +73,11 @@ def _decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) ->
         return (*out, *opened)
     lesson, said = talk.lesson, reading.utterance
     back = back_to(lesson, reading.said, means.lexicon) if lesson is not None else None
-    back = back or (said_as_going(reading.said, scene, talk) if lesson is None else None)
+    back = back or (said_as_going(reading.said, scene, talk, means.lexicon.motion) if lesson is None else None)
+    stuck = no_way_back(reading.said, scene, talk, means.lexicon.motion) if lesson is None and not back else None
+    if stuck:  # "Go back the way you came." with no way back to take: said so, never "OK." (issue 24)
+        reading.asides = []
+        return (*out, Reply(stuck))
     if back:  # "Then head back.": to where the robot was before the step just said, said plainly
         reading.asides = []  # "the way you came" was no aside: the going back is what the line said
         return (*out, Rehear(back))

@@ -24,7 +24,7 @@ def _words(text: str) -> str:
     return _CLOSE.sub("", _OPEN.sub("", said))
 
 
-def said_as_going(text: str, scene: Scene, talk: Conversation) -> str | None:
+def said_as_going(text: str, scene: Scene, talk: Conversation, motion: bool = True) -> str | None:
     """The going `text` asks for, said plainly ("go through the kitchen doorway."), or None when it asks none."""
     said = _words(text)
     ways = scene.at.relations.get("way_out", {})  # each room with one doorway, to it
@@ -41,7 +41,7 @@ def said_as_going(text: str, scene: Scene, talk: Conversation) -> str | None:
             if door is None or room != here:
                 return None
             return f"go through {scene.labels.get(door, door)}."
-    back = way_back(text, scene, talk)  # "go back the way you came": where the last task began
+    back = way_back(text, scene, talk, motion)  # "go back the way you came": where the last task began
     if back is not None:
         return back
     if said in BACK_WHERE and talk.parts:
