@@ -22,7 +22,7 @@ _DET = r"(?:(?:the|any|a|some|that|those) )?"
 _SWAP = re.compile(r"\b(?:instead|rather|swap|replace|switch|change)\b")
 # What may be said around the food left out and adds nothing: "oh, and no fries, thanks".
 _AROUND = frozenset("oh and but so please thanks thank you ok okay actually wait dear also too either as well just "
-                    "sorry um uh er no i mean then this time today tonight for now me either please".split())
+                    "sorry um uh er no i mean then this time today tonight for now me either please pls plz thx ta".split())
 
 
 def _names(food: Entity) -> list[str]:
