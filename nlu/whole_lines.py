@@ -11,6 +11,7 @@ from nlu.answering import by_order, picks_by_order
 from nlu.context import Context
 from nlu.correction_forms import said_plainly
 from nlu.thing_from import thing_by_place
+from nlu.located_things import by_location
 from nlu.lesson_edits import lesson_edit
 from nlu.lessons import read_lesson
 from nlu.lexicon import Lexicon
@@ -36,6 +37,12 @@ def whole_line(text: str, lexicon: Lexicon, ctx: Context, reading: Reading) -> s
     text = by_order(text, ctx.question, lexicon) or text  # "the second": of the things just offered, by its name
     text = by_content(text, ctx.question, lexicon, ctx) or text  # "the one with the peaches in it": the peaches bin
     text = thing_by_place(" ".join(re.findall(r"[a-z0-9']+|,", text.lower().replace("’", "'"))), lexicon, ctx) or text
+    located = by_location(text, lexicon, ctx)  # "the block on the Alpha desk": the red block, the one lying there
+    if located is not None and located.reply is not None:  # none lies there, or several of those just offered
+        reading.problem = replace(ctx.question, reply=located.reply, candidates=located.narrowed) \
+            if located.narrowed and ctx.question is not None else Problem(located.reply)
+        return None
+    text = located.text if located is not None and located.text else text
     text = said_plainly(text, frozenset(w for e in lexicon.entities for w in (e.kind, *e.synonyms, *e.label.split()))) or text
     if picks_by_order(text):
         reading.problem = Problem("I did not offer a choice: which one do you mean? Say its name.")
