@@ -42,6 +42,9 @@ CUES: tuple[tuple[str, str], ...] = (
               r"|(?:last|previous|latest|current) (?:command|instruction|order|request|thing i asked)"
               r"|remind me what|what (?:was |were )?(?:you|i) (?:was |were )?(?:told|asked)|instruction received"
               r"|what did you hear)\b"),
+    ("facing", r"\b(?:which|what) (?:way|direction|compass direction|heading|bearing)\b.*\b(?:face|facing|faced|point|pointing"
+               r"|pointed|look|looking|turned|front)\b|\b(?:you are|are you) (?:facing|pointing|pointed|turned)\b"
+               r"|\byour (?:heading|bearing|orientation)\b|\bwhich way (?:is )?(?:your )?front\b"),
     ("menu", r"\b(?:meals|menu)\b"),  # "what meals do you know?" (issue 26)
     ("meal", r"\bmeal\b"),
     ("how_many", r"\b(?:how many|how much|number of|count of|count the|total of|[a-z]+ count)\b"),
@@ -217,7 +220,7 @@ def _is_on(said: str, m: _Mentions, g: _Grounder) -> T.Topic | None:
     return T.IsOn("robot", m.places[0][0]) if _ROBOT.search(said) else None
 
 
-_READERS = {"why_stopped": lambda said, m, g: T.WhyStopped(), "next": lambda said, m, g: T.Next(),
+_READERS = {"why_stopped": lambda said, m, g: T.WhyStopped(), "facing": lambda said, m, g: T.Facing(), "next": lambda said, m, g: T.Next(),
             "reachable": lambda said, m, g: T.Reachable(g.places((m.things or [()])[0])),
             "abilities": _abilities, "asked": _asked, "meal": _meal, "menu": _menu, "holding": _holding, "how_many": _how_many,
             "where": _where, "doing": _doing, "on_place": _on_place, "is_on": _is_on}

@@ -96,6 +96,11 @@ class WhyStopped:
 
 
 @dataclass(frozen=True)
+class Facing:
+    """"Which way are you facing?" / "What direction are you pointing?": the robot's heading."""
+
+
+@dataclass(frozen=True)
 class NotSeen:
     """A question about something the world does not have: the reply says so ("I don't see a green desk.")."""
 
@@ -132,4 +137,4 @@ class Stock:
 
 
 Topic = (Served | AtArm | Stock | Menu | Holding | WhereIs | WhereAmI | OnPlace | HowMany | IsOn | Doing | Next | Asked | MealFoods | Abilities
-         | Reachable | WhyStopped | NotSeen)
+         | Reachable | WhyStopped | NotSeen | Facing)

@@ -7,6 +7,7 @@ from typing import Callable, Iterable, Mapping, Sequence, assert_never
 from nlu import topics as T
 from nlu.lexicon import Entity
 from planner.dialogue import Conversation, Scene
+from planner.facing_answer import facing_answer
 from planner.service_answers import service_answer
 from planner.help_examples import abilities, examples
 from planner.phrasing import answer as doing_or_where, describe
@@ -79,6 +80,8 @@ def _answer(topic: T.Topic, scene: Scene, talk: Conversation, entities: Sequence
             return f"I can go to {_listed(places, name)}."
         case T.Abilities():
             return _abilities(scene, entities)
+        case T.Facing():
+            return facing_answer(scene)
         case T.WhyStopped():
             return _cap(_why_stopped(scene, talk))
         case T.NotSeen(reply=reply):

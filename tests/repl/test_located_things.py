@@ -72,3 +72,14 @@ def test_a_correction_by_where_it_lies_takes_the_thing_there() -> None:
     s, replies = _done("blocks", "Pick up a box from the white table.", "No, the one on the blue table.")
     assert replies[1][0] == "OK."
     assert any(f[:2] == ("holding", "robot") and f[2] in ("green_box", "blue_box") for f in s.facts())
+
+
+@pytest.mark.parametrize("line", ["which way are you facing", "Which direction are you pointing right now?",
+                                  "what way r u facing", "what's your heading?", "Which way are you facing, dear?"])
+def test_which_way_it_faces_is_answered_from_the_facts(line: str) -> None:
+    s = Session("building")
+    assert s.say(line) == ["I am facing east."]
+    s.say("Turn left.")
+    s.run_until_idle(30)
+    assert s.say(line) == ["I am facing north."]
+    assert Session("office").say(line) == ["I am facing north."]  # from the pose, where no fact says it
