@@ -300,7 +300,8 @@ def _commas_as_joins(tokens: list[Token]) -> list[Token]:
     out: list[Token] = []
     for i, t in enumerate(tokens):
         later = any(x.kind in ("AND", "THEN") for x in tokens[i + 1:])
-        after = tokens[i + 1] if i + 1 < len(tokens) else None
+        # past the words that fill no slot: "..., also put the cereal on it", "..., please grab the box"
+        after = next((x for x in tokens[i + 1:] if x.kind not in ("SKIP", "FILLER")), None)
         if t.kind == "COMMA" and out and after is not None and any(x.kind.startswith("V_") for x in out) \
                 and (after.kind.startswith("V_") or (later and after.kind in _NP_KINDS)):
             out.append(Token("THEN", "then"))

@@ -12,6 +12,7 @@ from nlu.context import Context
 from nlu.correction_forms import said_plainly
 from nlu.thing_from import thing_by_place
 from nlu.located_things import by_location
+from nlu.fronted_things import fronted_said_plainly
 from nlu.lesson_edits import lesson_edit
 from nlu.lessons import read_lesson
 from nlu.lexicon import Lexicon
@@ -37,6 +38,7 @@ def whole_line(text: str, lexicon: Lexicon, ctx: Context, reading: Reading) -> s
     text = by_order(text, ctx.question, lexicon) or text  # "the second": of the things just offered, by its name
     text = by_content(text, ctx.question, lexicon, ctx) or text  # "the one with the peaches in it": the peaches bin
     text = thing_by_place(" ".join(re.findall(r"[a-z0-9']+|,", text.lower().replace("’", "'"))), lexicon, ctx) or text
+    text = fronted_said_plainly(text, lexicon) or text  # "Also cereal, put it on the plate.": put the cereal on it
     located = by_location(text, lexicon, ctx)  # "the block on the Alpha desk": the red block, the one lying there
     if located is not None and located.reply is not None:  # none lies there, or several of those just offered
         reading.problem = replace(ctx.question, reply=located.reply, candidates=located.narrowed) \
