@@ -11,6 +11,7 @@ from nlu.semantics import Instruction, Reading
 from nlu.talk import small_talk
 from nlu.words import TALK_ACK
 from nlu.understand import ASK_INSTEAD
+from planner.phrasing import NOTHING_TO_STOP
 from nlu.aside_reading import skipped_remark
 from nlu.confirm import answer_of
 from nlu.lesson_lines import meant, sentences, staying
@@ -28,6 +29,7 @@ from planner.open_question import going_on, open_question
 from planner.instructing import Planning, instruct
 from planner.going_back import back_to
 from planner.leaving import said_as_going, which_way_out
+from planner.way_back import no_way_back
 from planner.by_relation import said_by_relation
 from planner.picture_of import said_as_picture
 from planner.place_answers import answered_by_relation, nearest_first
@@ -71,7 +73,11 @@ def _decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) ->
         return (*out, *opened)
     lesson, said = talk.lesson, reading.utterance
     back = back_to(lesson, reading.said, means.lexicon) if lesson is not None else None
-    back = back or (said_as_going(reading.said, scene, talk) if lesson is None else None)
+    back = back or (said_as_going(reading.said, scene, talk, means.lexicon.motion) if lesson is None else None)
+    stuck = no_way_back(reading.said, scene, talk, means.lexicon.motion) if lesson is None and not back else None
+    if stuck:  # "Go back the way you came." with no way back to take: said so, never "OK." (issue 24)
+        reading.asides = []
+        return (*out, Reply(stuck))
     if back:  # "Then head back.": to where the robot was before the step just said, said plainly
         reading.asides = []  # "the way you came" was no aside: the going back is what the line said
         return (*out, Rehear(back))
@@ -152,6 +158,8 @@ def _answer(said: U.Utterance, reading: Reading, scene: Scene, talk: Conversatio
     known = _known(scene, means)
     match said:
         case U.Stop():
+            if not scene.pending and not scene.paused:  # nothing to stop: "OK." would promise a stop (issue 24)
+                return (Reply(NOTHING_TO_STOP),)
             return (Stopped(talk.live(scene.pending), scene.time), CancelAll(), Reply("OK."))
         case U.Social(reply=reply) | U.Cannot(reply=reply):
             reply = _learnt_already(talk) if reply == NOT_LEARNING and talk.ended else reply
@@ -193,7 +201,7 @@ def _answer(said: U.Utterance, reading: Reading, scene: Scene, talk: Conversatio
             return _act(reading, scene, talk, means)
         case U.Halt():
             # Only editing terms ("No!", "Wait."): halt, and the next utterance says what to do instead.
-            return (Pause(anyway=True), Reply(ASK_INSTEAD)) if talk.parts else (Reply("OK."),)
+            return (Pause(anyway=True), Reply(ASK_INSTEAD)) if talk.parts else (Reply(NOTHING_TO_STOP),)
         case _:
             assert_never(said)
 
