@@ -87,29 +87,9 @@ def _decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) ->
                or _one_way_out(reading.said, scene, means, talk)) if lesson is None else None
     if related:  # "Go through the doorway on your left.": said again with the doorway that is
         return (*out, *related)
-    plain = meant(reading.said, means.lexicon) or staying(reading.said) \
-        if lesson and reading.problem and not reading.problem.candidates else None
-    plain = plain or (teaching.way_said(lesson, reading.said, _known(scene, means)) if lesson else None)
-    if plain:  # "Not the fries, I make mistake. The cereal.": the correction it means, understood as said plainly
-        return (*out, Rehear(plain))
-    each = sentences(reading.said) if lesson and reading.problem and not reading.problem.candidates else []
-    if len(each) > 1:  # "Put the juice on the plate. Oh sorry, no, the milk.": a step, then its correction
-        return (*out, *(Rehear(x) for x in each))
-    if lesson is not None and isinstance(said, U.Instruct) and reading.resolved is not None \
-            and reading.resolved.action == lesson.action and teaching.is_new(lesson.action):
-        # The lesson used by its name before an ending was said ("... Migrate the blue block."): that was the whole
-        # lesson, as a person takes it; it is kept, then what was said is understood again and done.
-        ended, taught = teaching.end(lesson, None, _known(scene, means))
-        if ended is None and taught.learn is not None:
-            kept = replace(taught, reply=f"I take it that was how to {lesson.phrase}.")
-            return (*out, *_taught(lesson, ended, kept), Rehear(reading.said), Ended(lesson.phrase))
-    if lesson is not None and reading.problem is not None and reading.problem.refused is not None:
-        # "Then turn the bolt with the hammer." refused: kept aside, so "no, with the wrench" next mends that step
-        return (*out, Teaching(replace(lesson, taken_back=(reading.said,))), Reply(reading.problem.reply))
-    if lesson is not None and not lesson.while_doing and isinstance(said, (U.Instruct, U.Fragment, U.SwapFoods,
-                                                                           U.Sequence)):
-        # A step of a lesson: what it means is settled when teaching ends (§3.4), not against what runs now.
-        return (*out, *_taught(lesson, *teaching.take(lesson, reading.said, _known(scene, means))))
+    taught_line = _lesson_line(reading, scene, talk, means) if lesson is not None else None
+    if taught_line is not None:
+        return (*out, *taught_line)
     if reading.halt:  # the person rejected what is under way: stop moving and wait for the correction
         out.append(Pause(anyway=bool(talk.parts)))
     offer = offered(reading, scene.labels)
@@ -123,6 +103,36 @@ def _decide(reading: Reading, scene: Scene, talk: Conversation, means: Means) ->
     if not isinstance(said, (U.Social, U.Question, U.Halt, U.AskLessons)):  # asking leaves a halt as it is
         out.append(Unhalt())
     return going_on((*out, *_answer(said, reading, scene, talk, means)), scene)
+
+
+def _lesson_line(reading: Reading, scene: Scene, talk: Conversation, means: Means) -> tuple[Command, ...] | None:
+    """A line said while a lesson is open: a step, its correction said plainly, or the lesson used by its name;
+    None when the line is for the conversation as any other."""
+    lesson, said = talk.lesson, reading.utterance
+    assert lesson is not None
+    plain = meant(reading.said, means.lexicon) or staying(reading.said) \
+        if reading.problem and not reading.problem.candidates else None
+    plain = plain or teaching.way_said(lesson, reading.said, _known(scene, means))
+    if plain:  # "Not the fries, I make mistake. The cereal.": the correction it means, understood as said plainly
+        return (Rehear(plain),)
+    each = sentences(reading.said) if reading.problem and not reading.problem.candidates else []
+    if len(each) > 1:  # "Put the juice on the plate. Oh sorry, no, the milk.": a step, then its correction
+        return tuple(Rehear(x) for x in each)
+    if isinstance(said, U.Instruct) and reading.resolved is not None and reading.resolved.action == lesson.action \
+            and teaching.is_new(lesson.action):
+        # The lesson used by its name before an ending was said ("... Migrate the blue block."): that was the whole
+        # lesson, as a person takes it; it is kept, then what was said is understood again and done.
+        ended, taught = teaching.end(lesson, None, _known(scene, means))
+        if ended is None and taught.learn is not None:
+            kept = replace(taught, reply=f"I take it that was how to {lesson.phrase}.")
+            return (*_taught(lesson, ended, kept), Rehear(reading.said), Ended(lesson.phrase))
+    if reading.problem is not None and reading.problem.refused is not None:
+        # "Then turn the bolt with the hammer." refused: kept aside, so "no, with the wrench" next mends that step
+        return (Teaching(replace(lesson, taken_back=(reading.said,))), Reply(reading.problem.reply))
+    if not lesson.while_doing and isinstance(said, (U.Instruct, U.Fragment, U.SwapFoods, U.Sequence)):
+        # A step of a lesson: what it means is settled when teaching ends (§3.4), not against what runs now.
+        return tuple(_taught(lesson, *teaching.take(lesson, reading.said, _known(scene, means))))
+    return None
 
 
 def remark(kind: str, text: str, seen: tuple[str, ...] | None, labels: Mapping[str, str]) -> str | None:
