@@ -2,8 +2,12 @@
 parse put in words."""
 from __future__ import annotations
 
+import hashlib
+import os
+import pickle
 import threading
 from importlib import resources
+from pathlib import Path
 from typing import Any, Iterator
 
 from lark import Lark, Token as LarkToken, Tree
@@ -77,24 +81,77 @@ _TREES_KEPT = 4096
 
 
 def forget_parses() -> None:
-    """Drop the kept parse trees (to measure a parse of a sentence shape not seen before)."""
+    """Drop the kept parse trees (to measure a parse of a sentence shape not seen before); trees kept on disk
+    are not read again by this process either."""
     _TREES.clear()
+    os.environ.pop(_DISK, None)
 
 
 def parse_tree(tokens: list[Token]) -> Tree:
     kinds = tuple(t.kind for t in tokens)
     found = _TREES.get(kinds)
     if found is None:
+        found = _kept_on_disk(kinds)
+    if found is None:
         try:
             found = grammar().parse(tokens)
         except UnexpectedInput as err:
             found = err
+        _keep_on_disk(kinds, found)
         if len(_TREES) >= _TREES_KEPT:
             _TREES.pop(next(iter(_TREES)))
         _TREES[kinds] = found
     if isinstance(found, UnexpectedInput):
         raise found
     return _with_words(found, iter(tokens))
+
+
+# Trees kept on disk for other processes, in the directory DOINSTEAD_PARSE_CACHE names (unset: none). The test
+# suite sets it for one run, so its workers and the REPLs it starts parse each shape once between them; a file
+# is named for the grammar's text and the kinds, so a tree is never read for another grammar.
+_DISK = "DOINSTEAD_PARSE_CACHE"
+
+
+class KeptFailure(UnexpectedInput):
+    """A failed parse read from disk: its message (all that nlu/parser.py keeps of one)."""
+
+    def __init__(self, message: str) -> None:
+        super().__init__(message)
+        self.message = message
+
+    def __str__(self) -> str:
+        return self.message
+
+
+def _disk_path(kinds: tuple[str, ...]) -> Path | None:
+    where = os.environ.get(_DISK)
+    if not where:
+        return None
+    return Path(where) / hashlib.sha256("\n".join((_GRAMMAR, *kinds)).encode()).hexdigest()
+
+
+def _kept_on_disk(kinds: tuple[str, ...]) -> Tree | UnexpectedInput | None:
+    path = _disk_path(kinds)
+    if path is None or not path.exists():
+        return None
+    try:
+        kept = pickle.loads(path.read_bytes())
+    except Exception:  # a file half written by a process killed mid-write: parse again
+        return None
+    return KeptFailure(kept) if isinstance(kept, str) else kept if isinstance(kept, Tree) else None
+
+
+def _keep_on_disk(kinds: tuple[str, ...], found: Tree | UnexpectedInput) -> None:
+    path = _disk_path(kinds)
+    if path is None:
+        return
+    kept = str(found) if isinstance(found, UnexpectedInput) else found
+    try:  # written whole under another name, then renamed: a reader never sees half a file
+        part = path.with_name(f"{path.name}.{os.getpid()}.{threading.get_ident()}")
+        part.write_bytes(pickle.dumps(kept))
+        os.replace(part, path)
+    except OSError:
+        pass
 
 
 def _with_words(tree: Tree, words: Iterator[Token]) -> Tree:

@@ -19,6 +19,7 @@ from nlu.noun_names import EVALUATIONS, noun_name, remark, thing_named
 from nlu.lexicon import SKIPPED_KINDS, Lexicon, Token, getAllLemmas
 from nlu.parser import parse
 from nlu.people_words import without_people
+from nlu.phrase_prefix import opening_length as _prefix  # how many words of a table's phrase open the words
 from nlu.semantics import Again, Cannot, Social, Instruct, Instruction, Teach, TeachEnd, Utterance
 from nlu.step_forms import base_name, echoes_the_tool_verb, lesson_words
 from nlu.taught import action_name
@@ -140,12 +141,6 @@ def _end_at(words: list[str]) -> int:
     """How many words at the start of `words` are an ending that names the lesson: a phrase of the tables, or
     one put together of their parts ("and so that was how we'd ...", nlu/ending_frames.py)."""
     return max(_prefix(words, _ENDS), named_end(words))
-
-
-def _prefix(words: list[str], phrases: tuple[str, ...]) -> int:
-    """How many words the longest of `phrases` that opens `words` has (0: none does)."""
-    found = [len(p.split()) for p in phrases if words[: len(p.split())] == p.split()]
-    return max(found, default=0)
 
 
 def _ending(rest: list[str], lexicon: Lexicon, ctx: Context) -> Utterance:

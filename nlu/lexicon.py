@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from functools import cache, lru_cache
 
 from rapidfuzz import process
 from rapidfuzz.distance import OSA
@@ -62,6 +63,23 @@ def split_words(text: str) -> list[str]:
 def typed_words(text: str) -> list[str]:
     """The words as typed, capitals and all, so an unknown one is named exactly ("Schreibtisch")."""
     return expanded(_WORD.findall(text.replace("\u2019", "'").replace("\u2018", "'")))
+
+
+@lru_cache(maxsize=1 << 16)  # bounded: a world's names, and a hostile world file's, are keys too
+def _key(phrase: str) -> tuple[str, ...]:
+    """A phrase's words as a lexicon's key: split once a process (each lexicon adds thousands of phrases, most
+    of them the robot's own, which `split_words` takes apart the same way every time)."""
+    return tuple(split_words(phrase))
+
+
+@cache
+def _robots_words(motion: bool) -> dict[tuple[str, ...], str]:
+    """The robot's fixed words and their kinds, the first a lexicon holds, gathered once a process by the
+    lexicon's own `_add_robots_words` (each lexicon copies them: this dict is never changed)."""
+    empty = Lexicon.__new__(Lexicon)
+    empty.phrases = {}
+    empty._add_robots_words(motion)
+    return empty.phrases
 
 
 def getAllLemmas(word: str) -> dict[str, tuple[str, ...]]:
@@ -130,9 +148,9 @@ class Lexicon:
         taught: the verbs taught so far (nlu/taught.py), which grow as the robot is taught."""
         self.entities = list(entities)
         self.motion = motion
-        self.phrases: dict[tuple[str, ...], str] = {}
-        # The order is the precedence: a phrase keeps the first kind it is added with.
-        self._add_robots_words(motion)
+        # The order is the precedence: a phrase keeps the first kind it is added with. The robot's own words
+        # come first and are the same in every lexicon, so they are gathered once a process (_robots_words).
+        self.phrases: dict[tuple[str, ...], str] = dict(_robots_words(motion))
         self._add_world_words()
         # A taught verb never takes a word from the robot or the world; a phrase of several words ("set the
         # table") is matched whole before its first word's own meaning.
@@ -159,7 +177,8 @@ class Lexicon:
         self._world_words = world
 
     def _add_robots_words(self, motion: bool) -> None:
-        """The robot's fixed English (nlu/words.py), the more specific roles first."""
+        """The robot's fixed English (nlu/words.py), the more specific roles first (into an empty lexicon:
+        `_robots_words` keeps what it makes)."""
         if motion:  # first, so "turn" is a turn before it is a tool use ("turn the bolt" still parses)
             for phrase, kind in W.MOTION_WORDS.items():
                 self._add(phrase, kind)
@@ -216,7 +235,7 @@ class Lexicon:
         self._digit_names = {d: k for d, k in self._digit_names.items() if d != k}
 
     def _add(self, phrase: str, kind: str) -> None:
-        key = tuple(split_words(phrase))
+        key = _key(phrase)
         # A word already known keeps its first, more specific role ("no" stays an editing term).
         self.phrases.setdefault(key, kind)
 

@@ -18,6 +18,8 @@ property tests draw the same examples every run, so a landing is reproducible. `
 prints what each test costs in CPU seconds (tests/cpu_times.py), which a loaded machine does not blur.
 """
 import os
+import shutil
+import tempfile
 
 import pytest
 from hypothesis import settings
@@ -37,6 +39,28 @@ if THOROUGH:
     settings.load_profile("ci-thorough" if os.environ.get("CI") else "thorough")
 elif os.environ.get("CI"):
     settings.load_profile("ci")
+
+
+_PARSES = "DOINSTEAD_PARSE_CACHE"
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    """One directory of parse trees for the whole run (nlu/earley.py): the xdist workers and every REPL the
+    tests start parse each sentence shape once between them, not once each. Made empty for every run, so a
+    run from a fresh clone costs what it costs; set by the run's first process, which the others inherit."""
+    if _PARSES not in os.environ:
+        os.environ[_PARSES] = tempfile.mkdtemp(prefix="doinstead-parses-")
+        config.stash[_MADE_PARSES] = os.environ[_PARSES]
+
+
+def pytest_unconfigure(config: pytest.Config) -> None:
+    made = config.stash.get(_MADE_PARSES, None)
+    if made is not None:
+        shutil.rmtree(made, ignore_errors=True)
+        del os.environ[_PARSES]
+
+
+_MADE_PARSES = pytest.StashKey[str]()
 
 
 @pytest.hookimpl(trylast=True)

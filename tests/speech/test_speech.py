@@ -281,13 +281,14 @@ def test_word_error_rate_on_the_committed_recordings_is_at_most_5_percent(
     assert errors / words <= 0.05, f"WER {errors / words:.1%} on the paper's scenarios"
 
 
-def test_the_helper_process_hears_what_this_one_does(wer_heard: dict[str, tuple[str, ...]],
-                                                     request: pytest.FixtureRequest) -> None:
+def test_the_helper_process_hears_what_this_one_does(request: pytest.FixtureRequest) -> None:
     # The word-error-rate test reads what tests/speech_decode.py heard in its own process: the same as here.
-    # Under pytest-xdist there is no helper process (conftest.py): wer_heard was decoded here, and the
-    # comparison could not fail.
+    # Under pytest-xdist there is no helper process (conftest.py): wer_heard would be decoded here, and the
+    # comparison could not fail; so it is asked for only after that is known (decoding it here cost a minute
+    # of CPU in a worker other than the word-error-rate test's, only to skip).
     if request.config.stash.get(BACKGROUND, None) is None:
         pytest.skip("no helper process decoded the recordings (pytest-xdist runs them in the test's worker)")
+    wer_heard: dict[str, tuple[str, ...]] = request.getfixturevalue("wer_heard")
     some = [r for r in WER_RECORDINGS if r.file.name.startswith(("go_beta.", "move_up."))]
     assert {r.world for r in some} == {"office", "map"}
     assert all(wer_heard[r.file.name] == heard(r.file.name, r.world) for r in some)
