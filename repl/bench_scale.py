@@ -20,13 +20,32 @@ def _percentile(spent: list[float], q: float) -> float:
 def cold_reply_rows(transcripts: Path) -> list[tuple[str, str]]:
     """Said to replied for every utterance of the paper's scenario transcripts, each with the parse cache
     emptied first, so every sentence is a shape never heard before (the warm figure's cache is full from
-    the transcripts before it, which is not what a person's first sentence meets)."""
+    the transcripts before it, which is not what a person's first sentence meets); then the same utterances
+    again with the cache kept (warm). CPU time is given too: a loaded machine blurs wall time, not CPU."""
+    files = sorted(transcripts.rglob("scenario*.transcript"))
+    cold = _replies_timed(files, cold=True)
+    _replies_timed(files, cold=False)  # fills the cache: every shape of the scenarios heard before
+    warm = _replies_timed(files, cold=False)
+    if not cold[0]:
+        return []
+    return [(f"reply to an utterance of the paper's scenarios, parse cache cold before each ({len(cold[0])} said)",
+             f"p50 {_percentile(cold[0], 0.5):.1f} ms, p99 {_percentile(cold[0], 0.99):.1f} ms wall (target < 20); "
+             f"p50 {_percentile(cold[1], 0.5):.1f} ms, p99 {_percentile(cold[1], 0.99):.1f} ms CPU"),
+            (f"reply to an utterance of the paper's scenarios, parse cache warm ({len(warm[0])} said)",
+             f"p50 {_percentile(warm[0], 0.5):.1f} ms, p99 {_percentile(warm[0], 0.99):.1f} ms wall; "
+             f"p50 {_percentile(warm[1], 0.5):.1f} ms, p99 {_percentile(warm[1], 0.99):.1f} ms CPU")]
+
+
+def _replies_timed(files: list[Path], cold: bool) -> tuple[list[float], list[float]]:
+    """(wall ms, CPU ms) of every reply in the transcripts replayed, the parse cache emptied before each
+    utterance when `cold`."""
     wall: list[float] = []
     cpu: list[float] = []
 
-    class Cold(Session):
+    class Timed(Session):
         def say(self, text: str) -> list[str]:
-            forget_parses()
+            if cold:
+                forget_parses()
             start, start_cpu = time.perf_counter(), time.process_time()
             try:
                 return super().say(text)
@@ -34,14 +53,9 @@ def cold_reply_rows(transcripts: Path) -> list[tuple[str, str]]:
                 wall.append((time.perf_counter() - start) * 1000)
                 cpu.append((time.process_time() - start_cpu) * 1000)
 
-    files = sorted(transcripts.rglob("scenario*.transcript"))
     for f in files:
-        replay_file(str(f), session_factory=Cold)
-    if not wall:
-        return []
-    return [(f"reply to an utterance of the paper's scenarios, parse cache cold before each ({len(wall)} said)",
-             f"p50 {_percentile(wall, 0.5):.1f} ms, p99 {_percentile(wall, 0.99):.1f} ms wall (target < 20); "
-             f"p99 {_percentile(cpu, 0.99):.1f} ms CPU")]
+        replay_file(str(f), session_factory=Timed)
+    return wall, cpu
 
 
 _SYLLABLES = ("ba", "ko", "mi", "tu", "re", "sa", "lo", "ni", "du", "fe")
