@@ -13,6 +13,7 @@ from nlu.context import Context
 from nlu.step_orders import in_order
 from sim2d.catalog import ONES
 from nlu.lexicon import SKIPPED_KINDS, Lexicon, getAllLemmas, split_words
+from nlu.phrase_prefix import opening_length
 
 _SENTENCE_END = re.compile(r"[.!?]+(?=\s|$)|[:;\u2014]| - ")
 _ORDER = tuple(sorted(W.LESSON_STEP_WORDS, key=len, reverse=True))
@@ -21,8 +22,8 @@ _NUMBER_WORDS = (*ONES[1:11], *(str(n) for n in range(1, 11)), *W.ORDINALS)  # "
 
 
 def prefix(words: list[str], phrases: tuple[str, ...]) -> int:
-    """How many words the longest of `phrases` that opens `words` has (0: none does)."""
-    return max((len(p.split()) for p in phrases if words[: len(p.split())] == p.split()), default=0)
+    """How many words the longest of `phrases` that opens `words` has (0: none does); the tables indexed once."""
+    return opening_length(words, phrases)
 
 
 def lesson_words(text: str) -> list[str]:
