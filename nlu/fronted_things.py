@@ -10,7 +10,9 @@ from nlu.lexicon import Entity, Lexicon
 
 _LEADS = r"(?:(?:also|and|then|now|next|plus|oh|ok|okay|right|so|after that|and then|and also)\s+)*"
 _DETS = frozenset({"the", "that", "this", "a", "an", "those", "these", "my", "your"})
-_SHAPE = re.compile(rf"^(?P<lead>\s*{_LEADS})(?P<np>[a-z' ]+?)\s*(?:,|\s-|\s–|\s—|:)\s*(?P<rest>.+)$", re.IGNORECASE)
+# the leads are taken possessively (`*+`): "and and and ..." otherwise splits between leads and the phrase
+# in exponentially many ways before it finds no comma (the suite's hostile fuzz hung on it)
+_SHAPE = re.compile(rf"^(?P<lead>\s*{_LEADS}+)(?P<np>[a-z'][a-z' ]*?)\s*(?:,|\s-|\s–|\s—|:)\s*(?P<rest>.+)$", re.IGNORECASE)
 _PRONOUN = re.compile(r"\b(it|them)\b", re.IGNORECASE)
 _SENTENCES = re.compile(r"(?<=[.!?;])\s+")
 

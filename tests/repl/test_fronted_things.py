@@ -27,3 +27,13 @@ def test_every_step_said_is_done(world: str, line: str, facts: list[tuple[str, .
     assert s.say(line)[0] == "OK."
     s.run_until_idle(180)
     assert all(f in s.facts() for f in facts), sorted(s.facts())
+
+
+def test_a_line_of_leads_with_no_comma_is_read_at_once():
+    """'and and and ...' once split between the leads and the phrase in exponentially many ways (the suite's
+    hostile fuzz hung on it); now it is simply no fronted thing."""
+    from nlu.fronted_things import fronted_said_plainly
+
+    lexicon = Session("office").lexicon
+    assert fronted_said_plainly("and " * 60 + "then", lexicon) is None
+    assert fronted_said_plainly("so " * 60 + "the red block, pick it up", lexicon) == "so " * 60 + "pick the red block up"
