@@ -28,3 +28,13 @@ def said_meanwhile(world: str, lines: list[str], wait: float = 1.0) -> tuple[lis
         replies = s.say(line)
     s.run_until_idle(120)
     return replies, s.facts()
+
+
+def replies_each(world: str, lines: list[str], limit: float = 200) -> tuple[Session, list[list[str]]]:
+    """The session after `lines`, each said once the one before has run until idle, and each line's replies."""
+    session = Session(world)
+    replies = []
+    for line in lines:
+        replies.append(session.say(line))
+        session.run_until_idle(limit)
+    return session, replies

@@ -11,15 +11,11 @@ from nlu.decimals import fold
 from nlu.lexicon import Lexicon
 from nlu.numbers import as_digits
 from repl.session import Session
+from talking import replies_each
 
 
 def run(lines: list[str], world: str = "building") -> tuple[Session, list[list[str]]]:
-    s = Session(world)
-    replies = []
-    for line in lines:
-        replies.append(s.say(line))
-        s.run_until_idle(200)
-    return s, replies
+    return replies_each(world, lines)
 
 
 @pytest.mark.parametrize("said,metres", [

@@ -6,15 +6,11 @@ from __future__ import annotations
 import pytest
 
 from repl.session import Session
+from talking import replies_each
 
 
 def run(world: str, lines: list[str]) -> tuple[Session, list[list[str]]]:
-    s = Session(world)
-    replies = []
-    for line in lines:
-        replies.append(s.say(line))
-        s.run_until_idle(200)
-    return s, replies
+    return replies_each(world, lines)
 
 
 @pytest.mark.parametrize("undo", ["undo that", "Please undo what you just did.", "can you undo the last thing?",
