@@ -71,4 +71,6 @@ def line_steps(words: list[str]) -> tuple[tuple[str, ...], bool, list[str]]:
 def place_alone(words: list[str], lexicon: Lexicon) -> bool:
     """Whether `words` only name a thing of this world ("bridge", "the lab"), with no word new to the robot."""
     tokens = lexicon.tag(" ".join(w for w in words if w != ","))
-    return bool(tokens) and all(t.kind in ("DET", "ADJ", "NAME", "NOUN", "FOOD", "OTHER") for t in tokens)
+    # one phrase: an article only at its start ("plate the soda" is a verb of the kitchen's plate, not a place)
+    return bool(tokens) and all(t.kind in ("DET", "ADJ", "NAME", "NOUN", "FOOD", "OTHER") for t in tokens) \
+        and all(t.kind != "DET" for t in tokens[1:])

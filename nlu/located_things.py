@@ -16,9 +16,10 @@ from nlu.lexicon import Entity, Lexicon
 # Words that say where a thing lies, and only that ("that is on"), before those that may say where it goes ("on").
 _ONLY_WHERE = ("that is on", "that's on", "thats on", "which is on", "that is in", "that's in", "which is in",
                "that is at", "that's at", "sitting on", "lying on", "resting on", "that sits on", "that is sitting on",
-               "that's sitting on", "that is lying on", "over on", "that's over on", "on top of", "that is on top of",
+               "that's sitting on", "that is lying on", "that's over on", "that is on top of",
                "that's on top of", "currently on", "that is currently on", "which sits on", "sat on", "already on")
-_MAY_BE_WHERE_TO = ("on", "in", "at")
+# "put it over on the desk", "pop it on top of the box": these say where a thing goes as often as where it lies
+_MAY_BE_WHERE_TO = ("on", "in", "at", "over on", "on top of")
 _ASKING = frozenset({"is", "are", "was", "were", "does", "do", "did", "where", "what", "what's", "whats", "how", "which",
                      "who", "why", "has", "have", "isn't", "aren't"})
 _DETS = frozenset({"the", "a", "an", "that", "this"})

@@ -85,6 +85,8 @@ def read_left_out(text: str, lexicon: Lexicon, ctx: Context, read: Callable[[str
         reading.notes.append(note)
         return reading
     i = next((k for k in range(len(ctx.parts) - 1, -1, -1) if ctx.parts[k].action == "deliver"), None)
+    if i is None and any(a.symbol == f.symbol for p in ctx.parts for a in p.args for f in foods):
+        return None  # "put the milk and the grapes on the plate" ... "skip the grapes": a part dropped (nlu/negatives)
     if i is None or not all(_meal_has(ctx.parts[i], f, lexicon) for f in foods):
         return _no_such_food(text, foods, ctx.parts[i] if i is not None else None, lexicon)
     old = ctx.parts[i]

@@ -181,6 +181,9 @@ def _chosen(relation: Relation, pose: tuple[float, float, float], scene: Scene, 
         noun = relation.kind or "doorway"
         where = _described(replace(relation, order=None, nearest=False, furthest=False), relation.anchor)
         where = "" if where == "the other one" else f" {where}"
+        if not order and relation.way != "by" and noun not in (*DOOR_WORDS, *ROOM_NOUNS):
+            # "the plant past the kitchen doorway": no landmark lies past it along the heading, so the one by it
+            return _chosen(replace(relation, way="by"), pose, scene, lexicon, exclude)
         if not order:
             return Reply(f"I don't see {'an' if noun[0] in 'aeiou' else 'a'} {noun}{where}.")
         return Reply(f"I see only {len(order)} {noun}{'' if len(order) == 1 else 's'}{where}.")

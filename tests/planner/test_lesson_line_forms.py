@@ -236,7 +236,7 @@ def test_a_lesson_said_in_one_line_with_steps_in_people_shapes(world, line, use,
     ("map", ("I show you how to back away from the city.", "You go to the city, and after you move south two square."),
      "move(down, 2)"),
     ("tools", ("I'll show you how to test the hammer.", "Pick up the hammer.",
-               "Then put it back on the workbench where it belongs."), "placeObject(?x, ?x_place)"),
+               "Then put it back on the workbench where it belongs."), "placeObject(?x, bench)"),
     ("map", ("Here's how you take the scenic route to the city.", "First go to the lake.", "And then on to the city."),
      "goTo(?x)"),
 ])
