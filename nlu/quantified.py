@@ -10,12 +10,14 @@ from dataclasses import dataclass
 
 from nlu.context import Context
 from nlu.lexicon import Entity, Lexicon
+from nlu.words import SMALL_NUMBERS
 
-_COUNTS = {"two": 2, "three": 3, "four": 4, "five": 5, "2": 2, "3": 3, "4": 4, "5": 5}
+_COUNTS = {**{w: n for w, n in SMALL_NUMBERS.items() if 2 <= n <= 9}, **{str(n): n for n in range(2, 10)}}
 # A quantifier's words before the things it counts: "all (of) the", "both (of) (the)", "every", "each of the", "the two".
-_QUANT = re.compile(r"\b(?P<q>all\s+(?:of\s+)?(?:the\s+|my\s+|these\s+|those\s+)?(?:(?P<n1>two|three|four|five|\d)\s+)?"
+_N = "|".join(sorted(_COUNTS, key=len, reverse=True))  # "two", "2": the catalog's number words
+_QUANT = re.compile(r"\b(?P<q>all\s+(?:of\s+)?(?:the\s+|my\s+|these\s+|those\s+)?(?:(?P<n1>" + _N + r")\s+)?"
                     r"|both\s+(?:of\s+)?(?:the\s+|these\s+|those\s+)?|every\s+(?:single\s+)?|each\s+(?:of\s+the\s+)?"
-                    r"|(?:the|these|those)\s+(?P<n2>two|three|four|five|\d)\s+)", re.IGNORECASE)
+                    r"|(?:the|these|those)\s+(?P<n2>" + _N + r")\s+)", re.IGNORECASE)
 _LISTED = re.compile(r"\b(?P<q>the\s+)(?=[a-z]+\s*(?:,\s*[a-z]+\s*)*,?\s+(?:and|or)\s+[a-z]+)", re.IGNORECASE)
 _EVERYTHING = re.compile(r"\b(?P<q>everything|all\s+(?:of\s+)?the\s+(?:things|stuff|objects|items))\b", re.IGNORECASE)
 _WORD = re.compile(r"[A-Za-z0-9']+|,")

@@ -10,6 +10,9 @@ import re
 
 from planner.dialogue import Conversation, Scene
 from planner.rooms_after import room_after
+from sim2d.catalog import COMPASS_WORDS
+
+_NORTH, _EAST, _SOUTH, _WEST = COMPASS_WORDS[0::2]  # the catalog's headings, clockwise from north
 
 # "turn around and", "now", "ok" may open it; what says the going back itself, as words run together. One opened
 # by "no," or "wait" is a correction of the motion under way ("no, back the way you came"): the other way, not this.
@@ -71,7 +74,7 @@ def _by_squares(cell: tuple[str, ...], scene: Scene) -> str | None:
         return None
     dx, dy = int(cell[2]) - int(now[2]), int(cell[3]) - int(now[3])
     moves = [f"move {abs(d)} {'square' if abs(d) == 1 else 'squares'} {way}"
-             for d, way in ((dx, "east" if dx > 0 else "west"), (dy, "north" if dy > 0 else "south")) if d]
+             for d, way in ((dx, _EAST if dx > 0 else _WEST), (dy, _NORTH if dy > 0 else _SOUTH)) if d]
     return " and then ".join(moves) + "." if moves else None
 
 

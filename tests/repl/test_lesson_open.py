@@ -43,7 +43,8 @@ def test_a_correction_of_a_step_that_follows_goes_to_the_lesson():
     replies = _say(s, "To go sightseeing, first go to the mountain.", "Then go to the bridge.", "Scratch that.",
                    "Then go to the forest.", "That'll do.")
     assert replies[2] == ["OK, I took back the step 'go to the bridge'."]
-    assert _steps(s, "goSightseeing") == ["goTo(mountain)", "goTo(forest)"]
+    # "go sightseeing" is learnt by its verb, "sightsee" (nlu/step_forms.py reads an -ing form back to its verb)
+    assert _steps(s, "sightsee") == ["goTo(mountain)", "goTo(forest)"]
 
 
 def test_an_ordinary_line_closes_the_lesson_first_and_is_then_done():

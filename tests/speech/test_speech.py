@@ -631,6 +631,7 @@ def test_listening_on_this_machine_says_what_is_missing_or_listens() -> None:
             pytest.skip("this machine has a microphone")
         assert ("apt-get install libportaudio2" in message) or ("no audio input device" in message)
         assert message.endswith("Typing works as usual.")
+        assert session.say("Go to the Beta desk.") == ["OK."]  # typing goes on: heard, taken, and stopped
         assert session.say("Stop.") == ["OK."]
     finally:
         speech_for(session).stop()
