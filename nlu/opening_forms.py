@@ -90,8 +90,9 @@ def opening_parts(words: list[str]) -> tuple[str, int] | None:
 
 
 # Said at the end of an opening's name, of when or how the lesson is given: "... the red block today".
-NAME_TAILS = ("today", "now", "real quick", "quickly", "right now", "together", "for me", "for a second",
-              "for a sec", "first", "quick", "now then", "this time", "here", "again", "please", "ok", "okay")
+# (where and when it is said, "today", "here", "again", are nlu/people_words.py's: left out there, and said so)
+NAME_TAILS = ("together", "for me", "for a second", "for a sec", "first", "quick", "now then", "this time", "please",
+              "ok", "okay")
 
 
 def without_tail(rest: list[str]) -> list[str]:
